@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.18)
+project(slewlife VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SLEWLIFE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SLEWLIFE_FUZZ "Build the libFuzzer targets (clang)" OFF)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf)
+pkg_check_modules(PANGO REQUIRED IMPORTED_TARGET pangocairo)
+
+add_compile_options(-Wall -Wextra)
+add_compile_definitions(_POSIX_C_SOURCE=200809L SLEWLIFE_VERSION="${PROJECT_VERSION}")
+if(SLEWLIFE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Standards data are compiled into the program (generated sources in the build tree), so
+# slewlife runs from any folder.  slewlife_embed(FILE SYMBOL) makes SYMBOL[] = FILE's text.
+function(slewlife_embed file symbol)
+  set(path ${CMAKE_SOURCE_DIR}/${file})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
+  file(READ ${path} hex HEX)
+  string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," hex "${hex}")
+  file(WRITE ${CMAKE_BINARY_DIR}/generated/${symbol}.c
+       "/* generated from ${file} by CMakeLists.txt: do not edit */\n"
+       "const char ${symbol}[] = {${hex} 0x00};\n")
+endfunction()
+slewlife_embed(standards/dutycycle.xsd sl_dutycycle_xsd_text)
+slewlife_embed(standards/sn-curves.csv sl_standard_sn_curves)
+
+# rainflow stands on its own (its header depends on nothing else in slewlife)
+add_library(slewlife_rainflow STATIC src/rainflow.c)
+target_include_directories(slewlife_rainflow PUBLIC src)
+target_link_libraries(slewlife_rainflow PUBLIC m)
+
+add_library(slewlife_core STATIC
+  src/status.c src/sha256.c src/output.c src/motion.c src/ringload.c
+  src/dutycycle.c ${CMAKE_BINARY_DIR}/generated/sl_dutycycle_xsd_text.c
+  ${CMAKE_BINARY_DIR}/generated/sl_standard_sn_curves.c
+  src/fatigue.c src/series.c
+  src/refcase.c src/plot.c src/report.c src/results.c)
+target_include_directories(slewlife_core PUBLIC src)
+target_link_libraries(slewlife_core PUBLIC slewlife_rainflow PkgConfig::LIBXML2 PkgConfig::CAIRO PkgConfig::PANGO m)
+
+add_executable(slewlife src/main.c src/cli_rainflow.c)
+target_link_libraries(slewlife PRIVATE slewlife_core)
+
+enable_testing()
+foreach(t motion ringload dutycycle rainflow fatigue series plot)
+  add_executable(test_${t} tests/test_${t}.c)
+  target_link_libraries(test_${t} PRIVATE slewlife_core)
+  add_test(NAME ${t} COMMAND test_${t} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+add_test(NAME cli COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_cli.sh $<TARGET_FILE:slewlife>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME bad_input COMMAND sh ${CMAKE_SOURCE_DIR}/tests/bad-input/run.sh $<TARGET_FILE:slewlife>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME reference_cases COMMAND slewlife check WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME report COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report.sh $<TARGET_FILE:slewlife>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# benchmarks: built with the project, run on demand (make bench)
+foreach(b ringload rainflow report)
+  add_executable(bench_${b} tests/bench/bench_${b}.c)
+  target_link_libraries(bench_${b} PRIVATE slewlife_core)
+endforeach()
+
+if(SLEWLIFE_FUZZ)
+  foreach(f dutycycle series)
+    add_executable(fuzz_${f} tests/fuzz/fuzz_${f}.c)
+    target_compile_options(fuzz_${f} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(fuzz_${f} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(fuzz_${f} PRIVATE slewlife_core)
+  endforeach()
+endif()

@@ -1,0 +1,53 @@
+# slewlife — the two commands of README.md, and a few more.
+#   make run    set up (Debian packages when run as root), build, run the default case
+#   make test   set up, build, run every test (ctest), then the same under ASan + UBSan
+#   make bench  build and run every benchmark (figures as "NAME: VALUE UNIT" lines)
+#   make fuzz   libFuzzer targets for the XML loader and the CSV reader, a bounded run
+BUILD    ?= build
+SANITIZE ?= build-sanitize
+FUZZ     ?= build-fuzz
+CASE     ?= cases/excavator-working-cycle.xml
+JOBS     ?= 2
+FUZZ_SECONDS ?= 60
+PACKAGES = cmake make gcc pkg-config libxml2-dev libcairo2-dev libpango1.0-dev \
+           fonts-dejavu-core poppler-utils libxml2-utils clang libclang-rt-14-dev
+
+.PHONY: setup configure build run test test-fast sanitize bench fuzz clean
+
+setup:
+	@missing=""; for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing:$$missing"; apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
+	  else echo "missing Debian packages:$$missing (run make as root or install them)"; exit 1; fi; \
+	fi
+
+configure: setup
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	$(BUILD)/slewlife run $(CASE)
+
+test-fast: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE fuzz
+
+sanitize: setup
+	cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=Debug -DSLEWLIFE_SANITIZE=ON >/dev/null
+	cmake --build $(SANITIZE) -j $(JOBS)
+	cd $(SANITIZE) && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j $(JOBS) -LE fuzz
+
+test: test-fast sanitize
+
+bench: build
+	@for b in $(BUILD)/bench_*; do $$b || exit 1; done
+
+fuzz: setup
+	CC=clang cmake -S . -B $(FUZZ) -DCMAKE_BUILD_TYPE=Debug -DSLEWLIFE_FUZZ=ON >/dev/null
+	cmake --build $(FUZZ) -j $(JOBS) --target fuzz_dutycycle fuzz_series
+	sh tests/fuzz/run.sh $(FUZZ) $(FUZZ_SECONDS)
+
+clean:
+	rm -rf $(BUILD) $(SANITIZE) $(FUZZ)

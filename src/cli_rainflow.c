@@ -1,0 +1,168 @@
+/* cli_rainflow.c — `slewlife rainflow SERIES.csv ...`: count one signal in one pass.
+ * Cycles are written as they close (header from,to,range,mean,count,start,end, DESIGN.md);
+ * the cycle list is never held in memory.  A summary (method, residue policy, gate, counts,
+ * damage and DEL when asked for) goes to stderr, so stdout carries only the CSV. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "fatigue.h"
+#include "output.h"
+#include "rainflow.h"
+#include "series.h"
+
+typedef struct {
+    FILE *fp;
+    sl_fatigue_t *fatigue;
+} cycle_sink_t;
+
+static void write_cycle(void *ctx, const sl_rainflow_cycle_t *c)
+{
+    cycle_sink_t *s = ctx;
+    double range = fabs(c->to - c->from), mean = 0.5 * (c->from + c->to);
+    fprintf(s->fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%llu,%llu\n", c->from, c->to, range, mean,
+            c->count, (unsigned long long)c->start, (unsigned long long)c->end);
+    if (s->fatigue)
+        sl_fatigue_add(s->fatigue, range, mean, c->count);
+}
+
+static int number_arg(const char *opt, const char *text, double *v)
+{
+    char *end;
+    *v = strtod(text, &end);
+    if (end == text || *end != '\0' || !isfinite(*v)) {
+        fprintf(stderr, "slewlife: error: %s %s: a finite number is needed\n", opt, text);
+        return 0;
+    }
+    return 1;
+}
+
+typedef struct {
+    const char *input, *output, *column, *sn;
+    double gate, stress_factor, ultimate, del_slope, del_cycles;
+    int residue, method;
+} args_t;
+
+static int parse_args(int argc, char **argv, args_t *a)
+{
+    memset(a, 0, sizeof *a);
+    a->stress_factor = 1.0;
+    a->del_slope = 0.0;
+    a->del_cycles = 1e7;
+    for (int i = 0; i < argc; i++) {
+        const char *o = argv[i];
+        int has = i + 1 < argc;
+        if (strcmp(o, "-o") == 0 && has) a->output = argv[++i];
+        else if (strcmp(o, "--column") == 0 && has) a->column = argv[++i];
+        else if (strcmp(o, "--sn") == 0 && has) a->sn = argv[++i];
+        else if (strcmp(o, "--gate") == 0 && has) { if (!number_arg(o, argv[++i], &a->gate)) return 2; }
+        else if (strcmp(o, "--stress-factor") == 0 && has) { if (!number_arg(o, argv[++i], &a->stress_factor)) return 2; }
+        else if (strcmp(o, "--ultimate") == 0 && has) { if (!number_arg(o, argv[++i], &a->ultimate)) return 2; }
+        else if (strcmp(o, "--del-slope") == 0 && has) { if (!number_arg(o, argv[++i], &a->del_slope)) return 2; }
+        else if (strcmp(o, "--del-cycles") == 0 && has) { if (!number_arg(o, argv[++i], &a->del_cycles)) return 2; }
+        else if (strcmp(o, "--residue") == 0 && has) {
+            a->residue = sl_rainflow_residue_parse(argv[++i]);
+            if (a->residue < 0) return cli_usage_error("--residue %s: use half, discard, full or repeat", argv[i]);
+        } else if (strcmp(o, "--method") == 0 && has) {
+            a->method = sl_rainflow_method_parse(argv[++i]);
+            if (a->method < 0) return cli_usage_error("--method %s: use three-point or four-point", argv[i]);
+        } else if (o[0] == '-' && o[1] != '\0') return cli_usage_error("rainflow: unknown option or missing value '%s'", o);
+        else if (!a->input) a->input = o;
+        else return cli_usage_error("rainflow: one SERIES.csv only, got also '%s'", o);
+    }
+    if (!a->input)
+        return cli_usage_error("%s", "rainflow: SERIES.csv is missing");
+    if (a->gate < 0.0)
+        return cli_usage_error("%s", "--gate: must be >= 0 (a range in the signal's unit)");
+    if (a->del_slope < 0.0 || a->del_cycles <= 0.0)
+        return cli_usage_error("%s", "--del-slope must be > 0 and --del-cycles > 0");
+    return 0;
+}
+
+int cli_rainflow(int argc, char **argv)
+{
+    args_t a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc)
+        return rc;
+    sl_diag_t diag;
+    sl_diag_clear(&diag);
+    sl_fatigue_t fatigue;
+    sl_sn_curve_t curve;
+    int with_damage = a.sn || a.del_slope > 0.0;
+    if (a.sn && sl_sn_parse(&curve, a.sn, &diag) != SL_OK) {
+        cli_error(&diag);
+        return 2;
+    }
+    if (!a.sn) /* DEL only: a dummy curve, the damage is not printed */
+        sl_sn_basquin(&curve, 1.0, 1.0, 3.0, NULL);
+    if (with_damage && sl_fatigue_init(&fatigue, &curve, a.stress_factor, a.ultimate,
+                                       a.del_slope > 0.0 ? a.del_slope : curve.m1, &diag) != SL_OK) {
+        cli_error(&diag);
+        return 2;
+    }
+    sl_series_t *series = sl_series_open(a.input, a.column, &diag);
+    if (!series) {
+        cli_error(&diag);
+        return sl_status_exit_code(diag.status);
+    }
+    sl_output_t out = {0};
+    FILE *fp = stdout;
+    if (a.output) {
+        const char *inputs[] = {a.input};
+        if (sl_output_open(&out, a.output, inputs, 1, &diag) != SL_OK) {
+            cli_error(&diag);
+            sl_series_close(series);
+            return sl_status_exit_code(diag.status);
+        }
+        fp = out.fp;
+    }
+    cycle_sink_t sink = {fp, with_damage ? &fatigue : NULL};
+    sl_rainflow_options_t opt = sl_rainflow_default_options();
+    opt.method = (sl_rainflow_method_t)a.method;
+    opt.residue = (sl_rainflow_residue_t)a.residue;
+    opt.gate = a.gate;
+    opt.sink = write_cycle;
+    opt.sink_ctx = &sink;
+    int rst;
+    sl_rainflow_t *rf = sl_rainflow_new(&opt, &rst);
+    fprintf(fp, "from,to,range,mean,count,start,end\n");
+    double buf[8192];
+    size_t n;
+    int st = rf ? SL_OK : SL_ENOMEM;
+    while (st == SL_OK && (st = sl_series_read(series, buf, 8192, &n, &diag)) == SL_OK && n > 0)
+        if (sl_rainflow_feed(rf, buf, n) != SL_RAINFLOW_OK)
+            st = sl_diag_set(&diag, SL_EINTERNAL, a.input, sl_series_line(series), "rainflow counter failed");
+    if (st == SL_OK && sl_rainflow_finish(rf) != SL_RAINFLOW_OK)
+        st = sl_diag_set(&diag, SL_ENOMEM, a.input, 0, "rainflow counter: out of memory");
+    if (st == SL_OK && a.output)
+        st = sl_output_commit(&out, &diag);
+    else if (a.output)
+        sl_output_abort(&out);
+    else if (st == SL_OK && (fflush(stdout) != 0 || ferror(stdout)))
+        st = sl_diag_set(&diag, SL_EIO, "stdout", 0, "write error");
+    if (st != SL_OK) {
+        cli_error(&diag);
+    } else {
+        const sl_rainflow_stats_t *s = sl_rainflow_stats(rf);
+        const char *col = sl_series_column(series);
+        fprintf(stderr, "slewlife: note: %s column %zu%s%s%s: %llu samples, %llu reversals, "
+                "%.0f full and %.0f half cycles, largest range %.6g\n", a.input, sl_series_column_index(series),
+                col[0] ? " '" : "", col, col[0] ? "'" : "", (unsigned long long)s->samples,
+                (unsigned long long)s->reversals, s->full_cycles, s->half_cycles, s->max_range);
+        fprintf(stderr, "slewlife: note: counting %s, residue %s, hysteresis gate %g%s\n",
+                sl_rainflow_method_name(opt.method), sl_rainflow_residue_name(opt.residue), a.gate,
+                a.gate > 0.0 ? " (reversals smaller than the gate dropped)" : " (none)");
+        if (a.sn)
+            fprintf(stderr, "slewlife: note: damage %.6g (Palmgren-Miner, %s, stress factor %g%s)\n",
+                    fatigue.damage, curve.name, a.stress_factor, a.ultimate > 0.0 ? ", Goodman" : "");
+        if (with_damage)
+            fprintf(stderr, "slewlife: note: damage-equivalent load range %.6g (slope m = %g, %g cycles)\n",
+                    sl_fatigue_del(&fatigue, a.del_cycles), fatigue.del_slope, a.del_cycles);
+    }
+    sl_rainflow_free(rf);
+    sl_series_close(series);
+    return sl_status_exit_code(st);
+}

@@ -1,0 +1,43 @@
+/* dutycycle.h — reading and validating a duty-cycle XML file into plain structs.
+ *
+ * The file is parsed by libxml2 without network access, without a DOCTYPE (refused), and
+ * validated against the schema standards/dutycycle.xsd (compiled into the program) before
+ * anything is read; then the checks a schema cannot make (unit axes, positive masses,
+ * physically possible inertia tensors, phases that join up, laws that cover their phase)
+ * run.  Every error names the file, the line and the field.  Values are converted to SI.
+ */
+#ifndef SL_DUTYCYCLE_H
+#define SL_DUTYCYCLE_H
+
+#include <stddef.h>
+
+#include "motion.h"
+#include "ringload.h"
+#include "status.h"
+
+#define SL_DUTYCYCLE_MAX_BYTES (64L * 1024 * 1024) /* larger inputs are refused */
+#define SL_DUTYCYCLE_MAX_SAMPLES 1000000000UL      /* per cycle */
+#define SL_DUTYCYCLE_MAX_WARNINGS 32
+
+typedef struct {
+    char name[64];
+    char path[256];
+    unsigned char sha256[32];       /* of the input file, for the report's document control */
+    sl_machine_t machine;
+    size_t n_cycles;
+    sl_cycle_t *cycle;              /* owned */
+    size_t n_warnings;
+    char warning[SL_DUTYCYCLE_MAX_WARNINGS][256]; /* what was accepted but deserves a note */
+} sl_dutycycle_t;
+
+/* Read, validate and convert path into dc (zeroed first).  On failure dc is left empty and
+ * diag names file, line and field.  Returns SL_OK, SL_EINVAL or SL_EIO. */
+int sl_dutycycle_load(const char *path, sl_dutycycle_t *dc, sl_diag_t *diag);
+
+/* Release what dc owns.  NULL is a no-op. */
+void sl_dutycycle_clear(sl_dutycycle_t *dc);
+
+/* The schema text compiled into the program (standards/dutycycle.xsd). */
+const char *sl_dutycycle_schema(void);
+
+#endif

@@ -1,0 +1,170 @@
+/* fatigue.c — S-N curves (Basquin, two slopes with knee and cut-off, Haibach), the detail
+ * categories of standards/sn-curves.csv, Goodman, and Palmgren-Miner damage / DEL.
+ * Invariant: a curve that passed its constructor has s_ref, n_ref, m1 > 0 and
+ * n_ref <= n_knee <= n_cutoff; sl_sn_cycles never returns a value <= 0.
+ */
+#include "fatigue.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+extern const char sl_standard_sn_curves[]; /* generated from standards/sn-curves.csv */
+
+int sl_sn_two_slope(sl_sn_curve_t *c, double s_ref, double n_ref, double m1, double n_knee,
+                    double m2, double n_cutoff, sl_diag_t *diag)
+{
+    memset(c, 0, sizeof *c);
+    if (!(s_ref > 0.0) || !isfinite(s_ref) || !(n_ref > 0.0) || !isfinite(n_ref) || !(m1 > 0.0) ||
+        !isfinite(m1) || !(m2 > 0.0) || !(n_knee >= n_ref) || !(n_cutoff >= n_knee))
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0,
+                           "S-N curve: needs S_ref > 0, N_ref > 0, slopes > 0 and N_ref <= N_knee <= N_cutoff");
+    c->s_ref = s_ref;
+    c->n_ref = n_ref;
+    c->m1 = m1;
+    c->n_knee = n_knee;
+    c->m2 = m2;
+    c->n_cutoff = n_cutoff;
+    snprintf(c->name, sizeof c->name, "S-N m=%g/%g", m1, m2);
+    return SL_OK;
+}
+
+int sl_sn_basquin(sl_sn_curve_t *c, double s_ref, double n_ref, double m, sl_diag_t *diag)
+{
+    int st = sl_sn_two_slope(c, s_ref, n_ref, m, INFINITY, m, INFINITY, diag);
+    if (st == SL_OK)
+        snprintf(c->name, sizeof c->name, "Basquin m=%g", m);
+    return st;
+}
+
+int sl_sn_haibach(sl_sn_curve_t *c, double s_ref, double n_ref, double m1, double n_knee,
+                  sl_diag_t *diag)
+{
+    /* Haibach: m2 = 2 m1 - 1 below the knee */
+    int st = sl_sn_two_slope(c, s_ref, n_ref, m1, n_knee, 2.0 * m1 - 1.0, INFINITY, diag);
+    if (st == SL_OK)
+        snprintf(c->name, sizeof c->name, "Haibach m=%g/%g", m1, 2.0 * m1 - 1.0);
+    return st;
+}
+
+static double parse_inf(const char *s)
+{
+    return strcmp(s, "inf") == 0 ? INFINITY : strtod(s, NULL);
+}
+
+int sl_sn_category(sl_sn_curve_t *c, const char *family, double fat, sl_diag_t *diag)
+{
+    const char *p = sl_standard_sn_curves;
+    while (*p) {
+        const char *end = strchr(p, '\n');
+        size_t len = end ? (size_t)(end - p) : strlen(p);
+        char line[256];
+        snprintf(line, sizeof line, "%.*s", (int)(len < sizeof line ? len : sizeof line - 1), p);
+        p += len + (end ? 1 : 0);
+        if (line[0] == '#' || strncmp(line, "family,", 7) == 0 || line[0] == '\0')
+            continue;
+        char name[64], nref[32], m1[32], nk[32], m2[32], nc[32];
+        if (sscanf(line, "%63[^,],%31[^,],%31[^,],%31[^,],%31[^,],%31s", name, nref, m1, nk, m2, nc) != 6)
+            continue;
+        if (strcmp(name, family) != 0)
+            continue;
+        int st = sl_sn_two_slope(c, fat, parse_inf(nref), parse_inf(m1), parse_inf(nk), parse_inf(m2),
+                                 parse_inf(nc), diag);
+        if (st == SL_OK)
+            snprintf(c->name, sizeof c->name, "%s FAT %g", family, fat);
+        return st;
+    }
+    return sl_diag_set(diag, SL_EINVAL, NULL, 0,
+                       "S-N family '%s' is not in standards/sn-curves.csv (EN1993-1-9, IIW-2016, Haibach)", family);
+}
+
+int sl_sn_parse(sl_sn_curve_t *c, const char *text, sl_diag_t *diag)
+{
+    const char *colon = strrchr(text, ':');
+    if (!colon)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "--sn %s: write FAMILY:FAT, e.g. EN1993-1-9:71", text);
+    char family[64];
+    snprintf(family, sizeof family, "%.*s", (int)(colon - text), text);
+    char *end;
+    double fat = strtod(colon + 1, &end);
+    if (end == colon + 1 || *end != '\0' || !(fat > 0.0) || !isfinite(fat))
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "--sn %s: the FAT class must be a number > 0 (MPa)", text);
+    return sl_sn_category(c, family, fat, diag);
+}
+
+/* stress range at the knee and at the cut-off */
+static double knee_range(const sl_sn_curve_t *c)
+{
+    return isfinite(c->n_knee) ? c->s_ref * pow(c->n_ref / c->n_knee, 1.0 / c->m1) : 0.0;
+}
+
+static double cutoff_range(const sl_sn_curve_t *c)
+{
+    double sk = knee_range(c);
+    return isfinite(c->n_cutoff) ? sk * pow(c->n_knee / c->n_cutoff, 1.0 / c->m2) : 0.0;
+}
+
+double sl_sn_cycles(const sl_sn_curve_t *c, double range)
+{
+    if (!(range > 0.0))
+        return INFINITY;
+    double sk = knee_range(c);
+    if (range >= sk) /* upper branch: N = N_ref (S_ref/S)^m1 */
+        return c->n_ref * pow(c->s_ref / range, c->m1);
+    if (range < cutoff_range(c)) /* below the cut-off: no damage */
+        return INFINITY;
+    return c->n_knee * pow(sk / range, c->m2); /* lower branch */
+}
+
+double sl_sn_range(const sl_sn_curve_t *c, double cycles)
+{
+    if (cycles <= c->n_knee)
+        return c->s_ref * pow(c->n_ref / cycles, 1.0 / c->m1);
+    if (cycles > c->n_cutoff)
+        return cutoff_range(c);
+    return knee_range(c) * pow(c->n_knee / cycles, 1.0 / c->m2);
+}
+
+double sl_sn_goodman(double range, double mean, double ultimate)
+{
+    if (mean <= 0.0)
+        return range;
+    if (mean >= ultimate)
+        return INFINITY;
+    return range / (1.0 - mean / ultimate); /* Goodman line */
+}
+
+int sl_fatigue_init(sl_fatigue_t *f, const sl_sn_curve_t *curve, double stress_factor,
+                    double ultimate, double del_slope, sl_diag_t *diag)
+{
+    memset(f, 0, sizeof *f);
+    if (!isfinite(stress_factor) || stress_factor == 0.0)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "stress factor: must be a finite number other than 0");
+    if (!(ultimate >= 0.0) || !isfinite(ultimate))
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "ultimate strength: must be >= 0 (0: no mean-stress correction)");
+    if (!(del_slope > 0.0) || !isfinite(del_slope))
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "DEL slope: must be > 0");
+    f->curve = *curve;
+    f->stress_factor = stress_factor;
+    f->ultimate = ultimate;
+    f->del_slope = del_slope;
+    return SL_OK;
+}
+
+void sl_fatigue_add(sl_fatigue_t *f, double load_range, double load_mean, double count)
+{
+    double s = fabs(f->stress_factor) * load_range;
+    if (f->ultimate > 0.0)
+        s = sl_sn_goodman(s, f->stress_factor * load_mean, f->ultimate);
+    f->damage += count / sl_sn_cycles(&f->curve, s);  /* Palmgren-Miner */
+    f->del_sum += count * pow(load_range, f->del_slope);
+    f->cycles += count;
+    if (load_range > f->max_range)
+        f->max_range = load_range;
+}
+
+double sl_fatigue_del(const sl_fatigue_t *f, double n_eq)
+{
+    return pow(f->del_sum / n_eq, 1.0 / f->del_slope); /* DEL = (sum n dF^m / n_eq)^(1/m) */
+}

@@ -1,0 +1,91 @@
+/* motion.h — joint motion laws, digging-force laws and the phases of a working cycle.
+ *
+ * A law gives a value and its first two time derivatives at a phase time t (s, from the
+ * start of the phase); the derivatives are analytic derivatives of the same law, never
+ * finite differences.  Angles are rad, forces N.  The motion module knows nothing about
+ * XML or bearings.
+ */
+#ifndef SL_MOTION_H
+#define SL_MOTION_H
+
+#include <stddef.h>
+
+#include "status.h"
+
+typedef enum {
+    SL_LAW_NONE = 0,     /* identically zero (a missing digging force) */
+    SL_LAW_POLYNOMIAL,   /* sum c_k t^k, ascending powers (paper eqs. 15-16) */
+    SL_LAW_REST_TO_REST, /* quintic from one value to another, at rest at both ends */
+    SL_LAW_TABLE         /* C2 cubic spline through (t, value) knots */
+} sl_law_kind_t;
+
+typedef enum {
+    SL_SPLINE_NATURAL = 0, /* second derivative zero at both ends */
+    SL_SPLINE_AT_REST      /* first derivative zero at both ends (clamped) */
+} sl_spline_ends_t;
+
+typedef struct {
+    sl_law_kind_t kind;
+    size_t n;       /* polynomial: coefficients; table: knots */
+    double *coef;   /* polynomial coefficients, owned */
+    double from, to;          /* rest-to-rest end values */
+    double move_start, move_duration; /* rest-to-rest move inside the phase, s */
+    sl_spline_ends_t ends;    /* table */
+    double *t, *v, *d2;       /* table knots, values, spline second derivatives, owned */
+} sl_law_t;
+
+/* Evaluate a law at phase time t: out[0] value, out[1] first, out[2] second derivative. */
+void sl_law_eval(const sl_law_t *law, double t, double out[3]);
+
+/* Build a polynomial law from n coefficients (copied). */
+int sl_law_set_polynomial(sl_law_t *law, const double *coef, size_t n, sl_diag_t *diag);
+
+/* Build a rest-to-rest law: value `from` until move_start, `to` after move_start+duration. */
+int sl_law_set_rest_to_rest(sl_law_t *law, double from, double to, double move_start,
+                            double move_duration, sl_diag_t *diag);
+
+/* Build a cubic-spline law through n >= 2 knots (t strictly increasing, copied). */
+int sl_law_set_table(sl_law_t *law, const double *t, const double *v, size_t n,
+                     sl_spline_ends_t ends, sl_diag_t *diag);
+
+/* Release what a law owns; the struct itself is the caller's.  NULL is a no-op. */
+void sl_law_clear(sl_law_t *law);
+
+typedef struct {
+    char name[64];
+    double start;      /* s, from the start of the cycle */
+    double duration;   /* s, > 0 */
+    double step;       /* sampling step, s */
+    size_t n_steps;    /* duration / step, an integer */
+    sl_law_t *joint;   /* one law per joint, owned */
+    sl_law_t force;    /* digging force magnitude F_W, N (paper eq. 7) */
+    int payload;       /* index of the payload carried in this phase, -1 none */
+} sl_phase_t;
+
+typedef struct {
+    char name[64];
+    size_t n_joints;
+    size_t n_phases;
+    sl_phase_t *phase; /* owned */
+} sl_cycle_t;
+
+/* The state of the machine at one sample. */
+typedef struct {
+    double t;          /* s, cycle time */
+    size_t phase;      /* index of the phase the sample belongs to */
+    double fw;         /* digging force magnitude, N */
+} sl_sample_info_t;
+
+/* Number of samples of a cycle: every phase's steps plus the final end point. */
+size_t sl_cycle_sample_count(const sl_cycle_t *cycle);
+
+/* Evaluate sample k (0-based) of a cycle: joint angles, rates and accelerations into q, qd,
+ * qdd (n_joints each) and the time, phase and digging force into info.  Times are
+ * computed as phase start + j * step, never accumulated. */
+void sl_cycle_sample(const sl_cycle_t *cycle, size_t k, double *q, double *qd, double *qdd,
+                     sl_sample_info_t *info);
+
+/* Release what a cycle owns.  NULL is a no-op. */
+void sl_cycle_clear(sl_cycle_t *cycle);
+
+#endif

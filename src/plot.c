@@ -1,0 +1,369 @@
+/* plot.c — axes, ticks, grid, bands, decimated line series and text with pangocairo.
+ *
+ * Decimation: with more points than columns (two per pt of plot width), each column is
+ * drawn as the polyline first -> min -> max -> last of its points (in time order of min and
+ * max), which keeps every peak and valley visible while bounding the PDF size.
+ * Invariant: drawing only reads the series; cairo's sticky status is checked once.
+ */
+#include "plot.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <pango/pangocairo.h>
+
+#define FONT "DejaVu Sans"
+#define MAX_SERIES 12
+#define MAX_BANDS 64
+
+typedef struct {
+    const double *x, *y;
+    size_t n;
+    double scale;
+    char label[96];
+} series_t;
+
+typedef struct {
+    double x0, x1;
+    char label[64];
+} band_t;
+
+struct sl_plot {
+    char title[160], xlabel[96], ylabel[96];
+    series_t series[MAX_SERIES];
+    size_t n_series;
+    band_t band[MAX_BANDS];
+    size_t n_bands;
+    int has_y_include;
+    double y_include_lo, y_include_hi;
+};
+
+sl_color_t sl_plot_color(size_t i)
+{
+    static const sl_color_t palette[] = { /* Okabe-Ito */
+        {0.00, 0.45, 0.70}, {0.84, 0.37, 0.00}, {0.00, 0.62, 0.45}, {0.80, 0.47, 0.65},
+        {0.34, 0.71, 0.91}, {0.90, 0.62, 0.00}, {0.40, 0.40, 0.40}, {0.94, 0.89, 0.26}};
+    return palette[i % (sizeof palette / sizeof palette[0])];
+}
+
+static PangoLayout *make_layout(cairo_t *cr, const char *markup, double size, double width)
+{
+    PangoLayout *layout = pango_cairo_create_layout(cr);
+    PangoFontDescription *font = pango_font_description_from_string(FONT);
+    pango_font_description_set_absolute_size(font, size * PANGO_SCALE);
+    pango_layout_set_font_description(layout, font);
+    pango_font_description_free(font);
+    if (width > 0.0) {
+        pango_layout_set_width(layout, (int)(width * PANGO_SCALE));
+        pango_layout_set_wrap(layout, PANGO_WRAP_WORD_CHAR);
+    }
+    pango_layout_set_markup(layout, markup, -1);
+    return layout;
+}
+
+double sl_text(cairo_t *cr, double x, double y, const char *markup, double size, sl_align_t align,
+               double width)
+{
+    PangoLayout *layout = make_layout(cr, markup, size, width);
+    int w, h;
+    pango_layout_get_size(layout, &w, &h);
+    double tw = (double)w / PANGO_SCALE, th = (double)h / PANGO_SCALE;
+    if (width > 0.0)
+        tw = width;
+    double x0 = align == SL_ALIGN_LEFT ? x : align == SL_ALIGN_CENTER ? x - tw / 2.0 : x - tw;
+    if (width > 0.0 && align != SL_ALIGN_LEFT)
+        pango_layout_set_alignment(layout, align == SL_ALIGN_CENTER ? PANGO_ALIGN_CENTER : PANGO_ALIGN_RIGHT);
+    cairo_move_to(cr, x0, y);
+    pango_cairo_show_layout(cr, layout);
+    g_object_unref(layout);
+    return th;
+}
+
+double sl_text_width(cairo_t *cr, const char *markup, double size)
+{
+    PangoLayout *layout = make_layout(cr, markup, size, 0.0);
+    int w, h;
+    pango_layout_get_size(layout, &w, &h);
+    g_object_unref(layout);
+    return (double)w / PANGO_SCALE;
+}
+
+sl_plot_t *sl_plot_new(const char *title, const char *xlabel, const char *ylabel)
+{
+    sl_plot_t *p = calloc(1, sizeof *p);
+    if (!p)
+        return NULL;
+    snprintf(p->title, sizeof p->title, "%s", title ? title : "");
+    snprintf(p->xlabel, sizeof p->xlabel, "%s", xlabel ? xlabel : "");
+    snprintf(p->ylabel, sizeof p->ylabel, "%s", ylabel ? ylabel : "");
+    return p;
+}
+
+void sl_plot_free(sl_plot_t *plot) { free(plot); }
+
+int sl_plot_add_series(sl_plot_t *plot, const double *x, const double *y, size_t n, double y_scale,
+                       const char *label)
+{
+    if (plot->n_series >= MAX_SERIES)
+        return SL_EINVAL;
+    series_t *s = &plot->series[plot->n_series++];
+    s->x = x;
+    s->y = y;
+    s->n = n;
+    s->scale = y_scale;
+    snprintf(s->label, sizeof s->label, "%s", label ? label : "");
+    return SL_OK;
+}
+
+int sl_plot_add_band(sl_plot_t *plot, double x0, double x1, const char *label)
+{
+    if (plot->n_bands >= MAX_BANDS)
+        return SL_EINVAL;
+    band_t *b = &plot->band[plot->n_bands++];
+    b->x0 = x0;
+    b->x1 = x1;
+    snprintf(b->label, sizeof b->label, "%s", label ? label : "");
+    return SL_OK;
+}
+
+void sl_plot_include_y(sl_plot_t *plot, double y)
+{
+    if (!plot->has_y_include) {
+        plot->y_include_lo = plot->y_include_hi = y;
+        plot->has_y_include = 1;
+    }
+    plot->y_include_lo = fmin(plot->y_include_lo, y);
+    plot->y_include_hi = fmax(plot->y_include_hi, y);
+}
+
+/* the nearest of 1, 2, 5, 10 times a power of ten (Heckbert's nice numbers) */
+static double nice_number(double x)
+{
+    double e = floor(log10(x)), f = x / pow(10.0, e);
+    double nf = f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0;
+    return nf * pow(10.0, e);
+}
+
+void sl_plot_ticks(double lo, double hi, int target, double *first, double *step)
+{
+    if (!(hi > lo)) {
+        hi = lo + 1.0;
+    }
+    *step = nice_number((hi - lo) / (target - 1));
+    *first = ceil(lo / *step - 1e-9) * *step;
+}
+
+static void format_tick(char *buf, size_t size, double v, double step)
+{
+    int decimals = step >= 1.0 ? 0 : (int)ceil(-log10(step) - 1e-9);
+    if (fabs(v) < step * 1e-6)
+        v = 0.0;
+    char tmp[48];
+    snprintf(tmp, sizeof tmp, "%.*f", decimals, v);
+    if (tmp[0] == '-') /* typographic minus sign */
+        snprintf(buf, size, "\u2212%s", tmp + 1);
+    else
+        snprintf(buf, size, "%s", tmp);
+}
+
+static void data_range(const sl_plot_t *p, double *xlo, double *xhi, double *ylo, double *yhi)
+{
+    *xlo = INFINITY; *xhi = -INFINITY; *ylo = INFINITY; *yhi = -INFINITY;
+    for (size_t s = 0; s < p->n_series; s++) {
+        const series_t *se = &p->series[s];
+        if (se->n == 0)
+            continue;
+        *xlo = fmin(*xlo, se->x[0]);
+        *xhi = fmax(*xhi, se->x[se->n - 1]);
+        for (size_t i = 0; i < se->n; i++) {
+            double v = se->y[i] * se->scale;
+            if (v < *ylo) *ylo = v;
+            if (v > *yhi) *yhi = v;
+        }
+    }
+    if (p->has_y_include) {
+        *ylo = fmin(*ylo, p->y_include_lo);
+        *yhi = fmax(*yhi, p->y_include_hi);
+    }
+    if (!isfinite(*xlo)) { *xlo = 0.0; *xhi = 1.0; }
+    if (!isfinite(*ylo)) { *ylo = 0.0; *yhi = 1.0; }
+    if (*yhi - *ylo < 1e-12 * fmax(1.0, fabs(*yhi))) { /* a constant signal: centre it */
+        double pad = fabs(*yhi) > 0.0 ? 0.1 * fabs(*yhi) : 1.0;
+        *ylo -= pad;
+        *yhi += pad;
+    }
+}
+
+typedef struct {
+    double px, py, pw, ph;      /* plot area */
+    double xlo, xhi, ylo, yhi;  /* data range of the axes */
+} frame_t;
+
+static double map_x(const frame_t *f, double x) { return f->px + (x - f->xlo) / (f->xhi - f->xlo) * f->pw; }
+static double map_y(const frame_t *f, double y) { return f->py + f->ph - (y - f->ylo) / (f->yhi - f->ylo) * f->ph; }
+
+static void draw_series(cairo_t *cr, const frame_t *f, const series_t *s, sl_color_t c)
+{
+    if (s->n == 0)
+        return;
+    size_t columns = (size_t)(2.0 * f->pw) + 1;
+    cairo_new_path(cr);
+    if (s->n <= 2 * columns) {
+        for (size_t i = 0; i < s->n; i++)
+            cairo_line_to(cr, map_x(f, s->x[i]), map_y(f, s->y[i] * s->scale));
+    } else {
+        size_t i = 0;
+        double x0 = s->x[0], span = s->x[s->n - 1] - x0;
+        while (i < s->n) { /* one column: first, min, max, last in time order */
+            size_t col = span > 0.0 ? (size_t)((s->x[i] - x0) / span * (double)(columns - 1)) : 0;
+            size_t j = i, imin = i, imax = i;
+            while (j < s->n && (span > 0.0 ? (size_t)((s->x[j] - x0) / span * (double)(columns - 1)) : 0) == col) {
+                if (s->y[j] * s->scale < s->y[imin] * s->scale) imin = j;
+                if (s->y[j] * s->scale > s->y[imax] * s->scale) imax = j;
+                j++;
+            }
+            size_t order[4] = {i, imin < imax ? imin : imax, imin < imax ? imax : imin, j - 1};
+            for (int k = 0; k < 4; k++)
+                cairo_line_to(cr, map_x(f, s->x[order[k]]), map_y(f, s->y[order[k]] * s->scale));
+            i = j;
+        }
+    }
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo_set_line_width(cr, 1.1);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_stroke(cr);
+}
+
+static void draw_bands(cairo_t *cr, const frame_t *f, const sl_plot_t *p)
+{
+    for (size_t b = 0; b < p->n_bands; b++) {
+        double x0 = map_x(f, fmax(p->band[b].x0, f->xlo)), x1 = map_x(f, fmin(p->band[b].x1, f->xhi));
+        if (x1 <= x0)
+            continue;
+        double shade = b % 2 ? 0.93 : 0.97;
+        cairo_set_source_rgb(cr, shade, shade, shade + 0.02);
+        cairo_rectangle(cr, x0, f->py, x1 - x0, f->ph);
+        cairo_fill(cr);
+        if (p->n_bands > 1 && p->band[b].label[0] && x1 - x0 > 18.0) {
+            cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+            cairo_save(cr);
+            cairo_rectangle(cr, x0, f->py, x1 - x0, f->ph);
+            cairo_clip(cr);
+            sl_text(cr, (x0 + x1) / 2.0, f->py + 1.5, p->band[b].label, 6.0, SL_ALIGN_CENTER, 0.0);
+            cairo_restore(cr);
+        }
+    }
+}
+
+static void draw_axes(cairo_t *cr, const frame_t *f, double xfirst, double xstep, double yfirst,
+                      double ystep)
+{
+    char buf[64];
+    cairo_set_line_width(cr, 0.4);
+    for (double v = xfirst; v <= f->xhi + 1e-9 * xstep; v += xstep) { /* x grid and ticks */
+        double x = map_x(f, v);
+        cairo_set_source_rgb(cr, 0.82, 0.82, 0.82);
+        cairo_move_to(cr, x, f->py);
+        cairo_line_to(cr, x, f->py + f->ph);
+        cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        format_tick(buf, sizeof buf, v, xstep);
+        sl_text(cr, x, f->py + f->ph + 3.0, buf, 7.0, SL_ALIGN_CENTER, 0.0);
+    }
+    for (double v = yfirst; v <= f->yhi + 1e-9 * ystep; v += ystep) { /* y grid and ticks */
+        double y = map_y(f, v);
+        cairo_set_source_rgb(cr, 0.82, 0.82, 0.82);
+        cairo_move_to(cr, f->px, y);
+        cairo_line_to(cr, f->px + f->pw, y);
+        cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        format_tick(buf, sizeof buf, v, ystep);
+        sl_text(cr, f->px - 3.0, y - 4.5, buf, 7.0, SL_ALIGN_RIGHT, 0.0);
+    }
+    if (f->ylo < 0.0 && f->yhi > 0.0) { /* the zero line */
+        cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
+        cairo_move_to(cr, f->px, map_y(f, 0.0));
+        cairo_line_to(cr, f->px + f->pw, map_y(f, 0.0));
+        cairo_stroke(cr);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.8);
+    cairo_rectangle(cr, f->px, f->py, f->pw, f->ph);
+    cairo_stroke(cr);
+}
+
+static void draw_legend(cairo_t *cr, const frame_t *f, const sl_plot_t *p)
+{
+    size_t n = 0;
+    double w = 0.0;
+    for (size_t s = 0; s < p->n_series; s++)
+        if (p->series[s].label[0]) {
+            n++;
+            w = fmax(w, sl_text_width(cr, p->series[s].label, 7.0));
+        }
+    if (n < 2)
+        return;
+    double bw = w + 28.0, bh = 11.0 * (double)n + 4.0;
+    double x = f->px + f->pw - bw - 4.0, y = f->py + 10.0;
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.88);
+    cairo_rectangle(cr, x, y, bw, bh);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+    cairo_set_line_width(cr, 0.4);
+    cairo_stroke(cr);
+    size_t row = 0;
+    for (size_t s = 0; s < p->n_series; s++) {
+        if (!p->series[s].label[0])
+            continue;
+        sl_color_t c = sl_plot_color(s);
+        double ly = y + 7.5 + 11.0 * (double)row++;
+        cairo_set_source_rgb(cr, c.r, c.g, c.b);
+        cairo_set_line_width(cr, 1.6);
+        cairo_move_to(cr, x + 4.0, ly);
+        cairo_line_to(cr, x + 20.0, ly);
+        cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        sl_text(cr, x + 24.0, ly - 4.5, p->series[s].label, 7.0, SL_ALIGN_LEFT, 0.0);
+    }
+}
+
+int sl_plot_draw(sl_plot_t *p, cairo_t *cr, double x, double y, double w, double h)
+{
+    frame_t f;
+    data_range(p, &f.xlo, &f.xhi, &f.ylo, &f.yhi);
+    double xfirst, xstep, yfirst, ystep;
+    sl_plot_ticks(f.xlo, f.xhi, 9, &xfirst, &xstep);
+    sl_plot_ticks(f.ylo, f.yhi, 7, &yfirst, &ystep);
+    /* widen y to whole ticks so the curve never touches the frame */
+    f.ylo = floor(f.ylo / ystep + 1e-9) * ystep;
+    f.yhi = ceil(f.yhi / ystep - 1e-9) * ystep;
+    yfirst = f.ylo;
+    f.px = x + 58.0;
+    f.py = y + 18.0;
+    f.pw = w - 58.0 - 8.0;
+    f.ph = h - 18.0 - 34.0;
+
+    cairo_save(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    sl_text(cr, x + w / 2.0, y, p->title, 9.0, SL_ALIGN_CENTER, 0.0);
+    draw_bands(cr, &f, p);
+    draw_axes(cr, &f, xfirst, xstep, yfirst, ystep);
+    cairo_save(cr);
+    cairo_rectangle(cr, f.px, f.py, f.pw, f.ph);
+    cairo_clip(cr);
+    for (size_t s = 0; s < p->n_series; s++)
+        draw_series(cr, &f, &p->series[s], sl_plot_color(s));
+    cairo_restore(cr);
+    draw_legend(cr, &f, p);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    sl_text(cr, f.px + f.pw / 2.0, f.py + f.ph + 14.0, p->xlabel, 8.0, SL_ALIGN_CENTER, 0.0);
+    cairo_save(cr); /* y label, rotated */
+    cairo_translate(cr, x + 2.0, f.py + f.ph / 2.0);
+    cairo_rotate(cr, -1.57079632679489662);
+    sl_text(cr, 0.0, 0.0, p->ylabel, 8.0, SL_ALIGN_CENTER, 0.0);
+    cairo_restore(cr);
+    cairo_restore(cr);
+    return cairo_status(cr);
+}

@@ -1,0 +1,57 @@
+/* plot.h — the small plotting module the report draws with (cairo + pangocairo).
+ *
+ * A plot is a rectangle on a cairo context with a title, axis labels (units included by the
+ * caller), ticks at round numbers, a grid, shaded x-bands (the phases) and line series.
+ * Series are drawn decimated to min/max per device-pixel column when they have more points
+ * than columns, so no peak is lost and a 10^7-sample history stays small.  The plot keeps
+ * pointers to the caller's arrays until sl_plot_draw.  Text helpers are shared with the
+ * report.  Knows nothing about physics.
+ */
+#ifndef SL_PLOT_H
+#define SL_PLOT_H
+
+#include <stddef.h>
+
+#include <cairo.h>
+
+#include "status.h"
+
+typedef struct { double r, g, b; } sl_color_t;
+
+/* The colour of series i of a plot (a fixed, colour-blind-friendly cycle). */
+sl_color_t sl_plot_color(size_t i);
+
+typedef enum { SL_ALIGN_LEFT, SL_ALIGN_CENTER, SL_ALIGN_RIGHT } sl_align_t;
+
+/* Draw pango markup at (x, y) = top of the text, in DejaVu Sans of `size` pt, aligned on x;
+ * width > 0 wraps the text.  Returns the height used (pt). */
+double sl_text(cairo_t *cr, double x, double y, const char *markup, double size, sl_align_t align,
+               double width);
+
+/* Width of a markup text (pt). */
+double sl_text_width(cairo_t *cr, const char *markup, double size);
+
+typedef struct sl_plot sl_plot_t;
+
+/* A plot in the rectangle (x, y, w, h), pt.  Titles and labels are pango markup. */
+sl_plot_t *sl_plot_new(const char *title, const char *xlabel, const char *ylabel);
+void sl_plot_free(sl_plot_t *plot);
+
+/* Add a line series: n points (x[i], y[i] * y_scale); x increasing.  label may be NULL. */
+int sl_plot_add_series(sl_plot_t *plot, const double *x, const double *y, size_t n, double y_scale,
+                       const char *label);
+
+/* Add a shaded band x0..x1 with a label drawn at its top (a phase). */
+int sl_plot_add_band(sl_plot_t *plot, double x0, double x1, const char *label);
+
+/* Fix the y range instead of fitting it to the data (both ends always include the data). */
+void sl_plot_include_y(sl_plot_t *plot, double y);
+
+/* Draw into the rectangle; returns the cairo status of the context. */
+int sl_plot_draw(sl_plot_t *plot, cairo_t *cr, double x, double y, double w, double h);
+
+/* Round tick positions covering [lo, hi]: step and first tick (Heckbert, "Nice numbers for
+ * graph labels", Graphics Gems, 1990). */
+void sl_plot_ticks(double lo, double hi, int target, double *first, double *step);
+
+#endif

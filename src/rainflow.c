@@ -1,0 +1,609 @@
+/* rainflow.c — streaming rainflow counter: turning points, four-point closure, residue.
+ *
+ * Implements ASTM E1049-85 (reapproved 2017) section 5.4.4 rainflow counting, in the
+ * equivalent form of McInnes & Meehan (Int. J. Fatigue 30 (2008)): four-point closure of
+ * cycles while the history streams, the three-point rules of 5.4.4 on the residue at the
+ * end.  Turning points are found without data-dependent branches in the ungated path.
+ * Invariants: the stack holds the residue, a sequence of reversals with no inner range
+ * that is <= both its neighbours; `pending` is the last extreme, not yet confirmed as a
+ * reversal; after finish nothing more is accepted.
+ */
+#include "rainflow.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define BLOCK 2048
+
+struct sl_rainflow {
+    sl_rainflow_options_t opt;
+    sl_rainflow_stats_t stats;
+    /* turning-point state */
+    int started;          /* the first sample was seen */
+    double head;          /* the first sample: the start point, kept off the stack */
+    uint64_t head_at;
+    double dir;           /* +1 rising, -1 falling, 0 not known yet */
+    double pending;       /* last extreme, value */
+    uint64_t pending_at;  /* its index */
+    uint64_t next_index;  /* index of the next sample */
+    /* residue stack */
+    double *sv;
+    uint64_t *si;
+    size_t sn, scap;
+    /* results */
+    sl_rainflow_matrix_t range_mean, from_to;
+    sl_rainflow_cycle_t *cycles;
+    size_t n_cycles, cap_cycles;
+    int finished;
+    int failed;           /* an allocation failed while counting */
+};
+
+sl_rainflow_options_t sl_rainflow_default_options(void)
+{
+    sl_rainflow_options_t o;
+    memset(&o, 0, sizeof o);
+    return o;
+}
+
+static int bins_ok(const sl_rainflow_bins_t *b)
+{
+    return b->n == 0 || (isfinite(b->lo) && isfinite(b->hi) && b->hi > b->lo && b->n <= 100000);
+}
+
+static int matrix_init(sl_rainflow_matrix_t *m, sl_rainflow_bins_t rows, sl_rainflow_bins_t cols)
+{
+    m->rows = rows;
+    m->cols = cols;
+    m->count = calloc(rows.n * cols.n, sizeof *m->count);
+    return m->count ? SL_RAINFLOW_OK : SL_RAINFLOW_ENOMEM;
+}
+
+sl_rainflow_t *sl_rainflow_new(const sl_rainflow_options_t *options, int *status)
+{
+    int st = SL_RAINFLOW_OK;
+    sl_rainflow_options_t o = options ? *options : sl_rainflow_default_options();
+    if ((unsigned)o.method > SL_RAINFLOW_FOUR_POINT || (unsigned)o.residue > SL_RAINFLOW_RESIDUE_REPEAT ||
+        !(o.gate >= 0.0) || !isfinite(o.gate) || !bins_ok(&o.range_bins) || !bins_ok(&o.mean_bins) ||
+        !bins_ok(&o.value_bins) || ((o.range_bins.n == 0) != (o.mean_bins.n == 0)))
+        st = SL_RAINFLOW_EINVAL;
+    sl_rainflow_t *rf = st ? NULL : calloc(1, sizeof *rf);
+    if (!st && !rf)
+        st = SL_RAINFLOW_ENOMEM;
+    if (rf) {
+        rf->opt = o;
+        rf->next_index = o.first_index;
+        rf->scap = 64;
+        rf->sv = malloc(rf->scap * sizeof *rf->sv);
+        rf->si = malloc(rf->scap * sizeof *rf->si);
+        if (!rf->sv || !rf->si)
+            st = SL_RAINFLOW_ENOMEM;
+        if (!st && o.range_bins.n)
+            st = matrix_init(&rf->range_mean, o.range_bins, o.mean_bins);
+        if (!st && o.value_bins.n)
+            st = matrix_init(&rf->from_to, o.value_bins, o.value_bins);
+        rf->stats.min_value = INFINITY;
+        rf->stats.max_value = -INFINITY;
+        if (st) {
+            sl_rainflow_free(rf);
+            rf = NULL;
+        }
+    }
+    if (status)
+        *status = st;
+    return rf;
+}
+
+void sl_rainflow_free(sl_rainflow_t *rf)
+{
+    if (!rf)
+        return;
+    free(rf->sv);
+    free(rf->si);
+    free(rf->range_mean.count);
+    free(rf->from_to.count);
+    free(rf->cycles);
+    free(rf);
+}
+
+/* bin of v on a grid, or (size_t)-1 outside; hi belongs to the last bin */
+static size_t bin_of(const sl_rainflow_bins_t *b, double v)
+{
+    double t = (v - b->lo) / (b->hi - b->lo) * (double)b->n;
+    if (!(t >= 0.0 && t <= (double)b->n))
+        return (size_t)-1;
+    size_t k = (size_t)t;
+    return k < b->n ? k : b->n - 1;
+}
+
+static void matrix_add(sl_rainflow_matrix_t *m, double row_value, double col_value, double count)
+{
+    size_t r = bin_of(&m->rows, row_value), c = bin_of(&m->cols, col_value);
+    if (r == (size_t)-1 || c == (size_t)-1)
+        m->outside += count;
+    else
+        m->count[r * m->cols.n + c] += count;
+}
+
+static void emit(sl_rainflow_t *rf, double from, double to, uint64_t start, uint64_t end, double count)
+{
+    double range = fabs(to - from);
+    if (count == 1.0)
+        rf->stats.full_cycles += 1.0;
+    else
+        rf->stats.half_cycles += 1.0;
+    if (range > rf->stats.max_range)
+        rf->stats.max_range = range;
+    if (rf->range_mean.count)
+        matrix_add(&rf->range_mean, range, 0.5 * (from + to), count);
+    if (rf->from_to.count)
+        matrix_add(&rf->from_to, from, to, count);
+    sl_rainflow_cycle_t c = {from, to, count, start, end};
+    if (rf->opt.keep_cycles) {
+        if (rf->n_cycles == rf->cap_cycles) {
+            size_t cap = rf->cap_cycles ? 2 * rf->cap_cycles : 256;
+            sl_rainflow_cycle_t *nc = realloc(rf->cycles, cap * sizeof *nc);
+            if (!nc) {
+                rf->failed = 1;
+                return;
+            }
+            rf->cycles = nc;
+            rf->cap_cycles = cap;
+        }
+        rf->cycles[rf->n_cycles++] = c;
+    }
+    if (rf->opt.sink)
+        rf->opt.sink(rf->opt.sink_ctx, &c);
+}
+
+static int stack_reserve(sl_rainflow_t *rf, size_t extra)
+{
+    if (rf->sn + extra <= rf->scap)
+        return SL_RAINFLOW_OK;
+    size_t cap = rf->scap;
+    while (cap < rf->sn + extra)
+        cap *= 2;
+    double *v = realloc(rf->sv, cap * sizeof *v);
+    if (v)
+        rf->sv = v;
+    uint64_t *i = realloc(rf->si, cap * sizeof *i);
+    if (i)
+        rf->si = i;
+    if (!v || !i)
+        return SL_RAINFLOW_ENOMEM;
+    rf->scap = cap;
+    return SL_RAINFLOW_OK;
+}
+
+/* Push reversals onto the residue stack, closing cycles by the four-point rule. */
+static int push_reversals(sl_rainflow_t *rf, const double *v, const uint64_t *at, size_t n)
+{
+    if (stack_reserve(rf, n) != SL_RAINFLOW_OK)
+        return SL_RAINFLOW_ENOMEM;
+    double *sv = rf->sv;
+    uint64_t *si = rf->si;
+    size_t sn = rf->sn;
+    /* three-point equivalence (McInnes & Meehan): B-C closes only if strictly smaller than
+     * A-B, since in ASTM 5.4.4 an equal A-B would have been counted first */
+    const int strict = rf->opt.method == SL_RAINFLOW_THREE_POINT;
+    for (size_t k = 0; k < n; k++) {
+        sv[sn] = v[k];
+        si[sn] = at[k];
+        sn++;
+        while (sn >= 4) { /* four-point rule; ties on the A-B side as the method says */
+            double a = sv[sn - 4], b = sv[sn - 3], c = sv[sn - 2], d = sv[sn - 1];
+            double r = fabs(b - c), left = fabs(a - b);
+            if (r > fabs(c - d) || r > left || (strict && r == left))
+                break;
+            emit(rf, b, c, si[sn - 3], si[sn - 2], 1.0);
+            sv[sn - 3] = d;
+            si[sn - 3] = si[sn - 1];
+            sn -= 2;
+        }
+    }
+    rf->sn = sn;
+    rf->stats.reversals += n;
+    return SL_RAINFLOW_OK;
+}
+
+/* Turning points of a block without a gate, branch-free: a sample that moves against the
+ * current direction confirms the pending extreme; one that moves with it replaces it; an
+ * equal one (plateau) changes nothing, so a plateau keeps its first index. */
+static size_t turning_points(sl_rainflow_t *rf, const double *x, size_t n, uint64_t first,
+                             double *out_v, uint64_t *out_i)
+{
+    double dir = rf->dir, pend = rf->pending;
+    uint64_t pend_at = rf->pending_at;
+    size_t m = 0;
+    for (size_t k = 0; k < n; k++) {
+        double d = x[k] - pend;
+        int reverse = d * dir < 0.0;
+        int moved = d != 0.0;
+        out_v[m] = pend;
+        out_i[m] = pend_at;
+        m += (size_t)reverse;
+        dir = reverse ? -dir : dir;
+        pend = moved ? x[k] : pend;
+        pend_at = moved ? first + k : pend_at;
+    }
+    rf->dir = dir;
+    rf->pending = pend;
+    rf->pending_at = pend_at;
+    return m;
+}
+
+/* Turning points with a hysteresis gate: a reversal is confirmed only when the signal has
+ * come back from the pending extreme by more than the gate. */
+static size_t turning_points_gated(sl_rainflow_t *rf, const double *x, size_t n, uint64_t first,
+                                   double *out_v, uint64_t *out_i)
+{
+    double gate = rf->opt.gate;
+    size_t m = 0;
+    for (size_t k = 0; k < n; k++) {
+        double d = x[k] - rf->pending;
+        if (rf->dir == 0.0) { /* after the start point: wait for a move beyond the gate */
+            if (fabs(d) > gate) {
+                rf->dir = d > 0.0 ? 1.0 : -1.0;
+                rf->pending = x[k];
+                rf->pending_at = first + k;
+            }
+        } else if (d * rf->dir > 0.0) {
+            rf->pending = x[k];
+            rf->pending_at = first + k;
+        } else if (fabs(d) > gate) {
+            out_v[m] = rf->pending;
+            out_i[m] = rf->pending_at;
+            m++;
+            rf->dir = -rf->dir;
+            rf->pending = x[k];
+            rf->pending_at = first + k;
+        }
+    }
+    return m;
+}
+
+/* The first sample is the start of the history (ASTM: a reversal).  It is kept aside as the
+ * head and joins the stack only when the history ends: a counter over a later piece of a
+ * history must never close a cycle with a sample that may not be a reversal of the whole. */
+static void take_head(sl_rainflow_t *rf, double v, uint64_t at)
+{
+    rf->started = 1;
+    rf->head = v;
+    rf->head_at = at;
+    rf->pending = v;
+    rf->pending_at = at;
+    rf->stats.reversals++;
+}
+
+/* Until the direction is known: skip samples equal to the head (without a gate) and set the
+ * direction from the first one that differs.  Returns how many samples were used. */
+static size_t find_direction(sl_rainflow_t *rf, const double *x, size_t n, uint64_t first)
+{
+    size_t k = 0;
+    for (; k < n && rf->dir == 0.0; k++) {
+        if (x[k] == rf->pending)
+            continue;
+        rf->dir = x[k] > rf->pending ? 1.0 : -1.0;
+        rf->pending = x[k];
+        rf->pending_at = first + k;
+    }
+    return k;
+}
+
+static int feed_block(sl_rainflow_t *rf, const double *x, size_t n)
+{
+    double tv[BLOCK];
+    uint64_t ti[BLOCK];
+    for (size_t k = 0; k < n; k++) /* refuse the whole block before changing any state */
+        if (!isfinite(x[k]))
+            return SL_RAINFLOW_EINVAL;
+    if (n == 0)
+        return SL_RAINFLOW_OK;
+    for (size_t k = 0; k < n; k++) {
+        if (x[k] < rf->stats.min_value) rf->stats.min_value = x[k];
+        if (x[k] > rf->stats.max_value) rf->stats.max_value = x[k];
+    }
+    size_t used = 0;
+    if (!rf->started) {
+        take_head(rf, x[0], rf->next_index);
+        used = 1;
+    }
+    if (rf->dir == 0.0 && rf->opt.gate == 0.0)
+        used += find_direction(rf, x + used, n - used, rf->next_index + used);
+    size_t m = rf->opt.gate > 0.0
+                   ? turning_points_gated(rf, x + used, n - used, rf->next_index + used, tv, ti)
+                   : turning_points(rf, x + used, n - used, rf->next_index + used, tv, ti);
+    rf->next_index += n;
+    rf->stats.samples += n;
+    return push_reversals(rf, tv, ti, m);
+}
+
+int sl_rainflow_feed(sl_rainflow_t *rf, const double *x, size_t n)
+{
+    if (rf->finished)
+        return SL_RAINFLOW_ESTATE;
+    for (size_t k = 0; k < n; k += BLOCK) {
+        int st = feed_block(rf, x + k, n - k < BLOCK ? n - k : BLOCK);
+        if (st != SL_RAINFLOW_OK)
+            return st;
+    }
+    return rf->failed ? SL_RAINFLOW_ENOMEM : SL_RAINFLOW_OK;
+}
+
+/* Feed explicit (value, index) points through the turning-point detector: used to join the
+ * residue of a following piece to this counter.  Indices must increase. */
+static int feed_points(sl_rainflow_t *rf, const double *v, const uint64_t *at, size_t n)
+{
+    for (size_t k = 0; k < n; k++) {
+        if (!rf->started) {
+            take_head(rf, v[k], at[k]);
+            continue;
+        }
+        double d = v[k] - rf->pending;
+        if (d == 0.0)
+            continue;
+        if (rf->dir != 0.0 && d * rf->dir < 0.0 &&
+            push_reversals(rf, &rf->pending, &rf->pending_at, 1) != SL_RAINFLOW_OK)
+            return SL_RAINFLOW_ENOMEM;
+        rf->dir = d > 0.0 ? 1.0 : -1.0;
+        rf->pending = v[k];
+        rf->pending_at = at[k];
+    }
+    return SL_RAINFLOW_OK;
+}
+
+int sl_rainflow_merge(sl_rainflow_t *a, sl_rainflow_t *b)
+{
+    if (a->finished || b->finished)
+        return SL_RAINFLOW_ESTATE;
+    if (a->opt.gate > 0.0 || b->opt.gate > 0.0 || a->opt.method != b->opt.method ||
+        a->opt.residue != b->opt.residue || b->opt.first_index != a->next_index ||
+        memcmp(&a->opt.range_bins, &b->opt.range_bins, sizeof a->opt.range_bins) ||
+        memcmp(&a->opt.mean_bins, &b->opt.mean_bins, sizeof a->opt.mean_bins) ||
+        memcmp(&a->opt.value_bins, &b->opt.value_bins, sizeof a->opt.value_bins))
+        return SL_RAINFLOW_EINVAL;
+    /* b's closed cycles are cycles of the joined history: take them over */
+    for (size_t k = 0; a->range_mean.count && k < a->range_mean.rows.n * a->range_mean.cols.n; k++)
+        a->range_mean.count[k] += b->range_mean.count[k];
+    for (size_t k = 0; a->from_to.count && k < a->from_to.rows.n * a->from_to.cols.n; k++)
+        a->from_to.count[k] += b->from_to.count[k];
+    a->range_mean.outside += b->range_mean.outside;
+    a->from_to.outside += b->from_to.outside;
+    if (a->opt.keep_cycles && b->n_cycles) {
+        size_t need = a->n_cycles + b->n_cycles;
+        if (need > a->cap_cycles) {
+            sl_rainflow_cycle_t *nc = realloc(a->cycles, need * sizeof *nc);
+            if (!nc)
+                return SL_RAINFLOW_ENOMEM;
+            a->cycles = nc;
+            a->cap_cycles = need;
+        }
+        memcpy(a->cycles + a->n_cycles, b->cycles, b->n_cycles * sizeof *b->cycles);
+        a->n_cycles = need;
+    }
+    a->stats.full_cycles += b->stats.full_cycles;
+    a->stats.half_cycles += b->stats.half_cycles;
+    a->stats.max_range = fmax(a->stats.max_range, b->stats.max_range);
+    a->stats.min_value = fmin(a->stats.min_value, b->stats.min_value);
+    a->stats.max_value = fmax(a->stats.max_value, b->stats.max_value);
+    a->stats.samples += b->stats.samples;
+    /* b's residue and its pending point continue a's history; the residue points are
+     * counted as reversals again only where they are reversals of the joined history */
+    a->stats.reversals += b->stats.reversals - b->sn - (b->started ? 1 : 0);
+    int st = SL_RAINFLOW_OK;
+    if (b->started)
+        st = feed_points(a, &b->head, &b->head_at, 1);
+    if (st == SL_RAINFLOW_OK)
+        st = feed_points(a, b->sv, b->si, b->sn);
+    if (st == SL_RAINFLOW_OK && b->started && b->dir != 0.0)
+        st = feed_points(a, &b->pending, &b->pending_at, 1);
+    a->next_index = b->next_index;
+    b->sn = 0;
+    b->n_cycles = 0;
+    b->started = 0;
+    return st;
+}
+
+/* ASTM E1049-85 5.4.4 three-point rules applied to a residue r[0..n): returns cycles with
+ * counts 0.5 (ranges that contain the start point) and 1. */
+static void three_point_residue(sl_rainflow_t *rf, const double *rv, const uint64_t *ri, size_t n,
+                                double half_weight)
+{
+    double *sv = malloc((n + 1) * sizeof *sv);
+    uint64_t *si = malloc((n + 1) * sizeof *si);
+    if (!sv || !si) {
+        free(sv); free(si);
+        rf->failed = 1;
+        return;
+    }
+    size_t sn = 0, s0 = 0; /* stack is sv[s0 .. sn) */
+    for (size_t k = 0; k < n; k++) {
+        sv[sn] = rv[k];
+        si[sn] = ri[k];
+        sn++;
+        while (sn - s0 >= 3) {
+            double x = fabs(sv[sn - 1] - sv[sn - 2]), y = fabs(sv[sn - 2] - sv[sn - 3]);
+            if (x < y)
+                break;
+            if (sn - s0 == 3) { /* Y contains the starting point: half cycle, drop it */
+                emit(rf, sv[s0], sv[s0 + 1], si[s0], si[s0 + 1], half_weight);
+                s0++;
+            } else {            /* a full cycle; drop both points of Y */
+                emit(rf, sv[sn - 3], sv[sn - 2], si[sn - 3], si[sn - 2], 1.0);
+                sv[sn - 3] = sv[sn - 1];
+                si[sn - 3] = si[sn - 1];
+                sn -= 2;
+            }
+        }
+    }
+    for (size_t k = s0; k + 1 < sn; k++) /* the rest: half cycles */
+        emit(rf, sv[k], sv[k + 1], si[k], si[k + 1], half_weight);
+    free(sv);
+    free(si);
+}
+
+/* The residue closed as a repeated history: the residue followed by itself is counted by
+ * the four-point rule and the cycles that close are those of one period; what is left is
+ * the residue again and is not counted.  Indices are those of the recorded history. */
+static void repeat_residue(sl_rainflow_t *rf, const double *rv, const uint64_t *ri, size_t n)
+{
+    size_t m = 2 * n;
+    double *dv = malloc(m * sizeof *dv);
+    uint64_t *di = malloc(m * sizeof *di);
+    if (!dv || !di) {
+        free(dv); free(di);
+        rf->failed = 1;
+        return;
+    }
+    size_t sn = 0;
+    /* a repeated history has no start point: its ties close as in the four-point method */
+    const int strict = 0;
+    for (size_t k = 0; k < m; k++) {
+        double v = rv[k % n];
+        uint64_t at = ri[k % n];
+        if (sn >= 1 && v == dv[sn - 1]) /* a plateau across the joint */
+            continue;
+        if (sn >= 2 && (dv[sn - 1] - dv[sn - 2]) * (v - dv[sn - 1]) > 0.0)
+            sn--;                       /* the end point is no reversal across the joint */
+        dv[sn] = v;
+        di[sn] = at;
+        sn++;
+        while (sn >= 4) {               /* four-point rule, as in push_reversals */
+            double a = dv[sn - 4], b = dv[sn - 3], c = dv[sn - 2], d = dv[sn - 1];
+            double r = fabs(b - c), left = fabs(a - b);
+            if (r > fabs(c - d) || r > left || (strict && r == left))
+                break;
+            emit(rf, b, c, di[sn - 3], di[sn - 2], 1.0);
+            dv[sn - 3] = d;
+            di[sn - 3] = di[sn - 1];
+            sn -= 2;
+        }
+    }
+    free(dv);
+    free(di);
+}
+
+int sl_rainflow_finish(sl_rainflow_t *rf)
+{
+    if (rf->finished)
+        return SL_RAINFLOW_ESTATE;
+    rf->finished = 1;
+    if (rf->started && rf->dir != 0.0) { /* the last point is a reversal: the end */
+        if (push_reversals(rf, &rf->pending, &rf->pending_at, 1) != SL_RAINFLOW_OK)
+            return SL_RAINFLOW_ENOMEM;
+    }
+    if (rf->started) { /* the head joins the bottom of the stack: count the residue again */
+        size_t n = rf->sn;
+        double *v = malloc((n + 1) * sizeof *v);
+        uint64_t *at = malloc((n + 1) * sizeof *at);
+        if (!v || !at) {
+            free(v); free(at);
+            return SL_RAINFLOW_ENOMEM;
+        }
+        v[0] = rf->head;
+        at[0] = rf->head_at;
+        memcpy(v + 1, rf->sv, n * sizeof *v);
+        memcpy(at + 1, rf->si, n * sizeof *at);
+        rf->sn = 0;
+        int st = push_reversals(rf, v, at, n + 1);
+        rf->stats.reversals -= n + 1; /* they were counted when first found */
+        free(v);
+        free(at);
+        if (st != SL_RAINFLOW_OK)
+            return st;
+        rf->started = 0;
+    }
+    size_t n = rf->sn;
+    const double *v = rf->sv;
+    const uint64_t *at = rf->si;
+    switch (rf->opt.residue) {
+    case SL_RAINFLOW_RESIDUE_DISCARD:
+        break;
+    case SL_RAINFLOW_RESIDUE_REPEAT:
+        if (n >= 2)
+            repeat_residue(rf, v, at, n);
+        break;
+    case SL_RAINFLOW_RESIDUE_HALF:
+    case SL_RAINFLOW_RESIDUE_FULL: {
+        double w = rf->opt.residue == SL_RAINFLOW_RESIDUE_HALF ? 0.5 : 1.0;
+        if (rf->opt.method == SL_RAINFLOW_THREE_POINT)
+            three_point_residue(rf, v, at, n, w);
+        else
+            for (size_t k = 0; k + 1 < n; k++)
+                emit(rf, v[k], v[k + 1], at[k], at[k + 1], w);
+        break;
+    }
+    }
+    return rf->failed ? SL_RAINFLOW_ENOMEM : SL_RAINFLOW_OK;
+}
+
+const sl_rainflow_stats_t *sl_rainflow_stats(const sl_rainflow_t *rf) { return &rf->stats; }
+
+const sl_rainflow_matrix_t *sl_rainflow_range_mean(const sl_rainflow_t *rf)
+{
+    return rf->range_mean.count ? &rf->range_mean : NULL;
+}
+
+const sl_rainflow_matrix_t *sl_rainflow_from_to(const sl_rainflow_t *rf)
+{
+    return rf->from_to.count ? &rf->from_to : NULL;
+}
+
+size_t sl_rainflow_cycles(const sl_rainflow_t *rf, const sl_rainflow_cycle_t **cycles)
+{
+    *cycles = rf->cycles;
+    return rf->n_cycles;
+}
+
+size_t sl_rainflow_residue(const sl_rainflow_t *rf, const double **values, const uint64_t **indices)
+{
+    *values = rf->sv;
+    *indices = rf->si;
+    return rf->sn;
+}
+
+int sl_rainflow_range_counts(const sl_rainflow_t *rf, double *out)
+{
+    const sl_rainflow_matrix_t *m = sl_rainflow_range_mean(rf);
+    if (!m)
+        return SL_RAINFLOW_EINVAL;
+    for (size_t r = 0; r < m->rows.n; r++) {
+        out[r] = 0.0;
+        for (size_t c = 0; c < m->cols.n; c++)
+            out[r] += m->count[r * m->cols.n + c];
+    }
+    return SL_RAINFLOW_OK;
+}
+
+const char *sl_rainflow_method_name(sl_rainflow_method_t method)
+{
+    return method == SL_RAINFLOW_FOUR_POINT ? "four-point (McInnes & Meehan 2008)"
+                                            : "three-point (ASTM E1049-85 5.4.4)";
+}
+
+const char *sl_rainflow_residue_name(sl_rainflow_residue_t residue)
+{
+    switch (residue) {
+    case SL_RAINFLOW_RESIDUE_DISCARD: return "discarded";
+    case SL_RAINFLOW_RESIDUE_FULL: return "counted as full cycles";
+    case SL_RAINFLOW_RESIDUE_REPEAT: return "closed as a repeated history";
+    case SL_RAINFLOW_RESIDUE_HALF:
+    default: return "half cycles (ASTM)";
+    }
+}
+
+int sl_rainflow_residue_parse(const char *text)
+{
+    static const char *names[] = {"half", "discard", "full", "repeat"};
+    for (int k = 0; k < 4; k++)
+        if (strcmp(text, names[k]) == 0)
+            return k;
+    return -1;
+}
+
+int sl_rainflow_method_parse(const char *text)
+{
+    if (strcmp(text, "three-point") == 0) return SL_RAINFLOW_THREE_POINT;
+    if (strcmp(text, "four-point") == 0) return SL_RAINFLOW_FOUR_POINT;
+    return -1;
+}

@@ -1,0 +1,182 @@
+/* refcase.c — expected results of the reference cases: writing them and checking drift.
+ * Invariant: a check compares every line of the expected file; a line that names an
+ * unknown cycle or signal is an error of the file, not a pass. */
+#include "refcase.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "output.h"
+
+static const char *const base_signals[] = {"FW", "lambda1", "lambda2", "lambda3", "lambda4",
+                                           "lambda5", "Fa", "Fr", "M"};
+
+void sl_refcase_expected_path(const char *case_path, char *out, size_t size)
+{
+    size_t n = strlen(case_path);
+    if (n > 4 && strcmp(case_path + n - 4, ".xml") == 0)
+        n -= 4;
+    snprintf(out, size, "%.*s.expected", (int)n, case_path);
+}
+
+static size_t cycle_index(const sl_dutycycle_t *dc, const char *name)
+{
+    for (size_t c = 0; c < dc->n_cycles; c++)
+        if (strcmp(dc->cycle[c].name, name) == 0)
+            return c;
+    return (size_t)-1;
+}
+
+static void extreme(const double *v, size_t n, int want_max, size_t *at)
+{
+    size_t best = 0;
+    for (size_t i = 1; i < n; i++)
+        if (want_max ? v[i] > v[best] : v[i] < v[best])
+            best = i;
+    *at = best;
+}
+
+/* index of the sample nearest to t */
+static size_t sample_at(const sl_ringload_history_t *h, double t)
+{
+    size_t lo = 0, hi = h->n - 1;
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (h->t[mid] <= t) lo = mid; else hi = mid;
+    }
+    return fabs(h->t[hi] - t) < fabs(h->t[lo] - t) ? hi : lo;
+}
+
+static int parse_line(char *line, char **field, int n)
+{
+    int k = 0;
+    char *save = NULL;
+    for (char *tok = strtok_r(line, ",\r\n", &save); tok && k < n; tok = strtok_r(NULL, ",\r\n", &save))
+        field[k++] = tok;
+    return k;
+}
+
+static int number(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtod(s, &end);
+    return end != s && *end == '\0' && errno == 0 && isfinite(*v);
+}
+
+int sl_refcase_check(const sl_dutycycle_t *dc, const sl_ringload_history_t *const *history,
+                     const char *path, FILE *report, size_t *n_compared, sl_diag_t *diag)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return sl_diag_set(diag, SL_EIO, path, 0, "cannot open the expected results: %s", strerror(errno));
+    char line[1024];
+    long lineno = 0;
+    int st = SL_OK, drift = 0;
+    *n_compared = 0;
+    while (st == SL_OK && fgets(line, sizeof line, f)) {
+        lineno++;
+        if (line[0] == '#' || line[0] == '\n' || line[0] == '\r')
+            continue;
+        if (lineno > 1 && strncmp(line, "kind,", 5) == 0)
+            continue;
+        char *fld[6];
+        double t, value, tol;
+        if (parse_line(line, fld, 6) != 6 || !number(fld[3], &t) || !number(fld[4], &value) ||
+            !number(fld[5], &tol) || tol < 0.0) {
+            st = sl_diag_set(diag, SL_EINVAL, path, lineno,
+                             "expected results: need kind,cycle,signal,t,value,tolerance with numbers");
+            break;
+        }
+        size_t c = cycle_index(dc, fld[1]);
+        if (c == (size_t)-1) {
+            st = sl_diag_set(diag, SL_EINVAL, path, lineno, "expected results: no cycle '%s' in the case", fld[1]);
+            break;
+        }
+        const sl_ringload_history_t *h = history[c];
+        const double *v = sl_ringload_history_signal(h, fld[2]);
+        if (!v) {
+            st = sl_diag_set(diag, SL_EINVAL, path, lineno, "expected results: unknown signal '%s'", fld[2]);
+            break;
+        }
+        size_t k;
+        double step = h->n > 1 ? (h->t[h->n - 1] - h->t[0]) / (double)(h->n - 1) : 1.0;
+        if (strcmp(fld[0], "at") == 0) {
+            k = sample_at(h, t);
+            if (fabs(h->t[k] - t) > 1e-9 * (1.0 + fabs(t))) {
+                st = sl_diag_set(diag, SL_EINVAL, path, lineno, "expected results: no sample at t = %g s", t);
+                break;
+            }
+        } else if (strcmp(fld[0], "min") == 0 || strcmp(fld[0], "max") == 0) {
+            extreme(v, h->n, fld[0][1] == 'a', &k);
+            if (fabs(h->t[k] - t) > 0.5 * step) {
+                fprintf(report, "%s:%ld: drift: %s %s of %s moved from t = %.6g s to %.6g s\n", path,
+                        lineno, fld[1], fld[0], fld[2], t, h->t[k]);
+                drift = 1;
+            }
+        } else {
+            st = sl_diag_set(diag, SL_EINVAL, path, lineno, "expected results: kind '%s' is not at, min or max", fld[0]);
+            break;
+        }
+        (*n_compared)++;
+        if (!(fabs(v[k] - value) <= tol)) {
+            fprintf(report, "%s:%ld: drift: %s %s of %s at t = %.6g s: expected %.17g, got %.17g "
+                    "(difference %.3g, tolerance %.3g)\n", path, lineno, fld[1], fld[0], fld[2],
+                    h->t[k], value, v[k], fabs(v[k] - value), tol);
+            drift = 1;
+        }
+    }
+    fclose(f);
+    if (st == SL_OK && *n_compared == 0)
+        st = sl_diag_set(diag, SL_EINVAL, path, 0, "expected results: the file compares nothing");
+    if (st != SL_OK)
+        return st;
+    return drift ? SL_ECHECK : SL_OK;
+}
+
+static void write_signal(FILE *f, const char *cycle, const char *name, const sl_ringload_history_t *h,
+                         const double *v)
+{
+    double peak = 0.0;
+    for (size_t i = 0; i < h->n; i++)
+        peak = fmax(peak, fabs(v[i]));
+    double tol = fmax(1e-6 * peak, 1e-9);
+    for (int i = 0; i <= 10; i++) {
+        size_t k = (size_t)llround((double)i * (double)(h->n - 1) / 10.0);
+        fprintf(f, "at,%s,%s,%.17g,%.17g,%.3g\n", cycle, name, h->t[k], v[k], tol);
+    }
+    size_t kmin, kmax;
+    extreme(v, h->n, 0, &kmin);
+    extreme(v, h->n, 1, &kmax);
+    fprintf(f, "min,%s,%s,%.17g,%.17g,%.3g\n", cycle, name, h->t[kmin], v[kmin], tol);
+    fprintf(f, "max,%s,%s,%.17g,%.17g,%.3g\n", cycle, name, h->t[kmax], v[kmax], tol);
+}
+
+int sl_refcase_write(const sl_dutycycle_t *dc, const sl_ringload_history_t *const *history,
+                     const char *path, const char *version, sl_diag_t *diag)
+{
+    sl_output_t out;
+    const char *inputs[] = {dc->path};
+    int st = sl_output_open(&out, path, inputs, 1, diag);
+    if (st != SL_OK)
+        return st;
+    FILE *f = out.fp;
+    fprintf(f, "# expected results of %s, written by slewlife %s (slewlife check --update)\n", dc->path, version);
+    fprintf(f, "# at: value at sample time t; min/max: extreme value and the time it is reached;\n");
+    fprintf(f, "# tolerance absolute in SI units (N, N m): 1e-6 of the signal's largest magnitude\n");
+    fprintf(f, "kind,cycle,signal,t,value,tolerance\n");
+    for (size_t c = 0; c < dc->n_cycles; c++) {
+        const sl_ringload_history_t *h = history[c];
+        for (size_t s = 0; s < sizeof base_signals / sizeof base_signals[0]; s++)
+            write_signal(f, dc->cycle[c].name, base_signals[s], h,
+                         sl_ringload_history_signal(h, base_signals[s]));
+        for (size_t j = 0; j < h->n_joints; j++) {
+            char name[32];
+            snprintf(name, sizeof name, "Q%zu", j + 1);
+            write_signal(f, dc->cycle[c].name, name, h, h->joint_force + j * h->n);
+        }
+    }
+    return sl_output_commit(&out, diag);
+}

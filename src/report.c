@@ -1,0 +1,500 @@
+/* report.c — the ring-load PDF report (A4, cairo PDF surface, pangocairo text).
+ *
+ * Pages: 1 document control and model; 2 cycles, peak values and warnings; then four pages
+ * per working cycle: F_W, lambda2, lambda3 (paper Figs. 5-7); lambda4 (Fig. 8), lambda1,
+ * lambda5; Fa and Fr, M, joint angles; drive torques Q_i.  Forces are shown in kN and
+ * moments in kN m.  Every page carries "n / N"; every page has a bookmark.
+ * Invariant: the page count is known before drawing (the layout is fixed by the input).
+ */
+#include "report.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cairo-pdf.h>
+
+#include "output.h"
+#include "plot.h"
+#include "sha256.h"
+
+#define PAGE_W 595.276 /* A4, pt */
+#define PAGE_H 841.890
+#define MARGIN 48.0
+#define PAGES_PER_CYCLE 4
+#define PI 3.14159265358979323846
+
+typedef struct {
+    cairo_surface_t *surface;
+    cairo_t *cr;
+    const sl_report_t *in;
+    int page, n_pages;
+} doc_t;
+
+static cairo_status_t write_stream(void *closure, const unsigned char *data, unsigned int length)
+{
+    return fwrite(data, 1, length, closure) == length ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+}
+
+time_t sl_report_date(void)
+{
+    const char *s = getenv("SOURCE_DATE_EPOCH");
+    if (s && *s) {
+        char *end;
+        long long v = strtoll(s, &end, 10);
+        if (*end == '\0' && v >= 0)
+            return (time_t)v;
+    }
+    return time(NULL);
+}
+
+/* a number with sig significant digits in plain notation where reasonable */
+static void fmt_sig(char *buf, size_t size, double v, int sig)
+{
+    double a = fabs(v);
+    if (v == 0.0 || (a >= 1e-3 && a < 1e9)) {
+        int decimals = v == 0.0 ? 0 : sig - 1 - (int)floor(log10(a));
+        if (decimals < 0) decimals = 0;
+        if (decimals > 9) decimals = 9;
+        snprintf(buf, size, "%.*f", decimals, v);
+    } else {
+        snprintf(buf, size, "%.*g", sig, v);
+    }
+    if (buf[0] == '-') { /* typographic minus */
+        memmove(buf + 3, buf + 1, strlen(buf));
+        memcpy(buf, "\u2212", 3);
+    }
+}
+
+static void escape_markup(char *out, size_t size, const char *in)
+{
+    size_t n = 0;
+    for (; *in && n + 6 < size; in++) {
+        const char *rep = *in == '<' ? "&lt;" : *in == '>' ? "&gt;" : *in == '&' ? "&amp;" : NULL;
+        if (rep) { memcpy(out + n, rep, strlen(rep)); n += strlen(rep); }
+        else out[n++] = *in;
+    }
+    out[n] = '\0';
+}
+
+static void page_footer(doc_t *d)
+{
+    char buf[128], name[96];
+    cairo_t *cr = d->cr;
+    escape_markup(name, sizeof name, d->in->dutycycle->name);
+    cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
+    snprintf(buf, sizeof buf, "slewlife %s — %s", d->in->version, name);
+    sl_text(cr, MARGIN, PAGE_H - MARGIN + 16.0, buf, 7.0, SL_ALIGN_LEFT, 0.0);
+    snprintf(buf, sizeof buf, "%d / %d", d->page, d->n_pages);
+    sl_text(cr, PAGE_W - MARGIN, PAGE_H - MARGIN + 16.0, buf, 7.0, SL_ALIGN_RIGHT, 0.0);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+}
+
+static void new_page(doc_t *d, const char *bookmark, int level_parent)
+{
+    if (d->page > 0) {
+        page_footer(d);
+        cairo_show_page(d->cr);
+    }
+    d->page++;
+    char link[32];
+    snprintf(link, sizeof link, "page=%d", d->page);
+    cairo_pdf_surface_add_outline(d->surface, level_parent, bookmark, link, 0);
+}
+
+static double heading(doc_t *d, double y, const char *text)
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, "<b>%s</b>", text);
+    return y + sl_text(d->cr, MARGIN, y, buf, 12.0, SL_ALIGN_LEFT, 0.0) + 6.0;
+}
+
+/* A table: rows of n_cols markup cells; row 0 is the header.  Returns the new y. */
+static double table(cairo_t *cr, double y, size_t n_cols, const double *widths,
+                    const sl_align_t *align, const char *const *cells, size_t n_rows)
+{
+    const double row_h = 12.5;
+    for (size_t r = 0; r < n_rows; r++) {
+        double x = MARGIN, total = 0.0;
+        for (size_t c = 0; c < n_cols; c++)
+            total += widths[c];
+        if (r == 0) {
+            cairo_set_source_rgb(cr, 0.90, 0.92, 0.95);
+            cairo_rectangle(cr, MARGIN, y - 1.5, total, row_h);
+            cairo_fill(cr);
+        }
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        for (size_t c = 0; c < n_cols; c++) {
+            const char *cell = cells[r * n_cols + c];
+            char buf[512];
+            snprintf(buf, sizeof buf, r == 0 ? "<b>%s</b>" : "%s", cell ? cell : "");
+            double tx = align[c] == SL_ALIGN_RIGHT ? x + widths[c] - 4.0 : x + 4.0;
+            sl_text(cr, tx, y, buf, 7.5, align[c], 0.0);
+            x += widths[c];
+        }
+        y += row_h;
+        cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
+        cairo_set_line_width(cr, 0.3);
+        cairo_move_to(cr, MARGIN, y - 1.5);
+        cairo_line_to(cr, MARGIN + total, y - 1.5);
+        cairo_stroke(cr);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    return y + 8.0;
+}
+
+static void fmt_vec(char *buf, size_t size, const double v[3])
+{
+    char a[32], b[32], c[32];
+    fmt_sig(a, sizeof a, v[0], 4);
+    fmt_sig(b, sizeof b, v[1], 4);
+    fmt_sig(c, sizeof c, v[2], 4);
+    snprintf(buf, size, "(%s, %s, %s)", a, b, c);
+}
+
+static double page_model(doc_t *d)
+{
+    cairo_t *cr = d->cr;
+    const sl_dutycycle_t *dc = d->in->dutycycle;
+    const sl_machine_t *mc = &dc->machine;
+    char name[96], input[300], sha[65], date[64], title[200];
+    escape_markup(name, sizeof name, dc->name);
+    escape_markup(input, sizeof input, d->in->input_name);
+    sl_sha256_hex(dc->sha256, sha);
+    time_t t = d->in->date;
+    struct tm tm;
+    gmtime_r(&t, &tm);
+    strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", &tm);
+
+    double y = MARGIN;
+    snprintf(title, sizeof title, "<b>Suspension-ring load report</b>");
+    y += sl_text(cr, MARGIN, y, title, 18.0, SL_ALIGN_LEFT, 0.0) + 2.0;
+    snprintf(title, sizeof title, "case <b>%s</b>", name);
+    y += sl_text(cr, MARGIN, y, title, 11.0, SL_ALIGN_LEFT, 0.0) + 12.0;
+
+    y = heading(d, y, "Document control");
+    const char *doc_cells[] = {
+        "item", "value",
+        "input file", input,
+        "input SHA-256", sha,
+        "program", NULL,
+        "date", date,
+        "method", "ring load by Kane's equations with undetermined multipliers (Šalinić et al., "
+                  "eqs. 1–14), N bodies, 3-D",
+        "cross-check", "Newton–Euler recursion (Luh, Walker &amp; Paul 1980), in the test suite"};
+    char program[64];
+    snprintf(program, sizeof program, "slewlife %s", d->in->version);
+    doc_cells[7] = program;
+    double w2[] = {90.0, PAGE_W - 2 * MARGIN - 90.0};
+    sl_align_t a2[] = {SL_ALIGN_LEFT, SL_ALIGN_LEFT};
+    y = table(cr, y, 2, w2, a2, doc_cells, 7);
+
+    y = heading(d, y, "Machine (serial chain, SI units, body frames at q = 0)");
+    char buf[1024];
+    fmt_vec(buf, sizeof buf, mc->gravity);
+    char g[1100], o[1100];
+    snprintf(g, sizeof g, "gravity %s m/s²", buf);
+    fmt_vec(buf, sizeof buf, mc->ring_to_slew_axis);
+    snprintf(o, sizeof o, "O*O<sub>1</sub> %s m", buf);
+    y += sl_text(cr, MARGIN, y, g, 8.0, SL_ALIGN_LEFT, 0.0);
+    y += sl_text(cr, MARGIN, y, o, 8.0, SL_ALIGN_LEFT, 0.0) + 6.0;
+
+    size_t rows = mc->n_bodies + 1;
+    const char **cells = calloc(rows * 6, sizeof *cells);
+    char (*text)[128] = calloc(rows * 6, sizeof *text);
+    if (!cells || !text) {
+        free(cells); free(text);
+        return y;
+    }
+    const char *head[6] = {"body", "mass kg", "axis e<sub>i</sub>", "l<sub>Ci</sub> m",
+                           "l<sub>i</sub> m", "I<sub>xx</sub>, I<sub>yy</sub>, I<sub>zz</sub> kg·m²"};
+    for (int c = 0; c < 6; c++) cells[c] = head[c];
+    for (size_t i = 0; i < mc->n_bodies; i++) {
+        const sl_body_t *b = &mc->body[i];
+        char (*row)[128] = &text[(i + 1) * 6];
+        escape_markup(row[0], 128, b->name);
+        fmt_sig(row[1], 128, b->mass, 5);
+        fmt_vec(row[2], 128, b->axis);
+        fmt_vec(row[3], 128, b->centre);
+        if (i + 1 < mc->n_bodies) fmt_vec(row[4], 128, b->next_joint);
+        else snprintf(row[4], 128, "—");
+        double diag3[3] = {b->inertia[0], b->inertia[4], b->inertia[8]};
+        fmt_vec(row[5], 128, diag3);
+        if (b->planar) snprintf(row[5], 128, "%.1f (planar, xx only)", b->inertia[0]);
+        for (int c = 0; c < 6; c++) cells[(i + 1) * 6 + c] = row[c];
+    }
+    double w6[] = {60.0, 50.0, 85.0, 95.0, 95.0, PAGE_W - 2 * MARGIN - 385.0};
+    sl_align_t a6[] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT, SL_ALIGN_LEFT, SL_ALIGN_LEFT, SL_ALIGN_LEFT, SL_ALIGN_LEFT};
+    y = table(cr, y, 6, w6, a6, cells, rows);
+    free(cells);
+    free(text);
+
+    char tool[512], k[128], tb[32], de[32];
+    fmt_vec(k, sizeof k, mc->tool);
+    fmt_sig(tb, sizeof tb, mc->bottom_angle, 4);
+    fmt_sig(de, sizeof de, mc->delta, 3);
+    snprintf(tool, sizeof tool, "tool point O<sub>N</sub>K %s m, θ<sub>b</sub> = %s rad, δ = %s rad; "
+             "digging force F<sub>W</sub> along (0, −cos(δ+θ<sub>b</sub>), sin(δ+θ<sub>b</sub>)) in the "
+             "last body (paper eq. 7)", k, tb, de);
+    y += sl_text(cr, MARGIN, y, tool, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 4.0;
+    for (size_t p = 0; p < mc->n_payloads; p++) {
+        char pl[512], nm[96], c3[128], m[32];
+        escape_markup(nm, sizeof nm, mc->payload[p].name);
+        fmt_vec(c3, sizeof c3, mc->payload[p].centre);
+        fmt_sig(m, sizeof m, mc->payload[p].mass, 4);
+        snprintf(pl, sizeof pl, "payload %s: %s kg on body %s, centre %s m from its joint", nm, m,
+                 mc->body[mc->payload_body[p]].name, c3);
+        y += sl_text(cr, MARGIN, y, pl, 8.0, SL_ALIGN_LEFT, 0.0);
+    }
+    return y;
+}
+
+static void extremes(const double *v, const double *t, size_t n, double scale, char out[4][32])
+{
+    size_t imin = 0, imax = 0;
+    for (size_t i = 1; i < n; i++) {
+        if (v[i] < v[imin]) imin = i;
+        if (v[i] > v[imax]) imax = i;
+    }
+    fmt_sig(out[0], 32, v[imin] * scale, 5);
+    snprintf(out[1], 32, "%.3f", t[imin]);
+    fmt_sig(out[2], 32, v[imax] * scale, 5);
+    snprintf(out[3], 32, "%.3f", t[imax]);
+}
+
+static double page_summary(doc_t *d)
+{
+    cairo_t *cr = d->cr;
+    const sl_dutycycle_t *dc = d->in->dutycycle;
+    double y = MARGIN;
+    y = heading(d, y, "Working cycles");
+    for (size_t c = 0; c < dc->n_cycles; c++) {
+        const sl_cycle_t *cy = &dc->cycle[c];
+        char title[160], nm[96];
+        escape_markup(nm, sizeof nm, cy->name);
+        snprintf(title, sizeof title, "cycle <b>%s</b>: %zu phases, %zu samples", nm, cy->n_phases,
+                 sl_cycle_sample_count(cy));
+        y += sl_text(cr, MARGIN, y, title, 8.5, SL_ALIGN_LEFT, 0.0) + 3.0;
+        size_t rows = cy->n_phases + 1;
+        const char **cells = calloc(rows * 5, sizeof *cells);
+        char (*text)[64] = calloc(rows * 5, sizeof *text);
+        if (!cells || !text) { free(cells); free(text); return y; }
+        const char *head[5] = {"phase", "start s", "duration s", "step s", "payload"};
+        for (int k = 0; k < 5; k++) cells[k] = head[k];
+        for (size_t p = 0; p < cy->n_phases; p++) {
+            const sl_phase_t *ph = &cy->phase[p];
+            char (*row)[64] = &text[(p + 1) * 5];
+            escape_markup(row[0], 64, ph->name);
+            snprintf(row[1], 64, "%.3f", ph->start);
+            snprintf(row[2], 64, "%.3f", ph->duration);
+            snprintf(row[3], 64, "%.4g", ph->step);
+            escape_markup(row[4], 64, ph->payload >= 0 ? dc->machine.payload[ph->payload].name : "—");
+            for (int k = 0; k < 5; k++) cells[(p + 1) * 5 + k] = row[k];
+        }
+        double w[] = {110.0, 70.0, 70.0, 70.0, 110.0};
+        sl_align_t a[] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_LEFT};
+        y = table(cr, y, 5, w, a, cells, rows);
+        free(cells);
+        free(text);
+    }
+
+    y = heading(d, y + 4.0, "Peak values");
+    for (size_t c = 0; c < dc->n_cycles; c++) {
+        const sl_ringload_history_t *h = d->in->history[c];
+        const char *names[] = {"F<sub>W</sub> kN", "λ<sub>1</sub> kN", "λ<sub>2</sub> kN",
+                               "λ<sub>3</sub> kN", "λ<sub>4</sub> kN·m", "λ<sub>5</sub> kN·m",
+                               "F<sub>a</sub> kN", "F<sub>r</sub> kN", "M kN·m"};
+        const double *series[] = {h->fw, h->lambda[0], h->lambda[1], h->lambda[2], h->lambda[3],
+                                  h->lambda[4], h->fa, h->fr, h->m};
+        size_t n_sig = 9 + h->n_joints;
+        const char **cells = calloc((n_sig + 1) * 5, sizeof *cells);
+        char (*text)[48] = calloc((n_sig + 1) * 5, sizeof *text);
+        if (!cells || !text) { free(cells); free(text); return y; }
+        const char *head[5] = {"signal", "minimum", "at t s", "maximum", "at t s"};
+        for (int k = 0; k < 5; k++) cells[k] = head[k];
+        for (size_t s = 0; s < n_sig; s++) {
+            char (*row)[48] = &text[(s + 1) * 5];
+            char vals[4][32];
+            if (s < 9) {
+                snprintf(row[0], 48, "%s", names[s]);
+                extremes(series[s], h->t, h->n, 1e-3, vals);
+            } else {
+                snprintf(row[0], 48, "Q<sub>%zu</sub> kN·m", s - 8);
+                extremes(h->joint_force + (s - 9) * h->n, h->t, h->n, 1e-3, vals);
+            }
+            for (int k = 0; k < 4; k++) memcpy(row[k + 1], vals[k], 32);
+            for (int k = 0; k < 5; k++) cells[(s + 1) * 5 + k] = row[k];
+        }
+        char title[160], nm[96];
+        escape_markup(nm, sizeof nm, dc->cycle[c].name);
+        snprintf(title, sizeof title, "cycle <b>%s</b>", nm);
+        y += sl_text(cr, MARGIN, y, title, 8.5, SL_ALIGN_LEFT, 0.0) + 3.0;
+        double w[] = {90.0, 80.0, 60.0, 80.0, 60.0};
+        sl_align_t a[] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT};
+        y = table(cr, y, 5, w, a, cells, n_sig + 1);
+        free(cells);
+        free(text);
+    }
+    y += sl_text(cr, MARGIN, y, "Q<sub>i</sub>: generalised joint force the drive of joint i must "
+                 "supply for the prescribed motion (Q<sub>1</sub> the slew torque). λ<sub>1..3</sub>: "
+                 "components of R*, λ<sub>4,5</sub>: ξ*, η* components of M* at O*, frame parallel to "
+                 "Oxyz (paper eqs. 9–10); F<sub>a</sub> = −λ<sub>3</sub>, F<sub>r</sub> = "
+                 "hypot(λ<sub>1</sub>, λ<sub>2</sub>), M = hypot(λ<sub>4</sub>, λ<sub>5</sub>).",
+                 7.5, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 8.0;
+
+    y = heading(d, y, "Warnings");
+    if (dc->n_warnings == 0)
+        y += sl_text(cr, MARGIN, y, "none", 8.0, SL_ALIGN_LEFT, 0.0);
+    for (size_t w = 0; w < dc->n_warnings; w++) {
+        char buf[320];
+        escape_markup(buf, sizeof buf, dc->warning[w]);
+        char line[340];
+        snprintf(line, sizeof line, "• %s", buf);
+        y += sl_text(cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 2.0;
+    }
+    return y;
+}
+
+static void add_phase_bands(sl_plot_t *p, const sl_cycle_t *cy)
+{
+    for (size_t k = 0; k < cy->n_phases; k++)
+        sl_plot_add_band(p, cy->phase[k].start, cy->phase[k].start + cy->phase[k].duration,
+                         cy->phase[k].name);
+}
+
+/* one plot of a cycle: series with their labels, scale shared */
+static void cycle_plot(doc_t *d, size_t c, double y, const char *title, const char *ylabel,
+                       const double *const *series, const char *const *labels, size_t n_series,
+                       double scale)
+{
+    const sl_ringload_history_t *h = d->in->history[c];
+    sl_plot_t *p = sl_plot_new(title, "time t, s", ylabel);
+    if (!p)
+        return;
+    add_phase_bands(p, &d->in->dutycycle->cycle[c]);
+    for (size_t s = 0; s < n_series; s++)
+        sl_plot_add_series(p, h->t, series[s], h->n, scale, labels ? labels[s] : NULL);
+    sl_plot_draw(p, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, 236.0);
+    sl_plot_free(p);
+}
+
+static void pages_cycle(doc_t *d, size_t c, int outline_parent)
+{
+    const sl_ringload_history_t *h = d->in->history[c];
+    const sl_cycle_t *cy = &d->in->dutycycle->cycle[c];
+    char bm[128], title[256], nm[96];
+    escape_markup(nm, sizeof nm, cy->name);
+    const double y0 = MARGIN, dy = 250.0;
+
+    snprintf(bm, sizeof bm, "%s: digging force and ring forces", cy->name);
+    new_page(d, bm, outline_parent);
+    snprintf(title, sizeof title, "<b>%s</b> — digging force F<sub>W</sub> (paper Fig. 5)", nm);
+    cycle_plot(d, c, y0, title, "F<sub>W</sub>, kN", (const double *[]){h->fw}, NULL, 1, 1e-3);
+    snprintf(title, sizeof title, "<b>%s</b> — λ<sub>2</sub>, force R* along O*η* (paper Fig. 6)", nm);
+    cycle_plot(d, c, y0 + dy, title, "λ<sub>2</sub>, kN", (const double *[]){h->lambda[1]}, NULL, 1, 1e-3);
+    snprintf(title, sizeof title, "<b>%s</b> — λ<sub>3</sub>, force R* along O*ζ* (paper Fig. 7)", nm);
+    cycle_plot(d, c, y0 + 2 * dy, title, "λ<sub>3</sub>, kN", (const double *[]){h->lambda[2]}, NULL, 1, 1e-3);
+
+    snprintf(bm, sizeof bm, "%s: ring moments and λ1", cy->name);
+    new_page(d, bm, outline_parent);
+    snprintf(title, sizeof title, "<b>%s</b> — λ<sub>4</sub>, moment M* about O*ξ* (paper Fig. 8)", nm);
+    cycle_plot(d, c, y0, title, "λ<sub>4</sub>, kN·m", (const double *[]){h->lambda[3]}, NULL, 1, 1e-3);
+    snprintf(title, sizeof title, "<b>%s</b> — λ<sub>1</sub>, force R* along O*ξ*", nm);
+    cycle_plot(d, c, y0 + dy, title, "λ<sub>1</sub>, kN", (const double *[]){h->lambda[0]}, NULL, 1, 1e-3);
+    snprintf(title, sizeof title, "<b>%s</b> — λ<sub>5</sub>, moment M* about O*η*", nm);
+    cycle_plot(d, c, y0 + 2 * dy, title, "λ<sub>5</sub>, kN·m", (const double *[]){h->lambda[4]}, NULL, 1, 1e-3);
+
+    snprintf(bm, sizeof bm, "%s: bearing loads and motion", cy->name);
+    new_page(d, bm, outline_parent);
+    snprintf(title, sizeof title, "<b>%s</b> — bearing forces: axial F<sub>a</sub> = −λ<sub>3</sub>, "
+             "radial F<sub>r</sub>", nm);
+    cycle_plot(d, c, y0, title, "force, kN", (const double *[]){h->fa, h->fr},
+               (const char *[]){"F<sub>a</sub>", "F<sub>r</sub>"}, 2, 1e-3);
+    snprintf(title, sizeof title, "<b>%s</b> — tilting moment M = hypot(λ<sub>4</sub>, λ<sub>5</sub>)", nm);
+    cycle_plot(d, c, y0 + dy, title, "M, kN·m", (const double *[]){h->m}, NULL, 1, 1e-3);
+    const double *qs[16];
+    const char *ql[16];
+    char qlab[16][96];
+    size_t nj = h->n_joints < 12 ? h->n_joints : 12;
+    for (size_t j = 0; j < nj; j++) {
+        qs[j] = h->q + j * h->n;
+        char bn[64];
+        escape_markup(bn, sizeof bn, d->in->dutycycle->machine.body[j].name);
+        snprintf(qlab[j], sizeof qlab[j], "q<sub>%zu</sub> %s", j + 1, bn);
+        ql[j] = qlab[j];
+    }
+    snprintf(title, sizeof title, "<b>%s</b> — joint angles q<sub>i</sub>", nm);
+    cycle_plot(d, c, y0 + 2 * dy, title, "q, deg", qs, ql, nj, 180.0 / PI);
+
+    snprintf(bm, sizeof bm, "%s: drive torques", cy->name);
+    new_page(d, bm, outline_parent);
+    for (size_t j = 0; j < nj; j++)
+        qs[j] = h->joint_force + j * h->n;
+    for (size_t j = 0; j < nj; j++) {
+        char bn[64];
+        escape_markup(bn, sizeof bn, d->in->dutycycle->machine.body[j].name);
+        snprintf(qlab[j], sizeof qlab[j], "Q<sub>%zu</sub> %s", j + 1, bn);
+    }
+    snprintf(title, sizeof title, "<b>%s</b> — slew drive torque Q<sub>1</sub>", nm);
+    cycle_plot(d, c, y0, title, "Q<sub>1</sub>, kN·m", qs, ql, 1, 1e-3);
+    snprintf(title, sizeof title, "<b>%s</b> — joint torques of the working equipment", nm);
+    if (nj > 1)
+        cycle_plot(d, c, y0 + dy, title, "Q<sub>i</sub>, kN·m", qs + 1, ql + 1, nj - 1, 1e-3);
+    const double *qds[16];
+    for (size_t j = 0; j < nj; j++)
+        qds[j] = h->qd + j * h->n;
+    for (size_t j = 0; j < nj; j++) {
+        char bn[64];
+        escape_markup(bn, sizeof bn, d->in->dutycycle->machine.body[j].name);
+        snprintf(qlab[j], sizeof qlab[j], "q̇<sub>%zu</sub> %s", j + 1, bn);
+    }
+    snprintf(title, sizeof title, "<b>%s</b> — joint rates q̇<sub>i</sub>", nm);
+    cycle_plot(d, c, y0 + 2 * dy, title, "q̇, deg/s", qds, ql, nj, 180.0 / PI);
+}
+
+int sl_report_write(const sl_report_t *in, const char *path, sl_diag_t *diag)
+{
+    sl_output_t out;
+    const char *inputs[] = {in->input_name};
+    int st = sl_output_open(&out, path, inputs, 1, diag);
+    if (st != SL_OK)
+        return st;
+    doc_t d = {.in = in, .n_pages = 2 + PAGES_PER_CYCLE * (int)in->dutycycle->n_cycles};
+    d.surface = cairo_pdf_surface_create_for_stream(write_stream, out.fp, PAGE_W, PAGE_H);
+    char title[160], date[32];
+    snprintf(title, sizeof title, "slewlife ring-load report: %s", in->dutycycle->name);
+    struct tm tm;
+    time_t t = in->date;
+    gmtime_r(&t, &tm);
+    strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_TITLE, title);
+    cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_SUBJECT,
+                                   "Load on the suspension ring of a hydraulic excavator");
+    cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_CREATOR, "slewlife");
+    cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
+    cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_MOD_DATE, date);
+    d.cr = cairo_create(d.surface);
+
+    new_page(&d, "Document control and machine", CAIRO_PDF_OUTLINE_ROOT);
+    page_model(&d);
+    new_page(&d, "Working cycles, peak values, warnings", CAIRO_PDF_OUTLINE_ROOT);
+    page_summary(&d);
+    for (size_t c = 0; c < in->dutycycle->n_cycles; c++)
+        pages_cycle(&d, c, CAIRO_PDF_OUTLINE_ROOT);
+    page_footer(&d);
+    cairo_show_page(d.cr);
+
+    cairo_status_t cs = cairo_status(d.cr);
+    cairo_destroy(d.cr);
+    cairo_surface_finish(d.surface);
+    if (cs == CAIRO_STATUS_SUCCESS)
+        cs = cairo_surface_status(d.surface);
+    cairo_surface_destroy(d.surface);
+    if (cs != CAIRO_STATUS_SUCCESS) {
+        sl_output_abort(&out);
+        return sl_diag_set(diag, cs == CAIRO_STATUS_WRITE_ERROR ? SL_EIO : SL_EINTERNAL, path, 0,
+                           "cannot write the PDF: %s", cairo_status_to_string(cs));
+    }
+    return sl_output_commit(&out, diag);
+}

@@ -1,0 +1,33 @@
+/* report.h — the PDF report, drawn with cairo's PDF surface and pangocairo.
+ *
+ * This is the ring-load report: document control, the model, peak values and, for every
+ * working cycle, the figures of the paper (F_W, lambda2, lambda3, lambda4: Figs. 5-8) with
+ * lambda1, lambda5, the bearing loads Fa, Fr, M, the joint motion and the drive torques.
+ * Phases are shaded and labelled.  With SOURCE_DATE_EPOCH set the PDF is byte-identical
+ * from run to run.  The report lays out results; it computes no physics.
+ */
+#ifndef SL_REPORT_H
+#define SL_REPORT_H
+
+#include <time.h>
+
+#include "dutycycle.h"
+#include "ringload.h"
+#include "status.h"
+
+typedef struct {
+    const sl_dutycycle_t *dutycycle;
+    const sl_ringload_history_t *const *history; /* one per cycle of the duty cycle */
+    const char *input_name;                      /* as the user gave it */
+    const char *version;                         /* slewlife version */
+    time_t date;                                 /* creation date written into the PDF */
+} sl_report_t;
+
+/* Write the report to path (through a temporary file).  Returns SL_OK, SL_EIO or
+ * SL_EINTERNAL (a cairo error, named in diag). */
+int sl_report_write(const sl_report_t *report, const char *path, sl_diag_t *diag);
+
+/* The creation date for reports: SOURCE_DATE_EPOCH when set and valid, else now. */
+time_t sl_report_date(void);
+
+#endif

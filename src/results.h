@@ -1,0 +1,15 @@
+/* results.h — machine-readable results beside the PDF: NAME.json (CONVENTIONS.md). */
+#ifndef SL_RESULTS_H
+#define SL_RESULTS_H
+
+#include "report.h"
+#include "status.h"
+
+#define SL_RESULTS_SCHEMA_VERSION 1
+
+/* Write the JSON results of a run: schema and tool version, input SHA-256, and for every
+ * cycle its samples and the extremes (value and time) of each ring-load signal, plus the
+ * warnings.  Through a temporary file. */
+int sl_results_write_json(const sl_report_t *run, const char *path, sl_diag_t *diag);
+
+#endif

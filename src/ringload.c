@@ -1,0 +1,373 @@
+/* ringload.c — Kane's equations with undetermined multipliers for the ring load.
+ *
+ * Implements Salinic et al., "Contribution of the determination of the load on suspension
+ * ring of the underframe of the hydraulic excavator" (the paper), generalised to N bodies,
+ * arbitrary joint axes and 3-D vectors:
+ *   kinematics in body frames, eqs. (1)-(6): Rodrigues matrices A_k^r, omega_i, eps_i, a_Ci;
+ *   applied forces, eqs. (7), (8), (17)-(19): gravity, digging force F_W at K and its moment;
+ *   ring load, eqs. (11)-(14): lambda_r = sum_p (F_p - m_p a_Cp) . b^V_p,r
+ *                                  + (M_p - I_Cp eps_p - omega_p x I_Cp omega_p) . b^w_p,r.
+ * With b^V_p,1..3 = A_0p^T e_x,y,z, b^w_p,4..5 = A_0p^T e_x,y and b^V_p,4..5 = e x r_O*Cp
+ * (eq. 13), the projections equal the inertial components of the resultant force and of its
+ * moment about O*; the code forms the body-frame resultant f_p and moment n_p once and
+ * projects both with A_0p, which is eq. (11) term by term.
+ * The joint forces Q_i are Kane's generalised forces for u_i = q'_i with the sign of a drive:
+ * Q_i = -e_i . sum_{p>=i} (moment about O_i of f_p, n_p).
+ * Invariant: the workspace is sized at creation; sl_ringload_eval never allocates.
+ */
+#include "ringload.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    double skew[9];     /* e~ (skew matrix of the joint axis) */
+    double skew2[9];    /* e~^2 */
+    /* scratch per sample (world frame) for the joint forces */
+    double force[3];    /* f_p */
+    double moment[3];   /* n_p about O* */
+    double origin[3];   /* O* O_p */
+    double axis[3];     /* e_p */
+} body_work_t;
+
+struct sl_ringload {
+    const sl_machine_t *machine;
+    size_t n;
+    body_work_t *body;
+    double fw_dir[3];   /* paper eq. (7): (0, -cos(delta + theta_b), sin(delta + theta_b)) */
+};
+
+static void cross(const double a[3], const double b[3], double out[3])
+{
+    double x = a[1] * b[2] - a[2] * b[1];
+    double y = a[2] * b[0] - a[0] * b[2];
+    double z = a[0] * b[1] - a[1] * b[0];
+    out[0] = x; out[1] = y; out[2] = z;
+}
+
+static void mat_vec(const double m[9], const double v[3], double out[3])
+{
+    double x = m[0] * v[0] + m[1] * v[1] + m[2] * v[2];
+    double y = m[3] * v[0] + m[4] * v[1] + m[5] * v[2];
+    double z = m[6] * v[0] + m[7] * v[1] + m[8] * v[2];
+    out[0] = x; out[1] = y; out[2] = z;
+}
+
+static void mat_t_vec(const double m[9], const double v[3], double out[3])
+{
+    double x = m[0] * v[0] + m[3] * v[1] + m[6] * v[2];
+    double y = m[1] * v[0] + m[4] * v[1] + m[7] * v[2];
+    double z = m[2] * v[0] + m[5] * v[1] + m[8] * v[2];
+    out[0] = x; out[1] = y; out[2] = z;
+}
+
+static void mat_mul(const double a[9], const double b[9], double out[9])
+{
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            out[3 * r + c] = a[3 * r] * b[c] + a[3 * r + 1] * b[3 + c] + a[3 * r + 2] * b[6 + c];
+}
+
+void sl_machine_clear(sl_machine_t *machine)
+{
+    if (!machine)
+        return;
+    free(machine->body);
+    free(machine->payload);
+    free(machine->payload_body);
+    memset(machine, 0, sizeof *machine);
+}
+
+sl_ringload_t *sl_ringload_new(const sl_machine_t *machine, sl_diag_t *diag)
+{
+    if (!machine || machine->n_bodies == 0) {
+        sl_diag_set(diag, SL_EINVAL, NULL, 0, "machine: at least one body is needed");
+        return NULL;
+    }
+    sl_ringload_t *w = calloc(1, sizeof *w);
+    if (w)
+        w->body = calloc(machine->n_bodies, sizeof *w->body);
+    if (!w || !w->body) {
+        free(w);
+        sl_diag_set(diag, SL_ENOMEM, NULL, 0, "ring-load workspace: out of memory");
+        return NULL;
+    }
+    w->machine = machine;
+    w->n = machine->n_bodies;
+    for (size_t i = 0; i < w->n; i++) {
+        const double *e = machine->body[i].axis;
+        double s[9] = {0.0, -e[2], e[1], e[2], 0.0, -e[0], -e[1], e[0], 0.0};
+        memcpy(w->body[i].skew, s, sizeof s);
+        mat_mul(s, s, w->body[i].skew2);
+    }
+    double a = machine->delta + machine->bottom_angle;
+    w->fw_dir[0] = 0.0;
+    w->fw_dir[1] = -cos(a); /* paper eq. (7) */
+    w->fw_dir[2] = sin(a);
+    return w;
+}
+
+void sl_ringload_free(sl_ringload_t *w)
+{
+    if (!w)
+        return;
+    free(w->body);
+    free(w);
+}
+
+/* Inertia force and moment of a rigid mass attached to the current body: adds
+ * m (g - a_P) to f and -(I eps + w x I w) + r_P x m (g - a_P) to n (moment about O*). */
+static void add_rigid_mass(double mass, const double inertia[9], const double offset[3],
+                           const double r_origin[3], const double a_origin[3],
+                           const double omega[3], const double eps[3], const double g[3],
+                           double f[3], double n[3])
+{
+    double t1[3], t2[3], a[3], fi[3], r[3], h[3];
+    cross(eps, offset, t1);          /* eps x l_C */
+    cross(omega, offset, t2);
+    cross(omega, t2, t2);            /* omega x (omega x l_C) */
+    for (int k = 0; k < 3; k++) {    /* paper eq. (5): a_C = a_O + eps x l_C + w x (w x l_C) */
+        a[k] = a_origin[k] + t1[k] + t2[k];
+        fi[k] = mass * (g[k] - a[k]); /* applied gravity minus inertia force, eq. (11) */
+        r[k] = r_origin[k] + offset[k];
+        f[k] += fi[k];
+    }
+    mat_vec(inertia, omega, t1);     /* I w */
+    cross(omega, t1, h);             /* w x I w */
+    mat_vec(inertia, eps, t2);       /* I eps */
+    cross(r, fi, t1);                /* r_O*C x (F - m a) */
+    for (int k = 0; k < 3; k++)
+        n[k] += t1[k] - t2[k] - h[k]; /* eq. (11), inertia torque term */
+}
+
+void sl_ringload_eval(sl_ringload_t *w, const double *q, const double *qd, const double *qdd,
+                      double fw, int payload, double lambda[5], double *joint_force)
+{
+    const sl_machine_t *mc = w->machine;
+    double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};      /* A_0,i-1 */
+    double omega[3] = {0}, eps[3] = {0}, a_o[3] = {0}; /* of body i-1 at O_i, frame i-1 */
+    double r_o[3];                                    /* O* O_i, frame i-1 */
+    double lever[3] = {0};                            /* l_i-1, frame i-1 */
+    double total_f[3] = {0}, total_n[3] = {0};
+    memcpy(r_o, mc->ring_to_slew_axis, sizeof r_o);   /* eq. (14): O* O1 */
+
+    for (size_t i = 0; i < w->n; i++) {
+        const sl_body_t *b = &mc->body[i];
+        body_work_t *bw = &w->body[i];
+        double s = sin(q[i]), c1 = 1.0 - cos(q[i]);
+        double A[9], Rn[9], t[3], u[3];
+        for (int k = 0; k < 9; k++) /* paper eq. (1): A^r = I + (1 - cos q) e~^2 + e~ sin q */
+            A[k] = (k % 4 == 0 ? 1.0 : 0.0) + c1 * bw->skew2[k] + s * bw->skew[k];
+        mat_mul(R, A, Rn);
+
+        /* point O_i: r = A^T (r + l_i-1); a_O = A^T (a_O + eps x l + w x (w x l)) */
+        for (int k = 0; k < 3; k++) t[k] = r_o[k] + lever[k];
+        mat_t_vec(A, t, r_o);
+        cross(eps, lever, t);
+        cross(omega, lever, u);
+        cross(omega, u, u);
+        for (int k = 0; k < 3; k++) t[k] = a_o[k] + t[k] + u[k];
+        mat_t_vec(A, t, a_o);
+
+        /* eq. (2): w_i = A^T w_i-1 + q' e;  eq. (3): eps_i = A^T eps_i-1 + q'' e + q' (A^T w_i-1) x e */
+        double w_prev[3], e_prev[3];
+        mat_t_vec(A, omega, w_prev);
+        mat_t_vec(A, eps, e_prev);
+        cross(w_prev, b->axis, t);
+        for (int k = 0; k < 3; k++) {
+            omega[k] = w_prev[k] + qd[i] * b->axis[k];
+            eps[k] = e_prev[k] + qdd[i] * b->axis[k] + qd[i] * t[k];
+        }
+
+        /* applied forces, eq. (17): gravity in body components A_0i^T g */
+        double g[3], f[3] = {0}, n[3] = {0};
+        mat_t_vec(Rn, mc->gravity, g);
+        add_rigid_mass(b->mass, b->inertia, b->centre, r_o, a_o, omega, eps, g, f, n);
+        if (payload >= 0 && mc->payload_body[payload] == (int)i) {
+            const sl_payload_t *pl = &mc->payload[payload];
+            add_rigid_mass(pl->mass, pl->inertia, pl->centre, r_o, a_o, omega, eps, g, f, n);
+        }
+        if (i + 1 == w->n && fw != 0.0) {
+            double F[3], rk[3];
+            for (int k = 0; k < 3; k++) {   /* eq. (7) digging force at K; eq. (8) its moment */
+                F[k] = fw * w->fw_dir[k];
+                rk[k] = r_o[k] + mc->tool[k];
+                f[k] += F[k];
+            }
+            cross(rk, F, t);
+            for (int k = 0; k < 3; k++) n[k] += t[k];
+        }
+
+        /* eqs. (11)-(13): project with b-vectors, i.e. the rows of A_0p */
+        mat_vec(Rn, f, bw->force);
+        mat_vec(Rn, n, bw->moment);
+        mat_vec(Rn, r_o, bw->origin);
+        mat_vec(Rn, b->axis, bw->axis);
+        for (int k = 0; k < 3; k++) {
+            total_f[k] += bw->force[k];
+            total_n[k] += bw->moment[k];
+        }
+        memcpy(R, Rn, sizeof R);
+        memcpy(lever, b->next_joint, sizeof lever);
+    }
+    lambda[0] = total_f[0];
+    lambda[1] = total_f[1];
+    lambda[2] = total_f[2];
+    lambda[3] = total_n[0];
+    lambda[4] = total_n[1];
+
+    if (!joint_force)
+        return;
+    double sf[3] = {0}, sn[3] = {0}, t[3];
+    for (size_t i = w->n; i-- > 0;) { /* suffix sums: resultant of bodies i..N */
+        const body_work_t *bw = &w->body[i];
+        for (int k = 0; k < 3; k++) {
+            sf[k] += bw->force[k];
+            sn[k] += bw->moment[k];
+        }
+        cross(bw->origin, sf, t);     /* moment about O_i = moment about O* - O*O_i x F */
+        joint_force[i] = -(bw->axis[0] * (sn[0] - t[0]) + bw->axis[1] * (sn[1] - t[1]) +
+                           bw->axis[2] * (sn[2] - t[2]));
+    }
+}
+
+void sl_ringload_bearing_loads(const double lambda[5], double *fa, double *fr, double *m)
+{
+    *fa = -lambda[2];                   /* DESIGN.md: positive when pressing down */
+    *fr = hypot(lambda[0], lambda[1]);
+    *m = hypot(lambda[3], lambda[4]);
+}
+
+int sl_ringload_run(sl_ringload_t *w, const sl_cycle_t *cycle, sl_ringload_sink_t sink,
+                    void *ctx, sl_diag_t *diag)
+{
+    if (cycle->n_joints != w->n)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "cycle '%s' has %zu joints, the machine %zu bodies",
+                           cycle->name, cycle->n_joints, w->n);
+    double *buf = malloc(4 * w->n * sizeof *buf);
+    if (!buf)
+        return sl_diag_set(diag, SL_ENOMEM, NULL, 0, "ring-load run: out of memory");
+    double *q = buf, *qd = buf + w->n, *qdd = buf + 2 * w->n, *Q = buf + 3 * w->n;
+    size_t n = sl_cycle_sample_count(cycle);
+    int st = SL_OK;
+    sl_ringload_sample_t s = {.q = q, .qd = qd, .qdd = qdd, .joint_force = Q};
+    for (size_t k = 0; k < n && st == SL_OK; k++) {
+        sl_cycle_sample(cycle, k, q, qd, qdd, &s.info);
+        int payload = cycle->phase[s.info.phase].payload;
+        sl_ringload_eval(w, q, qd, qdd, s.info.fw, payload, s.lambda, Q);
+        sl_ringload_bearing_loads(s.lambda, &s.fa, &s.fr, &s.m);
+        s.index = k;
+        st = sink(ctx, &s);
+    }
+    free(buf);
+    return st;
+}
+
+sl_ringload_history_t *sl_ringload_history_new(size_t n, size_t n_joints, sl_diag_t *diag)
+{
+    size_t columns = 10 + 4 * n_joints;
+    if (n == 0 || n > ((size_t)-1) / sizeof(double) / (columns + 1)) {
+        sl_diag_set(diag, SL_ENOMEM, NULL, 0, "ring-load history: %zu samples is too many", n);
+        return NULL;
+    }
+    sl_ringload_history_t *h = calloc(1, sizeof *h);
+    double *block = malloc(n * columns * sizeof *block);
+    size_t *phase = malloc(n * sizeof *phase);
+    if (!h || !block || !phase) {
+        free(h); free(block); free(phase);
+        sl_diag_set(diag, SL_ENOMEM, NULL, 0, "ring-load history: out of memory for %zu samples", n);
+        return NULL;
+    }
+    h->n = n;
+    h->n_joints = n_joints;
+    h->t = block;
+    h->fw = block + n;
+    for (int r = 0; r < 5; r++)
+        h->lambda[r] = block + (2 + (size_t)r) * n;
+    h->fa = block + 7 * n;
+    h->fr = block + 8 * n;
+    h->m = block + 9 * n;
+    h->q = block + 10 * n;
+    h->qd = h->q + n_joints * n;
+    h->qdd = h->qd + n_joints * n;
+    h->joint_force = h->qdd + n_joints * n;
+    h->phase = phase;
+    return h;
+}
+
+void sl_ringload_history_free(sl_ringload_history_t *h)
+{
+    if (!h)
+        return;
+    free(h->t); /* the one block */
+    free(h->phase);
+    free(h);
+}
+
+int sl_ringload_history_sink(void *ctx, const sl_ringload_sample_t *s)
+{
+    sl_ringload_history_t *h = ctx;
+    size_t k = s->index, n = h->n;
+    if (k >= n)
+        return SL_EINTERNAL;
+    h->t[k] = s->info.t;
+    h->fw[k] = s->info.fw;
+    h->phase[k] = s->info.phase;
+    for (int r = 0; r < 5; r++)
+        h->lambda[r][k] = s->lambda[r];
+    h->fa[k] = s->fa;
+    h->fr[k] = s->fr;
+    h->m[k] = s->m;
+    for (size_t j = 0; j < h->n_joints; j++) {
+        h->q[j * n + k] = s->q[j];
+        h->qd[j * n + k] = s->qd[j];
+        h->qdd[j * n + k] = s->qdd[j];
+        h->joint_force[j * n + k] = s->joint_force[j];
+    }
+    return SL_OK;
+}
+
+sl_ringload_history_t *sl_ringload_history_compute(const sl_machine_t *machine,
+                                                   const sl_cycle_t *cycle, sl_diag_t *diag)
+{
+    sl_ringload_t *w = sl_ringload_new(machine, diag);
+    if (!w)
+        return NULL;
+    sl_ringload_history_t *h = sl_ringload_history_new(sl_cycle_sample_count(cycle),
+                                                       machine->n_bodies, diag);
+    if (h && sl_ringload_run(w, cycle, sl_ringload_history_sink, h, diag) != SL_OK) {
+        sl_ringload_history_free(h);
+        h = NULL;
+    }
+    sl_ringload_free(w);
+    return h;
+}
+
+const double *sl_ringload_history_signal(const sl_ringload_history_t *h, const char *name)
+{
+    static const char *fixed[] = {"lambda1", "lambda2", "lambda3", "lambda4", "lambda5"};
+    if (strcmp(name, "t") == 0) return h->t;
+    if (strcmp(name, "FW") == 0) return h->fw;
+    if (strcmp(name, "Fa") == 0) return h->fa;
+    if (strcmp(name, "Fr") == 0) return h->fr;
+    if (strcmp(name, "M") == 0) return h->m;
+    for (int r = 0; r < 5; r++)
+        if (strcmp(name, fixed[r]) == 0)
+            return h->lambda[r];
+    static const struct { const char *prefix; size_t offset; } joint[] = {
+        {"qdd", offsetof(sl_ringload_history_t, qdd)}, {"qd", offsetof(sl_ringload_history_t, qd)},
+        {"q", offsetof(sl_ringload_history_t, q)}, {"Q", offsetof(sl_ringload_history_t, joint_force)}};
+    for (size_t k = 0; k < 4; k++) {
+        size_t len = strlen(joint[k].prefix);
+        if (strncmp(name, joint[k].prefix, len) != 0)
+            continue;
+        char *end;
+        long j = strtol(name + len, &end, 10);
+        if (end == name + len || *end != '\0' || j < 1 || (size_t)j > h->n_joints)
+            return NULL;
+        const double *base = *(double *const *)((const char *)h + joint[k].offset);
+        return base + (size_t)(j - 1) * h->n;
+    }
+    return NULL;
+}

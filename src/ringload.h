@@ -1,0 +1,114 @@
+/* ringload.h — the multibody kernel: load on the suspension ring of the undercarriage.
+ *
+ * The machine is a serial chain of rigid bodies V1..VN on the undercarriage V0 (DESIGN.md,
+ * "Conventions of the multibody model").  For a prescribed motion q(t), q'(t), q''(t) and
+ * digging force F_W(t) the kernel returns the ring load lambda1..lambda5 (paper eqs. 9-14:
+ * R* = (l1, l2, l3), M* = (l4, l5, 0) at O*, in the frame parallel to Oxyz) and the
+ * generalised joint forces Q_i the drives must supply (slew torque, boom, stick, bucket).
+ * Units: SI throughout (m, kg, kg m^2, rad, s, N, N m).  No knowledge of XML or bearings.
+ */
+#ifndef SL_RINGLOAD_H
+#define SL_RINGLOAD_H
+
+#include <stddef.h>
+
+#include "motion.h"
+#include "status.h"
+
+typedef struct {
+    char name[64];
+    double mass;           /* m_i, kg, > 0 */
+    double axis[3];        /* e_i, unit, components in body i-1 (= body i) */
+    double centre[3];      /* l_Ci = O_i C_i, m, body frame */
+    double next_joint[3];  /* l_i = O_i O_i+1, m, body frame (unused for the last body) */
+    double inertia[9];     /* centroidal inertia matrix, kg m^2, body axes, row-major;
+                              off-diagonals are the negated products of inertia */
+    int planar;            /* only the xi component (inertia[0]) was given */
+} sl_body_t;
+
+typedef struct {
+    char name[64];
+    double mass;           /* kg */
+    double centre[3];      /* from O_b of the carrying body, m, body frame */
+    double inertia[9];     /* about its own centre, kg m^2, body axes */
+} sl_payload_t;
+
+typedef struct {
+    double gravity[3];           /* m/s^2, inertial frame */
+    double ring_to_slew_axis[3]; /* O* O1, m, inertial frame */
+    size_t n_bodies;
+    sl_body_t *body;             /* owned */
+    double tool[3];              /* O_N K on the last body, m, body frame */
+    double bottom_angle;         /* theta_b of paper Fig. 4, rad */
+    double delta;                /* delta of paper Fig. 4, rad */
+    size_t n_payloads;
+    sl_payload_t *payload;       /* owned */
+    int *payload_body;           /* index of the body carrying each payload, owned */
+} sl_machine_t;
+
+/* Release what a machine owns.  NULL is a no-op. */
+void sl_machine_clear(sl_machine_t *machine);
+
+/* Kernel workspace: per-body constants and scratch, allocated once per run. */
+typedef struct sl_ringload sl_ringload_t;
+
+/* Build a workspace for a machine (the machine must outlive it).  NULL on failure with
+ * diag filled. */
+sl_ringload_t *sl_ringload_new(const sl_machine_t *machine, sl_diag_t *diag);
+void sl_ringload_free(sl_ringload_t *w);
+
+/* One sample.  q, qd, qdd: n_bodies joint angles (rad), rates (rad/s), accelerations
+ * (rad/s^2); fw: digging force magnitude (N, paper eq. 7); payload: index of the carried
+ * payload or -1.  Writes lambda[5] (N, N, N, N m, N m) and, when joint_force is not NULL,
+ * n_bodies generalised joint forces (N m for revolute joints).  Allocation-free. */
+void sl_ringload_eval(sl_ringload_t *w, const double *q, const double *qd, const double *qdd,
+                      double fw, int payload, double lambda[5], double *joint_force);
+
+/* Bearing loads from the ring load (DESIGN.md): axial force Fa = -lambda3 (N), radial force
+ * Fr = hypot(lambda1, lambda2) (N), tilting moment M = hypot(lambda4, lambda5) (N m). */
+void sl_ringload_bearing_loads(const double lambda[5], double *fa, double *fr, double *m);
+
+/* One evaluated sample of a cycle, handed to a sink by sl_ringload_run. */
+typedef struct {
+    size_t index;              /* 0-based sample index */
+    sl_sample_info_t info;     /* time, phase, digging force */
+    const double *q, *qd, *qdd;
+    double lambda[5];
+    const double *joint_force; /* n_bodies generalised joint forces */
+    double fa, fr, m;          /* bearing loads, N, N, N m */
+} sl_ringload_sample_t;
+
+/* Called once per sample in time order; a non-zero return stops the run with that status. */
+typedef int (*sl_ringload_sink_t)(void *ctx, const sl_ringload_sample_t *sample);
+
+/* Evaluate every sample of a cycle (its n_joints must equal the machine's n_bodies) and
+ * hand each to sink.  Memory use does not depend on the number of samples. */
+int sl_ringload_run(sl_ringload_t *w, const sl_cycle_t *cycle, sl_ringload_sink_t sink,
+                    void *ctx, sl_diag_t *diag);
+
+/* A whole ring-load history in memory (for plots and reports; long telemetry streams
+ * through sl_ringload_run instead).  Arrays of n samples; per-joint arrays are
+ * n_joints blocks of n, joint j at [j * n]. */
+typedef struct {
+    size_t n, n_joints;
+    double *t, *fw, *lambda[5], *fa, *fr, *m;
+    double *q, *qd, *qdd, *joint_force;
+    size_t *phase;
+} sl_ringload_history_t;
+
+/* Allocate a history for n samples of n_joints joints (overflow-checked). */
+sl_ringload_history_t *sl_ringload_history_new(size_t n, size_t n_joints, sl_diag_t *diag);
+void sl_ringload_history_free(sl_ringload_history_t *h);
+
+/* Compute the whole history of one cycle of a machine (allocates; NULL on failure). */
+sl_ringload_history_t *sl_ringload_history_compute(const sl_machine_t *machine,
+                                                   const sl_cycle_t *cycle, sl_diag_t *diag);
+
+/* The named signal of a history: "t", "FW", "lambda1".."lambda5", "Fa", "Fr", "M",
+ * "q1".., "qd1".., "qdd1".., "Q1"..; NULL when there is no such signal. */
+const double *sl_ringload_history_signal(const sl_ringload_history_t *h, const char *name);
+
+/* A sink for sl_ringload_run that stores each sample into the history passed as ctx. */
+int sl_ringload_history_sink(void *ctx, const sl_ringload_sample_t *sample);
+
+#endif

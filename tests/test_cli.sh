@@ -1,0 +1,92 @@
+#!/bin/sh
+# test_cli.sh — the command-line contract of DESIGN.md: commands, exit statuses, the loads
+# CSV columns, the rainflow CSV on the ASTM E1049-85 example, outputs that never overwrite
+# an input, and a failed run that leaves an earlier output untouched.
+# usage: test_cli.sh path/to/slewlife   (run from the source folder)
+set -u
+SL=$1
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail=0
+n=0
+ok() { n=$((n + 1)); }
+bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*" >&2; }
+expect_status() { # expected-status description command...
+  want=$1; what=$2; shift 2
+  "$@" >"$T/out" 2>"$T/err"; got=$?
+  if [ "$got" = "$want" ]; then ok; else bad "$what: exit $got, expected $want"; cat "$T/err" >&2; fi
+}
+
+expect_status 0 "--help" "$SL" --help
+grep -q "usage: slewlife" "$T/out" && ok || bad "--help prints the usage on stdout"
+expect_status 0 "--version" "$SL" --version
+grep -q "libxml2 .*cairo .*pango" "$T/out" && ok || bad "--version names the libraries"
+expect_status 2 "no command" "$SL"
+expect_status 2 "unknown command" "$SL" frobnicate
+expect_status 2 "unknown option" "$SL" loads cases/salinic-digging.xml --bogus
+expect_status 3 "missing file" "$SL" validate /nonexistent/case.xml
+grep -q "^slewlife: /nonexistent/case.xml: error: cannot open" "$T/err" && ok || bad "missing file message"
+
+# loads: exactly the columns of DESIGN.md, one row per sample
+expect_status 0 "loads" "$SL" loads cases/salinic-digging.xml -o "$T/loads.csv"
+head -1 "$T/loads.csv" | grep -qx "t,q1,q2,q3,q4,qd1,qd2,qd3,qd4,qdd1,qdd2,qdd3,qdd4,FW,lambda1,lambda2,lambda3,lambda4,lambda5,Fa,Fr,M" \
+  && ok || bad "loads header"
+[ "$(wc -l < "$T/loads.csv")" = 302 ] && ok || bad "loads: 301 samples + header"
+# t = k * 0.01 computed: row 101 is t = 1
+awk -F, 'NR == 102 { exit !($1 == 1) }' "$T/loads.csv" && ok || bad "loads: t at sample 100 is 1"
+# Fa = -lambda3, Fr = hypot(l1, l2), M = hypot(l4, l5) on every row
+awk -F, 'NR > 1 { if ($20 != -$17) bad = 1; d = $21 - sqrt($15*$15 + $16*$16); if (d*d > 1e-12) bad = 1;
+                   d = $22 - sqrt($18*$18 + $19*$19); if (d*d > 1e-12) bad = 1 } END { exit bad }' "$T/loads.csv" \
+  && ok || bad "loads: Fa, Fr, M columns"
+expect_status 0 "loads to stdout" "$SL" loads cases/salinic-digging.xml
+cmp -s "$T/out" "$T/loads.csv" && ok || bad "loads: stdout and -o give the same bytes"
+expect_status 2 "loads --cycle unknown" "$SL" loads cases/salinic-digging.xml --cycle nope
+grep -q "the cycles are: digging" "$T/err" && ok || bad "loads --cycle names the cycles"
+
+# an input is never overwritten
+cp cases/salinic-digging.xml "$T/case.xml"
+expect_status 2 "loads -o the input" "$SL" loads "$T/case.xml" -o "$T/case.xml"
+cmp -s cases/salinic-digging.xml "$T/case.xml" && ok || bad "the input was changed"
+
+# a failed run leaves the earlier output untouched and no temporary file behind
+echo "earlier" > "$T/keep.csv"
+printf '<dutycycle xmlns="urn:slewlife:dutycycle:1" name="x"><machine/></dutycycle>' > "$T/broken.xml"
+expect_status 2 "loads of a broken case" "$SL" loads "$T/broken.xml" -o "$T/keep.csv"
+[ "$(cat "$T/keep.csv")" = earlier ] && ok || bad "earlier output was touched"
+[ -z "$(ls "$T" | grep tmp)" ] && ok || bad "a temporary file was left behind"
+
+# rainflow: the ASTM E1049-85 example through the CSV contract
+printf '%s\n' -2 1 -3 5 -1 3 -4 4 -2 > "$T/astm.csv"
+expect_status 0 "rainflow" "$SL" rainflow "$T/astm.csv" -o "$T/cycles.csv"
+head -1 "$T/cycles.csv" | grep -qx "from,to,range,mean,count,start,end" && ok || bad "rainflow header"
+sort "$T/cycles.csv" > "$T/got"
+cat > "$T/want" <<'CSV'
+-1,3,4,1,1,4,5
+-2,1,3,-0.5,0.5,0,1
+-3,5,8,1,0.5,2,3
+-4,4,8,0,0.5,6,7
+1,-3,4,-1,0.5,1,2
+4,-2,6,1,0.5,7,8
+5,-4,9,0.5,0.5,3,6
+from,to,range,mean,count,start,end
+CSV
+cmp -s "$T/got" "$T/want" && ok || { bad "rainflow cycles of the ASTM example"; diff "$T/got" "$T/want" >&2; }
+grep -q "residue half cycles (ASTM)" "$T/err" && ok || bad "rainflow states the residue policy"
+expect_status 0 "rainflow --column on the loads CSV" "$SL" rainflow "$T/loads.csv" --column M --residue repeat --sn EN1993-1-9:71 --stress-factor 1e-3
+grep -q "column 22 'M'" "$T/err" && ok || bad "rainflow names the column"
+grep -q "damage " "$T/err" && ok || bad "rainflow prints the damage"
+expect_status 2 "rainflow --residue bogus" "$SL" rainflow "$T/astm.csv" --residue bogus
+expect_status 2 "rainflow -o the input" "$SL" rainflow "$T/astm.csv" -o "$T/astm.csv"
+
+# validate and check
+expect_status 0 "validate" "$SL" validate cases/salinic-digging.xml
+grep -q "valid: 4 bodies, 1 cycles, 301 samples" "$T/out" && ok || bad "validate summary"
+expect_status 0 "check" "$SL" check cases/salinic-digging.xml
+# a drifted expected value makes check fail with status 1
+cp cases/salinic-digging.xml "$T/drift.xml"
+sed 's/^\(at,digging,lambda3,0,\)[^,]*/\1-1/' cases/salinic-digging.expected > "$T/drift.expected"
+expect_status 1 "check detects drift" "$SL" check "$T/drift.xml"
+grep -q "drift: digging at of lambda3" "$T/err" && ok || bad "check names the drifted value"
+
+echo "test_cli: $((n - fail)) of $n checks passed"
+[ "$fail" = 0 ]

@@ -1,0 +1,548 @@
+/* test_rainflow.c — the rainflow counter against published examples and invariants.
+ *
+ * Golden cases (values transcribed into this file):
+ *  - ASTM E1049-85 section 5.4.4 worked example (Fig. 6 series -2 1 -3 5 -1 3 -4 4 -2), the
+ *    cycle table as reproduced in iamlikeme/rainflow TEST_CASE_1;
+ *  - iamlikeme/rainflow TEST_CASE_2 (ASTM three-point, residue as half cycles);
+ *  - the Wikipedia "Rainflow-counting algorithm" example (range table quoted in fatpack#21);
+ *  - ISO 12110-2 example as in fatpack's test.py (four-point cycles, residue, and the cycles
+ *    of the residue concatenated with itself).
+ * Properties on random series with many ties (fixed seeds): the library equals a direct,
+ * separately written ASTM three-point counter (McInnes & Meehan's equivalence); chunked
+ * feeding and merged counters equal one counter; the largest range equals the span.
+ * Convention checked: first and last samples are reversals; a plateau is indexed by its
+ * first sample.
+ */
+#include "check.h"
+#include "rainflow.h"
+
+#include <stdlib.h>
+
+static unsigned long long rng = 0x9E3779B97F4A7C15ULL;
+static unsigned long long next_rand(void)
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return rng;
+}
+
+typedef struct {
+    sl_rainflow_cycle_t *c;
+    size_t n;
+} cycles_t;
+
+static int cycle_cmp(const void *pa, const void *pb)
+{
+    const sl_rainflow_cycle_t *a = pa, *b = pb;
+    if (a->start != b->start) return a->start < b->start ? -1 : 1;
+    if (a->end != b->end) return a->end < b->end ? -1 : 1;
+    if (a->count != b->count) return a->count < b->count ? -1 : 1;
+    if (a->from != b->from) return a->from < b->from ? -1 : 1;
+    return a->to < b->to ? -1 : a->to > b->to;
+}
+
+static cycles_t count_all(const double *x, size_t n, sl_rainflow_options_t o)
+{
+    o.keep_cycles = 1;
+    sl_rainflow_t *rf = sl_rainflow_new(&o, NULL);
+    sl_rainflow_feed(rf, x, n);
+    sl_rainflow_finish(rf);
+    const sl_rainflow_cycle_t *c;
+    cycles_t out;
+    out.n = sl_rainflow_cycles(rf, &c);
+    out.c = malloc((out.n + 1) * sizeof *out.c);
+    memcpy(out.c, c, out.n * sizeof *c);
+    sl_rainflow_free(rf);
+    return out;
+}
+
+static int same_cycles(cycles_t a, cycles_t b)
+{
+    if (a.n != b.n) return 0;
+    qsort(a.c, a.n, sizeof *a.c, cycle_cmp);
+    qsort(b.c, b.n, sizeof *b.c, cycle_cmp);
+    for (size_t i = 0; i < a.n; i++)
+        if (cycle_cmp(&a.c[i], &b.c[i]) != 0)
+            return 0;
+    return 1;
+}
+
+/* the same spectrum: equal multisets of (range, mean, count) */
+static int spectrum_cmp(const void *pa, const void *pb)
+{
+    const sl_rainflow_cycle_t *a = pa, *b = pb;
+    double ra = fabs(a->to - a->from), rb = fabs(b->to - b->from);
+    double ma = a->to + a->from, mb = b->to + b->from;
+    if (ra != rb) return ra < rb ? -1 : 1;
+    if (ma != mb) return ma < mb ? -1 : 1;
+    return a->count < b->count ? -1 : a->count > b->count;
+}
+
+static int same_spectrum(cycles_t a, cycles_t b)
+{
+    if (a.n != b.n) return 0;
+    qsort(a.c, a.n, sizeof *a.c, spectrum_cmp);
+    qsort(b.c, b.n, sizeof *b.c, spectrum_cmp);
+    for (size_t i = 0; i < a.n; i++)
+        if (spectrum_cmp(&a.c[i], &b.c[i]) != 0)
+            return 0;
+    return 1;
+}
+
+/* ---- a direct ASTM E1049-85 5.4.4 three-point counter, written separately ---------------- */
+
+static cycles_t astm_direct(const double *x, size_t n)
+{
+    /* turning points on exact values, plateau -> first sample, ends included */
+    double *pv = malloc((n + 1) * sizeof *pv);
+    uint64_t *pi = malloc((n + 1) * sizeof *pi);
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (m > 0 && x[i] == pv[m - 1]) continue;
+        if (m >= 2 && (pv[m - 1] - pv[m - 2]) * (x[i] - pv[m - 1]) > 0) { pv[m - 1] = x[i]; pi[m - 1] = i; continue; }
+        pv[m] = x[i]; pi[m] = i; m++;
+    }
+    cycles_t out = {malloc((m + 1) * sizeof(sl_rainflow_cycle_t)), 0};
+    double *sv = malloc((m + 1) * sizeof *sv);
+    uint64_t *si = malloc((m + 1) * sizeof *si);
+    size_t top = 0, bottom = 0;
+    for (size_t k = 0; k < m; k++) {
+        sv[top] = pv[k]; si[top] = pi[k]; top++;
+        while (top - bottom >= 3) {
+            double X = fabs(sv[top - 1] - sv[top - 2]), Y = fabs(sv[top - 2] - sv[top - 3]);
+            if (X < Y) break;
+            if (top - bottom == 3) {
+                out.c[out.n++] = (sl_rainflow_cycle_t){sv[bottom], sv[bottom + 1], 0.5, si[bottom], si[bottom + 1]};
+                bottom++;
+            } else {
+                out.c[out.n++] = (sl_rainflow_cycle_t){sv[top - 3], sv[top - 2], 1.0, si[top - 3], si[top - 2]};
+                sv[top - 3] = sv[top - 1]; si[top - 3] = si[top - 1];
+                top -= 2;
+            }
+        }
+    }
+    for (size_t k = bottom; k + 1 < top; k++)
+        out.c[out.n++] = (sl_rainflow_cycle_t){sv[k], sv[k + 1], 0.5, si[k], si[k + 1]};
+    free(pv); free(pi); free(sv); free(si);
+    return out;
+}
+
+/* ---- golden cases ------------------------------------------------------------------------ */
+
+typedef struct { double range, mean, count; uint64_t start, end; } expected_t;
+
+static void check_expected(const double *x, size_t n, const expected_t *e, size_t ne, const char *name)
+{
+    cycles_t got = count_all(x, n, sl_rainflow_default_options());
+    cycles_t want = {malloc(ne * sizeof(sl_rainflow_cycle_t)), ne};
+    for (size_t i = 0; i < ne; i++) { /* rebuild from/to from the sample indices */
+        want.c[i].from = x[e[i].start];
+        want.c[i].to = x[e[i].end];
+        want.c[i].count = e[i].count;
+        want.c[i].start = e[i].start;
+        want.c[i].end = e[i].end;
+        CHECK_CLOSE(fabs(want.c[i].to - want.c[i].from), e[i].range, 1e-12, 0.0);
+        CHECK_CLOSE(0.5 * (want.c[i].to + want.c[i].from), e[i].mean, 1e-12, 1e-12);
+    }
+    int ok = same_cycles(got, want);
+    if (!ok) fprintf(stderr, "golden case %s: cycle lists differ (%zu vs %zu)\n", name, got.n, want.n);
+    CHECK(ok);
+    free(got.c);
+    free(want.c);
+}
+
+static void test_astm_example(void)
+{
+    /* ASTM E1049-85 Fig. 6; expected table: range 3 x0.5, 4 x1.5, 6 x0.5, 8 x1.0, 9 x0.5 */
+    const double x[] = {-2, 1, -3, 5, -1, 3, -4, 4, -2};
+    const expected_t e[] = {{3, -0.5, 0.5, 0, 1}, {4, -1.0, 0.5, 1, 2}, {4, 1.0, 1.0, 4, 5},
+                            {8, 1.0, 0.5, 2, 3}, {9, 0.5, 0.5, 3, 6}, {8, 0.0, 0.5, 6, 7},
+                            {6, 1.0, 0.5, 7, 8}};
+    check_expected(x, 9, e, 7, "ASTM E1049-85 5.4.4");
+    /* the range-count table of the standard, through the range-mean matrix (bins of 1) */
+    sl_rainflow_options_t o = sl_rainflow_default_options();
+    o.range_bins = (sl_rainflow_bins_t){-0.5, 10.5, 11};
+    o.mean_bins = (sl_rainflow_bins_t){-5.0, 5.0, 1};
+    sl_rainflow_t *rf = sl_rainflow_new(&o, NULL);
+    sl_rainflow_feed(rf, x, 9);
+    sl_rainflow_finish(rf);
+    double counts[11];
+    sl_rainflow_range_counts(rf, counts);
+    const double table[11] = {0, 0, 0, 0.5, 1.5, 0, 0.5, 0, 1.0, 0.5, 0};
+    for (int r = 0; r < 11; r++) CHECK_CLOSE(counts[r], table[r], 0.0, 0.0);
+    CHECK_CLOSE(sl_rainflow_stats(rf)->max_range, 9.0, 0.0, 0.0);
+    CHECK_CLOSE(sl_rainflow_stats(rf)->full_cycles, 1.0, 0.0, 0.0);
+    CHECK_CLOSE(sl_rainflow_stats(rf)->half_cycles, 6.0, 0.0, 0.0);
+    CHECK(sl_rainflow_stats(rf)->reversals == 9);
+    sl_rainflow_free(rf);
+    /* every sample duplicated (plateaus): same cycles, indices of the first of each pair */
+    double dup[18];
+    for (int i = 0; i < 9; i++) dup[2 * i] = dup[2 * i + 1] = x[i];
+    cycles_t a = count_all(dup, 18, sl_rainflow_default_options());
+    for (size_t i = 0; i < a.n; i++) CHECK(a.c[i].start % 2 == 0 && a.c[i].end % 2 == 0);
+    CHECK(a.n == 7);
+    free(a.c);
+}
+
+static void test_iamlikeme_case2(void)
+{
+    const double x[] = {-1.5, 1.0, -3.0, 10.0, -1.0, 3.0, -8.0, 4.0, -2.0, 6.0, -1.0, -4.0, -8.0, 2.0,
+                        1.0, -5.0, 0.0, 2.5, -4.0, 1.0, 0.0, 2.0, -0.5};
+    const expected_t e[] = {{2.5, -0.25, 0.5, 0, 1}, {4.0, -1.0, 0.5, 1, 2}, {4.0, 1.0, 1.0, 4, 5},
+                            {13.0, 3.5, 0.5, 2, 3}, {6.0, 1.0, 1.0, 7, 8}, {14.0, -1.0, 1.0, 6, 9},
+                            {7.0, -1.5, 1.0, 13, 15}, {1.0, 0.5, 1.0, 19, 20}, {18.0, 1.0, 0.5, 3, 12},
+                            {10.5, -2.75, 0.5, 12, 17}, {6.5, -0.75, 0.5, 17, 18}, {6.0, -1.0, 0.5, 18, 21},
+                            {2.5, 0.75, 0.5, 21, 22}};
+    check_expected(x, 23, e, 13, "iamlikeme TEST_CASE_2");
+}
+
+static void test_wikipedia_example(void)
+{
+    const double x[] = {2, -14, 10, 0, 13, -9, 11, -8, 8, -9, 15, -4, 10, 0, 13, 0};
+    /* published: range: count (full + 0.5 half) */
+    const double range[] = {10, 13, 16, 17, 19, 20, 22, 29};
+    const double count[] = {2.0, 0.5, 1.5, 0.5, 0.5, 1.0, 1.0, 0.5};
+    cycles_t got = count_all(x, 16, sl_rainflow_default_options());
+    for (int r = 0; r < 8; r++) {
+        double s = 0.0;
+        for (size_t i = 0; i < got.n; i++)
+            if (fabs(got.c[i].to - got.c[i].from) == range[r]) s += got.c[i].count;
+        CHECK_CLOSE(s, count[r], 0.0, 0.0);
+    }
+    double total = 0.0;
+    for (size_t i = 0; i < got.n; i++) total += got.c[i].count;
+    CHECK_CLOSE(total, 7.5, 0.0, 0.0);
+    free(got.c);
+}
+
+static void test_iso12110_four_point(void)
+{
+    /* ISO 12110-2 example, reversals after classification, as in fatpack test.py */
+    const double x[] = {4, 7, 2, 10, 5, 9, 3, 4, 2, 12, 5, 11, 1, 4, 3, 10, 6, 12, 4, 8, 1, 9, 4, 6};
+    const double cyc[8][2] = {{5, 9}, {3, 4}, {10, 2}, {5, 11}, {4, 3}, {10, 6}, {4, 8}, {1, 12}};
+    const double residue[8] = {4, 7, 2, 12, 1, 9, 4, 6};
+    sl_rainflow_options_t o = sl_rainflow_default_options();
+    o.method = SL_RAINFLOW_FOUR_POINT;
+    o.residue = SL_RAINFLOW_RESIDUE_DISCARD;
+    o.keep_cycles = 1;
+    sl_rainflow_t *rf = sl_rainflow_new(&o, NULL);
+    sl_rainflow_feed(rf, x, 24);
+    sl_rainflow_finish(rf);
+    const sl_rainflow_cycle_t *c;
+    size_t n = sl_rainflow_cycles(rf, &c);
+    CHECK(n == 8);
+    for (size_t i = 0; i < n && i < 8; i++) { /* same order as fatpack: the order of closing */
+        CHECK_CLOSE(c[i].from, cyc[i][0], 0.0, 0.0);
+        CHECK_CLOSE(c[i].to, cyc[i][1], 0.0, 0.0);
+    }
+    const double *rv;
+    const uint64_t *ri;
+    size_t nr = sl_rainflow_residue(rf, &rv, &ri);
+    CHECK(nr == 8);
+    for (size_t i = 0; i < nr && i < 8; i++) CHECK_CLOSE(rv[i], residue[i], 0.0, 0.0);
+    sl_rainflow_free(rf);
+
+    /* residue closed as a repeated history: fatpack's cycles of concatenate(residue, residue) */
+    const double rep[4][2] = {{4, 6}, {4, 7}, {9, 2}, {1, 12}};
+    o.residue = SL_RAINFLOW_RESIDUE_REPEAT;
+    rf = sl_rainflow_new(&o, NULL);
+    sl_rainflow_feed(rf, x, 24);
+    sl_rainflow_finish(rf);
+    n = sl_rainflow_cycles(rf, &c);
+    CHECK(n == 12);
+    for (size_t i = 8; i < n && i < 12; i++) {
+        CHECK_CLOSE(c[i].from, rep[i - 8][0], 0.0, 0.0);
+        CHECK_CLOSE(c[i].to, rep[i - 8][1], 0.0, 0.0);
+        CHECK(c[i].count == 1.0);
+    }
+    sl_rainflow_free(rf);
+}
+
+static void test_small_series(void)
+{
+    const double one[] = {1.0}, two[] = {1.0, 2.0}, three[] = {1.0, 2.0, 3.0}, flat[] = {5, 5, 5, 5};
+    cycles_t c = count_all(one, 1, sl_rainflow_default_options());
+    CHECK(c.n == 0);
+    free(c.c);
+    c = count_all(two, 2, sl_rainflow_default_options());
+    CHECK(c.n == 1 && c.c[0].count == 0.5 && c.c[0].start == 0 && c.c[0].end == 1);
+    free(c.c);
+    c = count_all(three, 3, sl_rainflow_default_options()); /* a ramp: one half cycle 1 -> 3 */
+    CHECK(c.n == 1 && c.c[0].from == 1.0 && c.c[0].to == 3.0 && c.c[0].end == 2);
+    free(c.c);
+    c = count_all(flat, 4, sl_rainflow_default_options());
+    CHECK(c.n == 0);
+    free(c.c);
+    c = count_all(NULL, 0, sl_rainflow_default_options());
+    CHECK(c.n == 0);
+    free(c.c);
+    /* plateau at a peak: index of its first sample */
+    const double plateau[] = {0, 3, 3, 3, 0, 2};
+    c = count_all(plateau, 6, sl_rainflow_default_options());
+    int found = 0;
+    for (size_t i = 0; i < c.n; i++) found |= c.c[i].from == 3.0 && c.c[i].start == 1;
+    CHECK(found);
+    free(c.c);
+}
+
+static void test_bad_input(void)
+{
+    sl_rainflow_options_t o = sl_rainflow_default_options();
+    int st = 0;
+    o.gate = -1.0;
+    CHECK(sl_rainflow_new(&o, &st) == NULL && st == SL_RAINFLOW_EINVAL);
+    o = sl_rainflow_default_options();
+    o.range_bins = (sl_rainflow_bins_t){1.0, 1.0, 10};
+    o.mean_bins = (sl_rainflow_bins_t){0.0, 1.0, 10};
+    CHECK(sl_rainflow_new(&o, &st) == NULL && st == SL_RAINFLOW_EINVAL);
+    o = sl_rainflow_default_options();
+    o.range_bins = (sl_rainflow_bins_t){0.0, 1.0, 10}; /* mean bins missing */
+    CHECK(sl_rainflow_new(&o, &st) == NULL && st == SL_RAINFLOW_EINVAL);
+    o = sl_rainflow_default_options();
+    o.keep_cycles = 1;
+    sl_rainflow_t *rf = sl_rainflow_new(&o, &st);
+    const double good[] = {0, 1, 0, 2}, bad[] = {1, NAN, 3};
+    CHECK(sl_rainflow_feed(rf, good, 4) == SL_RAINFLOW_OK);
+    CHECK(sl_rainflow_feed(rf, bad, 3) == SL_RAINFLOW_EINVAL);
+    CHECK(sl_rainflow_stats(rf)->samples == 4);
+    const double inf[] = {INFINITY};
+    CHECK(sl_rainflow_feed(rf, inf, 1) == SL_RAINFLOW_EINVAL);
+    CHECK(sl_rainflow_finish(rf) == SL_RAINFLOW_OK);
+    CHECK(sl_rainflow_finish(rf) == SL_RAINFLOW_ESTATE);
+    CHECK(sl_rainflow_feed(rf, good, 1) == SL_RAINFLOW_ESTATE);
+    sl_rainflow_free(rf);
+    sl_rainflow_free(NULL);
+    CHECK(sl_rainflow_residue_parse("repeat") == SL_RAINFLOW_RESIDUE_REPEAT);
+    CHECK(sl_rainflow_residue_parse("halves") == -1);
+    CHECK(sl_rainflow_method_parse("four-point") == SL_RAINFLOW_FOUR_POINT);
+}
+
+/* ---- properties -------------------------------------------------------------------------- */
+
+static void random_series(double *x, size_t n, int levels)
+{
+    for (size_t i = 0; i < n; i++) /* few levels: many ties and plateaus */
+        x[i] = (double)(next_rand() % (unsigned)levels) - levels / 2;
+}
+
+static void test_three_point_equivalence(void)
+{
+    double x[600];
+    for (int trial = 0; trial < 400; trial++) {
+        size_t n = 1 + next_rand() % 600;
+        random_series(x, n, 2 + trial % 9);
+        cycles_t direct = astm_direct(x, n);
+        cycles_t lib = count_all(x, n, sl_rainflow_default_options());
+        int ok = same_cycles(direct, lib);
+        if (!ok) fprintf(stderr, "three-point equivalence fails: trial %d, n %zu\n", trial, n);
+        CHECK(ok);
+        /* the largest range is the span of the signal */
+        double lo = x[0], hi = x[0], big = 0.0;
+        for (size_t i = 0; i < n; i++) { lo = fmin(lo, x[i]); hi = fmax(hi, x[i]); }
+        for (size_t i = 0; i < lib.n; i++) big = fmax(big, fabs(lib.c[i].to - lib.c[i].from));
+        CHECK_CLOSE(big, hi - lo, 0.0, 0.0);
+        free(direct.c);
+        free(lib.c);
+    }
+}
+
+static void test_methods_agree_without_ties(void)
+{
+    /* the methods differ only in how ties and the start point split into half cycles: on
+     * series without equal ranges they give the same cycles under every residue policy */
+    double x[400];
+    for (int trial = 0; trial < 200; trial++) {
+        size_t n = 2 + next_rand() % 399;
+        for (size_t i = 0; i < n; i++) x[i] = (double)(next_rand() >> 11) * 0x1p-53;
+        sl_rainflow_options_t o = sl_rainflow_default_options();
+        o.residue = (sl_rainflow_residue_t)(trial % 4);
+        cycles_t a = count_all(x, n, o);
+        o.method = SL_RAINFLOW_FOUR_POINT;
+        cycles_t b = count_all(x, n, o);
+        CHECK(same_cycles(a, b));
+        free(a.c);
+        free(b.c);
+    }
+    /* with ties they differ: 0 1 0 1 0 is two half cycles per swing in ASTM, while the
+     * four-point rule closes the inner 1-0 as a full cycle */
+    const double tie[] = {0, 1, 0, 1, 0};
+    sl_rainflow_options_t o = sl_rainflow_default_options();
+    cycles_t a = count_all(tie, 5, o);
+    o.method = SL_RAINFLOW_FOUR_POINT;
+    cycles_t b = count_all(tie, 5, o);
+    CHECK(a.n == 4 && b.n == 3);
+    free(a.c);
+    free(b.c);
+}
+
+static void test_chunks_and_merge(void)
+{
+    double x[3000];
+    for (int trial = 0; trial < 300; trial++) {
+        size_t n = 1 + next_rand() % 3000;
+        if (trial % 3 == 0) random_series(x, n, 2 + trial % 5);
+        else { /* a random walk with steps of a few levels */
+            x[0] = 0.0;
+            for (size_t i = 1; i < n; i++) x[i] = x[i - 1] + (double)((int)(next_rand() % 5) - 2);
+        }
+        sl_rainflow_residue_t policy = (sl_rainflow_residue_t)(trial % 4);
+        sl_rainflow_options_t o = sl_rainflow_default_options();
+        o.residue = policy;
+        o.method = trial % 8 < 4 ? SL_RAINFLOW_THREE_POINT : SL_RAINFLOW_FOUR_POINT;
+        cycles_t whole = count_all(x, n, o);
+
+        /* chunks of random size into one counter */
+        o.keep_cycles = 1;
+        sl_rainflow_t *rf = sl_rainflow_new(&o, NULL);
+        for (size_t i = 0; i < n;) {
+            size_t len = 1 + next_rand() % (trial % 2 ? 7 : 3000);
+            if (len > n - i) len = n - i;
+            sl_rainflow_feed(rf, x + i, len);
+            i += len;
+        }
+        sl_rainflow_finish(rf);
+        const sl_rainflow_cycle_t *c;
+        cycles_t chunked;
+        chunked.n = sl_rainflow_cycles(rf, &c);
+        chunked.c = malloc((chunked.n + 1) * sizeof *c);
+        memcpy(chunked.c, c, chunked.n * sizeof *c);
+        sl_rainflow_free(rf);
+        CHECK(same_cycles(whole, chunked)); /* one stream: exact for both methods */
+
+        /* up to 4 counters over consecutive pieces, merged left to right */
+        size_t cut[5] = {0, 0, 0, 0, n};
+        for (int k = 1; k < 4; k++) cut[k] = next_rand() % (n + 1);
+        for (int a = 1; a < 4; a++) /* sort the cuts */
+            for (int b = a; b > 0 && cut[b] < cut[b - 1]; b--) { size_t t = cut[b]; cut[b] = cut[b - 1]; cut[b - 1] = t; }
+        sl_rainflow_t *piece[4];
+        for (int k = 0; k < 4; k++) {
+            o.first_index = cut[k];
+            piece[k] = sl_rainflow_new(&o, NULL);
+            sl_rainflow_feed(piece[k], x + cut[k], cut[k + 1] - cut[k]);
+        }
+        for (int k = 1; k < 4; k++) CHECK(sl_rainflow_merge(piece[0], piece[k]) == SL_RAINFLOW_OK);
+        sl_rainflow_finish(piece[0]);
+        cycles_t merged;
+        merged.n = sl_rainflow_cycles(piece[0], &c);
+        merged.c = malloc((merged.n + 1) * sizeof *c);
+        memcpy(merged.c, c, merged.n * sizeof *c);
+        /* three-point: the very same cycles; four-point: equal ranges next to each other may
+         * pair differently (ties are where the methods differ), the spectrum is the same */
+        int ok = o.method == SL_RAINFLOW_THREE_POINT ? same_cycles(whole, merged)
+                                                      : same_spectrum(whole, merged);
+        if (!ok) fprintf(stderr, "merge differs: trial %d n %zu cuts %zu %zu %zu\n", trial, n, cut[1], cut[2], cut[3]);
+        CHECK(ok);
+        CHECK(sl_rainflow_stats(piece[0])->samples == n);
+        for (int k = 0; k < 4; k++) sl_rainflow_free(piece[k]);
+        free(whole.c);
+        free(chunked.c);
+        free(merged.c);
+    }
+    /* pieces that do not join are refused */
+    sl_rainflow_options_t o = sl_rainflow_default_options();
+    sl_rainflow_t *a = sl_rainflow_new(&o, NULL);
+    o.first_index = 5;
+    sl_rainflow_t *b = sl_rainflow_new(&o, NULL);
+    CHECK(sl_rainflow_merge(a, b) == SL_RAINFLOW_EINVAL);
+    sl_rainflow_free(a);
+    sl_rainflow_free(b);
+}
+
+static void test_repeat_is_steady_state(void)
+{
+    /* with the history repeated, every further repetition adds exactly the cycles of the
+     * repeated-history closure: counts(x x x) - counts(x x) == counts(x, repeat) */
+    double x[200], xx[600];
+    for (int trial = 0; trial < 100; trial++) {
+        size_t n = 2 + next_rand() % 199;
+        /* a repeated history repeats its values exactly, so it is full of ties; only the
+         * four-point rule (ties close) reaches a steady state: the three-point rule keeps
+         * equal ranges, the max-min swing among them, in the residue for ever */
+        sl_rainflow_options_t o = sl_rainflow_default_options();
+        o.method = SL_RAINFLOW_FOUR_POINT;
+        if (trial % 2)
+            random_series(x, n, 3 + trial % 6);
+        else
+            for (size_t i = 0; i < n; i++) x[i] = (double)(next_rand() >> 11) * 0x1p-53;
+        for (int k = 0; k < 3; k++) memcpy(xx + k * n, x, n * sizeof *x);
+        o.residue = SL_RAINFLOW_RESIDUE_DISCARD;
+        cycles_t c2 = count_all(xx, 2 * n, o), c3 = count_all(xx, 3 * n, o);
+        o.residue = SL_RAINFLOW_RESIDUE_REPEAT;
+        cycles_t r = count_all(x, n, o);
+        double s2 = 0, s3 = 0, sr = 0, d2 = 0, d3 = 0, dr = 0;
+        for (size_t i = 0; i < c2.n; i++) { s2 += c2.c[i].count; d2 += pow(fabs(c2.c[i].to - c2.c[i].from), 3); }
+        for (size_t i = 0; i < c3.n; i++) { s3 += c3.c[i].count; d3 += pow(fabs(c3.c[i].to - c3.c[i].from), 3); }
+        for (size_t i = 0; i < r.n; i++) { sr += r.c[i].count; dr += pow(fabs(r.c[i].to - r.c[i].from), 3); }
+        CHECK_CLOSE(s3 - s2, sr, 0.0, 1e-12);
+        CHECK_CLOSE(d3 - d2, dr, 1e-12, 1e-9); /* the same ranges, by their cubes */
+        free(c2.c); free(c3.c); free(r.c);
+    }
+}
+
+static void test_gate(void)
+{
+    /* a gate drops the small reversals and keeps the big swing */
+    const double x[] = {0, 10, 9.5, 10.2, 0, 0.3, -0.1, 10};
+    sl_rainflow_options_t o = sl_rainflow_default_options();
+    o.gate = 1.0;
+    cycles_t c = count_all(x, 8, o);
+    for (size_t i = 0; i < c.n; i++) CHECK(fabs(c.c[i].to - c.c[i].from) > 1.0);
+    double total = 0.0;
+    for (size_t i = 0; i < c.n; i++) total += c.c[i].count;
+    CHECK(total > 0.0);
+    free(c.c);
+    o.gate = 0.0;
+    c = count_all(x, 8, o);
+    int small = 0;
+    for (size_t i = 0; i < c.n; i++) small |= fabs(c.c[i].to - c.c[i].from) < 1.0;
+    CHECK(small);
+    free(c.c);
+}
+
+static void test_matrices(void)
+{
+    double x[5000];
+    random_series(x, 5000, 21);
+    sl_rainflow_options_t o = sl_rainflow_default_options();
+    o.keep_cycles = 1;
+    o.range_bins = (sl_rainflow_bins_t){0.0, 10.0, 10}; /* ranges up to 20 fall partly outside */
+    o.mean_bins = (sl_rainflow_bins_t){-10.0, 10.0, 20};
+    o.value_bins = (sl_rainflow_bins_t){-10.0, 10.0, 20};
+    sl_rainflow_t *rf = sl_rainflow_new(&o, NULL);
+    sl_rainflow_feed(rf, x, 5000);
+    sl_rainflow_finish(rf);
+    const sl_rainflow_cycle_t *c;
+    size_t n = sl_rainflow_cycles(rf, &c);
+    double total = 0.0, outside = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        total += c[i].count;
+        if (fabs(c[i].to - c[i].from) > 10.0) outside += c[i].count;
+    }
+    const sl_rainflow_matrix_t *rm = sl_rainflow_range_mean(rf), *ft = sl_rainflow_from_to(rf);
+    double sum_rm = rm->outside, sum_ft = ft->outside;
+    for (size_t k = 0; k < 200; k++) sum_rm += rm->count[k];
+    for (size_t k = 0; k < 400; k++) sum_ft += ft->count[k];
+    CHECK_CLOSE(sum_rm, total, 1e-12, 0.0); /* no cycle lost in binning */
+    CHECK_CLOSE(sum_ft, total, 1e-12, 0.0);
+    CHECK_CLOSE(rm->outside, outside, 1e-12, 0.0);
+    CHECK_CLOSE(ft->outside, 0.0, 0.0, 0.0);
+    sl_rainflow_free(rf);
+}
+
+int main(void)
+{
+    test_astm_example();
+    test_iamlikeme_case2();
+    test_wikipedia_example();
+    test_iso12110_four_point();
+    test_small_series();
+    test_bad_input();
+    test_three_point_equivalence();
+    test_methods_agree_without_ties();
+    test_chunks_and_merge();
+    test_repeat_is_steady_state();
+    test_gate();
+    test_matrices();
+    return check_report("test_rainflow");
+}
