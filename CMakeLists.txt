@@ -68,6 +68,12 @@ add_test(NAME reference_cases COMMAND slewlife check WORKING_DIRECTORY ${CMAKE_S
 add_test(NAME report COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
+if(SLEWLIFE_SANITIZE)
+  get_property(all_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${all_tests} PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
+endif()
+
 # benchmarks: built with the project, run on demand (make bench)
 foreach(b ringload rainflow report)
   add_executable(bench_${b} tests/bench/bench_${b}.c)

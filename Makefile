@@ -37,7 +37,7 @@ test-fast: build
 sanitize: setup
 	cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=Debug -DSLEWLIFE_SANITIZE=ON >/dev/null
 	cmake --build $(SANITIZE) -j $(JOBS)
-	cd $(SANITIZE) && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j $(JOBS) -LE fuzz
+	cd $(SANITIZE) && ctest --output-on-failure -j $(JOBS) -LE fuzz
 
 test: test-fast sanitize
 

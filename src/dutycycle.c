@@ -16,7 +16,6 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -85,6 +84,8 @@ static void xml_error(void *ctx, xmlErrorPtr err)
     ld->failed = 1;
     char msg[SL_DIAG_TEXT];
     snprintf(msg, sizeof msg, "%s", err->message ? err->message : "malformed XML");
+    if (strstr(msg, "Excessive depth")) /* libxml2 suggests XML_PARSE_HUGE: not for us */
+        snprintf(msg, sizeof msg, "elements nested deeper than 256 levels; a duty cycle needs a handful");
     size_t n = strlen(msg);
     while (n > 0 && (msg[n - 1] == '\n' || msg[n - 1] == ' '))
         msg[--n] = '\0';
@@ -610,9 +611,10 @@ static int read_phase(loader_t *ld, const xmlNode *node, sl_cycle_t *cy, size_t 
         return fail(ld, node, "%sduration: must be > 0 s, got %g", field, ph->duration);
     ph->start = p ? cy->phase[p - 1].start + cy->phase[p - 1].duration : 0.0;
     if (has_start && fabs(start - ph->start) > 1e-9 * (1.0 + ph->start))
-        return fail(ld, node, "%sstart: %g s leaves a %s of %g s after the previous phase, which "
-                    "ends at %g s", field, start, start > ph->start ? "gap" : "overlap",
-                    fabs(start - ph->start), ph->start);
+        return fail(ld, node, "%sstart: %g s %s %g s %s at %g s; phases must join up", field,
+                    start, start > ph->start ? "leaves a gap of" : "overlaps by",
+                    fabs(start - ph->start), p ? "with the previous phase, which ends" : "with the cycle, which starts",
+                    ph->start);
     if (!has_step) {
         if (!has_cycle_step)
             return fail(ld, node, "%sstep: no sampling step on the phase or its cycle", field);
@@ -892,29 +894,35 @@ static int validate(loader_t *ld, xmlDoc *doc)
 int sl_dutycycle_load(const char *path, sl_dutycycle_t *dc, sl_diag_t *diag)
 {
     memset(dc, 0, sizeof *dc);
-    snprintf(dc->path, sizeof dc->path, "%s", path);
     loader_t ld = {.path = path, .diag = diag, .dc = dc};
     char *buf = NULL;
     size_t len = 0;
     int st = read_file(&ld, &buf, &len);
+    if (st == SL_OK)
+        st = sl_dutycycle_load_buffer(buf, len, path, dc, diag);
+    free(buf);
+    return st;
+}
+
+int sl_dutycycle_load_buffer(const char *buf, size_t len, const char *name, sl_dutycycle_t *dc,
+                             sl_diag_t *diag)
+{
+    memset(dc, 0, sizeof *dc);
+    snprintf(dc->path, sizeof dc->path, "%s", name);
+    loader_t ld = {.path = name, .diag = diag, .dc = dc};
+    if (len > (size_t)SL_DUTYCYCLE_MAX_BYTES)
+        return sl_diag_set(diag, SL_EINVAL, name, 0, "file is larger than %ld MiB, the limit for a "
+                           "duty cycle", SL_DUTYCYCLE_MAX_BYTES >> 20);
+    sl_sha256(buf, len, dc->sha256);
+    int st = refuse_declarations(&ld, buf, len);
     if (st != SL_OK)
         return st;
-    sl_sha256(buf, len, dc->sha256);
-    if ((st = refuse_declarations(&ld, buf, len)) != SL_OK) {
-        free(buf);
-        return st;
-    }
-    if (len > (size_t)INT32_MAX) { /* unreachable below the size limit */
-        free(buf);
-        return sl_diag_set(diag, SL_EINVAL, path, 0, "file too large");
-    }
     xmlSetStructuredErrorFunc(&ld, xml_error);
-    xmlDoc *doc = xmlReadMemory(buf, (int)len, path, NULL, XML_PARSE_NONET | XML_PARSE_BIG_LINES);
-    free(buf);
+    xmlDoc *doc = xmlReadMemory(buf, (int)len, name, NULL, XML_PARSE_NONET | XML_PARSE_BIG_LINES);
     if (!doc) {
         xmlSetStructuredErrorFunc(NULL, NULL);
         if (!ld.failed)
-            sl_diag_set(diag, SL_EINVAL, path, 0, "xml: the file is not well-formed XML");
+            sl_diag_set(diag, SL_EINVAL, name, 0, "xml: the file is not well-formed XML");
         return SL_EINVAL;
     }
     st = validate(&ld, doc);
@@ -924,7 +932,7 @@ int sl_dutycycle_load(const char *path, sl_dutycycle_t *dc, sl_diag_t *diag)
     xmlFreeDoc(doc);
     if (st != SL_OK) {
         sl_dutycycle_clear(dc);
-        snprintf(dc->path, sizeof dc->path, "%s", path);
+        snprintf(dc->path, sizeof dc->path, "%s", name);
     }
     return st;
 }

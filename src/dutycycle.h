@@ -34,6 +34,10 @@ typedef struct {
  * diag names file, line and field.  Returns SL_OK, SL_EINVAL or SL_EIO. */
 int sl_dutycycle_load(const char *path, sl_dutycycle_t *dc, sl_diag_t *diag);
 
+/* The same from a buffer of len bytes; name stands for the file in messages. */
+int sl_dutycycle_load_buffer(const char *buf, size_t len, const char *name, sl_dutycycle_t *dc,
+                             sl_diag_t *diag);
+
 /* Release what dc owns.  NULL is a no-op. */
 void sl_dutycycle_clear(sl_dutycycle_t *dc);
 

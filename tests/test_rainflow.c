@@ -52,7 +52,7 @@ static cycles_t count_all(const double *x, size_t n, sl_rainflow_options_t o)
     cycles_t out;
     out.n = sl_rainflow_cycles(rf, &c);
     out.c = malloc((out.n + 1) * sizeof *out.c);
-    memcpy(out.c, c, out.n * sizeof *c);
+    if (out.n) memcpy(out.c, c, out.n * sizeof *c);
     sl_rainflow_free(rf);
     return out;
 }
@@ -406,7 +406,7 @@ static void test_chunks_and_merge(void)
         cycles_t chunked;
         chunked.n = sl_rainflow_cycles(rf, &c);
         chunked.c = malloc((chunked.n + 1) * sizeof *c);
-        memcpy(chunked.c, c, chunked.n * sizeof *c);
+        if (chunked.n) memcpy(chunked.c, c, chunked.n * sizeof *c);
         sl_rainflow_free(rf);
         CHECK(same_cycles(whole, chunked)); /* one stream: exact for both methods */
 
@@ -426,7 +426,7 @@ static void test_chunks_and_merge(void)
         cycles_t merged;
         merged.n = sl_rainflow_cycles(piece[0], &c);
         merged.c = malloc((merged.n + 1) * sizeof *c);
-        memcpy(merged.c, c, merged.n * sizeof *c);
+        if (merged.n) memcpy(merged.c, c, merged.n * sizeof *c);
         /* three-point: the very same cycles; four-point: equal ranges next to each other may
          * pair differently (ties are where the methods differ), the spectrum is the same */
         int ok = o.method == SL_RAINFLOW_THREE_POINT ? same_cycles(whole, merged)

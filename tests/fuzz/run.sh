@@ -1,0 +1,28 @@
+#!/bin/sh
+# run.sh — a bounded libFuzzer run of each target with its seed corpus (the reference cases
+# and the bad-input corpus); fails on any crash, leak, timeout or out-of-memory finding.
+# usage: run.sh BUILD_DIR SECONDS   (from the source folder)
+set -u
+B=$1
+S=${2:-60}
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+mkdir -p "$T/xml" "$T/csv"
+cp cases/*.xml tests/bad-input/*.xml "$T/xml/"
+cp tests/bad-input/*.csv "$T/csv/"
+printf 't,M\n0,1\n1,-2\n2,3\n3,-1\n' > "$T/csv/loads.csv"
+printf '%s\n' -2 1 -3 5 -1 3 -4 4 -2 > "$T/csv/astm.csv"
+status=0
+for target in dutycycle:xml series:csv; do
+  name=${target%%:*}
+  corpus=$T/${target#*:}
+  echo "fuzz_$name: $S s"
+  (cd "$T" && "$OLDPWD/$B/fuzz_$name" -max_total_time="$S" -max_len=65536 -timeout=10 \
+     -rss_limit_mb=2048 -print_final_stats=1 "$corpus" > "$T/$name.log" 2>&1) || {
+    status=1
+    echo "fuzz_$name: FINDING" >&2
+    tail -40 "$T/$name.log" >&2
+  }
+  grep -E "stat::number_of_executed_units|Done" "$T/$name.log" | tail -2
+done
+exit $status

@@ -1,0 +1,59 @@
+#!/bin/sh
+# test_report.sh — the PDF report of the default case as a user gets it: pdfinfo (pages,
+# metadata, A4), pdftotext (section titles and key numbers that match the JSON), pdftoppm
+# renders every page, and two runs with SOURCE_DATE_EPOCH give byte-identical PDFs.
+# usage: test_report.sh path/to/slewlife   (from the source folder)
+set -u
+SL=$1
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail=0
+n=0
+ok() { n=$((n + 1)); }
+bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*" >&2; }
+CASE=cases/excavator-working-cycle.xml
+export SOURCE_DATE_EPOCH=1765584000
+
+"$SL" run "$CASE" -o "$T/a.pdf" >/dev/null 2>"$T/err" && ok || { bad "run"; cat "$T/err" >&2; }
+"$SL" run "$CASE" -o "$T/b.pdf" --json "$T/b-results.json" >/dev/null 2>&1 && ok || bad "second run"
+cmp -s "$T/a.pdf" "$T/b.pdf" && ok || bad "two runs with SOURCE_DATE_EPOCH differ"
+for f in a.json a-loads.csv a-drives.csv b-results.json; do [ -s "$T/$f" ] && ok || bad "missing $f"; done
+
+pdfinfo "$T/a.pdf" > "$T/info" 2>&1 && ok || bad "pdfinfo"
+grep -q "^Pages: *6$" "$T/info" && ok || bad "page count"
+grep -q "^Title: *slewlife ring-load report: excavator-working-cycle" "$T/info" && ok || bad "title metadata"
+grep -q "^Creator: *slewlife" "$T/info" && ok || bad "creator metadata"
+grep -q "^Subject: *Load on the suspension ring" "$T/info" && ok || bad "subject metadata"
+grep -q "A4" "$T/info" && ok || bad "A4"
+grep -q "CreationDate: *Sat Dec 13 00:00:00 2025" "$T/info" && ok || bad "creation date from SOURCE_DATE_EPOCH"
+
+pdftotext -layout "$T/a.pdf" "$T/a.txt" && ok || bad "pdftotext"
+for s in "Document control" "Machine" "Working cycles" "Peak values" "Warnings" \
+         "paper Fig. 5" "paper Fig. 6" "paper Fig. 7" "paper Fig. 8" "drive torque"; do
+  grep -q "$s" "$T/a.txt" && ok || bad "report text lacks '$s'"
+done
+for p in 1 2 3 4 5 6; do grep -Eq "$p ?/ ?6\$" "$T/a.txt" && ok || bad "page number $p / 6"; done
+# key numbers: the JSON maximum of M and minimum of lambda3, in kN(m) with 5 digits
+python3 - "$T/a.json" "$T/a.txt" <<'PY' && ok || bad "peak values in the PDF match the JSON"
+import json, sys
+r = json.load(open(sys.argv[1]))
+text = open(sys.argv[2]).read().replace("\u2212", "-")
+ex = r["cycles"][0]["extremes"]
+def sig5(v):
+    from math import floor, log10
+    d = max(0, 4 - int(floor(log10(abs(v)))))
+    return "%.*f" % (d, v)
+for key, kind in (("M", "max"), ("lambda3", "min"), ("Fa", "max"), ("Q1", "max")):
+    s = sig5(ex[key][kind] / 1000.0)
+    if s not in text:
+        print("missing", key, kind, s); sys.exit(1)
+PY
+sha=$(sha256sum "$CASE" | cut -c1-64)
+grep -q "$sha" "$T/a.txt" && ok || bad "input SHA-256 in the report"
+grep -q "\"input_sha256\": \"$sha\"" "$T/a.json" && ok || bad "input SHA-256 in the JSON"
+
+pdftoppm -r 40 -png "$T/a.pdf" "$T/page" && ok || bad "pdftoppm"
+[ "$(ls "$T"/page-*.png | wc -l)" = 6 ] && ok || bad "every page renders"
+
+echo "test_report: $((n - fail)) of $n checks passed"
+[ "$fail" = 0 ]
