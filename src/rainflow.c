@@ -15,6 +15,8 @@
 #include <string.h>
 
 #define BLOCK 2048
+#define GUARD 3        /* slots below the stack, so the four-point test may always read 4 */
+#define CYCLE_BUF 1024 /* cycles closed while streaming, binned in batches */
 
 struct sl_rainflow {
     sl_rainflow_options_t opt;
@@ -27,10 +29,15 @@ struct sl_rainflow {
     double pending;       /* last extreme, value */
     uint64_t pending_at;  /* its index */
     uint64_t next_index;  /* index of the next sample */
-    /* residue stack */
+    /* residue stack: entries sv[GUARD .. GUARD + sn) of the allocations */
     double *sv;
     uint64_t *si;
     size_t sn, scap;
+    /* full cycles closed while streaming, not yet binned */
+    double cf[CYCLE_BUF], ct[CYCLE_BUF];
+    uint64_t cs[CYCLE_BUF], ce[CYCLE_BUF];
+    size_t nc;
+    double range_scale, mean_scale;  /* bins per unit, for the range-mean matrix */
     /* results */
     sl_rainflow_matrix_t range_mean, from_to;
     sl_rainflow_cycle_t *cycles;
@@ -74,12 +81,15 @@ sl_rainflow_t *sl_rainflow_new(const sl_rainflow_options_t *options, int *status
         rf->opt = o;
         rf->next_index = o.first_index;
         rf->scap = 64;
-        rf->sv = malloc(rf->scap * sizeof *rf->sv);
-        rf->si = malloc(rf->scap * sizeof *rf->si);
+        rf->sv = calloc(rf->scap + GUARD, sizeof *rf->sv);
+        rf->si = calloc(rf->scap + GUARD, sizeof *rf->si);
         if (!rf->sv || !rf->si)
             st = SL_RAINFLOW_ENOMEM;
-        if (!st && o.range_bins.n)
+        if (!st && o.range_bins.n) {
             st = matrix_init(&rf->range_mean, o.range_bins, o.mean_bins);
+            rf->range_scale = (double)o.range_bins.n / (o.range_bins.hi - o.range_bins.lo);
+            rf->mean_scale = (double)o.mean_bins.n / (o.mean_bins.hi - o.mean_bins.lo);
+        }
         if (!st && o.value_bins.n)
             st = matrix_init(&rf->from_to, o.value_bins, o.value_bins);
         rf->stats.min_value = INFINITY;
@@ -163,10 +173,10 @@ static int stack_reserve(sl_rainflow_t *rf, size_t extra)
     size_t cap = rf->scap;
     while (cap < rf->sn + extra)
         cap *= 2;
-    double *v = realloc(rf->sv, cap * sizeof *v);
+    double *v = realloc(rf->sv, (cap + GUARD) * sizeof *v);
     if (v)
         rf->sv = v;
-    uint64_t *i = realloc(rf->si, cap * sizeof *i);
+    uint64_t *i = realloc(rf->si, (cap + GUARD) * sizeof *i);
     if (i)
         rf->si = i;
     if (!v || !i)
@@ -175,35 +185,129 @@ static int stack_reserve(sl_rainflow_t *rf, size_t extra)
     return SL_RAINFLOW_OK;
 }
 
-/* Push reversals onto the residue stack, closing cycles by the four-point rule. */
+/* Bin and hand on the full cycles closed while streaming (the fast path of emit). */
+static void flush_cycles(sl_rainflow_t *rf)
+{
+    size_t nc = rf->nc;
+    rf->nc = 0;
+    if (nc == 0)
+        return;
+    int generic = rf->opt.keep_cycles || rf->opt.sink || rf->from_to.count;
+    if (generic) {
+        for (size_t k = 0; k < nc; k++)
+            emit(rf, rf->cf[k], rf->ct[k], rf->cs[k], rf->ce[k], 1.0);
+        return;
+    }
+    double max_range = rf->stats.max_range;
+    sl_rainflow_matrix_t *m = &rf->range_mean;
+    if (m->count) {
+        const double rlo = m->rows.lo, mlo = m->cols.lo, rs = rf->range_scale, ms = rf->mean_scale;
+        const size_t nr = m->rows.n, nm = m->cols.n;
+        for (size_t k = 0; k < nc; k++) {
+            double range = fabs(rf->ct[k] - rf->cf[k]), mean = 0.5 * (rf->cf[k] + rf->ct[k]);
+            double tr = (range - rlo) * rs, tm = (mean - mlo) * ms;
+            max_range = range > max_range ? range : max_range;
+            if (tr >= 0.0 && tm >= 0.0 && tr < (double)nr && tm < (double)nm)
+                m->count[(size_t)tr * nm + (size_t)tm] += 1.0;
+            else
+                matrix_add(m, range, mean, 1.0); /* edges and outside: the exact rule */
+        }
+    } else {
+        for (size_t k = 0; k < nc; k++) {
+            double range = fabs(rf->ct[k] - rf->cf[k]);
+            max_range = range > max_range ? range : max_range;
+        }
+    }
+    rf->stats.max_range = max_range;
+    rf->stats.full_cycles += (double)nc;
+}
+
+/* Push reversals onto the residue stack, closing cycles by the four-point rule.  The loop
+ * keeps its state in locals (the stack cannot alias the counter), and the cycles it closes
+ * go to a buffer that is binned in batches. */
 static int push_reversals(sl_rainflow_t *rf, const double *v, const uint64_t *at, size_t n)
 {
     if (stack_reserve(rf, n) != SL_RAINFLOW_OK)
         return SL_RAINFLOW_ENOMEM;
-    double *sv = rf->sv;
-    uint64_t *si = rf->si;
-    size_t sn = rf->sn;
+    double *restrict sv = rf->sv + GUARD;
+    uint64_t *restrict si = rf->si + GUARD;
+    double *restrict cf = rf->cf, *restrict ct = rf->ct;
+    uint64_t *restrict cs = rf->cs, *restrict ce = rf->ce;
+    size_t sn = rf->sn, nc = rf->nc;
     /* three-point equivalence (McInnes & Meehan): B-C closes only if strictly smaller than
      * A-B, since in ASTM 5.4.4 an equal A-B would have been counted first */
     const int strict = rf->opt.method == SL_RAINFLOW_THREE_POINT;
+    double lo = rf->stats.min_value, hi = rf->stats.max_value;
     for (size_t k = 0; k < n; k++) {
-        sv[sn] = v[k];
+        double d = v[k];
+        lo = d < lo ? d : lo;
+        hi = d > hi ? d : hi;
+        sv[sn] = d;
         si[sn] = at[k];
         sn++;
         while (sn >= 4) { /* four-point rule; ties on the A-B side as the method says */
-            double a = sv[sn - 4], b = sv[sn - 3], c = sv[sn - 2], d = sv[sn - 1];
+            double a = sv[sn - 4], b = sv[sn - 3], c = sv[sn - 2];
             double r = fabs(b - c), left = fabs(a - b);
             if (r > fabs(c - d) || r > left || (strict && r == left))
                 break;
-            emit(rf, b, c, si[sn - 3], si[sn - 2], 1.0);
+            cf[nc] = b;
+            ct[nc] = c;
+            cs[nc] = si[sn - 3];
+            ce[nc] = si[sn - 2];
+            nc++;
             sv[sn - 3] = d;
             si[sn - 3] = si[sn - 1];
             sn -= 2;
         }
+        if (nc >= CYCLE_BUF - 2) {
+            rf->nc = nc;
+            flush_cycles(rf);
+            nc = 0;
+        }
     }
+    rf->nc = nc;
+    flush_cycles(rf);
     rf->sn = sn;
+    rf->stats.min_value = lo;
+    rf->stats.max_value = hi;
     rf->stats.reversals += n;
     return SL_RAINFLOW_OK;
+}
+
+/* Turning points of a block without plateaus (no two equal consecutive samples, the pending
+ * extreme then being the last sample): sample j is a reversal when the differences into and
+ * out of it have opposite signs, a test with no dependency from one sample to the next.
+ * Returns (size_t)-1, having changed nothing, when the block has a plateau. */
+static size_t turning_points_plain(sl_rainflow_t *rf, const double *restrict x, size_t n,
+                                   uint64_t first, double *restrict out_v, uint64_t *restrict out_i)
+{
+    if (n == 0)
+        return 0;
+    double prev = rf->pending;
+    int flat = x[0] == prev || rf->pending_at + 1 != first;
+    for (size_t k = 1; k < n; k++)
+        flat |= x[k] == x[k - 1];
+    if (flat)
+        return (size_t)-1;
+    size_t m = 0;
+    double d_out = x[0] - prev;
+    out_v[m] = prev;                         /* the pending extreme: dir is its incoming sign */
+    out_i[m] = rf->pending_at;
+    m += (size_t)(rf->dir * d_out < 0.0);
+    if (n >= 2) {
+        out_v[m] = x[0];
+        out_i[m] = first;
+        m += (size_t)(d_out * (x[1] - x[0]) < 0.0);
+    }
+    for (size_t k = 2; k < n; k++) {
+        out_v[m] = x[k - 1];
+        out_i[m] = first + k - 1;
+        m += (size_t)((x[k - 1] - x[k - 2]) * (x[k] - x[k - 1]) < 0.0);
+    }
+    rf->dir = x[n - 1] > (n >= 2 ? x[n - 2] : prev) ? 1.0 : -1.0;
+    rf->pending = x[n - 1];
+    rf->pending_at = first + n - 1;
+    return m;
 }
 
 /* Turning points of a block without a gate, branch-free: a sample that moves against the
@@ -273,6 +377,8 @@ static void take_head(sl_rainflow_t *rf, double v, uint64_t at)
     rf->pending = v;
     rf->pending_at = at;
     rf->stats.reversals++;
+    rf->stats.min_value = v < rf->stats.min_value ? v : rf->stats.min_value;
+    rf->stats.max_value = v > rf->stats.max_value ? v : rf->stats.max_value;
 }
 
 /* Until the direction is known: skip samples equal to the head (without a gate) and set the
@@ -294,15 +400,13 @@ static int feed_block(sl_rainflow_t *rf, const double *x, size_t n)
 {
     double tv[BLOCK];
     uint64_t ti[BLOCK];
-    for (size_t k = 0; k < n; k++) /* refuse the whole block before changing any state */
-        if (!isfinite(x[k]))
-            return SL_RAINFLOW_EINVAL;
+    double probe = 0.0; /* x * 0 is NaN for NaN and infinities: one pass, no branch */
+    for (size_t k = 0; k < n; k++)
+        probe += x[k] * 0.0;
+    if (probe != 0.0) /* refuse the whole block before changing any state */
+        return SL_RAINFLOW_EINVAL;
     if (n == 0)
         return SL_RAINFLOW_OK;
-    for (size_t k = 0; k < n; k++) {
-        if (x[k] < rf->stats.min_value) rf->stats.min_value = x[k];
-        if (x[k] > rf->stats.max_value) rf->stats.max_value = x[k];
-    }
     size_t used = 0;
     if (!rf->started) {
         take_head(rf, x[0], rf->next_index);
@@ -310,9 +414,13 @@ static int feed_block(sl_rainflow_t *rf, const double *x, size_t n)
     }
     if (rf->dir == 0.0 && rf->opt.gate == 0.0)
         used += find_direction(rf, x + used, n - used, rf->next_index + used);
-    size_t m = rf->opt.gate > 0.0
-                   ? turning_points_gated(rf, x + used, n - used, rf->next_index + used, tv, ti)
-                   : turning_points(rf, x + used, n - used, rf->next_index + used, tv, ti);
+    size_t m = (size_t)-1;
+    if (rf->opt.gate > 0.0)
+        m = turning_points_gated(rf, x + used, n - used, rf->next_index + used, tv, ti);
+    else if (rf->dir != 0.0)
+        m = turning_points_plain(rf, x + used, n - used, rf->next_index + used, tv, ti);
+    if (m == (size_t)-1) /* plateaus: the general detector */
+        m = turning_points(rf, x + used, n - used, rf->next_index + used, tv, ti);
     rf->next_index += n;
     rf->stats.samples += n;
     return push_reversals(rf, tv, ti, m);
@@ -394,7 +502,7 @@ int sl_rainflow_merge(sl_rainflow_t *a, sl_rainflow_t *b)
     if (b->started)
         st = feed_points(a, &b->head, &b->head_at, 1);
     if (st == SL_RAINFLOW_OK)
-        st = feed_points(a, b->sv, b->si, b->sn);
+        st = feed_points(a, b->sv + GUARD, b->si + GUARD, b->sn);
     if (st == SL_RAINFLOW_OK && b->started && b->dir != 0.0)
         st = feed_points(a, &b->pending, &b->pending_at, 1);
     a->next_index = b->next_index;
@@ -502,8 +610,8 @@ int sl_rainflow_finish(sl_rainflow_t *rf)
         }
         v[0] = rf->head;
         at[0] = rf->head_at;
-        memcpy(v + 1, rf->sv, n * sizeof *v);
-        memcpy(at + 1, rf->si, n * sizeof *at);
+        memcpy(v + 1, rf->sv + GUARD, n * sizeof *v);
+        memcpy(at + 1, rf->si + GUARD, n * sizeof *at);
         rf->sn = 0;
         int st = push_reversals(rf, v, at, n + 1);
         rf->stats.reversals -= n + 1; /* they were counted when first found */
@@ -514,8 +622,8 @@ int sl_rainflow_finish(sl_rainflow_t *rf)
         rf->started = 0;
     }
     size_t n = rf->sn;
-    const double *v = rf->sv;
-    const uint64_t *at = rf->si;
+    const double *v = rf->sv + GUARD;
+    const uint64_t *at = rf->si + GUARD;
     switch (rf->opt.residue) {
     case SL_RAINFLOW_RESIDUE_DISCARD:
         break;
@@ -557,8 +665,8 @@ size_t sl_rainflow_cycles(const sl_rainflow_t *rf, const sl_rainflow_cycle_t **c
 
 size_t sl_rainflow_residue(const sl_rainflow_t *rf, const double **values, const uint64_t **indices)
 {
-    *values = rf->sv;
-    *indices = rf->si;
+    *values = rf->sv + GUARD;
+    *indices = rf->si + GUARD;
     return rf->sn;
 }
 

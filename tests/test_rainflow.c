@@ -175,6 +175,7 @@ static void test_astm_example(void)
     CHECK_CLOSE(sl_rainflow_stats(rf)->full_cycles, 1.0, 0.0, 0.0);
     CHECK_CLOSE(sl_rainflow_stats(rf)->half_cycles, 6.0, 0.0, 0.0);
     CHECK(sl_rainflow_stats(rf)->reversals == 9);
+    CHECK(sl_rainflow_stats(rf)->min_value == -4.0 && sl_rainflow_stats(rf)->max_value == 5.0);
     sl_rainflow_free(rf);
     /* every sample duplicated (plateaus): same cycles, indices of the first of each pair */
     double dup[18];
@@ -342,6 +343,41 @@ static void test_three_point_equivalence(void)
         for (size_t i = 0; i < n; i++) { lo = fmin(lo, x[i]); hi = fmax(hi, x[i]); }
         for (size_t i = 0; i < lib.n; i++) big = fmax(big, fabs(lib.c[i].to - lib.c[i].from));
         CHECK_CLOSE(big, hi - lo, 0.0, 0.0);
+        free(direct.c);
+        free(lib.c);
+    }
+}
+
+static void test_plain_fast_path(void)
+{
+    /* series without equal neighbours take the plateau-free turning-point path: the same
+     * cycles as the direct ASTM counter, fed whole, in chunks, or with a plateau in between */
+    static double x[5000];
+    for (int trial = 0; trial < 200; trial++) {
+        size_t n = 2 + next_rand() % 4999;
+        x[0] = 0.0;
+        for (size_t i = 1; i < n; i++) /* a random walk of non-zero steps, or white noise */
+            x[i] = (trial % 2 ? x[i - 1] : 0.0) + ((double)(next_rand() >> 11) * 0x1p-53 - 0.5) + 1e-3;
+        if (trial % 5 == 0 && n > 10) x[n / 2] = x[n / 2 - 1]; /* one plateau */
+        cycles_t direct = astm_direct(x, n);
+        sl_rainflow_options_t o = sl_rainflow_default_options();
+        o.keep_cycles = 1;
+        sl_rainflow_t *rf = sl_rainflow_new(&o, NULL);
+        for (size_t i = 0; i < n;) {
+            size_t len = 1 + next_rand() % (trial % 3 ? 5000 : 37);
+            if (len > n - i) len = n - i;
+            sl_rainflow_feed(rf, x + i, len);
+            i += len;
+        }
+        sl_rainflow_finish(rf);
+        const sl_rainflow_cycle_t *c;
+        cycles_t lib;
+        lib.n = sl_rainflow_cycles(rf, &c);
+        lib.c = malloc((lib.n + 1) * sizeof *c);
+        if (lib.n) memcpy(lib.c, c, lib.n * sizeof *c);
+        CHECK(same_cycles(direct, lib));
+        CHECK(sl_rainflow_stats(rf)->samples == n);
+        sl_rainflow_free(rf);
         free(direct.c);
         free(lib.c);
     }
@@ -539,6 +575,7 @@ int main(void)
     test_small_series();
     test_bad_input();
     test_three_point_equivalence();
+    test_plain_fast_path();
     test_methods_agree_without_ties();
     test_chunks_and_merge();
     test_repeat_is_steady_state();
