@@ -9,10 +9,13 @@
  *                                  + (M_p - I_Cp eps_p - omega_p x I_Cp omega_p) . b^w_p,r.
  * With b^V_p,1..3 = A_0p^T e_x,y,z, b^w_p,4..5 = A_0p^T e_x,y and b^V_p,4..5 = e x r_O*Cp
  * (eq. 13), the projections equal the inertial components of the resultant force and of its
- * moment about O*; the code forms the body-frame resultant f_p and moment n_p once and
- * projects both with A_0p, which is eq. (11) term by term.
- * The joint forces Q_i are Kane's generalised forces for u_i = q'_i with the sign of a drive:
- * Q_i = -e_i . sum_{p>=i} (moment about O_i of f_p, n_p).
+ * moment about O*: lambda = sum_p A_0p (f_p, n_p), with f_p, n_p the body-frame resultant
+ * of applied minus inertia forces of body p and its moment about O*.  The sum is evaluated
+ * from the last body inwards, A_01 (f_1 + A_12 (f_2 + ...)), which is eq. (11) term by term
+ * without forming A_0p; the partial sums are those of bodies p..N, which give the joint
+ * forces: Kane's generalised forces for u_i = q'_i with the sign of a drive,
+ * Q_i = -e_i . (moment about O_i of bodies i..N).
+ * Rotations about a body axis (x, y or z, the usual case) are applied in closed form.
  * Invariant: the workspace is sized at creation; sl_ringload_eval never allocates.
  */
 #include "ringload.h"
@@ -21,14 +24,18 @@
 #include <stdlib.h>
 #include <string.h>
 
+typedef enum { AXIS_GENERAL, AXIS_X, AXIS_Y, AXIS_Z } axis_kind_t;
+
 typedef struct {
+    axis_kind_t kind;   /* joint axis along a body axis: rotations in closed form */
     double skew[9];     /* e~ (skew matrix of the joint axis) */
     double skew2[9];    /* e~^2 */
-    /* scratch per sample (world frame) for the joint forces */
+    /* scratch per sample, body frame, for the inward pass */
+    double s, c;        /* sin q, cos q */
+    double A[9];        /* the Rodrigues matrix, for a general axis only */
     double force[3];    /* f_p */
     double moment[3];   /* n_p about O* */
     double origin[3];   /* O* O_p */
-    double axis[3];     /* e_p */
 } body_work_t;
 
 struct sl_ringload {
@@ -69,6 +76,33 @@ static void mat_mul(const double a[9], const double b[9], double out[9])
             out[3 * r + c] = a[3 * r] * b[c] + a[3 * r + 1] * b[3 + c] + a[3 * r + 2] * b[6 + c];
 }
 
+/* sin q and cos q together: Cody-Waite reduction by pi/2 and the minimax polynomials of
+ * fdlibm's __kernel_sin / __kernel_cos (Sun Microsystems, k_sin.c, k_cos.c) on |r| <= pi/4,
+ * within 1 ulp of libm for |q| < 1e5 (tests/test_ringload.c); libm beyond.  Branch-free in
+ * the quadrant, as joint angles of random samples make that branch unpredictable. */
+static inline void sincos_of(double q, double *s, double *c)
+{
+    if (!(fabs(q) < 1e5)) {
+        *s = sin(q);
+        *c = cos(q);
+        return;
+    }
+    const double two_over_pi = 0.63661977236758134308;
+    const double pio2_hi = 1.57079632673412561417e+00, pio2_lo = 6.07710050650619224932e-11;
+    double k = (q * two_over_pi + 6755399441055744.0) - 6755399441055744.0; /* round(q 2/pi) */
+    long j = (long)k;
+    double r = (q - k * pio2_hi) - k * pio2_lo, z = r * r;
+    double sr = r + r * z * (-1.66666666666666324348e-01 + z * (8.33333333332248946124e-03 +
+                z * (-1.98412698298579493134e-04 + z * (2.75573137070700676789e-06 +
+                z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+    double cr = 1.0 - 0.5 * z + z * z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 +
+                z * (2.48015872894767294178e-05 + z * (-2.75573143513906633035e-07 +
+                z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+    int swap = (int)(j & 1);                    /* quadrant j: sin(r + j pi/2) */
+    *s = (double)(1 - (j & 2)) * (swap ? cr : sr);
+    *c = (double)(1 - ((j + 1) & 2)) * (swap ? sr : cr);
+}
+
 void sl_machine_clear(sl_machine_t *machine)
 {
     if (!machine)
@@ -100,6 +134,10 @@ sl_ringload_t *sl_ringload_new(const sl_machine_t *machine, sl_diag_t *diag)
         double s[9] = {0.0, -e[2], e[1], e[2], 0.0, -e[0], -e[1], e[0], 0.0};
         memcpy(w->body[i].skew, s, sizeof s);
         mat_mul(s, s, w->body[i].skew2);
+        w->body[i].kind = e[0] == 1.0 && e[1] == 0.0 && e[2] == 0.0   ? AXIS_X
+                          : e[0] == 0.0 && e[1] == 1.0 && e[2] == 0.0 ? AXIS_Y
+                          : e[0] == 0.0 && e[1] == 0.0 && e[2] == 1.0 ? AXIS_Z
+                                                                      : AXIS_GENERAL;
     }
     double a = machine->delta + machine->bottom_angle;
     w->fw_dir[0] = 0.0;
@@ -141,48 +179,68 @@ static void add_rigid_mass(double mass, const double inertia[9], const double of
         n[k] += t1[k] - t2[k] - h[k]; /* eq. (11), inertia torque term */
 }
 
+/* out = A v or A^T v (transpose != 0) for the Rodrigues matrix of a joint, paper eq. (1):
+ * A = I + (1 - cos q) e~^2 + e~ sin q.  out may be v. */
+static inline void rotate(const body_work_t *bw, int transpose, const double v[3], double out[3])
+{
+    double s = transpose ? -bw->s : bw->s, c = bw->c;
+    double x = v[0], y = v[1], z = v[2];
+    switch (bw->kind) {
+    case AXIS_X: out[0] = x; out[1] = c * y - s * z; out[2] = s * y + c * z; return;
+    case AXIS_Y: out[0] = c * x + s * z; out[1] = y; out[2] = -s * x + c * z; return;
+    case AXIS_Z: out[0] = c * x - s * y; out[1] = s * x + c * y; out[2] = z; return;
+    case AXIS_GENERAL:
+    default:
+        if (transpose)
+            mat_t_vec(bw->A, v, out);
+        else
+            mat_vec(bw->A, v, out);
+        return;
+    }
+}
+
 void sl_ringload_eval(sl_ringload_t *w, const double *q, const double *qd, const double *qdd,
                       double fw, int payload, double lambda[5], double *joint_force)
 {
     const sl_machine_t *mc = w->machine;
-    double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};      /* A_0,i-1 */
     double omega[3] = {0}, eps[3] = {0}, a_o[3] = {0}; /* of body i-1 at O_i, frame i-1 */
     double r_o[3];                                    /* O* O_i, frame i-1 */
     double lever[3] = {0};                            /* l_i-1, frame i-1 */
-    double total_f[3] = {0}, total_n[3] = {0};
+    double g[3];                                      /* gravity, frame i-1 */
     memcpy(r_o, mc->ring_to_slew_axis, sizeof r_o);   /* eq. (14): O* O1 */
+    memcpy(g, mc->gravity, sizeof g);
 
-    for (size_t i = 0; i < w->n; i++) {
+    for (size_t i = 0; i < w->n; i++) { /* outward: kinematics, eqs. (1)-(6) */
         const sl_body_t *b = &mc->body[i];
         body_work_t *bw = &w->body[i];
-        double s = sin(q[i]), c1 = 1.0 - cos(q[i]);
-        double A[9], Rn[9], t[3], u[3];
-        for (int k = 0; k < 9; k++) /* paper eq. (1): A^r = I + (1 - cos q) e~^2 + e~ sin q */
-            A[k] = (k % 4 == 0 ? 1.0 : 0.0) + c1 * bw->skew2[k] + s * bw->skew[k];
-        mat_mul(R, A, Rn);
+        double t[3], u[3];
+        sincos_of(q[i], &bw->s, &bw->c);
+        if (bw->kind == AXIS_GENERAL)
+            for (int k = 0; k < 9; k++) /* paper eq. (1) */
+                bw->A[k] = (k % 4 == 0 ? 1.0 : 0.0) + (1.0 - bw->c) * bw->skew2[k] + bw->s * bw->skew[k];
 
         /* point O_i: r = A^T (r + l_i-1); a_O = A^T (a_O + eps x l + w x (w x l)) */
         for (int k = 0; k < 3; k++) t[k] = r_o[k] + lever[k];
-        mat_t_vec(A, t, r_o);
+        rotate(bw, 1, t, r_o);
         cross(eps, lever, t);
         cross(omega, lever, u);
         cross(omega, u, u);
         for (int k = 0; k < 3; k++) t[k] = a_o[k] + t[k] + u[k];
-        mat_t_vec(A, t, a_o);
+        rotate(bw, 1, t, a_o);
 
         /* eq. (2): w_i = A^T w_i-1 + q' e;  eq. (3): eps_i = A^T eps_i-1 + q'' e + q' (A^T w_i-1) x e */
-        double w_prev[3], e_prev[3];
-        mat_t_vec(A, omega, w_prev);
-        mat_t_vec(A, eps, e_prev);
+        double w_prev[3];
+        rotate(bw, 1, omega, w_prev);
+        rotate(bw, 1, eps, eps);
         cross(w_prev, b->axis, t);
         for (int k = 0; k < 3; k++) {
             omega[k] = w_prev[k] + qd[i] * b->axis[k];
-            eps[k] = e_prev[k] + qdd[i] * b->axis[k] + qd[i] * t[k];
+            eps[k] += qdd[i] * b->axis[k] + qd[i] * t[k];
         }
 
         /* applied forces, eq. (17): gravity in body components A_0i^T g */
-        double g[3], f[3] = {0}, n[3] = {0};
-        mat_t_vec(Rn, mc->gravity, g);
+        rotate(bw, 1, g, g);
+        double f[3] = {0}, n[3] = {0};
         add_rigid_mass(b->mass, b->inertia, b->centre, r_o, a_o, omega, eps, g, f, n);
         if (payload >= 0 && mc->payload_body[payload] == (int)i) {
             const sl_payload_t *pl = &mc->payload[payload];
@@ -198,38 +256,33 @@ void sl_ringload_eval(sl_ringload_t *w, const double *q, const double *qd, const
             cross(rk, F, t);
             for (int k = 0; k < 3; k++) n[k] += t[k];
         }
-
-        /* eqs. (11)-(13): project with b-vectors, i.e. the rows of A_0p */
-        mat_vec(Rn, f, bw->force);
-        mat_vec(Rn, n, bw->moment);
-        mat_vec(Rn, r_o, bw->origin);
-        mat_vec(Rn, b->axis, bw->axis);
-        for (int k = 0; k < 3; k++) {
-            total_f[k] += bw->force[k];
-            total_n[k] += bw->moment[k];
-        }
-        memcpy(R, Rn, sizeof R);
+        memcpy(bw->force, f, sizeof f);
+        memcpy(bw->moment, n, sizeof n);
+        memcpy(bw->origin, r_o, sizeof r_o);
         memcpy(lever, b->next_joint, sizeof lever);
     }
-    lambda[0] = total_f[0];
-    lambda[1] = total_f[1];
-    lambda[2] = total_f[2];
-    lambda[3] = total_n[0];
-    lambda[4] = total_n[1];
 
-    if (!joint_force)
-        return;
+    /* inward: eq. (11) as A_01 (f_1 + A_12 (f_2 + ...)); partial sums give Q_i */
     double sf[3] = {0}, sn[3] = {0}, t[3];
-    for (size_t i = w->n; i-- > 0;) { /* suffix sums: resultant of bodies i..N */
+    for (size_t i = w->n; i-- > 0;) {
         const body_work_t *bw = &w->body[i];
-        for (int k = 0; k < 3; k++) {
+        const double *e = mc->body[i].axis;
+        for (int k = 0; k < 3; k++) {   /* bodies i..N in frame i */
             sf[k] += bw->force[k];
             sn[k] += bw->moment[k];
         }
-        cross(bw->origin, sf, t);     /* moment about O_i = moment about O* - O*O_i x F */
-        joint_force[i] = -(bw->axis[0] * (sn[0] - t[0]) + bw->axis[1] * (sn[1] - t[1]) +
-                           bw->axis[2] * (sn[2] - t[2]));
+        if (joint_force) {
+            cross(bw->origin, sf, t);     /* moment about O_i = moment about O* - O*O_i x F */
+            joint_force[i] = -(e[0] * (sn[0] - t[0]) + e[1] * (sn[1] - t[1]) + e[2] * (sn[2] - t[2]));
+        }
+        rotate(bw, 0, sf, sf);            /* to frame i-1 */
+        rotate(bw, 0, sn, sn);
     }
+    lambda[0] = sf[0];
+    lambda[1] = sf[1];
+    lambda[2] = sf[2];
+    lambda[3] = sn[0];
+    lambda[4] = sn[1];
 }
 
 void sl_ringload_bearing_loads(const double lambda[5], double *fa, double *fr, double *m)

@@ -195,6 +195,11 @@ static void random_machine(sl_machine_t *mc, size_t n)
         sl_body_t *b = &mc->body[i];
         b->mass = 100.0 + 5000.0 * urand();
         random_unit(b->axis);
+        if (i % 3 == 1) { /* axes along a body axis take the closed-form rotations */
+            int k = (int)(urand() * 3.0);
+            b->axis[0] = b->axis[1] = b->axis[2] = 0.0;
+            b->axis[k] = 1.0;
+        }
         for (int k = 0; k < 3; k++) { b->centre[k] = srand1(3.0); b->next_joint[k] = srand1(5.0); }
         random_inertia(b->inertia);
     }
@@ -219,7 +224,8 @@ static void test_against_newton_euler(void)
         sl_ringload_t *w = sl_ringload_new(&mc, NULL);
         CHECK(w != NULL);
         double q[8], qd[8], qdd[8], Qk[8], Qn[8], lk[5], ln[5];
-        for (size_t i = 0; i < n; i++) { q[i] = srand1(3.14); qd[i] = srand1(2.0); qdd[i] = srand1(5.0); }
+        double span = trial % 10 == 7 ? 2e3 : trial % 10 == 9 ? 3e5 : 3.14; /* the sincos branches */
+        for (size_t i = 0; i < n; i++) { q[i] = srand1(span); qd[i] = srand1(2.0); qdd[i] = srand1(5.0); }
         double fw = trial % 3 ? 0.0 : 5e4 * urand();
         int payload = trial % 2 ? 0 : -1;
         sl_ringload_eval(w, q, qd, qdd, fw, payload, lk, Qk);

@@ -1,7 +1,8 @@
 /* bench_ringload.c — ring-load samples per second, single thread: the paper's 4-body
- * machine (cases/salinic-digging.xml) and an 8-body chain with 3-D axes and full inertia
- * tensors; lambda1..5 and the joint forces Q_i for every sample of precomputed random
- * motions.  Prints ringload_4body and ringload_8body (samples/s) and the cost ratio. */
+ * machine (cases/salinic-digging.xml: axes along z and x) and an 8-body chain with general
+ * 3-D axes and full inertia tensors (and its first 4 bodies, for a like-for-like cost
+ * ratio); lambda1..5 and the joint forces Q_i for every sample of precomputed random
+ * motions.  Prints ringload_4body and ringload_8body (samples/s) and the cost ratios. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -50,6 +51,7 @@ int main(void)
         return 2;
     }
     double r4 = run(&dc.machine, "ringload_4body");
+    /* chains with general 3-D axes (no closed-form rotation) and full inertia tensors */
     sl_body_t body[8];
     memset(body, 0, sizeof body);
     for (int i = 0; i < 8; i++) {
@@ -64,11 +66,15 @@ int main(void)
         double I[9] = {300, -10, 5, -10, 400, 8, 5, 8, 500};
         memcpy(body[i].inertia, I, sizeof I);
     }
-    sl_machine_t m8 = dc.machine;
-    m8.n_bodies = 8;
-    m8.body = body;
-    double r8 = run(&m8, "ringload_8body");
-    printf("ringload_8body_cost_ratio: %.2f x the 4-body time per sample (2.00 = linear in bodies)\n", r4 / r8);
+    sl_machine_t general = dc.machine;
+    general.body = body;
+    general.n_bodies = 8;
+    double r8 = run(&general, "ringload_8body");
+    general.n_bodies = 4;
+    double r4g = run(&general, "ringload_4body_general_axes");
+    printf("ringload_8body_cost_ratio: %.2f x the time per sample of 4 bodies with general axes "
+           "(2.00 = linear in bodies)\n", r4g / r8);
+    printf("ringload_4body_vs_8body: %.2f x\n", r4 / r8);
     sl_dutycycle_clear(&dc);
     return 0;
 }
