@@ -67,6 +67,10 @@ add_test(NAME bad_input COMMAND sh ${CMAKE_SOURCE_DIR}/tests/bad-input/run.sh $<
 add_test(NAME reference_cases COMMAND slewlife check WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME report COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+if(NOT SLEWLIFE_SANITIZE) # valgrind and ASan do not mix
+  add_test(NAME valgrind COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_valgrind.sh $<TARGET_FILE:slewlife>
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endif()
 
 if(SLEWLIFE_SANITIZE)
   get_property(all_tests DIRECTORY PROPERTY TESTS)

@@ -10,7 +10,7 @@ CASE     ?= cases/excavator-working-cycle.xml
 JOBS     ?= 2
 FUZZ_SECONDS ?= 60
 PACKAGES = cmake make gcc pkg-config libxml2-dev libcairo2-dev libpango1.0-dev \
-           fonts-dejavu-core poppler-utils libxml2-utils clang libclang-rt-14-dev
+           fonts-dejavu-core poppler-utils clang libclang-rt-14-dev valgrind python3
 
 .PHONY: setup configure build run test test-fast sanitize bench fuzz clean
 
