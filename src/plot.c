@@ -236,6 +236,7 @@ static void draw_series(cairo_t *cr, const frame_t *f, const series_t *s, sl_col
     cairo_stroke(cr);
 }
 
+/* the shaded bands (phases), under everything else */
 static void draw_bands(cairo_t *cr, const frame_t *f, const sl_plot_t *p)
 {
     for (size_t b = 0; b < p->n_bands; b++) {
@@ -246,14 +247,25 @@ static void draw_bands(cairo_t *cr, const frame_t *f, const sl_plot_t *p)
         cairo_set_source_rgb(cr, shade, shade, shade + 0.02);
         cairo_rectangle(cr, x0, f->py, x1 - x0, f->ph);
         cairo_fill(cr);
-        if (p->n_bands > 1 && p->band[b].label[0] && x1 - x0 > 18.0) {
-            cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
-            cairo_save(cr);
-            cairo_rectangle(cr, x0, f->py, x1 - x0, f->ph);
-            cairo_clip(cr);
-            sl_text(cr, (x0 + x1) / 2.0, f->py + 1.5, p->band[b].label, 6.0, SL_ALIGN_CENTER, 0.0);
-            cairo_restore(cr);
-        }
+    }
+}
+
+/* the band labels, over the grid (on a light background) and under the series */
+static void draw_band_labels(cairo_t *cr, const frame_t *f, const sl_plot_t *p)
+{
+    if (p->n_bands < 2)
+        return;
+    for (size_t b = 0; b < p->n_bands; b++) {
+        double x0 = map_x(f, fmax(p->band[b].x0, f->xlo)), x1 = map_x(f, fmin(p->band[b].x1, f->xhi));
+        double w = sl_text_width(cr, p->band[b].label, 6.0);
+        if (!p->band[b].label[0] || x1 - x0 < w + 4.0)
+            continue;
+        double shade = b % 2 ? 0.93 : 0.97;
+        cairo_set_source_rgb(cr, shade, shade, shade + 0.02);
+        cairo_rectangle(cr, (x0 + x1 - w) / 2.0 - 1.5, f->py + 1.0, w + 3.0, 8.5);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 0.30, 0.30, 0.30);
+        sl_text(cr, (x0 + x1) / 2.0, f->py + 1.5, p->band[b].label, 6.0, SL_ALIGN_CENTER, 0.0);
     }
 }
 
@@ -350,6 +362,7 @@ int sl_plot_draw(sl_plot_t *p, cairo_t *cr, double x, double y, double w, double
     sl_text(cr, x + w / 2.0, y, p->title, 9.0, SL_ALIGN_CENTER, 0.0);
     draw_bands(cr, &f, p);
     draw_axes(cr, &f, xfirst, xstep, yfirst, ystep);
+    draw_band_labels(cr, &f, p);
     cairo_save(cr);
     cairo_rectangle(cr, f.px, f.py, f.pw, f.ph);
     cairo_clip(cr);
