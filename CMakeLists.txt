@@ -36,6 +36,8 @@ function(slewlife_embed file symbol)
 endfunction()
 slewlife_embed(standards/dutycycle.xsd sl_dutycycle_xsd_text)
 slewlife_embed(standards/sn-curves.csv sl_standard_sn_curves)
+slewlife_embed(standards/iso281-thrust-ball-fc.csv sl_standard_iso281_fc)
+slewlife_embed(standards/iso76-thrust-ball-f0.csv sl_standard_iso76_f0)
 
 # rainflow stands on its own (its header depends on nothing else in slewlife)
 add_library(slewlife_rainflow STATIC src/rainflow.c)
@@ -44,8 +46,11 @@ target_link_libraries(slewlife_rainflow PUBLIC m)
 
 add_library(slewlife_core STATIC
   src/status.c src/sha256.c src/output.c src/motion.c src/ringload.c
-  src/dutycycle.c ${CMAKE_BINARY_DIR}/generated/sl_dutycycle_xsd_text.c
+  src/dutycycle.c src/dutycycle_xml.c ${CMAKE_BINARY_DIR}/generated/sl_dutycycle_xsd_text.c
   ${CMAKE_BINARY_DIR}/generated/sl_standard_sn_curves.c
+  ${CMAKE_BINARY_DIR}/generated/sl_standard_iso281_fc.c
+  ${CMAKE_BINARY_DIR}/generated/sl_standard_iso76_f0.c
+  src/table.c src/bearing.c
   src/fatigue.c src/series.c
   src/refcase.c src/plot.c src/report.c src/results.c)
 target_include_directories(slewlife_core PUBLIC src)

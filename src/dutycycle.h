@@ -11,6 +11,8 @@
 
 #include <stddef.h>
 
+#include "bearing.h"
+#include "fatigue.h"
 #include "motion.h"
 #include "ringload.h"
 #include "status.h"
@@ -18,6 +20,37 @@
 #define SL_DUTYCYCLE_MAX_BYTES (64L * 1024 * 1024) /* larger inputs are refused */
 #define SL_DUTYCYCLE_MAX_SAMPLES 1000000000UL      /* per cycle */
 #define SL_DUTYCYCLE_MAX_WARNINGS 32
+
+/* A structural detail of the ring: stress = factor * signal, S-N curve of its category. */
+typedef struct {
+    char name[64];
+    char signal[16];            /* a ring-load signal: Fa, Fr, M, lambda1..5 */
+    double stress_factor;       /* MPa per SI unit of the signal (N or N m) */
+    char category[64];          /* "FAMILY:FAT" as given */
+    sl_sn_curve_t curve;
+} sl_detail_t;
+
+/* One working cycle in the duty profile. */
+typedef struct {
+    size_t cycle;               /* index into the cycles */
+    double share;               /* of operating time, 0..1 */
+    double cycles_per_hour;
+} sl_use_t;
+
+#define SL_DUTY_MAX_USES 64
+
+typedef struct {
+    int present;
+    double hours_per_year;
+    double target_hours;        /* target life, operating hours */
+    double reliability;         /* percent */
+    double application_factor;  /* required static safety */
+    size_t n_uses;
+    sl_use_t use[SL_DUTY_MAX_USES];
+} sl_duty_t;
+
+#define SL_DUTYCYCLE_MAX_DETAILS 32
+#define SL_DUTYCYCLE_MAX_NOTES 32
 
 typedef struct {
     char name[64];
@@ -28,6 +61,14 @@ typedef struct {
     sl_cycle_t *cycle;              /* owned */
     size_t n_warnings;
     char warning[SL_DUTYCYCLE_MAX_WARNINGS][256]; /* what was accepted but deserves a note */
+    size_t n_defaults;
+    char defaults[SL_DUTYCYCLE_MAX_NOTES][160];   /* every default that was used */
+    size_t n_details;
+    sl_detail_t detail[SL_DUTYCYCLE_MAX_DETAILS];
+    size_t n_bearings;
+    sl_bearing_t *bearing;          /* given in the file, or read from the catalogue; owned */
+    char catalogue[512];            /* path of the candidates' catalogue, "" if none */
+    sl_duty_t duty;
 } sl_dutycycle_t;
 
 /* Read, validate and convert path into dc (zeroed first).  On failure dc is left empty and
@@ -40,6 +81,11 @@ int sl_dutycycle_load_buffer(const char *buf, size_t len, const char *name, sl_d
 
 /* Release what dc owns.  NULL is a no-op. */
 void sl_dutycycle_clear(sl_dutycycle_t *dc);
+
+/* Read a catalogue of candidate bearings (root <catalogue>, same schema) into a malloc'ed
+ * array.  Every bearing is checked (sl_bearing_check). */
+int sl_catalogue_load(const char *path, sl_bearing_t **bearings, size_t *n, char *source,
+                      size_t source_size, sl_diag_t *diag);
 
 /* The schema text compiled into the program (standards/dutycycle.xsd). */
 const char *sl_dutycycle_schema(void);

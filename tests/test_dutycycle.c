@@ -102,7 +102,7 @@ static void test_units(void)
     CHECK_CLOSE(ob[0], oa[0], 1e-6, 0);
     sl_law_eval(&da.cycle[0].phase[0].force, 0.5, oa);
     CHECK_CLOSE(oa[0], 500.0, 1e-12, 0);
-    CHECK(da.n_warnings >= 2); /* gravity default, planar inertia in a slewing cycle */
+    CHECK(da.n_warnings >= 1 && da.n_defaults >= 1); /* planar inertia in a slewing cycle; gravity default */
     sl_dutycycle_clear(&da);
     sl_dutycycle_clear(&db);
 }

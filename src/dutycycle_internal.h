@@ -1,0 +1,68 @@
+/* dutycycle_internal.h — the XML helpers shared by the files of the dutycycle module
+ * (dutycycle.c reads the duty cycle, dutycycle_xml.c holds parsing, validation, numbers,
+ * units and errors).  Not part of the module's interface. */
+#ifndef SL_DUTYCYCLE_INTERNAL_H
+#define SL_DUTYCYCLE_INTERNAL_H
+
+#include <stddef.h>
+
+#include <libxml/tree.h>
+
+#include "dutycycle.h"
+
+typedef struct {
+    const char *path;
+    sl_diag_t *diag;
+    sl_dutycycle_t *dc;
+    int failed;          /* a libxml2 error was already recorded */
+} loader_t;
+
+/* Errors and notes: "FILE:LINE: error: <field>: <problem>" (line of node). */
+int dcx_fail(loader_t *ld, const xmlNode *node, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+void dcx_warn(loader_t *ld, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+void dcx_note_default(loader_t *ld, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* libxml2's structured error callback: records the first error into ld's diagnostic. */
+#if LIBXML_VERSION >= 21200
+void dcx_xml_error(void *ctx, const xmlError *err);
+#else
+void dcx_xml_error(void *ctx, xmlErrorPtr err);
+#endif
+
+int dcx_is_element(const xmlNode *n, const char *name);
+const xmlNode *dcx_child(const xmlNode *parent, const char *name);
+size_t dcx_count_children(const xmlNode *parent, const char *name);
+int dcx_attr_text(const xmlNode *node, const char *name, char *buf, size_t size);
+
+/* Numbers: the whole token, C locale, finite; field names the quantity in messages. */
+int dcx_parse_number(loader_t *ld, const xmlNode *node, const char *field, const char *text, double *out);
+int dcx_attr_number(loader_t *ld, const xmlNode *node, const char *field, const char *name,
+                    double *out, int *present);
+int dcx_attr_required(loader_t *ld, const xmlNode *node, const char *field, const char *name, double *out);
+int dcx_text_numbers(loader_t *ld, const xmlNode *node, const char *field, double **out, size_t *count);
+
+/* The SI scale factor of the unit attribute `name` (1 when absent). */
+int dcx_attr_unit(loader_t *ld, const xmlNode *node, const char *field, const char *name, double *scale);
+
+/* The file (a regular file, at most SL_DUTYCYCLE_MAX_BYTES), NUL-terminated, malloc'ed. */
+int dcx_read_file(loader_t *ld, char **buf, size_t *len);
+
+/* Refuse DOCTYPE and ENTITY declarations and NUL bytes before parsing. */
+int dcx_refuse_declarations(loader_t *ld, const char *buf, size_t len);
+
+/* Validate against the compiled-in standards/dutycycle.xsd. */
+int dcx_validate(loader_t *ld, xmlDoc *doc);
+
+#endif

@@ -1,0 +1,25 @@
+/* table.h — numeric tables of standards (CSV text compiled in from standards/), read into
+ * rows of doubles, with linear interpolation in the first column. */
+#ifndef SL_TABLE_H
+#define SL_TABLE_H
+
+#include <stddef.h>
+
+#include "status.h"
+
+typedef struct {
+    size_t rows, cols;
+    double *v;        /* row-major; an empty cell is NaN */
+} sl_table_t;
+
+/* Parse CSV text: '#' lines are comments, the first other line is the header (skipped).
+ * Every row must have the header's number of fields. */
+int sl_table_parse(const char *text, const char *name, sl_table_t *t, sl_diag_t *diag);
+
+/* Column col at x in column 0, linear between the rows around x; NaN outside the table or
+ * next to an empty cell.  Rows must increase in column 0. */
+double sl_table_interp(const sl_table_t *t, size_t col, double x);
+
+void sl_table_clear(sl_table_t *t);
+
+#endif
