@@ -50,9 +50,9 @@ add_library(slewlife_core STATIC
   ${CMAKE_BINARY_DIR}/generated/sl_standard_sn_curves.c
   ${CMAKE_BINARY_DIR}/generated/sl_standard_iso281_fc.c
   ${CMAKE_BINARY_DIR}/generated/sl_standard_iso76_f0.c
-  src/table.c src/bearing.c
+  src/table.c src/bearing.c src/sizing.c
   src/fatigue.c src/series.c
-  src/refcase.c src/plot.c src/report.c src/results.c)
+  src/refcase.c src/plot.c src/report.c src/report_sizing.c src/results.c)
 target_include_directories(slewlife_core PUBLIC src)
 target_link_libraries(slewlife_core PUBLIC slewlife_rainflow PkgConfig::LIBXML2 PkgConfig::CAIRO PkgConfig::PANGO m)
 
@@ -60,7 +60,7 @@ add_executable(slewlife src/main.c src/cli_rainflow.c)
 target_link_libraries(slewlife PRIVATE slewlife_core)
 
 enable_testing()
-foreach(t motion ringload dutycycle rainflow fatigue series plot)
+foreach(t motion ringload dutycycle rainflow fatigue series plot bearing sizing)
   add_executable(test_${t} tests/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE slewlife_core)
   add_test(NAME ${t} COMMAND test_${t} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

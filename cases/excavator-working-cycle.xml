@@ -9,6 +9,8 @@
     dumping   2.0 s  bucket and stick open, the soil leaves the bucket;
     returning 4.0 s  slew back 90 degrees empty;
     lowering  2.5 s  boom down, back to the digging pose (the cycle closes on itself).
+  Duty: 150 such cycles an hour, 1500 h a year for 10 years; candidates from the sample
+  catalogue standards/catalogue-sample.xml (sample data, rated from geometry: pre-sizing).
   Masses, lengths and the xi inertias are the paper's; the inertia components the paper does
   not give are plausible values for slender bodies (for the slewing motion they matter):
   platform 10/12/15 t m^2, boom yy 0.3 t m^2 and zz = xx, stick yy 60 kg m^2 and zz = xx,
@@ -89,4 +91,14 @@
       <joint body="bucket"><rest-to-rest from="-0.5" to="0"/></joint>
     </phase>
   </cycle>
+  <!-- the suspension ring's weld to the undercarriage: the stress per unit of tilting moment
+       is an example figure (an FE model of the ring gives the real one) -->
+  <structure>
+    <detail name="ring-weld" signal="M" stress-factor="0.25" unit="MPa/(kN·m)" category="EN1993-1-9:71"/>
+  </structure>
+  <candidates catalogue="../standards/catalogue-sample.xml"/>
+  <!-- 1500 operating hours a year for 10 years, all of it truck loading at 150 cycles/h -->
+  <duty hours-per-year="1500" target-years="10" reliability="90" application-factor="1.45">
+    <use cycle="truck-loading" share="1" cycles-per-hour="150"/>
+  </duty>
 </dutycycle>

@@ -52,6 +52,7 @@ typedef struct {
     int bolt_count;
     double bolt_stress_area;        /* A_s, m^2 */
     double bolt_limit;              /* permissible force per bolt, N */
+    double bolt_load_factor;        /* share of the external load in the bolt (VDI 2230 Phi) */
     int allow_unverified;           /* use [U] formulas (roller C0a from geometry) */
     int sample_data;                /* ratings are sample data, not a maker's */
 } sl_bearing_t;

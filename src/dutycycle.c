@@ -695,8 +695,16 @@ static int read_bearing(loader_t *ld, const xmlNode *node, sl_bearing_t *b)
             (st = dcx_attr_required(ld, bo, sub, "count", &count)) ||
             (st = dcx_attr_required(ld, bo, sub, "circle-diameter", &b->bolt_circle)) ||
             (st = dcx_attr_required(ld, bo, sub, "stress-area", &b->bolt_stress_area)) ||
-            (st = dcx_attr_required(ld, bo, sub, "permissible-force", &b->bolt_limit)))
+            (st = dcx_attr_required(ld, bo, sub, "permissible-force", &b->bolt_limit)) ||
+            (st = dcx_attr_number(ld, bo, sub, "load-factor", &b->bolt_load_factor, &present)))
             return st;
+        if (!present) {
+            b->bolt_load_factor = 1.0;
+            dcx_note_default(ld, "bearing '%s': bolt load factor 1 (the whole external load reaches the "
+                             "bolt: no credit for preload)", b->name);
+        }
+        if (!(b->bolt_load_factor > 0.0) || b->bolt_load_factor > 1.0)
+            return dcx_fail(ld, bo, "%sload-factor: must be in (0, 1], got %g", sub, b->bolt_load_factor);
         if (count > 100000)
             return dcx_fail(ld, bo, "%scount: %g is not plausible", sub, count);
         b->has_bolts = 1;
@@ -842,6 +850,9 @@ static int read_document(loader_t *ld, const xmlNode *root)
     }
     if ((node = dcx_child(root, "duty")) && (st = read_duty(ld, node)))
         return st;
+    if ((dc->n_bearings || dc->catalogue[0] || dc->n_details) && !dc->duty.present)
+        return dcx_fail(ld, root, "bearings to size and structural details need a <duty> profile (hours "
+                        "per year, target life, the cycles and their shares)");
     return SL_OK;
 }
 

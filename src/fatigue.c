@@ -83,13 +83,13 @@ int sl_sn_parse(sl_sn_curve_t *c, const char *text, sl_diag_t *diag)
 {
     const char *colon = strrchr(text, ':');
     if (!colon)
-        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "--sn %s: write FAMILY:FAT, e.g. EN1993-1-9:71", text);
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "'%s': write FAMILY:FAT, e.g. EN1993-1-9:71", text);
     char family[64];
     snprintf(family, sizeof family, "%.*s", (int)(colon - text), text);
     char *end;
     double fat = strtod(colon + 1, &end);
     if (end == colon + 1 || *end != '\0' || !(fat > 0.0) || !isfinite(fat))
-        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "--sn %s: the FAT class must be a number > 0 (MPa)", text);
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "'%s': the FAT class must be a number > 0 (MPa)", text);
     return sl_sn_category(c, family, fat, diag);
 }
 
@@ -162,6 +162,29 @@ void sl_fatigue_add(sl_fatigue_t *f, double load_range, double load_mean, double
     f->cycles += count;
     if (load_range > f->max_range)
         f->max_range = load_range;
+}
+
+static void add_counted_cycle(void *ctx, const sl_rainflow_cycle_t *c)
+{
+    sl_fatigue_add(ctx, fabs(c->to - c->from), 0.5 * (c->from + c->to), c->count);
+}
+
+int sl_fatigue_add_history(sl_fatigue_t *f, const double *load, size_t n,
+                           sl_rainflow_residue_t residue)
+{
+    sl_rainflow_options_t o = sl_rainflow_default_options();
+    o.residue = residue;
+    o.sink = add_counted_cycle;
+    o.sink_ctx = f;
+    int st;
+    sl_rainflow_t *rf = sl_rainflow_new(&o, &st);
+    if (!rf)
+        return st == SL_RAINFLOW_ENOMEM ? SL_ENOMEM : SL_EINVAL;
+    st = sl_rainflow_feed(rf, load, n);
+    if (st == SL_RAINFLOW_OK)
+        st = sl_rainflow_finish(rf);
+    sl_rainflow_free(rf);
+    return st == SL_RAINFLOW_OK ? SL_OK : st == SL_RAINFLOW_ENOMEM ? SL_ENOMEM : SL_EINVAL;
 }
 
 double sl_fatigue_del(const sl_fatigue_t *f, double n_eq)

@@ -16,6 +16,7 @@
 
 #include <stddef.h>
 
+#include "rainflow.h"
 #include "status.h"
 
 typedef struct {
@@ -74,6 +75,11 @@ int sl_fatigue_init(sl_fatigue_t *f, const sl_sn_curve_t *curve, double stress_f
 
 /* Add count cycles of a load range and mean (load units). */
 void sl_fatigue_add(sl_fatigue_t *f, double load_range, double load_mean, double count);
+
+/* Count a load history by rainflow (ASTM three-point, the residue by `residue`) and add
+ * its cycles.  Returns SL_OK, SL_EINVAL (a NaN) or SL_ENOMEM. */
+int sl_fatigue_add_history(sl_fatigue_t *f, const double *load, size_t n,
+                           sl_rainflow_residue_t residue);
 
 /* Damage-equivalent load range for n_eq cycles (load units). */
 double sl_fatigue_del(const sl_fatigue_t *f, double n_eq);

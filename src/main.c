@@ -29,6 +29,7 @@
 #include "report.h"
 #include "results.h"
 #include "ringload.h"
+#include "sizing.h"
 
 #ifndef SLEWLIFE_VERSION
 #define SLEWLIFE_VERSION "0.0.0"
@@ -266,6 +267,34 @@ static void free_case(sl_dutycycle_t *dc, sl_ringload_history_t **hist)
     sl_dutycycle_clear(dc);
 }
 
+/* Every candidate bearing through the checks; *sizing NULL when there is none. */
+static int size_bearings(const sl_dutycycle_t *dc, sl_ringload_history_t **hist, sl_sizing_t **sizing,
+                         int *chosen, sl_diag_t *diag)
+{
+    *sizing = NULL;
+    *chosen = -1;
+    if (dc->n_bearings == 0)
+        return SL_OK;
+    *sizing = calloc(dc->n_bearings, sizeof **sizing);
+    if (!*sizing)
+        return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "out of memory");
+    for (size_t b = 0; b < dc->n_bearings; b++) {
+        int st = sl_sizing_evaluate(dc, (const sl_ringload_history_t *const *)hist, &dc->bearing[b],
+                                    &(*sizing)[b], diag);
+        if (st != SL_OK)
+            return st;
+    }
+    *chosen = sl_sizing_choose(*sizing, dc->n_bearings);
+    return SL_OK;
+}
+
+static void free_sizing(sl_sizing_t *sizing, size_t n)
+{
+    for (size_t b = 0; sizing && b < n; b++)
+        sl_sizing_clear(&sizing[b]);
+    free(sizing);
+}
+
 static int check_one(const char *path, int update)
 {
     sl_diag_t diag;
@@ -276,10 +305,16 @@ static int check_one(const char *path, int update)
     sl_refcase_expected_path(path, expected, sizeof expected);
     int st = load_case(path, &dc, &hist, &diag);
     size_t compared = 0;
+    sl_sizing_t *sizing = NULL;
+    int chosen = -1;
+    if (st == SL_OK)
+        st = size_bearings(&dc, hist, &sizing, &chosen, &diag);
+    sl_refcase_t rc = {.dutycycle = &dc, .history = (const sl_ringload_history_t *const *)hist,
+                       .sizing = sizing, .n_sizing = sizing ? dc.n_bearings : 0, .chosen = chosen};
     if (st == SL_OK && update)
-        st = sl_refcase_write(&dc, (const sl_ringload_history_t *const *)hist, expected, SLEWLIFE_VERSION, &diag);
+        st = sl_refcase_write(&rc, expected, SLEWLIFE_VERSION, &diag);
     else if (st == SL_OK)
-        st = sl_refcase_check(&dc, (const sl_ringload_history_t *const *)hist, expected, stderr, &compared, &diag);
+        st = sl_refcase_check(&rc, expected, stderr, &compared, &diag);
     if (st == SL_OK && update)
         printf("%s: expected results written to %s\n", path, expected);
     else if (st == SL_OK)
@@ -288,6 +323,7 @@ static int check_one(const char *path, int update)
         printf("%s: DRIFT (see above)\n", path);
     else
         cli_error(&diag);
+    free_sizing(sizing, dc.n_bearings);
     free_case(&dc, hist);
     return st;
 }
@@ -370,10 +406,20 @@ static int run_one(const char *input, const char *pdf_path, const char *json_pat
     if (!json_path)
         snprintf(json, sizeof json, "%s.json", base);
     int st = load_case(input, &dc, &hist, &diag);
+    sl_sizing_t *sizing = NULL;
+    int chosen = -1;
+    if (st == SL_OK)
+        st = size_bearings(&dc, hist, &sizing, &chosen, &diag);
+    sl_structure_t structure;
+    int has_structure = st == SL_OK && dc.n_details > 0;
+    if (has_structure)
+        st = sl_sizing_structure(&dc, (const sl_ringload_history_t *const *)hist, &structure, &diag);
     if (st == SL_OK) {
         print_warnings(&dc);
         sl_report_t rep = {.dutycycle = &dc, .history = (const sl_ringload_history_t *const *)hist,
-                           .input_name = input, .version = SLEWLIFE_VERSION, .date = sl_report_date()};
+                           .input_name = input, .version = SLEWLIFE_VERSION, .date = sl_report_date(),
+                           .sizing = sizing, .n_sizing = sizing ? dc.n_bearings : 0, .chosen = chosen,
+                           .structure = has_structure ? &structure : NULL};
         for (size_t c = 0; c < dc.n_cycles && st == SL_OK; c++) {
             if (dc.n_cycles == 1)
                 snprintf(csv, sizeof csv, "%s-loads.csv", base);
@@ -393,10 +439,25 @@ static int run_one(const char *input, const char *pdf_path, const char *json_pat
         if (st == SL_OK)
             st = sl_report_write(&rep, pdf, &diag);
     }
-    if (st == SL_OK)
+    if (st == SL_OK) {
         printf("%s: report %s, results %s\n", input, pdf, json);
-    else
+        if (sizing && chosen >= 0)
+            printf("%s: bearing %s passes every check (%s)\n", input, dc.bearing[chosen].name,
+                   sizing[chosen].ratings.from_geometry ? "pre-sizing: ratings from geometry" : "maker's ratings");
+        else if (sizing) {
+            printf("%s: no candidate bearing passes every check\n", input);
+            st = SL_ECHECK;
+        }
+        for (size_t d = 0; has_structure && d < structure.n_checks; d++)
+            if (!structure.check[d].pass) {
+                printf("%s: %s: %.3g over the target life exceeds 1\n", input, structure.check[d].name,
+                       structure.check[d].value);
+                st = SL_ECHECK;
+            }
+    } else {
         cli_error(&diag);
+    }
+    free_sizing(sizing, dc.n_bearings);
     free_case(&dc, hist);
     return st;
 }

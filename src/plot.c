@@ -21,7 +21,8 @@
 typedef struct {
     const double *x, *y;
     size_t n;
-    double scale;
+    double scale, x_scale;
+    int points;           /* a scatter series */
     char label[96];
 } series_t;
 
@@ -38,6 +39,8 @@ struct sl_plot {
     size_t n_bands;
     int has_y_include;
     double y_include_lo, y_include_hi;
+    int has_x_include;
+    double x_include_lo, x_include_hi;
 };
 
 sl_color_t sl_plot_color(size_t i)
@@ -113,8 +116,20 @@ int sl_plot_add_series(sl_plot_t *plot, const double *x, const double *y, size_t
     s->y = y;
     s->n = n;
     s->scale = y_scale;
+    s->x_scale = 1.0;
     snprintf(s->label, sizeof s->label, "%s", label ? label : "");
     return SL_OK;
+}
+
+int sl_plot_add_points(sl_plot_t *plot, const double *x, const double *y, size_t n, double x_scale,
+                       double y_scale, const char *label)
+{
+    int st = sl_plot_add_series(plot, x, y, n, y_scale, label);
+    if (st == SL_OK) {
+        plot->series[plot->n_series - 1].points = 1;
+        plot->series[plot->n_series - 1].x_scale = x_scale;
+    }
+    return st;
 }
 
 int sl_plot_add_band(sl_plot_t *plot, double x0, double x1, const char *label)
@@ -126,6 +141,16 @@ int sl_plot_add_band(sl_plot_t *plot, double x0, double x1, const char *label)
     b->x1 = x1;
     snprintf(b->label, sizeof b->label, "%s", label ? label : "");
     return SL_OK;
+}
+
+void sl_plot_include_x(sl_plot_t *plot, double x)
+{
+    if (!plot->has_x_include) {
+        plot->x_include_lo = plot->x_include_hi = x;
+        plot->has_x_include = 1;
+    }
+    plot->x_include_lo = fmin(plot->x_include_lo, x);
+    plot->x_include_hi = fmax(plot->x_include_hi, x);
 }
 
 void sl_plot_include_y(sl_plot_t *plot, double y)
@@ -175,8 +200,15 @@ static void data_range(const sl_plot_t *p, double *xlo, double *xhi, double *ylo
         const series_t *se = &p->series[s];
         if (se->n == 0)
             continue;
-        *xlo = fmin(*xlo, se->x[0]);
-        *xhi = fmax(*xhi, se->x[se->n - 1]);
+        if (se->points) {
+            for (size_t i = 0; i < se->n; i++) {
+                *xlo = fmin(*xlo, se->x[i] * se->x_scale);
+                *xhi = fmax(*xhi, se->x[i] * se->x_scale);
+            }
+        } else {
+            *xlo = fmin(*xlo, se->x[0]);
+            *xhi = fmax(*xhi, se->x[se->n - 1]);
+        }
         for (size_t i = 0; i < se->n; i++) {
             double v = se->y[i] * se->scale;
             if (v < *ylo) *ylo = v;
@@ -187,7 +219,12 @@ static void data_range(const sl_plot_t *p, double *xlo, double *xhi, double *ylo
         *ylo = fmin(*ylo, p->y_include_lo);
         *yhi = fmax(*yhi, p->y_include_hi);
     }
+    if (p->has_x_include) {
+        *xlo = fmin(*xlo, p->x_include_lo);
+        *xhi = fmax(*xhi, p->x_include_hi);
+    }
     if (!isfinite(*xlo)) { *xlo = 0.0; *xhi = 1.0; }
+    if (*xhi - *xlo < 1e-12 * fmax(1.0, fabs(*xhi))) { *xlo -= 1.0; *xhi += 1.0; }
     if (!isfinite(*ylo)) { *ylo = 0.0; *yhi = 1.0; }
     if (*yhi - *ylo < 1e-12 * fmax(1.0, fabs(*yhi))) { /* a constant signal: centre it */
         double pad = fabs(*yhi) > 0.0 ? 0.1 * fabs(*yhi) : 1.0;
@@ -204,10 +241,42 @@ typedef struct {
 static double map_x(const frame_t *f, double x) { return f->px + (x - f->xlo) / (f->xhi - f->xlo) * f->pw; }
 static double map_y(const frame_t *f, double y) { return f->py + f->ph - (y - f->ylo) / (f->yhi - f->ylo) * f->ph; }
 
+/* dots, one per occupied cell of a grid of about 2 cells per pt */
+static void draw_points(cairo_t *cr, const frame_t *f, const series_t *s, sl_color_t c)
+{
+    size_t cols = (size_t)(2.0 * f->pw) + 1, rows = (size_t)(2.0 * f->ph) + 1;
+    unsigned char *seen = calloc(cols * rows, 1);
+    if (!seen)
+        return;
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    for (size_t i = 0; i < s->n; i++) {
+        double x = map_x(f, s->x[i] * s->x_scale), y = map_y(f, s->y[i] * s->scale);
+        double u = (x - f->px) * 2.0, v = (y - f->py) * 2.0;
+        if (!(u >= 0.0 && v >= 0.0 && u < (double)cols && v < (double)rows))
+            continue;
+        size_t cell = (size_t)v * cols + (size_t)u;
+        if (seen[cell])
+            continue;
+        seen[cell] = 1;
+        cairo_arc(cr, x, y, s->n == 1 ? 3.5 : 0.9, 0.0, 6.2831853); /* a lone point is a marker */
+        if (s->n == 1) {
+            cairo_set_line_width(cr, 1.2);
+            cairo_stroke(cr);
+        } else {
+            cairo_fill(cr);
+        }
+    }
+    free(seen);
+}
+
 static void draw_series(cairo_t *cr, const frame_t *f, const series_t *s, sl_color_t c)
 {
     if (s->n == 0)
         return;
+    if (s->points) {
+        draw_points(cr, f, s, c);
+        return;
+    }
     size_t columns = (size_t)(2.0 * f->pw) + 1;
     cairo_new_path(cr);
     if (s->n <= 2 * columns) {
@@ -332,10 +401,15 @@ static void draw_legend(cairo_t *cr, const frame_t *f, const sl_plot_t *p)
         sl_color_t c = sl_plot_color(s);
         double ly = y + 7.5 + 11.0 * (double)row++;
         cairo_set_source_rgb(cr, c.r, c.g, c.b);
-        cairo_set_line_width(cr, 1.6);
-        cairo_move_to(cr, x + 4.0, ly);
-        cairo_line_to(cr, x + 20.0, ly);
-        cairo_stroke(cr);
+        if (p->series[s].points) {
+            cairo_arc(cr, x + 12.0, ly, 2.2, 0.0, 6.2831853);
+            cairo_fill(cr);
+        } else {
+            cairo_set_line_width(cr, 1.6);
+            cairo_move_to(cr, x + 4.0, ly);
+            cairo_line_to(cr, x + 20.0, ly);
+            cairo_stroke(cr);
+        }
         cairo_set_source_rgb(cr, 0, 0, 0);
         sl_text(cr, x + 24.0, ly - 4.5, p->series[s].label, 7.0, SL_ALIGN_LEFT, 0.0);
     }

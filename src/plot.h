@@ -41,11 +41,17 @@ void sl_plot_free(sl_plot_t *plot);
 int sl_plot_add_series(sl_plot_t *plot, const double *x, const double *y, size_t n, double y_scale,
                        const char *label);
 
+/* Add a scatter series: n points (x[i] * x_scale, y[i] * y_scale), any order, drawn as dots
+ * (one per occupied cell of a fine grid, so 10^7 points stay small). */
+int sl_plot_add_points(sl_plot_t *plot, const double *x, const double *y, size_t n, double x_scale,
+                       double y_scale, const char *label);
+
 /* Add a shaded band x0..x1 with a label drawn at its top (a phase). */
 int sl_plot_add_band(sl_plot_t *plot, double x0, double x1, const char *label);
 
-/* Fix the y range instead of fitting it to the data (both ends always include the data). */
+/* Widen the axes to include a value (the data are always included). */
 void sl_plot_include_y(sl_plot_t *plot, double y);
+void sl_plot_include_x(sl_plot_t *plot, double x);
 
 /* Draw into the rectangle; returns the cairo status of the context. */
 int sl_plot_draw(sl_plot_t *plot, cairo_t *cr, double x, double y, double w, double h);

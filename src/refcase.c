@@ -63,12 +63,60 @@ static int number(const char *s, double *v)
     char *end;
     errno = 0;
     *v = strtod(s, &end);
-    return end != s && *end == '\0' && errno == 0 && isfinite(*v);
+    return end != s && *end == '\0' && errno == 0 && !isnan(*v);
 }
 
-int sl_refcase_check(const sl_dutycycle_t *dc, const sl_ringload_history_t *const *history,
-                     const char *path, FILE *report, size_t *n_compared, sl_diag_t *diag)
+static const sl_sizing_t *find_sizing(const sl_refcase_t *rc, const char *name)
 {
+    for (size_t k = 0; k < rc->n_sizing; k++)
+        if (strcmp(rc->sizing[k].bearing->name, name) == 0)
+            return &rc->sizing[k];
+    return NULL;
+}
+
+static int sizing_value(const sl_sizing_t *s, const char *quantity, double *v)
+{
+    if (strcmp(quantity, "static_safety") == 0) *v = s->static_safety;
+    else if (strcmp(quantity, "Lnmh") == 0) *v = s->lnm_hours;
+    else if (strcmp(quantity, "equivalent_load") == 0) *v = s->equivalent_load;
+    else if (strcmp(quantity, "pass") == 0) *v = s->pass;
+    else return 0;
+    return 1;
+}
+
+static const char *chosen_name(const sl_refcase_t *rc)
+{
+    return rc->chosen >= 0 ? rc->sizing[rc->chosen].bearing->name : "none";
+}
+
+/* the sizing lines of an expected file; returns -1 for a bad line, 1 for a drift, 0 ok */
+static int check_sizing_line(const sl_refcase_t *rc, char **fld, double value, double tol,
+                             const char *path, long lineno, FILE *report, sl_diag_t *diag)
+{
+    if (strcmp(fld[0], "chosen") == 0) {
+        if (strcmp(fld[1], chosen_name(rc)) == 0)
+            return 0;
+        fprintf(report, "%s:%ld: drift: the chosen bearing was %s, now %s\n", path, lineno, fld[1], chosen_name(rc));
+        return 1;
+    }
+    const sl_sizing_t *s = find_sizing(rc, fld[1]);
+    double v;
+    if (!s || !sizing_value(s, fld[2], &v)) {
+        sl_diag_set(diag, SL_EINVAL, path, lineno, "expected results: no bearing '%s' or no figure '%s'", fld[1], fld[2]);
+        return -1;
+    }
+    if (fabs(v - value) <= tol || (isinf(v) && isinf(value)))
+        return 0;
+    fprintf(report, "%s:%ld: drift: bearing %s %s: expected %.17g, got %.17g (tolerance %.3g)\n", path,
+            lineno, fld[1], fld[2], value, v, tol);
+    return 1;
+}
+
+int sl_refcase_check(const sl_refcase_t *rc, const char *path, FILE *report, size_t *n_compared,
+                     sl_diag_t *diag)
+{
+    const sl_dutycycle_t *dc = rc->dutycycle;
+    const sl_ringload_history_t *const *history = rc->history;
     FILE *f = fopen(path, "r");
     if (!f)
         return sl_diag_set(diag, SL_EIO, path, 0, "cannot open the expected results: %s", strerror(errno));
@@ -89,6 +137,16 @@ int sl_refcase_check(const sl_dutycycle_t *dc, const sl_ringload_history_t *cons
             st = sl_diag_set(diag, SL_EINVAL, path, lineno,
                              "expected results: need kind,cycle,signal,t,value,tolerance with numbers");
             break;
+        }
+        if (strcmp(fld[0], "sizing") == 0 || strcmp(fld[0], "chosen") == 0) {
+            int r = check_sizing_line(rc, fld, value, tol, path, lineno, report, diag);
+            if (r < 0) {
+                st = SL_EINVAL;
+                break;
+            }
+            drift |= r;
+            (*n_compared)++;
+            continue;
         }
         size_t c = cycle_index(dc, fld[1]);
         if (c == (size_t)-1) {
@@ -154,9 +212,10 @@ static void write_signal(FILE *f, const char *cycle, const char *name, const sl_
     fprintf(f, "max,%s,%s,%.17g,%.17g,%.3g\n", cycle, name, h->t[kmax], v[kmax], tol);
 }
 
-int sl_refcase_write(const sl_dutycycle_t *dc, const sl_ringload_history_t *const *history,
-                     const char *path, const char *version, sl_diag_t *diag)
+int sl_refcase_write(const sl_refcase_t *rc, const char *path, const char *version, sl_diag_t *diag)
 {
+    const sl_dutycycle_t *dc = rc->dutycycle;
+    const sl_ringload_history_t *const *history = rc->history;
     sl_output_t out;
     const char *inputs[] = {dc->path};
     int st = sl_output_open(&out, path, inputs, 1, diag);
@@ -178,5 +237,15 @@ int sl_refcase_write(const sl_dutycycle_t *dc, const sl_ringload_history_t *cons
             write_signal(f, dc->cycle[c].name, name, h, h->joint_force + j * h->n);
         }
     }
+    static const char *const figures[] = {"static_safety", "Lnmh", "equivalent_load", "pass"};
+    for (size_t k = 0; k < rc->n_sizing; k++)
+        for (size_t q = 0; q < 4; q++) {
+            double v;
+            sizing_value(&rc->sizing[k], figures[q], &v);
+            fprintf(f, "sizing,%s,%s,0,%.17g,%.3g\n", rc->sizing[k].bearing->name, figures[q], v,
+                    isfinite(v) ? fmax(1e-6 * fabs(v), 1e-12) : 0.0);
+        }
+    if (rc->n_sizing)
+        fprintf(f, "chosen,%s,bearing,0,0,0\n", chosen_name(rc));
     return sl_output_commit(&out, diag);
 }

@@ -17,20 +17,8 @@
 
 #include "output.h"
 #include "plot.h"
+#include "report_internal.h"
 #include "sha256.h"
-
-#define PAGE_W 595.276 /* A4, pt */
-#define PAGE_H 841.890
-#define MARGIN 48.0
-#define PAGES_PER_CYCLE 4
-#define PI 3.14159265358979323846
-
-typedef struct {
-    cairo_surface_t *surface;
-    cairo_t *cr;
-    const sl_report_t *in;
-    int page, n_pages;
-} doc_t;
 
 static cairo_status_t write_stream(void *closure, const unsigned char *data, unsigned int length)
 {
@@ -50,7 +38,7 @@ time_t sl_report_date(void)
 }
 
 /* a number with sig significant digits in plain notation where reasonable */
-static void fmt_sig(char *buf, size_t size, double v, int sig)
+void rpt_fmt_sig(char *buf, size_t size, double v, int sig)
 {
     double a = fabs(v);
     if (v == 0.0 || (a >= 1e-3 && a < 1e9)) {
@@ -67,7 +55,7 @@ static void fmt_sig(char *buf, size_t size, double v, int sig)
     }
 }
 
-static void escape_markup(char *out, size_t size, const char *in)
+void rpt_escape(char *out, size_t size, const char *in)
 {
     size_t n = 0;
     for (; *in && n + 6 < size; in++) {
@@ -78,11 +66,11 @@ static void escape_markup(char *out, size_t size, const char *in)
     out[n] = '\0';
 }
 
-static void page_footer(doc_t *d)
+void rpt_page_footer(doc_t *d)
 {
     char buf[128], name[96];
     cairo_t *cr = d->cr;
-    escape_markup(name, sizeof name, d->in->dutycycle->name);
+    rpt_escape(name, sizeof name, d->in->dutycycle->name);
     cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
     snprintf(buf, sizeof buf, "slewlife %s — %s", d->in->version, name);
     sl_text(cr, MARGIN, PAGE_H - MARGIN + 16.0, buf, 7.0, SL_ALIGN_LEFT, 0.0);
@@ -91,10 +79,10 @@ static void page_footer(doc_t *d)
     cairo_set_source_rgb(cr, 0, 0, 0);
 }
 
-static void new_page(doc_t *d, const char *bookmark, int level_parent)
+void rpt_new_page(doc_t *d, const char *bookmark, int level_parent)
 {
     if (d->page > 0) {
-        page_footer(d);
+        rpt_page_footer(d);
         cairo_show_page(d->cr);
     }
     d->page++;
@@ -103,7 +91,7 @@ static void new_page(doc_t *d, const char *bookmark, int level_parent)
     cairo_pdf_surface_add_outline(d->surface, level_parent, bookmark, link, 0);
 }
 
-static double heading(doc_t *d, double y, const char *text)
+double rpt_heading(doc_t *d, double y, const char *text)
 {
     char buf[256];
     snprintf(buf, sizeof buf, "<b>%s</b>", text);
@@ -111,7 +99,7 @@ static double heading(doc_t *d, double y, const char *text)
 }
 
 /* A table: rows of n_cols markup cells; row 0 is the header.  Returns the new y. */
-static double table(cairo_t *cr, double y, size_t n_cols, const double *widths,
+double rpt_table(cairo_t *cr, double y, size_t n_cols, const double *widths,
                     const sl_align_t *align, const char *const *cells, size_t n_rows)
 {
     const double row_h = 12.5;
@@ -144,12 +132,12 @@ static double table(cairo_t *cr, double y, size_t n_cols, const double *widths,
     return y + 8.0;
 }
 
-static void fmt_vec(char *buf, size_t size, const double v[3])
+void rpt_fmt_vec(char *buf, size_t size, const double v[3])
 {
     char a[32], b[32], c[32];
-    fmt_sig(a, sizeof a, v[0], 4);
-    fmt_sig(b, sizeof b, v[1], 4);
-    fmt_sig(c, sizeof c, v[2], 4);
+    rpt_fmt_sig(a, sizeof a, v[0], 4);
+    rpt_fmt_sig(b, sizeof b, v[1], 4);
+    rpt_fmt_sig(c, sizeof c, v[2], 4);
     snprintf(buf, size, "(%s, %s, %s)", a, b, c);
 }
 
@@ -159,8 +147,8 @@ static double page_model(doc_t *d)
     const sl_dutycycle_t *dc = d->in->dutycycle;
     const sl_machine_t *mc = &dc->machine;
     char name[96], input[300], sha[65], date[64], title[200];
-    escape_markup(name, sizeof name, dc->name);
-    escape_markup(input, sizeof input, d->in->input_name);
+    rpt_escape(name, sizeof name, dc->name);
+    rpt_escape(input, sizeof input, d->in->input_name);
     sl_sha256_hex(dc->sha256, sha);
     time_t t = d->in->date;
     struct tm tm;
@@ -173,7 +161,7 @@ static double page_model(doc_t *d)
     snprintf(title, sizeof title, "case <b>%s</b>", name);
     y += sl_text(cr, MARGIN, y, title, 11.0, SL_ALIGN_LEFT, 0.0) + 12.0;
 
-    y = heading(d, y, "Document control");
+    y = rpt_heading(d, y, "Document control");
     const char *doc_cells[] = {
         "item", "value",
         "input file", input,
@@ -188,14 +176,14 @@ static double page_model(doc_t *d)
     doc_cells[7] = program;
     double w2[] = {90.0, PAGE_W - 2 * MARGIN - 90.0};
     sl_align_t a2[] = {SL_ALIGN_LEFT, SL_ALIGN_LEFT};
-    y = table(cr, y, 2, w2, a2, doc_cells, 7);
+    y = rpt_table(cr, y, 2, w2, a2, doc_cells, 7);
 
-    y = heading(d, y, "Machine (serial chain, SI units, body frames at q = 0)");
+    y = rpt_heading(d, y, "Machine (serial chain, SI units, body frames at q = 0)");
     char buf[1024];
-    fmt_vec(buf, sizeof buf, mc->gravity);
+    rpt_fmt_vec(buf, sizeof buf, mc->gravity);
     char g[1100], o[1100];
     snprintf(g, sizeof g, "gravity %s m/s²", buf);
-    fmt_vec(buf, sizeof buf, mc->ring_to_slew_axis);
+    rpt_fmt_vec(buf, sizeof buf, mc->ring_to_slew_axis);
     snprintf(o, sizeof o, "O*O<sub>1</sub> %s m", buf);
     y += sl_text(cr, MARGIN, y, g, 8.0, SL_ALIGN_LEFT, 0.0);
     y += sl_text(cr, MARGIN, y, o, 8.0, SL_ALIGN_LEFT, 0.0) + 6.0;
@@ -213,36 +201,36 @@ static double page_model(doc_t *d)
     for (size_t i = 0; i < mc->n_bodies; i++) {
         const sl_body_t *b = &mc->body[i];
         char (*row)[128] = &text[(i + 1) * 6];
-        escape_markup(row[0], 128, b->name);
-        fmt_sig(row[1], 128, b->mass, 5);
-        fmt_vec(row[2], 128, b->axis);
-        fmt_vec(row[3], 128, b->centre);
-        if (i + 1 < mc->n_bodies) fmt_vec(row[4], 128, b->next_joint);
+        rpt_escape(row[0], 128, b->name);
+        rpt_fmt_sig(row[1], 128, b->mass, 5);
+        rpt_fmt_vec(row[2], 128, b->axis);
+        rpt_fmt_vec(row[3], 128, b->centre);
+        if (i + 1 < mc->n_bodies) rpt_fmt_vec(row[4], 128, b->next_joint);
         else snprintf(row[4], 128, "—");
         double diag3[3] = {b->inertia[0], b->inertia[4], b->inertia[8]};
-        fmt_vec(row[5], 128, diag3);
+        rpt_fmt_vec(row[5], 128, diag3);
         if (b->planar) snprintf(row[5], 128, "%.1f (planar, xx only)", b->inertia[0]);
         for (int c = 0; c < 6; c++) cells[(i + 1) * 6 + c] = row[c];
     }
     double w6[] = {60.0, 50.0, 85.0, 95.0, 95.0, PAGE_W - 2 * MARGIN - 385.0};
     sl_align_t a6[] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT, SL_ALIGN_LEFT, SL_ALIGN_LEFT, SL_ALIGN_LEFT, SL_ALIGN_LEFT};
-    y = table(cr, y, 6, w6, a6, cells, rows);
+    y = rpt_table(cr, y, 6, w6, a6, cells, rows);
     free(cells);
     free(text);
 
     char tool[512], k[128], tb[32], de[32];
-    fmt_vec(k, sizeof k, mc->tool);
-    fmt_sig(tb, sizeof tb, mc->bottom_angle, 4);
-    fmt_sig(de, sizeof de, mc->delta, 3);
+    rpt_fmt_vec(k, sizeof k, mc->tool);
+    rpt_fmt_sig(tb, sizeof tb, mc->bottom_angle, 4);
+    rpt_fmt_sig(de, sizeof de, mc->delta, 3);
     snprintf(tool, sizeof tool, "tool point O<sub>N</sub>K %s m, θ<sub>b</sub> = %s rad, δ = %s rad; "
              "digging force F<sub>W</sub> along (0, −cos(δ+θ<sub>b</sub>), sin(δ+θ<sub>b</sub>)) in the "
              "last body (paper eq. 7)", k, tb, de);
     y += sl_text(cr, MARGIN, y, tool, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 4.0;
     for (size_t p = 0; p < mc->n_payloads; p++) {
         char pl[512], nm[96], c3[128], m[32];
-        escape_markup(nm, sizeof nm, mc->payload[p].name);
-        fmt_vec(c3, sizeof c3, mc->payload[p].centre);
-        fmt_sig(m, sizeof m, mc->payload[p].mass, 4);
+        rpt_escape(nm, sizeof nm, mc->payload[p].name);
+        rpt_fmt_vec(c3, sizeof c3, mc->payload[p].centre);
+        rpt_fmt_sig(m, sizeof m, mc->payload[p].mass, 4);
         snprintf(pl, sizeof pl, "payload %s: %s kg on body %s, centre %s m from its joint", nm, m,
                  mc->body[mc->payload_body[p]].name, c3);
         y += sl_text(cr, MARGIN, y, pl, 8.0, SL_ALIGN_LEFT, 0.0);
@@ -257,9 +245,9 @@ static void extremes(const double *v, const double *t, size_t n, double scale, c
         if (v[i] < v[imin]) imin = i;
         if (v[i] > v[imax]) imax = i;
     }
-    fmt_sig(out[0], 32, v[imin] * scale, 5);
+    rpt_fmt_sig(out[0], 32, v[imin] * scale, 5);
     snprintf(out[1], 32, "%.3f", t[imin]);
-    fmt_sig(out[2], 32, v[imax] * scale, 5);
+    rpt_fmt_sig(out[2], 32, v[imax] * scale, 5);
     snprintf(out[3], 32, "%.3f", t[imax]);
 }
 
@@ -268,11 +256,11 @@ static double page_summary(doc_t *d)
     cairo_t *cr = d->cr;
     const sl_dutycycle_t *dc = d->in->dutycycle;
     double y = MARGIN;
-    y = heading(d, y, "Working cycles");
+    y = rpt_heading(d, y, "Working cycles");
     for (size_t c = 0; c < dc->n_cycles; c++) {
         const sl_cycle_t *cy = &dc->cycle[c];
         char title[160], nm[96];
-        escape_markup(nm, sizeof nm, cy->name);
+        rpt_escape(nm, sizeof nm, cy->name);
         snprintf(title, sizeof title, "cycle <b>%s</b>: %zu phases, %zu samples", nm, cy->n_phases,
                  sl_cycle_sample_count(cy));
         y += sl_text(cr, MARGIN, y, title, 8.5, SL_ALIGN_LEFT, 0.0) + 3.0;
@@ -285,21 +273,21 @@ static double page_summary(doc_t *d)
         for (size_t p = 0; p < cy->n_phases; p++) {
             const sl_phase_t *ph = &cy->phase[p];
             char (*row)[64] = &text[(p + 1) * 5];
-            escape_markup(row[0], 64, ph->name);
+            rpt_escape(row[0], 64, ph->name);
             snprintf(row[1], 64, "%.3f", ph->start);
             snprintf(row[2], 64, "%.3f", ph->duration);
             snprintf(row[3], 64, "%.4g", ph->step);
-            escape_markup(row[4], 64, ph->payload >= 0 ? dc->machine.payload[ph->payload].name : "—");
+            rpt_escape(row[4], 64, ph->payload >= 0 ? dc->machine.payload[ph->payload].name : "—");
             for (int k = 0; k < 5; k++) cells[(p + 1) * 5 + k] = row[k];
         }
         double w[] = {110.0, 70.0, 70.0, 70.0, 110.0};
         sl_align_t a[] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_LEFT};
-        y = table(cr, y, 5, w, a, cells, rows);
+        y = rpt_table(cr, y, 5, w, a, cells, rows);
         free(cells);
         free(text);
     }
 
-    y = heading(d, y + 4.0, "Peak values");
+    y = rpt_heading(d, y + 4.0, "Peak values");
     for (size_t c = 0; c < dc->n_cycles; c++) {
         const sl_ringload_history_t *h = d->in->history[c];
         const char *names[] = {"F<sub>W</sub> kN", "λ<sub>1</sub> kN", "λ<sub>2</sub> kN",
@@ -327,12 +315,12 @@ static double page_summary(doc_t *d)
             for (int k = 0; k < 5; k++) cells[(s + 1) * 5 + k] = row[k];
         }
         char title[160], nm[96];
-        escape_markup(nm, sizeof nm, dc->cycle[c].name);
+        rpt_escape(nm, sizeof nm, dc->cycle[c].name);
         snprintf(title, sizeof title, "cycle <b>%s</b>", nm);
         y += sl_text(cr, MARGIN, y, title, 8.5, SL_ALIGN_LEFT, 0.0) + 3.0;
         double w[] = {90.0, 80.0, 60.0, 80.0, 60.0};
         sl_align_t a[] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT};
-        y = table(cr, y, 5, w, a, cells, n_sig + 1);
+        y = rpt_table(cr, y, 5, w, a, cells, n_sig + 1);
         free(cells);
         free(text);
     }
@@ -343,12 +331,12 @@ static double page_summary(doc_t *d)
                  "hypot(λ<sub>1</sub>, λ<sub>2</sub>), M = hypot(λ<sub>4</sub>, λ<sub>5</sub>).",
                  7.5, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 8.0;
 
-    y = heading(d, y, "Warnings");
+    y = rpt_heading(d, y, "Warnings");
     if (dc->n_warnings == 0)
         y += sl_text(cr, MARGIN, y, "none", 8.0, SL_ALIGN_LEFT, 0.0);
     for (size_t w = 0; w < dc->n_warnings; w++) {
         char buf[320];
-        escape_markup(buf, sizeof buf, dc->warning[w]);
+        rpt_escape(buf, sizeof buf, dc->warning[w]);
         char line[340];
         snprintf(line, sizeof line, "• %s", buf);
         y += sl_text(cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 2.0;
@@ -384,11 +372,11 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
     const sl_ringload_history_t *h = d->in->history[c];
     const sl_cycle_t *cy = &d->in->dutycycle->cycle[c];
     char bm[128], title[256], nm[96];
-    escape_markup(nm, sizeof nm, cy->name);
+    rpt_escape(nm, sizeof nm, cy->name);
     const double y0 = MARGIN, dy = 250.0;
 
     snprintf(bm, sizeof bm, "%s: digging force and ring forces", cy->name);
-    new_page(d, bm, outline_parent);
+    rpt_new_page(d, bm, outline_parent);
     snprintf(title, sizeof title, "<b>%s</b> — digging force F<sub>W</sub> (paper Fig. 5)", nm);
     cycle_plot(d, c, y0, title, "F<sub>W</sub>, kN", (const double *[]){h->fw}, NULL, 1, 1e-3);
     snprintf(title, sizeof title, "<b>%s</b> — λ<sub>2</sub>, force R* along O*η* (paper Fig. 6)", nm);
@@ -397,7 +385,7 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
     cycle_plot(d, c, y0 + 2 * dy, title, "λ<sub>3</sub>, kN", (const double *[]){h->lambda[2]}, NULL, 1, 1e-3);
 
     snprintf(bm, sizeof bm, "%s: ring moments and λ1", cy->name);
-    new_page(d, bm, outline_parent);
+    rpt_new_page(d, bm, outline_parent);
     snprintf(title, sizeof title, "<b>%s</b> — λ<sub>4</sub>, moment M* about O*ξ* (paper Fig. 8)", nm);
     cycle_plot(d, c, y0, title, "λ<sub>4</sub>, kN·m", (const double *[]){h->lambda[3]}, NULL, 1, 1e-3);
     snprintf(title, sizeof title, "<b>%s</b> — λ<sub>1</sub>, force R* along O*ξ*", nm);
@@ -406,7 +394,7 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
     cycle_plot(d, c, y0 + 2 * dy, title, "λ<sub>5</sub>, kN·m", (const double *[]){h->lambda[4]}, NULL, 1, 1e-3);
 
     snprintf(bm, sizeof bm, "%s: bearing loads and motion", cy->name);
-    new_page(d, bm, outline_parent);
+    rpt_new_page(d, bm, outline_parent);
     snprintf(title, sizeof title, "<b>%s</b> — bearing forces: axial F<sub>a</sub> = −λ<sub>3</sub>, "
              "radial F<sub>r</sub>", nm);
     cycle_plot(d, c, y0, title, "force, kN", (const double *[]){h->fa, h->fr},
@@ -420,7 +408,7 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
     for (size_t j = 0; j < nj; j++) {
         qs[j] = h->q + j * h->n;
         char bn[64];
-        escape_markup(bn, sizeof bn, d->in->dutycycle->machine.body[j].name);
+        rpt_escape(bn, sizeof bn, d->in->dutycycle->machine.body[j].name);
         snprintf(qlab[j], sizeof qlab[j], "q<sub>%zu</sub> %s", j + 1, bn);
         ql[j] = qlab[j];
     }
@@ -428,12 +416,12 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
     cycle_plot(d, c, y0 + 2 * dy, title, "q, deg", qs, ql, nj, 180.0 / PI);
 
     snprintf(bm, sizeof bm, "%s: drive torques", cy->name);
-    new_page(d, bm, outline_parent);
+    rpt_new_page(d, bm, outline_parent);
     for (size_t j = 0; j < nj; j++)
         qs[j] = h->joint_force + j * h->n;
     for (size_t j = 0; j < nj; j++) {
         char bn[64];
-        escape_markup(bn, sizeof bn, d->in->dutycycle->machine.body[j].name);
+        rpt_escape(bn, sizeof bn, d->in->dutycycle->machine.body[j].name);
         snprintf(qlab[j], sizeof qlab[j], "Q<sub>%zu</sub> %s", j + 1, bn);
     }
     snprintf(title, sizeof title, "<b>%s</b> — slew drive torque Q<sub>1</sub>", nm);
@@ -446,7 +434,7 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
         qds[j] = h->qd + j * h->n;
     for (size_t j = 0; j < nj; j++) {
         char bn[64];
-        escape_markup(bn, sizeof bn, d->in->dutycycle->machine.body[j].name);
+        rpt_escape(bn, sizeof bn, d->in->dutycycle->machine.body[j].name);
         snprintf(qlab[j], sizeof qlab[j], "q̇<sub>%zu</sub> %s", j + 1, bn);
     }
     snprintf(title, sizeof title, "<b>%s</b> — joint rates q̇<sub>i</sub>", nm);
@@ -460,7 +448,7 @@ int sl_report_write(const sl_report_t *in, const char *path, sl_diag_t *diag)
     int st = sl_output_open(&out, path, inputs, 1, diag);
     if (st != SL_OK)
         return st;
-    doc_t d = {.in = in, .n_pages = 2 + PAGES_PER_CYCLE * (int)in->dutycycle->n_cycles};
+    doc_t d = {.in = in, .n_pages = 2 + rpt_sizing_pages(in) + PAGES_PER_CYCLE * (int)in->dutycycle->n_cycles};
     d.surface = cairo_pdf_surface_create_for_stream(write_stream, out.fp, PAGE_W, PAGE_H);
     char title[160], date[32];
     snprintf(title, sizeof title, "slewlife ring-load report: %s", in->dutycycle->name);
@@ -476,13 +464,14 @@ int sl_report_write(const sl_report_t *in, const char *path, sl_diag_t *diag)
     cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_MOD_DATE, date);
     d.cr = cairo_create(d.surface);
 
-    new_page(&d, "Document control and machine", CAIRO_PDF_OUTLINE_ROOT);
+    rpt_new_page(&d, "Document control and machine", CAIRO_PDF_OUTLINE_ROOT);
     page_model(&d);
-    new_page(&d, "Working cycles, peak values, warnings", CAIRO_PDF_OUTLINE_ROOT);
+    rpt_new_page(&d, "Working cycles, peak values, warnings", CAIRO_PDF_OUTLINE_ROOT);
     page_summary(&d);
+    rpt_draw_sizing(&d);
     for (size_t c = 0; c < in->dutycycle->n_cycles; c++)
         pages_cycle(&d, c, CAIRO_PDF_OUTLINE_ROOT);
-    page_footer(&d);
+    rpt_page_footer(&d);
     cairo_show_page(d.cr);
 
     cairo_status_t cs = cairo_status(d.cr);

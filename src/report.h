@@ -13,6 +13,7 @@
 
 #include "dutycycle.h"
 #include "ringload.h"
+#include "sizing.h"
 #include "status.h"
 
 typedef struct {
@@ -21,6 +22,10 @@ typedef struct {
     const char *input_name;                      /* as the user gave it */
     const char *version;                         /* slewlife version */
     time_t date;                                 /* creation date written into the PDF */
+    const sl_sizing_t *sizing;                   /* one per candidate bearing (may be NULL) */
+    size_t n_sizing;
+    int chosen;                                  /* index into sizing, -1 when none passes */
+    const sl_structure_t *structure;             /* structural details (may be NULL) */
 } sl_report_t;
 
 /* Write the report to path (through a temporary file).  Returns SL_OK, SL_EIO or

@@ -2,6 +2,7 @@
  * with SL_RESULTS_SCHEMA_VERSION.  Numbers are written with %.17g (C locale). */
 #include "results.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -29,6 +30,91 @@ static void json_extremes(FILE *f, const char *name, const double *v, const doub
     }
     fprintf(f, "        \"%s\": {\"min\": %.17g, \"t_min\": %.17g, \"max\": %.17g, \"t_max\": %.17g}%s\n",
             name, v[imin], t[imin], v[imax], t[imax], last ? "" : ",");
+}
+
+static void json_number(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.17g", v);
+    else
+        fprintf(f, "null"); /* JSON has no infinity: null means none (e.g. no rolling, no load) */
+}
+
+static void write_check(FILE *f, const sl_check_t *c, int last)
+{
+    fprintf(f, "          {\"name\": ");
+    json_string(f, c->name);
+    fprintf(f, ", \"value\": ");
+    json_number(f, c->value);
+    fprintf(f, ", \"limit\": ");
+    json_number(f, c->limit);
+    fprintf(f, ", \"unit\": ");
+    json_string(f, c->unit);
+    fprintf(f, ", \"utilisation\": ");
+    json_number(f, c->utilisation);
+    fprintf(f, ", \"pass\": %s, \"where\": ", c->pass ? "true" : "false");
+    json_string(f, c->where);
+    fprintf(f, ", \"basis\": ");
+    json_string(f, c->basis);
+    fprintf(f, "}%s\n", last ? "" : ",");
+}
+
+static void write_structure(FILE *f, const sl_report_t *run)
+{
+    fprintf(f, "  \"structure_checks\": [\n");
+    for (size_t k = 0; run->structure && k < run->structure->n_checks; k++)
+        write_check(f, &run->structure->check[k], k + 1 == run->structure->n_checks);
+    fprintf(f, "  ],\n");
+}
+
+static void write_sizing(FILE *f, const sl_report_t *run)
+{
+    write_structure(f, run);
+    if (run->n_sizing == 0) {
+        fprintf(f, "  \"verdict\": \"%s\",\n", run->structure ? (run->structure->pass ? "pass" : "fail") : "not sized");
+        return;
+    }
+    const sl_dutycycle_t *dc = run->dutycycle;
+    int structure_ok = !run->structure || run->structure->pass;
+    fprintf(f, "  \"verdict\": \"%s\",\n  \"chosen_bearing\": ", run->chosen >= 0 && structure_ok ? "pass" : "fail");
+    if (run->chosen >= 0)
+        json_string(f, run->sizing[run->chosen].bearing->name);
+    else
+        fprintf(f, "null");
+    fprintf(f, ",\n  \"duty\": {\"hours_per_year\": %.17g, \"target_hours\": %.17g, \"reliability\": %.17g, "
+               "\"application_factor\": %.17g},\n", dc->duty.hours_per_year, dc->duty.target_hours,
+            dc->duty.reliability, dc->duty.application_factor);
+    fprintf(f, "  \"candidates\": [\n");
+    for (size_t k = 0; k < run->n_sizing; k++) {
+        const sl_sizing_t *s = &run->sizing[k];
+        const sl_bearing_t *b = s->bearing;
+        fprintf(f, "    {\n      \"name\": ");
+        json_string(f, b->name);
+        fprintf(f, ",\n      \"type\": ");
+        json_string(f, sl_bearing_type_name(b->type));
+        fprintf(f, ",\n      \"pitch_diameter\": %.17g,\n      \"ratings\": {\"Ca\": %.17g, \"C0a\": %.17g, "
+                   "\"Cu\": %.17g, \"from_geometry\": %s, \"basis\": ", b->pitch_diameter, s->ratings.ca,
+                s->ratings.c0a, s->ratings.cu, s->ratings.from_geometry ? "true" : "false");
+        json_string(f, s->ratings.basis);
+        fprintf(f, "},\n      \"static_safety\": ");
+        json_number(f, s->static_safety);
+        fprintf(f, ",\n      \"equivalent_load\": %.17g,\n      \"revolutions_per_hour\": %.17g,\n"
+                   "      \"L10h\": ", s->equivalent_load, s->revolutions_per_hour);
+        json_number(f, s->l10_hours);
+        fprintf(f, ",\n      \"Lnmh\": ");
+        json_number(f, s->lnm_hours);
+        fprintf(f, ",\n      \"a1\": %.17g,\n      \"a_iso\": %.17g,\n      \"pass\": %s,\n"
+                   "      \"checks\": [\n", s->a1, s->a_iso, s->pass ? "true" : "false");
+        for (size_t c = 0; c < s->n_checks; c++)
+            write_check(f, &s->check[c], c + 1 == s->n_checks);
+        fprintf(f, "      ],\n      \"notes\": [");
+        for (size_t n = 0; n < s->n_notes; n++) {
+            fprintf(f, "%s\n        ", n ? "," : "");
+            json_string(f, s->note[n]);
+        }
+        fprintf(f, "%s]\n    }%s\n", s->n_notes ? "\n      " : "", k + 1 < run->n_sizing ? "," : "");
+    }
+    fprintf(f, "  ],\n");
 }
 
 int sl_results_write_json(const sl_report_t *run, const char *path, sl_diag_t *diag)
@@ -70,7 +156,14 @@ int sl_results_write_json(const sl_report_t *run, const char *path, sl_diag_t *d
         }
         fprintf(f, "      }\n    }%s\n", c + 1 < dc->n_cycles ? "," : "");
     }
-    fprintf(f, "  ],\n  \"warnings\": [");
+    fprintf(f, "  ],\n");
+    write_sizing(f, run);
+    fprintf(f, "  \"defaults\": [");
+    for (size_t k = 0; k < dc->n_defaults; k++) {
+        fprintf(f, "%s\n    ", k ? "," : "");
+        json_string(f, dc->defaults[k]);
+    }
+    fprintf(f, "%s],\n  \"warnings\": [", dc->n_defaults ? "\n  " : "");
     for (size_t w = 0; w < dc->n_warnings; w++) {
         fprintf(f, "%s\n    ", w ? "," : "");
         json_string(f, dc->warning[w]);

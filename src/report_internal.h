@@ -1,0 +1,44 @@
+/* report_internal.h — what the files of the report module share: the page geometry, the
+ * document being drawn and the table and text helpers.  Not part of the interface. */
+#ifndef SL_REPORT_INTERNAL_H
+#define SL_REPORT_INTERNAL_H
+
+#include <stddef.h>
+
+#include <cairo-pdf.h>
+
+#include "plot.h"
+#include "report.h"
+
+#define PAGE_W 595.276 /* A4, pt */
+#define PAGE_H 841.890
+#define MARGIN 48.0
+#define PAGES_PER_CYCLE 4
+#define PI 3.14159265358979323846
+
+typedef struct {
+    cairo_surface_t *surface;
+    cairo_t *cr;
+    const sl_report_t *in;
+    int page, n_pages;
+} doc_t;
+
+/* a number with sig significant digits, plain notation where reasonable, typographic minus */
+void rpt_fmt_sig(char *buf, size_t size, double v, int sig);
+void rpt_fmt_vec(char *buf, size_t size, const double v[3]);
+/* text with <, >, & escaped for pango markup */
+void rpt_escape(char *out, size_t size, const char *in);
+/* end the current page (footer "n / N") and start the next with a bookmark */
+void rpt_new_page(doc_t *d, const char *bookmark, int outline_parent);
+void rpt_page_footer(doc_t *d);
+/* a section heading at y; returns the y below it */
+double rpt_heading(doc_t *d, double y, const char *text);
+/* a table of n_rows rows (row 0 the header) of n_cols markup cells; returns the y below it */
+double rpt_table(cairo_t *cr, double y, size_t n_cols, const double *widths, const sl_align_t *align,
+                 const char *const *cells, size_t n_rows);
+
+/* the bearing-sizing pages (report_sizing.c): how many, and drawing them */
+int rpt_sizing_pages(const sl_report_t *in);
+void rpt_draw_sizing(doc_t *d);
+
+#endif

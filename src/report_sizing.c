@@ -1,0 +1,305 @@
+/* report_sizing.c — the bearing-sizing pages of the report: the verdict with every check
+ * (value, limit, utilisation bar, pass/fail, where it governs), the structural details, the
+ * candidates, the notes and defaults; then the static limiting load diagram (every sample
+ * of the duty's cycles as a point coloured by phase, the chosen bearing's limit, the worst
+ * point marked) and the rolling figures per cycle.  Lays out results; computes nothing. */
+#include "report_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define ROW_H 12.5
+
+int rpt_sizing_pages(const sl_report_t *in)
+{
+    return in->n_sizing > 0 || in->structure ? 2 : 0;
+}
+
+/* the candidate whose checks are shown: the chosen one, else the one closest to passing */
+static const sl_sizing_t *shown_candidate(const sl_report_t *in)
+{
+    if (in->n_sizing == 0)
+        return NULL;
+    if (in->chosen >= 0)
+        return &in->sizing[in->chosen];
+    size_t best = 0;
+    double best_u = INFINITY;
+    for (size_t k = 0; k < in->n_sizing; k++) {
+        double u = 0.0;
+        for (size_t c = 0; c < in->sizing[k].n_checks; c++)
+            u = fmax(u, in->sizing[k].check[c].utilisation);
+        if (u < best_u) { best_u = u; best = k; }
+    }
+    return &in->sizing[best];
+}
+
+static void format_value(char *buf, size_t size, double v, const char *unit)
+{
+    if (!isfinite(v)) { snprintf(buf, size, "none"); return; }
+    if (strcmp(unit, "N") == 0) { rpt_fmt_sig(buf, size, v * 1e-3, 4); strncat(buf, " kN", size - strlen(buf) - 1); return; }
+    if (strcmp(unit, "h") == 0) { rpt_fmt_sig(buf, size, v, 4); strncat(buf, " h", size - strlen(buf) - 1); return; }
+    rpt_fmt_sig(buf, size, v, 4);
+}
+
+/* a checks table with utilisation bars; returns the y below it */
+static double checks_table(doc_t *d, double y, const sl_check_t *checks, size_t n)
+{
+    size_t rows = n + 1;
+    const char **cells = calloc(rows * 6, sizeof *cells);
+    char (*text)[200] = calloc(rows * 6, sizeof *text);
+    if (!cells || !text) { free(cells); free(text); return y; }
+    const char *head[6] = {"check", "value", "limit", "utilisation", "", "governing"};
+    for (int c = 0; c < 6; c++) cells[c] = head[c];
+    for (size_t r = 0; r < n; r++) {
+        const sl_check_t *k = &checks[r];
+        char (*row)[200] = &text[(r + 1) * 6];
+        rpt_escape(row[0], 200, k->name);
+        format_value(row[1], 200, k->value, k->unit);
+        format_value(row[2], 200, k->limit, k->unit);
+        if (isfinite(k->utilisation)) snprintf(row[3], 200, "%.2f", k->utilisation);
+        else snprintf(row[3], 200, "—");
+        snprintf(row[4], 200, k->pass ? "<span foreground='#1a7f37'><b>pass</b></span>"
+                                      : "<span foreground='#c0392b'><b>FAIL</b></span>");
+        rpt_escape(row[5], 200, k->where);
+        for (int c = 0; c < 6; c++) cells[(r + 1) * 6 + c] = row[c];
+    }
+    double w[6] = {110.0, 62.0, 62.0, 95.0, 34.0, PAGE_W - 2 * MARGIN - 363.0};
+    sl_align_t a[6] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_LEFT, SL_ALIGN_LEFT};
+    double y_end = rpt_table(d->cr, y, 6, w, a, cells, rows);
+    /* the bars: in the utilisation column, left of the number; the mark is 1.0 */
+    double x0 = MARGIN + w[0] + w[1] + w[2] + 4.0, bw = w[3] - 36.0;
+    for (size_t r = 0; r < n; r++) {
+        double u = checks[r].utilisation, by = y + (double)(r + 1) * ROW_H + 1.0;
+        if (!isfinite(u)) continue;
+        double len = fmin(u, 1.5) / 1.5 * bw;
+        cairo_set_source_rgb(d->cr, u <= 1.0 ? 0.40 : 0.80, u <= 1.0 ? 0.70 : 0.25, u <= 1.0 ? 0.45 : 0.20);
+        cairo_rectangle(d->cr, x0, by, len, 7.0);
+        cairo_fill(d->cr);
+        cairo_set_source_rgb(d->cr, 0.2, 0.2, 0.2);
+        cairo_set_line_width(d->cr, 0.6);
+        cairo_move_to(d->cr, x0 + bw / 1.5, by - 1.0);
+        cairo_line_to(d->cr, x0 + bw / 1.5, by + 8.0);
+        cairo_stroke(d->cr);
+    }
+    cairo_set_source_rgb(d->cr, 0, 0, 0);
+    free(cells);
+    free(text);
+    return y_end;
+}
+
+static double candidates_table(doc_t *d, double y)
+{
+    const sl_report_t *in = d->in;
+    size_t rows = in->n_sizing + 1;
+    const char **cells = calloc(rows * 8, sizeof *cells);
+    char (*text)[64] = calloc(rows * 8, sizeof *text);
+    if (!cells || !text) { free(cells); free(text); return y; }
+    const char *head[8] = {"bearing", "D<sub>pw</sub> mm", "C<sub>a</sub> kN", "C<sub>0a</sub> kN",
+                           "s<sub>0</sub> min", "L<sub>nm</sub> h", "bolts", "verdict"};
+    for (int c = 0; c < 8; c++) cells[c] = head[c];
+    for (size_t k = 0; k < in->n_sizing; k++) {
+        const sl_sizing_t *s = &in->sizing[k];
+        char (*row)[64] = &text[(k + 1) * 8];
+        rpt_escape(row[0], 64, s->bearing->name);
+        snprintf(row[1], 64, "%.0f", s->bearing->pitch_diameter * 1e3);
+        rpt_fmt_sig(row[2], 64, s->ratings.ca * 1e-3, 4);
+        rpt_fmt_sig(row[3], 64, s->ratings.c0a * 1e-3, 4);
+        rpt_fmt_sig(row[4], 64, s->static_safety, 3);
+        if (isfinite(s->lnm_hours)) rpt_fmt_sig(row[5], 64, s->lnm_hours, 4); else snprintf(row[5], 64, "—");
+        if (s->bearing->has_bolts) snprintf(row[6], 64, "%.2f", s->bolt_force_max / s->bearing->bolt_limit);
+        else snprintf(row[6], 64, "—");
+        snprintf(row[7], 64, "%s%s", s->pass ? "pass" : "fail", (int)k == in->chosen ? " ◀ chosen" : "");
+        for (int c = 0; c < 8; c++) cells[(k + 1) * 8 + c] = row[c];
+    }
+    double w[8] = {80, 52, 52, 55, 52, 60, 40, PAGE_W - 2 * MARGIN - 391};
+    sl_align_t a[8] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT,
+                       SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_LEFT};
+    y = rpt_table(d->cr, y, 8, w, a, cells, rows);
+    free(cells);
+    free(text);
+    return y;
+}
+
+static double bullet(doc_t *d, double y, const char *text)
+{
+    char esc[400], line[420];
+    rpt_escape(esc, sizeof esc, text);
+    snprintf(line, sizeof line, "• %s", esc);
+    return y + sl_text(d->cr, MARGIN, y, line, 7.5, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 1.5;
+}
+
+static void page_verdict(doc_t *d)
+{
+    const sl_report_t *in = d->in;
+    const sl_dutycycle_t *dc = in->dutycycle;
+    const sl_sizing_t *s = shown_candidate(in);
+    double y = rpt_heading(d, MARGIN, "Bearing sizing: verdict");
+    char line[600], name[96];
+    int structure_ok = !in->structure || in->structure->pass;
+    if (s) {
+        rpt_escape(name, sizeof name, s->bearing->name);
+        if (in->chosen >= 0)
+            snprintf(line, sizeof line, "<span foreground='%s'><b>%s</b></span>: bearing <b>%s</b>, %s, D<sub>pw</sub> %.0f mm, "
+                     "passes every check%s. Ratings: %s.", structure_ok ? "#1a7f37" : "#c0392b",
+                     structure_ok ? "PASS" : "FAIL", name, sl_bearing_type_name(s->bearing->type),
+                     s->bearing->pitch_diameter * 1e3, structure_ok ? "" : " of the bearing, but a structural detail fails",
+                     s->ratings.basis);
+        else
+            snprintf(line, sizeof line, "<span foreground='#c0392b'><b>FAIL</b></span>: no candidate passes every "
+                     "check; shown: <b>%s</b>, the closest.", name);
+    } else {
+        snprintf(line, sizeof line, "<b>%s</b>: structural details only (no bearing to size).",
+                 structure_ok ? "PASS" : "FAIL");
+    }
+    y += sl_text(d->cr, MARGIN, y, line, 9.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 6.0;
+    snprintf(line, sizeof line, "Duty: %.0f h a year, target life %.0f operating hours, reliability %.4g %%, "
+             "static application factor %.2f.", dc->duty.hours_per_year, dc->duty.target_hours,
+             dc->duty.reliability, dc->duty.application_factor);
+    y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 6.0;
+    if (s)
+        y = checks_table(d, y, s->check, s->n_checks);
+    if (in->structure && in->structure->n_checks) {
+        y += sl_text(d->cr, MARGIN, y, "<b>Structural details of the ring</b>", 9.0, SL_ALIGN_LEFT, 0.0) + 3.0;
+        y = checks_table(d, y, in->structure->check, in->structure->n_checks);
+    }
+    if (in->n_sizing) {
+        y = rpt_heading(d, y + 2.0, "Candidates");
+        y = candidates_table(d, y);
+    }
+    y = rpt_heading(d, y + 2.0, "Notes and defaults used");
+    for (size_t k = 0; s && k < s->n_notes; k++)
+        y = bullet(d, y, s->note[k]);
+    for (size_t k = 0; k < dc->n_defaults; k++) {
+        char text[220];
+        snprintf(text, sizeof text, "default: %s", dc->defaults[k]);
+        y = bullet(d, y, text);
+    }
+    y = bullet(d, y, "not checked: the gear, the turning torque, the FE of the ring and its companion structure, "
+                     "the load distribution of ISO/TS 16281; static loads are the ring loads of the cycles "
+                     "(no test or overload case unless a cycle models it)");
+    (void)y;
+}
+
+static void page_static(doc_t *d)
+{
+    const sl_report_t *in = d->in;
+    const sl_dutycycle_t *dc = in->dutycycle;
+    const sl_sizing_t *s = shown_candidate(in);
+    double y = rpt_heading(d, MARGIN, "Static check and rolling");
+    sl_plot_t *p = sl_plot_new("Static limiting load diagram: every sample of the duty's cycles",
+                               "tilting moment M, kN·m", "axial force F<sub>a</sub>, kN");
+    if (!p)
+        return;
+    /* one point series per phase of the first cycle's phases (up to the plot's limit) */
+    double line_m[2], line_fa[2], curve_m[SL_BEARING_MAX_CURVE], curve_fa[SL_BEARING_MAX_CURVE];
+    double worst_m = 0.0, worst_fa = 0.0;
+    size_t n_series = 0;
+    double **px = NULL, **py = NULL;
+    size_t n_phase_series = 0;
+    for (size_t c = 0; c < dc->n_cycles; c++)
+        n_phase_series += dc->cycle[c].n_phases;
+    px = calloc(n_phase_series + 1, sizeof *px);
+    py = calloc(n_phase_series + 1, sizeof *py);
+    for (size_t c = 0; px && py && c < dc->n_cycles; c++) {
+        const sl_ringload_history_t *h = in->history[c];
+        for (size_t ph = 0; ph < dc->cycle[c].n_phases && n_series < 8; ph++) {
+            size_t n = 0;
+            for (size_t k = 0; k < h->n; k++) n += h->phase[k] == ph;
+            px[n_series] = malloc((n + 1) * sizeof **px);
+            py[n_series] = malloc((n + 1) * sizeof **py);
+            if (!px[n_series] || !py[n_series]) break;
+            n = 0;
+            for (size_t k = 0; k < h->n; k++)
+                if (h->phase[k] == ph) { px[n_series][n] = h->m[k]; py[n_series][n] = fabs(h->fa[k]); n++; }
+            char label[160];
+            snprintf(label, sizeof label, "%s%s%s", dc->n_cycles > 1 ? dc->cycle[c].name : "",
+                     dc->n_cycles > 1 ? ": " : "", dc->cycle[c].phase[ph].name);
+            sl_plot_add_points(p, px[n_series], py[n_series], n, 1e-3, 1e-3, label);
+            n_series++;
+        }
+    }
+    if (s) {
+        double fs = dc->duty.application_factor;
+        if (s->static_on_curve) { /* the maker's curve divided by the application factor */
+            for (size_t k = 0; k < s->bearing->n_curve; k++) {
+                curve_m[k] = s->bearing->curve[k].m / fs * 1e-3; /* kN m: line series are not x-scaled */
+                curve_fa[k] = s->bearing->curve[k].fa / fs;
+            }
+            sl_plot_add_series(p, curve_m, curve_fa, s->bearing->n_curve, 1e-3, "limit / f<sub>s</sub>");
+        } else { /* C0a / fs = Fa + 4.37 M / Dpw at Fr = 0 */
+            double k4 = s->bearing->type == SL_BEARING_THREE_ROW_ROLLER ? 4.5 : 4.37;
+            line_m[0] = 0.0;
+            line_fa[0] = s->ratings.c0a / fs;
+            line_m[1] = s->ratings.c0a / fs * s->bearing->pitch_diameter / k4 * 1e-3; /* kN m */
+            line_fa[1] = 0.0;
+            sl_plot_add_series(p, line_m, line_fa, 2, 1e-3, "C<sub>0a</sub>/f<sub>s</sub>, generic P<sub>0</sub> at F<sub>r</sub> = 0");
+        }
+        sl_plot_include_x(p, 0.0);
+        sl_plot_include_y(p, 0.0);
+        if (isfinite(s->static_safety)) { /* the governing sample */
+            const sl_ringload_history_t *h = in->history[s->static_cycle];
+            worst_m = h->m[s->static_sample];
+            worst_fa = fabs(h->fa[s->static_sample]);
+            sl_plot_add_points(p, &worst_m, &worst_fa, 1, 1e-3, 1e-3, "governing sample");
+        }
+    }
+    sl_plot_draw(p, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, 330.0);
+    sl_plot_free(p);
+    for (size_t k = 0; k < n_series; k++) { free(px[k]); free(py[k]); }
+    free(px);
+    free(py);
+    y += 340.0;
+    char line[800], name[96];
+    if (s) {
+        rpt_escape(name, sizeof name, s->bearing->name);
+        snprintf(line, sizeof line, "Limit line of <b>%s</b>. Minimum static safety %.3g (required %.2f) %s.",
+                 name, s->static_safety, dc->duty.application_factor,
+                 s->static_on_curve ? "along the load ray to the maker's curve" : "with the generic P<sub>0</sub>, "
+                 "F<sub>r</sub> included (the line is drawn at F<sub>r</sub> = 0)");
+        y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 8.0;
+        y = rpt_heading(d, y, "Rolling of the slewing ring per cycle");
+        size_t rows = dc->n_cycles + 1;
+        const char **cells = calloc(rows * 6, sizeof *cells);
+        char (*text)[64] = calloc(rows * 6, sizeof *text);
+        if (cells && text) {
+            const char *head[6] = {"cycle", "rolling angle °", "revolutions", "P<sub>e</sub> kN",
+                                   "oscillations", "below θ<sub>crit</sub>"};
+            for (int c = 0; c < 6; c++) cells[c] = head[c];
+            for (size_t c = 0; c < dc->n_cycles; c++) {
+                const sl_cycle_sizing_t *cs = &s->cycle[c];
+                char (*row)[64] = &text[(c + 1) * 6];
+                rpt_escape(row[0], 64, dc->cycle[c].name);
+                snprintf(row[1], 64, "%.1f", cs->rolling_angle * 180.0 / PI);
+                snprintf(row[2], 64, "%.3f", cs->revolutions);
+                rpt_fmt_sig(row[3], 64, cs->equivalent_load * 1e-3, 4);
+                snprintf(row[4], 64, "%.1f", cs->oscillations);
+                snprintf(row[5], 64, "%.1f", cs->small_oscillations);
+                for (int k = 0; k < 6; k++) cells[(c + 1) * 6 + k] = row[k];
+            }
+            double w[6] = {110, 80, 70, 70, 70, 80};
+            sl_align_t a[6] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT};
+            y = rpt_table(d->cr, y, 6, w, a, cells, rows);
+        }
+        free(cells);
+        free(text);
+        snprintf(line, sizeof line, "P<sub>e</sub> = (∫P<sup>p</sup>|dθ| / ∫|dθ|)<sup>1/p</sup> with the NREL DG03 load "
+                 "P = 0.75 F<sub>r</sub> + |F<sub>a</sub>| + 2M/D<sub>pw</sub>, p = %s; revolutions = ∫|dθ|/2π "
+                 "(kinematic rule: an oscillation of range θ is θ/180° revolutions); oscillations: rainflow of q<sub>1</sub>, "
+                 "residue closed as a repeated history; θ<sub>crit</sub> = 4π/(Z(1−γ)) = %.2f° [U: flagged only].",
+                 s->ratings.life_exponent == 3.0 ? "3" : "10/3", s->critical_angle * 180.0 / PI);
+        y += sl_text(d->cr, MARGIN, y, line, 7.5, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN);
+    }
+    (void)y;
+}
+
+void rpt_draw_sizing(doc_t *d)
+{
+    if (rpt_sizing_pages(d->in) == 0)
+        return;
+    rpt_new_page(d, "Bearing sizing: verdict and checks", CAIRO_PDF_OUTLINE_ROOT);
+    page_verdict(d);
+    rpt_new_page(d, "Static check and rolling", CAIRO_PDF_OUTLINE_ROOT);
+    page_static(d);
+}

@@ -1,0 +1,339 @@
+/* sizing.c — the checks of a slewing bearing over a duty profile (see sizing.h).
+ * Invariant: a check's utilisation is demand / capacity and pass means utilisation <= 1
+ * (to round-off); every check names its basis. */
+#include "sizing.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fatigue.h"
+#include "rainflow.h"
+
+#define PI 3.14159265358979323846
+
+static void note(sl_sizing_t *s, const char *fmt, const char *arg)
+{
+    if (s->n_notes < SL_SIZING_MAX_NOTES)
+        snprintf(s->note[s->n_notes++], sizeof s->note[0], fmt, arg);
+}
+
+static sl_check_t *add_check(sl_sizing_t *s, const char *name, double value, double limit,
+                             const char *unit, double utilisation, const char *basis)
+{
+    if (s->n_checks >= SL_SIZING_MAX_CHECKS)
+        return NULL;
+    sl_check_t *c = &s->check[s->n_checks++];
+    snprintf(c->name, sizeof c->name, "%s", name);
+    c->value = value;
+    c->limit = limit;
+    snprintf(c->unit, sizeof c->unit, "%s", unit);
+    c->utilisation = utilisation;
+    c->pass = utilisation <= 1.0 + 1e-12;
+    snprintf(c->basis, sizeof c->basis, "%s", basis);
+    if (!c->pass)
+        s->pass = 0;
+    return c;
+}
+
+static void where(char *buf, size_t size, const sl_dutycycle_t *dc, size_t c,
+                  const sl_ringload_history_t *h, size_t k)
+{
+    snprintf(buf, size, "%s / %s, t = %.2f s", dc->cycle[c].name, dc->cycle[c].phase[h->phase[k]].name,
+             h->t[k]);
+}
+
+/* weight of a cycle in the duty: cycles per operating hour of the machine */
+static double cycles_per_hour(const sl_dutycycle_t *dc, size_t c)
+{
+    double w = 0.0;
+    for (size_t u = 0; u < dc->duty.n_uses; u++)
+        if (dc->duty.use[u].cycle == c)
+            w += dc->duty.use[u].share * dc->duty.use[u].cycles_per_hour;
+    return w;
+}
+
+static void static_pass(const sl_bearing_t *b, const sl_sizing_t *s, const sl_ringload_history_t *h,
+                        sl_cycle_sizing_t *cs)
+{
+    cs->static_safety = INFINITY;
+    for (size_t k = 0; k < h->n; k++) {
+        double safety = s->static_on_curve
+                            ? sl_bearing_curve_safety(b, h->fa[k], h->m[k])
+                            : s->ratings.c0a / sl_bearing_static_load(b, h->fa[k], h->fr[k], h->m[k]);
+        if (safety < cs->static_safety) {
+            cs->static_safety = safety;
+            cs->static_sample = k;
+        }
+    }
+}
+
+/* rolling distance of q1 and the rolling-weighted equivalent load of one cycle */
+static void rolling_pass(const sl_bearing_t *b, double p, const sl_ringload_history_t *h,
+                         sl_cycle_sizing_t *cs)
+{
+    const double *q1 = h->q; /* joint 1: the slewing angle */
+    double sum_p = 0.0, sum_theta = 0.0;
+    double prev = sl_bearing_dynamic_load(b, h->fa[0], h->fr[0], h->m[0]);
+    for (size_t k = 1; k < h->n; k++) {
+        double load = sl_bearing_dynamic_load(b, h->fa[k], h->fr[k], h->m[k]);
+        double dtheta = fabs(q1[k] - q1[k - 1]);
+        sum_p += pow(0.5 * (load + prev), p) * dtheta; /* integral P^p |dtheta| */
+        sum_theta += dtheta;
+        prev = load;
+    }
+    cs->rolling_angle = sum_theta;
+    cs->revolutions = sum_theta / (2.0 * PI);
+    cs->equivalent_load = sum_theta > 0.0 ? pow(sum_p / sum_theta, 1.0 / p) : 0.0;
+}
+
+typedef struct {
+    double critical, small, total, largest;
+} oscillation_count_t;
+
+static void on_oscillation(void *ctx, const sl_rainflow_cycle_t *c)
+{
+    oscillation_count_t *o = ctx;
+    double range = fabs(c->to - c->from);
+    o->total += c->count;
+    if (range < o->critical)
+        o->small += c->count;
+    if (range > o->largest)
+        o->largest = range;
+}
+
+static int oscillation_pass(const sl_bearing_t *b, const sl_ringload_history_t *h, sl_cycle_sizing_t *cs)
+{
+    oscillation_count_t o = {sl_bearing_critical_angle(b), 0.0, 0.0, 0.0};
+    sl_rainflow_options_t opt = sl_rainflow_default_options();
+    opt.residue = SL_RAINFLOW_RESIDUE_REPEAT; /* one cycle of many */
+    opt.sink = on_oscillation;
+    opt.sink_ctx = &o;
+    sl_rainflow_t *rf = sl_rainflow_new(&opt, NULL);
+    if (!rf)
+        return SL_ENOMEM;
+    int st = sl_rainflow_feed(rf, h->q, h->n) == SL_RAINFLOW_OK && sl_rainflow_finish(rf) == SL_RAINFLOW_OK
+                 ? SL_OK : SL_EINVAL;
+    sl_rainflow_free(rf);
+    /* a pure rest (no slewing) gives no oscillation; tiny numerical ripples are none either */
+    cs->oscillations = o.largest > 1e-9 ? o.total : 0.0;
+    cs->small_oscillations = o.largest > 1e-9 ? o.small : 0.0;
+    cs->max_oscillation = o.largest;
+    return st;
+}
+
+static int bolt_pass(const sl_bearing_t *b, const sl_ringload_history_t *h, sl_cycle_sizing_t *cs)
+{
+    double *stress = malloc(h->n * sizeof *stress);
+    if (!stress)
+        return SL_ENOMEM;
+    cs->bolt_force_max = -INFINITY;
+    for (size_t k = 0; k < h->n; k++) {
+        double f = sl_bearing_bolt_force(b, h->fa[k], h->m[k]);
+        if (f > cs->bolt_force_max) {
+            cs->bolt_force_max = f;
+            cs->bolt_sample = k;
+        }
+        stress[k] = b->bolt_load_factor * f / b->bolt_stress_area * 1e-6; /* MPa in the bolt */
+    }
+    sl_sn_curve_t curve;
+    sl_fatigue_t fat;
+    int st = sl_sn_category(&curve, "EN1993-1-9", 50.0, NULL); /* Table 8.1 detail 14 */
+    if (st == SL_OK)
+        st = sl_fatigue_init(&fat, &curve, 1.0, 0.0, 3.0, NULL);
+    if (st == SL_OK)
+        st = sl_fatigue_add_history(&fat, stress, h->n, SL_RAINFLOW_RESIDUE_REPEAT);
+    cs->bolt_damage = st == SL_OK ? fat.damage : NAN;
+    free(stress);
+    return st;
+}
+
+static int detail_damage(const sl_detail_t *d, const sl_ringload_history_t *h, double *damage)
+{
+    const double *signal = sl_ringload_history_signal(h, d->signal);
+    sl_fatigue_t fat;
+    int st = signal ? sl_fatigue_init(&fat, &d->curve, d->stress_factor, 0.0, d->curve.m1, NULL) : SL_EINVAL;
+    if (st == SL_OK)
+        st = sl_fatigue_add_history(&fat, signal, h->n, SL_RAINFLOW_RESIDUE_REPEAT);
+    *damage = st == SL_OK ? fat.damage : NAN;
+    return st;
+}
+
+static void life_checks(const sl_dutycycle_t *dc, sl_sizing_t *s)
+{
+    const sl_duty_t *duty = &dc->duty;
+    double p = s->ratings.life_exponent, rev_h = 0.0, sum = 0.0;
+    for (size_t c = 0; c < s->n_cycles; c++) { /* Palmgren-Miner over the cycles of the duty */
+        double w = cycles_per_hour(dc, c) * s->cycle[c].revolutions;
+        rev_h += w;
+        sum += w * pow(s->cycle[c].equivalent_load, p);
+    }
+    s->revolutions_per_hour = rev_h;
+    s->equivalent_load = rev_h > 0.0 ? pow(sum / rev_h, 1.0 / p) : 0.0;
+    s->a1 = sl_bearing_a1(duty->reliability);
+    s->a_iso = 1.0;
+    note(s, "%s", "a_ISO = 1: lubrication (kappa, e_C) is not evaluated yet; the life is the basic "
+                  "rating life with a1 only");
+    if (rev_h > 0.0 && s->equivalent_load > 0.0) {
+        double l10_rev = 1e6 * pow(s->ratings.ca / s->equivalent_load, p); /* ISO 281: L10 = (C/P)^p */
+        s->l10_hours = l10_rev / rev_h;
+    } else {
+        s->l10_hours = INFINITY;
+        note(s, "%s", "the ring does not turn in this duty: no rolling, the rating life does not apply");
+    }
+    s->lnm_hours = s->a1 * s->a_iso * s->l10_hours;
+    char basis[160];
+    snprintf(basis, sizeof basis, "L%snm = a1 a_ISO (Ca/Pe)^%s / rev per h; Pe: DG03, rolling-weighted; "
+             "kinematic rule", duty->reliability == 90.0 ? "10" : "n", p == 3.0 ? "3" : "10/3");
+    sl_check_t *c = add_check(s, "rating life", s->lnm_hours, duty->target_hours, "h",
+                              isfinite(s->lnm_hours) ? duty->target_hours / s->lnm_hours : 0.0, basis);
+    if (c)
+        snprintf(c->where, sizeof c->where, "%.0f rev/h, Pe = %.1f kN", rev_h, s->equivalent_load * 1e-3);
+}
+
+int sl_sizing_evaluate(const sl_dutycycle_t *dc, const sl_ringload_history_t *const *history,
+                       const sl_bearing_t *b, sl_sizing_t *s, sl_diag_t *diag)
+{
+    memset(s, 0, sizeof *s);
+    s->bearing = b;
+    s->pass = 1;
+    if (!dc->duty.present)
+        return sl_diag_set(diag, SL_EINVAL, dc->path, 0, "sizing needs a <duty> profile");
+    int st = sl_bearing_ratings(b, &s->ratings, diag);
+    if (st != SL_OK)
+        return st;
+    s->n_cycles = dc->n_cycles;
+    s->cycle = calloc(dc->n_cycles, sizeof *s->cycle);
+    if (!s->cycle)
+        return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing: out of memory");
+    s->static_on_curve = b->n_curve >= 2;
+    s->critical_angle = sl_bearing_critical_angle(b);
+    s->static_safety = INFINITY;
+    s->bolt_force_max = -INFINITY;
+    double p = s->ratings.life_exponent;
+    for (size_t c = 0; c < dc->n_cycles && st == SL_OK; c++) {
+        const sl_ringload_history_t *h = history[c];
+        sl_cycle_sizing_t *cs = &s->cycle[c];
+        if (cycles_per_hour(dc, c) == 0.0)
+            continue; /* not part of the duty */
+        static_pass(b, s, h, cs);
+        if (cs->static_safety < s->static_safety) {
+            s->static_safety = cs->static_safety;
+            s->static_cycle = c;
+            s->static_sample = cs->static_sample;
+        }
+        rolling_pass(b, p, h, cs);
+        st = oscillation_pass(b, h, cs);
+        if (st == SL_OK && b->has_bolts) {
+            st = bolt_pass(b, h, cs);
+            if (cs->bolt_force_max > s->bolt_force_max)
+                s->bolt_force_max = cs->bolt_force_max;
+            s->bolt_damage_life += cs->bolt_damage * cycles_per_hour(dc, c) * dc->duty.target_hours;
+        }
+    }
+    if (st != SL_OK) {
+        sl_sizing_clear(s);
+        return sl_diag_set(diag, st, dc->path, 0, "sizing of bearing '%s' failed", b->name);
+    }
+
+    double fs = dc->duty.application_factor;
+    char basis[160];
+    if (s->static_on_curve)
+        snprintf(basis, sizeof basis, "along the load ray to the maker's static limiting load curve");
+    else
+        snprintf(basis, sizeof basis, "C0a / P0, generic P0 = |Fa| + %s M/Dpw%s (makers' formula)",
+                 b->type == SL_BEARING_THREE_ROW_ROLLER ? "4.5" : "4.37",
+                 b->type == SL_BEARING_THREE_ROW_ROLLER ? "" : b->type == SL_BEARING_CROSSED_ROLLER ? " + 2.05 Fr" : " + 3.44 Fr");
+    sl_check_t *c = add_check(s, "static safety", s->static_safety, fs, "", fs / s->static_safety, basis);
+    if (c && isfinite(s->static_safety))
+        where(c->where, sizeof c->where, dc, s->static_cycle, history[s->static_cycle], s->static_sample);
+    life_checks(dc, s);
+
+    double small = 0.0, total = 0.0;
+    for (size_t k = 0; k < s->n_cycles; k++) {
+        small += s->cycle[k].small_oscillations * cycles_per_hour(dc, k);
+        total += s->cycle[k].oscillations * cycles_per_hour(dc, k);
+    }
+    if (small > 0.0) {
+        char text[96];
+        snprintf(text, sizeof text, "%.0f of %.0f", small, total);
+        note(s, "%s slewing oscillations per hour are smaller than the critical angle (fretting, "
+                "false brinelling: the rating life does not cover them) [U]", text);
+    }
+    if (b->has_bolts) {
+        c = add_check(s, "bolt force", s->bolt_force_max, b->bolt_limit, "N", s->bolt_force_max / b->bolt_limit,
+                      "most loaded bolt of a rigid ring: 4 M / (n Db) - Fa / n");
+        size_t worst = 0;
+        for (size_t k = 0; k < s->n_cycles; k++)
+            if (s->cycle[k].bolt_force_max == s->bolt_force_max)
+                worst = k;
+        if (c)
+            where(c->where, sizeof c->where, dc, worst, history[worst], s->cycle[worst].bolt_sample);
+        add_check(s, "bolt fatigue damage", s->bolt_damage_life, 1.0, "", s->bolt_damage_life,
+                  "Palmgren-Miner over the target life, EN 1993-1-9 category 50 (bolts in tension)");
+    }
+    if (s->ratings.from_geometry)
+        note(s, "%s", "ratings from geometry (ISO 281 / ISO 76): pre-sizing; a final verdict needs the maker's data");
+    if (b->sample_data)
+        note(s, "%s", "the bearing's data are sample data, not a maker's");
+    if (s->ratings.caveat[0])
+        note(s, "%s", s->ratings.caveat);
+    return SL_OK;
+}
+
+int sl_sizing_structure(const sl_dutycycle_t *dc, const sl_ringload_history_t *const *history,
+                        sl_structure_t *s, sl_diag_t *diag)
+{
+    memset(s, 0, sizeof *s);
+    s->pass = 1;
+    for (size_t d = 0; d < dc->n_details; d++) {
+        const sl_detail_t *det = &dc->detail[d];
+        double per_hour = 0.0;
+        for (size_t c = 0; c < dc->n_cycles; c++) {
+            double w = dc->duty.present ? cycles_per_hour(dc, c) : 0.0, dmg;
+            if (w == 0.0)
+                continue;
+            int st = detail_damage(det, history[c], &dmg);
+            if (st != SL_OK)
+                return sl_diag_set(diag, st, dc->path, 0, "damage of detail '%s' failed", det->name);
+            per_hour += w * dmg;
+        }
+        s->damage_per_hour[d] = per_hour;
+        double life = per_hour * dc->duty.target_hours;
+        sl_check_t *c = &s->check[s->n_checks++];
+        snprintf(c->name, sizeof c->name, "damage of %s", det->name);
+        c->value = life;
+        c->limit = 1.0;
+        c->utilisation = life;
+        c->pass = life <= 1.0;
+        s->pass &= c->pass;
+        snprintf(c->where, sizeof c->where, "%.3g per hour over %.0f h", per_hour, dc->duty.target_hours);
+        snprintf(c->basis, sizeof c->basis, "Palmgren-Miner, %s, %g MPa per SI unit of %s, rainflow "
+                 "(residue closed as a repeated history)", det->curve.name, det->stress_factor, det->signal);
+    }
+    return SL_OK;
+}
+
+int sl_sizing_choose(const sl_sizing_t *r, size_t n)
+{
+    int best = -1;
+    for (size_t k = 0; k < n; k++) {
+        if (!r[k].pass)
+            continue;
+        if (best < 0 || r[k].bearing->pitch_diameter < r[best].bearing->pitch_diameter ||
+            (r[k].bearing->pitch_diameter == r[best].bearing->pitch_diameter &&
+             r[k].ratings.c0a < r[best].ratings.c0a))
+            best = (int)k;
+    }
+    return best;
+}
+
+void sl_sizing_clear(sl_sizing_t *s)
+{
+    if (!s)
+        return;
+    free(s->cycle);
+    s->cycle = NULL;
+    s->n_cycles = 0;
+}

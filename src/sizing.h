@@ -1,0 +1,102 @@
+/* sizing.h — the checks of a slewing bearing over the duty profile, and the choice of one.
+ *
+ * For a bearing and the ring-load histories of the working cycles:
+ *   static safety: min over every sample of C0a / P0 (generic P0) or, where the maker's
+ *     limiting load curve is given, of the factor along the load ray to the curve; required:
+ *     the duty's application factor;
+ *   rating life: the slewing angle q1 rolls the bearing; each cycle's equivalent load is
+ *     weighted by rolling distance, Pe = (integral P^p |dtheta| / integral |dtheta|)^(1/p)
+ *     with the DG03 dynamic load P; revolutions are integral |dtheta| / 2 pi (the kinematic
+ *     rule: an oscillation of range theta is theta/180 revolutions); the cycles of the duty
+ *     combine by Palmgren-Miner, L10h = 10^6 (Ca/Pe)^p / (revolutions per hour);
+ *     Lnm = a1 a_ISO L10 with a_ISO = 1 until the lubrication module exists (said so);
+ *   oscillations of q1 (rainflow, residue closed as a repeated history) below the critical
+ *     angle are counted and flagged, not given a life;
+ *   fixing bolts: the most loaded bolt of a rigid ring against its permissible force, and
+ *     its stress spectrum (EN 1993-1-9 category 50, bolts in tension) for the damage over
+ *     the target life;
+ *   structural details of the ring (sl_sizing_structure): damage over the target life.
+ * Samples where the ring does not turn add no rolling but enter the static and fatigue checks.
+ */
+#ifndef SL_SIZING_H
+#define SL_SIZING_H
+
+#include <stddef.h>
+
+#include "bearing.h"
+#include "dutycycle.h"
+#include "ringload.h"
+#include "status.h"
+
+#define SL_SIZING_MAX_CHECKS 40
+#define SL_SIZING_MAX_NOTES 16
+
+typedef struct {
+    char name[112];         /* what is checked */
+    double value, limit;    /* the figure and its limit */
+    char unit[16];
+    double utilisation;     /* demand / capacity, 1 = at the limit */
+    int pass;
+    char where[160];        /* the governing cycle, phase and time */
+    char basis[160];        /* the formula or rule */
+} sl_check_t;
+
+typedef struct {
+    double rolling_angle;       /* integral |dq1| over one cycle, rad */
+    double revolutions;         /* per cycle */
+    double equivalent_load;     /* N, rolling-distance weighted (0 without rolling) */
+    double oscillations;        /* full-cycle equivalents of q1 (rainflow) */
+    double small_oscillations;  /* of them below the critical angle */
+    double max_oscillation;     /* largest range of q1, rad */
+    double static_safety;       /* minimum over the cycle */
+    size_t static_sample;
+    double bolt_force_max;      /* N */
+    size_t bolt_sample;
+    double bolt_damage;         /* per cycle */
+} sl_cycle_sizing_t;
+
+typedef struct {
+    const sl_bearing_t *bearing;
+    sl_bearing_ratings_t ratings;
+    size_t n_cycles;
+    sl_cycle_sizing_t *cycle;    /* one per cycle of the duty cycle, owned */
+    int static_on_curve;         /* the maker's curve (1) or C0a with the generic P0 (0) */
+    double static_safety;        /* minimum over all cycles of the duty */
+    size_t static_cycle, static_sample;
+    double revolutions_per_hour;
+    double equivalent_load;      /* N, over the duty */
+    double l10_hours, lnm_hours, a1, a_iso;
+    double critical_angle;       /* rad, [U] */
+    double bolt_force_max;
+    double bolt_damage_life;     /* over the target life */
+    size_t n_checks;
+    sl_check_t check[SL_SIZING_MAX_CHECKS];
+    int pass;
+    size_t n_notes;
+    char note[SL_SIZING_MAX_NOTES][256];
+} sl_sizing_t;
+
+/* Run every check of bearing b over the duty of dc (which must have one).  history[c] is
+ * the ring-load history of cycle c.  Fills s (release with sl_sizing_clear). */
+int sl_sizing_evaluate(const sl_dutycycle_t *dc, const sl_ringload_history_t *const *history,
+                       const sl_bearing_t *b, sl_sizing_t *s, sl_diag_t *diag);
+
+/* The structural details of the ring (independent of the bearing): damage over the target
+ * life of the duty, one check per detail. */
+typedef struct {
+    size_t n_checks;
+    sl_check_t check[SL_DUTYCYCLE_MAX_DETAILS];
+    double damage_per_hour[SL_DUTYCYCLE_MAX_DETAILS];
+    int pass;
+} sl_structure_t;
+
+int sl_sizing_structure(const sl_dutycycle_t *dc, const sl_ringload_history_t *const *history,
+                        sl_structure_t *s, sl_diag_t *diag);
+
+/* The chosen candidate: the one with the smallest pitch diameter that passes every check
+ * (ties: the smaller C0a); -1 when none passes. */
+int sl_sizing_choose(const sl_sizing_t *results, size_t n);
+
+void sl_sizing_clear(sl_sizing_t *s);
+
+#endif
