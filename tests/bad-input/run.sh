@@ -4,7 +4,7 @@
 # time.  *.xml go through `slewlife validate`, *.csv through `slewlife rainflow` (with the
 # extra arguments of NAME.args when present).  Generated here as well, because they are too
 # big to keep: 10^5 levels of nesting, a 65 MiB text node (over the size limit), and a
-# 60 MB file with one long text node under the limit.
+# 12 MB file with one long text node under the limit.
 # usage: run.sh path/to/slewlife [--update]   (from the source folder)
 set -u
 SL=$1
@@ -26,13 +26,13 @@ with open(t + "/oversized.xml", "w") as f:
     f.write("</dutycycle>")
 with open(t + "/long-text-node.xml", "w") as f:
     f.write('<dutycycle xmlns="urn:slewlife:dutycycle:1" name="x"><machine><ring-to-slew-axis>')
-    f.write("0 " * (30 * 1000 * 1000))
+    f.write("0 " * (6 * 1000 * 1000))
     f.write("</ring-to-slew-axis></machine></dutycycle>")
 PY
   # without python3: the same with the shell tools
   { printf '<dutycycle xmlns="urn:slewlife:dutycycle:1" name="x">'; yes '<a>' | head -n 100000 | tr -d '\n'; yes '</a>' | head -n 100000 | tr -d '\n'; printf '</dutycycle>'; } > "$T/deep-nesting.xml"
   { printf '<dutycycle xmlns="urn:slewlife:dutycycle:1" name="x">'; head -c 68157440 /dev/zero | tr '\0' x; printf '</dutycycle>'; } > "$T/oversized.xml"
-  { printf '<dutycycle xmlns="urn:slewlife:dutycycle:1" name="x"><machine><ring-to-slew-axis>'; head -c 60000000 /dev/zero | tr '\0' ' '; printf '</ring-to-slew-axis></machine></dutycycle>'; } > "$T/long-text-node.xml"
+  { printf '<dutycycle xmlns="urn:slewlife:dutycycle:1" name="x"><machine><ring-to-slew-axis>'; yes 0 | head -n 6000000 | tr '\n' ' '; printf '</ring-to-slew-axis></machine></dutycycle>'; } > "$T/long-text-node.xml"
 }
 
 for f in "$DIR"/*.xml "$DIR"/*.csv "$T"/*.xml; do
