@@ -38,6 +38,8 @@ slewlife_embed(standards/dutycycle.xsd sl_dutycycle_xsd_text)
 slewlife_embed(standards/sn-curves.csv sl_standard_sn_curves)
 slewlife_embed(standards/iso281-thrust-ball-fc.csv sl_standard_iso281_fc)
 slewlife_embed(standards/iso76-thrust-ball-f0.csv sl_standard_iso76_f0)
+slewlife_embed(standards/iso281-ec.csv sl_standard_iso281_ec)
+slewlife_embed(standards/agma925-pressure-viscosity.csv sl_standard_agma925)
 
 # rainflow stands on its own (its header depends on nothing else in slewlife)
 add_library(slewlife_rainflow STATIC src/rainflow.c)
@@ -50,7 +52,9 @@ add_library(slewlife_core STATIC
   ${CMAKE_BINARY_DIR}/generated/sl_standard_sn_curves.c
   ${CMAKE_BINARY_DIR}/generated/sl_standard_iso281_fc.c
   ${CMAKE_BINARY_DIR}/generated/sl_standard_iso76_f0.c
-  src/table.c src/bearing.c src/sizing.c
+  ${CMAKE_BINARY_DIR}/generated/sl_standard_iso281_ec.c
+  ${CMAKE_BINARY_DIR}/generated/sl_standard_agma925.c
+  src/table.c src/bearing.c src/lubrication.c src/sizing.c
   src/fatigue.c src/series.c
   src/refcase.c src/plot.c src/report.c src/report_sizing.c src/results.c)
 target_include_directories(slewlife_core PUBLIC src)
@@ -60,7 +64,7 @@ add_executable(slewlife src/main.c src/cli_rainflow.c)
 target_link_libraries(slewlife PRIVATE slewlife_core)
 
 enable_testing()
-foreach(t motion ringload dutycycle rainflow fatigue series plot bearing sizing)
+foreach(t motion ringload dutycycle rainflow fatigue series plot bearing sizing lubrication)
   add_executable(test_${t} tests/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE slewlife_core)
   add_test(NAME ${t} COMMAND test_${t} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

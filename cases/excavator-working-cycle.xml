@@ -97,6 +97,10 @@
     <detail name="ring-weld" signal="M" stress-factor="0.25" unit="MPa/(kN·m)" category="EN1993-1-9:71"/>
   </structure>
   <candidates catalogue="../standards/catalogue-sample.xml"/>
+  <!-- an NLGI 2 lithium EP grease, mineral base oil ISO VG 220, at 45 degC, on a site with dust -->
+  <lubricant name="EP2-lithium" kind="grease" nu40="220" nu100="19" density="900" base-oil="mineral"
+             nlgi="2" temperature="45" cleanliness="typical-contamination" raceway-roughness="0.3"
+             element-roughness="0.05" conformity="0.53" dusty="true"/>
   <!-- 1500 operating hours a year for 10 years, all of it truck loading at 150 cycles/h -->
   <duty hours-per-year="1500" target-years="10" reliability="90" application-factor="1.45">
     <use cycle="truck-loading" share="1" cycles-per-hour="150"/>

@@ -745,6 +745,108 @@ static int read_bearings(loader_t *ld, const xmlNode *parent, sl_bearing_t **out
     return SL_OK;
 }
 
+static int enum_index(const char *text, const char *const *names, int n)
+{
+    for (int k = 0; k < n; k++)
+        if (strcmp(text, names[k]) == 0)
+            return k;
+    return -1;
+}
+
+static int flag(const xmlNode *node, const char *name)
+{
+    char text[8] = "";
+    dcx_attr_text(node, name, text, sizeof text);
+    return strcmp(text, "true") == 0 || strcmp(text, "1") == 0;
+}
+
+static int read_lubricant(loader_t *ld, const xmlNode *node)
+{
+    static const char *const levels[] = {"extreme-cleanliness", "high-cleanliness", "normal-cleanliness",
+                                         "slight-contamination", "typical-contamination",
+                                         "severe-contamination", "very-severe-contamination"};
+    static const char *const bases[] = {"mineral", "PAO", "PAG"};
+    sl_lubricant_t *l = &ld->dc->lubricant;
+    char text[64] = "", f[128];
+    int st, present;
+    double rscale;
+    dcx_attr_text(node, "name", l->name, sizeof l->name);
+    snprintf(f, sizeof f, "lubricant '%s'@", l->name);
+    dcx_attr_text(node, "kind", text, sizeof text);
+    l->grease = strcmp(text, "grease") == 0;
+    if ((st = dcx_attr_required(ld, node, f, "nu40", &l->nu40)) ||
+        (st = dcx_attr_required(ld, node, f, "nu100", &l->nu100)) ||
+        (st = dcx_attr_required(ld, node, f, "temperature", &l->temperature)) ||
+        (st = dcx_attr_number(ld, node, f, "nlgi", &l->nlgi, &present)))
+        return st;
+    if ((st = dcx_attr_number(ld, node, f, "density", &l->density, &present)))
+        return st;
+    if (!present) {
+        l->density = 900.0;
+        dcx_note_default(ld, "lubricant density 900 kg/m³");
+    }
+    text[0] = '\0';
+    if (dcx_attr_text(node, "base-oil", text, sizeof text))
+        l->base_oil = (sl_base_oil_t)enum_index(text, bases, 3);
+    else
+        dcx_note_default(ld, "base oil mineral (pressure-viscosity coefficient, AGMA 925)");
+    dcx_attr_text(node, "cleanliness", text, sizeof text);
+    l->cleanliness = enum_index(text, levels, 7);
+    text[0] = '\0';
+    if (dcx_attr_text(node, "ec-method", text, sizeof text) && strcmp(text, "grease-formula") == 0)
+        l->ec_method = SL_EC_GREASE_FORMULA;
+    else if (!text[0])
+        dcx_note_default(ld, "e_C from ISO 281 Table 13, the lower end of the cleanliness range");
+    rscale = 1e-6; /* roughness in µm unless said otherwise */
+    if (dcx_attr_text(node, "roughness-unit", text, sizeof text) &&
+        (st = dcx_attr_unit(ld, node, f, "roughness-unit", &rscale)))
+        return st;
+    if ((st = dcx_attr_number(ld, node, f, "raceway-roughness", &l->roughness_raceway, &present)))
+        return st;
+    if (!present) {
+        l->roughness_raceway = 0.3;
+        dcx_note_default(ld, "raceway roughness Rq 0.3 µm (ground, induction-hardened raceway)");
+    }
+    if ((st = dcx_attr_number(ld, node, f, "element-roughness", &l->roughness_element, &present)))
+        return st;
+    if (!present) {
+        l->roughness_element = 0.05;
+        dcx_note_default(ld, "rolling-element roughness Rq 0.05 µm (grade balls)");
+    }
+    l->roughness_raceway *= rscale;
+    l->roughness_element *= rscale;
+    if ((st = dcx_attr_number(ld, node, f, "conformity", &l->conformity, &present)))
+        return st;
+    if (!present) {
+        l->conformity = 0.53;
+        dcx_note_default(ld, "raceway conformity 0.53 (groove radius / ball diameter)");
+    }
+    text[0] = '\0';
+    dcx_attr_text(node, "a-iso-form", text, sizeof text);
+    l->thrust_a_iso = strcmp(text, "radial") != 0;
+    if (!text[0])
+        dcx_note_default(ld, "a_ISO in its thrust form, x = e_C Cu / (3 Pa) [S: one source]");
+    if ((st = dcx_attr_number(ld, node, f, "a-iso-cap", &l->a_iso_cap, &present)))
+        return st;
+    if (!present) {
+        l->a_iso_cap = 50.0;
+        dcx_note_default(ld, "a_ISO capped at 50 (ISO 281)");
+    }
+    if (!(l->a_iso_cap >= 1.0 && l->a_iso_cap <= 50.0))
+        return dcx_fail(ld, node, "%sa-iso-cap: must be within 1 ... 50, got %g", f, l->a_iso_cap);
+    l->dusty = flag(node, "dusty");
+    l->wet = flag(node, "wet");
+    l->continuous = flag(node, "continuous");
+    sl_diag_t inner;
+    if (sl_lube_check(l, &inner) != SL_OK)
+        return dcx_fail(ld, node, "%s", inner.message);
+    if (l->grease && (l->nu40 < 150.0 || (l->nlgi != 0.0 && l->nlgi != 2.0)))
+        dcx_warn(ld, "lubricant '%s': slewing-ring makers ask for NLGI 2 grease with a base oil of at least "
+                 "150 mm²/s at 40 °C (this one: NLGI %g, %g mm²/s)", l->name, l->nlgi, l->nu40);
+    ld->dc->has_lubricant = 1;
+    return SL_OK;
+}
+
 static int read_duty(loader_t *ld, const xmlNode *node)
 {
     sl_dutycycle_t *dc = ld->dc;
@@ -848,6 +950,8 @@ static int read_document(loader_t *ld, const xmlNode *root)
         else
             snprintf(dc->catalogue, sizeof dc->catalogue, "%.*s/%s", (int)(slash - ld->path), ld->path, rel);
     }
+    if ((node = dcx_child(root, "lubricant")) && (st = read_lubricant(ld, node)))
+        return st;
     if ((node = dcx_child(root, "duty")) && (st = read_duty(ld, node)))
         return st;
     if ((dc->n_bearings || dc->catalogue[0] || dc->n_details) && !dc->duty.present)

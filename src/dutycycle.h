@@ -13,6 +13,7 @@
 
 #include "bearing.h"
 #include "fatigue.h"
+#include "lubrication.h"
 #include "motion.h"
 #include "ringload.h"
 #include "status.h"
@@ -68,6 +69,8 @@ typedef struct {
     size_t n_bearings;
     sl_bearing_t *bearing;          /* given in the file, or read from the catalogue; owned */
     char catalogue[512];            /* path of the candidates' catalogue, "" if none */
+    int has_lubricant;
+    sl_lubricant_t lubricant;
     sl_duty_t duty;
 } sl_dutycycle_t;
 

@@ -5,6 +5,8 @@
  * point marked) and the rolling figures per cycle.  Lays out results; computes nothing. */
 #include "report_internal.h"
 
+#include "lubrication.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,7 +16,8 @@
 
 int rpt_sizing_pages(const sl_report_t *in)
 {
-    return in->n_sizing > 0 || in->structure ? 2 : 0;
+    int lube = in->n_sizing > 0 && in->dutycycle->has_lubricant;
+    return (in->n_sizing > 0 || in->structure ? 2 : 0) + lube;
 }
 
 /* the candidate whose checks are shown: the chosen one, else the one closest to passing */
@@ -294,6 +297,101 @@ static void page_static(doc_t *d)
     (void)y;
 }
 
+static void page_lubrication(doc_t *d)
+{
+    const sl_report_t *in = d->in;
+    const sl_dutycycle_t *dc = in->dutycycle;
+    const sl_lubricant_t *l = &dc->lubricant;
+    const sl_sizing_t *s = shown_candidate(in);
+    const sl_lube_sizing_t *lu = &s->lube;
+    char line[1600], name[96], bname[96], regime[160], relub[300];
+    double y = rpt_heading(d, MARGIN, "Lubrication");
+    rpt_escape(regime, sizeof regime, sl_lube_regime(lu->kappa));
+    rpt_escape(relub, sizeof relub, lu->relubrication_basis);
+    rpt_escape(name, sizeof name, l->name);
+    rpt_escape(bname, sizeof bname, s->bearing->name);
+    snprintf(line, sizeof line, "%s <b>%s</b> (base oil ν<sub>40</sub> %.4g, ν<sub>100</sub> %.4g mm²/s%s) at %.4g °C "
+             "in bearing <b>%s</b>: ν = %.4g mm²/s; the ring turns at n = %.3g r/min on average while slewing, so "
+             "ν<sub>1</sub> = %.4g mm²/s (ISO 281) and <b>κ = %.3g</b>: %s. e<sub>C</sub> = %.3g, x = e<sub>C</sub>C<sub>u</sub>/%sP = %.3g, "
+             "a<sub>ISO</sub>(κ) = %.3g, used in the life: %.3g. Film of the most loaded ball (Q = %.1f kN) at that speed: "
+             "h<sub>min</sub> = %.3g µm, Λ = %.2f (Hamrock–Dowson). Relubrication every <b>%.0f h</b>: %s.",
+             l->grease ? "Grease" : "Oil", name, l->nu40, l->nu100, l->nlgi > 0 ? "" : "", l->temperature, bname,
+             lu->nu, lu->n_effective, lu->nu1, lu->kappa, regime, lu->ec,
+             l->thrust_a_iso ? "(3 or 2.5)" : "", lu->x, lu->a_iso_at_kappa, s->a_iso, lu->ball_load * 1e-3,
+             lu->h_min * 1e6, lu->lambda_min, lu->relubrication_hours, relub);
+    y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 6.0;
+
+    /* nu(T) with the operating point */
+    double t[41], nu[41], pt = l->temperature, pnu = lu->nu;
+    for (int k = 0; k <= 40; k++) {
+        t[k] = 10.0 + 2.5 * k;
+        nu[k] = sl_lube_viscosity(l, t[k]);
+    }
+    double half = (PAGE_W - 2 * MARGIN) / 2.0;
+    sl_plot_t *p = sl_plot_new("Viscosity against temperature (ASTM D341)", "temperature, °C", "ν, mm²/s");
+    if (p) {
+        sl_plot_add_series(p, t, nu, 41, 1.0, "base oil");
+        sl_plot_add_points(p, &pt, &pnu, 1, 1.0, 1.0, "operating point");
+        sl_plot_draw(p, d->cr, MARGIN - 10.0, y, half + 5.0, 210.0);
+        sl_plot_free(p);
+    }
+    /* a_ISO against kappa for several x, and the operating point */
+    static const double xs[4] = {0.01, 0.05, 0.2, 1.0};
+    double k[80], a[4][80], pk = fmin(fmax(lu->kappa, 0.1), 4.0), pa = lu->a_iso_at_kappa;
+    int ball = s->bearing->type == SL_BEARING_FOUR_POINT_BALL || s->bearing->type == SL_BEARING_DOUBLE_ROW_BALL;
+    for (int i = 0; i < 80; i++) {
+        k[i] = 0.1 + 3.9 * i / 79.0;
+        for (int j = 0; j < 4; j++)
+            a[j][i] = fmin(sl_lube_a_iso(ball, k[i], xs[j], l->a_iso_cap), 5.0);
+    }
+    p = sl_plot_new("a<sub>ISO</sub> against κ (ISO 281, shown up to 5)", "κ", "a<sub>ISO</sub>");
+    if (p) {
+        char labels[4][32];
+        for (int j = 0; j < 4; j++) {
+            snprintf(labels[j], sizeof labels[j], "x = %g", xs[j]);
+            sl_plot_add_series(p, k, a[j], 80, 1.0, labels[j]);
+        }
+        pa = fmin(pa, 5.0);
+        sl_plot_add_points(p, &pk, &pa, 1, 1.0, 1.0, "operating point");
+        sl_plot_draw(p, d->cr, MARGIN + half, y, half + 5.0, 210.0);
+        sl_plot_free(p);
+    }
+    y += 222.0;
+    /* the film over the first cycle of the duty */
+    size_t c = dc->duty.n_uses ? dc->duty.use[0].cycle : 0;
+    const sl_ringload_history_t *h = in->history[c];
+    double *hm = malloc(h->n * sizeof *hm), *lam = malloc(h->n * sizeof *lam);
+    if (hm && lam && s->bearing->has_geometry) {
+        sl_sizing_film_history(dc, h, s->bearing, NULL, hm, lam);
+        char title[200], cn[96];
+        rpt_escape(cn, sizeof cn, dc->cycle[c].name);
+        snprintf(title, sizeof title, "<b>%s</b> — minimum film of the most loaded ball, h<sub>min</sub>(t) "
+                 "(zero at rest)", cn);
+        p = sl_plot_new(title, "time t, s", "h<sub>min</sub>, µm");
+        if (p) {
+            for (size_t ph = 0; ph < dc->cycle[c].n_phases; ph++)
+                sl_plot_add_band(p, dc->cycle[c].phase[ph].start,
+                                 dc->cycle[c].phase[ph].start + dc->cycle[c].phase[ph].duration, dc->cycle[c].phase[ph].name);
+            sl_plot_add_series(p, h->t, hm, h->n, 1e6, NULL);
+            sl_plot_draw(p, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, 200.0);
+            sl_plot_free(p);
+        }
+        y += 210.0;
+        snprintf(title, sizeof title, "<b>%s</b> — film parameter Λ = h<sub>min</sub>/√(R<sub>q1</sub>² + R<sub>q2</sub>²)", cn);
+        p = sl_plot_new(title, "time t, s", "Λ");
+        if (p) {
+            for (size_t ph = 0; ph < dc->cycle[c].n_phases; ph++)
+                sl_plot_add_band(p, dc->cycle[c].phase[ph].start,
+                                 dc->cycle[c].phase[ph].start + dc->cycle[c].phase[ph].duration, dc->cycle[c].phase[ph].name);
+            sl_plot_add_series(p, h->t, lam, h->n, 1.0, NULL);
+            sl_plot_draw(p, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, 200.0);
+            sl_plot_free(p);
+        }
+    }
+    free(hm);
+    free(lam);
+}
+
 void rpt_draw_sizing(doc_t *d)
 {
     if (rpt_sizing_pages(d->in) == 0)
@@ -302,4 +400,8 @@ void rpt_draw_sizing(doc_t *d)
     page_verdict(d);
     rpt_new_page(d, "Static check and rolling", CAIRO_PDF_OUTLINE_ROOT);
     page_static(d);
+    if (d->in->n_sizing > 0 && d->in->dutycycle->has_lubricant) {
+        rpt_new_page(d, "Lubrication", CAIRO_PDF_OUTLINE_ROOT);
+        page_lubrication(d);
+    }
 }

@@ -103,8 +103,24 @@ static void write_sizing(FILE *f, const sl_report_t *run)
         json_number(f, s->l10_hours);
         fprintf(f, ",\n      \"Lnmh\": ");
         json_number(f, s->lnm_hours);
-        fprintf(f, ",\n      \"a1\": %.17g,\n      \"a_iso\": %.17g,\n      \"pass\": %s,\n"
-                   "      \"checks\": [\n", s->a1, s->a_iso, s->pass ? "true" : "false");
+        fprintf(f, ",\n      \"a1\": %.17g,\n      \"a_iso\": %.17g,\n", s->a1, s->a_iso);
+        if (s->lube.present) {
+            const sl_lube_sizing_t *l = &s->lube;
+            fprintf(f, "      \"lubrication\": {\"n_effective_rpm\": %.17g, \"nu\": %.17g, \"nu1\": ",
+                    l->n_effective, l->nu);
+            json_number(f, l->nu1);
+            fprintf(f, ", \"kappa\": %.17g, \"regime\": ", l->kappa);
+            json_string(f, sl_lube_regime(l->kappa));
+            fprintf(f, ", \"e_C\": %.17g, \"x\": %.17g, \"a_iso_at_kappa\": %.17g, \"h_min\": ", l->ec, l->x,
+                    l->a_iso_at_kappa);
+            json_number(f, l->h_min);
+            fprintf(f, ", \"lambda_min\": ");
+            json_number(f, l->lambda_min);
+            fprintf(f, ", \"relubrication_hours\": %.17g, \"relubrication_basis\": ", l->relubrication_hours);
+            json_string(f, l->relubrication_basis);
+            fprintf(f, "},\n");
+        }
+        fprintf(f, "      \"pass\": %s,\n      \"checks\": [\n", s->pass ? "true" : "false");
         for (size_t c = 0; c < s->n_checks; c++)
             write_check(f, &s->check[c], c + 1 == s->n_checks);
         fprintf(f, "      ],\n      \"notes\": [");

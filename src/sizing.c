@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "fatigue.h"
+#include "lubrication.h"
 #include "rainflow.h"
 
 #define PI 3.14159265358979323846
@@ -88,6 +89,40 @@ static void rolling_pass(const sl_bearing_t *b, double p, const sl_ringload_hist
     cs->equivalent_load = sum_theta > 0.0 ? pow(sum_p / sum_theta, 1.0 / p) : 0.0;
 }
 
+/* the most loaded ball, NREL DG03 Appendix B: 2 Fr/(Z cos a) + Fa/(Z sin a) + 4 M/(Dpw Z sin a) */
+static double max_ball_load(const sl_bearing_t *b, double fa, double fr, double m)
+{
+    double z = b->elements_per_row * b->rows, a = b->contact_angle;
+    return 2.0 * fr / (z * cos(a)) + fabs(fa) / (z * sin(a)) + 4.0 * m / (b->pitch_diameter * z * sin(a));
+}
+
+/* mean entrainment speed of a ring turning at w rad/s: (Dpw/4)(1 - gamma^2) |w| */
+static double entrainment_speed(const sl_bearing_t *b, double w)
+{
+    double g = b->element_diameter * cos(b->contact_angle) / b->pitch_diameter;
+    return 0.25 * b->pitch_diameter * (1.0 - g * g) * fabs(w);
+}
+
+void sl_sizing_film_history(const sl_dutycycle_t *dc, const sl_ringload_history_t *h,
+                            const sl_bearing_t *b, double *kappa, double *h_min, double *lambda)
+{
+    const sl_lubricant_t *l = &dc->lubricant;
+    double nu = dc->has_lubricant ? sl_lube_viscosity(l, l->temperature) : 0.0;
+    for (size_t k = 0; k < h->n; k++) {
+        double w = h->qd[k], n_rpm = fabs(w) * 60.0 / (2.0 * PI);
+        sl_film_t f = {0.0, 0.0, 0.0};
+        if (dc->has_lubricant && b->has_geometry && fabs(w) > 1e-6)
+            f = sl_lube_ball_film(l, max_ball_load(b, h->fa[k], h->fr[k], h->m[k]), entrainment_speed(b, w),
+                                  b->element_diameter, b->pitch_diameter, b->contact_angle);
+        if (kappa)
+            kappa[k] = dc->has_lubricant && n_rpm > 1e-9 ? nu / sl_lube_rated_viscosity(n_rpm, b->pitch_diameter * 1e3) : 0.0;
+        if (h_min)
+            h_min[k] = f.h_min;
+        if (lambda)
+            lambda[k] = f.lambda;
+    }
+}
+
 typedef struct {
     double critical, small, total, largest;
 } oscillation_count_t;
@@ -160,6 +195,68 @@ static int detail_damage(const sl_detail_t *d, const sl_ringload_history_t *h, d
     return st;
 }
 
+/* time with the ring turning, and the largest ball load while it turns */
+static void slewing_pass(const sl_bearing_t *b, const sl_ringload_history_t *h, sl_cycle_sizing_t *cs)
+{
+    cs->slewing_time = 0.0;
+    cs->ball_load_turning = 0.0;
+    for (size_t k = 1; k < h->n; k++)
+        if (fabs(h->qd[k]) > 1e-6 || fabs(h->qd[k - 1]) > 1e-6)
+            cs->slewing_time += h->t[k] - h->t[k - 1];
+    for (size_t k = 0; b->has_geometry && k < h->n; k++)
+        if (fabs(h->qd[k]) > 1e-6)
+            cs->ball_load_turning = fmax(cs->ball_load_turning, max_ball_load(b, h->fa[k], h->fr[k], h->m[k]));
+}
+
+/* kappa, e_C and a_ISO over the duty; a_ISO enters the life unless the film is boundary */
+static void lube_figures(const sl_dutycycle_t *dc, sl_sizing_t *s)
+{
+    sl_lube_sizing_t *lu = &s->lube;
+    const sl_bearing_t *b = s->bearing;
+    if (!dc->has_lubricant) {
+        s->a_iso = 1.0;
+        note(s, "%s", "a_ISO = 1: no <lubricant> given; the life is the basic rating life with a1 only");
+        return;
+    }
+    const sl_lubricant_t *l = &dc->lubricant;
+    int ball = b->type == SL_BEARING_FOUR_POINT_BALL || b->type == SL_BEARING_DOUBLE_ROW_BALL;
+    double rev_h = 0.0, slew_h = 0.0, q_max = 0.0;
+    for (size_t c = 0; c < s->n_cycles; c++) {
+        double w = cycles_per_hour(dc, c);
+        rev_h += w * s->cycle[c].revolutions;
+        slew_h += w * s->cycle[c].slewing_time / 3600.0;
+        if (w > 0.0)
+            q_max = fmax(q_max, s->cycle[c].ball_load_turning);
+    }
+    lu->present = 1;
+    lu->n_effective = slew_h > 0.0 ? rev_h / slew_h / 60.0 : 0.0; /* r/min while turning */
+    lu->nu = sl_lube_viscosity(l, l->temperature);
+    lu->nu1 = sl_lube_rated_viscosity(lu->n_effective, b->pitch_diameter * 1e3);
+    lu->kappa = isfinite(lu->nu1) ? lu->nu / lu->nu1 : 0.0;
+    lu->boundary = lu->kappa < 0.1;
+    lu->ec = sl_lube_ec(l, lu->kappa, b->pitch_diameter * 1e3);
+    /* the film at the effective speed under the largest ball load while the ring turns */
+    sl_film_t film = {0.0, 0.0, 0.0};
+    if (b->has_geometry && lu->n_effective > 0.0)
+        film = sl_lube_ball_film(l, q_max, entrainment_speed(b, lu->n_effective * 2.0 * PI / 60.0),
+                                 b->element_diameter, b->pitch_diameter, b->contact_angle);
+    lu->ball_load = q_max;
+    lu->h_min = film.h_min;
+    lu->lambda_min = film.lambda;
+    double divisor = l->thrust_a_iso ? (ball ? 3.0 : 2.5) : 1.0; /* thrust form of ISO 281 [S] */
+    lu->x = s->equivalent_load > 0.0 ? lu->ec * s->ratings.cu / (divisor * s->equivalent_load) : 0.0;
+    lu->a_iso_at_kappa = sl_lube_a_iso(ball, lu->kappa, lu->x, l->a_iso_cap);
+    lu->relubrication_hours = sl_lube_relubrication_hours(l, ball, lu->relubrication_basis,
+                                                          sizeof lu->relubrication_basis);
+    if (lu->boundary) {
+        s->a_iso = 1.0;
+        note(s, "%s", "kappa < 0.1 (boundary lubrication, slow slewing): a_ISO is outside ISO 281 there; "
+                      "the life uses a_ISO = 1, a_ISO at kappa = 0.1 is shown for information");
+    } else {
+        s->a_iso = lu->a_iso_at_kappa;
+    }
+}
+
 static void life_checks(const sl_dutycycle_t *dc, sl_sizing_t *s)
 {
     const sl_duty_t *duty = &dc->duty;
@@ -172,9 +269,7 @@ static void life_checks(const sl_dutycycle_t *dc, sl_sizing_t *s)
     s->revolutions_per_hour = rev_h;
     s->equivalent_load = rev_h > 0.0 ? pow(sum / rev_h, 1.0 / p) : 0.0;
     s->a1 = sl_bearing_a1(duty->reliability);
-    s->a_iso = 1.0;
-    note(s, "%s", "a_ISO = 1: lubrication (kappa, e_C) is not evaluated yet; the life is the basic "
-                  "rating life with a1 only");
+    lube_figures(dc, s);
     if (rev_h > 0.0 && s->equivalent_load > 0.0) {
         double l10_rev = 1e6 * pow(s->ratings.ca / s->equivalent_load, p); /* ISO 281: L10 = (C/P)^p */
         s->l10_hours = l10_rev / rev_h;
@@ -184,8 +279,8 @@ static void life_checks(const sl_dutycycle_t *dc, sl_sizing_t *s)
     }
     s->lnm_hours = s->a1 * s->a_iso * s->l10_hours;
     char basis[160];
-    snprintf(basis, sizeof basis, "L%snm = a1 a_ISO (Ca/Pe)^%s / rev per h; Pe: DG03, rolling-weighted; "
-             "kinematic rule", duty->reliability == 90.0 ? "10" : "n", p == 3.0 ? "3" : "10/3");
+    snprintf(basis, sizeof basis, "Lnm = a1 a_ISO 10^6 (Ca/Pe)^%s / rev per h (a1 %.3g, a_ISO %.3g); Pe: DG03, "
+             "rolling-weighted; kinematic rule", p == 3.0 ? "3" : "10/3", s->a1, s->a_iso);
     sl_check_t *c = add_check(s, "rating life", s->lnm_hours, duty->target_hours, "h",
                               isfinite(s->lnm_hours) ? duty->target_hours / s->lnm_hours : 0.0, basis);
     if (c)
@@ -224,6 +319,7 @@ int sl_sizing_evaluate(const sl_dutycycle_t *dc, const sl_ringload_history_t *co
             s->static_sample = cs->static_sample;
         }
         rolling_pass(b, p, h, cs);
+        slewing_pass(b, h, cs);
         st = oscillation_pass(b, h, cs);
         if (st == SL_OK && b->has_bolts) {
             st = bolt_pass(b, h, cs);

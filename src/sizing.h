@@ -53,7 +53,23 @@ typedef struct {
     double bolt_force_max;      /* N */
     size_t bolt_sample;
     double bolt_damage;         /* per cycle */
+    double slewing_time;        /* s per cycle with the ring turning */
+    double ball_load_turning;   /* largest ball load while the ring turns, N (geometry only) */
 } sl_cycle_sizing_t;
+
+/* The lubrication figures of a bearing over the duty (lubrication.h). */
+typedef struct {
+    int present;                /* a lubricant was given */
+    double n_effective;         /* r/min: revolutions per hour / slewing hours */
+    double nu, nu1, kappa;      /* mm^2/s, mm^2/s, - */
+    int boundary;               /* kappa < 0.1 */
+    double ec, x;               /* e_C and e_C Cu / P (thrust form: / 3 or / 2.5) */
+    double a_iso_at_kappa;      /* a_ISO at the clamped kappa */
+    double ball_load;           /* N: the largest ball load while the ring turns (DG03 App. B) */
+    double h_min, lambda_min;   /* film at the effective speed under that load (0: no geometry) */
+    double relubrication_hours;
+    char relubrication_basis[224];
+} sl_lube_sizing_t;
 
 typedef struct {
     const sl_bearing_t *bearing;
@@ -69,6 +85,7 @@ typedef struct {
     double critical_angle;       /* rad, [U] */
     double bolt_force_max;
     double bolt_damage_life;     /* over the target life */
+    sl_lube_sizing_t lube;
     size_t n_checks;
     sl_check_t check[SL_SIZING_MAX_CHECKS];
     int pass;
@@ -80,6 +97,11 @@ typedef struct {
  * the ring-load history of cycle c.  Fills s (release with sl_sizing_clear). */
 int sl_sizing_evaluate(const sl_dutycycle_t *dc, const sl_ringload_history_t *const *history,
                        const sl_bearing_t *b, sl_sizing_t *s, sl_diag_t *diag);
+
+/* Film and kappa of bearing b along one cycle's history, for plots: kappa[k], h_min[k] (m),
+ * lambda[k] (caller's arrays of h->n, any may be NULL).  Zero where the ring is at rest. */
+void sl_sizing_film_history(const sl_dutycycle_t *dc, const sl_ringload_history_t *h,
+                            const sl_bearing_t *b, double *kappa, double *h_min, double *lambda);
 
 /* The structural details of the ring (independent of the bearing): damage over the target
  * life of the duty, one check per detail. */

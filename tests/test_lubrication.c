@@ -1,0 +1,110 @@
+/* test_lubrication.c — viscosity, nu1, kappa, e_C, a_ISO and the EHL film.
+ * References (../shared/reference/bearing-calculation.md (f)-(g)):
+ *  - ISO 281 nu1: about 370 mm^2/s at 5 r/min and 9600 mm^2/s at 0.1 r/min for dm = 1000 mm,
+ *    and about 950 mm^2/s at 1 r/min for Dpw 2240 mm (its worked figures, WE9);
+ *  - a_ISO bands continuous at kappa = 0.4 and 1 (2.2649/0.4^0.054381 = 1.9987/0.4^0.19087 =
+ *    2.38062; roller 1.47079 both sides);
+ *  - Hamrock-Dowson minimum film by hand for one ball contact (formulas written out here);
+ *  - ASTM D341: the fit passes through both of its points; hotter oil -> lower kappa -> lower
+ *    or equal a_ISO. */
+#include "check.h"
+#include "lubrication.h"
+
+static sl_lubricant_t grease(void)
+{
+    sl_lubricant_t l;
+    memset(&l, 0, sizeof l);
+    snprintf(l.name, sizeof l.name, "EP2");
+    l.grease = 1;
+    l.nu40 = 220.0;
+    l.nu100 = 19.0;
+    l.density = 900.0;
+    l.temperature = 40.0;
+    l.cleanliness = 4;
+    l.roughness_raceway = 0.3e-6;
+    l.roughness_element = 0.05e-6;
+    l.conformity = 0.53;
+    l.thrust_a_iso = 1;
+    l.a_iso_cap = 50.0;
+    return l;
+}
+
+int main(void)
+{
+    sl_lubricant_t l = grease();
+    CHECK(sl_lube_check(&l, NULL) == SL_OK);
+    CHECK_CLOSE(sl_lube_viscosity(&l, 40.0), 220.0, 1e-9, 0);
+    CHECK_CLOSE(sl_lube_viscosity(&l, 100.0), 19.0, 1e-9, 0);
+    double prev = INFINITY;
+    for (double t = -20.0; t <= 120.0; t += 10.0) { /* monotonic */
+        double nu = sl_lube_viscosity(&l, t);
+        CHECK(nu < prev && nu > 0.0);
+        prev = nu;
+    }
+    CHECK_CLOSE(sl_lube_rated_viscosity(5.0, 1000.0), 370.0, 0.02, 0);
+    CHECK_CLOSE(sl_lube_rated_viscosity(0.1, 1000.0), 9600.0, 0.01, 0);
+    CHECK_CLOSE(sl_lube_rated_viscosity(1.0, 2240.0), 950.0, 0.01, 0);
+    CHECK(isinf(sl_lube_rated_viscosity(0.0, 1000.0)));
+    CHECK_CLOSE(sl_lube_rated_viscosity(1000.0, 100.0), 4500.0 / sqrt(1000.0) / 10.0, 1e-12, 0);
+    /* a_ISO: continuity at the band edges, ball and roller, for several x */
+    for (int ball = 0; ball < 2; ball++)
+        for (double x = 0.02; x < 0.5; x *= 2.0) {
+            /* continuous to the precision of the printed constants (5 digits) */
+            CHECK_CLOSE(sl_lube_a_iso(ball, 0.4 - 1e-12, x, 50), sl_lube_a_iso(ball, 0.4, x, 50), 1e-3, 0);
+            CHECK_CLOSE(sl_lube_a_iso(ball, 1.0 - 1e-12, x, 50), sl_lube_a_iso(ball, 1.0, x, 50), 1e-9, 0);
+            double last = 0.0;
+            for (double k = 0.05; k <= 5.0; k += 0.05) { /* non-decreasing in kappa, clamped */
+                double a = sl_lube_a_iso(ball, k, x, 50);
+                CHECK(a >= last * (1.0 - 1e-3)); /* the 5-digit step at 0.4 */
+                last = a;
+            }
+            CHECK_CLOSE(sl_lube_a_iso(ball, 0.01, x, 50), sl_lube_a_iso(ball, 0.1, x, 50), 0, 0);
+            CHECK_CLOSE(sl_lube_a_iso(ball, 9.0, x, 50), sl_lube_a_iso(ball, 4.0, x, 50), 0, 0);
+        }
+    CHECK_CLOSE(2.2649 / pow(0.4, 0.054381), 1.9987 / pow(0.4, 0.19087), 1e-4, 0);
+    CHECK_CLOSE(sl_lube_a_iso(1, 4.0, 10.0, 50.0), 50.0, 0, 0);  /* bracket <= 0: the cap */
+    CHECK_CLOSE(sl_lube_a_iso(1, 4.0, 10.0, 3.8), 3.8, 0, 0);
+    /* hotter oil: lower kappa, lower or equal a_ISO */
+    double nu1 = sl_lube_rated_viscosity(20.0, 1000.0), a_prev = INFINITY;
+    for (double t = 20.0; t <= 100.0; t += 10.0) {
+        l.temperature = t;
+        double a = sl_lube_a_iso(1, sl_lube_viscosity(&l, t) / nu1, 0.1, 50.0);
+        CHECK(a <= a_prev + 1e-12);
+        a_prev = a;
+    }
+    l.temperature = 40.0;
+    /* e_C: ISO 281 Table 13, typical contamination, Dpw >= 100: the lower end 0.2 */
+    CHECK_CLOSE(sl_lube_ec(&l, 0.5, 1000.0), 0.2, 0, 0);
+    l.cleanliness = 2;
+    CHECK_CLOSE(sl_lube_ec(&l, 0.5, 50.0), 0.5, 0, 0);
+    l.ec_method = SL_EC_GREASE_FORMULA; /* Annex A: 0.173 c1 k^0.68 D^0.55 (1 - c2 / D^(1/3)) */
+    CHECK_CLOSE(sl_lube_ec(&l, 0.5, 1000.0), fmin(1.0, 0.173 * 0.0432 * pow(0.5, 0.68) * pow(1000.0, 0.55) *
+                                                       (1.0 - 1.141 / 10.0)), 1e-12, 0);
+    l.ec_method = SL_EC_TABLE;
+    /* Hamrock-Dowson by hand: Q = 5 kN on a 30 mm ball, Dpw 1 m, 45 deg, u = 0.2 m/s */
+    double q = 5000.0, u = 0.2, dw = 0.03, dpw = 1.0, a = 0.785398163397448;
+    sl_film_t f = sl_lube_ball_film(&l, q, u, dw, dpw, a);
+    double e = 2.08e11 / (1 - 0.09), g = dw * cos(a) / dpw, rx = dw / 2 * (1 - g), ry = 0.53 * dw / (0.06);
+    double eta = 220.0e-6 * 900.0, alpha = 0.010471 * pow(eta * 1e3, 0.1348) * 1e-6;
+    double U = eta * u / (e * rx), G = alpha * e, W = q / (e * rx * rx), k = 1.03 * pow(ry / rx, 0.64);
+    double hmin = rx * 3.63 * pow(U, 0.68) * pow(G, 0.49) * pow(W, -0.073) * (1 - exp(-0.68 * k));
+    CHECK_CLOSE(f.h_min, hmin, 1e-12, 0);
+    CHECK_CLOSE(f.lambda, hmin / hypot(0.3e-6, 0.05e-6), 1e-12, 0);
+    CHECK(f.h_central > f.h_min);
+    CHECK(sl_lube_ball_film(&l, q, 0.0, dw, dpw, a).h_min == 0.0);
+    /* relubrication guidance: ball 100 h, halved for dust */
+    char basis[224];
+    CHECK_CLOSE(sl_lube_relubrication_hours(&l, 1, basis, sizeof basis), 100.0, 0, 0);
+    l.dusty = 1;
+    CHECK_CLOSE(sl_lube_relubrication_hours(&l, 1, basis, sizeof basis), 50.0, 0, 0);
+    CHECK_CONTAINS(basis, "dust");
+    CHECK_CONTAINS(sl_lube_regime(0.05), "boundary");
+    /* bad data */
+    sl_lubricant_t bad = grease();
+    bad.nu100 = 300.0;
+    CHECK(sl_lube_check(&bad, NULL) == SL_EINVAL);
+    bad = grease();
+    bad.conformity = 0.49;
+    CHECK(sl_lube_check(&bad, NULL) == SL_EINVAL);
+    return check_report("test_lubrication");
+}
