@@ -231,6 +231,13 @@ double sl_bearing_curve_safety(const sl_bearing_t *b, double fa, double m)
     return 0.0; /* unreachable for a valid curve */
 }
 
+double sl_bearing_rothe_erde_safety(const sl_bearing_t *b, double fa, double fr, double m)
+{
+    double s1 = sl_bearing_curve_safety(b, fabs(fa) + 5.046 * fr, m);                 /* combination I */
+    double s2 = sl_bearing_curve_safety(b, 1.225 * fabs(fa) + 2.676 * fr, 1.225 * m);  /* combination II */
+    return s1 > s2 ? s1 : s2;
+}
+
 double sl_bearing_dynamic_load(const sl_bearing_t *b, double fa, double fr, double m)
 {
     return 0.75 * fr + fabs(fa) + 2.0 * m / b->pitch_diameter; /* NREL DG03 */

@@ -54,6 +54,7 @@ typedef struct {
     double bolt_limit;              /* permissible force per bolt, N */
     double bolt_load_factor;        /* share of the external load in the bolt (VDI 2230 Phi) */
     int allow_unverified;           /* use [U] formulas (roller C0a from geometry) */
+    int rothe_erde_static;          /* static check by Rothe Erde's load combinations on the curve */
     int sample_data;                /* ratings are sample data, not a maker's */
 } sl_bearing_t;
 
@@ -79,6 +80,11 @@ double sl_bearing_static_load(const sl_bearing_t *b, double fa, double fr, doubl
 /* Static safety along the load ray (|Fa|, M) against the limiting load curve: the factor
  * that brings the point onto the curve (INFINITY for no load). */
 double sl_bearing_curve_safety(const sl_bearing_t *b, double fa, double m);
+
+/* Static safety by Rothe Erde's two load combinations for KD 600 four-point bearings against
+ * the limiting curve: I (Fa + 5.046 Fr, M), II (1.225 Fa + 2.676 Fr, 1.225 M); the bearing is
+ * fit if either lies below the curve, so the safety is the larger of the two [V: RE-static]. */
+double sl_bearing_rothe_erde_safety(const sl_bearing_t *b, double fa, double fr, double m);
 
 /* Dynamic equivalent axial load, NREL DG03: Pea = 0.75 Fr + |Fa| + 2 M / Dpw (N). */
 double sl_bearing_dynamic_load(const sl_bearing_t *b, double fa, double fr, double m);

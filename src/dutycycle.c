@@ -627,6 +627,8 @@ static int read_bearing(loader_t *ld, const xmlNode *node, sl_bearing_t *b)
         (st = dcx_attr_required(ld, node, field, "pitch-diameter", &b->pitch_diameter)))
         return st;
     b->pitch_diameter *= scale;
+    if (dcx_attr_text(node, "static-method", text, sizeof text))
+        b->rothe_erde_static = strcmp(text, "rothe-erde") == 0;
     if (dcx_attr_text(node, "unverified", text, sizeof text))
         b->allow_unverified = strcmp(text, "allow") == 0;
     if (dcx_attr_text(node, "sample-data", text, sizeof text))
@@ -714,6 +716,8 @@ static int read_bearing(loader_t *ld, const xmlNode *node, sl_bearing_t *b)
         b->bolt_limit *= fs;
     }
     sl_diag_t inner;
+    if (b->rothe_erde_static && b->n_curve < 2)
+        return dcx_fail(ld, node, "%sstatic-method: rothe-erde needs the maker's <static-curve>", field);
     if (sl_bearing_check(b, &inner) != SL_OK)
         return dcx_fail(ld, node, "%s", inner.message);
     sl_bearing_ratings_t rt;
@@ -880,6 +884,11 @@ static int read_duty(loader_t *ld, const xmlNode *node)
     }
     if (!(d->application_factor >= 1.0) || d->application_factor > 10.0)
         return dcx_fail(ld, node, "duty@application-factor: must be within 1 ... 10, got %g", d->application_factor);
+    char rule[16] = "";
+    if (dcx_attr_text(node, "oscillation-rule", rule, sizeof rule))
+        d->dg03_oscillations = strcmp(rule, "dg03") == 0;
+    else
+        dcx_note_default(ld, "oscillations to revolutions by the kinematic rule (theta/180 deg per oscillation)");
     double shares = 0.0;
     for (const xmlNode *c = node->children; c; c = c->next) {
         if (!dcx_is_element(c, "use"))

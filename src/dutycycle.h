@@ -46,6 +46,7 @@ typedef struct {
     double target_hours;        /* target life, operating hours */
     double reliability;         /* percent */
     double application_factor;  /* required static safety */
+    int dg03_oscillations;      /* oscillations by the DG03 capacity correction, else kinematic */
     size_t n_uses;
     sl_use_t use[SL_DUTY_MAX_USES];
 } sl_duty_t;

@@ -99,7 +99,13 @@ static void write_sizing(FILE *f, const sl_report_t *run)
         fprintf(f, "},\n      \"static_safety\": ");
         json_number(f, s->static_safety);
         fprintf(f, ",\n      \"equivalent_load\": %.17g,\n      \"revolutions_per_hour\": %.17g,\n"
-                   "      \"L10h\": ", s->equivalent_load, s->revolutions_per_hour);
+                   "      \"oscillations_per_hour\": %.17g,\n      \"mean_oscillation_rad\": %.17g,\n"
+                   "      \"L10_revolutions\": ", s->equivalent_load, s->revolutions_per_hour,
+                s->oscillations_per_hour, s->mean_oscillation);
+        json_number(f, s->l10_hours * s->revolutions_per_hour);
+        fprintf(f, ",\n      \"L10_oscillations\": ");
+        json_number(f, s->l10_hours * s->oscillations_per_hour);
+        fprintf(f, ",\n      \"L10h\": ");
         json_number(f, s->l10_hours);
         fprintf(f, ",\n      \"Lnmh\": ");
         json_number(f, s->lnm_hours);

@@ -60,9 +60,9 @@ static void static_pass(const sl_bearing_t *b, const sl_sizing_t *s, const sl_ri
 {
     cs->static_safety = INFINITY;
     for (size_t k = 0; k < h->n; k++) {
-        double safety = s->static_on_curve
-                            ? sl_bearing_curve_safety(b, h->fa[k], h->m[k])
-                            : s->ratings.c0a / sl_bearing_static_load(b, h->fa[k], h->fr[k], h->m[k]);
+        double safety = b->rothe_erde_static ? sl_bearing_rothe_erde_safety(b, h->fa[k], h->fr[k], h->m[k])
+                        : s->static_on_curve ? sl_bearing_curve_safety(b, h->fa[k], h->m[k])
+                                             : s->ratings.c0a / sl_bearing_static_load(b, h->fa[k], h->fr[k], h->m[k]);
         if (safety < cs->static_safety) {
             cs->static_safety = safety;
             cs->static_sample = k;
@@ -124,7 +124,7 @@ void sl_sizing_film_history(const sl_dutycycle_t *dc, const sl_ringload_history_
 }
 
 typedef struct {
-    double critical, small, total, largest;
+    double critical, small, total, largest, sum_range;
 } oscillation_count_t;
 
 static void on_oscillation(void *ctx, const sl_rainflow_cycle_t *c)
@@ -132,6 +132,7 @@ static void on_oscillation(void *ctx, const sl_rainflow_cycle_t *c)
     oscillation_count_t *o = ctx;
     double range = fabs(c->to - c->from);
     o->total += c->count;
+    o->sum_range += c->count * range;
     if (range < o->critical)
         o->small += c->count;
     if (range > o->largest)
@@ -140,7 +141,7 @@ static void on_oscillation(void *ctx, const sl_rainflow_cycle_t *c)
 
 static int oscillation_pass(const sl_bearing_t *b, const sl_ringload_history_t *h, sl_cycle_sizing_t *cs)
 {
-    oscillation_count_t o = {sl_bearing_critical_angle(b), 0.0, 0.0, 0.0};
+    oscillation_count_t o = {sl_bearing_critical_angle(b), 0.0, 0.0, 0.0, 0.0};
     sl_rainflow_options_t opt = sl_rainflow_default_options();
     opt.residue = SL_RAINFLOW_RESIDUE_REPEAT; /* one cycle of many */
     opt.sink = on_oscillation;
@@ -155,6 +156,7 @@ static int oscillation_pass(const sl_bearing_t *b, const sl_ringload_history_t *
     cs->oscillations = o.largest > 1e-9 ? o.total : 0.0;
     cs->small_oscillations = o.largest > 1e-9 ? o.small : 0.0;
     cs->max_oscillation = o.largest;
+    cs->mean_oscillation = o.total > 0.0 && o.largest > 1e-9 ? o.sum_range / o.total : 0.0;
     return st;
 }
 
@@ -270,7 +272,26 @@ static void life_checks(const sl_dutycycle_t *dc, sl_sizing_t *s)
     s->equivalent_load = rev_h > 0.0 ? pow(sum / rev_h, 1.0 / p) : 0.0;
     s->a1 = sl_bearing_a1(duty->reliability);
     lube_figures(dc, s);
-    if (rev_h > 0.0 && s->equivalent_load > 0.0) {
+    double osc_h = 0.0, theta_sum = 0.0;
+    for (size_t c = 0; c < s->n_cycles; c++) {
+        double w = cycles_per_hour(dc, c) * s->cycle[c].oscillations;
+        osc_h += w;
+        theta_sum += w * s->cycle[c].mean_oscillation;
+    }
+    s->oscillations_per_hour = osc_h;
+    s->mean_oscillation = osc_h > 0.0 ? theta_sum / osc_h : 0.0;
+    if (duty->dg03_oscillations && osc_h > 0.0 && s->equivalent_load > 0.0 && s->mean_oscillation > 0.0) {
+        /* NREL DG03 as implemented by frasere [S]: Ca,osc = Ca (180/theta_e)^(3/10) Z^0.033 (ball),
+         * Ca (180/theta_e)^(2/9) Z^0.028 (roller); L10 in millions of oscillations */
+        int ball = p == 3.0;
+        double z = s->bearing->has_geometry ? s->bearing->elements_per_row : 1.0;
+        double theta_deg = s->mean_oscillation * 180.0 / PI;
+        double ca_osc = s->ratings.ca * (ball ? pow(180.0 / theta_deg, 0.3) * pow(z, 0.033)
+                                              : pow(180.0 / theta_deg, 2.0 / 9.0) * pow(z, 0.028));
+        s->l10_hours = 1e6 * pow(ca_osc / s->equivalent_load, p) / osc_h;
+        note(s, "%s", "oscillations by the NREL DG03 capacity correction (option), theta_e = the mean "
+                      "rainflow range of q1 (DG03's own definition of theta not confirmed [U])");
+    } else if (rev_h > 0.0 && s->equivalent_load > 0.0) {
         double l10_rev = 1e6 * pow(s->ratings.ca / s->equivalent_load, p); /* ISO 281: L10 = (C/P)^p */
         s->l10_hours = l10_rev / rev_h;
     } else {
@@ -279,8 +300,9 @@ static void life_checks(const sl_dutycycle_t *dc, sl_sizing_t *s)
     }
     s->lnm_hours = s->a1 * s->a_iso * s->l10_hours;
     char basis[160];
-    snprintf(basis, sizeof basis, "Lnm = a1 a_ISO 10^6 (Ca/Pe)^%s / rev per h (a1 %.3g, a_ISO %.3g); Pe: DG03, "
-             "rolling-weighted; kinematic rule", p == 3.0 ? "3" : "10/3", s->a1, s->a_iso);
+    snprintf(basis, sizeof basis, "Lnm = a1 a_ISO 10^6 (Ca/Pe)^%s / %s (a1 %.3g, a_ISO %.3g); Pe: DG03, "
+             "rolling-weighted; %s", p == 3.0 ? "3" : "10/3", duty->dg03_oscillations ? "oscillations per h" : "rev per h",
+             s->a1, s->a_iso, duty->dg03_oscillations ? "DG03 capacity correction" : "kinematic rule");
     sl_check_t *c = add_check(s, "rating life", s->lnm_hours, duty->target_hours, "h",
                               isfinite(s->lnm_hours) ? duty->target_hours / s->lnm_hours : 0.0, basis);
     if (c)
@@ -335,7 +357,10 @@ int sl_sizing_evaluate(const sl_dutycycle_t *dc, const sl_ringload_history_t *co
 
     double fs = dc->duty.application_factor;
     char basis[160];
-    if (s->static_on_curve)
+    if (b->rothe_erde_static)
+        snprintf(basis, sizeof basis, "Rothe Erde load combinations I and II against the maker's curve "
+                 "(the more favourable)");
+    else if (s->static_on_curve)
         snprintf(basis, sizeof basis, "along the load ray to the maker's static limiting load curve");
     else
         snprintf(basis, sizeof basis, "C0a / P0, generic P0 = |Fa| + %s M/Dpw%s (makers' formula)",

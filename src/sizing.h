@@ -48,6 +48,7 @@ typedef struct {
     double oscillations;        /* full-cycle equivalents of q1 (rainflow) */
     double small_oscillations;  /* of them below the critical angle */
     double max_oscillation;     /* largest range of q1, rad */
+    double mean_oscillation;    /* count-weighted mean range of q1, rad */
     double static_safety;       /* minimum over the cycle */
     size_t static_sample;
     double bolt_force_max;      /* N */
@@ -80,6 +81,8 @@ typedef struct {
     double static_safety;        /* minimum over all cycles of the duty */
     size_t static_cycle, static_sample;
     double revolutions_per_hour;
+    double oscillations_per_hour;  /* full-cycle equivalents of q1 */
+    double mean_oscillation;       /* rad, over the duty */
     double equivalent_load;      /* N, over the duty */
     double l10_hours, lnm_hours, a1, a_iso;
     double critical_angle;       /* rad, [U] */

@@ -120,6 +120,11 @@ static void test_loads_and_safety(void)
     double s = sl_bearing_curve_safety(&b, 600e3, 100e3); /* second segment: M = 0.6 (1500 - Fa) */
     CHECK_CLOSE(s * 100e3, 0.6 * (1500e3 - s * 600e3), 1e-12, 0);
     CHECK(isinf(sl_bearing_curve_safety(&b, 0.0, 0.0)));
+    /* Rothe Erde: combinations I (Fa + 5.046 Fr, M) and II (1.225 Fa + 2.676 Fr, 1.225 M),
+     * the more favourable counts [RE-static] */
+    double s1 = sl_bearing_curve_safety(&b, 100e3 + 5.046 * 20e3, 300e3);
+    double s2 = sl_bearing_curve_safety(&b, 1.225 * 100e3 + 2.676 * 20e3, 1.225 * 300e3);
+    CHECK_CLOSE(sl_bearing_rothe_erde_safety(&b, -100e3, 20e3, 300e3), fmax(s1, s2), 1e-15, 0);
     /* doubling every load divides L10 = (C/P)^p by 2^p */
     double p1 = sl_bearing_dynamic_load(&b, 1e5, 2e4, 3e5), p2 = sl_bearing_dynamic_load(&b, 2e5, 4e4, 6e5);
     CHECK_CLOSE(pow(1e6 / p1, 3.0) / pow(1e6 / p2, 3.0), 8.0, 1e-12, 0);

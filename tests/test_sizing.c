@@ -74,6 +74,18 @@ int main(void)
     CHECK(sl_sizing_evaluate(&dc, hist, &b, &s99, &d) == SL_OK);
     CHECK_CLOSE(s99.lnm_hours, sl_bearing_a1(99.0) * s.l10_hours, 1e-12, 0);
     CHECK_CLOSE(sl_bearing_a1(99.0), 0.25, 0, 0.005);
+    /* the DG03 capacity correction instead of the kinematic rule: one oscillation of range
+     * 2 theta0 per cycle, Ca,osc = Ca (180/theta_e)^0.3 Z^0.033 with Z = 1 (maker data only) */
+    dc.duty.reliability = 90.0;
+    dc.duty.dg03_oscillations = 1;
+    sl_sizing_t sd;
+    CHECK(sl_sizing_evaluate(&dc, hist, &b, &sd, &d) == SL_OK);
+    double theta_deg = 2.0 * theta0 * 180.0 / PI;
+    CHECK_CLOSE(sd.oscillations_per_hour, 120.0, 1e-12, 0);
+    CHECK_CLOSE(sd.mean_oscillation, 2.0 * theta0, 1e-5, 0);
+    CHECK_CLOSE(sd.l10_hours, 1e6 * pow(450e3 * pow(180.0 / theta_deg, 0.3) / p, 3.0) / 120.0, 1e-4, 0);
+    sl_sizing_clear(&sd);
+    dc.duty.dg03_oscillations = 0;
     /* the choice: the smallest passing bearing */
     sl_sizing_t r[3] = {s, s99, s};
     sl_bearing_t big = b, small = b;
