@@ -258,6 +258,7 @@ static void draw_points(cairo_t *cr, const frame_t *f, const series_t *s, sl_col
         if (seen[cell])
             continue;
         seen[cell] = 1;
+        cairo_new_path(cr);
         cairo_arc(cr, x, y, s->n == 1 ? 3.5 : 0.9, 0.0, 6.2831853); /* a lone point is a marker */
         if (s->n == 1) {
             cairo_set_line_width(cr, 1.2);
@@ -450,6 +451,76 @@ int sl_plot_draw(sl_plot_t *p, cairo_t *cr, double x, double y, double w, double
     cairo_translate(cr, x + 2.0, f.py + f.ph / 2.0);
     cairo_rotate(cr, -1.57079632679489662);
     sl_text(cr, 0.0, 0.0, p->ylabel, 8.0, SL_ALIGN_CENTER, 0.0);
+    cairo_restore(cr);
+    cairo_restore(cr);
+    return cairo_status(cr);
+}
+
+/* white -> light blue -> dark blue -> purple, for 0 <= v <= 1 */
+static sl_color_t heat_color(double v)
+{
+    static const sl_color_t stops[4] = {{0.93, 0.96, 1.00}, {0.45, 0.70, 0.90}, {0.05, 0.30, 0.65}, {0.35, 0.05, 0.40}};
+    v = fmin(fmax(v, 0.0), 1.0) * 3.0;
+    int k = v >= 3.0 ? 2 : (int)v;
+    double f = v - k;
+    sl_color_t c = {stops[k].r + f * (stops[k + 1].r - stops[k].r), stops[k].g + f * (stops[k + 1].g - stops[k].g),
+                    stops[k].b + f * (stops[k + 1].b - stops[k].b)};
+    return c;
+}
+
+int sl_plot_heatmap(cairo_t *cr, double x, double y, double w, double h, const char *title,
+                    const char *xlabel, const char *ylabel, const double *cells, size_t rows, size_t cols,
+                    double xlo, double xhi, double ylo, double yhi, const char *scale_label)
+{
+    frame_t f = {.px = x + 58.0, .py = y + 18.0, .pw = w - 58.0 - 60.0, .ph = h - 18.0 - 34.0,
+                 .xlo = xlo, .xhi = xhi, .ylo = ylo, .yhi = yhi};
+    double top = 0.0;
+    for (size_t k = 0; k < rows * cols; k++)
+        top = fmax(top, cells[k]);
+    cairo_save(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    sl_text(cr, x + w / 2.0, y, title, 9.0, SL_ALIGN_CENTER, 0.0);
+    double cw = f.pw / (double)cols, ch = f.ph / (double)rows;
+    for (size_t r = 0; r < rows; r++)
+        for (size_t c = 0; c < cols; c++) {
+            double v = cells[r * cols + c];
+            if (!(v > 0.0))
+                continue;
+            sl_color_t col = heat_color(top > 0.0 ? v / top : 0.0);
+            cairo_set_source_rgb(cr, col.r, col.g, col.b);
+            cairo_rectangle(cr, f.px + (double)c * cw, f.py + f.ph - (double)(r + 1) * ch, cw + 0.2, ch + 0.2);
+            cairo_fill(cr);
+        }
+    double xfirst, xstep, yfirst, ystep;
+    sl_plot_ticks(xlo, xhi, 7, &xfirst, &xstep);
+    sl_plot_ticks(ylo, yhi, 7, &yfirst, &ystep);
+    draw_axes(cr, &f, xfirst, xstep, yfirst, ystep);
+    /* the colour scale */
+    double sx = f.px + f.pw + 14.0, sw = 10.0;
+    for (int k = 0; k < 50; k++) {
+        sl_color_t col = heat_color(k / 49.0);
+        cairo_set_source_rgb(cr, col.r, col.g, col.b);
+        cairo_rectangle(cr, sx, f.py + f.ph - (k + 1) * f.ph / 50.0, sw, f.ph / 50.0 + 0.3);
+        cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.5);
+    cairo_rectangle(cr, sx, f.py, sw, f.ph);
+    cairo_stroke(cr);
+    char buf[64];
+    snprintf(buf, sizeof buf, "%.3g", top);
+    sl_text(cr, sx + sw + 3.0, f.py - 4.0, buf, 7.0, SL_ALIGN_LEFT, 0.0);
+    sl_text(cr, sx + sw + 3.0, f.py + f.ph - 5.0, "0", 7.0, SL_ALIGN_LEFT, 0.0);
+    cairo_save(cr);
+    cairo_translate(cr, sx + sw + 12.0, f.py + f.ph / 2.0);
+    cairo_rotate(cr, -1.57079632679489662);
+    sl_text(cr, 0.0, 0.0, scale_label, 7.5, SL_ALIGN_CENTER, 0.0);
+    cairo_restore(cr);
+    sl_text(cr, f.px + f.pw / 2.0, f.py + f.ph + 14.0, xlabel, 8.0, SL_ALIGN_CENTER, 0.0);
+    cairo_save(cr);
+    cairo_translate(cr, x + 2.0, f.py + f.ph / 2.0);
+    cairo_rotate(cr, -1.57079632679489662);
+    sl_text(cr, 0.0, 0.0, ylabel, 8.0, SL_ALIGN_CENTER, 0.0);
     cairo_restore(cr);
     cairo_restore(cr);
     return cairo_status(cr);

@@ -56,6 +56,13 @@ void sl_plot_include_x(sl_plot_t *plot, double x);
 /* Draw into the rectangle; returns the cairo status of the context. */
 int sl_plot_draw(sl_plot_t *plot, cairo_t *cr, double x, double y, double w, double h);
 
+/* A heat map of a rows x cols matrix (row-major, row 0 at the bottom) on the axis ranges
+ * [xlo, xhi] (columns) and [ylo, yhi] (rows), with a colour scale labelled scale_label.
+ * Empty cells stay white.  Returns the cairo status. */
+int sl_plot_heatmap(cairo_t *cr, double x, double y, double w, double h, const char *title,
+                    const char *xlabel, const char *ylabel, const double *cells, size_t rows, size_t cols,
+                    double xlo, double xhi, double ylo, double yhi, const char *scale_label);
+
 /* Round tick positions covering [lo, hi]: step and first tick (Heckbert, "Nice numbers for
  * graph labels", Graphics Gems, 1990). */
 void sl_plot_ticks(double lo, double hi, int target, double *first, double *step);

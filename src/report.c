@@ -141,11 +141,10 @@ void rpt_fmt_vec(char *buf, size_t size, const double v[3])
     snprintf(buf, size, "(%s, %s, %s)", a, b, c);
 }
 
-static double page_model(doc_t *d)
+static double page_front(doc_t *d)
 {
     cairo_t *cr = d->cr;
     const sl_dutycycle_t *dc = d->in->dutycycle;
-    const sl_machine_t *mc = &dc->machine;
     char name[96], input[300], sha[65], date[64], title[200];
     rpt_escape(name, sizeof name, dc->name);
     rpt_escape(input, sizeof input, d->in->input_name);
@@ -156,7 +155,7 @@ static double page_model(doc_t *d)
     strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", &tm);
 
     double y = MARGIN;
-    snprintf(title, sizeof title, "<b>Suspension-ring load report</b>");
+    snprintf(title, sizeof title, "<b>Slewing-bearing sizing report</b>");
     y += sl_text(cr, MARGIN, y, title, 18.0, SL_ALIGN_LEFT, 0.0) + 2.0;
     snprintf(title, sizeof title, "case <b>%s</b>", name);
     y += sl_text(cr, MARGIN, y, title, 11.0, SL_ALIGN_LEFT, 0.0) + 12.0;
@@ -170,15 +169,90 @@ static double page_model(doc_t *d)
         "date", date,
         "method", "ring load by Kane's equations with undetermined multipliers (Šalinić et al., "
                   "eqs. 1–14), N bodies, 3-D",
-        "cross-check", "Newton–Euler recursion (Luh, Walker &amp; Paul 1980), in the test suite"};
+        "cross-check", "Newton–Euler recursion (Luh, Walker &amp; Paul 1980), in the test suite",
+        "standards", "ISO 281:2007, ISO 76:2006, ASTM E1049-85, EN 1993-1-9:2005, ASTM D341, NREL DG03 "
+                     "(2009), AGMA 925-A03"};
     char program[64];
     snprintf(program, sizeof program, "slewlife %s", d->in->version);
     doc_cells[7] = program;
     double w2[] = {90.0, PAGE_W - 2 * MARGIN - 90.0};
     sl_align_t a2[] = {SL_ALIGN_LEFT, SL_ALIGN_LEFT};
-    y = rpt_table(cr, y, 2, w2, a2, doc_cells, 7);
+    y = rpt_table(cr, y, 2, w2, a2, doc_cells, 8);
 
-    y = rpt_heading(d, y, "Machine (serial chain, SI units, body frames at q = 0)");
+    return y;
+}
+
+/* the chain in its reference pose, seen along x (the eta-zeta plane of the paper) */
+static double chain_sketch(doc_t *d, double y)
+{
+    const sl_machine_t *mc = &d->in->dutycycle->machine;
+    size_t n = mc->n_bodies;
+    double py[80], pz[80], cy[80], cz[80];
+    if (n > 70)
+        return y;
+    double o[3] = {mc->ring_to_slew_axis[0], mc->ring_to_slew_axis[1], mc->ring_to_slew_axis[2]};
+    double lo_y = 0.0, hi_y = 0.0, lo_z = 0.0, hi_z = 0.0;
+    for (size_t i = 0; i <= n; i++) {
+        py[i] = o[1];
+        pz[i] = o[2];
+        if (i < n) {
+            cy[i] = o[1] + mc->body[i].centre[1];
+            cz[i] = o[2] + mc->body[i].centre[2];
+            o[0] += mc->body[i].next_joint[0];
+            o[1] += i + 1 < n ? mc->body[i].next_joint[1] : mc->tool[1];
+            o[2] += i + 1 < n ? mc->body[i].next_joint[2] : mc->tool[2];
+        }
+    }
+    for (size_t i = 0; i <= n; i++) {
+        lo_y = fmin(lo_y, py[i]); hi_y = fmax(hi_y, py[i]); lo_z = fmin(lo_z, pz[i]); hi_z = fmax(hi_z, pz[i]);
+        if (i < n) { lo_y = fmin(lo_y, cy[i]); hi_y = fmax(hi_y, cy[i]); lo_z = fmin(lo_z, cz[i]); hi_z = fmax(hi_z, cz[i]); }
+    }
+    double w = PAGE_W - 2 * MARGIN, h = 150.0;
+    double scale = fmin((w - 40.0) / fmax(hi_y - lo_y, 1e-3), (h - 30.0) / fmax(hi_z - lo_z, 1e-3));
+    double x0 = MARGIN + 20.0 - lo_y * scale, y0 = y + h - 15.0 + lo_z * scale;
+    cairo_t *cr = d->cr;
+    sl_text(cr, MARGIN, y, "<b>The chain at q = 0, side view</b> (η to the right, ζ up; O* at the cross; "
+            "joints as circles, centres of mass as dots, K the tool point)", 8.0, SL_ALIGN_LEFT, w);
+    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+    cairo_set_line_width(cr, 0.6);
+    cairo_move_to(cr, x0 - 6, y0); cairo_line_to(cr, x0 + 6, y0);
+    cairo_move_to(cr, x0, y0 - 6); cairo_line_to(cr, x0, y0 + 6);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.0, 0.45, 0.70);
+    cairo_set_line_width(cr, 2.0);
+    cairo_move_to(cr, x0 + py[0] * scale, y0 - pz[0] * scale);
+    for (size_t i = 1; i <= n; i++)
+        cairo_line_to(cr, x0 + py[i] * scale, y0 - pz[i] * scale);
+    cairo_stroke(cr);
+    for (size_t i = 0; i <= n; i++) {
+        cairo_arc(cr, x0 + py[i] * scale, y0 - pz[i] * scale, 2.8, 0, 6.2832);
+        cairo_set_source_rgb(cr, 1, 1, 1);
+        cairo_fill_preserve(cr);
+        cairo_set_source_rgb(cr, 0.0, 0.45, 0.70);
+        cairo_set_line_width(cr, 1.0);
+        cairo_stroke(cr);
+    }
+    cairo_set_source_rgb(cr, 0.84, 0.37, 0.0);
+    for (size_t i = 0; i < n; i++) {
+        cairo_new_path(cr); /* text leaves a current point behind */
+        cairo_arc(cr, x0 + cy[i] * scale, y0 - cz[i] * scale, 2.2, 0, 6.2832);
+        cairo_fill(cr);
+        char label[80];
+        rpt_escape(label, sizeof label, mc->body[i].name);
+        sl_text(cr, x0 + cy[i] * scale + 3.0, y0 - cz[i] * scale - 10.0, label, 6.5, SL_ALIGN_LEFT, 0.0);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    sl_text(cr, x0 + py[n] * scale + 4.0, y0 - pz[n] * scale - 4.0, "K", 7.0, SL_ALIGN_LEFT, 0.0);
+    return y + h + 6.0;
+}
+
+static double page_machine(doc_t *d)
+{
+    cairo_t *cr = d->cr;
+    const sl_dutycycle_t *dc = d->in->dutycycle;
+    const sl_machine_t *mc = &dc->machine;
+    double y = MARGIN;
+    y = rpt_heading(d, y, "Input: the machine (serial chain, SI units, body frames at q = 0)");
     char buf[1024];
     rpt_fmt_vec(buf, sizeof buf, mc->gravity);
     char g[1100], o[1100];
@@ -234,6 +308,56 @@ static double page_model(doc_t *d)
         snprintf(pl, sizeof pl, "payload %s: %s kg on body %s, centre %s m from its joint", nm, m,
                  mc->body[mc->payload_body[p]].name, c3);
         y += sl_text(cr, MARGIN, y, pl, 8.0, SL_ALIGN_LEFT, 0.0);
+    }
+    y = chain_sketch(d, y + 6.0);
+    /* the bearing shown, the lubricant and the duty profile */
+    const sl_report_t *in = d->in;
+    if (in->n_sizing > 0) {
+        const sl_sizing_t *sz = &in->sizing[in->chosen >= 0 ? in->chosen : 0];
+        const sl_bearing_t *b = sz->bearing;
+        char line[700], name[96];
+        rpt_escape(name, sizeof name, b->name);
+        y = rpt_heading(d, y, "Input: bearing, lubricant, duty");
+        snprintf(line, sizeof line, "Bearing <b>%s</b> (%s of %zu candidates): %s, D<sub>pw</sub> %.0f mm%s; "
+                 "C<sub>a</sub> %.1f kN, C<sub>0a</sub> %.1f kN, C<sub>u</sub> %.1f kN (%s)%s.", name,
+                 in->chosen >= 0 ? "chosen" : "closest", in->n_sizing, sl_bearing_type_name(b->type),
+                 b->pitch_diameter * 1e3, b->has_geometry ? "" : ", maker's data only", sz->ratings.ca * 1e-3,
+                 sz->ratings.c0a * 1e-3, sz->ratings.cu * 1e-3, sz->ratings.basis,
+                 b->has_bolts ? "; bolted to the undercarriage" : "");
+        y += sl_text(cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 2.0;
+        if (b->has_geometry) {
+            snprintf(line, sizeof line, "Geometry: %d × %d elements of %.4g mm, contact angle %.4g°%s.",
+                     b->rows, b->elements_per_row, b->element_diameter * 1e3, b->contact_angle * 180.0 / PI,
+                     b->roller_length > 0.0 ? ", rollers" : "");
+            y += sl_text(cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 2.0;
+        }
+        if (b->has_bolts) {
+            snprintf(line, sizeof line, "Bolts: %d on a circle of %.0f mm, stress area %.0f mm², permissible force "
+                     "%.1f kN, load factor %.2f.", b->bolt_count, b->bolt_circle * 1e3, b->bolt_stress_area * 1e6,
+                     b->bolt_limit * 1e-3, b->bolt_load_factor);
+            y += sl_text(cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 2.0;
+        }
+    }
+    if (dc->has_lubricant) {
+        const sl_lubricant_t *l = &dc->lubricant;
+        char line[500], name[96];
+        rpt_escape(name, sizeof name, l->name);
+        snprintf(line, sizeof line, "Lubricant <b>%s</b>: %s, ν<sub>40</sub> %.4g and ν<sub>100</sub> %.4g mm²/s, "
+                 "%.0f kg/m³, NLGI %g, at %.4g °C; cleanliness level %d of ISO 281 Table 13.", name,
+                 l->grease ? "grease" : "oil", l->nu40, l->nu100, l->density, l->nlgi, l->temperature, l->cleanliness);
+        y += sl_text(cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 2.0;
+    }
+    if (dc->duty.present) {
+        char line[600];
+        int n = snprintf(line, sizeof line, "Duty: %.0f operating hours a year, target %.0f h, reliability %.4g %%;",
+                         dc->duty.hours_per_year, dc->duty.target_hours, dc->duty.reliability);
+        for (size_t u = 0; u < dc->duty.n_uses && n > 0 && (size_t)n < sizeof line - 100; u++) {
+            char cn[80];
+            rpt_escape(cn, sizeof cn, dc->cycle[dc->duty.use[u].cycle].name);
+            n += snprintf(line + n, sizeof line - (size_t)n, " %s %.0f %% of the time at %.0f cycles/h;", cn,
+                          100.0 * dc->duty.use[u].share, dc->duty.use[u].cycles_per_hour);
+        }
+        y += sl_text(cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 2.0;
     }
     return y;
 }
@@ -401,8 +525,8 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
                (const char *[]){"F<sub>a</sub>", "F<sub>r</sub>"}, 2, 1e-3);
     snprintf(title, sizeof title, "<b>%s</b> — tilting moment M = hypot(λ<sub>4</sub>, λ<sub>5</sub>)", nm);
     cycle_plot(d, c, y0 + dy, title, "M, kN·m", (const double *[]){h->m}, NULL, 1, 1e-3);
-    const double *qs[16];
-    const char *ql[16];
+    const double *qs[16] = {0};
+    const char *ql[16] = {0};
     char qlab[16][96];
     size_t nj = h->n_joints < 12 ? h->n_joints : 12;
     for (size_t j = 0; j < nj; j++) {
@@ -441,6 +565,13 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
     cycle_plot(d, c, y0 + 2 * dy, title, "q̇, deg/s", qds, ql, nj, 180.0 / PI);
 }
 
+static void add_section(rpt_section_t *sec, size_t *ns, int *page, const char *title, int pages)
+{
+    snprintf(sec[*ns].title, sizeof sec[*ns].title, "%s", title);
+    sec[(*ns)++].page = *page;
+    *page += pages;
+}
+
 int sl_report_write(const sl_report_t *in, const char *path, sl_diag_t *diag)
 {
     sl_output_t out;
@@ -448,29 +579,62 @@ int sl_report_write(const sl_report_t *in, const char *path, sl_diag_t *diag)
     int st = sl_output_open(&out, path, inputs, 1, diag);
     if (st != SL_OK)
         return st;
-    doc_t d = {.in = in, .n_pages = 2 + rpt_sizing_pages(in) + PAGES_PER_CYCLE * (int)in->dutycycle->n_cycles};
+    /* the page plan: section titles and their first pages, for the contents */
+    rpt_section_t sec[16];
+    size_t ns = 0;
+    int page = 1;
+    const sl_dutycycle_t *dc = in->dutycycle;
+    add_section(sec, &ns, &page, "Document control and contents", 1);
+    if (rpt_verdict_pages(in))
+        add_section(sec, &ns, &page, "Verdict and checks", 1);
+    add_section(sec, &ns, &page, "Input: machine, bearing, lubricant, duty", 1);
+    add_section(sec, &ns, &page, "Working cycles, peak values, warnings", 1);
+    add_section(sec, &ns, &page, "Motion, digging force and ring loads", PAGES_PER_CYCLE * (int)dc->n_cycles);
+    if (in->n_sizing)
+        add_section(sec, &ns, &page, "Static check and rolling", 1);
+    add_section(sec, &ns, &page, "Load spectrum", 1);
+    if (in->n_sizing && dc->has_lubricant)
+        add_section(sec, &ns, &page, "Lubrication", 1);
+    add_section(sec, &ns, &page, "Assumptions and limits", 1);
+    add_section(sec, &ns, &page, "Annex: method and sources", 1);
+    doc_t d = {.in = in, .n_pages = page - 1};
     d.surface = cairo_pdf_surface_create_for_stream(write_stream, out.fp, PAGE_W, PAGE_H);
     char title[160], date[32];
-    snprintf(title, sizeof title, "slewlife ring-load report: %s", in->dutycycle->name);
+    snprintf(title, sizeof title, "slewlife sizing report: %s", in->dutycycle->name);
     struct tm tm;
     time_t t = in->date;
     gmtime_r(&t, &tm);
     strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
     cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_TITLE, title);
     cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_SUBJECT,
-                                   "Load on the suspension ring of a hydraulic excavator");
+                                   "Slewing bearing of a hydraulic excavator: ring loads, sizing and life");
     cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_CREATOR, "slewlife");
     cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
     cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_MOD_DATE, date);
     d.cr = cairo_create(d.surface);
 
-    rpt_new_page(&d, "Document control and machine", CAIRO_PDF_OUTLINE_ROOT);
-    page_model(&d);
+    rpt_new_page(&d, "Document control and contents", CAIRO_PDF_OUTLINE_ROOT);
+    double y = page_front(&d);
+    char verdict[600];
+    rpt_verdict_line(in, verdict, sizeof verdict);
+    y = rpt_heading(&d, y + 4.0, "Verdict");
+    y += sl_text(d.cr, MARGIN, y, verdict, 9.5, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 10.0;
+    rpt_contents(&d, y, sec, ns);
+    rpt_draw_verdict(&d);
+    rpt_new_page(&d, "Input: machine, bearing, lubricant, duty", CAIRO_PDF_OUTLINE_ROOT);
+    page_machine(&d);
     rpt_new_page(&d, "Working cycles, peak values, warnings", CAIRO_PDF_OUTLINE_ROOT);
     page_summary(&d);
-    rpt_draw_sizing(&d);
-    for (size_t c = 0; c < in->dutycycle->n_cycles; c++)
+    for (size_t c = 0; c < dc->n_cycles; c++)
         pages_cycle(&d, c, CAIRO_PDF_OUTLINE_ROOT);
+    rpt_draw_static(&d);
+    rpt_new_page(&d, "Load spectrum", CAIRO_PDF_OUTLINE_ROOT);
+    rpt_page_spectrum(&d);
+    rpt_draw_lubrication(&d);
+    rpt_new_page(&d, "Assumptions and limits", CAIRO_PDF_OUTLINE_ROOT);
+    rpt_page_assumptions(&d);
+    rpt_new_page(&d, "Annex: method and sources", CAIRO_PDF_OUTLINE_ROOT);
+    rpt_page_annex(&d);
     rpt_page_footer(&d);
     cairo_show_page(d.cr);
 

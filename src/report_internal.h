@@ -37,8 +37,25 @@ double rpt_heading(doc_t *d, double y, const char *text);
 double rpt_table(cairo_t *cr, double y, size_t n_cols, const double *widths, const sl_align_t *align,
                  const char *const *cells, size_t n_rows);
 
-/* the bearing-sizing pages (report_sizing.c): how many, and drawing them */
-int rpt_sizing_pages(const sl_report_t *in);
-void rpt_draw_sizing(doc_t *d);
+typedef struct {
+    char title[96];
+    int page;
+} rpt_section_t;
+
+/* the bearing-sizing pages (report_sizing.c): the verdict page, then the static check and
+ * lubrication pages; how many of each */
+int rpt_verdict_pages(const sl_report_t *in);
+int rpt_sizing_back_pages(const sl_report_t *in);
+void rpt_draw_verdict(doc_t *d);
+void rpt_draw_static(doc_t *d);
+void rpt_draw_lubrication(doc_t *d);
+/* one line: the verdict in words, for the front page */
+void rpt_verdict_line(const sl_report_t *in, char *buf, size_t size);
+
+/* report_back.c: contents with links, load spectrum, assumptions and limits, annex */
+void rpt_contents(doc_t *d, double y, const rpt_section_t *sections, size_t n);
+void rpt_page_spectrum(doc_t *d);
+void rpt_page_assumptions(doc_t *d);
+void rpt_page_annex(doc_t *d);
 
 #endif

@@ -14,10 +14,14 @@
 
 #define ROW_H 12.5
 
-int rpt_sizing_pages(const sl_report_t *in)
+int rpt_verdict_pages(const sl_report_t *in)
 {
-    int lube = in->n_sizing > 0 && in->dutycycle->has_lubricant;
-    return (in->n_sizing > 0 || in->structure ? 2 : 0) + lube;
+    return in->n_sizing > 0 || in->structure ? 1 : 0;
+}
+
+int rpt_sizing_back_pages(const sl_report_t *in)
+{
+    return in->n_sizing > 0 ? 1 + (in->dutycycle->has_lubricant ? 1 : 0) : 0;
 }
 
 /* the candidate whose checks are shown: the chosen one, else the one closest to passing */
@@ -392,16 +396,47 @@ static void page_lubrication(doc_t *d)
     free(lam);
 }
 
-void rpt_draw_sizing(doc_t *d)
+void rpt_verdict_line(const sl_report_t *in, char *buf, size_t size)
 {
-    if (rpt_sizing_pages(d->in) == 0)
+    int structure_ok = !in->structure || in->structure->pass;
+    if (in->n_sizing == 0 && !in->structure) {
+        snprintf(buf, size, "Ring loads only: no bearing to size and no structural detail in the duty cycle.");
         return;
-    rpt_new_page(d, "Bearing sizing: verdict and checks", CAIRO_PDF_OUTLINE_ROOT);
+    }
+    if (in->n_sizing > 0 && in->chosen >= 0) {
+        char name[96];
+        rpt_escape(name, sizeof name, in->sizing[in->chosen].bearing->name);
+        snprintf(buf, size, "<span foreground='%s'><b>%s</b></span>: bearing <b>%s</b> passes every bearing check%s%s.",
+                 structure_ok ? "#1a7f37" : "#c0392b", structure_ok ? "PASS" : "FAIL", name,
+                 structure_ok ? "" : "; a structural detail of the ring fails",
+                 in->sizing[in->chosen].ratings.from_geometry ? " (pre-sizing: ratings from geometry)" : "");
+    } else if (in->n_sizing > 0) {
+        snprintf(buf, size, "<span foreground='#c0392b'><b>FAIL</b></span>: no candidate bearing passes every check.");
+    } else {
+        snprintf(buf, size, "<b>%s</b>: structural details of the ring.", structure_ok ? "PASS" : "FAIL");
+    }
+}
+
+void rpt_draw_verdict(doc_t *d)
+{
+    if (rpt_verdict_pages(d->in) == 0)
+        return;
+    rpt_new_page(d, "Verdict and checks", CAIRO_PDF_OUTLINE_ROOT);
     page_verdict(d);
+}
+
+void rpt_draw_static(doc_t *d)
+{
+    if (d->in->n_sizing == 0)
+        return;
     rpt_new_page(d, "Static check and rolling", CAIRO_PDF_OUTLINE_ROOT);
     page_static(d);
-    if (d->in->n_sizing > 0 && d->in->dutycycle->has_lubricant) {
-        rpt_new_page(d, "Lubrication", CAIRO_PDF_OUTLINE_ROOT);
-        page_lubrication(d);
-    }
+}
+
+void rpt_draw_lubrication(doc_t *d)
+{
+    if (d->in->n_sizing == 0 || !d->in->dutycycle->has_lubricant)
+        return;
+    rpt_new_page(d, "Lubrication", CAIRO_PDF_OUTLINE_ROOT);
+    page_lubrication(d);
 }

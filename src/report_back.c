@@ -1,0 +1,224 @@
+/* report_back.c — the framing pages of the report: contents (with links), the load spectrum
+ * (rainflow range-mean matrix of the tilting moment as a heat map, range-pair counts, the
+ * oscillations of the slewing angle), assumptions and limits, and the annex of equations
+ * with their sources.  The spectra are counted here with the rainflow library, on the
+ * histories the report is given; no physics is computed. */
+#include "report_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rainflow.h"
+
+#define SPECTRUM_BINS 20
+
+void rpt_contents(doc_t *d, double y, const rpt_section_t *sections, size_t n)
+{
+    y = rpt_heading(d, y, "Contents");
+    for (size_t k = 0; k < n; k++) {
+        char link[32], num[16], title[200];
+        snprintf(link, sizeof link, "page=%d", sections[k].page);
+        snprintf(num, sizeof num, "%d", sections[k].page);
+        snprintf(title, sizeof title, "%zu  %s", k + 1, sections[k].title);
+        cairo_tag_begin(d->cr, CAIRO_TAG_LINK, link);
+        sl_text(d->cr, MARGIN + 6.0, y, title, 8.5, SL_ALIGN_LEFT, 0.0);
+        sl_text(d->cr, PAGE_W - MARGIN, y, num, 8.5, SL_ALIGN_RIGHT, 0.0);
+        cairo_tag_end(d->cr, CAIRO_TAG_LINK);
+        cairo_set_source_rgb(d->cr, 0.8, 0.8, 0.8);
+        cairo_set_line_width(d->cr, 0.3);
+        cairo_move_to(d->cr, MARGIN + 6.0, y + 11.0);
+        cairo_line_to(d->cr, PAGE_W - MARGIN, y + 11.0);
+        cairo_stroke(d->cr);
+        cairo_set_source_rgb(d->cr, 0, 0, 0);
+        y += 13.0;
+    }
+}
+
+static size_t spectrum_cycle(const sl_report_t *in)
+{
+    const sl_dutycycle_t *dc = in->dutycycle;
+    return dc->duty.present && dc->duty.n_uses ? dc->duty.use[0].cycle : 0;
+}
+
+typedef struct {
+    double range_counts[SPECTRUM_BINS];
+    double full, half;
+} range_pairs_t;
+
+void rpt_page_spectrum(doc_t *d)
+{
+    const sl_report_t *in = d->in;
+    const sl_dutycycle_t *dc = in->dutycycle;
+    size_t c = spectrum_cycle(in);
+    const sl_ringload_history_t *h = in->history[c];
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t k = 0; k < h->n; k++) {
+        lo = fmin(lo, h->m[k] * 1e-3);
+        hi = fmax(hi, h->m[k] * 1e-3);
+    }
+    if (!(hi > lo)) hi = lo + 1.0;
+    sl_rainflow_options_t o = sl_rainflow_default_options();
+    o.residue = SL_RAINFLOW_RESIDUE_REPEAT;
+    o.range_bins = (sl_rainflow_bins_t){0.0, hi - lo, SPECTRUM_BINS};
+    o.mean_bins = (sl_rainflow_bins_t){lo, hi, SPECTRUM_BINS};
+    double *m_kn = malloc(h->n * sizeof *m_kn);
+    sl_rainflow_t *rf = m_kn ? sl_rainflow_new(&o, NULL) : NULL;
+    char line[900], cn[96];
+    rpt_escape(cn, sizeof cn, dc->cycle[c].name);
+    double y = rpt_heading(d, MARGIN, "Load spectrum");
+    if (!rf) {
+        free(m_kn);
+        return;
+    }
+    for (size_t k = 0; k < h->n; k++)
+        m_kn[k] = h->m[k] * 1e-3;
+    sl_rainflow_feed(rf, m_kn, h->n);
+    sl_rainflow_finish(rf);
+    const sl_rainflow_matrix_t *mx = sl_rainflow_range_mean(rf);
+    const sl_rainflow_stats_t *st = sl_rainflow_stats(rf);
+    snprintf(line, sizeof line, "Tilting moment M of one <b>%s</b> cycle, rainflow-counted by %s, residue %s "
+             "(the cycle repeats in the duty), no hysteresis gate; %.0f cycles counted exactly, then binned on a "
+             "%d × %d grid: range 0 … %.4g kN·m (bin width %.4g), mean %.4g … %.4g kN·m (bin width %.4g).",
+             cn, sl_rainflow_method_name(o.method), sl_rainflow_residue_name(o.residue), st->full_cycles,
+             SPECTRUM_BINS, SPECTRUM_BINS, hi - lo, (hi - lo) / SPECTRUM_BINS, lo, hi, (hi - lo) / SPECTRUM_BINS);
+    y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 6.0;
+    sl_plot_heatmap(d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, 300.0,
+                    "Rainflow range–mean matrix of M, cycles per working cycle", "mean of the cycle, kN·m",
+                    "range of the cycle, kN·m", mx->count, SPECTRUM_BINS, SPECTRUM_BINS, lo, hi, 0.0, hi - lo,
+                    "cycles");
+    y += 310.0;
+    double counts[SPECTRUM_BINS];
+    sl_rainflow_range_counts(rf, counts);
+    /* range-pair counts, the non-empty bins */
+    const char *cells[2 * (SPECTRUM_BINS + 1)];
+    char text[SPECTRUM_BINS][2][48];
+    cells[0] = "range bin, kN·m";
+    cells[1] = "cycles";
+    size_t rows = 1;
+    for (size_t r = 0; r < SPECTRUM_BINS; r++) {
+        if (counts[r] == 0.0) continue;
+        double w = (hi - lo) / SPECTRUM_BINS;
+        snprintf(text[rows - 1][0], 48, "%.4g … %.4g", r * w, (r + 1) * w);
+        snprintf(text[rows - 1][1], 48, "%.1f", counts[r]);
+        cells[2 * rows] = text[rows - 1][0];
+        cells[2 * rows + 1] = text[rows - 1][1];
+        rows++;
+    }
+    y = rpt_heading(d, y, "Range-pair counts of M");
+    double w2[2] = {120.0, 60.0};
+    sl_align_t a2[2] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT};
+    y = rpt_table(d->cr, y, 2, w2, a2, cells, rows);
+    sl_rainflow_free(rf);
+    free(m_kn);
+    /* the oscillations of the slewing angle */
+    o = sl_rainflow_default_options();
+    o.residue = SL_RAINFLOW_RESIDUE_REPEAT;
+    o.keep_cycles = 1;
+    rf = sl_rainflow_new(&o, NULL);
+    if (!rf)
+        return;
+    sl_rainflow_feed(rf, h->q, h->n);
+    sl_rainflow_finish(rf);
+    const sl_rainflow_cycle_t *cy;
+    size_t n = sl_rainflow_cycles(rf, &cy), shown = 0;
+    y = rpt_heading(d, y + 2.0, "Oscillations of the slewing angle q<sub>1</sub>");
+    for (size_t k = 0; k < n && shown < 8; k++) {
+        double range = fabs(cy[k].to - cy[k].from) * 180.0 / PI;
+        if (range < 1e-6) continue;
+        snprintf(line, sizeof line, "• %.2f° (from %.2f° to %.2f°), count %.1f, samples %llu … %llu", range,
+                 cy[k].from * 180.0 / PI, cy[k].to * 180.0 / PI, cy[k].count,
+                 (unsigned long long)cy[k].start, (unsigned long long)cy[k].end);
+        y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, 0.0);
+        shown++;
+    }
+    if (shown == 0)
+        y += sl_text(d->cr, MARGIN, y, "none: the ring does not turn in this cycle", 8.0, SL_ALIGN_LEFT, 0.0);
+    sl_rainflow_free(rf);
+}
+
+static double paragraph(doc_t *d, double y, const char *markup)
+{
+    return y + sl_text(d->cr, MARGIN, y, markup, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 4.0;
+}
+
+void rpt_page_assumptions(doc_t *d)
+{
+    const sl_report_t *in = d->in;
+    const sl_dutycycle_t *dc = in->dutycycle;
+    double y = rpt_heading(d, MARGIN, "Assumptions and limits");
+    y += sl_text(d->cr, MARGIN, y, "<b>Defaults used</b> (a value the input did not give)", 8.5, SL_ALIGN_LEFT, 0.0) + 2.0;
+    if (dc->n_defaults == 0)
+        y = paragraph(d, y, "none");
+    for (size_t k = 0; k < dc->n_defaults; k++) {
+        char esc[200], line[220];
+        rpt_escape(esc, sizeof esc, dc->defaults[k]);
+        snprintf(line, sizeof line, "• %s", esc);
+        y = paragraph(d, y, line);
+    }
+    y += sl_text(d->cr, MARGIN, y + 4.0, "<b>Choices of method</b>", 8.5, SL_ALIGN_LEFT, 0.0) + 6.0;
+    y = paragraph(d, y, "• Ring load: rigid bodies, rigid ground and undercarriage; the digging force acts at the tool "
+                        "point along the direction of the paper's eq. (7); a payload is carried rigidly by its body "
+                        "from the start of the first phase that names it.");
+    y = paragraph(d, y, "• Bearing loads: F<sub>a</sub> = −λ<sub>3</sub>, F<sub>r</sub> = hypot(λ<sub>1</sub>, λ<sub>2</sub>), "
+                        "M = hypot(λ<sub>4</sub>, λ<sub>5</sub>) at every sample; the slew drive carries the moment "
+                        "about the slewing axis.");
+    y = paragraph(d, y, "• Static check: the maker's limiting load curve where given (along the load ray, or Rothe Erde's "
+                        "two combinations when asked for), else C<sub>0a</sub> / P<sub>0</sub> with the generic P<sub>0</sub> "
+                        "of the makers' formula; never mixed.");
+    y = paragraph(d, y, "• Life: NREL DG03 dynamic load, weighted by rolling distance of the slewing angle; oscillations "
+                        "to revolutions by the kinematic rule unless the DG03 capacity correction is asked for; cycles "
+                        "of the duty combined by Palmgren–Miner; a<sub>1</sub> by ISO 281:2007; a<sub>ISO</sub> by "
+                        "ISO 281 (thrust form unless the radial form is asked for), 1 when κ &lt; 0.1.");
+    y = paragraph(d, y, "• Ratings from geometry (ISO 281 Table 4, ISO 76) are a pre-sizing: makers' ratings of "
+                        "slewing rings are usually lower (larger osculation, induction-hardened raceways); a verdict "
+                        "to sign off needs the maker's C<sub>a</sub>, C<sub>0a</sub> and curves.");
+    y = paragraph(d, y, "• Fatigue of bolts and welds: rainflow of each working cycle with the residue closed as a "
+                        "repeated history, Palmgren–Miner on EN 1993-1-9 curves (no mean-stress correction).");
+    y += sl_text(d->cr, MARGIN, y + 4.0, "<b>Not checked, and why</b>", 8.5, SL_ALIGN_LEFT, 0.0) + 6.0;
+    y = paragraph(d, y, "• The ring gear and pinion (tooth root and flank): the gear data are not part of the duty cycle.");
+    y = paragraph(d, y, "• The FE of the suspension ring and its companion structure (stiffness, flatness): outside a "
+                        "rigid-body model; the stress factors of the structural details come from the user's FE.");
+    y = paragraph(d, y, "• The load distribution over the rolling elements by ISO/TS 16281 and the raceway hardening "
+                        "depth: need the maker's internal geometry and material data.");
+    y = paragraph(d, y, "• Turning torque, seals, wear and fretting life: only flagged (oscillations below the critical "
+                        "angle), not quantified.");
+    y = paragraph(d, y, "• Test and overload cases: only the working cycles given are checked.");
+    (void)y;
+}
+
+void rpt_page_annex(doc_t *d)
+{
+    double y = rpt_heading(d, MARGIN, "Annex: method and sources");
+    static const char *const items[] = {
+        "<b>Kinematics</b> (Šalinić et al., eqs. 1–6): A<sub>k</sub> = I + (1 − cos q<sub>k</sub>) ẽ<sub>k</sub>² + ẽ<sub>k</sub> sin q<sub>k</sub>; "
+        "ω<sub>i</sub> = A<sup>T</sup>ω<sub>i−1</sub> + q̇<sub>i</sub>e<sub>i</sub>; ε<sub>i</sub> = A<sup>T</sup>ε<sub>i−1</sub> + q̈<sub>i</sub>e<sub>i</sub> "
+        "+ q̇<sub>i</sub>(A<sup>T</sup>ω<sub>i−1</sub>) × e<sub>i</sub>; a<sub>C</sub> = a<sub>O</sub> + ε × l<sub>C</sub> + ω × (ω × l<sub>C</sub>).",
+        "<b>Ring load</b> (eqs. 7–14): λ<sub>r</sub> = Σ<sub>p</sub> (F<sub>p</sub> − m<sub>p</sub>a<sub>Cp</sub>)·b<sup>V</sup><sub>p,r</sub> "
+        "+ (M<sub>p</sub> − I<sub>Cp</sub>ε<sub>p</sub> − ω<sub>p</sub> × I<sub>Cp</sub>ω<sub>p</sub>)·b<sup>ω</sup><sub>p,r</sub>; "
+        "F<sub>W</sub> = (0, −F<sub>W</sub> cos(δ+θ<sub>b</sub>), F<sub>W</sub> sin(δ+θ<sub>b</sub>)) in the last body. "
+        "Cross-check: Newton–Euler recursion (Luh, Walker &amp; Paul 1980).",
+        "<b>Rainflow</b>: ASTM E1049-85 (2017) §5.4.4, three-point; streaming form of McInnes &amp; Meehan, Int. J. "
+        "Fatigue 30 (2008).",
+        "<b>Ratings</b>: C<sub>a</sub> = 3.647 b<sub>m</sub> f<sub>c</sub> (cos α)<sup>0.7</sup> tan α Z<sup>2/3</sup> D<sub>w</sub><sup>1.4</sup> "
+        "(ISO 281:2007 §6.1, D<sub>w</sub> &gt; 25.4 mm, b<sub>m</sub> = 1.3, f<sub>c</sub> Table 4); C<sub>0a</sub> = f<sub>0</sub> Z D<sub>w</sub>² sin α "
+        "(ISO 76:2006); C<sub>u</sub> = C<sub>0</sub>/22 (100/D<sub>pw</sub>)<sup>0.5</sup> (ISO 281 Annex B, simplified).",
+        "<b>Equivalent loads</b>: static, generic P<sub>0</sub> = |F<sub>a</sub>| + 4.37 M/D<sub>pw</sub> + 3.44 F<sub>r</sub> (makers' "
+        "formula, ball); dynamic P = 0.75 F<sub>r</sub> + |F<sub>a</sub>| + 2 M/D<sub>pw</sub> (NREL DG03); "
+        "P<sub>e</sub> = (∫P<sup>p</sup>|dθ| / ∫|dθ|)<sup>1/p</sup>.",
+        "<b>Life</b>: L<sub>10</sub> = (C<sub>a</sub>/P<sub>e</sub>)<sup>p</sup> 10<sup>6</sup> revolutions, p = 3 (ball), 10/3 (roller); "
+        "L<sub>nm</sub> = a<sub>1</sub> a<sub>ISO</sub> L<sub>10</sub>; a<sub>1</sub> = 0.95 [ln(100/R)/ln(100/90)]<sup>2/3</sup> + 0.05 "
+        "(ISO 281:2007); DG03 option C<sub>a,osc</sub> = C<sub>a</sub> (180/θ<sub>e</sub>)<sup>3/10</sup> Z<sup>0.033</sup>.",
+        "<b>Lubrication</b>: log log(ν + 0.7) = A − B log T (ASTM D341); ν<sub>1</sub> = 45000 n<sup>−0.83</sup> d<sub>m</sub><sup>−0.5</sup> "
+        "(ISO 281); κ = ν/ν<sub>1</sub>; a<sub>ISO</sub> of ISO 281:2007 eqs. (31)–(39); h<sub>min</sub> = 3.63 R<sub>x</sub> U<sup>0.68</sup> "
+        "G<sup>0.49</sup> W<sup>−0.073</sup> (1 − e<sup>−0.68k</sup>) (Hamrock–Dowson); α = k η<sup>s</sup> (AGMA 925).",
+        "<b>Fatigue</b>: N = N<sub>ref</sub> (Δσ<sub>C</sub>/Δσ)<sup>m</sup>, m = 3 to 5·10<sup>6</sup>, 5 to the cut-off at 10<sup>8</sup> "
+        "(EN 1993-1-9:2005 §7.1); D = Σ n<sub>i</sub>/N<sub>i</sub> (Palmgren–Miner); bolts: 4M/(n D<sub>b</sub>) − F<sub>a</sub>/n.",
+        "<b>Unverified items</b> [U] are used only as flags or behind an explicit option: the critical oscillation angle, "
+        "roller C<sub>0a</sub> from geometry, the relubrication factors, DG03's definition of θ.",
+    };
+    for (size_t k = 0; k < sizeof items / sizeof items[0]; k++)
+        y = paragraph(d, y, items[k]);
+    (void)y;
+}
