@@ -437,6 +437,8 @@ static int run_one(const char *input, const char *pdf_path, const char *json_pat
         if (st == SL_OK)
             st = sl_results_write_json(&rep, json, &diag);
         if (st == SL_OK)
+            st = sl_results_write_tables(&rep, base, &diag);
+        if (st == SL_OK)
             st = sl_report_write(&rep, pdf, &diag);
     }
     if (st == SL_OK) {

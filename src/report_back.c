@@ -109,7 +109,23 @@ void rpt_page_spectrum(doc_t *d)
     y = rpt_heading(d, y, "Range-pair counts of M");
     double w2[2] = {120.0, 60.0};
     sl_align_t a2[2] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT};
+    double y_table = y;
     y = rpt_table(d->cr, y, 2, w2, a2, cells, rows);
+    /* the range histogram beside the table, as a step line over the bin edges */
+    double hx[2 * SPECTRUM_BINS], hy[2 * SPECTRUM_BINS], bw = (hi - lo) / SPECTRUM_BINS;
+    for (size_t r = 0; r < SPECTRUM_BINS; r++) {
+        hx[2 * r] = r * bw;
+        hx[2 * r + 1] = (r + 1) * bw;
+        hy[2 * r] = hy[2 * r + 1] = counts[r];
+    }
+    sl_plot_t *hp = sl_plot_new("Range histogram of M", "range, kN·m", "cycles per working cycle");
+    if (hp) {
+        sl_plot_add_series(hp, hx, hy, 2 * SPECTRUM_BINS, 1.0, NULL);
+        sl_plot_include_y(hp, 0.0);
+        sl_plot_draw(hp, d->cr, MARGIN + 200.0, y_table - 14.0, PAGE_W - 2 * MARGIN - 200.0, 170.0);
+        sl_plot_free(hp);
+    }
+    y = fmax(y, y_table + 160.0);
     sl_rainflow_free(rf);
     free(m_kn);
     /* the oscillations of the slewing angle */

@@ -167,6 +167,49 @@ static void page_verdict(doc_t *d)
     y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 6.0;
     if (s)
         y = checks_table(d, y, s->check, s->n_checks);
+    if (s && s->n_cycles) { /* life per working cycle and combined */
+        size_t rows = s->n_cycles + 2;
+        const char **cells = calloc(rows * 6, sizeof *cells);
+        char (*text)[64] = calloc(rows * 6, sizeof *text);
+        if (cells && text) {
+            const char *head[6] = {"working cycle", "share", "cycles/h", "rev/cycle", "P<sub>e</sub> kN",
+                                   "L<sub>10h</sub> alone h"};
+            for (int k = 0; k < 6; k++) cells[k] = head[k];
+            size_t r = 1;
+            for (size_t c = 0; c < s->n_cycles; c++) {
+                double share = 0.0, cph = 0.0;
+                for (size_t u = 0; u < dc->duty.n_uses; u++)
+                    if (dc->duty.use[u].cycle == c) { share += dc->duty.use[u].share; cph = dc->duty.use[u].cycles_per_hour; }
+                if (share == 0.0) continue;
+                char (*row)[64] = &text[r * 6];
+                rpt_escape(row[0], 64, dc->cycle[c].name);
+                snprintf(row[1], 64, "%.0f %%", 100.0 * share);
+                snprintf(row[2], 64, "%.0f", cph);
+                snprintf(row[3], 64, "%.3f", s->cycle[c].revolutions);
+                rpt_fmt_sig(row[4], 64, s->cycle[c].equivalent_load * 1e-3, 4);
+                if (isfinite(s->cycle[c].l10_hours)) rpt_fmt_sig(row[5], 64, s->cycle[c].l10_hours, 4);
+                else snprintf(row[5], 64, "no rolling");
+                for (int k = 0; k < 6; k++) cells[r * 6 + k] = row[k];
+                r++;
+            }
+            char (*row)[64] = &text[r * 6];
+            snprintf(row[0], 64, "<b>duty (Miner)</b>");
+            snprintf(row[1], 64, "100 %%");
+            snprintf(row[3], 64, "%.1f rev/h", s->revolutions_per_hour);
+            rpt_fmt_sig(row[4], 64, s->equivalent_load * 1e-3, 4);
+            if (isfinite(s->l10_hours)) rpt_fmt_sig(row[5], 64, s->l10_hours, 4);
+            else snprintf(row[5], 64, "no rolling");
+            for (int k = 0; k < 6; k++) cells[r * 6 + k] = row[k];
+            r++;
+            y += sl_text(d->cr, MARGIN, y, "<b>Rating life per working cycle and combined</b> (L<sub>10h</sub>; "
+                         "L<sub>nm</sub> = a<sub>1</sub> a<sub>ISO</sub> L<sub>10</sub> above)", 9.0, SL_ALIGN_LEFT, 0.0) + 3.0;
+            double w[6] = {110, 50, 55, 70, 60, 80};
+            sl_align_t a[6] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT};
+            y = rpt_table(d->cr, y, 6, w, a, cells, r);
+        }
+        free(cells);
+        free(text);
+    }
     if (in->structure && in->structure->n_checks) {
         y += sl_text(d->cr, MARGIN, y, "<b>Structural details of the ring</b>", 9.0, SL_ALIGN_LEFT, 0.0) + 3.0;
         y = checks_table(d, y, in->structure->check, in->structure->n_checks);

@@ -193,3 +193,104 @@ int sl_results_write_json(const sl_report_t *run, const char *path, sl_diag_t *d
     fprintf(f, "%s]\n}\n", dc->n_warnings ? "\n  " : "");
     return sl_output_commit(&out, diag);
 }
+
+/* a CSV text field: quoted when it holds a comma, a quote or a line end */
+static void csv_text(FILE *f, const char *s)
+{
+    if (!strpbrk(s, ",\"\n\r")) {
+        fputs(s, f);
+        return;
+    }
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"')
+            fputc('"', f);
+        fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+static void csv_check(FILE *f, const char *owner, const sl_check_t *c)
+{
+    csv_text(f, owner);
+    fputc(',', f);
+    csv_text(f, c->name);
+    fprintf(f, ",%.17g,%.17g,", c->value, c->limit);
+    csv_text(f, c->unit);
+    fprintf(f, ",%.17g,%d,", c->utilisation, c->pass);
+    csv_text(f, c->where);
+    fputc(',', f);
+    csv_text(f, c->basis);
+    fputc('\n', f);
+}
+
+static int open_table(sl_output_t *out, const sl_report_t *run, const char *base, const char *suffix,
+                      sl_diag_t *diag)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s-%s.csv", base, suffix);
+    const char *inputs[] = {run->dutycycle->path};
+    return sl_output_open(out, path, inputs, 1, diag);
+}
+
+int sl_results_write_tables(const sl_report_t *run, const char *base, sl_diag_t *diag)
+{
+    const sl_dutycycle_t *dc = run->dutycycle;
+    sl_output_t out;
+    int st = open_table(&out, run, base, "peaks", diag);
+    if (st != SL_OK)
+        return st;
+    static const char *names[] = {"FW", "lambda1", "lambda2", "lambda3", "lambda4", "lambda5", "Fa", "Fr", "M"};
+    static const char *units[] = {"N", "N", "N", "N", "N m", "N m", "N", "N", "N m"};
+    fprintf(out.fp, "cycle,signal,unit,min,t_min_s,max,t_max_s\n");
+    for (size_t c = 0; c < dc->n_cycles; c++) {
+        const sl_ringload_history_t *h = run->history[c];
+        for (size_t k = 0; k < 9 + h->n_joints; k++) {
+            char qname[32];
+            const double *v;
+            if (k < 9) {
+                v = sl_ringload_history_signal(h, names[k]);
+            } else {
+                snprintf(qname, sizeof qname, "Q%zu", k - 8);
+                v = h->joint_force + (k - 9) * h->n;
+            }
+            size_t imin = 0, imax = 0;
+            for (size_t i = 1; i < h->n; i++) {
+                if (v[i] < v[imin]) imin = i;
+                if (v[i] > v[imax]) imax = i;
+            }
+            csv_text(out.fp, dc->cycle[c].name);
+            fprintf(out.fp, ",%s,%s,%.17g,%.17g,%.17g,%.17g\n", k < 9 ? names[k] : qname, k < 9 ? units[k] : "N m",
+                    v[imin], h->t[imin], v[imax], h->t[imax]);
+        }
+    }
+    if ((st = sl_output_commit(&out, diag)) != SL_OK)
+        return st;
+    if (run->n_sizing == 0 && !run->structure)
+        return SL_OK;
+    if ((st = open_table(&out, run, base, "checks", diag)) != SL_OK)
+        return st;
+    fprintf(out.fp, "owner,check,value,limit,unit,utilisation,pass,where,basis\n");
+    for (size_t k = 0; k < run->n_sizing; k++)
+        for (size_t c = 0; c < run->sizing[k].n_checks; c++)
+            csv_check(out.fp, run->sizing[k].bearing->name, &run->sizing[k].check[c]);
+    for (size_t c = 0; run->structure && c < run->structure->n_checks; c++)
+        csv_check(out.fp, "structure", &run->structure->check[c]);
+    if ((st = sl_output_commit(&out, diag)) != SL_OK || run->n_sizing == 0)
+        return st;
+    if ((st = open_table(&out, run, base, "candidates", diag)) != SL_OK)
+        return st;
+    fprintf(out.fp, "bearing,type,pitch_diameter_m,Ca_N,C0a_N,Cu_N,from_geometry,static_safety,"
+                    "equivalent_load_N,revolutions_per_h,L10h_h,Lnmh_h,a1,a_iso,pass,chosen\n");
+    for (size_t k = 0; k < run->n_sizing; k++) {
+        const sl_sizing_t *s = &run->sizing[k];
+        csv_text(out.fp, s->bearing->name);
+        fputc(',', out.fp);
+        csv_text(out.fp, sl_bearing_type_name(s->bearing->type));
+        fprintf(out.fp, ",%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n",
+                s->bearing->pitch_diameter, s->ratings.ca, s->ratings.c0a, s->ratings.cu, s->ratings.from_geometry,
+                s->static_safety, s->equivalent_load, s->revolutions_per_hour, s->l10_hours, s->lnm_hours, s->a1,
+                s->a_iso, s->pass, (int)k == run->chosen);
+    }
+    return sl_output_commit(&out, diag);
+}

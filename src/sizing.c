@@ -272,6 +272,16 @@ static void life_checks(const sl_dutycycle_t *dc, sl_sizing_t *s)
     s->equivalent_load = rev_h > 0.0 ? pow(sum / rev_h, 1.0 / p) : 0.0;
     s->a1 = sl_bearing_a1(duty->reliability);
     lube_figures(dc, s);
+    for (size_t c = 0; c < s->n_cycles; c++) { /* each cycle alone, at its own rate */
+        sl_cycle_sizing_t *cs = &s->cycle[c];
+        double w = cycles_per_hour(dc, c), share = 0.0;
+        for (size_t u = 0; u < duty->n_uses; u++)
+            if (duty->use[u].cycle == c)
+                share += duty->use[u].share;
+        double rate = share > 0.0 ? w / share * cs->revolutions : 0.0; /* revolutions per hour of this cycle */
+        cs->l10_hours = rate > 0.0 && cs->equivalent_load > 0.0
+                            ? 1e6 * pow(s->ratings.ca / cs->equivalent_load, p) / rate : INFINITY;
+    }
     double osc_h = 0.0, theta_sum = 0.0;
     for (size_t c = 0; c < s->n_cycles; c++) {
         double w = cycles_per_hour(dc, c) * s->cycle[c].oscillations;

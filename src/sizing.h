@@ -55,6 +55,7 @@ typedef struct {
     size_t bolt_sample;
     double bolt_damage;         /* per cycle */
     double slewing_time;        /* s per cycle with the ring turning */
+    double l10_hours;           /* basic life if the machine ran only this cycle at its rate */
     double ball_load_turning;   /* largest ball load while the ring turns, N (geometry only) */
 } sl_cycle_sizing_t;
 
