@@ -475,8 +475,8 @@ static void add_phase_bands(sl_plot_t *p, const sl_cycle_t *cy)
                          cy->phase[k].name);
 }
 
-/* one plot of a cycle: series with their labels, scale shared */
-static void cycle_plot(doc_t *d, size_t c, double y, const char *title, const char *ylabel,
+/* one plot of a cycle over time, phases shaded: series with their labels, scale shared */
+void rpt_cycle_plot(doc_t *d, size_t c, double y, const char *title, const char *ylabel,
                        const double *const *series, const char *const *labels, size_t n_series,
                        double scale)
 {
@@ -502,29 +502,29 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
     snprintf(bm, sizeof bm, "%s: digging force and ring forces", cy->name);
     rpt_new_page(d, bm, outline_parent);
     snprintf(title, sizeof title, "<b>%s</b> — digging force F<sub>W</sub> (paper Fig. 5)", nm);
-    cycle_plot(d, c, y0, title, "F<sub>W</sub>, kN", (const double *[]){h->fw}, NULL, 1, 1e-3);
+    rpt_cycle_plot(d, c, y0, title, "F<sub>W</sub>, kN", (const double *[]){h->fw}, NULL, 1, 1e-3);
     snprintf(title, sizeof title, "<b>%s</b> — λ<sub>2</sub>, force R* along O*η* (paper Fig. 6)", nm);
-    cycle_plot(d, c, y0 + dy, title, "λ<sub>2</sub>, kN", (const double *[]){h->lambda[1]}, NULL, 1, 1e-3);
+    rpt_cycle_plot(d, c, y0 + dy, title, "λ<sub>2</sub>, kN", (const double *[]){h->lambda[1]}, NULL, 1, 1e-3);
     snprintf(title, sizeof title, "<b>%s</b> — λ<sub>3</sub>, force R* along O*ζ* (paper Fig. 7)", nm);
-    cycle_plot(d, c, y0 + 2 * dy, title, "λ<sub>3</sub>, kN", (const double *[]){h->lambda[2]}, NULL, 1, 1e-3);
+    rpt_cycle_plot(d, c, y0 + 2 * dy, title, "λ<sub>3</sub>, kN", (const double *[]){h->lambda[2]}, NULL, 1, 1e-3);
 
     snprintf(bm, sizeof bm, "%s: ring moments and λ1", cy->name);
     rpt_new_page(d, bm, outline_parent);
     snprintf(title, sizeof title, "<b>%s</b> — λ<sub>4</sub>, moment M* about O*ξ* (paper Fig. 8)", nm);
-    cycle_plot(d, c, y0, title, "λ<sub>4</sub>, kN·m", (const double *[]){h->lambda[3]}, NULL, 1, 1e-3);
+    rpt_cycle_plot(d, c, y0, title, "λ<sub>4</sub>, kN·m", (const double *[]){h->lambda[3]}, NULL, 1, 1e-3);
     snprintf(title, sizeof title, "<b>%s</b> — λ<sub>1</sub>, force R* along O*ξ*", nm);
-    cycle_plot(d, c, y0 + dy, title, "λ<sub>1</sub>, kN", (const double *[]){h->lambda[0]}, NULL, 1, 1e-3);
+    rpt_cycle_plot(d, c, y0 + dy, title, "λ<sub>1</sub>, kN", (const double *[]){h->lambda[0]}, NULL, 1, 1e-3);
     snprintf(title, sizeof title, "<b>%s</b> — λ<sub>5</sub>, moment M* about O*η*", nm);
-    cycle_plot(d, c, y0 + 2 * dy, title, "λ<sub>5</sub>, kN·m", (const double *[]){h->lambda[4]}, NULL, 1, 1e-3);
+    rpt_cycle_plot(d, c, y0 + 2 * dy, title, "λ<sub>5</sub>, kN·m", (const double *[]){h->lambda[4]}, NULL, 1, 1e-3);
 
     snprintf(bm, sizeof bm, "%s: bearing loads and motion", cy->name);
     rpt_new_page(d, bm, outline_parent);
     snprintf(title, sizeof title, "<b>%s</b> — bearing forces: axial F<sub>a</sub> = −λ<sub>3</sub>, "
              "radial F<sub>r</sub>", nm);
-    cycle_plot(d, c, y0, title, "force, kN", (const double *[]){h->fa, h->fr},
+    rpt_cycle_plot(d, c, y0, title, "force, kN", (const double *[]){h->fa, h->fr},
                (const char *[]){"F<sub>a</sub>", "F<sub>r</sub>"}, 2, 1e-3);
     snprintf(title, sizeof title, "<b>%s</b> — tilting moment M = hypot(λ<sub>4</sub>, λ<sub>5</sub>)", nm);
-    cycle_plot(d, c, y0 + dy, title, "M, kN·m", (const double *[]){h->m}, NULL, 1, 1e-3);
+    rpt_cycle_plot(d, c, y0 + dy, title, "M, kN·m", (const double *[]){h->m}, NULL, 1, 1e-3);
     const double *qs[16] = {0};
     const char *ql[16] = {0};
     char qlab[16][96];
@@ -537,7 +537,7 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
         ql[j] = qlab[j];
     }
     snprintf(title, sizeof title, "<b>%s</b> — joint angles q<sub>i</sub>", nm);
-    cycle_plot(d, c, y0 + 2 * dy, title, "q, deg", qs, ql, nj, 180.0 / PI);
+    rpt_cycle_plot(d, c, y0 + 2 * dy, title, "q, deg", qs, ql, nj, 180.0 / PI);
 
     snprintf(bm, sizeof bm, "%s: drive torques", cy->name);
     rpt_new_page(d, bm, outline_parent);
@@ -549,10 +549,10 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
         snprintf(qlab[j], sizeof qlab[j], "Q<sub>%zu</sub> %s", j + 1, bn);
     }
     snprintf(title, sizeof title, "<b>%s</b> — slew drive torque Q<sub>1</sub>", nm);
-    cycle_plot(d, c, y0, title, "Q<sub>1</sub>, kN·m", qs, ql, 1, 1e-3);
+    rpt_cycle_plot(d, c, y0, title, "Q<sub>1</sub>, kN·m", qs, ql, 1, 1e-3);
     snprintf(title, sizeof title, "<b>%s</b> — joint torques of the working equipment", nm);
     if (nj > 1)
-        cycle_plot(d, c, y0 + dy, title, "Q<sub>i</sub>, kN·m", qs + 1, ql + 1, nj - 1, 1e-3);
+        rpt_cycle_plot(d, c, y0 + dy, title, "Q<sub>i</sub>, kN·m", qs + 1, ql + 1, nj - 1, 1e-3);
     const double *qds[16];
     for (size_t j = 0; j < nj; j++)
         qds[j] = h->qd + j * h->n;
@@ -562,7 +562,7 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
         snprintf(qlab[j], sizeof qlab[j], "q̇<sub>%zu</sub> %s", j + 1, bn);
     }
     snprintf(title, sizeof title, "<b>%s</b> — joint rates q̇<sub>i</sub>", nm);
-    cycle_plot(d, c, y0 + 2 * dy, title, "q̇, deg/s", qds, ql, nj, 180.0 / PI);
+    rpt_cycle_plot(d, c, y0 + 2 * dy, title, "q̇, deg/s", qds, ql, nj, 180.0 / PI);
 }
 
 static void add_section(rpt_section_t *sec, size_t *ns, int *page, const char *title, int pages)

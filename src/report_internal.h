@@ -42,6 +42,11 @@ typedef struct {
     int page;
 } rpt_section_t;
 
+/* a full-width plot (236 pt high) of n series of cycle c against its time, phases shaded;
+ * labels may be NULL, values are multiplied by scale */
+void rpt_cycle_plot(doc_t *d, size_t c, double y, const char *title, const char *ylabel,
+                    const double *const *series, const char *const *labels, size_t n_series, double scale);
+
 /* the bearing-sizing pages (report_sizing.c): the verdict page, then the static check and
  * lubrication pages; how many of each */
 int rpt_verdict_pages(const sl_report_t *in);

@@ -379,7 +379,7 @@ static void page_lubrication(doc_t *d)
     if (p) {
         sl_plot_add_series(p, t, nu, 41, 1.0, "base oil");
         sl_plot_add_points(p, &pt, &pnu, 1, 1.0, 1.0, "operating point");
-        sl_plot_draw(p, d->cr, MARGIN - 10.0, y, half + 5.0, 210.0);
+        sl_plot_draw(p, d->cr, MARGIN - 10.0, y, half + 5.0, 180.0);
         sl_plot_free(p);
     }
     /* a_ISO against kappa for several x, and the operating point */
@@ -400,10 +400,10 @@ static void page_lubrication(doc_t *d)
         }
         pa = fmin(pa, 5.0);
         sl_plot_add_points(p, &pk, &pa, 1, 1.0, 1.0, "operating point");
-        sl_plot_draw(p, d->cr, MARGIN + half, y, half + 5.0, 210.0);
+        sl_plot_draw(p, d->cr, MARGIN + half, y, half + 5.0, 180.0);
         sl_plot_free(p);
     }
-    y += 222.0;
+    y += 190.0;
     /* the film over the first cycle of the duty */
     size_t c = dc->duty.n_uses ? dc->duty.use[0].cycle : 0;
     const sl_ringload_history_t *h = in->history[c];
@@ -414,26 +414,10 @@ static void page_lubrication(doc_t *d)
         rpt_escape(cn, sizeof cn, dc->cycle[c].name);
         snprintf(title, sizeof title, "<b>%s</b> — minimum film of the most loaded ball, h<sub>min</sub>(t) "
                  "(zero at rest)", cn);
-        p = sl_plot_new(title, "time t, s", "h<sub>min</sub>, µm");
-        if (p) {
-            for (size_t ph = 0; ph < dc->cycle[c].n_phases; ph++)
-                sl_plot_add_band(p, dc->cycle[c].phase[ph].start,
-                                 dc->cycle[c].phase[ph].start + dc->cycle[c].phase[ph].duration, dc->cycle[c].phase[ph].name);
-            sl_plot_add_series(p, h->t, hm, h->n, 1e6, NULL);
-            sl_plot_draw(p, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, 200.0);
-            sl_plot_free(p);
-        }
-        y += 210.0;
+        rpt_cycle_plot(d, c, y, title, "h<sub>min</sub>, µm", (const double *[]){hm}, NULL, 1, 1e6);
+        y += 246.0;
         snprintf(title, sizeof title, "<b>%s</b> — film parameter Λ = h<sub>min</sub>/√(R<sub>q1</sub>² + R<sub>q2</sub>²)", cn);
-        p = sl_plot_new(title, "time t, s", "Λ");
-        if (p) {
-            for (size_t ph = 0; ph < dc->cycle[c].n_phases; ph++)
-                sl_plot_add_band(p, dc->cycle[c].phase[ph].start,
-                                 dc->cycle[c].phase[ph].start + dc->cycle[c].phase[ph].duration, dc->cycle[c].phase[ph].name);
-            sl_plot_add_series(p, h->t, lam, h->n, 1.0, NULL);
-            sl_plot_draw(p, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, 200.0);
-            sl_plot_free(p);
-        }
+        rpt_cycle_plot(d, c, y, title, "Λ", (const double *[]){lam}, NULL, 1, 1.0);
     }
     free(hm);
     free(lam);
