@@ -45,9 +45,9 @@ bench: build
 	@for b in $(BUILD)/bench_*; do $$b || exit 1; done
 
 fuzz: setup
-	CC=clang cmake -S . -B $(FUZZ) -DCMAKE_BUILD_TYPE=Debug -DSLEWLIFE_FUZZ=ON >/dev/null
+	CC=clang cmake -S . -B $(FUZZ) -DCMAKE_BUILD_TYPE=Debug -DSLEWLIFE_FUZZ=ON -DSLEWLIFE_FUZZ_SECONDS=$(FUZZ_SECONDS) >/dev/null
 	cmake --build $(FUZZ) -j $(JOBS) --target fuzz_dutycycle fuzz_series
-	sh tests/fuzz/run.sh $(FUZZ) $(FUZZ_SECONDS)
+	cd $(FUZZ) && ctest -L fuzz --output-on-failure
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE) $(FUZZ)

@@ -37,6 +37,26 @@ double sl_bearing_life_exponent(sl_bearing_type_t type)
     return is_ball(type) ? 3.0 : 10.0 / 3.0; /* ISO 281 */
 }
 
+/* a limiting load curve: from (0, M max) to (Fa max, 0), Fa rising and M falling */
+static int check_curve(const sl_bearing_t *b, const char *what, const sl_curve_point_t *c, size_t n,
+                       sl_diag_t *diag)
+{
+    for (size_t k = 0; k < n; k++) {
+        if (!(c[k].fa >= 0.0) || !(c[k].m >= 0.0))
+            return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': %s point %zu must have Fa >= 0 and M >= 0",
+                               b->name, what, k + 1);
+        if (k > 0 && !(c[k].fa > c[k - 1].fa && c[k].m < c[k - 1].m))
+            return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': %s points must go from (0, M max) to "
+                               "(Fa max, 0) with Fa rising and M falling (point %zu)", b->name, what, k + 1);
+    }
+    if (n == 1)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': a %s needs at least 2 points", b->name, what);
+    if (n >= 2 && (c[0].fa != 0.0 || c[n - 1].m != 0.0))
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': the %s must start on the moment axis (Fa = 0) "
+                           "and end on the force axis (M = 0)", b->name, what);
+    return SL_OK;
+}
+
 int sl_bearing_check(const sl_bearing_t *b, sl_diag_t *diag)
 {
     const char *n = b->name;
@@ -63,19 +83,11 @@ int sl_bearing_check(const sl_bearing_t *b, sl_diag_t *diag)
     }
     if (b->ca < 0.0 || b->c0a < 0.0 || b->cu < 0.0 || (b->cu > 0.0 && b->c0a > 0.0 && b->cu >= b->c0a))
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': ratings must be >= 0 and Cu below C0a", n);
-    for (size_t k = 0; k < b->n_curve; k++) {
-        if (!(b->curve[k].fa >= 0.0) || !(b->curve[k].m >= 0.0))
-            return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': static curve point %zu must have "
-                               "Fa >= 0 and M >= 0", n, k + 1);
-        if (k > 0 && !(b->curve[k].fa > b->curve[k - 1].fa && b->curve[k].m < b->curve[k - 1].m))
-            return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': static curve points must go from "
-                               "(0, M max) to (Fa max, 0) with Fa rising and M falling (point %zu)", n, k + 1);
-    }
-    if (b->n_curve == 1)
-        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': a static curve needs at least 2 points", n);
-    if (b->n_curve >= 2 && (b->curve[0].fa != 0.0 || b->curve[b->n_curve - 1].m != 0.0))
-        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': the static curve must start on the "
-                           "moment axis (Fa = 0) and end on the force axis (M = 0)", n);
+    int st = check_curve(b, "static curve", b->curve, b->n_curve, diag);
+    if (st == SL_OK)
+        st = check_curve(b, "bolt curve", b->bolt_curve, b->n_bolt_curve, diag);
+    if (st != SL_OK)
+        return st;
     if (b->has_bolts && (b->bolt_count < 4 || !(b->bolt_circle > 0.0) || !(b->bolt_limit > 0.0) ||
                          !(b->bolt_stress_area > 0.0)))
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': bolts need a count >= 4, a circle, a "
@@ -212,13 +224,13 @@ double sl_bearing_static_load(const sl_bearing_t *b, double fa, double fr, doubl
     }
 }
 
-double sl_bearing_curve_safety(const sl_bearing_t *b, double fa, double m)
+double sl_curve_safety(const sl_curve_point_t *curve, size_t n, double fa, double m)
 {
     fa = fabs(fa);
     if (fa == 0.0 && m == 0.0)
         return INFINITY;
-    for (size_t k = 0; k + 1 < b->n_curve; k++) { /* the segment the ray (fa, m) t crosses */
-        double x0 = b->curve[k].fa, y0 = b->curve[k].m, x1 = b->curve[k + 1].fa, y1 = b->curve[k + 1].m;
+    for (size_t k = 0; k + 1 < n; k++) { /* the segment the ray (fa, m) t crosses */
+        double x0 = curve[k].fa, y0 = curve[k].m, x1 = curve[k + 1].fa, y1 = curve[k + 1].m;
         /* solve t (fa, m) = p0 + u (p1 - p0), 0 <= u <= 1 */
         double det = fa * (y0 - y1) - m * (x0 - x1);
         if (det == 0.0)
@@ -229,6 +241,11 @@ double sl_bearing_curve_safety(const sl_bearing_t *b, double fa, double m)
             return t;
     }
     return 0.0; /* unreachable for a valid curve */
+}
+
+double sl_bearing_curve_safety(const sl_bearing_t *b, double fa, double m)
+{
+    return sl_curve_safety(b->curve, b->n_curve, fa, m);
 }
 
 double sl_bearing_rothe_erde_safety(const sl_bearing_t *b, double fa, double fr, double m)

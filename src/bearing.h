@@ -47,6 +47,8 @@ typedef struct {
     double ca, c0a, cu;             /* maker data, N; 0 = not given */
     size_t n_curve;                 /* static limiting load curve of the raceway (maker) */
     sl_curve_point_t curve[SL_BEARING_MAX_CURVE];
+    size_t n_bolt_curve;            /* static limiting load curve of the fixing bolts (maker) */
+    sl_curve_point_t bolt_curve[SL_BEARING_MAX_CURVE];
     int has_bolts;
     double bolt_circle;             /* m */
     int bolt_count;
@@ -77,8 +79,12 @@ int sl_bearing_check(const sl_bearing_t *b, sl_diag_t *diag);
 /* Generic static equivalent axial load P0 (N) of one load state; |Fa| is used. */
 double sl_bearing_static_load(const sl_bearing_t *b, double fa, double fr, double m);
 
-/* Static safety along the load ray (|Fa|, M) against the limiting load curve: the factor
- * that brings the point onto the curve (INFINITY for no load). */
+/* Static safety along the load ray (|Fa|, M) against a limiting load curve of n points from
+ * (0, M max) to (Fa max, 0): the factor that brings the point onto the curve (INFINITY for
+ * no load). */
+double sl_curve_safety(const sl_curve_point_t *curve, size_t n, double fa, double m);
+
+/* The same against the bearing's raceway curve. */
 double sl_bearing_curve_safety(const sl_bearing_t *b, double fa, double m);
 
 /* Static safety by Rothe Erde's two load combinations for KD 600 four-point bearings against

@@ -611,6 +611,34 @@ static int bearing_type(const char *text)
     return -1;
 }
 
+/* a limiting load curve: pairs "Fa M" in the element's force and moment units */
+static int read_curve(loader_t *ld, const xmlNode *cv, const char *bearing, const char *what,
+                      sl_curve_point_t *curve, size_t *n_curve)
+{
+    *n_curve = 0;
+    if (!cv)
+        return SL_OK;
+    char sub[160];
+    double fs, ms, *v;
+    size_t n;
+    int st;
+    snprintf(sub, sizeof sub, "bearing '%s': %s", bearing, what);
+    if ((st = dcx_attr_unit(ld, cv, sub, "force-unit", &fs)) || (st = dcx_attr_unit(ld, cv, sub, "moment-unit", &ms)) ||
+        (st = dcx_text_numbers(ld, cv, sub, &v, &n)))
+        return st;
+    if (n % 2 || n / 2 > SL_BEARING_MAX_CURVE) {
+        free(v);
+        return dcx_fail(ld, cv, "%s: needs pairs 'Fa M', at most %d; got %zu numbers", sub, SL_BEARING_MAX_CURVE, n);
+    }
+    *n_curve = n / 2;
+    for (size_t k = 0; k < *n_curve; k++) {
+        curve[k].fa = v[2 * k] * fs;
+        curve[k].m = v[2 * k + 1] * ms;
+    }
+    free(v);
+    return SL_OK;
+}
+
 static int read_bearing(loader_t *ld, const xmlNode *node, sl_bearing_t *b)
 {
     char field[128], text[32] = "";
@@ -667,26 +695,9 @@ static int read_bearing(loader_t *ld, const xmlNode *node, sl_bearing_t *b)
         b->c0a *= scale;
         b->cu *= scale;
     }
-    const xmlNode *cv = dcx_child(node, "static-curve");
-    if (cv) {
-        char sub[160];
-        double fs, ms, *v;
-        size_t n;
-        snprintf(sub, sizeof sub, "bearing '%s': static-curve", b->name);
-        if ((st = dcx_attr_unit(ld, cv, sub, "force-unit", &fs)) || (st = dcx_attr_unit(ld, cv, sub, "moment-unit", &ms)) ||
-            (st = dcx_text_numbers(ld, cv, sub, &v, &n)))
-            return st;
-        if (n % 2 || n / 2 > SL_BEARING_MAX_CURVE) {
-            free(v);
-            return dcx_fail(ld, cv, "%s: needs pairs 'Fa M', at most %d; got %zu numbers", sub, SL_BEARING_MAX_CURVE, n);
-        }
-        b->n_curve = n / 2;
-        for (size_t k = 0; k < b->n_curve; k++) {
-            b->curve[k].fa = v[2 * k] * fs;
-            b->curve[k].m = v[2 * k + 1] * ms;
-        }
-        free(v);
-    }
+    if ((st = read_curve(ld, dcx_child(node, "static-curve"), b->name, "static-curve", b->curve, &b->n_curve)) ||
+        (st = read_curve(ld, dcx_child(node, "bolt-curve"), b->name, "bolt-curve", b->bolt_curve, &b->n_bolt_curve)))
+        return st;
     const xmlNode *bo = dcx_child(node, "bolts");
     if (bo) {
         char sub[160];

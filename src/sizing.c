@@ -404,6 +404,23 @@ int sl_sizing_evaluate(const sl_dutycycle_t *dc, const sl_ringload_history_t *co
         add_check(s, "bolt fatigue damage", s->bolt_damage_life, 1.0, "", s->bolt_damage_life,
                   "Palmgren-Miner over the target life, EN 1993-1-9 category 50 (bolts in tension)");
     }
+    if (b->n_bolt_curve >= 2) { /* the maker's limiting curve of the fixing bolts */
+        double worst = INFINITY;
+        size_t wc = 0, wk = 0;
+        for (size_t c = 0; c < s->n_cycles; c++) {
+            if (cycles_per_hour(dc, c) == 0.0)
+                continue;
+            const sl_ringload_history_t *h = history[c];
+            for (size_t k = 0; k < h->n; k++) {
+                double v = sl_curve_safety(b->bolt_curve, b->n_bolt_curve, h->fa[k], h->m[k]);
+                if (v < worst) { worst = v; wc = c; wk = k; }
+            }
+        }
+        c = add_check(s, "bolt static safety", worst, fs, "", fs / worst,
+                      "along the load ray to the maker's limiting load curve of the fixing bolts");
+        if (c && isfinite(worst))
+            where(c->where, sizeof c->where, dc, wc, history[wc], wk);
+    }
     if (s->ratings.from_geometry)
         note(s, "%s", "ratings from geometry (ISO 281 / ISO 76): pre-sizing; a final verdict needs the maker's data");
     if (b->sample_data)

@@ -74,6 +74,17 @@ int main(void)
     CHECK(sl_sizing_evaluate(&dc, hist, &b, &s99, &d) == SL_OK);
     CHECK_CLOSE(s99.lnm_hours, sl_bearing_a1(99.0) * s.l10_hours, 1e-12, 0);
     CHECK_CLOSE(sl_bearing_a1(99.0), 0.25, 0, 0.005);
+    /* the maker's bolt curve through (0, 1000 kN m) and (2000 kN, 0): along the ray
+     * M = (m/fa) Fa it is met at Fa = 1e6 / (m/fa + 0.5) */
+    b.n_bolt_curve = 2;
+    b.bolt_curve[0] = (sl_curve_point_t){0.0, 1e6};
+    b.bolt_curve[1] = (sl_curve_point_t){2e6, 0.0};
+    sl_sizing_t sb;
+    CHECK(sl_sizing_evaluate(&dc, hist, &b, &sb, &d) == SL_OK);
+    CHECK(sb.n_checks == 5 && strcmp(sb.check[4].name, "bolt static safety") == 0);
+    CHECK_CLOSE(sb.check[4].value, 1e6 / (m / fa + 0.5) / fa, 1e-12, 0);
+    sl_sizing_clear(&sb);
+    b.n_bolt_curve = 0;
     /* the DG03 capacity correction instead of the kinematic rule: one oscillation of range
      * 2 theta0 per cycle, Ca,osc = Ca (180/theta_e)^0.3 Z^0.033 with Z = 1 (maker data only) */
     dc.duty.reliability = 90.0;

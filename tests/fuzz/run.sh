@@ -1,9 +1,9 @@
 #!/bin/sh
 # run.sh — a bounded libFuzzer run of each target with its seed corpus (the reference cases
 # and the bad-input corpus); fails on any crash, leak, timeout or out-of-memory finding.
-# usage: run.sh BUILD_DIR SECONDS   (from the source folder)
+# usage: run.sh BUILD_DIR SECONDS   (from the source folder; ctest's "fuzz" label runs it)
 set -u
-B=$1
+B=$(cd "$1" && pwd)
 S=${2:-60}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
@@ -17,7 +17,7 @@ for target in dutycycle:xml series:csv; do
   name=${target%%:*}
   corpus=$T/${target#*:}
   echo "fuzz_$name: $S s"
-  (cd "$T" && "$OLDPWD/$B/fuzz_$name" -max_total_time="$S" -max_len=65536 -timeout=10 \
+  (cd "$T" && "$B/fuzz_$name" -max_total_time="$S" -max_len=65536 -timeout=10 \
      -rss_limit_mb=2048 -print_final_stats=1 "$corpus" > "$T/$name.log" 2>&1) || {
     status=1
     echo "fuzz_$name: FINDING" >&2
