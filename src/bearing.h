@@ -58,6 +58,7 @@ typedef struct {
     int allow_unverified;           /* use [U] formulas (roller C0a from geometry) */
     int rothe_erde_static;          /* static check by Rothe Erde's load combinations on the curve */
     int sample_data;                /* ratings are sample data, not a maker's */
+    double free_volume;             /* grease space of the raceway, m^3 (0: not given) */
 } sl_bearing_t;
 
 typedef struct {

@@ -655,6 +655,11 @@ static int read_bearing(loader_t *ld, const xmlNode *node, sl_bearing_t *b)
         (st = dcx_attr_required(ld, node, field, "pitch-diameter", &b->pitch_diameter)))
         return st;
     b->pitch_diameter *= scale;
+    if ((st = dcx_attr_number(ld, node, field, "free-volume", &b->free_volume, &present)))
+        return st;
+    if (b->free_volume < 0.0)
+        return dcx_fail(ld, node, "%sfree-volume: must be >= 0 cm³", field);
+    b->free_volume *= 1e-6; /* cm³ */
     if (dcx_attr_text(node, "static-method", text, sizeof text))
         b->rothe_erde_static = strcmp(text, "rothe-erde") == 0;
     if (dcx_attr_text(node, "unverified", text, sizeof text))
@@ -849,6 +854,14 @@ static int read_lubricant(loader_t *ld, const xmlNode *node)
     }
     if (!(l->a_iso_cap >= 1.0 && l->a_iso_cap <= 50.0))
         return dcx_fail(ld, node, "%sa-iso-cap: must be within 1 ... 50, got %g", f, l->a_iso_cap);
+    if ((st = dcx_attr_number(ld, node, f, "refill-fraction", &l->refill_fraction, &present)))
+        return st;
+    if (!present) {
+        l->refill_fraction = 0.1;
+        dcx_note_default(ld, "grease refill per relubrication 10 %% of the free volume [U]");
+    }
+    if (!(l->refill_fraction > 0.0 && l->refill_fraction <= 1.0))
+        return dcx_fail(ld, node, "%srefill-fraction: must be in (0, 1], got %g", f, l->refill_fraction);
     l->dusty = flag(node, "dusty");
     l->wet = flag(node, "wet");
     l->continuous = flag(node, "continuous");

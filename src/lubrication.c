@@ -131,6 +131,24 @@ sl_film_t sl_lube_ball_film(const sl_lubricant_t *l, double q, double u, double 
     return f;
 }
 
+sl_film_t sl_lube_roller_film(const sl_lubricant_t *l, double q, double u, double dwe, double lwe,
+                              double dpw, double alpha)
+{
+    sl_film_t f = {0.0, 0.0, 0.0};
+    if (!(q > 0.0) || !(u > 0.0) || !(lwe > 0.0))
+        return f;
+    const double e_red = 2.08e11 / (1.0 - 0.3 * 0.3);
+    double g = dwe * cos(alpha) / dpw;
+    double rx = 0.5 * dwe * (1.0 - g);
+    double eta = sl_lube_viscosity(l, l->temperature) * 1e-6 * l->density;
+    double a = sl_lube_pressure_viscosity(l->base_oil, eta);
+    double U = eta * u / (e_red * rx), G = a * e_red, W = q / lwe / (e_red * rx);
+    f.h_central = rx * 3.06 * pow(G, 0.56) * pow(U, 0.69) * pow(W, -0.1); /* Dowson-Toyoda */
+    f.h_min = f.h_central;
+    f.lambda = f.h_central / hypot(l->roughness_raceway, l->roughness_element);
+    return f;
+}
+
 double sl_lube_relubrication_hours(const sl_lubricant_t *l, int ball, char *basis, size_t size)
 {
     double h = ball ? 100.0 : 50.0;                       /* makers: ball 100 h, roller 50 h */

@@ -42,6 +42,7 @@ typedef struct {
     int thrust_a_iso;           /* 1: thrust form of a_ISO (default), 0: radial form */
     double a_iso_cap;           /* 50 (ISO 281) or 3.8 (wind-turbine guideline) */
     int dusty, wet, continuous; /* relubrication conditions */
+    double refill_fraction;     /* share of the bearing's free volume refilled per interval */
 } sl_lubricant_t;
 
 /* Kinematic viscosity (mm^2/s) at t degC by ASTM D341 through nu40 and nu100. */
@@ -71,6 +72,12 @@ typedef struct {
 /* Hamrock-Dowson film of a ball on a raceway: contact load q (N), mean entrainment speed u
  * (m/s), ball diameter dw and pitch diameter dpw (m), contact angle alpha. */
 sl_film_t sl_lube_ball_film(const sl_lubricant_t *l, double q, double u, double dw, double dpw, double alpha);
+
+/* Dowson-Toyoda central film of a roller on a raceway (line contact): roller load q (N) over
+ * the effective length lwe (m), entrainment speed u, roller diameter dwe, pitch diameter dpw.
+ * Only the central film is sourced; h_min is set to it and the caller says so [U]. */
+sl_film_t sl_lube_roller_film(const sl_lubricant_t *l, double q, double u, double dwe, double lwe,
+                              double dpw, double alpha);
 
 /* Relubrication interval (operating hours) of a slewing ring: ball (1) or roller (0). */
 double sl_lube_relubrication_hours(const sl_lubricant_t *l, int ball, char *basis, size_t basis_size);

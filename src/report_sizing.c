@@ -361,11 +361,19 @@ static void page_lubrication(doc_t *d)
              "in bearing <b>%s</b>: ν = %.4g mm²/s; the ring turns at n = %.3g r/min on average while slewing, so "
              "ν<sub>1</sub> = %.4g mm²/s (ISO 281) and <b>κ = %.3g</b>: %s. e<sub>C</sub> = %.3g, x = e<sub>C</sub>C<sub>u</sub>/%sP = %.3g, "
              "a<sub>ISO</sub>(κ) = %.3g, used in the life: %.3g. Film of the most loaded ball (Q = %.1f kN) at that speed: "
-             "h<sub>min</sub> = %.3g µm, Λ = %.2f (Hamrock–Dowson). Relubrication every <b>%.0f h</b>: %s.",
+             "h<sub>min</sub> = %.3g µm, Λ = %.2f (%s). Relubrication every <b>%.0f h</b>: %s.",
              l->grease ? "Grease" : "Oil", name, l->nu40, l->nu100, l->nlgi > 0 ? "" : "", l->temperature, bname,
              lu->nu, lu->n_effective, lu->nu1, lu->kappa, regime, lu->ec,
              l->thrust_a_iso ? "(3 or 2.5)" : "", lu->x, lu->a_iso_at_kappa, s->a_iso, lu->ball_load * 1e-3,
-             lu->h_min * 1e6, lu->lambda_min, lu->relubrication_hours, relub);
+             lu->h_min * 1e6, lu->lambda_min, s->bearing->type == SL_BEARING_FOUR_POINT_BALL ||
+             s->bearing->type == SL_BEARING_DOUBLE_ROW_BALL ? "Hamrock–Dowson" : "Dowson–Toyoda, central film",
+             lu->relubrication_hours, relub);
+    y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 2.0;
+    if (lu->grease_per_interval > 0.0)
+        snprintf(line, sizeof line, "Grease per relubrication: %.0f cm³ (%.0f %% of the free volume of %.0f cm³).",
+                 lu->grease_per_interval * 1e6, 100.0 * l->refill_fraction, s->bearing->free_volume * 1e6);
+    else
+        snprintf(line, sizeof line, "Grease per relubrication: not computed (give the bearing's free-volume).");
     y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 6.0;
 
     /* nu(T) with the operating point */
@@ -407,20 +415,23 @@ static void page_lubrication(doc_t *d)
     /* the film over the first cycle of the duty */
     size_t c = dc->duty.n_uses ? dc->duty.use[0].cycle : 0;
     const sl_ringload_history_t *h = in->history[c];
-    double *hm = malloc(h->n * sizeof *hm), *lam = malloc(h->n * sizeof *lam);
-    if (hm && lam && s->bearing->has_geometry) {
-        sl_sizing_film_history(dc, h, s->bearing, NULL, hm, lam);
-        char title[200], cn[96];
+    double *hm = malloc(h->n * sizeof *hm), *lam = malloc(h->n * sizeof *lam), *kap = malloc(h->n * sizeof *kap);
+    if (hm && lam && kap && s->bearing->has_geometry) {
+        sl_sizing_film_history(dc, h, s->bearing, kap, hm, lam);
+        char title[320], cn[96];
         rpt_escape(cn, sizeof cn, dc->cycle[c].name);
         snprintf(title, sizeof title, "<b>%s</b> — minimum film of the most loaded ball, h<sub>min</sub>(t) "
                  "(zero at rest)", cn);
         rpt_cycle_plot(d, c, y, title, "h<sub>min</sub>, µm", (const double *[]){hm}, NULL, 1, 1e6);
         y += 246.0;
-        snprintf(title, sizeof title, "<b>%s</b> — film parameter Λ = h<sub>min</sub>/√(R<sub>q1</sub>² + R<sub>q2</sub>²)", cn);
-        rpt_cycle_plot(d, c, y, title, "Λ", (const double *[]){lam}, NULL, 1, 1.0);
+        snprintf(title, sizeof title, "<b>%s</b> — κ at the instantaneous speed and the film parameter Λ = "
+                 "h<sub>min</sub>/√(R<sub>q1</sub>² + R<sub>q2</sub>²)", cn);
+        rpt_cycle_plot(d, c, y, title, "κ, Λ", (const double *[]){kap, lam},
+                       (const char *[]){"κ = ν/ν<sub>1</sub>(n(t))", "Λ"}, 2, 1.0);
     }
     free(hm);
     free(lam);
+    free(kap);
 }
 
 void rpt_verdict_line(const sl_report_t *in, char *buf, size_t size)

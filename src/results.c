@@ -4,6 +4,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "output.h"
@@ -122,7 +123,8 @@ static void write_sizing(FILE *f, const sl_report_t *run)
             json_number(f, l->h_min);
             fprintf(f, ", \"lambda_min\": ");
             json_number(f, l->lambda_min);
-            fprintf(f, ", \"relubrication_hours\": %.17g, \"relubrication_basis\": ", l->relubrication_hours);
+            fprintf(f, ", \"grease_per_interval_m3\": %.17g, \"relubrication_hours\": %.17g, "
+                       "\"relubrication_basis\": ", l->grease_per_interval, l->relubrication_hours);
             json_string(f, l->relubrication_basis);
             fprintf(f, "},\n");
         }
@@ -233,6 +235,29 @@ static int open_table(sl_output_t *out, const sl_report_t *run, const char *base
     return sl_output_open(out, path, inputs, 1, diag);
 }
 
+/* kappa, h_min and Lambda along the first cycle of the duty, for the bearing the report shows */
+static int write_lubrication(const sl_report_t *run, const char *base, sl_diag_t *diag)
+{
+    const sl_dutycycle_t *dc = run->dutycycle;
+    const sl_sizing_t *s = &run->sizing[run->chosen >= 0 ? run->chosen : 0];
+    size_t c = dc->duty.n_uses ? dc->duty.use[0].cycle : 0;
+    const sl_ringload_history_t *h = run->history[c];
+    double *v = malloc(3 * h->n * sizeof *v);
+    if (!v)
+        return sl_diag_set(diag, SL_ENOMEM, base, 0, "out of memory");
+    sl_sizing_film_history(dc, h, s->bearing, v, v + h->n, v + 2 * h->n);
+    sl_output_t out;
+    int st = open_table(&out, run, base, "lubrication", diag);
+    if (st == SL_OK) {
+        fprintf(out.fp, "t_s,kappa,h_min_m,Lambda\n");
+        for (size_t k = 0; k < h->n; k++)
+            fprintf(out.fp, "%.17g,%.17g,%.17g,%.17g\n", h->t[k], v[k], v[h->n + k], v[2 * h->n + k]);
+        st = sl_output_commit(&out, diag);
+    }
+    free(v);
+    return st;
+}
+
 int sl_results_write_tables(const sl_report_t *run, const char *base, sl_diag_t *diag)
 {
     const sl_dutycycle_t *dc = run->dutycycle;
@@ -277,6 +302,8 @@ int sl_results_write_tables(const sl_report_t *run, const char *base, sl_diag_t 
     for (size_t c = 0; run->structure && c < run->structure->n_checks; c++)
         csv_check(out.fp, "structure", &run->structure->check[c]);
     if ((st = sl_output_commit(&out, diag)) != SL_OK || run->n_sizing == 0)
+        return st;
+    if (dc->has_lubricant && (st = write_lubrication(run, base, diag)) != SL_OK)
         return st;
     if ((st = open_table(&out, run, base, "candidates", diag)) != SL_OK)
         return st;

@@ -89,11 +89,29 @@ static void rolling_pass(const sl_bearing_t *b, double p, const sl_ringload_hist
     cs->equivalent_load = sum_theta > 0.0 ? pow(sum_p / sum_theta, 1.0 / p) : 0.0;
 }
 
-/* the most loaded ball, NREL DG03 Appendix B: 2 Fr/(Z cos a) + Fa/(Z sin a) + 4 M/(Dpw Z sin a) */
+/* the most loaded rolling element, NREL DG03 Appendix B: 2 Fr/(Z cos a) + Fa/(Z sin a) +
+ * 4 M/(Dpw Z sin a); at a = 90 deg (the axial rows of a three-row roller) the radial row
+ * carries Fr, so the term drops */
 static double max_ball_load(const sl_bearing_t *b, double fa, double fr, double m)
 {
     double z = b->elements_per_row * b->rows, a = b->contact_angle;
-    return 2.0 * fr / (z * cos(a)) + fabs(fa) / (z * sin(a)) + 4.0 * m / (b->pitch_diameter * z * sin(a));
+    if (b->type == SL_BEARING_CROSSED_ROLLER)
+        z *= 0.5; /* half the rollers per load direction */
+    double radial = cos(a) > 1e-9 ? 2.0 * fr / (z * cos(a)) : 0.0;
+    return radial + fabs(fa) / (z * sin(a)) + 4.0 * m / (b->pitch_diameter * z * sin(a));
+}
+
+static int is_ball_type(const sl_bearing_t *b)
+{
+    return b->type == SL_BEARING_FOUR_POINT_BALL || b->type == SL_BEARING_DOUBLE_ROW_BALL;
+}
+
+/* the film of the most loaded element: elliptical (ball) or line (roller) contact */
+static sl_film_t element_film(const sl_lubricant_t *l, const sl_bearing_t *b, double q, double u)
+{
+    return is_ball_type(b) ? sl_lube_ball_film(l, q, u, b->element_diameter, b->pitch_diameter, b->contact_angle)
+                           : sl_lube_roller_film(l, q, u, b->element_diameter, b->roller_length,
+                                                 b->pitch_diameter, b->contact_angle);
 }
 
 /* mean entrainment speed of a ring turning at w rad/s: (Dpw/4)(1 - gamma^2) |w| */
@@ -112,8 +130,7 @@ void sl_sizing_film_history(const sl_dutycycle_t *dc, const sl_ringload_history_
         double w = h->qd[k], n_rpm = fabs(w) * 60.0 / (2.0 * PI);
         sl_film_t f = {0.0, 0.0, 0.0};
         if (dc->has_lubricant && b->has_geometry && fabs(w) > 1e-6)
-            f = sl_lube_ball_film(l, max_ball_load(b, h->fa[k], h->fr[k], h->m[k]), entrainment_speed(b, w),
-                                  b->element_diameter, b->pitch_diameter, b->contact_angle);
+            f = element_film(l, b, max_ball_load(b, h->fa[k], h->fr[k], h->m[k]), entrainment_speed(b, w));
         if (kappa)
             kappa[k] = dc->has_lubricant && n_rpm > 1e-9 ? nu / sl_lube_rated_viscosity(n_rpm, b->pitch_diameter * 1e3) : 0.0;
         if (h_min)
@@ -240,8 +257,10 @@ static void lube_figures(const sl_dutycycle_t *dc, sl_sizing_t *s)
     /* the film at the effective speed under the largest ball load while the ring turns */
     sl_film_t film = {0.0, 0.0, 0.0};
     if (b->has_geometry && lu->n_effective > 0.0)
-        film = sl_lube_ball_film(l, q_max, entrainment_speed(b, lu->n_effective * 2.0 * PI / 60.0),
-                                 b->element_diameter, b->pitch_diameter, b->contact_angle);
+        film = element_film(l, b, q_max, entrainment_speed(b, lu->n_effective * 2.0 * PI / 60.0));
+    if (b->has_geometry && !is_ball_type(b))
+        note(s, "%s", "roller film: the Dowson-Toyoda central film stands for h_min (no sourced minimum-film "
+                      "formula for line contact [U])");
     lu->ball_load = q_max;
     lu->h_min = film.h_min;
     lu->lambda_min = film.lambda;
@@ -250,6 +269,7 @@ static void lube_figures(const sl_dutycycle_t *dc, sl_sizing_t *s)
     lu->a_iso_at_kappa = sl_lube_a_iso(ball, lu->kappa, lu->x, l->a_iso_cap);
     lu->relubrication_hours = sl_lube_relubrication_hours(l, ball, lu->relubrication_basis,
                                                           sizeof lu->relubrication_basis);
+    lu->grease_per_interval = b->free_volume > 0.0 ? l->refill_fraction * b->free_volume : 0.0;
     if (lu->boundary) {
         s->a_iso = 1.0;
         note(s, "%s", "kappa < 0.1 (boundary lubrication, slow slewing): a_ISO is outside ISO 281 there; "

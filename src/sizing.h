@@ -71,6 +71,7 @@ typedef struct {
     double h_min, lambda_min;   /* film at the effective speed under that load (0: no geometry) */
     double relubrication_hours;
     char relubrication_basis[224];
+    double grease_per_interval; /* m^3, from the bearing's free volume (0: not given) */
 } sl_lube_sizing_t;
 
 typedef struct {

@@ -7,38 +7,39 @@
   (spacers).  Fixing bolts M20 of grade 10.9 (stress area 245 mm2) on a circle 110 mm
   outside the pitch circle, about one per 70 mm of it; permissible force 171.5 kN is the
   EN 1993-1-8 preload 0.7 fub As, and the share of the external load that reaches a preloaded
-  bolt (VDI 2230 load factor) is taken as 0.3.  Replace all of this with the maker's data.
+  bolt (VDI 2230 load factor) is taken as 0.3.  Free grease volume of the raceway, for the
+  grease quantity: 0.3 Dw^2 per unit length of the pitch circle (cm3).  Replace all of this with the maker's data.
 -->
 <catalogue xmlns="urn:slewlife:dutycycle:1" name="sample-four-point" source="slewlife sample data (not a maker's)">
-  <bearing name="SL4P-700" type="four-point-ball" pitch-diameter="700" unit="mm" sample-data="true">
+  <bearing name="SL4P-700" type="four-point-ball" pitch-diameter="700" unit="mm" sample-data="true" free-volume="320">
     <geometry element-diameter="22" elements-per-row="86" rows="1" contact-angle="45" unit="mm" angle-unit="deg"/>
     <bolts count="36" circle-diameter="810" stress-area="245" permissible-force="171.5" load-factor="0.3" unit="mm" area-unit="mm²" force-unit="kN"/>
   </bearing>
-  <bearing name="SL4P-800" type="four-point-ball" pitch-diameter="800" unit="mm" sample-data="true">
+  <bearing name="SL4P-800" type="four-point-ball" pitch-diameter="800" unit="mm" sample-data="true" free-volume="470">
     <geometry element-diameter="25" elements-per-row="87" rows="1" contact-angle="45" unit="mm" angle-unit="deg"/>
     <bolts count="40" circle-diameter="910" stress-area="245" permissible-force="171.5" load-factor="0.3" unit="mm" area-unit="mm²" force-unit="kN"/>
   </bearing>
-  <bearing name="SL4P-900" type="four-point-ball" pitch-diameter="900" unit="mm" sample-data="true">
+  <bearing name="SL4P-900" type="four-point-ball" pitch-diameter="900" unit="mm" sample-data="true" free-volume="530">
     <geometry element-diameter="25" elements-per-row="98" rows="1" contact-angle="45" unit="mm" angle-unit="deg"/>
     <bolts count="44" circle-diameter="1010" stress-area="245" permissible-force="171.5" load-factor="0.3" unit="mm" area-unit="mm²" force-unit="kN"/>
   </bearing>
-  <bearing name="SL4P-1000" type="four-point-ball" pitch-diameter="1000" unit="mm" sample-data="true">
+  <bearing name="SL4P-1000" type="four-point-ball" pitch-diameter="1000" unit="mm" sample-data="true" free-volume="850">
     <geometry element-diameter="30" elements-per-row="91" rows="1" contact-angle="45" unit="mm" angle-unit="deg"/>
     <bolts count="48" circle-diameter="1110" stress-area="245" permissible-force="171.5" load-factor="0.3" unit="mm" area-unit="mm²" force-unit="kN"/>
   </bearing>
-  <bearing name="SL4P-1120" type="four-point-ball" pitch-diameter="1120" unit="mm" sample-data="true">
+  <bearing name="SL4P-1120" type="four-point-ball" pitch-diameter="1120" unit="mm" sample-data="true" free-volume="950">
     <geometry element-diameter="30" elements-per-row="101" rows="1" contact-angle="45" unit="mm" angle-unit="deg"/>
     <bolts count="56" circle-diameter="1230" stress-area="245" permissible-force="171.5" load-factor="0.3" unit="mm" area-unit="mm²" force-unit="kN"/>
   </bearing>
-  <bearing name="SL4P-1250" type="four-point-ball" pitch-diameter="1250" unit="mm" sample-data="true">
+  <bearing name="SL4P-1250" type="four-point-ball" pitch-diameter="1250" unit="mm" sample-data="true" free-volume="1440">
     <geometry element-diameter="35" elements-per-row="97" rows="1" contact-angle="45" unit="mm" angle-unit="deg"/>
     <bolts count="60" circle-diameter="1360" stress-area="245" permissible-force="171.5" load-factor="0.3" unit="mm" area-unit="mm²" force-unit="kN"/>
   </bearing>
-  <bearing name="SL4P-1400" type="four-point-ball" pitch-diameter="1400" unit="mm" sample-data="true">
+  <bearing name="SL4P-1400" type="four-point-ball" pitch-diameter="1400" unit="mm" sample-data="true" free-volume="2110">
     <geometry element-diameter="40" elements-per-row="95" rows="1" contact-angle="45" unit="mm" angle-unit="deg"/>
     <bolts count="68" circle-diameter="1510" stress-area="245" permissible-force="171.5" load-factor="0.3" unit="mm" area-unit="mm²" force-unit="kN"/>
   </bearing>
-  <bearing name="SL4P-1600" type="four-point-ball" pitch-diameter="1600" unit="mm" sample-data="true">
+  <bearing name="SL4P-1600" type="four-point-ball" pitch-diameter="1600" unit="mm" sample-data="true" free-volume="2410">
     <geometry element-diameter="40" elements-per-row="109" rows="1" contact-angle="45" unit="mm" angle-unit="deg"/>
     <bolts count="76" circle-diameter="1710" stress-area="245" permissible-force="171.5" load-factor="0.3" unit="mm" area-unit="mm²" force-unit="kN"/>
   </bearing>

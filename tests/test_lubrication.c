@@ -92,6 +92,14 @@ int main(void)
     CHECK_CLOSE(f.lambda, hmin / hypot(0.3e-6, 0.05e-6), 1e-12, 0);
     CHECK(f.h_central > f.h_min);
     CHECK(sl_lube_ball_film(&l, q, 0.0, dw, dpw, a).h_min == 0.0);
+    /* Dowson-Toyoda central film of a roller by hand: 20 kN on a 25 x 25 mm roller, Dpw 1.2 m */
+    sl_film_t fr = sl_lube_roller_film(&l, 20e3, 0.2, 0.025, 0.025, 1.2, 1.5707963267948966);
+    double rxr = 0.0125, Ur = eta * 0.2 / (e * rxr), Wr = 20e3 / 0.025 / (e * rxr);
+    CHECK_CLOSE(fr.h_central, rxr * 3.06 * pow(G, 0.56) * pow(Ur, 0.69) * pow(Wr, -0.1), 1e-9, 0);
+    CHECK(fr.h_min == fr.h_central && fr.lambda > 0.0);
+    /* SKF Example 1 (catalogue): nu1 = 8.15 mm^2/s read off SKF's diagram at 3000 r/min and
+     * dm = 72.5 mm, where the ISO formula gives 9.65: the formula, not the diagram, is used */
+    CHECK_CLOSE(sl_lube_rated_viscosity(3000.0, 72.5), 9.65, 0.0, 0.01);
     /* relubrication guidance: ball 100 h, halved for dust */
     char basis[224];
     CHECK_CLOSE(sl_lube_relubrication_hours(&l, 1, basis, sizeof basis), 100.0, 0, 0);
