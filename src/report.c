@@ -593,6 +593,8 @@ int sl_report_write(const sl_report_t *in, const char *path, sl_diag_t *diag)
     if (in->n_sizing)
         add_section(sec, &ns, &page, "Static check and rolling", 1);
     add_section(sec, &ns, &page, "Load spectrum", 1);
+    if (in->n_sizing)
+        add_section(sec, &ns, &page, "Life", 1);
     if (in->n_sizing && dc->has_lubricant)
         add_section(sec, &ns, &page, "Lubrication", 1);
     add_section(sec, &ns, &page, "Assumptions and limits", 1);
@@ -630,6 +632,7 @@ int sl_report_write(const sl_report_t *in, const char *path, sl_diag_t *diag)
     rpt_draw_static(&d);
     rpt_new_page(&d, "Load spectrum", CAIRO_PDF_OUTLINE_ROOT);
     rpt_page_spectrum(&d);
+    rpt_draw_life(&d);
     rpt_draw_lubrication(&d);
     rpt_new_page(&d, "Assumptions and limits", CAIRO_PDF_OUTLINE_ROOT);
     rpt_page_assumptions(&d);

@@ -47,12 +47,12 @@ typedef struct {
 void rpt_cycle_plot(doc_t *d, size_t c, double y, const char *title, const char *ylabel,
                     const double *const *series, const char *const *labels, size_t n_series, double scale);
 
-/* the bearing-sizing pages (report_sizing.c): the verdict page, then the static check and
- * lubrication pages; how many of each */
+/* the bearing-sizing pages (report_sizing.c): the verdict page (and whether there is one),
+ * then the static check, life and lubrication pages (when bearings were sized) */
 int rpt_verdict_pages(const sl_report_t *in);
-int rpt_sizing_back_pages(const sl_report_t *in);
 void rpt_draw_verdict(doc_t *d);
 void rpt_draw_static(doc_t *d);
+void rpt_draw_life(doc_t *d);
 void rpt_draw_lubrication(doc_t *d);
 /* one line: the verdict in words, for the front page */
 void rpt_verdict_line(const sl_report_t *in, char *buf, size_t size);

@@ -19,10 +19,6 @@ int rpt_verdict_pages(const sl_report_t *in)
     return in->n_sizing > 0 || in->structure ? 1 : 0;
 }
 
-int rpt_sizing_back_pages(const sl_report_t *in)
-{
-    return in->n_sizing > 0 ? 1 + (in->dutycycle->has_lubricant ? 1 : 0) : 0;
-}
 
 /* the candidate whose checks are shown: the chosen one, else the one closest to passing */
 static const sl_sizing_t *shown_candidate(const sl_report_t *in)
@@ -96,6 +92,136 @@ static double checks_table(doc_t *d, double y, const sl_check_t *checks, size_t 
     return y_end;
 }
 
+/* the life per working cycle and combined, as a table */
+static double life_table(doc_t *d, double y, const sl_sizing_t *s)
+{
+    const sl_dutycycle_t *dc = d->in->dutycycle;
+    if (s->n_cycles) {
+        size_t rows = s->n_cycles + 2;
+        const char **cells = calloc(rows * 6, sizeof *cells);
+        char (*text)[64] = calloc(rows * 6, sizeof *text);
+        if (cells && text) {
+            const char *head[6] = {"working cycle", "share", "cycles/h", "rev/cycle", "P<sub>e</sub> kN",
+                                   "L<sub>10h</sub> alone h"};
+            for (int k = 0; k < 6; k++) cells[k] = head[k];
+            size_t r = 1;
+            for (size_t c = 0; c < s->n_cycles; c++) {
+                double share = 0.0, cph = 0.0;
+                for (size_t u = 0; u < dc->duty.n_uses; u++)
+                    if (dc->duty.use[u].cycle == c) { share += dc->duty.use[u].share; cph = dc->duty.use[u].cycles_per_hour; }
+                if (share == 0.0) continue;
+                char (*row)[64] = &text[r * 6];
+                rpt_escape(row[0], 64, dc->cycle[c].name);
+                snprintf(row[1], 64, "%.0f %%", 100.0 * share);
+                snprintf(row[2], 64, "%.0f", cph);
+                snprintf(row[3], 64, "%.3f", s->cycle[c].revolutions);
+                rpt_fmt_sig(row[4], 64, s->cycle[c].equivalent_load * 1e-3, 4);
+                if (isfinite(s->cycle[c].l10_hours)) rpt_fmt_sig(row[5], 64, s->cycle[c].l10_hours, 4);
+                else snprintf(row[5], 64, "no rolling");
+                for (int k = 0; k < 6; k++) cells[r * 6 + k] = row[k];
+                r++;
+            }
+            char (*row)[64] = &text[r * 6];
+            snprintf(row[0], 64, "<b>duty (Miner)</b>");
+            snprintf(row[1], 64, "100 %%");
+            snprintf(row[3], 64, "%.1f rev/h", s->revolutions_per_hour);
+            rpt_fmt_sig(row[4], 64, s->equivalent_load * 1e-3, 4);
+            if (isfinite(s->l10_hours)) rpt_fmt_sig(row[5], 64, s->l10_hours, 4);
+            else snprintf(row[5], 64, "no rolling");
+            for (int k = 0; k < 6; k++) cells[r * 6 + k] = row[k];
+            r++;
+            y += sl_text(d->cr, MARGIN, y, "<b>Rating life per working cycle and combined</b> (L<sub>10h</sub>; "
+                         "L<sub>nm</sub> = a<sub>1</sub> a<sub>ISO</sub> L<sub>10</sub> above)", 9.0, SL_ALIGN_LEFT, 0.0) + 3.0;
+            double w[6] = {110, 50, 55, 70, 60, 80};
+            sl_align_t a[6] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT};
+            y = rpt_table(d->cr, y, 6, w, a, cells, r);
+        }
+        free(cells);
+        free(text);
+    }
+    return y;
+}
+
+/* Lnm of every candidate against the target, as bars (the target at the mark) */
+static double life_bars(doc_t *d, double y)
+{
+    const sl_report_t *in = d->in;
+    double target = in->dutycycle->duty.target_hours, x0 = MARGIN + 90.0, w = PAGE_W - 2 * MARGIN - 170.0;
+    y += sl_text(d->cr, MARGIN, y, "<b>L<sub>nm</sub> of every candidate against the target life</b> "
+                 "(bars to 3 × the target; the mark is the target)", 9.0, SL_ALIGN_LEFT, 0.0) + 4.0;
+    for (size_t k = 0; k < in->n_sizing; k++) {
+        const sl_sizing_t *s = &in->sizing[k];
+        char name[96], value[64];
+        rpt_escape(name, sizeof name, s->bearing->name);
+        sl_text(d->cr, MARGIN, y, name, 7.5, SL_ALIGN_LEFT, 0.0);
+        double r = isfinite(s->lnm_hours) ? s->lnm_hours / target : 3.0;
+        double len = fmin(r, 3.0) / 3.0 * w;
+        int ok = r >= 1.0;
+        cairo_set_source_rgb(d->cr, ok ? 0.40 : 0.80, ok ? 0.70 : 0.25, ok ? 0.45 : 0.20);
+        cairo_rectangle(d->cr, x0, y + 1.5, len, 8.0);
+        cairo_fill(d->cr);
+        cairo_set_source_rgb(d->cr, 0, 0, 0);
+        if (isfinite(s->lnm_hours)) rpt_fmt_sig(value, sizeof value, s->lnm_hours, 4);
+        else snprintf(value, sizeof value, "no rolling");
+        strncat(value, isfinite(s->lnm_hours) ? " h" : "", sizeof value - strlen(value) - 1);
+        sl_text(d->cr, x0 + w + 6.0, y, value, 7.5, SL_ALIGN_LEFT, 0.0);
+        y += 12.0;
+    }
+    cairo_set_source_rgb(d->cr, 0.2, 0.2, 0.2);
+    cairo_set_line_width(d->cr, 0.8);
+    cairo_move_to(d->cr, x0 + w / 3.0, y - 12.0 * (double)in->n_sizing - 2.0);
+    cairo_line_to(d->cr, x0 + w / 3.0, y);
+    cairo_stroke(d->cr);
+    cairo_set_source_rgb(d->cr, 0, 0, 0);
+    char t[64];
+    snprintf(t, sizeof t, "target %.0f h", target);
+    sl_text(d->cr, x0 + w / 3.0, y + 1.0, t, 7.0, SL_ALIGN_CENTER, 0.0);
+    return y + 16.0;
+}
+
+static void page_life(doc_t *d)
+{
+    const sl_report_t *in = d->in;
+    const sl_dutycycle_t *dc = in->dutycycle;
+    const sl_sizing_t *s = shown_candidate(in);
+    double y = rpt_heading(d, MARGIN, "Life");
+    char line[700], name[96];
+    rpt_escape(name, sizeof name, s->bearing->name);
+    snprintf(line, sizeof line, "Bearing <b>%s</b>: L<sub>10h</sub> = %.0f h, L<sub>nm</sub> = a<sub>1</sub> a<sub>ISO</sub> "
+             "L<sub>10</sub> = %.3g × %.3g × L<sub>10</sub> = <b>%.0f h</b> against the target of %.0f h (reliability %.4g %%). "
+             "Oscillations of the slewing ring converted to revolutions by %s; %.1f revolutions and %.1f oscillations "
+             "per operating hour, mean oscillation %.1f°.", name, s->l10_hours, s->a1, s->a_iso, s->lnm_hours,
+             dc->duty.target_hours, dc->duty.reliability,
+             dc->duty.dg03_oscillations ? "the NREL DG03 capacity correction (option)" : "the kinematic rule (θ/180° per oscillation)",
+             s->revolutions_per_hour, s->oscillations_per_hour, s->mean_oscillation * 180.0 / PI);
+    y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 8.0;
+    y = life_table(d, y, s);
+    y = life_bars(d, y + 4.0);
+    /* bolts and structural details */
+    sl_check_t rest[SL_SIZING_MAX_CHECKS];
+    size_t n = 0;
+    for (size_t k = 0; k < s->n_checks; k++)
+        if (strncmp(s->check[k].name, "bolt", 4) == 0)
+            rest[n++] = s->check[k];
+    if (n) {
+        y += sl_text(d->cr, MARGIN, y, "<b>Fixing bolts</b>", 9.0, SL_ALIGN_LEFT, 0.0) + 3.0;
+        y = checks_table(d, y, rest, n);
+    }
+    if (in->structure && in->structure->n_checks) {
+        y += sl_text(d->cr, MARGIN, y, "<b>Structural damage of the ring</b>", 9.0, SL_ALIGN_LEFT, 0.0) + 3.0;
+        y = checks_table(d, y, in->structure->check, in->structure->n_checks);
+    }
+    (void)y;
+}
+
+void rpt_draw_life(doc_t *d)
+{
+    if (d->in->n_sizing == 0)
+        return;
+    rpt_new_page(d, "Life", CAIRO_PDF_OUTLINE_ROOT);
+    page_life(d);
+}
+
 static double candidates_table(doc_t *d, double y)
 {
     const sl_report_t *in = d->in;
@@ -167,49 +293,6 @@ static void page_verdict(doc_t *d)
     y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 6.0;
     if (s)
         y = checks_table(d, y, s->check, s->n_checks);
-    if (s && s->n_cycles) { /* life per working cycle and combined */
-        size_t rows = s->n_cycles + 2;
-        const char **cells = calloc(rows * 6, sizeof *cells);
-        char (*text)[64] = calloc(rows * 6, sizeof *text);
-        if (cells && text) {
-            const char *head[6] = {"working cycle", "share", "cycles/h", "rev/cycle", "P<sub>e</sub> kN",
-                                   "L<sub>10h</sub> alone h"};
-            for (int k = 0; k < 6; k++) cells[k] = head[k];
-            size_t r = 1;
-            for (size_t c = 0; c < s->n_cycles; c++) {
-                double share = 0.0, cph = 0.0;
-                for (size_t u = 0; u < dc->duty.n_uses; u++)
-                    if (dc->duty.use[u].cycle == c) { share += dc->duty.use[u].share; cph = dc->duty.use[u].cycles_per_hour; }
-                if (share == 0.0) continue;
-                char (*row)[64] = &text[r * 6];
-                rpt_escape(row[0], 64, dc->cycle[c].name);
-                snprintf(row[1], 64, "%.0f %%", 100.0 * share);
-                snprintf(row[2], 64, "%.0f", cph);
-                snprintf(row[3], 64, "%.3f", s->cycle[c].revolutions);
-                rpt_fmt_sig(row[4], 64, s->cycle[c].equivalent_load * 1e-3, 4);
-                if (isfinite(s->cycle[c].l10_hours)) rpt_fmt_sig(row[5], 64, s->cycle[c].l10_hours, 4);
-                else snprintf(row[5], 64, "no rolling");
-                for (int k = 0; k < 6; k++) cells[r * 6 + k] = row[k];
-                r++;
-            }
-            char (*row)[64] = &text[r * 6];
-            snprintf(row[0], 64, "<b>duty (Miner)</b>");
-            snprintf(row[1], 64, "100 %%");
-            snprintf(row[3], 64, "%.1f rev/h", s->revolutions_per_hour);
-            rpt_fmt_sig(row[4], 64, s->equivalent_load * 1e-3, 4);
-            if (isfinite(s->l10_hours)) rpt_fmt_sig(row[5], 64, s->l10_hours, 4);
-            else snprintf(row[5], 64, "no rolling");
-            for (int k = 0; k < 6; k++) cells[r * 6 + k] = row[k];
-            r++;
-            y += sl_text(d->cr, MARGIN, y, "<b>Rating life per working cycle and combined</b> (L<sub>10h</sub>; "
-                         "L<sub>nm</sub> = a<sub>1</sub> a<sub>ISO</sub> L<sub>10</sub> above)", 9.0, SL_ALIGN_LEFT, 0.0) + 3.0;
-            double w[6] = {110, 50, 55, 70, 60, 80};
-            sl_align_t a[6] = {SL_ALIGN_LEFT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT, SL_ALIGN_RIGHT};
-            y = rpt_table(d->cr, y, 6, w, a, cells, r);
-        }
-        free(cells);
-        free(text);
-    }
     if (in->structure && in->structure->n_checks) {
         y += sl_text(d->cr, MARGIN, y, "<b>Structural details of the ring</b>", 9.0, SL_ALIGN_LEFT, 0.0) + 3.0;
         y = checks_table(d, y, in->structure->check, in->structure->n_checks);

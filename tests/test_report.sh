@@ -20,7 +20,7 @@ cmp -s "$T/a.pdf" "$T/b.pdf" && ok || bad "two runs with SOURCE_DATE_EPOCH diffe
 for f in a.json a-loads.csv a-drives.csv a-peaks.csv a-checks.csv a-candidates.csv a-lubrication.csv b-results.json; do [ -s "$T/$f" ] && ok || bad "missing $f"; done
 
 pdfinfo "$T/a.pdf" > "$T/info" 2>&1 && ok || bad "pdfinfo"
-grep -q "^Pages: *13$" "$T/info" && ok || bad "page count"
+grep -q "^Pages: *14$" "$T/info" && ok || bad "page count"
 grep -q "^Title: *slewlife sizing report: excavator-working-cycle" "$T/info" && ok || bad "title metadata"
 grep -q "^Creator: *slewlife" "$T/info" && ok || bad "creator metadata"
 grep -q "^Subject: *Slewing bearing of a hydraulic excavator" "$T/info" && ok || bad "subject metadata"
@@ -31,12 +31,12 @@ pdftotext -layout "$T/a.pdf" "$T/a.txt" && ok || bad "pdftotext"
 for s in "Document control" "Input: the machine" "Working cycles" "Peak values" "Warnings" \
          "Bearing sizing: verdict" "Candidates" "Notes and defaults used" "Static limiting load diagram" \
          "Rolling of the slewing ring" "Structural details of the ring" "Lubrication" "Hamrock" \
-         "Contents" "Load spectrum" "Range-pair counts" "Assumptions and limits" "Not checked" \
+         "Contents" "Load spectrum" "Life" "Fixing bolts" "against the target life" "Range-pair counts" "Assumptions and limits" "Not checked" \
          "Annex: method and sources" "The chain at q = 0" "Input: bearing, lubricant, duty" \
          "paper Fig. 5" "paper Fig. 6" "paper Fig. 7" "paper Fig. 8" "drive torque"; do
   grep -q "$s" "$T/a.txt" && ok || bad "report text lacks '$s'"
 done
-for p in 1 2 3 4 5 6 7 8 9 10 11 12 13; do grep -Eq "$p ?/ ?13\$" "$T/a.txt" && ok || bad "page number $p / 13"; done
+for p in 1 2 3 4 5 6 7 8 9 10 11 12 13 14; do grep -Eq "$p ?/ ?14\$" "$T/a.txt" && ok || bad "page number $p / 14"; done
 # key numbers: the JSON maximum of M and minimum of lambda3, in kN(m) with 5 digits
 python3 - "$T/a.json" "$T/a.txt" <<'PY' && ok || bad "peak values in the PDF match the JSON"
 import json, sys
@@ -66,12 +66,12 @@ sha=$(sha256sum "$CASE" | cut -c1-64)
 grep -q "$sha" "$T/a.txt" && ok || bad "input SHA-256 in the report"
 grep -q "\"input_sha256\": \"$sha\"" "$T/a.json" && ok || bad "input SHA-256 in the JSON"
 
-# the contents links to every section (10 sections) and bookmarks for every page
-[ "$(grep -a -c "/Subtype /Link" "$T/a.pdf")" = 10 ] && ok || bad "contents links"
+# the contents links to every section (11 sections) and bookmarks for every page
+[ "$(grep -a -c "/Subtype /Link" "$T/a.pdf")" = 11 ] && ok || bad "contents links"
 grep -a -q "/Outlines" "$T/a.pdf" && ok || bad "bookmarks"
 
 pdftoppm -r 40 -png "$T/a.pdf" "$T/page" && ok || bad "pdftoppm"
-[ "$(ls "$T"/page-*.png | wc -l)" = 13 ] && ok || bad "every page renders"
+[ "$(ls "$T"/page-*.png | wc -l)" = 14 ] && ok || bad "every page renders"
 
 echo "test_report: $((n - fail)) of $n checks passed"
 [ "$fail" = 0 ]
