@@ -399,6 +399,13 @@ static int read_phase(loader_t *ld, const xmlNode *node, sl_cycle_t *cy, size_t 
     dcx_attr_text(node, "name", ph->name, sizeof ph->name);
     snprintf(field, sizeof field, "cycle '%s': phase '%s'@", cy->name, ph->name);
     ph->payload = -1;
+    int has_temperature;
+    if ((st = dcx_attr_number(ld, node, field, "temperature", &ph->temperature, &has_temperature)))
+        return st;
+    if (!has_temperature)
+        ph->temperature = NAN;
+    else if (!(ph->temperature > -60.0 && ph->temperature < 200.0))
+        return dcx_fail(ld, node, "%stemperature: must be -60 ... 200 °C, got %g", field, ph->temperature);
     if ((st = dcx_attr_required(ld, node, field, "duration", &ph->duration)) ||
         (st = dcx_attr_number(ld, node, field, "step", &ph->step, &has_step)) ||
         (st = dcx_attr_number(ld, node, field, "start", &start, &has_start)))

@@ -60,6 +60,7 @@ typedef struct {
     sl_law_t *joint;   /* one law per joint, owned */
     sl_law_t force;    /* digging force magnitude F_W, N (paper eq. 7) */
     int payload;       /* index of the payload carried in this phase, -1 none */
+    double temperature; /* lubricant temperature in this phase, degC; NAN: the lubricant's own */
 } sl_phase_t;
 
 typedef struct {

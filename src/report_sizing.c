@@ -500,7 +500,7 @@ static void page_lubrication(doc_t *d)
     const sl_ringload_history_t *h = in->history[c];
     double *hm = malloc(h->n * sizeof *hm), *lam = malloc(h->n * sizeof *lam), *kap = malloc(h->n * sizeof *kap);
     if (hm && lam && kap && s->bearing->has_geometry) {
-        sl_sizing_film_history(dc, h, s->bearing, kap, hm, lam);
+        sl_sizing_film_history(dc, c, h, s->bearing, kap, hm, lam);
         char title[320], cn[96];
         rpt_escape(cn, sizeof cn, dc->cycle[c].name);
         snprintf(title, sizeof title, "<b>%s</b> — minimum film of the most loaded ball, h<sub>min</sub>(t) "

@@ -245,7 +245,7 @@ static int write_lubrication(const sl_report_t *run, const char *base, sl_diag_t
     double *v = malloc(3 * h->n * sizeof *v);
     if (!v)
         return sl_diag_set(diag, SL_ENOMEM, base, 0, "out of memory");
-    sl_sizing_film_history(dc, h, s->bearing, v, v + h->n, v + 2 * h->n);
+    sl_sizing_film_history(dc, c, h, s->bearing, v, v + h->n, v + 2 * h->n);
     sl_output_t out;
     int st = open_table(&out, run, base, "lubrication", diag);
     if (st == SL_OK) {

@@ -121,16 +121,28 @@ static double entrainment_speed(const sl_bearing_t *b, double w)
     return 0.25 * b->pitch_diameter * (1.0 - g * g) * fabs(w);
 }
 
-void sl_sizing_film_history(const sl_dutycycle_t *dc, const sl_ringload_history_t *h,
+/* the lubricant at sample k of a cycle: its own, or at the temperature of the sample's phase */
+static sl_lubricant_t lubricant_at(const sl_dutycycle_t *dc, const sl_cycle_t *cy, const sl_ringload_history_t *h,
+                                   size_t k)
+{
+    sl_lubricant_t l = dc->lubricant;
+    double t = cy->phase[h->phase[k]].temperature;
+    if (!isnan(t))
+        l.temperature = t;
+    return l;
+}
+
+void sl_sizing_film_history(const sl_dutycycle_t *dc, size_t cycle, const sl_ringload_history_t *h,
                             const sl_bearing_t *b, double *kappa, double *h_min, double *lambda)
 {
-    const sl_lubricant_t *l = &dc->lubricant;
-    double nu = dc->has_lubricant ? sl_lube_viscosity(l, l->temperature) : 0.0;
+    const sl_cycle_t *cy = &dc->cycle[cycle];
     for (size_t k = 0; k < h->n; k++) {
         double w = h->qd[k], n_rpm = fabs(w) * 60.0 / (2.0 * PI);
         sl_film_t f = {0.0, 0.0, 0.0};
+        sl_lubricant_t l = lubricant_at(dc, cy, h, k);
+        double nu = dc->has_lubricant ? sl_lube_viscosity(&l, l.temperature) : 0.0;
         if (dc->has_lubricant && b->has_geometry && fabs(w) > 1e-6)
-            f = element_film(l, b, max_ball_load(b, h->fa[k], h->fr[k], h->m[k]), entrainment_speed(b, w));
+            f = element_film(&l, b, max_ball_load(b, h->fa[k], h->fr[k], h->m[k]), entrainment_speed(b, w));
         if (kappa)
             kappa[k] = dc->has_lubricant && n_rpm > 1e-9 ? nu / sl_lube_rated_viscosity(n_rpm, b->pitch_diameter * 1e3) : 0.0;
         if (h_min)
@@ -214,17 +226,34 @@ static int detail_damage(const sl_detail_t *d, const sl_ringload_history_t *h, d
     return st;
 }
 
-/* time with the ring turning, and the largest ball load while it turns */
-static void slewing_pass(const sl_bearing_t *b, const sl_ringload_history_t *h, sl_cycle_sizing_t *cs)
+
+/* time with the ring turning, the largest ball load while it turns, and the viscosity
+ * weighted by rolling (phases may run at other temperatures) */
+static void slewing_pass(const sl_dutycycle_t *dc, const sl_cycle_t *cy, const sl_bearing_t *b,
+                         const sl_ringload_history_t *h, sl_cycle_sizing_t *cs)
 {
     cs->slewing_time = 0.0;
     cs->ball_load_turning = 0.0;
-    for (size_t k = 1; k < h->n; k++)
+    cs->viscosity_rolling = 0.0;
+    cs->load_temperature = dc->lubricant.temperature;
+    for (size_t k = 1; k < h->n; k++) {
         if (fabs(h->qd[k]) > 1e-6 || fabs(h->qd[k - 1]) > 1e-6)
             cs->slewing_time += h->t[k] - h->t[k - 1];
-    for (size_t k = 0; b->has_geometry && k < h->n; k++)
-        if (fabs(h->qd[k]) > 1e-6)
-            cs->ball_load_turning = fmax(cs->ball_load_turning, max_ball_load(b, h->fa[k], h->fr[k], h->m[k]));
+        if (dc->has_lubricant) {
+            sl_lubricant_t l = lubricant_at(dc, cy, h, k);
+            cs->viscosity_rolling += sl_lube_viscosity(&l, l.temperature) * fabs(h->q[k] - h->q[k - 1]);
+        }
+    }
+    for (size_t k = 0; b->has_geometry && k < h->n; k++) {
+        if (!(fabs(h->qd[k]) > 1e-6))
+            continue;
+        double q = max_ball_load(b, h->fa[k], h->fr[k], h->m[k]);
+        if (q > cs->ball_load_turning) {
+            cs->ball_load_turning = q;
+            double t = cy->phase[h->phase[k]].temperature;
+            cs->load_temperature = isnan(t) ? dc->lubricant.temperature : t;
+        }
+    }
 }
 
 /* kappa, e_C and a_ISO over the duty; a_ISO enters the life unless the film is boundary */
@@ -239,17 +268,21 @@ static void lube_figures(const sl_dutycycle_t *dc, sl_sizing_t *s)
     }
     const sl_lubricant_t *l = &dc->lubricant;
     int ball = b->type == SL_BEARING_FOUR_POINT_BALL || b->type == SL_BEARING_DOUBLE_ROW_BALL;
-    double rev_h = 0.0, slew_h = 0.0, q_max = 0.0;
+    double rev_h = 0.0, slew_h = 0.0, q_max = 0.0, t_q = l->temperature, nu_roll = 0.0, roll = 0.0;
     for (size_t c = 0; c < s->n_cycles; c++) {
         double w = cycles_per_hour(dc, c);
         rev_h += w * s->cycle[c].revolutions;
         slew_h += w * s->cycle[c].slewing_time / 3600.0;
-        if (w > 0.0)
-            q_max = fmax(q_max, s->cycle[c].ball_load_turning);
+        nu_roll += w * s->cycle[c].viscosity_rolling;
+        roll += w * s->cycle[c].rolling_angle;
+        if (w > 0.0 && s->cycle[c].ball_load_turning > q_max) {
+            q_max = s->cycle[c].ball_load_turning;
+            t_q = s->cycle[c].load_temperature;
+        }
     }
     lu->present = 1;
     lu->n_effective = slew_h > 0.0 ? rev_h / slew_h / 60.0 : 0.0; /* r/min while turning */
-    lu->nu = sl_lube_viscosity(l, l->temperature);
+    lu->nu = roll > 0.0 ? nu_roll / roll : sl_lube_viscosity(l, l->temperature); /* rolling-weighted */
     lu->nu1 = sl_lube_rated_viscosity(lu->n_effective, b->pitch_diameter * 1e3);
     lu->kappa = isfinite(lu->nu1) ? lu->nu / lu->nu1 : 0.0;
     lu->boundary = lu->kappa < 0.1;
@@ -257,7 +290,11 @@ static void lube_figures(const sl_dutycycle_t *dc, sl_sizing_t *s)
     /* the film at the effective speed under the largest ball load while the ring turns */
     sl_film_t film = {0.0, 0.0, 0.0};
     if (b->has_geometry && lu->n_effective > 0.0)
-        film = element_film(l, b, q_max, entrainment_speed(b, lu->n_effective * 2.0 * PI / 60.0));
+    {
+        sl_lubricant_t lt = *l;
+        lt.temperature = t_q;
+        film = element_film(&lt, b, q_max, entrainment_speed(b, lu->n_effective * 2.0 * PI / 60.0));
+    }
     if (b->has_geometry && !is_ball_type(b))
         note(s, "%s", "roller film: the Dowson-Toyoda central film stands for h_min (no sourced minimum-film "
                       "formula for line contact [U])");
@@ -371,7 +408,7 @@ int sl_sizing_evaluate(const sl_dutycycle_t *dc, const sl_ringload_history_t *co
             s->static_sample = cs->static_sample;
         }
         rolling_pass(b, p, h, cs);
-        slewing_pass(b, h, cs);
+        slewing_pass(dc, &dc->cycle[c], b, h, cs);
         st = oscillation_pass(b, h, cs);
         if (st == SL_OK && b->has_bolts) {
             st = bolt_pass(b, h, cs);

@@ -57,13 +57,15 @@ typedef struct {
     double slewing_time;        /* s per cycle with the ring turning */
     double l10_hours;           /* basic life if the machine ran only this cycle at its rate */
     double ball_load_turning;   /* largest ball load while the ring turns, N (geometry only) */
+    double load_temperature;    /* lubricant temperature at that sample, degC */
+    double viscosity_rolling;   /* integral nu |dq1| (mm^2/s rad): nu weighted by rolling */
 } sl_cycle_sizing_t;
 
 /* The lubrication figures of a bearing over the duty (lubrication.h). */
 typedef struct {
     int present;                /* a lubricant was given */
     double n_effective;         /* r/min: revolutions per hour / slewing hours */
-    double nu, nu1, kappa;      /* mm^2/s, mm^2/s, - */
+    double nu, nu1, kappa;      /* mm^2/s, mm^2/s, -; nu weighted by rolling over the phases */
     int boundary;               /* kappa < 0.1 */
     double ec, x;               /* e_C and e_C Cu / P (thrust form: / 3 or / 2.5) */
     double a_iso_at_kappa;      /* a_ISO at the clamped kappa */
@@ -103,9 +105,10 @@ typedef struct {
 int sl_sizing_evaluate(const sl_dutycycle_t *dc, const sl_ringload_history_t *const *history,
                        const sl_bearing_t *b, sl_sizing_t *s, sl_diag_t *diag);
 
-/* Film and kappa of bearing b along one cycle's history, for plots: kappa[k], h_min[k] (m),
- * lambda[k] (caller's arrays of h->n, any may be NULL).  Zero where the ring is at rest. */
-void sl_sizing_film_history(const sl_dutycycle_t *dc, const sl_ringload_history_t *h,
+/* Film and kappa of bearing b along the history h of cycle `cycle`, for plots: kappa[k],
+ * h_min[k] (m), lambda[k] (caller's arrays of h->n, any may be NULL), at each phase's
+ * lubricant temperature.  Zero where the ring is at rest. */
+void sl_sizing_film_history(const sl_dutycycle_t *dc, size_t cycle, const sl_ringload_history_t *h,
                             const sl_bearing_t *b, double *kappa, double *h_min, double *lambda);
 
 /* The structural details of the ring (independent of the bearing): damage over the target

@@ -19,6 +19,7 @@ int main(void)
     for (size_t k = 0; k < n; k++) {
         h->t[k] = 20.0 * (double)k / (double)(n - 1);
         h->q[k] = theta0 * sin(2.0 * PI * h->t[k] / 20.0);
+        h->qd[k] = theta0 * 2.0 * PI / 20.0 * cos(2.0 * PI * h->t[k] / 20.0);
         h->fa[k] = fa; h->fr[k] = fr; h->m[k] = m;
         h->lambda[2][k] = -fa;
         h->phase[k] = 0;
@@ -97,6 +98,29 @@ int main(void)
     CHECK_CLOSE(sd.l10_hours, 1e6 * pow(450e3 * pow(180.0 / theta_deg, 0.3) / p, 3.0) / 120.0, 1e-4, 0);
     sl_sizing_clear(&sd);
     dc.duty.dg03_oscillations = 0;
+    /* lubrication over the duty: nu weighted by rolling over the phases' temperatures, so a
+     * phase at 80 degC gives nu(80) and a lower kappa than the lubricant's 40 degC */
+    sl_lubricant_t lub;
+    memset(&lub, 0, sizeof lub);
+    snprintf(lub.name, sizeof lub.name, "g");
+    lub.grease = 1; lub.nu40 = 220; lub.nu100 = 19; lub.density = 900; lub.temperature = 40;
+    lub.cleanliness = 4; lub.roughness_raceway = 0.3e-6; lub.roughness_element = 0.05e-6;
+    lub.conformity = 0.53; lub.thrust_a_iso = 1; lub.a_iso_cap = 50; lub.refill_fraction = 0.1;
+    dc.lubricant = lub;
+    dc.has_lubricant = 1;
+    phase.temperature = NAN;
+    sl_sizing_t l40, l80;
+    CHECK(sl_sizing_evaluate(&dc, hist, &b, &l40, &d) == SL_OK);
+    phase.temperature = 80.0;
+    CHECK(sl_sizing_evaluate(&dc, hist, &b, &l80, &d) == SL_OK);
+    CHECK_CLOSE(l40.lube.nu, 220.0, 1e-9, 0);
+    CHECK_CLOSE(l80.lube.nu, sl_lube_viscosity(&lub, 80.0), 1e-9, 0);
+    CHECK(l80.lube.kappa < l40.lube.kappa && l80.lube.nu1 == l40.lube.nu1);
+    /* the effective speed: 4 theta0 of rolling over the 20 s the ring turns */
+    CHECK_CLOSE(l40.lube.n_effective, 4.0 * theta0 / (2.0 * PI) / 20.0 * 60.0, 1e-4, 0);
+    sl_sizing_clear(&l40);
+    sl_sizing_clear(&l80);
+    dc.has_lubricant = 0;
     /* the choice: the smallest passing bearing */
     sl_sizing_t r[3] = {s, s99, s};
     sl_bearing_t big = b, small = b;
