@@ -48,7 +48,7 @@ target_link_libraries(slewlife_rainflow PUBLIC m)
 
 add_library(slewlife_core STATIC
   src/status.c src/sha256.c src/output.c src/motion.c src/ringload.c
-  src/dutycycle.c src/dutycycle_xml.c ${CMAKE_BINARY_DIR}/generated/sl_dutycycle_xsd_text.c
+  src/dutycycle.c src/dutycycle_xml.c src/dutycycle_sizing.c ${CMAKE_BINARY_DIR}/generated/sl_dutycycle_xsd_text.c
   ${CMAKE_BINARY_DIR}/generated/sl_standard_sn_curves.c
   ${CMAKE_BINARY_DIR}/generated/sl_standard_iso281_fc.c
   ${CMAKE_BINARY_DIR}/generated/sl_standard_iso76_f0.c

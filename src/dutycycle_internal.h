@@ -1,6 +1,7 @@
 /* dutycycle_internal.h — the XML helpers shared by the files of the dutycycle module
- * (dutycycle.c reads the duty cycle, dutycycle_xml.c holds parsing, validation, numbers,
- * units and errors).  Not part of the module's interface. */
+ * (dutycycle.c reads the machine and the cycles, dutycycle_sizing.c the structure, bearings,
+ * lubricant and duty, dutycycle_xml.c holds parsing, validation, numbers, units and errors).
+ * Not part of the module's interface. */
 #ifndef SL_DUTYCYCLE_INTERNAL_H
 #define SL_DUTYCYCLE_INTERNAL_H
 
@@ -64,5 +65,13 @@ int dcx_refuse_declarations(loader_t *ld, const char *buf, size_t len);
 
 /* Validate against the compiled-in standards/dutycycle.xsd. */
 int dcx_validate(loader_t *ld, xmlDoc *doc);
+
+/* dutycycle_sizing.c: the elements that size the bearing */
+int dcx_read_structure(loader_t *ld, const xmlNode *node);
+int dcx_read_bearings(loader_t *ld, const xmlNode *parent, sl_bearing_t **out, size_t *n);
+int dcx_read_lubricant(loader_t *ld, const xmlNode *node);
+int dcx_read_duty(loader_t *ld, const xmlNode *node);
+/* the candidates of dc's catalogue join the bearings named in the file */
+int dcx_append_catalogue(sl_dutycycle_t *dc, sl_diag_t *diag);
 
 #endif

@@ -204,7 +204,7 @@ static int bolt_pass(const sl_bearing_t *b, const sl_ringload_history_t *h, sl_c
         stress[k] = b->bolt_load_factor * f / b->bolt_stress_area * 1e-6; /* MPa in the bolt */
     }
     sl_sn_curve_t curve;
-    sl_fatigue_t fat;
+    sl_fatigue_t fat = {0};
     int st = sl_sn_category(&curve, "EN1993-1-9", 50.0, NULL); /* Table 8.1 detail 14 */
     if (st == SL_OK)
         st = sl_fatigue_init(&fat, &curve, 1.0, 0.0, 3.0, NULL);
@@ -218,7 +218,7 @@ static int bolt_pass(const sl_bearing_t *b, const sl_ringload_history_t *h, sl_c
 static int detail_damage(const sl_detail_t *d, const sl_ringload_history_t *h, double *damage)
 {
     const double *signal = sl_ringload_history_signal(h, d->signal);
-    sl_fatigue_t fat;
+    sl_fatigue_t fat = {0};
     int st = signal ? sl_fatigue_init(&fat, &d->curve, d->stress_factor, 0.0, d->curve.m1, NULL) : SL_EINVAL;
     if (st == SL_OK)
         st = sl_fatigue_add_history(&fat, signal, h->n, SL_RAINFLOW_RESIDUE_REPEAT);

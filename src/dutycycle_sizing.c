@@ -1,0 +1,459 @@
+/* dutycycle_sizing.c — the parts of a duty cycle that size the bearing: structural details
+ * of the ring, bearings (given, or from a catalogue of candidates), the lubricant and the duty
+ * profile; and the catalogue reader.  Every value is checked as in dutycycle.c, every error
+ * names file, line and field, every default that is used is noted for the report. */
+#include "dutycycle_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <libxml/parser.h>
+
+static int is_ring_signal(const char *s)
+{
+    static const char *ok[] = {"Fa", "Fr", "M", "lambda1", "lambda2", "lambda3", "lambda4", "lambda5"};
+    for (size_t k = 0; k < sizeof ok / sizeof ok[0]; k++)
+        if (strcmp(s, ok[k]) == 0)
+            return 1;
+    return 0;
+}
+
+int dcx_read_structure(loader_t *ld, const xmlNode *node)
+{
+    sl_dutycycle_t *dc = ld->dc;
+    for (const xmlNode *c = node->children; c; c = c->next) {
+        if (!dcx_is_element(c, "detail"))
+            continue;
+        sl_detail_t *d = &dc->detail[dc->n_details];
+        char field[128], unit[32] = "";
+        int st;
+        double scale;
+        dcx_attr_text(c, "name", d->name, sizeof d->name);
+        dcx_attr_text(c, "signal", d->signal, sizeof d->signal);
+        dcx_attr_text(c, "category", d->category, sizeof d->category);
+        dcx_attr_text(c, "unit", unit, sizeof unit);
+        snprintf(field, sizeof field, "structure: detail '%s'@", d->name);
+        if (!is_ring_signal(d->signal))
+            return dcx_fail(ld, c, "%ssignal: '%s' is not a ring-load signal (Fa, Fr, M, lambda1..lambda5)",
+                        field, d->signal);
+        if ((st = dcx_attr_required(ld, c, field, "stress-factor", &d->stress_factor)) ||
+            (st = dcx_attr_unit(ld, c, field, "unit", &scale)))
+            return st;
+        if (d->stress_factor == 0.0)
+            return dcx_fail(ld, c, "%sstress-factor: must not be 0", field);
+        d->stress_factor *= scale;
+        sl_diag_t inner;
+        if (sl_sn_parse(&d->curve, d->category, &inner) != SL_OK)
+            return dcx_fail(ld, c, "%scategory: %s", field, inner.message);
+        for (size_t k = 0; k < dc->n_details; k++)
+            if (strcmp(dc->detail[k].name, d->name) == 0)
+                return dcx_fail(ld, c, "%sname: a detail of this name already exists", field);
+        dc->n_details++;
+    }
+    return SL_OK;
+}
+
+static int bearing_type(const char *text)
+{
+    static const char *names[] = {"four-point-ball", "double-row-ball", "crossed-roller", "three-row-roller"};
+    for (int k = 0; k < 4; k++)
+        if (strcmp(text, names[k]) == 0)
+            return k;
+    return -1;
+}
+
+/* a limiting load curve: pairs "Fa M" in the element's force and moment units */
+static int read_curve(loader_t *ld, const xmlNode *cv, const char *bearing, const char *what,
+                      sl_curve_point_t *curve, size_t *n_curve)
+{
+    *n_curve = 0;
+    if (!cv)
+        return SL_OK;
+    char sub[160];
+    double fs, ms, *v;
+    size_t n;
+    int st;
+    snprintf(sub, sizeof sub, "bearing '%s': %s", bearing, what);
+    if ((st = dcx_attr_unit(ld, cv, sub, "force-unit", &fs)) || (st = dcx_attr_unit(ld, cv, sub, "moment-unit", &ms)) ||
+        (st = dcx_text_numbers(ld, cv, sub, &v, &n)))
+        return st;
+    if (n % 2 || n / 2 > SL_BEARING_MAX_CURVE) {
+        free(v);
+        return dcx_fail(ld, cv, "%s: needs pairs 'Fa M', at most %d; got %zu numbers", sub, SL_BEARING_MAX_CURVE, n);
+    }
+    *n_curve = n / 2;
+    for (size_t k = 0; k < *n_curve; k++) {
+        curve[k].fa = v[2 * k] * fs;
+        curve[k].m = v[2 * k + 1] * ms;
+    }
+    free(v);
+    return SL_OK;
+}
+
+static int read_bearing(loader_t *ld, const xmlNode *node, sl_bearing_t *b)
+{
+    char field[128], text[32] = "";
+    double scale, angle_scale;
+    int st, present;
+    memset(b, 0, sizeof *b);
+    dcx_attr_text(node, "name", b->name, sizeof b->name);
+    snprintf(field, sizeof field, "bearing '%s'@", b->name);
+    dcx_attr_text(node, "type", text, sizeof text);
+    b->type = (sl_bearing_type_t)bearing_type(text);
+    if ((int)b->type < 0)
+        return dcx_fail(ld, node, "%stype: unknown type '%s'", field, text);
+    if ((st = dcx_attr_unit(ld, node, field, "unit", &scale)) ||
+        (st = dcx_attr_required(ld, node, field, "pitch-diameter", &b->pitch_diameter)))
+        return st;
+    b->pitch_diameter *= scale;
+    if ((st = dcx_attr_number(ld, node, field, "free-volume", &b->free_volume, &present)))
+        return st;
+    if (b->free_volume < 0.0)
+        return dcx_fail(ld, node, "%sfree-volume: must be >= 0 cm³", field);
+    b->free_volume *= 1e-6; /* cm³ */
+    if (dcx_attr_text(node, "static-method", text, sizeof text))
+        b->rothe_erde_static = strcmp(text, "rothe-erde") == 0;
+    if (dcx_attr_text(node, "unverified", text, sizeof text))
+        b->allow_unverified = strcmp(text, "allow") == 0;
+    if (dcx_attr_text(node, "sample-data", text, sizeof text))
+        b->sample_data = strcmp(text, "true") == 0 || strcmp(text, "1") == 0;
+    const xmlNode *g = dcx_child(node, "geometry");
+    if (g) {
+        char sub[160];
+        snprintf(sub, sizeof sub, "bearing '%s': geometry@", b->name);
+        double z = 0, rows = 0;
+        if ((st = dcx_attr_unit(ld, g, sub, "unit", &scale)) || (st = dcx_attr_unit(ld, g, sub, "angle-unit", &angle_scale)) ||
+            (st = dcx_attr_required(ld, g, sub, "element-diameter", &b->element_diameter)) ||
+            (st = dcx_attr_required(ld, g, sub, "elements-per-row", &z)) ||
+            (st = dcx_attr_required(ld, g, sub, "rows", &rows)) ||
+            (st = dcx_attr_required(ld, g, sub, "contact-angle", &b->contact_angle)) ||
+            (st = dcx_attr_number(ld, g, sub, "roller-length", &b->roller_length, &present)))
+            return st;
+        if (z > 100000 || rows > 100)
+            return dcx_fail(ld, g, "%selements-per-row, rows: %g and %g are not plausible", sub, z, rows);
+        b->has_geometry = 1;
+        b->element_diameter *= scale;
+        b->roller_length *= scale;
+        b->elements_per_row = (int)z;
+        b->rows = (int)rows;
+        b->contact_angle *= angle_scale;
+    }
+    const xmlNode *r = dcx_child(node, "ratings");
+    if (r) {
+        char sub[160];
+        snprintf(sub, sizeof sub, "bearing '%s': ratings@", b->name);
+        if ((st = dcx_attr_unit(ld, r, sub, "unit", &scale)) ||
+            (st = dcx_attr_number(ld, r, sub, "Ca", &b->ca, &present)) ||
+            (st = dcx_attr_number(ld, r, sub, "C0a", &b->c0a, &present)) ||
+            (st = dcx_attr_number(ld, r, sub, "Cu", &b->cu, &present)))
+            return st;
+        b->ca *= scale;
+        b->c0a *= scale;
+        b->cu *= scale;
+    }
+    if ((st = read_curve(ld, dcx_child(node, "static-curve"), b->name, "static-curve", b->curve, &b->n_curve)) ||
+        (st = read_curve(ld, dcx_child(node, "bolt-curve"), b->name, "bolt-curve", b->bolt_curve, &b->n_bolt_curve)))
+        return st;
+    const xmlNode *bo = dcx_child(node, "bolts");
+    if (bo) {
+        char sub[160];
+        double ls, as, fs, count;
+        snprintf(sub, sizeof sub, "bearing '%s': bolts@", b->name);
+        if ((st = dcx_attr_unit(ld, bo, sub, "unit", &ls)) || (st = dcx_attr_unit(ld, bo, sub, "area-unit", &as)) ||
+            (st = dcx_attr_unit(ld, bo, sub, "force-unit", &fs)) ||
+            (st = dcx_attr_required(ld, bo, sub, "count", &count)) ||
+            (st = dcx_attr_required(ld, bo, sub, "circle-diameter", &b->bolt_circle)) ||
+            (st = dcx_attr_required(ld, bo, sub, "stress-area", &b->bolt_stress_area)) ||
+            (st = dcx_attr_required(ld, bo, sub, "permissible-force", &b->bolt_limit)) ||
+            (st = dcx_attr_number(ld, bo, sub, "load-factor", &b->bolt_load_factor, &present)))
+            return st;
+        if (!present) {
+            b->bolt_load_factor = 1.0;
+            dcx_note_default(ld, "bearing '%s': bolt load factor 1 (the whole external load reaches the "
+                             "bolt: no credit for preload)", b->name);
+        }
+        if (!(b->bolt_load_factor > 0.0) || b->bolt_load_factor > 1.0)
+            return dcx_fail(ld, bo, "%sload-factor: must be in (0, 1], got %g", sub, b->bolt_load_factor);
+        if (count > 100000)
+            return dcx_fail(ld, bo, "%scount: %g is not plausible", sub, count);
+        b->has_bolts = 1;
+        b->bolt_count = (int)count;
+        b->bolt_circle *= ls;
+        b->bolt_stress_area *= as;
+        b->bolt_limit *= fs;
+    }
+    sl_diag_t inner;
+    if (b->rothe_erde_static && b->n_curve < 2)
+        return dcx_fail(ld, node, "%sstatic-method: rothe-erde needs the maker's <static-curve>", field);
+    if (sl_bearing_check(b, &inner) != SL_OK)
+        return dcx_fail(ld, node, "%s", inner.message);
+    sl_bearing_ratings_t rt;
+    if (sl_bearing_ratings(b, &rt, &inner) != SL_OK)
+        return dcx_fail(ld, node, "%s", inner.message);
+    return SL_OK;
+}
+
+int dcx_read_bearings(loader_t *ld, const xmlNode *parent, sl_bearing_t **out, size_t *n)
+{
+    size_t count = dcx_count_children(parent, "bearing"), k = 0;
+    *n = 0;
+    if (count == 0)
+        return SL_OK;
+    *out = calloc(count, sizeof **out);
+    if (!*out)
+        return sl_diag_set(ld->diag, SL_ENOMEM, ld->path, 0, "bearings: out of memory");
+    for (const xmlNode *c = parent->children; c; c = c->next) {
+        if (!dcx_is_element(c, "bearing"))
+            continue;
+        int st = read_bearing(ld, c, &(*out)[k]);
+        if (st != SL_OK)
+            return st;
+        for (size_t j = 0; j < k; j++)
+            if (strcmp((*out)[j].name, (*out)[k].name) == 0)
+                return dcx_fail(ld, c, "bearing '%s'@name: a bearing of this name already exists", (*out)[k].name);
+        *n = ++k;
+    }
+    return SL_OK;
+}
+
+static int enum_index(const char *text, const char *const *names, int n)
+{
+    for (int k = 0; k < n; k++)
+        if (strcmp(text, names[k]) == 0)
+            return k;
+    return -1;
+}
+
+static int flag(const xmlNode *node, const char *name)
+{
+    char text[8] = "";
+    dcx_attr_text(node, name, text, sizeof text);
+    return strcmp(text, "true") == 0 || strcmp(text, "1") == 0;
+}
+
+int dcx_read_lubricant(loader_t *ld, const xmlNode *node)
+{
+    static const char *const levels[] = {"extreme-cleanliness", "high-cleanliness", "normal-cleanliness",
+                                         "slight-contamination", "typical-contamination",
+                                         "severe-contamination", "very-severe-contamination"};
+    static const char *const bases[] = {"mineral", "PAO", "PAG"};
+    sl_lubricant_t *l = &ld->dc->lubricant;
+    char text[64] = "", f[128];
+    int st, present;
+    double rscale;
+    dcx_attr_text(node, "name", l->name, sizeof l->name);
+    snprintf(f, sizeof f, "lubricant '%s'@", l->name);
+    dcx_attr_text(node, "kind", text, sizeof text);
+    l->grease = strcmp(text, "grease") == 0;
+    if ((st = dcx_attr_required(ld, node, f, "nu40", &l->nu40)) ||
+        (st = dcx_attr_required(ld, node, f, "nu100", &l->nu100)) ||
+        (st = dcx_attr_required(ld, node, f, "temperature", &l->temperature)) ||
+        (st = dcx_attr_number(ld, node, f, "nlgi", &l->nlgi, &present)))
+        return st;
+    if ((st = dcx_attr_number(ld, node, f, "density", &l->density, &present)))
+        return st;
+    if (!present) {
+        l->density = 900.0;
+        dcx_note_default(ld, "lubricant density 900 kg/m³");
+    }
+    text[0] = '\0';
+    if (dcx_attr_text(node, "base-oil", text, sizeof text))
+        l->base_oil = (sl_base_oil_t)enum_index(text, bases, 3);
+    else
+        dcx_note_default(ld, "base oil mineral (pressure-viscosity coefficient, AGMA 925)");
+    dcx_attr_text(node, "cleanliness", text, sizeof text);
+    l->cleanliness = enum_index(text, levels, 7);
+    text[0] = '\0';
+    if (dcx_attr_text(node, "ec-method", text, sizeof text) && strcmp(text, "grease-formula") == 0)
+        l->ec_method = SL_EC_GREASE_FORMULA;
+    else if (!text[0])
+        dcx_note_default(ld, "e_C from ISO 281 Table 13, the lower end of the cleanliness range");
+    rscale = 1e-6; /* roughness in µm unless said otherwise */
+    if (dcx_attr_text(node, "roughness-unit", text, sizeof text) &&
+        (st = dcx_attr_unit(ld, node, f, "roughness-unit", &rscale)))
+        return st;
+    if ((st = dcx_attr_number(ld, node, f, "raceway-roughness", &l->roughness_raceway, &present)))
+        return st;
+    if (!present) {
+        l->roughness_raceway = 0.3;
+        dcx_note_default(ld, "raceway roughness Rq 0.3 µm (ground, induction-hardened raceway)");
+    }
+    if ((st = dcx_attr_number(ld, node, f, "element-roughness", &l->roughness_element, &present)))
+        return st;
+    if (!present) {
+        l->roughness_element = 0.05;
+        dcx_note_default(ld, "rolling-element roughness Rq 0.05 µm (grade balls)");
+    }
+    l->roughness_raceway *= rscale;
+    l->roughness_element *= rscale;
+    if ((st = dcx_attr_number(ld, node, f, "conformity", &l->conformity, &present)))
+        return st;
+    if (!present) {
+        l->conformity = 0.53;
+        dcx_note_default(ld, "raceway conformity 0.53 (groove radius / ball diameter)");
+    }
+    text[0] = '\0';
+    dcx_attr_text(node, "a-iso-form", text, sizeof text);
+    l->thrust_a_iso = strcmp(text, "radial") != 0;
+    if (!text[0])
+        dcx_note_default(ld, "a_ISO in its thrust form, x = e_C Cu / (3 Pa) [S: one source]");
+    if ((st = dcx_attr_number(ld, node, f, "a-iso-cap", &l->a_iso_cap, &present)))
+        return st;
+    if (!present) {
+        l->a_iso_cap = 50.0;
+        dcx_note_default(ld, "a_ISO capped at 50 (ISO 281)");
+    }
+    if (!(l->a_iso_cap >= 1.0 && l->a_iso_cap <= 50.0))
+        return dcx_fail(ld, node, "%sa-iso-cap: must be within 1 ... 50, got %g", f, l->a_iso_cap);
+    if ((st = dcx_attr_number(ld, node, f, "refill-fraction", &l->refill_fraction, &present)))
+        return st;
+    if (!present) {
+        l->refill_fraction = 0.1;
+        dcx_note_default(ld, "grease refill per relubrication 10 %% of the free volume [U]");
+    }
+    if (!(l->refill_fraction > 0.0 && l->refill_fraction <= 1.0))
+        return dcx_fail(ld, node, "%srefill-fraction: must be in (0, 1], got %g", f, l->refill_fraction);
+    l->dusty = flag(node, "dusty");
+    l->wet = flag(node, "wet");
+    l->continuous = flag(node, "continuous");
+    sl_diag_t inner;
+    if (sl_lube_check(l, &inner) != SL_OK)
+        return dcx_fail(ld, node, "%s", inner.message);
+    if (l->grease && (l->nu40 < 150.0 || (l->nlgi != 0.0 && l->nlgi != 2.0)))
+        dcx_warn(ld, "lubricant '%s': slewing-ring makers ask for NLGI 2 grease with a base oil of at least "
+                 "150 mm²/s at 40 °C (this one: NLGI %g, %g mm²/s)", l->name, l->nlgi, l->nu40);
+    ld->dc->has_lubricant = 1;
+    return SL_OK;
+}
+
+int dcx_read_duty(loader_t *ld, const xmlNode *node)
+{
+    sl_dutycycle_t *dc = ld->dc;
+    sl_duty_t *d = &dc->duty;
+    double years = 0.0;
+    int has_years, has_hours, has_rel, has_fs, st;
+    const char *f = "duty@";
+    if ((st = dcx_attr_required(ld, node, f, "hours-per-year", &d->hours_per_year)) ||
+        (st = dcx_attr_number(ld, node, f, "target-years", &years, &has_years)) ||
+        (st = dcx_attr_number(ld, node, f, "target-hours", &d->target_hours, &has_hours)) ||
+        (st = dcx_attr_number(ld, node, f, "reliability", &d->reliability, &has_rel)) ||
+        (st = dcx_attr_number(ld, node, f, "application-factor", &d->application_factor, &has_fs)))
+        return st;
+    if (!(d->hours_per_year > 0.0) || d->hours_per_year > 8760.0)
+        return dcx_fail(ld, node, "duty@hours-per-year: must be in (0, 8760], got %g", d->hours_per_year);
+    if (has_years == has_hours)
+        return dcx_fail(ld, node, "duty: give exactly one of target-years and target-hours");
+    if (has_years)
+        d->target_hours = years * d->hours_per_year;
+    if (!(d->target_hours > 0.0))
+        return dcx_fail(ld, node, "duty: the target life must be > 0");
+    if (!has_rel) {
+        d->reliability = 90.0;
+        dcx_note_default(ld, "reliability 90 %% (ISO 281 basic rating life, a1 = 1)");
+    }
+    if (!(d->reliability >= 90.0 && d->reliability <= 99.95))
+        return dcx_fail(ld, node, "duty@reliability: must be within 90 ... 99.95 %%, got %g", d->reliability);
+    if (!has_fs) {
+        d->application_factor = 1.45;
+        dcx_note_default(ld, "static application factor 1.45 (excavators: Rothe Erde grab duty, Liyuan upper bound)");
+    }
+    if (!(d->application_factor >= 1.0) || d->application_factor > 10.0)
+        return dcx_fail(ld, node, "duty@application-factor: must be within 1 ... 10, got %g", d->application_factor);
+    char rule[16] = "";
+    if (dcx_attr_text(node, "oscillation-rule", rule, sizeof rule))
+        d->dg03_oscillations = strcmp(rule, "dg03") == 0;
+    else
+        dcx_note_default(ld, "oscillations to revolutions by the kinematic rule (theta/180 deg per oscillation)");
+    double shares = 0.0;
+    for (const xmlNode *c = node->children; c; c = c->next) {
+        if (!dcx_is_element(c, "use"))
+            continue;
+        sl_use_t *u = &d->use[d->n_uses];
+        char name[64] = "";
+        dcx_attr_text(c, "cycle", name, sizeof name);
+        u->cycle = (size_t)-1;
+        for (size_t k = 0; k < dc->n_cycles; k++)
+            if (strcmp(dc->cycle[k].name, name) == 0)
+                u->cycle = k;
+        if (u->cycle == (size_t)-1)
+            return dcx_fail(ld, c, "duty: use@cycle: no cycle is named '%s'", name);
+        if ((st = dcx_attr_required(ld, c, "duty: use@", "share", &u->share)) ||
+            (st = dcx_attr_required(ld, c, "duty: use@", "cycles-per-hour", &u->cycles_per_hour)))
+            return st;
+        if (!(u->share > 0.0) || u->share > 1.0)
+            return dcx_fail(ld, c, "duty: use@share: must be in (0, 1], got %g", u->share);
+        if (!(u->cycles_per_hour > 0.0) || u->cycles_per_hour > 36000.0)
+            return dcx_fail(ld, c, "duty: use@cycles-per-hour: must be in (0, 36000], got %g", u->cycles_per_hour);
+        shares += u->share;
+        d->n_uses++;
+    }
+    if (fabs(shares - 1.0) > 1e-6)
+        return dcx_fail(ld, node, "duty: the shares of operating time add up to %g; they must add up to 1", shares);
+    d->present = 1;
+    return SL_OK;
+}
+
+/* The candidates of the catalogue join the bearings named in the file. */
+int dcx_append_catalogue(sl_dutycycle_t *dc, sl_diag_t *diag)
+{
+    sl_bearing_t *cat;
+    size_t n;
+    char source[256];
+    int st = sl_catalogue_load(dc->catalogue, &cat, &n, source, sizeof source, diag);
+    if (st != SL_OK)
+        return st;
+    sl_bearing_t *all = realloc(dc->bearing, (dc->n_bearings + n + 1) * sizeof *all);
+    if (!all) {
+        free(cat);
+        return sl_diag_set(diag, SL_ENOMEM, dc->catalogue, 0, "out of memory");
+    }
+    if (n)
+        memcpy(all + dc->n_bearings, cat, n * sizeof *cat);
+    dc->bearing = all;
+    dc->n_bearings += n;
+    free(cat);
+    return SL_OK;
+}
+
+int sl_catalogue_load(const char *path, sl_bearing_t **bearings, size_t *n, char *source,
+                      size_t source_size, sl_diag_t *diag)
+{
+    sl_dutycycle_t scratch;
+    memset(&scratch, 0, sizeof scratch);
+    loader_t ld = {.path = path, .diag = diag, .dc = &scratch};
+    char *buf = NULL;
+    size_t len = 0;
+    *bearings = NULL;
+    *n = 0;
+    int st = dcx_read_file(&ld, &buf, &len);
+    if (st == SL_OK)
+        st = dcx_refuse_declarations(&ld, buf, len);
+    xmlDoc *doc = NULL;
+    if (st == SL_OK) {
+        xmlSetStructuredErrorFunc(&ld, dcx_xml_error);
+        doc = xmlReadMemory(buf, (int)len, path, NULL, XML_PARSE_NONET | XML_PARSE_BIG_LINES);
+        if (!doc && !ld.failed)
+            sl_diag_set(diag, SL_EINVAL, path, 0, "xml: the file is not well-formed XML");
+        st = doc ? dcx_validate(&ld, doc) : SL_EINVAL;
+        xmlSetStructuredErrorFunc(NULL, NULL);
+    }
+    free(buf);
+    if (st == SL_OK) {
+        const xmlNode *root = xmlDocGetRootElement(doc);
+        if (!dcx_is_element(root, "catalogue"))
+            st = dcx_fail(&ld, root, "a catalogue needs a <catalogue> root, not <%s>", (const char *)root->name);
+        else {
+            dcx_attr_text(root, "source", source, source_size);
+            st = dcx_read_bearings(&ld, root, bearings, n);
+        }
+    }
+    xmlFreeDoc(doc);
+    if (st != SL_OK) {
+        free(*bearings);
+        *bearings = NULL;
+        *n = 0;
+    }
+    return st;
+}
