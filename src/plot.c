@@ -31,16 +31,18 @@ typedef struct {
     char label[64];
 } band_t;
 
+typedef struct {
+    int has;
+    double lo, hi;
+} span_t;
+
 struct sl_plot {
     char title[160], xlabel[96], ylabel[96];
     series_t series[MAX_SERIES];
     size_t n_series;
     band_t band[MAX_BANDS];
     size_t n_bands;
-    int has_y_include;
-    double y_include_lo, y_include_hi;
-    int has_x_include;
-    double x_include_lo, x_include_hi;
+    span_t x_include, y_include;  /* values the axes must show */
 };
 
 sl_color_t sl_plot_color(size_t i)
@@ -143,25 +145,19 @@ int sl_plot_add_band(sl_plot_t *plot, double x0, double x1, const char *label)
     return SL_OK;
 }
 
-void sl_plot_include_x(sl_plot_t *plot, double x)
+static void span_include(span_t *span, double v)
 {
-    if (!plot->has_x_include) {
-        plot->x_include_lo = plot->x_include_hi = x;
-        plot->has_x_include = 1;
+    if (!span->has) {
+        span->lo = span->hi = v;
+        span->has = 1;
     }
-    plot->x_include_lo = fmin(plot->x_include_lo, x);
-    plot->x_include_hi = fmax(plot->x_include_hi, x);
+    span->lo = fmin(span->lo, v);
+    span->hi = fmax(span->hi, v);
 }
 
-void sl_plot_include_y(sl_plot_t *plot, double y)
-{
-    if (!plot->has_y_include) {
-        plot->y_include_lo = plot->y_include_hi = y;
-        plot->has_y_include = 1;
-    }
-    plot->y_include_lo = fmin(plot->y_include_lo, y);
-    plot->y_include_hi = fmax(plot->y_include_hi, y);
-}
+void sl_plot_include_x(sl_plot_t *plot, double x) { span_include(&plot->x_include, x); }
+
+void sl_plot_include_y(sl_plot_t *plot, double y) { span_include(&plot->y_include, y); }
 
 /* the nearest of 1, 2, 5, 10 times a power of ten (Heckbert's nice numbers) */
 static double nice_number(double x)
@@ -215,13 +211,13 @@ static void data_range(const sl_plot_t *p, double *xlo, double *xhi, double *ylo
             if (v > *yhi) *yhi = v;
         }
     }
-    if (p->has_y_include) {
-        *ylo = fmin(*ylo, p->y_include_lo);
-        *yhi = fmax(*yhi, p->y_include_hi);
+    if (p->y_include.has) {
+        *ylo = fmin(*ylo, p->y_include.lo);
+        *yhi = fmax(*yhi, p->y_include.hi);
     }
-    if (p->has_x_include) {
-        *xlo = fmin(*xlo, p->x_include_lo);
-        *xhi = fmax(*xhi, p->x_include_hi);
+    if (p->x_include.has) {
+        *xlo = fmin(*xlo, p->x_include.lo);
+        *xhi = fmax(*xhi, p->x_include.hi);
     }
     if (!isfinite(*xlo)) { *xlo = 0.0; *xhi = 1.0; }
     if (*xhi - *xlo < 1e-12 * fmax(1.0, fabs(*xhi))) { *xlo -= 1.0; *xhi += 1.0; }

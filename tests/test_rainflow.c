@@ -42,17 +42,43 @@ static int cycle_cmp(const void *pa, const void *pb)
     return a->to < b->to ? -1 : a->to > b->to;
 }
 
+/* a copy of a counter's cycle list */
+static cycles_t take_cycles(const sl_rainflow_t *rf)
+{
+    const sl_rainflow_cycle_t *c;
+    cycles_t out;
+    out.n = sl_rainflow_cycles(rf, &c);
+    out.c = malloc((out.n + 1) * sizeof *out.c);
+    if (out.n) memcpy(out.c, c, out.n * sizeof *c);
+    return out;
+}
+
+/* one counter fed in chunks of random length 1 .. max_chunk */
+static cycles_t count_in_chunks(const double *x, size_t n, sl_rainflow_options_t o, size_t max_chunk,
+                                uint64_t *samples)
+{
+    o.keep_cycles = 1;
+    sl_rainflow_t *rf = sl_rainflow_new(&o, NULL);
+    for (size_t i = 0; i < n;) {
+        size_t len = 1 + next_rand() % max_chunk;
+        if (len > n - i) len = n - i;
+        sl_rainflow_feed(rf, x + i, len);
+        i += len;
+    }
+    sl_rainflow_finish(rf);
+    cycles_t out = take_cycles(rf);
+    if (samples) *samples = sl_rainflow_stats(rf)->samples;
+    sl_rainflow_free(rf);
+    return out;
+}
+
 static cycles_t count_all(const double *x, size_t n, sl_rainflow_options_t o)
 {
     o.keep_cycles = 1;
     sl_rainflow_t *rf = sl_rainflow_new(&o, NULL);
     sl_rainflow_feed(rf, x, n);
     sl_rainflow_finish(rf);
-    const sl_rainflow_cycle_t *c;
-    cycles_t out;
-    out.n = sl_rainflow_cycles(rf, &c);
-    out.c = malloc((out.n + 1) * sizeof *out.c);
-    if (out.n) memcpy(out.c, c, out.n * sizeof *c);
+    cycles_t out = take_cycles(rf);
     sl_rainflow_free(rf);
     return out;
 }
@@ -360,24 +386,10 @@ static void test_plain_fast_path(void)
             x[i] = (trial % 2 ? x[i - 1] : 0.0) + ((double)(next_rand() >> 11) * 0x1p-53 - 0.5) + 1e-3;
         if (trial % 5 == 0 && n > 10) x[n / 2] = x[n / 2 - 1]; /* one plateau */
         cycles_t direct = astm_direct(x, n);
-        sl_rainflow_options_t o = sl_rainflow_default_options();
-        o.keep_cycles = 1;
-        sl_rainflow_t *rf = sl_rainflow_new(&o, NULL);
-        for (size_t i = 0; i < n;) {
-            size_t len = 1 + next_rand() % (trial % 3 ? 5000 : 37);
-            if (len > n - i) len = n - i;
-            sl_rainflow_feed(rf, x + i, len);
-            i += len;
-        }
-        sl_rainflow_finish(rf);
-        const sl_rainflow_cycle_t *c;
-        cycles_t lib;
-        lib.n = sl_rainflow_cycles(rf, &c);
-        lib.c = malloc((lib.n + 1) * sizeof *c);
-        if (lib.n) memcpy(lib.c, c, lib.n * sizeof *c);
+        uint64_t samples;
+        cycles_t lib = count_in_chunks(x, n, sl_rainflow_default_options(), trial % 3 ? 5000 : 37, &samples);
         CHECK(same_cycles(direct, lib));
-        CHECK(sl_rainflow_stats(rf)->samples == n);
-        sl_rainflow_free(rf);
+        CHECK(samples == n);
         free(direct.c);
         free(lib.c);
     }
@@ -429,21 +441,8 @@ static void test_chunks_and_merge(void)
         cycles_t whole = count_all(x, n, o);
 
         /* chunks of random size into one counter */
+        cycles_t chunked = count_in_chunks(x, n, o, trial % 2 ? 7 : 3000, NULL);
         o.keep_cycles = 1;
-        sl_rainflow_t *rf = sl_rainflow_new(&o, NULL);
-        for (size_t i = 0; i < n;) {
-            size_t len = 1 + next_rand() % (trial % 2 ? 7 : 3000);
-            if (len > n - i) len = n - i;
-            sl_rainflow_feed(rf, x + i, len);
-            i += len;
-        }
-        sl_rainflow_finish(rf);
-        const sl_rainflow_cycle_t *c;
-        cycles_t chunked;
-        chunked.n = sl_rainflow_cycles(rf, &c);
-        chunked.c = malloc((chunked.n + 1) * sizeof *c);
-        if (chunked.n) memcpy(chunked.c, c, chunked.n * sizeof *c);
-        sl_rainflow_free(rf);
         CHECK(same_cycles(whole, chunked)); /* one stream: exact for both methods */
 
         /* up to 4 counters over consecutive pieces, merged left to right */
@@ -459,10 +458,7 @@ static void test_chunks_and_merge(void)
         }
         for (int k = 1; k < 4; k++) CHECK(sl_rainflow_merge(piece[0], piece[k]) == SL_RAINFLOW_OK);
         sl_rainflow_finish(piece[0]);
-        cycles_t merged;
-        merged.n = sl_rainflow_cycles(piece[0], &c);
-        merged.c = malloc((merged.n + 1) * sizeof *c);
-        if (merged.n) memcpy(merged.c, c, merged.n * sizeof *c);
+        cycles_t merged = take_cycles(piece[0]);
         /* three-point: the very same cycles; four-point: equal ranges next to each other may
          * pair differently (ties are where the methods differ), the spectrum is the same */
         int ok = o.method == SL_RAINFLOW_THREE_POINT ? same_cycles(whole, merged)
