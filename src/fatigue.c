@@ -187,6 +187,28 @@ int sl_fatigue_add_history(sl_fatigue_t *f, const double *load, size_t n,
     return st == SL_RAINFLOW_OK ? SL_OK : st == SL_RAINFLOW_ENOMEM ? SL_ENOMEM : SL_EINVAL;
 }
 
+sl_rainflow_t *sl_fatigue_spectrum(const double *x, size_t n, size_t bins, double *lo, double *hi)
+{
+    *lo = INFINITY;
+    *hi = -INFINITY;
+    for (size_t k = 0; k < n; k++) {
+        *lo = fmin(*lo, x[k]);
+        *hi = fmax(*hi, x[k]);
+    }
+    if (!(*hi > *lo)) /* a constant or empty signal: one bin of width 1 around it */
+        *hi = (isfinite(*lo) ? *lo : (*lo = 0.0)) + 1.0;
+    sl_rainflow_options_t o = sl_rainflow_default_options();
+    o.residue = SL_RAINFLOW_RESIDUE_REPEAT;
+    o.range_bins = (sl_rainflow_bins_t){0.0, *hi - *lo, bins};
+    o.mean_bins = (sl_rainflow_bins_t){*lo, *hi, bins};
+    sl_rainflow_t *rf = sl_rainflow_new(&o, NULL);
+    if (rf && (sl_rainflow_feed(rf, x, n) != SL_RAINFLOW_OK || sl_rainflow_finish(rf) != SL_RAINFLOW_OK)) {
+        sl_rainflow_free(rf);
+        rf = NULL;
+    }
+    return rf;
+}
+
 double sl_fatigue_del(const sl_fatigue_t *f, double n_eq)
 {
     return pow(f->del_sum / n_eq, 1.0 / f->del_slope); /* DEL = (sum n dF^m / n_eq)^(1/m) */

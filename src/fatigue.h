@@ -81,6 +81,11 @@ void sl_fatigue_add(sl_fatigue_t *f, double load_range, double load_mean, double
 int sl_fatigue_add_history(sl_fatigue_t *f, const double *load, size_t n,
                            sl_rainflow_residue_t residue);
 
+/* The load spectrum of one working cycle: a finished rainflow counter of x (n samples,
+ * residue closed as a repeated history, as the cycle repeats) with a bins x bins range-mean
+ * matrix over the signal's span [*lo, *hi] (range 0 .. hi - lo).  NULL without memory. */
+sl_rainflow_t *sl_fatigue_spectrum(const double *x, size_t n, size_t bins, double *lo, double *hi);
+
 /* Damage-equivalent load range for n_eq cycles (load units). */
 double sl_fatigue_del(const sl_fatigue_t *f, double n_eq);
 

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fatigue.h"
 #include "rainflow.h"
 
 #define SPECTRUM_BINS 20
@@ -53,29 +54,17 @@ void rpt_page_spectrum(doc_t *d)
     const sl_dutycycle_t *dc = in->dutycycle;
     size_t c = spectrum_cycle(in);
     const sl_ringload_history_t *h = in->history[c];
-    double lo = INFINITY, hi = -INFINITY;
-    for (size_t k = 0; k < h->n; k++) {
-        lo = fmin(lo, h->m[k] * 1e-3);
-        hi = fmax(hi, h->m[k] * 1e-3);
-    }
-    if (!(hi > lo)) hi = lo + 1.0;
-    sl_rainflow_options_t o = sl_rainflow_default_options();
-    o.residue = SL_RAINFLOW_RESIDUE_REPEAT;
-    o.range_bins = (sl_rainflow_bins_t){0.0, hi - lo, SPECTRUM_BINS};
-    o.mean_bins = (sl_rainflow_bins_t){lo, hi, SPECTRUM_BINS};
-    double *m_kn = malloc(h->n * sizeof *m_kn);
-    sl_rainflow_t *rf = m_kn ? sl_rainflow_new(&o, NULL) : NULL;
+    double lo, hi;
+    sl_rainflow_t *rf = sl_fatigue_spectrum(h->m, h->n, SPECTRUM_BINS, &lo, &hi);
     char line[900], cn[96];
     rpt_escape(cn, sizeof cn, dc->cycle[c].name);
     double y = rpt_heading(d, MARGIN, "Load spectrum");
-    if (!rf) {
-        free(m_kn);
+    if (!rf)
         return;
-    }
-    for (size_t k = 0; k < h->n; k++)
-        m_kn[k] = h->m[k] * 1e-3;
-    sl_rainflow_feed(rf, m_kn, h->n);
-    sl_rainflow_finish(rf);
+    lo *= 1e-3; /* kN m for display; the matrix counts cycles */
+    hi *= 1e-3;
+    sl_rainflow_options_t o = sl_rainflow_default_options();
+    o.residue = SL_RAINFLOW_RESIDUE_REPEAT;
     const sl_rainflow_matrix_t *mx = sl_rainflow_range_mean(rf);
     const sl_rainflow_stats_t *st = sl_rainflow_stats(rf);
     snprintf(line, sizeof line, "Tilting moment M of one <b>%s</b> cycle, rainflow-counted by %s, residue %s "
@@ -127,7 +116,6 @@ void rpt_page_spectrum(doc_t *d)
     }
     y = fmax(y, y_table + 160.0);
     sl_rainflow_free(rf);
-    free(m_kn);
     /* the oscillations of the slewing angle */
     o = sl_rainflow_default_options();
     o.residue = SL_RAINFLOW_RESIDUE_REPEAT;

@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fatigue.h"
+#include "lubrication.h"
 #include "output.h"
 #include "sha256.h"
 
@@ -258,6 +260,58 @@ static int write_lubrication(const sl_report_t *run, const char *base, sl_diag_t
     return st;
 }
 
+/* the load spectrum of the report: rainflow range-mean matrix of M, 20 x 20 bins over the
+ * signal's span (the report's grid), one working cycle with its residue repeated */
+static int write_spectrum(const sl_report_t *run, const char *base, sl_diag_t *diag)
+{
+    const sl_dutycycle_t *dc = run->dutycycle;
+    size_t c = dc->duty.present && dc->duty.n_uses ? dc->duty.use[0].cycle : 0;
+    const sl_ringload_history_t *h = run->history[c];
+    double lo, hi;
+    sl_rainflow_t *rf = sl_fatigue_spectrum(h->m, h->n, 20, &lo, &hi);
+    if (!rf)
+        return sl_diag_set(diag, SL_ENOMEM, base, 0, "out of memory");
+    const sl_rainflow_matrix_t *m = sl_rainflow_range_mean(rf);
+    sl_output_t out;
+    int st = open_table(&out, run, base, "spectrum", diag);
+    if (st == SL_OK) {
+        fprintf(out.fp, "signal,range_lo_Nm,range_hi_Nm,mean_lo_Nm,mean_hi_Nm,cycles\n");
+        double rw = (hi - lo) / 20.0;
+        for (size_t r = 0; r < 20; r++)
+            for (size_t k = 0; k < 20; k++)
+                if (m->count[r * 20 + k] > 0.0)
+                    fprintf(out.fp, "M,%.17g,%.17g,%.17g,%.17g,%.17g\n", r * rw, (r + 1) * rw, lo + k * rw,
+                            lo + (k + 1) * rw, m->count[r * 20 + k]);
+        st = sl_output_commit(&out, diag);
+    }
+    sl_rainflow_free(rf);
+    return st;
+}
+
+/* the curves of the lubrication page: nu(T), and a_ISO against kappa for four x */
+static int write_lubrication_curves(const sl_report_t *run, const char *base, sl_diag_t *diag)
+{
+    const sl_lubricant_t *l = &run->dutycycle->lubricant;
+    const sl_sizing_t *s = &run->sizing[run->chosen >= 0 ? run->chosen : 0];
+    int ball = s->bearing->type == SL_BEARING_FOUR_POINT_BALL || s->bearing->type == SL_BEARING_DOUBLE_ROW_BALL;
+    sl_output_t out;
+    int st = open_table(&out, run, base, "lubrication-curves", diag);
+    if (st != SL_OK)
+        return st;
+    fprintf(out.fp, "curve,x,y\n");
+    for (int k = 0; k <= 40; k++) {
+        double t = 10.0 + 2.5 * k;
+        fprintf(out.fp, "nu_mm2s_at_T_degC,%.17g,%.17g\n", t, sl_lube_viscosity(l, t));
+    }
+    static const double xs[4] = {0.01, 0.05, 0.2, 1.0};
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < 80; i++) {
+            double k = 0.1 + 3.9 * i / 79.0;
+            fprintf(out.fp, "a_iso_at_kappa_x%g,%.17g,%.17g\n", xs[j], k, sl_lube_a_iso(ball, k, xs[j], l->a_iso_cap));
+        }
+    return sl_output_commit(&out, diag);
+}
+
 int sl_results_write_tables(const sl_report_t *run, const char *base, sl_diag_t *diag)
 {
     const sl_dutycycle_t *dc = run->dutycycle;
@@ -289,7 +343,7 @@ int sl_results_write_tables(const sl_report_t *run, const char *base, sl_diag_t 
                     v[imin], h->t[imin], v[imax], h->t[imax]);
         }
     }
-    if ((st = sl_output_commit(&out, diag)) != SL_OK)
+    if ((st = sl_output_commit(&out, diag)) != SL_OK || (st = write_spectrum(run, base, diag)) != SL_OK)
         return st;
     if (run->n_sizing == 0 && !run->structure)
         return SL_OK;
@@ -303,7 +357,8 @@ int sl_results_write_tables(const sl_report_t *run, const char *base, sl_diag_t 
         csv_check(out.fp, "structure", &run->structure->check[c]);
     if ((st = sl_output_commit(&out, diag)) != SL_OK || run->n_sizing == 0)
         return st;
-    if (dc->has_lubricant && (st = write_lubrication(run, base, diag)) != SL_OK)
+    if (dc->has_lubricant && ((st = write_lubrication(run, base, diag)) != SL_OK ||
+                              (st = write_lubrication_curves(run, base, diag)) != SL_OK))
         return st;
     if ((st = open_table(&out, run, base, "candidates", diag)) != SL_OK)
         return st;

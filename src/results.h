@@ -13,9 +13,11 @@
 int sl_results_write_json(const sl_report_t *run, const char *path, sl_diag_t *diag);
 
 /* The tables of the report as CSVs beside it (C locale, %.17g, units in the headers):
- * BASE-peaks.csv (cycle,signal,unit,min,t_min_s,max,t_max_s), and with a sizing
- * BASE-candidates.csv and BASE-checks.csv (every check of every candidate and of the
- * structural details).  Each through a temporary file. */
+ * BASE-peaks.csv (cycle,signal,unit,min,t_min_s,max,t_max_s), BASE-spectrum.csv (the
+ * rainflow matrix of M the report plots), and with a sizing BASE-candidates.csv,
+ * BASE-checks.csv (every check of every candidate and of the structural details),
+ * BASE-lubrication.csv (kappa, h_min, Lambda over the cycle) and BASE-lubrication-curves.csv
+ * (nu(T), a_ISO(kappa)).  Each through a temporary file. */
 int sl_results_write_tables(const sl_report_t *run, const char *base, sl_diag_t *diag);
 
 #endif

@@ -17,7 +17,7 @@ export SOURCE_DATE_EPOCH=1765584000
 "$SL" run "$CASE" -o "$T/a.pdf" >/dev/null 2>"$T/err" && ok || { bad "run"; cat "$T/err" >&2; }
 "$SL" run "$CASE" -o "$T/b.pdf" --json "$T/b-results.json" >/dev/null 2>&1 && ok || bad "second run"
 cmp -s "$T/a.pdf" "$T/b.pdf" && ok || bad "two runs with SOURCE_DATE_EPOCH differ"
-for f in a.json a-loads.csv a-drives.csv a-peaks.csv a-checks.csv a-candidates.csv a-lubrication.csv b-results.json; do [ -s "$T/$f" ] && ok || bad "missing $f"; done
+for f in a.json a-loads.csv a-drives.csv a-peaks.csv a-checks.csv a-candidates.csv a-lubrication.csv a-lubrication-curves.csv a-spectrum.csv b-results.json; do [ -s "$T/$f" ] && ok || bad "missing $f"; done
 
 pdfinfo "$T/a.pdf" > "$T/info" 2>&1 && ok || bad "pdfinfo"
 grep -q "^Pages: *14$" "$T/info" && ok || bad "page count"
