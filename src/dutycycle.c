@@ -554,8 +554,10 @@ static void note_planar_models(loader_t *ld)
             double a[3], b[3];
             sl_law_eval(law, 0.0, a);
             sl_law_eval(law, cy->phase[p].duration, b);
-            slews = law->kind == SL_LAW_TABLE || a[0] != b[0] ||
-                    (law->kind == SL_LAW_POLYNOMIAL && law->n > 1);
+            int moving_polynomial = 0;
+            for (size_t k = 1; law->kind == SL_LAW_POLYNOMIAL && k < law->n; k++)
+                moving_polynomial |= law->coef[k] != 0.0;
+            slews = law->kind == SL_LAW_TABLE || a[0] != b[0] || moving_polynomial;
         }
         for (size_t i = 0; i < dc->machine.n_bodies && slews; i++)
             if (dc->machine.body[i].planar)
