@@ -5,12 +5,7 @@
 # usage: test_cli.sh path/to/slewlife   (run from the source folder)
 set -u
 SL=$1
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fail=0
-n=0
-ok() { n=$((n + 1)); }
-bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*" >&2; }
+. "$(dirname "$0")/check.sh"
 expect_status() { # expected-status description command...
   want=$1; what=$2; shift 2
   "$@" >"$T/out" 2>"$T/err"; got=$?
@@ -88,5 +83,4 @@ sed 's/^\(at,digging,lambda3,0,\)[^,]*/\1-1/' cases/salinic-digging.expected > "
 expect_status 1 "check detects drift" "$SL" check "$T/drift.xml"
 grep -q "drift: digging at of lambda3" "$T/err" && ok || bad "check names the drifted value"
 
-echo "test_cli: $((n - fail)) of $n checks passed"
-[ "$fail" = 0 ]
+check_report test_cli

@@ -5,12 +5,7 @@
 # usage: test_report.sh path/to/slewlife   (from the source folder)
 set -u
 SL=$1
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fail=0
-n=0
-ok() { n=$((n + 1)); }
-bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*" >&2; }
+. "$(dirname "$0")/check.sh"
 CASE=cases/excavator-working-cycle.xml
 export SOURCE_DATE_EPOCH=1765584000
 
@@ -73,5 +68,4 @@ grep -a -q "/Outlines" "$T/a.pdf" && ok || bad "bookmarks"
 pdftoppm -r 40 -png "$T/a.pdf" "$T/page" && ok || bad "pdftoppm"
 [ "$(ls "$T"/page-*.png | wc -l)" = 14 ] && ok || bad "every page renders"
 
-echo "test_report: $((n - fail)) of $n checks passed"
-[ "$fail" = 0 ]
+check_report test_report

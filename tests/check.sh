@@ -1,0 +1,12 @@
+# check.sh — the shell twin of check.h, sourced by the shell tests: a scratch folder $T
+# removed on exit, and ok / bad counters that `check_report NAME` sums up.
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail=0
+n=0
+ok() { n=$((n + 1)); }
+bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*" >&2; }
+check_report() {
+  echo "$1: $((n - fail)) of $n checks passed"
+  [ "$fail" = 0 ]
+}
