@@ -22,6 +22,11 @@ if(SLEWLIFE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(SLEWLIFE_FUZZ)
+  # the whole library carries libFuzzer's coverage (and ASan/UBSan), not only the harnesses
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Standards data are compiled into the program (generated sources in the build tree), so
 # slewlife runs from any folder.  slewlife_embed(FILE SYMBOL) makes SYMBOL[] = FILE's text.
