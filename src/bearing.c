@@ -27,14 +27,14 @@ const char *sl_bearing_type_name(sl_bearing_type_t type)
     }
 }
 
-static int is_ball(sl_bearing_type_t t)
+int sl_bearing_is_ball(sl_bearing_type_t t)
 {
     return t == SL_BEARING_FOUR_POINT_BALL || t == SL_BEARING_DOUBLE_ROW_BALL;
 }
 
 double sl_bearing_life_exponent(sl_bearing_type_t type)
 {
-    return is_ball(type) ? 3.0 : 10.0 / 3.0; /* ISO 281 */
+    return sl_bearing_is_ball(type) ? 3.0 : 10.0 / 3.0; /* ISO 281 */
 }
 
 /* a limiting load curve: from (0, M max) to (Fa max, 0), Fa rising and M falling */
@@ -69,13 +69,13 @@ int sl_bearing_check(const sl_bearing_t *b, sl_diag_t *diag)
         if (b->elements_per_row < 3 || b->rows < 1 || b->rows > 4)
             return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': needs >= 3 elements per row and 1-4 rows", n);
         double spacing = PI * b->pitch_diameter / b->elements_per_row;
-        if (spacing < b->element_diameter * (is_ball(b->type) ? 1.0 : 1.0) - 1e-12)
+        if (spacing < b->element_diameter * (sl_bearing_is_ball(b->type) ? 1.0 : 1.0) - 1e-12)
             return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': %d elements of %.4g mm do not fit on "
                                "the pitch circle of %.4g mm", n, b->elements_per_row,
                                b->element_diameter * 1e3, b->pitch_diameter * 1e3);
         if (!(b->contact_angle > 0.0) || b->contact_angle > PI / 2.0 + 1e-12)
             return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': contact angle must be in (0, 90] deg", n);
-        if (!is_ball(b->type) && !(b->roller_length > 0.0))
+        if (!sl_bearing_is_ball(b->type) && !(b->roller_length > 0.0))
             return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bearing '%s': a roller bearing needs the effective "
                                "roller length", n);
     } else if (!(b->ca > 0.0) || !(b->c0a > 0.0)) {
@@ -191,7 +191,7 @@ int sl_bearing_ratings(const sl_bearing_t *b, sl_bearing_ratings_t *r, sl_diag_t
         return st;
     r->life_exponent = sl_bearing_life_exponent(b->type);
     if (b->has_geometry) {
-        st = is_ball(b->type) ? ball_ratings(b, r, diag) : roller_ratings(b, r, diag);
+        st = sl_bearing_is_ball(b->type) ? ball_ratings(b, r, diag) : roller_ratings(b, r, diag);
         if (st != SL_OK)
             return st;
         r->from_geometry = 1;
@@ -207,7 +207,7 @@ int sl_bearing_ratings(const sl_bearing_t *b, sl_bearing_ratings_t *r, sl_diag_t
     double dpw_mm = b->pitch_diameter * 1e3;
     if (b->cu > 0.0)
         r->cu = b->cu;
-    else if (is_ball(b->type)) /* ISO 281 Annex B simplified, [S] */
+    else if (sl_bearing_is_ball(b->type)) /* ISO 281 Annex B simplified, [S] */
         r->cu = r->c0a / 22.0 * (dpw_mm > 100.0 ? pow(100.0 / dpw_mm, 0.5) : 1.0);
     else
         r->cu = r->c0a / 8.2 * (dpw_mm > 100.0 ? pow(100.0 / dpw_mm, 0.3) : 1.0);

@@ -96,6 +96,9 @@ double sl_bearing_rothe_erde_safety(const sl_bearing_t *b, double fa, double fr,
 /* Dynamic equivalent axial load, NREL DG03: Pea = 0.75 Fr + |Fa| + 2 M / Dpw (N). */
 double sl_bearing_dynamic_load(const sl_bearing_t *b, double fa, double fr, double m);
 
+/* 1 for the ball types (four-point, double-row), 0 for the roller types. */
+int sl_bearing_is_ball(sl_bearing_type_t type);
+
 /* Life exponent p: 3 for balls, 10/3 for rollers (ISO 281). */
 double sl_bearing_life_exponent(sl_bearing_type_t type);
 

@@ -667,6 +667,11 @@ int sl_dutycycle_load_buffer(const char *buf, size_t len, const char *name, sl_d
     return st;
 }
 
+size_t sl_dutycycle_main_cycle(const sl_dutycycle_t *dc)
+{
+    return dc->duty.present && dc->duty.n_uses ? dc->duty.use[0].cycle : 0;
+}
+
 void sl_dutycycle_clear(sl_dutycycle_t *dc)
 {
     if (!dc)

@@ -83,6 +83,10 @@ int sl_dutycycle_load(const char *path, sl_dutycycle_t *dc, sl_diag_t *diag);
 int sl_dutycycle_load_buffer(const char *buf, size_t len, const char *name, sl_dutycycle_t *dc,
                              sl_diag_t *diag);
 
+/* The cycle that stands for the duty on single-cycle pages and tables: the first cycle of the
+ * duty profile, else the first cycle. */
+size_t sl_dutycycle_main_cycle(const sl_dutycycle_t *dc);
+
 /* Release what dc owns.  NULL is a no-op. */
 void sl_dutycycle_clear(sl_dutycycle_t *dc);
 

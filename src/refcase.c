@@ -29,15 +29,6 @@ static size_t cycle_index(const sl_dutycycle_t *dc, const char *name)
     return (size_t)-1;
 }
 
-static void extreme(const double *v, size_t n, int want_max, size_t *at)
-{
-    size_t best = 0;
-    for (size_t i = 1; i < n; i++)
-        if (want_max ? v[i] > v[best] : v[i] < v[best])
-            best = i;
-    *at = best;
-}
-
 /* index of the sample nearest to t */
 static size_t sample_at(const sl_ringload_history_t *h, double t)
 {
@@ -168,7 +159,9 @@ int sl_refcase_check(const sl_refcase_t *rc, const char *path, FILE *report, siz
                 break;
             }
         } else if (strcmp(fld[0], "min") == 0 || strcmp(fld[0], "max") == 0) {
-            extreme(v, h->n, fld[0][1] == 'a', &k);
+            size_t kmin, kmax;
+            sl_ringload_extremes(v, h->n, &kmin, &kmax);
+            k = fld[0][1] == 'a' ? kmax : kmin;
             if (fabs(h->t[k] - t) > 0.5 * step) {
                 fprintf(report, "%s:%ld: drift: %s %s of %s moved from t = %.6g s to %.6g s\n", path,
                         lineno, fld[1], fld[0], fld[2], t, h->t[k]);
@@ -206,8 +199,7 @@ static void write_signal(FILE *f, const char *cycle, const char *name, const sl_
         fprintf(f, "at,%s,%s,%.17g,%.17g,%.3g\n", cycle, name, h->t[k], v[k], tol);
     }
     size_t kmin, kmax;
-    extreme(v, h->n, 0, &kmin);
-    extreme(v, h->n, 1, &kmax);
+    sl_ringload_extremes(v, h->n, &kmin, &kmax);
     fprintf(f, "min,%s,%s,%.17g,%.17g,%.3g\n", cycle, name, h->t[kmin], v[kmin], tol);
     fprintf(f, "max,%s,%s,%.17g,%.17g,%.3g\n", cycle, name, h->t[kmax], v[kmax], tol);
 }

@@ -364,11 +364,8 @@ static double page_machine(doc_t *d)
 
 static void extremes(const double *v, const double *t, size_t n, double scale, char out[4][32])
 {
-    size_t imin = 0, imax = 0;
-    for (size_t i = 1; i < n; i++) {
-        if (v[i] < v[imin]) imin = i;
-        if (v[i] > v[imax]) imax = i;
-    }
+    size_t imin, imax;
+    sl_ringload_extremes(v, n, &imin, &imax);
     rpt_fmt_sig(out[0], 32, v[imin] * scale, 5);
     snprintf(out[1], 32, "%.3f", t[imin]);
     rpt_fmt_sig(out[2], 32, v[imax] * scale, 5);

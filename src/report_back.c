@@ -37,12 +37,6 @@ void rpt_contents(doc_t *d, double y, const rpt_section_t *sections, size_t n)
     }
 }
 
-static size_t spectrum_cycle(const sl_report_t *in)
-{
-    const sl_dutycycle_t *dc = in->dutycycle;
-    return dc->duty.present && dc->duty.n_uses ? dc->duty.use[0].cycle : 0;
-}
-
 typedef struct {
     double range_counts[SPECTRUM_BINS];
     double full, half;
@@ -52,7 +46,7 @@ void rpt_page_spectrum(doc_t *d)
 {
     const sl_report_t *in = d->in;
     const sl_dutycycle_t *dc = in->dutycycle;
-    size_t c = spectrum_cycle(in);
+    size_t c = sl_dutycycle_main_cycle(dc);
     const sl_ringload_history_t *h = in->history[c];
     double lo, hi;
     sl_rainflow_t *rf = sl_fatigue_spectrum(h->m, h->n, SPECTRUM_BINS, &lo, &hi);

@@ -448,8 +448,7 @@ static void page_lubrication(doc_t *d)
              l->grease ? "Grease" : "Oil", name, l->nu40, l->nu100, l->nlgi > 0 ? "" : "", l->temperature, bname,
              lu->nu, lu->n_effective, lu->nu1, lu->kappa, regime, lu->ec,
              l->thrust_a_iso ? "(3 or 2.5)" : "", lu->x, lu->a_iso_at_kappa, s->a_iso, lu->ball_load * 1e-3,
-             lu->h_min * 1e6, lu->lambda_min, s->bearing->type == SL_BEARING_FOUR_POINT_BALL ||
-             s->bearing->type == SL_BEARING_DOUBLE_ROW_BALL ? "Hamrock–Dowson" : "Dowson–Toyoda, central film",
+             lu->h_min * 1e6, lu->lambda_min, sl_bearing_is_ball(s->bearing->type) ? "Hamrock–Dowson" : "Dowson–Toyoda, central film",
              lu->relubrication_hours, relub);
     y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 2.0;
     if (lu->grease_per_interval > 0.0)
@@ -476,7 +475,7 @@ static void page_lubrication(doc_t *d)
     /* a_ISO against kappa for several x, and the operating point */
     static const double xs[4] = {0.01, 0.05, 0.2, 1.0};
     double k[80], a[4][80], pk = fmin(fmax(lu->kappa, 0.1), 4.0), pa = lu->a_iso_at_kappa;
-    int ball = s->bearing->type == SL_BEARING_FOUR_POINT_BALL || s->bearing->type == SL_BEARING_DOUBLE_ROW_BALL;
+    int ball = sl_bearing_is_ball(s->bearing->type);
     for (int i = 0; i < 80; i++) {
         k[i] = 0.1 + 3.9 * i / 79.0;
         for (int j = 0; j < 4; j++)
@@ -496,7 +495,7 @@ static void page_lubrication(doc_t *d)
     }
     y += 190.0;
     /* the film over the first cycle of the duty */
-    size_t c = dc->duty.n_uses ? dc->duty.use[0].cycle : 0;
+    size_t c = sl_dutycycle_main_cycle(dc);
     const sl_ringload_history_t *h = in->history[c];
     double *hm = malloc(h->n * sizeof *hm), *lam = malloc(h->n * sizeof *lam), *kap = malloc(h->n * sizeof *kap);
     if (hm && lam && kap && s->bearing->has_geometry) {

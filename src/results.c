@@ -26,11 +26,8 @@ static void json_string(FILE *f, const char *s)
 
 static void json_extremes(FILE *f, const char *name, const double *v, const double *t, size_t n, int last)
 {
-    size_t imin = 0, imax = 0;
-    for (size_t i = 1; i < n; i++) {
-        if (v[i] < v[imin]) imin = i;
-        if (v[i] > v[imax]) imax = i;
-    }
+    size_t imin, imax;
+    sl_ringload_extremes(v, n, &imin, &imax);
     fprintf(f, "        \"%s\": {\"min\": %.17g, \"t_min\": %.17g, \"max\": %.17g, \"t_max\": %.17g}%s\n",
             name, v[imin], t[imin], v[imax], t[imax], last ? "" : ",");
 }
@@ -242,7 +239,7 @@ static int write_lubrication(const sl_report_t *run, const char *base, sl_diag_t
 {
     const sl_dutycycle_t *dc = run->dutycycle;
     const sl_sizing_t *s = &run->sizing[run->chosen >= 0 ? run->chosen : 0];
-    size_t c = dc->duty.n_uses ? dc->duty.use[0].cycle : 0;
+    size_t c = sl_dutycycle_main_cycle(dc);
     const sl_ringload_history_t *h = run->history[c];
     double *v = malloc(3 * h->n * sizeof *v);
     if (!v)
@@ -265,7 +262,7 @@ static int write_lubrication(const sl_report_t *run, const char *base, sl_diag_t
 static int write_spectrum(const sl_report_t *run, const char *base, sl_diag_t *diag)
 {
     const sl_dutycycle_t *dc = run->dutycycle;
-    size_t c = dc->duty.present && dc->duty.n_uses ? dc->duty.use[0].cycle : 0;
+    size_t c = sl_dutycycle_main_cycle(dc);
     const sl_ringload_history_t *h = run->history[c];
     double lo, hi;
     sl_rainflow_t *rf = sl_fatigue_spectrum(h->m, h->n, 20, &lo, &hi);
@@ -293,7 +290,7 @@ static int write_lubrication_curves(const sl_report_t *run, const char *base, sl
 {
     const sl_lubricant_t *l = &run->dutycycle->lubricant;
     const sl_sizing_t *s = &run->sizing[run->chosen >= 0 ? run->chosen : 0];
-    int ball = s->bearing->type == SL_BEARING_FOUR_POINT_BALL || s->bearing->type == SL_BEARING_DOUBLE_ROW_BALL;
+    int ball = sl_bearing_is_ball(s->bearing->type);
     sl_output_t out;
     int st = open_table(&out, run, base, "lubrication-curves", diag);
     if (st != SL_OK)
@@ -333,11 +330,8 @@ int sl_results_write_tables(const sl_report_t *run, const char *base, sl_diag_t 
                 snprintf(qname, sizeof qname, "Q%zu", k - 8);
                 v = h->joint_force + (k - 9) * h->n;
             }
-            size_t imin = 0, imax = 0;
-            for (size_t i = 1; i < h->n; i++) {
-                if (v[i] < v[imin]) imin = i;
-                if (v[i] > v[imax]) imax = i;
-            }
+            size_t imin, imax;
+            sl_ringload_extremes(v, h->n, &imin, &imax);
             csv_text(out.fp, dc->cycle[c].name);
             fprintf(out.fp, ",%s,%s,%.17g,%.17g,%.17g,%.17g\n", k < 9 ? names[k] : qname, k < 9 ? units[k] : "N m",
                     v[imin], h->t[imin], v[imax], h->t[imax]);

@@ -424,3 +424,14 @@ const double *sl_ringload_history_signal(const sl_ringload_history_t *h, const c
     }
     return NULL;
 }
+
+void sl_ringload_extremes(const double *v, size_t n, size_t *imin, size_t *imax)
+{
+    size_t lo = 0, hi = 0;
+    for (size_t i = 1; i < n; i++) {
+        if (v[i] < v[lo]) lo = i;
+        if (v[i] > v[hi]) hi = i;
+    }
+    *imin = lo;
+    *imax = hi;
+}

@@ -108,6 +108,10 @@ sl_ringload_history_t *sl_ringload_history_compute(const sl_machine_t *machine,
  * "q1".., "qd1".., "qdd1".., "Q1"..; NULL when there is no such signal. */
 const double *sl_ringload_history_signal(const sl_ringload_history_t *h, const char *name);
 
+/* Indices of the first minimum and the first maximum of v[0..n), n >= 1 (the peaks that
+ * reports, JSON, CSVs and reference cases name). */
+void sl_ringload_extremes(const double *v, size_t n, size_t *imin, size_t *imax);
+
 /* A sink for sl_ringload_run that stores each sample into the history passed as ctx. */
 int sl_ringload_history_sink(void *ctx, const sl_ringload_sample_t *sample);
 

@@ -101,15 +101,10 @@ static double max_ball_load(const sl_bearing_t *b, double fa, double fr, double 
     return radial + fabs(fa) / (z * sin(a)) + 4.0 * m / (b->pitch_diameter * z * sin(a));
 }
 
-static int is_ball_type(const sl_bearing_t *b)
-{
-    return b->type == SL_BEARING_FOUR_POINT_BALL || b->type == SL_BEARING_DOUBLE_ROW_BALL;
-}
-
 /* the film of the most loaded element: elliptical (ball) or line (roller) contact */
 static sl_film_t element_film(const sl_lubricant_t *l, const sl_bearing_t *b, double q, double u)
 {
-    return is_ball_type(b) ? sl_lube_ball_film(l, q, u, b->element_diameter, b->pitch_diameter, b->contact_angle)
+    return sl_bearing_is_ball(b->type) ? sl_lube_ball_film(l, q, u, b->element_diameter, b->pitch_diameter, b->contact_angle)
                            : sl_lube_roller_film(l, q, u, b->element_diameter, b->roller_length,
                                                  b->pitch_diameter, b->contact_angle);
 }
@@ -267,7 +262,7 @@ static void lube_figures(const sl_dutycycle_t *dc, sl_sizing_t *s)
         return;
     }
     const sl_lubricant_t *l = &dc->lubricant;
-    int ball = b->type == SL_BEARING_FOUR_POINT_BALL || b->type == SL_BEARING_DOUBLE_ROW_BALL;
+    int ball = sl_bearing_is_ball(b->type);
     double rev_h = 0.0, slew_h = 0.0, q_max = 0.0, t_q = l->temperature, nu_roll = 0.0, roll = 0.0;
     for (size_t c = 0; c < s->n_cycles; c++) {
         double w = cycles_per_hour(dc, c);
@@ -295,7 +290,7 @@ static void lube_figures(const sl_dutycycle_t *dc, sl_sizing_t *s)
         lt.temperature = t_q;
         film = element_film(&lt, b, q_max, entrainment_speed(b, lu->n_effective * 2.0 * PI / 60.0));
     }
-    if (b->has_geometry && !is_ball_type(b))
+    if (b->has_geometry && !sl_bearing_is_ball(b->type))
         note(s, "%s", "roller film: the Dowson-Toyoda central film stands for h_min (no sourced minimum-film "
                       "formula for line contact [U])");
     lu->ball_load = q_max;
