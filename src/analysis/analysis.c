@@ -151,7 +151,7 @@ static int result_init(sl_cycle_result_t *r, const sl_dutycycle_t *dc, size_t c,
     r->n_joints = dc->machine.n_bodies;
     r->n_signals = sl_signals_count(r->n_joints);
     r->peak = calloc(r->n_signals, sizeof *r->peak);
-    if (!r->peak || sl_trace_init(&r->trace, r->n_signals, r->n) != SL_OK)
+    if (!r->peak || sl_trace_init_buckets(&r->trace, r->n_signals, r->n, pass->trace_buckets) != SL_OK)
         return SL_ENOMEM;
     r->n_buckets = r->trace.n_buckets;
     r->per_bucket = r->trace.per_bucket;

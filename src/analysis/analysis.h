@@ -74,6 +74,8 @@ typedef struct {
     double *detail_damage;          /* [d * n_cycles + c]: one cycle's damage of each detail, or NULL */
     const sl_probe_t *probes;       /* the samples asked for (copied), may be NULL */
     size_t n_probes;
+    size_t trace_buckets;           /* the most buckets of the traces and static points (0: SL_TRACE_BUCKETS);
+                                       a design study's variant draws nothing and keeps 1 */
 } sl_analysis_pass_t;
 
 /* A piece of one cycle's pass: the samples [k0, k1) of cycle c, streamed with their global

@@ -54,33 +54,6 @@ int sl_raceway_pass_begin(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *d
     return SL_OK;
 }
 
-double sl_raceway_pass_reach(const sl_raceway_model_t *m, const sl_raceway_displacement_t *d, double *scratch)
-{
-    int n = m->rows * m->g.balls;
-    double *q[2] = {scratch, scratch + n}, *alpha[2] = {scratch + 2 * n, scratch + 3 * n};
-    sl_raceway_elements(m, d, q[0], q[1], alpha[0], alpha[1]);
-    double edge[2] = {m->g.edge_angle_inner, m->g.edge_angle_outer};
-    double coef[2] = {m->inner.a_coef, m->outer.a_coef};
-    double best = 0.0;
-    for (int j = 0; j < n; j++)
-        for (int pair = 0; pair < 2; pair++) {
-            double qj = q[pair][j];
-            if (!(qj > 0.0))
-                continue;
-            double qc = cbrt(qj);
-            for (int ring = 0; ring < 2; ring++) {
-                if (!(edge[ring] > 0.0))
-                    continue;
-                /* the ellipse's end seen from the ball centre: alpha + asin(2a/Dw), a = a_coef Q^(1/3)
-                 * (Hertz); truncated beyond the edge angle (Harris & Kotzalas' truncation [S], as
-                 * raceway.c's edge_excess) */
-                double half = asin(fmin(1.0, 2.0 * coef[ring] * qc / m->g.ball_diameter));
-                best = fmax(best, (alpha[pair][j] + half) / edge[ring]);
-            }
-        }
-    return best;
-}
-
 /* ---- the streaming pass ------------------------------------------------------------------ */
 
 int sl_raceway_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *diag)
@@ -89,13 +62,11 @@ int sl_raceway_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *
     if (!p || !a->cs->in_duty)
         return SL_OK;
     sl_raceway_stream_t *r = calloc(1, sizeof *r);
-    double *scratch = malloc(4 * (size_t)p->n_elements * sizeof *scratch);
     sl_raceway_cycle_t *cy = &p->cycle[a->c];
     sl_trace_clear(&cy->p_max);
     memset(cy, 0, sizeof *cy);
-    if (!r || !scratch || sl_trace_init(&cy->p_max, 1, n_samples) != SL_OK) {
+    if (!r || sl_trace_init_buckets(&cy->p_max, 1, n_samples, a->s->study ? 1 : 0) != SL_OK) {
         free(r);
-        free(scratch);
         return sl_diag_set(diag, SL_ENOMEM, a->dc->path, 0, "sizing of bearing '%s' in cycle '%s': out of memory "
                            "for the raceway", a->s->bearing->name, a->cy->name);
     }
@@ -103,7 +74,6 @@ int sl_raceway_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *
     r->cy = cy;
     r->dc = a->dc;
     r->c = a->c;
-    r->scratch = scratch;
     a->raceway = r;
     return SL_OK;
 }
@@ -119,7 +89,7 @@ static void life_rate(const sl_raceway_model_t *m, const sl_raceway_displacement
 }
 
 static void point_at_sample(sl_raceway_point_t *pt, const sl_raceway_stream_t *r, const sl_ringload_sample_t *x,
-                            size_t k, const sl_raceway_result_t *res, double reach)
+                            size_t k, const sl_raceway_result_t *res)
 {
     const sl_cycle_t *cy = &r->dc->cycle[r->c];
     memset(pt, 0, sizeof *pt);
@@ -136,7 +106,31 @@ static void point_at_sample(sl_raceway_point_t *pt, const sl_raceway_stream_t *r
     pt->m = x->m;
     pt->factor = r->dc->duty.application_factor;
     pt->result = *res;
-    pt->reach = reach;
+}
+
+/* one component of the start: the parabola (Lagrange) through the three samples before, at t */
+static double extrapolate(const double *v, const double *tk, double t)
+{
+    double l0 = (t - tk[1]) * (t - tk[2]) / ((tk[0] - tk[1]) * (tk[0] - tk[2]));
+    double l1 = (t - tk[0]) * (t - tk[2]) / ((tk[1] - tk[0]) * (tk[1] - tk[2]));
+    double l2 = (t - tk[0]) * (t - tk[1]) / ((tk[2] - tk[0]) * (tk[2] - tk[1]));
+    return l0 * v[0] + l1 * v[1] + l2 * v[2];
+}
+
+/* the start of the solve at time t: the parabola through the three samples before (the
+ * displacement moves smoothly with the loads), or the sample before alone; Newton from there */
+static void predict(const sl_raceway_stream_t *r, double t, sl_raceway_displacement_t *start)
+{
+    *start = r->warm;
+    const double tk[3] = {r->t_before2, r->t_before, r->t_warm};
+    if (r->have_warm < 3 || !(tk[0] < tk[1] && tk[1] < tk[2] && tk[2] < t))
+        return;
+    const sl_raceway_displacement_t *d[3] = {&r->before2, &r->before, &r->warm};
+    start->axial = extrapolate((double[3]){d[0]->axial, d[1]->axial, d[2]->axial}, tk, t);
+    start->radial = extrapolate((double[3]){d[0]->radial, d[1]->radial, d[2]->radial}, tk, t);
+    start->tilt = extrapolate((double[3]){d[0]->tilt, d[1]->tilt, d[2]->tilt}, tk, t);
+    start->radial_t = extrapolate((double[3]){d[0]->radial_t, d[1]->radial_t, d[2]->radial_t}, tk, t);
+    start->tilt_t = extrapolate((double[3]){d[0]->tilt_t, d[1]->tilt_t, d[2]->tilt_t}, tk, t);
 }
 
 void sl_raceway_stream_sample(sl_raceway_stream_t *r, const sl_ringload_sample_t *x, size_t k)
@@ -149,26 +143,32 @@ void sl_raceway_stream_sample(sl_raceway_stream_t *r, const sl_ringload_sample_t
     sl_raceway_load_t load = {x->fa, x->fr, x->m, 0.0, 0.0};
     sl_raceway_result_t res;
     sl_diag_t d;
-    sl_raceway_displacement_t prev = r->warm;
+    sl_raceway_displacement_t prev = r->warm, start;
     int had_prev = r->have_warm;
-    if (sl_raceway_solve(&p->model, &load, r->have_warm ? &r->warm : NULL, &res, &d) != SL_OK) {
+    predict(r, x->info.t, &start);
+    if (sl_raceway_solve(&p->model, &load, r->have_warm ? &start : NULL, &res, &d) != SL_OK) {
         r->status = SL_ECHECK;
         snprintf(r->message, sizeof r->message, "the raceway distribution at t = %.3f s (phase '%.63s'): %.200s",
                  x->info.t, r->dc->cycle[r->c].phase[x->info.phase].name, d.message);
         return;
     }
+    r->before2 = r->before;
+    r->t_before2 = r->t_before;
+    r->before = r->warm;
+    r->t_before = r->t_warm;
     r->warm = res.disp;
-    r->have_warm = 1;
+    r->t_warm = x->info.t;
+    if (r->have_warm < 3)
+        r->have_warm++;
     cy->samples++;
     if (res.iterations > cy->max_iterations)
         cy->max_iterations = res.iterations;
     sl_trace_add(&cy->p_max, 0, k, x->info.t, res.p_max);
     if (!cy->governing.valid || res.p_max > cy->governing.result.p_max)
-        point_at_sample(&cy->governing, r, x, k, &res, 0.0);
+        point_at_sample(&cy->governing, r, x, k, &res);
     if (has_edge(&p->model)) {
-        double reach = sl_raceway_pass_reach(&p->model, &res.disp, r->scratch);
-        if (!cy->truncation.valid || reach > cy->truncation.reach)
-            point_at_sample(&cy->truncation, r, x, k, &res, reach);
+        if (!cy->truncation.valid || res.reach > cy->truncation.result.reach)
+            point_at_sample(&cy->truncation, r, x, k, &res);
     }
     /* the life of each raceway, Palmgren-Miner along the rolling: the mean of the damage rate at
      * both ends of a step times its revolutions |dq1| / 2 pi (as the sizing's rolling weighting) */
@@ -195,8 +195,6 @@ int sl_raceway_stream_end(sl_raceway_stream_t *r, const char *bearing, sl_diag_t
                            r->dc->cycle[r->c].name, r->message);
     sl_raceway_cycle_t *cy = r->cy;
     cy->valid = cy->governing.valid;
-    if (cy->valid && has_edge(&r->p->model)) /* the governing contact's own reach, for its table */
-        cy->governing.reach = sl_raceway_pass_reach(&r->p->model, &cy->governing.result.disp, r->scratch);
     if (cy->valid && r->p->model.g.core_yield > 0.0) {
         sl_diag_t d;
         cy->has_case = sl_raceway_case_check(&r->p->model, &cy->governing.result, &cy->case_check, &d) == SL_OK;
@@ -208,7 +206,6 @@ void sl_raceway_stream_free(sl_raceway_stream_t *r)
 {
     if (!r)
         return;
-    free(r->scratch);
     free(r);
 }
 
@@ -220,7 +217,7 @@ static void consider(sl_raceway_pass_t *p, const sl_raceway_point_t *pt, int for
     if (!pt->valid)
         return;
     if (for_truncation) {
-        if (!p->truncation.valid || pt->reach > p->truncation.reach)
+        if (!p->truncation.valid || pt->result.reach > p->truncation.result.reach)
             p->truncation = *pt;
         return;
     }
@@ -234,7 +231,7 @@ static void consider(sl_raceway_pass_t *p, const sl_raceway_point_t *pt, int for
 
 /* one load point outside the cycles: solved, with its reach, considered for all three */
 static int solve_point(sl_raceway_pass_t *p, const char *source, double fa, double fr, double m, double factor,
-                       sl_raceway_displacement_t *warm, int *have_warm, double *scratch, sl_raceway_point_t *pt,
+                       sl_raceway_displacement_t *warm, int *have_warm, sl_raceway_point_t *pt,
                        sl_diag_t *diag)
 {
     memset(pt, 0, sizeof *pt);
@@ -250,15 +247,13 @@ static int solve_point(sl_raceway_pass_t *p, const char *source, double fa, doub
     pt->fr = fr;
     pt->m = m;
     pt->factor = factor;
-    pt->reach = has_edge(&p->model) ? sl_raceway_pass_reach(&p->model, &pt->result.disp, scratch) : 0.0;
     consider(p, pt, 0);
     consider(p, pt, 1);
     return SL_OK;
 }
 
 /* the spectrum rows (fs, and their revolutions for the life) and the load cases (their fstat) */
-static int static_points(const sl_dutycycle_t *dc, sl_sizing_t *s, double *damage_h, double *scratch,
-                         sl_diag_t *diag)
+static int static_points(const sl_dutycycle_t *dc, sl_sizing_t *s, double *damage_h, sl_diag_t *diag)
 {
     sl_raceway_pass_t *p = s->raceway;
     const char *name = s->bearing->name;
@@ -275,7 +270,7 @@ static int static_points(const sl_dutycycle_t *dc, sl_sizing_t *s, double *damag
             sl_raceway_point_t pt;
             snprintf(source, sizeof source, "spectrum '%.63s', row %zu", sp->name, r + 1);
             st = solve_point(p, source, row->fa, row->fr, row->m, dc->duty.application_factor, &warm, &have_warm,
-                             scratch, &pt, diag);
+                             &pt, diag);
             if (st != SL_OK) {
                 snprintf(why, sizeof why, "%.200s", diag ? diag->message : "");
                 return sl_diag_set(diag, st, dc->path, 0, "sizing of bearing '%s': %s: %s", name, source, why);
@@ -293,7 +288,7 @@ static int static_points(const sl_dutycycle_t *dc, sl_sizing_t *s, double *damag
         snprintf(source, sizeof source, "load case '%.63s'", lc->name);
         st = sl_loadcase_ring_load(&dc->machine, lc, &l, diag);
         if (st == SL_OK)
-            st = solve_point(p, source, l.fa, l.fr, l.m, lc->fstat, &warm, &have_warm, scratch, &pt, diag);
+            st = solve_point(p, source, l.fa, l.fr, l.m, lc->fstat, &warm, &have_warm, &pt, diag);
         if (st != SL_OK) {
             snprintf(why, sizeof why, "%.200s", diag ? diag->message : "");
             return sl_diag_set(diag, st, dc->path, 0, "sizing of bearing '%s': %s: %s", name, source, why);
@@ -428,8 +423,8 @@ static void raceway_checks(const sl_dutycycle_t *dc, sl_sizing_t *s)
                  "working loads (no factor); edges inner %.1f deg, outer %.1f deg; largest excess %.3g mm",
                  g->edge_angle_inner * 180.0 / SL_PI, g->edge_angle_outer * 180.0 / SL_PI,
                  pt->result.truncation * 1e3);
-        sl_check_t *c = push_check(s, SL_CHECK_RACEWAY_TRUNCATION, "raceway truncation (ellipse / edge)", pt->reach,
-                                   1.0, "", pt->reach, basis);
+        sl_check_t *c = push_check(s, SL_CHECK_RACEWAY_TRUNCATION, "raceway truncation (ellipse / edge)",
+                                   pt->result.reach, 1.0, "", pt->result.reach, basis);
         governed_by(c, dc, pt);
         if (c)
             c->factor = 1.0;
@@ -455,7 +450,7 @@ static void closed_form_cross_checks(sl_sizing_t *s)
     s->pass = 1;
     for (size_t k = 0; k < s->n_checks; k++) {
         sl_check_t *c = &s->check[k];
-        if (strcmp(c->id, SL_CHECK_STATIC_SAFETY) == 0 || strcmp(c->id, SL_CHECK_LOADCASE_STATIC) == 0) {
+        if (sl_sizing_check_replaced_by_raceway(c)) {
             char name[sizeof c->name];
             snprintf(name, sizeof name, "%s", c->name);
             snprintf(c->name, sizeof c->name, "%.90s (cross-check)", name);
@@ -494,23 +489,22 @@ int sl_raceway_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *
         for (int i = 0; i < 8; i++)
             damage_h[i] += w * cy->damage[i];
     }
-    double *scratch = malloc(4 * (size_t)p->n_elements * sizeof *scratch);
-    if (!scratch)
-        return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing of bearing '%s': out of memory for the raceway",
-                           s->bearing->name);
-    int st = static_points(dc, s, damage_h, scratch, diag);
-    free(scratch);
+    int st = static_points(dc, s, damage_h, diag);
     if (st != SL_OK)
         return st;
     if (p->pressure.valid)
         sl_raceway_elements(&p->model, &p->pressure.result.disp, p->q1, p->q2, p->alpha1, p->alpha2);
-    if (p->peak.valid && p->model.g.core_yield > 0.0) {
+    const sl_raceway_cycle_t *held = p->peak.at_sample ? &p->cycle[p->peak.cycle] : NULL;
+    if (held && held->has_case && held->governing.sample == p->peak.sample) { /* that cycle's governing point */
+        p->case_check = held->case_check;
+        p->has_case = 1;
+    } else if (p->peak.valid && p->model.g.core_yield > 0.0) {
         sl_diag_t d;
         p->has_case = sl_raceway_case_check(&p->model, &p->peak.result, &p->case_check, &d) == SL_OK;
     }
     if (p->has_case && p->peak.result.p_max > 0.0) /* the shear profile for the report, down past both depths */
         case_profile(p);
-    if ((st = limit_diagram(dc, s, diag)) != SL_OK)
+    if (!s->study && (st = limit_diagram(dc, s, diag)) != SL_OK) /* drawn, not checked */
         return st;
     life_over_duty(s, damage_h);
     raceway_checks(dc, s);

@@ -44,8 +44,7 @@ typedef struct {
     double time;
     double fa, fr, m;               /* signed ring load, N, N, N m */
     double factor;                  /* the required safety at it (fs or the case's fstat) */
-    sl_raceway_result_t result;
-    double reach;                   /* largest (alpha + ellipse half-angle) / edge angle over the contacts (0: no edge) */
+    sl_raceway_result_t result;     /* its edge reach: result.reach */
 } sl_raceway_point_t;
 
 /* One cycle's figures (only for the cycles of the duty). */
@@ -99,13 +98,14 @@ typedef struct sl_raceway_stream {
     sl_raceway_cycle_t *cy;
     const sl_dutycycle_t *dc;
     size_t c;
-    int have_warm;
+    int have_warm;                   /* samples solved (the start: the parabola through the last three) */
     sl_raceway_displacement_t warm;  /* the previous sample's displacement */
+    sl_raceway_displacement_t before, before2; /* and the two before it */
+    double t_warm, t_before, t_before2; /* their times, s */
     int rate_valid;
     double rate[8];                  /* 1 / life of each raceway at the previous sample */
     double prev_q1;
     size_t k;
-    double *scratch;                 /* 4 n_elements: the reach's element loads and angles */
     int status;
     char message[320];
 } sl_raceway_stream_t;
@@ -130,10 +130,6 @@ void sl_raceway_stream_free(sl_raceway_stream_t *r);
  * life, the raceway checks; the closed-form static checks become cross-checks and s->pass
  * is taken again without them. */
 int sl_raceway_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag);
-
-/* The edge reach of a solved displacement: the largest (alpha + asin(2a/Dw)) / edge angle over
- * every loaded contact at a ring with a given edge (0 without an edge).  scratch: 4 n_elements. */
-double sl_raceway_pass_reach(const sl_raceway_model_t *m, const sl_raceway_displacement_t *d, double *scratch);
 
 void sl_raceway_pass_free(sl_raceway_pass_t *p);
 

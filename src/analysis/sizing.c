@@ -285,7 +285,7 @@ int sl_sizing_stream_begin_piece(sl_sizing_stream_t *a, const sl_dutycycle_t *dc
     if (b->type == SL_BEARING_CROSSED_ROLLER)
         a->z *= 0.5; /* half the rollers per load direction, as max_ball_load */
     lubricant_phase(a, 0);
-    if (dc->has_lubricant && sl_trace_init(&cs->film, SL_FILM_COLUMNS, n_samples) != SL_OK)
+    if (dc->has_lubricant && sl_trace_init_buckets(&cs->film, SL_FILM_COLUMNS, n_samples, s->study ? 1 : 0) != SL_OK)
         return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing of bearing '%s' in cycle '%s': out of memory "
                            "for the film", b->name, a->cy->name);
     a->film_head_open = dc->has_lubricant && k0 % cs->film.per_bucket != 0;
@@ -1056,11 +1056,14 @@ static int life_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag
     return SL_OK;
 }
 
-int sl_sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, sl_sizing_t *s, sl_diag_t *diag)
+static int sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, int study, int defer_raceway,
+                        sl_sizing_t *s, sl_diag_t *diag)
 {
     memset(s, 0, sizeof *s);
     s->bearing = b;
     s->pass = 1;
+    s->study = study;
+    s->raceway_deferred = defer_raceway && b->has_raceway;
     if (!dc->duty.present)
         return sl_diag_set(diag, SL_EINVAL, dc->path, 0, "sizing needs a <duty> profile");
     int st = sl_bearing_ratings(b, &s->ratings, diag);
@@ -1077,9 +1080,45 @@ int sl_sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, sl_sizing_t
     st = sl_bearing_check_life_method(b, dc->duty.dg03_oscillations, dc->duty.life_basis == SL_LIFE_SERVICE_CURVE, diag);
     if (st != SL_OK)
         sl_diag_default_file(diag, dc->path);
-    if (st == SL_OK && b->has_raceway) /* the load distribution (raceway_pass.h) */
+    if (st == SL_OK && b->has_raceway && !s->raceway_deferred) /* the load distribution (raceway_pass.h) */
         st = sl_raceway_pass_begin(dc, s, diag);
     return st;
+}
+
+int sl_sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, sl_sizing_t *s, sl_diag_t *diag)
+{
+    return sizing_begin(dc, b, 0, 0, s, diag);
+}
+
+int sl_sizing_begin_study(const sl_dutycycle_t *dc, const sl_bearing_t *b, int defer_raceway, sl_sizing_t *s,
+                          sl_diag_t *diag)
+{
+    return sizing_begin(dc, b, 1, defer_raceway, s, diag);
+}
+
+int sl_sizing_check_replaced_by_raceway(const sl_check_t *c)
+{
+    return strcmp(c->id, SL_CHECK_STATIC_SAFETY) == 0 || strcmp(c->id, SL_CHECK_LOADCASE_STATIC) == 0;
+}
+
+int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *b, size_t index_b)
+{
+    double da = a->bearing->pitch_diameter, db = b->bearing->pitch_diameter;
+    if (da != db)
+        return da < db;
+    if (a->ratings.c0a != b->ratings.c0a)
+        return a->ratings.c0a < b->ratings.c0a;
+    return index_a < index_b;
+}
+
+/* a deferred candidate: whether it can pass once its distribution is known; undecided till then */
+static void defer_verdict(sl_sizing_t *s)
+{
+    s->may_pass = 1;
+    for (size_t k = 0; k < s->n_checks; k++)
+        if (!s->check[k].pass && !sl_sizing_check_replaced_by_raceway(&s->check[k]))
+            s->may_pass = 0;
+    s->pass = 0;
 }
 
 /* the generic P0 of the bearing's type in words, from the type's row (bearing.h) */
@@ -1438,6 +1477,8 @@ int sl_sizing_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag)
         note(s, "%s", s->ratings.caveat);
     if (s->raceway && (st = sl_raceway_pass_finish(dc, s, diag)) != SL_OK) /* last: it takes the verdict again */
         return st;
+    if (s->raceway_deferred)
+        defer_verdict(s);
     return SL_OK;
 }
 
@@ -1543,9 +1584,7 @@ int sl_sizing_choose(const sl_sizing_t *r, size_t n)
     for (size_t k = 0; k < n; k++) {
         if (!r[k].pass)
             continue;
-        if (best < 0 || r[k].bearing->pitch_diameter < r[best].bearing->pitch_diameter ||
-            (r[k].bearing->pitch_diameter == r[best].bearing->pitch_diameter &&
-             r[k].ratings.c0a < r[best].ratings.c0a))
+        if (best < 0 || sl_sizing_precedes(&r[k], k, &r[best], (size_t)best))
             best = (int)k;
     }
     return best;

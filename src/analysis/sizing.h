@@ -188,6 +188,9 @@ typedef struct {
     size_t n_notes;
     char note[SL_SIZING_MAX_NOTES][256];
     struct sl_raceway_pass *raceway; /* the load distribution (raceway_pass.h), owned; NULL without <raceway> */
+    int study;                   /* a design study's variant (sl_sizing_begin_study): nothing is drawn */
+    int raceway_deferred;        /* its <raceway> left out for now: pass is 0 (undecided), may_pass says more */
+    int may_pass;                /* deferred: every check the load distribution leaves in the verdict passes */
 } sl_sizing_t;
 
 /* a sample kept for the film of a decimated trace */
@@ -281,6 +284,23 @@ int sl_sizing_stream_pause(sl_sizing_stream_t *a, sl_diag_t *diag);
  * sample k: a then holds the figures of [0, end of b), bit for bit as one stream over them;
  * b's counters are freed (its cycle record's film trace is left to its owner). */
 int sl_sizing_stream_join(sl_sizing_stream_t *a, sl_sizing_stream_t *b, sl_diag_t *diag);
+
+/* sl_sizing_begin for a variant of a design study, which draws nothing: its traces keep one
+ * bucket and the raceway's limiting load diagram is not computed; every check is the same.
+ * With defer_raceway a bearing with <raceway> begins without its load distribution
+ * (raceway_deferred): its result is undecided (pass 0; may_pass: 1 when every check the
+ * distribution leaves in the verdict passes), for run.h to begin it again in full when the
+ * choice can fall on it. */
+int sl_sizing_begin_study(const sl_dutycycle_t *dc, const sl_bearing_t *b, int defer_raceway, sl_sizing_t *s,
+                          sl_diag_t *diag);
+
+/* 1 when the load distribution (raceway_pass.h) takes check c out of the verdict: the closed-form
+ * static checks, which it keeps as cross-checks. */
+int sl_sizing_check_replaced_by_raceway(const sl_check_t *c);
+
+/* 1 when candidate a comes before b in the choice's order: the smaller pitch diameter, then the
+ * smaller C0a, then the first (index_a < index_b). */
+int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *b, size_t index_b);
 
 /* Start cycle c of n_samples samples for s (begun). */
 int sl_sizing_stream_begin(sl_sizing_stream_t *a, const sl_dutycycle_t *dc, size_t c, sl_sizing_t *s,

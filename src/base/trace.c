@@ -9,8 +9,15 @@
 
 int sl_trace_init(sl_trace_t *t, size_t n_cols, size_t n_samples)
 {
+    return sl_trace_init_buckets(t, n_cols, n_samples, SL_TRACE_BUCKETS);
+}
+
+int sl_trace_init_buckets(sl_trace_t *t, size_t n_cols, size_t n_samples, size_t max_buckets)
+{
     memset(t, 0, sizeof *t);
-    size_t per = n_samples / SL_TRACE_BUCKETS + (n_samples % SL_TRACE_BUCKETS != 0);
+    if (max_buckets == 0 || max_buckets > SL_TRACE_BUCKETS)
+        max_buckets = SL_TRACE_BUCKETS;
+    size_t per = n_samples / max_buckets + (n_samples % max_buckets != 0);
     t->per_bucket = per ? per : 1;
     t->n_buckets = n_samples / t->per_bucket + (n_samples % t->per_bucket != 0);
     if (t->n_buckets == 0)

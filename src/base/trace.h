@@ -30,6 +30,10 @@ typedef struct {
 /* A trace of n_cols columns for a stream of n_samples samples: SL_OK or SL_ENOMEM. */
 int sl_trace_init(sl_trace_t *t, size_t n_cols, size_t n_samples);
 
+/* The same on at most max_buckets buckets (0 or more than SL_TRACE_BUCKETS: SL_TRACE_BUCKETS);
+ * a design study's variant, which draws nothing, keeps one. */
+int sl_trace_init_buckets(sl_trace_t *t, size_t n_cols, size_t n_samples, size_t max_buckets);
+
 /* Sample k (0-based, k in order within a bucket) at time `time` has the value v in column
  * col; first: the first value given for k's bucket (it starts the bucket). */
 static inline void sl_trace_put(sl_trace_t *t, size_t col, size_t k, double time, double v, int first)

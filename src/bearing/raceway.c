@@ -7,6 +7,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define NDOF 5
@@ -585,11 +586,10 @@ static void contact_load(const sl_raceway_model_t *m, int j, int pair, const dou
     if (alpha) *alpha = atan2(dz, dr); /* contact angle under load: the centre line's slope */
 }
 
-/* excess of a contact's semi-major axis over the edge (arc on the ball), m; <= 0: inside */
-static double edge_excess(const sl_raceway_model_t *m, double alpha, double a, double edge)
+/* the end of a contact's ellipse seen from the ball centre: alpha + its half-width asin(2a/Dw) */
+static double ellipse_end(const sl_raceway_model_t *m, double alpha, double a)
 {
-    double half = asin(fmin(1.0, 2.0 * a / m->g.ball_diameter)); /* ellipse half-width seen from the ball centre */
-    return (alpha + half - edge) * 0.5 * m->g.ball_diameter;
+    return alpha + asin(fmin(1.0, 2.0 * a / m->g.ball_diameter));
 }
 
 /* the most loaded contact and the number of loaded contacts at x */
@@ -609,7 +609,8 @@ static void scan_max(const sl_raceway_model_t *m, const double *x, sl_raceway_re
         }
 }
 
-/* the excess of contact (j, p) at ring `ring` over its edge, and the record of the largest */
+/* the excess of contact (j, p) at ring `ring` over its edge (arc on the ball, m; <= 0: inside)
+ * and its reach (end / edge), and the records of the largest */
 static void truncation_at(const sl_raceway_model_t *m, const double *x, int j, int p, int ring, sl_raceway_result_t *r)
 {
     double edges[2] = {m->g.edge_angle_inner, m->g.edge_angle_outer};
@@ -617,7 +618,9 @@ static void truncation_at(const sl_raceway_model_t *m, const double *x, int j, i
     double q, alpha;
     contact_load(m, j, p, x, &q, &alpha);
     if (q <= 0.0 || edges[ring] <= 0.0) return;
-    double ex = edge_excess(m, alpha, a_coef[ring] * cbrt(q), edges[ring]);
+    double end = ellipse_end(m, alpha, a_coef[ring] * cbrt(q));
+    double ex = (end - edges[ring]) * 0.5 * m->g.ball_diameter;
+    r->reach = fmax(r->reach, end / edges[ring]);
     if (ex > r->truncation) {
         r->truncation = ex;
         r->truncation_ball = j;
@@ -633,8 +636,9 @@ static void truncation_at(const sl_raceway_model_t *m, const double *x, int j, i
  * delta^1.5).  The evaluation at x gave the largest nz and sqrt(delta) of the loaded contacts
  * (ev); the exact excess of the contacts that have them bounds the largest from below (B), and
  * only a contact with both asin(nz) > B' - asin(u_max) and asin(u) > B' - asin(nz_max) (B' =
- * B/(Dw/2) + edge) can exceed it: those few get the exact excess.  A line past the radial
- * direction (dr <= 0 somewhere) makes every contact exact. */
+ * B/(Dw/2) + edge) can exceed it: those few get the exact excess.  The reach (end / edge) is
+ * bounded the same way: B' is the smaller of that and the largest reach so far times the edge.
+ * A line past the radial direction (dr <= 0 somewhere) makes every contact exact. */
 static void scan_truncation(const sl_raceway_model_t *m, const double *x, const eval_t *ev, sl_raceway_result_t *r)
 {
     double edges[2] = {m->g.edge_angle_inner, m->g.edge_angle_outer};
@@ -652,7 +656,7 @@ static void scan_truncation(const sl_raceway_model_t *m, const double *x, const 
     }
     double nz_min[2], u_min[2], u_scale[2];
     for (int ring = 0; ring < 2; ring++) {
-        double bound = r->truncation / half_dw + edges[ring]; /* alpha + half angle to beat */
+        double bound = fmin(r->truncation / half_dw + edges[ring], r->reach * edges[ring]); /* the end to beat */
         u_scale[ring] = 2.0 * a_coef[ring] * k3 / m->g.ball_diameter;
         double h_max = asin(fmin(1.0, u_scale[ring] * ev->sq_max)), a_max = asin(fmin(1.0, ev->nz_max));
         nz_min[ring] = sin(fmax(-0.5 * SL_PI, fmin(0.5 * SL_PI, bound - h_max)));
@@ -927,32 +931,68 @@ static void gauss_legendre(double *x, double *w)
     }
 }
 
-double sl_raceway_axis_shear(double p0, double a, double b, double nu, double z)
+/* The quadrature of the shear on the contact axis for one contact (p0, a, b): per point of the
+ * Gauss-Legendre grid its x, y, cos^2 and sin^2 of its direction and its weight, which do
+ * not depend on the depth; a search in depth then costs one pass over them a depth. */
+typedef struct {
+    double x[GL_N * GL_N], y[GL_N * GL_N], c2[GL_N * GL_N], s2[GL_N * GL_N], w[GL_N * GL_N];
+} shear_grid_t;
+
+static void shear_grid(shear_grid_t *g, double p0, double a, double b)
 {
     /* sigma_x, sigma_y, sigma_z at (0, 0, z) from Boussinesq's point load (Johnson eq. 3.21)
      * over the Hertz pressure p0 sqrt(1 - (x/a)^2 - (y/b)^2); x = a t cos(phi), y = b t sin(phi),
      * t = sin(u): p dA = p0 cos(u)^2 sin(u) a b du dphi; a quarter by symmetry */
-    double gx[GL_N], gw[GL_N];
+    double gx[GL_N], gw[GL_N], cph[GL_N], sph[GL_N], wph[GL_N];
     gauss_legendre(gx, gw);
-    double sx = 0.0, sy = 0.0, sz = 0.0;
+    for (int ip = 0; ip < GL_N; ip++) {
+        double ph = 0.5 * SL_PI * gx[ip];
+        cph[ip] = cos(ph);
+        sph[ip] = sin(ph);
+        wph[ip] = 0.5 * SL_PI * gw[ip] * 4.0;
+    }
     for (int iu = 0; iu < GL_N; iu++) {
         double u = 0.5 * SL_PI * gx[iu], t = sin(u);
         double wu = 0.5 * SL_PI * gw[iu] * cos(u) * cos(u) * t * a * b * p0;
         for (int ip = 0; ip < GL_N; ip++) {
-            double ph = 0.5 * SL_PI * gx[ip], wp = 0.5 * SL_PI * gw[ip] * 4.0;
-            double x = a * t * cos(ph), y = b * t * sin(ph);
-            double r2 = x * x + y * y, rho = sqrt(r2 + z * z), rho3 = rho * rho * rho, rho5 = rho3 * rho * rho;
-            double c2 = x * x / r2, s2 = y * y / r2;
-            double dp = wu * wp / (2.0 * SL_PI);
-            /* (1 - z/rho)/r^2 = 1/(rho (rho + z)) */
-            double common = (1.0 - 2.0 * nu) / (rho * (rho + z));
-            sx += dp * (common * (c2 - s2) + (1.0 - 2.0 * nu) * z * s2 / rho3 - 3.0 * z * x * x / rho5);
-            sy += dp * (common * (s2 - c2) + (1.0 - 2.0 * nu) * z * c2 / rho3 - 3.0 * z * y * y / rho5);
-            sz += dp * (-3.0 * z * z * z / rho5);
+            int i = iu * GL_N + ip;
+            double x = a * t * cph[ip], y = b * t * sph[ip], r2 = x * x + y * y;
+            g->x[i] = x;
+            g->y[i] = y;
+            g->c2[i] = x * x / r2;
+            g->s2[i] = y * y / r2;
+            g->w[i] = wu * wph[ip] / (2.0 * SL_PI);
         }
+    }
+}
+
+/* the Tresca shear at depth z on the grid's contact */
+static double grid_shear(const shear_grid_t *g, double nu, double z)
+{
+    double sx = 0.0, sy = 0.0, sz = 0.0;
+    for (int i = 0; i < GL_N * GL_N; i++) {
+        double x = g->x[i], y = g->y[i];
+        double r2 = x * x + y * y, rho = sqrt(r2 + z * z), rho3 = rho * rho * rho, rho5 = rho3 * rho * rho;
+        double c2 = g->c2[i], s2 = g->s2[i], dp = g->w[i];
+        /* (1 - z/rho)/r^2 = 1/(rho (rho + z)) */
+        double common = (1.0 - 2.0 * nu) / (rho * (rho + z));
+        sx += dp * (common * (c2 - s2) + (1.0 - 2.0 * nu) * z * s2 / rho3 - 3.0 * z * x * x / rho5);
+        sy += dp * (common * (s2 - c2) + (1.0 - 2.0 * nu) * z * c2 / rho3 - 3.0 * z * y * y / rho5);
+        sz += dp * (-3.0 * z * z * z / rho5);
     }
     double hi = fmax(sx, fmax(sy, sz)), lo = fmin(sx, fmin(sy, sz));
     return 0.5 * (hi - lo); /* Tresca: half the largest principal stress difference */
+}
+
+double sl_raceway_axis_shear(double p0, double a, double b, double nu, double z)
+{
+    shear_grid_t *g = malloc(sizeof *g);
+    if (!g)
+        return NAN;
+    shear_grid(g, p0, a, b);
+    double tau = grid_shear(g, nu, z);
+    free(g);
+    return tau;
 }
 
 int sl_raceway_case_check(const sl_raceway_model_t *m, const sl_raceway_result_t *r, sl_raceway_case_t *c,
@@ -967,29 +1007,35 @@ int sl_raceway_case_check(const sl_raceway_model_t *m, const sl_raceway_result_t
         c->ok = 1;
         return SL_OK;
     }
-    double nu = m->g.poisson_ratio, p0 = r->p_max, a = r->a, b = r->b;
+    double nu = m->g.poisson_ratio;
+    shear_grid_t *g = malloc(sizeof *g);
+    if (!g)
+        return sl_diag_set(diag, SL_ENOMEM, NULL, 0, "raceway: out of memory for the case-core check");
+    shear_grid(g, r->p_max, r->a, r->b);
+    double b = r->b;
     /* the maximum on the axis: golden-section search in (0, 3b) */
     double lo = 0.05 * b, hi = 3.0 * b, gr = 0.5 * (sqrt(5.0) - 1.0);
     for (int i = 0; i < 60; i++) {
         double z1 = hi - gr * (hi - lo), z2 = lo + gr * (hi - lo);
-        if (sl_raceway_axis_shear(p0, a, b, nu, z1) > sl_raceway_axis_shear(p0, a, b, nu, z2)) hi = z2; else lo = z1;
+        if (grid_shear(g, nu, z1) > grid_shear(g, nu, z2)) hi = z2; else lo = z1;
     }
     c->z_tau_max = 0.5 * (lo + hi);
-    c->tau_max = sl_raceway_axis_shear(p0, a, b, nu, c->z_tau_max);
+    c->tau_max = grid_shear(g, nu, c->z_tau_max);
     if (c->tau_max <= c->tau_core) {
         c->required_depth = 0.0;
     } else { /* below the maximum the shear falls off: bracket, then bisect */
         double zl = c->z_tau_max, zh = 2.0 * c->z_tau_max;
-        while (sl_raceway_axis_shear(p0, a, b, nu, zh) > c->tau_core) {
+        while (grid_shear(g, nu, zh) > c->tau_core) {
             zl = zh;
             zh *= 2.0;
         }
         for (int i = 0; i < 60; i++) {
             double mid = 0.5 * (zl + zh);
-            if (sl_raceway_axis_shear(p0, a, b, nu, mid) > c->tau_core) zl = mid; else zh = mid;
+            if (grid_shear(g, nu, mid) > c->tau_core) zl = mid; else zh = mid;
         }
         c->required_depth = 0.5 * (zl + zh);
     }
+    free(g);
     c->ok = c->given_depth >= c->required_depth;
     return SL_OK;
 }

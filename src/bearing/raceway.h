@@ -138,6 +138,8 @@ typedef struct {
     int truncated;                 /* some ellipse runs over a given raceway edge */
     double truncation;             /* largest excess of the ellipse over the edge, m (arc on the ball) */
     int truncation_ball, truncation_pair, truncation_outer; /* ball over all rows, as q_max_ball */
+    double reach;                  /* the largest (alpha + asin(2a/Dw)) / edge angle over the loaded contacts
+                                      at a ring with a given edge: 1 = an ellipse's end at the edge (0: no edge) */
 } sl_raceway_result_t;
 
 /* Life from the element loads.  Raceways of row r at 4 r + k, k: 0 inner pair 1, 1 inner

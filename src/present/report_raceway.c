@@ -124,7 +124,7 @@ static double contact_table(doc_t *d, const sl_raceway_pass_t *p, double y)
     if (r->truncated)
         snprintf(v[7], sizeof v[7], "yes, %.3f mm over", r->truncation * 1e3);
     else if (p->model.g.edge_angle_inner > 0.0 || p->model.g.edge_angle_outer > 0.0)
-        snprintf(v[7], sizeof v[7], "no (reach %.3f of the edge)", pt->reach);
+        snprintf(v[7], sizeof v[7], "no (reach %.3f of the edge)", pt->result.reach);
     else
         snprintf(v[7], sizeof v[7], "no edge given");
     snprintf(v[8], sizeof v[8], "%.0f MPa", r->tau0 * 1e-6);
@@ -342,7 +342,7 @@ static void cycles_table(doc_t *d, const sl_raceway_pass_t *p, double y)
         snprintf(row[2], 96, "%.0f", cy->governing.result.p_max * 1e-6);
         snprintf(row[3], 96, "%.2f", cy->governing.result.q_max * 1e-3);
         if (cy->truncation.valid)
-            snprintf(row[4], 96, "%.3f", cy->truncation.reach);
+            snprintf(row[4], 96, "%.3f", cy->truncation.result.reach);
         else
             snprintf(row[4], 96, "no edge");
         if (cy->has_case)

@@ -228,7 +228,7 @@ static void write_raceway_point(json_t *j, const sl_raceway_pass_t *p, const sl_
     json_quantity(j, "load_safety", r->safety_load, 1.0, "1", 1, ", ");
     fprintf(f, "\"truncated\": %s, ", r->truncated ? "true" : "false");
     json_field(j, "truncation", r->truncation, "m", ", ");
-    json_field(j, "edge_reach", pt->reach, "1", ",\n          \"displacement\": {");
+    json_field(j, "edge_reach", pt->result.reach, "1", ",\n          \"displacement\": {");
     json_field(j, "axial", r->disp.axial, "m", ", ");
     json_field(j, "radial", r->disp.radial, "m", ", ");
     json_field(j, "tilt", r->disp.tilt, "rad", "}}");
@@ -296,7 +296,7 @@ static void write_raceway_json(json_t *j, const sl_dutycycle_t *dc, const sl_rac
         json_field(j, "time", cy->governing.time, "s", ", ");
         json_field(j, "p_max", cy->governing.result.p_max, "Pa", ", ");
         json_field(j, "q_max", cy->governing.result.q_max, "N", ", ");
-        json_field(j, "edge_reach", cy->truncation.valid ? cy->truncation.reach : 0.0, "1", ", ");
+        json_field(j, "edge_reach", cy->truncation.valid ? cy->truncation.result.reach : 0.0, "1", ", ");
         json_quantity(j, "required_case_depth", cy->has_case ? cy->case_check.required_depth : INFINITY, 1.0, "m", 1,
                       "}");
     }

@@ -40,6 +40,7 @@ int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_op
     run->dc = *dc;
     run->chosen = -1;
     run->shown = -1;
+    run->study = options && options->study;
     const sl_dutycycle_t *d = &run->dc;
     size_t nc = d->n_cycles ? d->n_cycles : 1;
     run->cycle = calloc(nc, sizeof *run->cycle);
@@ -50,11 +51,13 @@ int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_op
         if (!run->sizing)
             st = sl_diag_set(diag, SL_ENOMEM, d->path, 0, "out of memory");
         for (size_t b = 0; st == SL_OK && b < d->n_bearings; b++)
-            st = sl_sizing_begin(d, &d->bearing[b], &run->sizing[b], diag);
+            st = run->study ? sl_sizing_begin_study(d, &d->bearing[b], 1, &run->sizing[b], diag)
+                            : sl_sizing_begin(d, &d->bearing[b], &run->sizing[b], diag);
     }
     for (size_t c = 0; st == SL_OK && c < d->n_cycles; c++) {
         sl_analysis_pass_t pass = {.sizing = run->sizing, .n_sizing = run->sizing ? d->n_bearings : 0,
-                                   .detail_damage = d->n_details > 0 ? damage : NULL};
+                                   .detail_damage = d->n_details > 0 ? damage : NULL,
+                                   .trace_buckets = run->study ? 1 : 0};
         if (options && options->probes) {
             pass.probes = options->probes[c];
             pass.n_probes = options->n_probes[c];
@@ -67,12 +70,62 @@ int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_op
     return st;
 }
 
+/* a study's candidate b begun again with its load distribution, the kernel run once more per
+ * cycle for it alone (the cycles' own results are kept) */
+static int study_candidate(sl_run_t *run, size_t b, sl_diag_t *diag)
+{
+    const sl_dutycycle_t *d = &run->dc;
+    sl_sizing_t *s = &run->sizing[b];
+    sl_sizing_clear(s);
+    int st = sl_sizing_begin_study(d, &d->bearing[b], 0, s, diag);
+    for (size_t c = 0; st == SL_OK && c < d->n_cycles; c++) {
+        sl_analysis_pass_t pass = {.sizing = s, .n_sizing = 1, .trace_buckets = 1};
+        sl_cycle_result_t scratch;
+        st = sl_analysis_cycle(d, c, &pass, &scratch, diag);
+        sl_cycle_result_clear(&scratch);
+    }
+    return st == SL_OK ? sl_sizing_finish(d, s, diag) : st;
+}
+
+/* the deferred candidate that comes first in the choice's order and can still come before the
+ * chosen one (-1: the choice is certain) */
+static int study_next(const sl_run_t *run)
+{
+    size_t n = run->dc.n_bearings;
+    int chosen = sl_sizing_choose(run->sizing, n), next = -1;
+    for (size_t b = 0; b < n; b++) {
+        const sl_sizing_t *s = &run->sizing[b];
+        if (!s->raceway_deferred || !s->may_pass)
+            continue;
+        if (chosen >= 0 && !sl_sizing_precedes(s, b, &run->sizing[chosen], (size_t)chosen))
+            continue;
+        if (next < 0 || sl_sizing_precedes(s, b, &run->sizing[next], (size_t)next))
+            next = (int)b;
+    }
+    return next;
+}
+
+/* a study's deferred candidates (sl_run_options_t.study): the load distribution of each one the
+ * choice can fall on, then, when none passes, of every one (the shown one is the closest) */
+static int study_raceways(sl_run_t *run, sl_diag_t *diag)
+{
+    int st = SL_OK, b;
+    while (st == SL_OK && (b = study_next(run)) >= 0)
+        st = study_candidate(run, (size_t)b, diag);
+    for (size_t k = 0; st == SL_OK && sl_sizing_choose(run->sizing, run->dc.n_bearings) < 0 && k < run->dc.n_bearings; k++)
+        if (run->sizing[k].raceway_deferred)
+            st = study_candidate(run, k, diag);
+    return st;
+}
+
 int sl_run_finish(sl_run_t *run, const double *damage, sl_diag_t *diag)
 {
     const sl_dutycycle_t *d = &run->dc;
     int st = SL_OK;
     for (size_t b = 0; st == SL_OK && run->sizing && b < d->n_bearings; b++)
         st = sl_sizing_finish(d, &run->sizing[b], diag);
+    if (st == SL_OK && run->sizing && run->study)
+        st = study_raceways(run, diag);
     if (st == SL_OK && run->sizing) {
         run->chosen = sl_sizing_choose(run->sizing, d->n_bearings);
         run->shown = sl_sizing_shown(run->sizing, d->n_bearings);

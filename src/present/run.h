@@ -31,12 +31,20 @@ typedef struct {
     sl_collective_t collective;      /* the duty's load collective for the bearing maker */
     sl_pose_t pose;                  /* the machine at the governing instant (pose.h) */
     sl_hydraulics_t hydraulics;      /* the cylinders (n_cylinders 0 when the case has none) */
+    int study;                       /* a design study's variant (sl_run_options_t.study) */
 } sl_run_t;
 
 /* What a run may be asked for besides the default. */
 typedef struct {
     const sl_probe_t *const *probes; /* per cycle, the samples to keep (reference cases); may be NULL */
     const size_t *n_probes;          /* per cycle */
+    int study;                       /* a design study's variant (sweep.h), which writes no report: the
+                                        checks, the choice and the peaks as a full run gives them, with
+                                        nothing drawn (traces of one bucket, sl_sizing_begin_study); a
+                                        candidate with <raceway> gets its load distribution only when
+                                        the choice can fall on it (in the choice's order, until the
+                                        choice is certain; every one when none passes), so only the
+                                        chosen, the shown and the undecided candidates carry it */
 } sl_run_options_t;
 
 /* Compute everything for a loaded case in one streaming pass per cycle (the kernel runs once

@@ -591,7 +591,8 @@ static void run_variant(sl_sweep_t *s, size_t i)
     xmlFree(text);
     if (st == SL_OK) {
         sl_run_t run;
-        st = sl_run_compute(&run, &dc, &diag);
+        sl_run_options_t study = {.study = 1}; /* the checks and the choice, nothing drawn (run.h) */
+        st = sl_run_compute_with(&run, &dc, &study, &diag);
         if (st == SL_OK)
             fill_row(s, row, &run);
         sl_run_clear(&run);
