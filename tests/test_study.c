@@ -1,0 +1,121 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* test_study.c — a design study's variant (run.h: sl_run_options_t.study, as `slewlife sweep`
+ * runs it) gives the chosen and the shown candidate what a full run of the same case gives them,
+ * bit for bit: the choice, every check's value, utilisation and verdict, the lives and the static
+ * safety.  The reference is the full run (`slewlife run`'s path, where every candidate gets its
+ * load distribution); the study must reach the same answer while leaving out the distribution
+ * of the candidates the choice cannot fall on.  Three situations of the working-cycle case with
+ * the sample catalogue (raceways given):
+ *   as shipped: the three smallest fail their life, SL4P-1000 is chosen;
+ *   a short target life and a low pressure limit on the smallest: it passes every closed-form
+ *     check but fails its raceway, so the study must solve it and go on to the next one;
+ *   a pressure limit no candidate meets: none passes, and the shown one (the closest to
+ *     passing) needs every candidate's distribution. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "check.h"
+#include "run.h"
+
+#define CASE "cases/excavator-working-cycle.xml"
+
+typedef struct {
+    double target_hours;     /* 0: as the case has it */
+    double limit_first;      /* pressure limit of the first candidate, Pa (0: as given) */
+    double limit_all;        /* of every candidate, Pa (0: as given) */
+} situation_t;
+
+static int compute(const situation_t *sit, int study, sl_run_t *run)
+{
+    sl_dutycycle_t dc;
+    sl_diag_t d;
+    sl_diag_clear(&d);
+    if (sl_dutycycle_load(CASE, &dc, &d) != SL_OK) {
+        fprintf(stderr, "%s\n", d.message);
+        return -1;
+    }
+    if (sit->target_hours > 0.0)
+        dc.duty.target_hours = sit->target_hours;
+    for (size_t b = 0; b < dc.n_bearings; b++)
+        if (sit->limit_all > 0.0 || (b == 0 && sit->limit_first > 0.0))
+            dc.bearing[b].raceway.pressure_limit = sit->limit_all > 0.0 ? sit->limit_all : sit->limit_first;
+    sl_run_options_t o = {.study = study};
+    int st = sl_run_compute_with(run, &dc, &o, &d);
+    if (st != SL_OK)
+        fprintf(stderr, "%s\n", d.message);
+    return st;
+}
+
+static int same_number(double a, double b)
+{
+    return a == b || (isnan(a) && isnan(b));
+}
+
+/* candidate b of the study against the full run's */
+static void check_same(const sl_run_t *full, const sl_run_t *study, int b)
+{
+    CHECK(b >= 0);
+    if (b < 0)
+        return;
+    const sl_sizing_t *f = &full->sizing[b], *s = &study->sizing[b];
+    CHECK(!s->raceway_deferred);
+    CHECK(f->n_checks == s->n_checks);
+    for (size_t k = 0; k < f->n_checks && k < s->n_checks; k++) {
+        const sl_check_t *cf = &f->check[k], *cs = &s->check[k];
+        CHECK(strcmp(cf->id, cs->id) == 0 && strcmp(cf->name, cs->name) == 0);
+        CHECK(same_number(cf->value, cs->value));
+        CHECK(same_number(cf->utilisation, cs->utilisation));
+        CHECK(cf->pass == cs->pass && cf->cross_check == cs->cross_check);
+    }
+    CHECK(f->pass == s->pass);
+    CHECK(same_number(f->lnm_hours, s->lnm_hours) && same_number(f->l10_hours, s->l10_hours));
+    CHECK(same_number(f->static_safety, s->static_safety));
+}
+
+/* the closed-form checks of candidate b all pass and one of its raceway checks fails */
+static int fails_only_its_raceway(const sl_sizing_t *s)
+{
+    int raceway_fails = 0;
+    for (size_t k = 0; k < s->n_checks; k++) {
+        const sl_check_t *c = &s->check[k];
+        int of_raceway = strncmp(c->id, "raceway_", 8) == 0;
+        if (!c->pass && !c->cross_check && !of_raceway)
+            return 0;
+        raceway_fails |= of_raceway && !c->pass;
+    }
+    return raceway_fails;
+}
+
+static void test_situation(const char *what, const situation_t *sit, int expect_chosen)
+{
+    sl_run_t full, study;
+    CHECK(compute(sit, 0, &full) == SL_OK);
+    CHECK(compute(sit, 1, &study) == SL_OK);
+    fprintf(stderr, "%s: chosen %d (study %d), shown %d (study %d)\n", what, full.chosen, study.chosen, full.shown,
+            study.shown);
+    CHECK(full.chosen == study.chosen && full.shown == study.shown);
+    CHECK((expect_chosen != 0) == (full.chosen >= 0));
+    check_same(&full, &study, full.shown);
+    size_t deferred = 0; /* the study left some distributions out, where it could */
+    for (size_t b = 0; b < study.dc.n_bearings; b++)
+        deferred += study.sizing[b].raceway_deferred;
+    if (full.chosen >= 0)
+        CHECK(deferred > 0);
+    else
+        CHECK(deferred == 0);
+    if (sit->limit_first > 0.0) { /* the situation is what it says: the first fails on its raceway alone */
+        CHECK(fails_only_its_raceway(&full.sizing[0]));
+        CHECK(!study.sizing[0].raceway_deferred && full.chosen != 0);
+    }
+    sl_run_clear(&full);
+    sl_run_clear(&study);
+}
+
+int main(void)
+{
+    test_situation("as shipped", &(situation_t){0}, 1);
+    test_situation("the smallest fails on its raceway", &(situation_t){.target_hours = 500.0, .limit_first = 1.2e9}, 1);
+    test_situation("none passes", &(situation_t){.limit_all = 2.0e9}, 0);
+    return check_report("study");
+}
