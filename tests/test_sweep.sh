@@ -19,10 +19,11 @@ expect_message() { # description text: the last command's stderr says it
 }
 mkdir -p "$T/w/cases" "$T/w/standards"
 cp cases/excavator-working-cycle.xml "$T/w/cases/"
-# the catalogue without its raceways: a variant of the working cycle then runs in 0.3 s, not
-# 0.9 s (8 candidates' load distributions); one sweep at the end keeps them
+# the shipped catalogue, raceways given: every row below is compared with a full run, so the
+# study's shortcut (only the candidates the choice can fall on get their load distribution,
+# run.h) is checked against the run that solves every candidate
 ROOT=$(pwd)
-sed '/<raceway /d' standards/catalogue-sample.xml > "$T/w/standards/catalogue-sample.xml"
+cp standards/catalogue-sample.xml "$T/w/standards/catalogue-sample.xml"
 cd "$T/w"
 CASE=cases/excavator-working-cycle.xml
 MASS=/dutycycle/machine/payload/@mass
@@ -304,5 +305,6 @@ cp "$ROOT/standards/catalogue-sample.xml" rw/standards/
 [ "$got" -le 1 ] && ok || { bad "a sweep with raceways: exit $got"; cat "$T/err" >&2; }
 head -1 o/rw-sweep.csv | grep -q "raceway_pressure" && ok || bad "a sweep with raceways lacks the raceway_pressure column"
 [ "$(wc -l < o/rw-sweep.csv)" = 3 ] && ok || bad "a sweep of two variants has not two rows"
+python3 compare.py o/rw-sweep.csv ref/base.json "$MASS=900" && ok || bad "a sweep with raceways: row 900 kg against its run"
 
 check_report test_sweep
