@@ -189,6 +189,19 @@ static double free_travel(double a0, double a, double c, double s)
     return sqrt(a * a - a0 * a0 * s * s) - a0 * c;
 }
 
+/* Lundberg-Palmgren contact rating of a raceway, N (Dw in mm):
+ * Qc = 98.0665 (2f/(2f-1))^0.41 (1 -+ g)^1.39 / (1 +- g)^(1/3) (g / cos a)^0.3 Dw^1.8 Z^(-1/3)
+ * (upper signs inner ring; ISO/TR 1281-1, Harris & Kotzalas [S]) */
+static double contact_rating(const sl_raceway_geometry_t *g, double f, int outer)
+{
+    double gam = g->ball_diameter * cos(g->contact_angle) / g->pitch_diameter;
+    double sgn = outer ? -1.0 : 1.0;
+    double dw_mm = g->ball_diameter * 1e3;
+    return 98.0665 * pow(2.0 * f / (2.0 * f - 1.0), 0.41) * pow(1.0 - sgn * gam, 1.39) /
+           cbrt(1.0 + sgn * gam) * pow(gam / cos(g->contact_angle), 0.3) * pow(dw_mm, 1.8) /
+           cbrt((double)g->balls);
+}
+
 int sl_raceway_model_init(sl_raceway_model_t *m, const sl_raceway_geometry_t *g, sl_diag_t *diag)
 {
     int rc = validate(g, diag);
@@ -241,6 +254,8 @@ int sl_raceway_model_init(sl_raceway_model_t *m, const sl_raceway_geometry_t *g,
         m->cos_psi[j] = cos(psi);
         m->sin_psi[j] = sin(psi);
     }
+    m->rating[0] = contact_rating(g, fi, 0);
+    m->rating[1] = contact_rating(g, fo, 1);
     return SL_OK;
 }
 
@@ -760,19 +775,7 @@ void sl_raceway_stiffness(const sl_raceway_model_t *m, const sl_raceway_displace
 
 /* ---------------------------------------------------------------- life */
 
-/* Lundberg-Palmgren contact rating of a raceway, N (Dw in mm):
- * Qc = 98.0665 (2f/(2f-1))^0.41 (1 -+ g)^1.39 / (1 +- g)^(1/3) (g / cos a)^0.3 Dw^1.8 Z^(-1/3)
- * (upper signs inner ring; ISO/TR 1281-1, Harris & Kotzalas [S]) */
-static double contact_rating(const sl_raceway_geometry_t *g, double f, int outer)
-{
-    double gam = g->ball_diameter * cos(g->contact_angle) / g->pitch_diameter;
-    double sgn = outer ? -1.0 : 1.0;
-    double dw_mm = g->ball_diameter * 1e3;
-    return 98.0665 * pow(2.0 * f / (2.0 * f - 1.0), 0.41) * pow(1.0 - sgn * gam, 1.39) /
-           cbrt(1.0 + sgn * gam) * pow(gam / cos(g->contact_angle), 0.3) * pow(dw_mm, 1.8) /
-           cbrt((double)g->balls);
-}
-
+/* the life from the element loads (contact ratings: contact_rating, kept in the model) */
 int sl_raceway_life(const sl_raceway_model_t *m, const sl_raceway_displacement_t *d,
                     sl_raceway_life_t *life, sl_diag_t *diag)
 {
@@ -786,6 +789,8 @@ int sl_raceway_life(const sl_raceway_model_t *m, const sl_raceway_displacement_t
         for (int p = 0; p < 2; p++) {
             double q;
             contact_load(m, j, p, x, &q, NULL);
+            if (!(q > 0.0))
+                continue; /* unloaded: adds nothing */
             sum3[j / g->balls][p] += q * q * q;
             sum103[j / g->balls][p] += pow(q, 10.0 / 3.0);
         }
@@ -796,7 +801,7 @@ int sl_raceway_life(const sl_raceway_model_t *m, const sl_raceway_displacement_t
         int row = k / 4, outer = (k % 4) >= 2, p = k % 2;
         life->life[k] = HUGE_VAL;
         if (row >= m->rows) continue;
-        life->qc[k] = contact_rating(g, outer ? g->conformity_outer : g->conformity_inner, outer);
+        life->qc[k] = m->rating[outer];
         int rotating = outer ? !inner_rot : inner_rot;
         /* equivalent element load: rotating ring cube mean, stationary ring 10/3 power mean (ISO/TS 16281) */
         life->qe[k] = rotating ? cbrt(sum3[row][p] / z) : pow(sum103[row][p] / z, 0.3);
@@ -1013,11 +1018,24 @@ int sl_raceway_case_check(const sl_raceway_model_t *m, const sl_raceway_result_t
         return sl_diag_set(diag, SL_ENOMEM, NULL, 0, "raceway: out of memory for the case-core check");
     shear_grid(g, r->p_max, r->a, r->b);
     double b = r->b;
-    /* the maximum on the axis: golden-section search in (0, 3b) */
+    /* the maximum on the axis: golden-section search in (0, 3b), one new point a step */
     double lo = 0.05 * b, hi = 3.0 * b, gr = 0.5 * (sqrt(5.0) - 1.0);
+    double z1 = hi - gr * (hi - lo), z2 = lo + gr * (hi - lo);
+    double f1 = grid_shear(g, nu, z1), f2 = grid_shear(g, nu, z2);
     for (int i = 0; i < 60; i++) {
-        double z1 = hi - gr * (hi - lo), z2 = lo + gr * (hi - lo);
-        if (grid_shear(g, nu, z1) > grid_shear(g, nu, z2)) hi = z2; else lo = z1;
+        if (f1 > f2) {
+            hi = z2;
+            z2 = z1;
+            f2 = f1;
+            z1 = hi - gr * (hi - lo);
+            f1 = grid_shear(g, nu, z1);
+        } else {
+            lo = z1;
+            z1 = z2;
+            f1 = f2;
+            z2 = lo + gr * (hi - lo);
+            f2 = grid_shear(g, nu, z2);
+        }
     }
     c->z_tau_max = 0.5 * (lo + hi);
     c->tau_max = grid_shear(g, nu, c->z_tau_max);

@@ -102,6 +102,7 @@ typedef struct {
     double p_limit;
     sl_raceway_contact_t inner, outer;
     double cos_psi[SL_RACEWAY_MAX_BALLS], sin_psi[SL_RACEWAY_MAX_BALLS];
+    double rating[2];              /* contact rating Qc of the inner and the outer raceway, N (sl_raceway_life) */
 } sl_raceway_model_t;
 
 /* Ring loads on the bearing (inner ring against the outer).  fa > 0 presses pair 1 (the
