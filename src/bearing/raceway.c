@@ -791,8 +791,9 @@ int sl_raceway_life(const sl_raceway_model_t *m, const sl_raceway_displacement_t
             contact_load(m, j, p, x, &q, NULL);
             if (!(q > 0.0))
                 continue; /* unloaded: adds nothing */
-            sum3[j / g->balls][p] += q * q * q;
-            sum103[j / g->balls][p] += pow(q, 10.0 / 3.0);
+            double q3 = q * q * q;
+            sum3[j / g->balls][p] += q3;
+            sum103[j / g->balls][p] += q3 * cbrt(q); /* Q^(10/3) */
         }
     double z = (double)g->balls;
     int inner_rot = g->rotating_ring == SL_RACEWAY_INNER_ROTATES;
@@ -1047,7 +1048,7 @@ int sl_raceway_case_check(const sl_raceway_model_t *m, const sl_raceway_result_t
             zl = zh;
             zh *= 2.0;
         }
-        for (int i = 0; i < 60; i++) {
+        for (int i = 0; i < 60 && zh - zl > 1e-12 * zh; i++) { /* to 1e-12 of the depth */
             double mid = 0.5 * (zl + zh);
             if (grid_shear(g, nu, mid) > c->tau_core) zl = mid; else zh = mid;
         }
