@@ -9,8 +9,10 @@
  *   as shipped: the three smallest fail their life, SL4P-1000 is chosen;
  *   a short target life and a low pressure limit on the smallest: it passes every closed-form
  *     check but fails its raceway, so the study must solve it and go on to the next one;
- *   a pressure limit no candidate meets: none passes, and the shown one (the closest to
- *     passing) needs every candidate's distribution. */
+ *   a pressure limit no candidate meets (600 MPa): none passes, and the shown one (the closest
+ *     to passing) needs every candidate's distribution; the full run's limiting load diagram
+ *     then starts from small loads that must first take up the play (it failed to converge
+ *     from the floating ring, found by this test). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -116,6 +118,6 @@ int main(void)
 {
     test_situation("as shipped", &(situation_t){0}, 1);
     test_situation("the smallest fails on its raceway", &(situation_t){.target_hours = 500.0, .limit_first = 1.2e9}, 1);
-    test_situation("none passes", &(situation_t){.limit_all = 2.0e9}, 0);
+    test_situation("none passes", &(situation_t){.limit_all = 0.6e9}, 0);
     return check_report("study");
 }

@@ -833,7 +833,7 @@ static int limit_measure(const sl_raceway_model_t *m, const sl_raceway_load_t *l
     int rc = sl_raceway_solve(m, load, *have_warm ? warm : NULL, &r, diag);
     if (rc) return rc;
     *warm = r.disp;
-    *have_warm = 1;
+    *have_warm = !r.floating; /* a floating ring (no load, play) is no start: the closed form's is */
     if (criterion == SL_RACEWAY_LIMIT_PRESSURE) *value = r.p_max - m->p_limit;
     else *value = r.truncated ? r.truncation : -1.0;
     return SL_OK;
