@@ -578,3 +578,28 @@ cairo_status_t sl_pdf_stream_write(void *closure, const unsigned char *data, uns
         s->err = errno ? errno : EIO;
     return CAIRO_STATUS_SUCCESS;
 }
+
+int sl_pdf_finish(cairo_t *cr, cairo_surface_t *surface, const sl_pdf_stream_t *stream, int drawn,
+                  sl_output_t *out, const char *path, sl_diag_t *diag)
+{
+    cairo_status_t cs = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_finish(surface);
+    if (cs == CAIRO_STATUS_SUCCESS)
+        cs = cairo_surface_status(surface);
+    cairo_surface_destroy(surface);
+    if (drawn != SL_OK) {
+        sl_output_abort(out);
+        return drawn;
+    }
+    if (cs != CAIRO_STATUS_SUCCESS) {
+        sl_output_abort(out);
+        return sl_diag_set(diag, cs == CAIRO_STATUS_WRITE_ERROR ? SL_EIO : SL_EINTERNAL, path, 0,
+                           "cannot write the PDF: %s", cairo_status_to_string(cs));
+    }
+    if (stream->err) {
+        sl_output_abort(out);
+        return sl_diag_set(diag, SL_EIO, path, 0, "cannot write the PDF: %s", strerror(stream->err));
+    }
+    return sl_output_commit(out, diag);
+}

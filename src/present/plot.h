@@ -16,6 +16,7 @@
 
 #include <cairo.h>
 
+#include "output.h"
 #include "status.h"
 
 typedef struct { double r, g, b; } sl_color_t;
@@ -30,6 +31,17 @@ typedef struct {
 } sl_pdf_stream_t;
 
 cairo_status_t sl_pdf_stream_write(void *closure, const unsigned char *data, unsigned int length);
+
+/* End a PDF document and its output: destroy cr, finish and destroy surface (whose bytes went
+ * to stream, onto out), then commit out, or abort it on the first failure of
+ *   1. drawn, the caller's own failure while drawing (SL_OK when none; the caller has set diag):
+ *      returned as it is;
+ *   2. the status of cr, else of surface after finishing: SL_EIO for CAIRO_STATUS_WRITE_ERROR,
+ *      SL_EINTERNAL for any other, "cannot write the PDF: <cairo's message>";
+ *   3. a failed write of the stream: SL_EIO, "cannot write the PDF: <strerror>".
+ * diag names path.  Returns SL_OK or the status of the failure. */
+int sl_pdf_finish(cairo_t *cr, cairo_surface_t *surface, const sl_pdf_stream_t *stream, int drawn,
+                  sl_output_t *out, const char *path, sl_diag_t *diag);
 
 /* The colour of series i of a plot (a fixed, colour-blind-friendly cycle). */
 sl_color_t sl_plot_color(size_t i);

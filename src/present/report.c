@@ -810,24 +810,7 @@ int sl_report_write(const sl_report_t *in, const char *path, sl_diag_t *diag)
     rpt_page_footer(&d);
     cairo_show_page(d.cr);
 
-    cairo_status_t cs = cairo_status(d.cr);
-    cairo_destroy(d.cr);
-    cairo_surface_finish(d.surface);
-    if (cs == CAIRO_STATUS_SUCCESS)
-        cs = cairo_surface_status(d.surface);
-    cairo_surface_destroy(d.surface);
-    if (cs != CAIRO_STATUS_SUCCESS) {
-        sl_output_abort(&out);
-        return sl_diag_set(diag, cs == CAIRO_STATUS_WRITE_ERROR ? SL_EIO : SL_EINTERNAL, path, 0,
-                           "cannot write the PDF: %s", cairo_status_to_string(cs));
-    }
-    if (d.status != SL_OK) {
-        sl_output_abort(&out);
-        return sl_diag_set(diag, d.status, path, 0, "out of memory while drawing %s", d.failed);
-    }
-    if (stream.err) {
-        sl_output_abort(&out);
-        return sl_diag_set(diag, SL_EIO, path, 0, "cannot write output: %s", strerror(stream.err));
-    }
-    return sl_output_commit(&out, diag);
+    if (d.status != SL_OK)
+        sl_diag_set(diag, d.status, path, 0, "out of memory while drawing %s", d.failed);
+    return sl_pdf_finish(d.cr, d.surface, &stream, d.status, &out, path, diag);
 }

@@ -250,16 +250,9 @@ int sl_envelope_report_write(const sl_dutycycle_t *dc, const sl_envelope_request
     page_two(cr, dc, env);
     sl_text(cr, PAGE_W - MARGIN, PAGE_H - 30.0, "page 2 / 2", 7.5, SL_ALIGN_RIGHT, 0.0);
     cairo_show_page(cr);
-    cairo_status_t status = nomem ? CAIRO_STATUS_NO_MEMORY : cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_surface_finish(surface);
-    if (status == CAIRO_STATUS_SUCCESS)
-        status = cairo_surface_status(surface);
-    cairo_surface_destroy(surface);
-    if (status != CAIRO_STATUS_SUCCESS || stream.err) {
-        sl_output_abort(&out);
-        return sl_diag_set(diag, stream.err || status == CAIRO_STATUS_WRITE_ERROR ? SL_EIO : SL_EINTERNAL, path, 0,
-                           "cannot write the PDF: %s", stream.err ? strerror(stream.err) : cairo_status_to_string(status));
-    }
-    return sl_output_commit(&out, diag);
+    int drawn = SL_OK;
+    if (nomem) /* the report's own allocation failed */
+        drawn = sl_diag_set(diag, SL_EINTERNAL, path, 0, "cannot write the PDF: %s",
+                            cairo_status_to_string(CAIRO_STATUS_NO_MEMORY));
+    return sl_pdf_finish(cr, surface, &stream, drawn, &out, path, diag);
 }

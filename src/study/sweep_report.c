@@ -540,16 +540,9 @@ int sl_sweep_report_write(const sl_sweep_t *s, const char *path, sl_outset_t *se
         cs = pages_mc(&d, y);
     }
     cairo_show_page(d.cr);
-    cairo_status_t status = cs < 0 ? CAIRO_STATUS_NO_MEMORY : cairo_status(d.cr);
-    cairo_destroy(d.cr);
-    cairo_surface_finish(surface);
-    if (status == CAIRO_STATUS_SUCCESS)
-        status = cairo_surface_status(surface);
-    cairo_surface_destroy(surface);
-    if (status != CAIRO_STATUS_SUCCESS || stream.err) {
-        sl_output_abort(&out);
-        return sl_diag_set(diag, stream.err || status == CAIRO_STATUS_WRITE_ERROR ? SL_EIO : SL_EINTERNAL, path, 0,
-                           "cannot write the PDF: %s", stream.err ? strerror(stream.err) : cairo_status_to_string(status));
-    }
-    return sl_output_commit(&out, diag);
+    int drawn = SL_OK;
+    if (cs < 0) /* the report's own allocation failed */
+        drawn = sl_diag_set(diag, SL_EINTERNAL, path, 0, "cannot write the PDF: %s",
+                            cairo_status_to_string(CAIRO_STATUS_NO_MEMORY));
+    return sl_pdf_finish(d.cr, surface, &stream, drawn, &out, path, diag);
 }
