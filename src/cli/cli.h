@@ -27,6 +27,10 @@ int cli_option_error(const char *cmd, int c, char **argv);
  * cannot be written. */
 int cli_help(const char *text);
 
+/* The default base of a command's outputs, reports/NAME for CASE = .../NAME.xml (malloc'ed;
+ * NULL when out of memory): main.c, shared by run, sweep and envelope. */
+char *cli_default_base(const char *input);
+
 /* The usage of slewlife rainflow. */
 extern const char cli_rainflow_usage[];
 

@@ -46,19 +46,6 @@ static int parse_positive(const char *opt, const char *text, double *v)
     return 1;
 }
 
-static char *default_base(const char *input)
-{
-    const char *slash = strrchr(input, '/'), *b = slash ? slash + 1 : input;
-    size_t n = strlen(b);
-    if (n > 4 && strcmp(b + n - 4, ".xml") == 0)
-        n -= 4;
-    size_t size = n + sizeof "reports/";
-    char *base = malloc(size);
-    if (base)
-        snprintf(base, size, "reports/%.*s", (int)n, b);
-    return base;
-}
-
 typedef struct {
     const sl_dutycycle_t *dc;
     const sl_envelope_request_t *rq;
@@ -213,7 +200,7 @@ int cli_envelope(int argc, char **argv)
     }
     if (st == SL_OK)
         st = sl_envelope_compute(&dc, &rq, &env, &diag);
-    char *base = st == SL_OK ? (a.base ? strdup(a.base) : default_base(a.input)) : NULL;
+    char *base = st == SL_OK ? (a.base ? strdup(a.base) : cli_default_base(a.input)) : NULL;
     if (st == SL_OK && !base)
         st = sl_diag_set(&diag, SL_ENOMEM, NULL, 0, "out of memory");
     outputs_t o = {&dc, &rq, &env, a.fstat, a.speed};

@@ -81,20 +81,6 @@ static int study_error(sl_sweep_t *s, const sl_diag_t *diag)
     return sl_status_exit_code(diag->status ? (int)diag->status : SL_EINTERNAL);
 }
 
-/* a default base reports/NAME for CASE = .../NAME.xml (malloc'ed) */
-static char *default_base(const char *input)
-{
-    const char *slash = strrchr(input, '/'), *b = slash ? slash + 1 : input;
-    size_t n = strlen(b);
-    if (n > 4 && strcmp(b + n - 4, ".xml") == 0)
-        n -= 4;
-    size_t size = n + sizeof "reports/";
-    char *base = malloc(size);
-    if (base)
-        snprintf(base, size, "reports/%.*s", (int)n, b);
-    return base;
-}
-
 typedef int (*csv_writer_t)(const sl_sweep_t *s, FILE *f);
 
 static int write_csv(const sl_sweep_t *s, sl_outset_t *set, const char *base, const char *suffix,
@@ -243,7 +229,7 @@ int cli_sweep(int argc, char **argv)
         long n = sysconf(_SC_NPROCESSORS_ONLN);
         a.jobs = n < 1 ? 1 : n > 1024 ? 1024 : (int)n;
     }
-    char *base = a.base ? strdup(a.base) : default_base(a.input);
+    char *base = a.base ? strdup(a.base) : cli_default_base(a.input);
     sl_diag_t diag;
     sl_diag_clear(&diag);
     struct timespec t0, t1;

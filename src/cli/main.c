@@ -508,6 +508,11 @@ static char *output_base(const char *input, const char *pdf_path)
     return base;
 }
 
+char *cli_default_base(const char *input)
+{
+    return output_base(input, NULL);
+}
+
 static char *with_suffix(const char *base, const char *suffix)
 {
     size_t size = strlen(base) + strlen(suffix) + 1;
