@@ -1,13 +1,113 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* test_plot.c — round ticks (Heckbert's nice numbers) and a drawn plot on a PDF surface
  * with cairo's sticky status checked, including a series far longer than the plot is wide
- * (decimated drawing). */
+ * (decimated drawing); the legend in the corner the lines leave free; sl_pdf_finish's
+ * commit, abort and messages. */
 #include "check.h"
+#include "output.h"
 #include "plot.h"
 
 #include <cairo-pdf.h>
+#include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* Pixels of a box of an RGB24 image that are dark grey or black in all three channels (the
+ * legend's anti-aliased black text and grey frame; not the grid at 0.82 grey, not the blue
+ * and orange series, each with a channel at 178 or above). */
+static int dark_pixels(cairo_surface_t *img, int x0, int y0, int x1, int y1)
+{
+    cairo_surface_flush(img);
+    const unsigned char *data = cairo_image_surface_get_data(img);
+    int stride = cairo_image_surface_get_stride(img), n = 0;
+    for (int y = y0; y < y1; y++)
+        for (int x = x0; x < x1; x++) {
+            uint32_t px = *(const uint32_t *)(data + (size_t)y * (size_t)stride + 4 * (size_t)x);
+            n += ((px >> 16) & 0xff) < 160 && ((px >> 8) & 0xff) < 160 && (px & 0xff) < 160;
+        }
+    return n;
+}
+
+/* Two labelled lines at height level (of 0 ... 1) across a 400 x 200 plot at (0, 0): the plot
+ * area is x 58 ... 392, y 18 ... 166 (plot.c: 58 pt left, 8 right, 18 top, 34 bottom).
+ * Returns the dark pixels in the right part of the top-right and the bottom-right legend
+ * positions (boxes 26 pt high, 4 pt inside the area, top 10 pt below it). */
+static void legend_where(double level, int *top_right, int *bottom_right)
+{
+    cairo_surface_t *img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 200);
+    cairo_t *cr = cairo_create(img);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    double x[2] = {0.0, 10.0}, a[2] = {level, level}, b[2] = {level - 0.03, level - 0.03};
+    sl_plot_t *p = sl_plot_new("legend", "x", "y");
+    CHECK(p != NULL);
+    sl_plot_add_series(p, x, a, 2, 1.0, "first series");
+    sl_plot_add_series(p, x, b, 2, 1.0, "second series");
+    sl_plot_include_y(p, 0.0);
+    sl_plot_include_y(p, 1.0);
+    CHECK(sl_plot_draw(p, cr, 0.0, 0.0, 400.0, 200.0) == CAIRO_STATUS_SUCCESS);
+    sl_plot_free(p);
+    *top_right = dark_pixels(img, 392 - 40, 18 + 12, 392 - 10, 18 + 34);
+    *bottom_right = dark_pixels(img, 392 - 40, 166 - 28, 392 - 10, 166 - 6);
+    cairo_destroy(cr);
+    cairo_surface_destroy(img);
+}
+
+/* a one-page PDF through sl_pdf_finish onto an output of set at path */
+static int write_pdf(sl_outset_t *set, const char *path, int stream_err, int drawn, sl_diag_t *diag)
+{
+    sl_output_t out;
+    if (sl_output_open(&out, set, path, diag) != SL_OK)
+        return -1;
+    sl_pdf_stream_t stream = {out.fp, 0};
+    cairo_surface_t *surface = cairo_pdf_surface_create_for_stream(sl_pdf_stream_write, &stream, 200, 200);
+    cairo_t *cr = cairo_create(surface);
+    sl_text(cr, 20, 20, "a page", 10.0, SL_ALIGN_LEFT, 0.0);
+    cairo_show_page(cr);
+    stream.err = stream_err; /* a failed write as the stream records it */
+    if (drawn != SL_OK)
+        sl_diag_set(diag, drawn, path, 0, "out of memory while drawing the test");
+    return sl_pdf_finish(cr, surface, &stream, drawn, &out, path, diag);
+}
+
+static void check_pdf_finish(void)
+{
+    char dir[] = "/tmp/slewlife_test_plot_XXXXXX", path[64];
+    CHECK(mkdtemp(dir) != NULL);
+    snprintf(path, sizeof path, "%s/a.pdf", dir);
+    sl_diag_t diag = {0};
+    sl_outset_t *set = sl_outset_new(&diag);
+    CHECK(write_pdf(set, path, 0, SL_OK, &diag) == SL_OK); /* committed, published */
+    CHECK(sl_outset_publish(set, &diag) == SL_OK);
+    sl_outset_free(set);
+    FILE *f = fopen(path, "rb");
+    char head[5] = "";
+    CHECK(f && fread(head, 1, 4, f) == 4 && memcmp(head, "%PDF", 4) == 0);
+    if (f)
+        fclose(f);
+    remove(path);
+
+    char expected[160]; /* a failed write: SL_EIO, the PDF named, nothing published */
+    snprintf(expected, sizeof expected, "cannot write the PDF: %s", strerror(ENOSPC));
+    set = sl_outset_new(&diag);
+    CHECK(write_pdf(set, path, ENOSPC, SL_OK, &diag) == SL_EIO);
+    CHECK(strcmp(diag.message, expected) == 0);
+    CHECK(strcmp(diag.file, path) == 0);
+    CHECK(sl_outset_publish(set, &diag) == SL_OK);
+    sl_outset_free(set);
+    CHECK(access(path, F_OK) != 0);
+
+    set = sl_outset_new(&diag); /* the caller's own failure comes first and keeps its message */
+    CHECK(write_pdf(set, path, ENOSPC, SL_ENOMEM, &diag) == SL_ENOMEM);
+    CHECK(strcmp(diag.message, "out of memory while drawing the test") == 0);
+    CHECK(sl_outset_publish(set, &diag) == SL_OK);
+    sl_outset_free(set);
+    CHECK(access(path, F_OK) != 0);
+    rmdir(dir);
+}
 
 int main(void)
 {
@@ -58,5 +158,15 @@ int main(void)
     CHECK(size > 1000 && size < 400000); /* decimated: 1e6 points do not all go in */
     free(x);
     free(y);
+
+    /* the legend goes where the lines are not: lines along the top push it to the bottom
+     * right; lines along the bottom leave it at the top right */
+    int top_right, bottom_right;
+    legend_where(0.9, &top_right, &bottom_right);
+    CHECK(top_right == 0 && bottom_right > 0);
+    legend_where(0.1, &top_right, &bottom_right);
+    CHECK(top_right > 0 && bottom_right == 0);
+
+    check_pdf_finish();
     return check_report("test_plot");
 }

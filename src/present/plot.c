@@ -411,6 +411,83 @@ static void draw_axes(cairo_t *cr, const frame_t *f, double xfirst, double xstep
     cairo_stroke(cr);
 }
 
+#define OCC_X 160 /* the cells of the occupancy grid the legend is placed by */
+#define OCC_Y 80
+
+typedef struct {
+    unsigned char cell[OCC_Y][OCC_X];
+    double cw, ch; /* cell size, pt */
+} occupancy_t;
+
+static void occupy(occupancy_t *o, const frame_t *f, double x, double y)
+{
+    double u = (x - f->px) / o->cw, v = (y - f->py) / o->ch;
+    if (u >= 0.0 && v >= 0.0 && u < OCC_X && v < OCC_Y)
+        o->cell[(int)v][(int)u] = 1;
+}
+
+/* the cells of the plot area that a series' line or dots pass through */
+static void occupy_series(occupancy_t *o, const frame_t *f, const series_t *s)
+{
+    double xp = NAN, yp = NAN;
+    for (size_t i = 0; i < s->n; i++) {
+        double x = map_x(f, s->x[i] * (s->points ? s->x_scale : 1.0)), y = map_y(f, s->y[i] * s->scale);
+        if (!isfinite(x) || !isfinite(y)) {
+            xp = yp = NAN;
+            continue;
+        }
+        if (s->points || !isfinite(xp)) {
+            occupy(o, f, x, y);
+        } else { /* the segment from the previous point, a step per cell */
+            double steps = ceil(fmax(fabs(x - xp) / o->cw, fabs(y - yp) / o->ch));
+            steps = fmin(steps, (double)(OCC_X + OCC_Y));
+            for (double k = 1.0; k <= steps; k += 1.0)
+                occupy(o, f, xp + (x - xp) * k / steps, yp + (y - yp) * k / steps);
+        }
+        xp = x;
+        yp = y;
+    }
+}
+
+/* the occupied cells under a box (x, y, w, h) */
+static int occupied(const occupancy_t *o, const frame_t *f, double x, double y, double w, double h)
+{
+    int u0 = (int)fmax(0.0, floor((x - f->px) / o->cw)), u1 = (int)fmin(OCC_X - 1, floor((x + w - f->px) / o->cw));
+    int v0 = (int)fmax(0.0, floor((y - f->py) / o->ch)), v1 = (int)fmin(OCC_Y - 1, floor((y + h - f->py) / o->ch));
+    int n = 0;
+    for (int v = v0; v <= v1; v++)
+        for (int u = u0; u <= u1; u++)
+            n += o->cell[v][u];
+    return n;
+}
+
+/* The corner of the plot area for a legend box bw x bh: the first of top right, top left,
+ * bottom right, bottom left that no series passes through; top right when every corner has
+ * a line under it (which of them hides least is not known from the cells alone: a reference
+ * line at the top hides little, the dip of a curve much). */
+static void legend_corner(const frame_t *f, const sl_plot_t *p, double bw, double bh, double *x, double *y)
+{
+    occupancy_t o; /* 12.8 kB on the stack: no allocation to fail */
+    memset(o.cell, 0, sizeof o.cell);
+    o.cw = f->pw / OCC_X;
+    o.ch = f->ph / OCC_Y;
+    for (size_t s = 0; s < p->n_series; s++)
+        occupy_series(&o, f, &p->series[s]);
+    double left = f->px + 4.0, right = f->px + f->pw - bw - 4.0, top = f->py + 10.0, bottom = f->py + f->ph - bh - 4.0;
+    const double cx[4] = {right, left, right, left}, cy[4] = {top, top, bottom, bottom};
+    int best = 0;
+    for (int c = 0; c < 4; c++) {
+        if (c >= 2 && bottom < top)
+            break; /* no room below the top position */
+        if (occupied(&o, f, cx[c], cy[c], bw, bh) == 0) {
+            best = c;
+            break;
+        }
+    }
+    *x = cx[best];
+    *y = cy[best];
+}
+
 static void draw_legend(cairo_t *cr, const frame_t *f, const sl_plot_t *p)
 {
     size_t n = 0;
@@ -422,8 +499,8 @@ static void draw_legend(cairo_t *cr, const frame_t *f, const sl_plot_t *p)
         }
     if (n < 2)
         return;
-    double bw = w + 28.0, bh = 11.0 * (double)n + 4.0;
-    double x = f->px + f->pw - bw - 4.0, y = f->py + 10.0;
+    double bw = w + 28.0, bh = 11.0 * (double)n + 4.0, x, y;
+    legend_corner(f, p, bw, bh, &x, &y);
     cairo_set_source_rgba(cr, 1, 1, 1, 0.88);
     cairo_rectangle(cr, x, y, bw, bh);
     cairo_fill_preserve(cr);

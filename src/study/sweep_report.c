@@ -337,16 +337,23 @@ static double tornado_chart(doc_t *d, int q, double y)
         snprintf(label, sizeof label, "p%zu ±%g %%", p + 1, s->param[p].percent);
         cairo_set_source_rgb(cr, 0, 0, 0);
         sl_text(cr, x0 - 6.0, y + 3.0, label, 8.0, SL_ALIGN_RIGHT, 0.0);
-        for (int k = 0; k < 2; k++) {
+        double down = change[p][0], up = change[p][1];
+        int both_zero = down == 0.0 && up == 0.0, apart = (down < 0.0 && up > 0.0) || (down > 0.0 && up < 0.0);
+        if (both_zero) {
+            cairo_set_source_rgb(cr, 0, 0, 0);
+            sl_text(cr, mid + 3.0, y + 3.0, "no change", 7.0, SL_ALIGN_LEFT, 0.0);
+        }
+        for (int k = 0; k < 2 && !both_zero; k++) { /* on one side of the case: down above, up below */
             sl_color_t c = sl_plot_color((size_t)k);
-            double len = change[p][k] / top * (w / 2.0 - 30.0);
+            double len = change[p][k] / top * (w / 2.0 - 30.0), h = apart ? bar : bar / 2.0;
+            double yb = apart ? y : y + (double)k * h;
             cairo_set_source_rgb(cr, c.r, c.g, c.b);
-            cairo_rectangle(cr, len >= 0 ? mid : mid + len, y, fabs(len), bar);
+            cairo_rectangle(cr, len >= 0 ? mid : mid + len, yb, fabs(len), h);
             cairo_fill(cr);
             char val[32];
             snprintf(val, sizeof val, "%+.3g", change[p][k]);
             cairo_set_source_rgb(cr, 0, 0, 0);
-            sl_text(cr, mid + len + (len >= 0 ? 3.0 : -3.0), y + 3.0, val, 7.0,
+            sl_text(cr, mid + len + (len >= 0 ? 3.0 : -3.0), apart ? y + 3.0 : yb - 0.5, val, apart ? 7.0 : 6.5,
                     len >= 0 ? SL_ALIGN_LEFT : SL_ALIGN_RIGHT, 0.0);
         }
         y += bar + 8.0;
@@ -382,7 +389,7 @@ static double tornado_table(doc_t *d, double y)
         escape(esc, sizeof esc, s->param[p].path);
         snprintf(cell[0], sizeof cell[0], "p%zu %.130s", p + 1, esc);
         snprintf(cell[1], sizeof cell[1], "%.5g", s->param[p].base);
-        snprintf(cell[2], sizeof cell[2], "%.4g / %.4g", t.life[0], t.life[2]);
+        snprintf(cell[2], sizeof cell[2], "%.0f / %.0f", t.life[0], t.life[2]);
         snprintf(cell[3], sizeof cell[3], "%.4g", t.life_elasticity);
         snprintf(cell[4], sizeof cell[4], "%.4g", t.safety_elasticity);
         double h = 0.0;
@@ -407,30 +414,48 @@ static int histogram(doc_t *d, int q, double y)
         return 0;
     if (hi == lo)
         hi = lo + fmax(fabs(lo) * 1e-3, 1e-9);
-    double count[HIST_BINS] = {0}, xs[2 * HIST_BINS + 2], ys[2 * HIST_BINS + 2], wbin = (hi - lo) / HIST_BINS;
+    size_t samples = 0;
+    for (size_t i = 0; i < s->n_variants; i++)
+        samples += row_ok(s, i) && isfinite(quantity(&s->row[i], q));
+    /* the square-root choice of the bin count, ceil(sqrt(n)) (a rule of thumb, as Excel's), 5 ... HIST_BINS */
+    int bins = (int)fmin(HIST_BINS, fmax(5.0, ceil(sqrt((double)samples))));
+    double count[HIST_BINS] = {0}, xs[2 * HIST_BINS + 2], ys[2 * HIST_BINS + 2], wbin = (hi - lo) / bins, top = 0.0;
     for (size_t i = 0; i < s->n_variants; i++) {
         double v = row_ok(s, i) ? quantity(&s->row[i], q) : NAN;
         if (!isfinite(v))
             continue;
         int b = (int)((v - lo) / wbin);
-        count[b < 0 ? 0 : b >= HIST_BINS ? HIST_BINS - 1 : b] += 1.0;
+        count[b < 0 ? 0 : b >= bins ? bins - 1 : b] += 1.0;
     }
     size_t n = 0;
-    for (int b = 0; b < HIST_BINS; b++) { /* the outline of the bars */
+    xs[n] = lo; /* the outline of the bars, closed to zero at both ends */
+    ys[n++] = 0.0;
+    for (int b = 0; b < bins; b++) {
         xs[n] = lo + wbin * b;
         ys[n++] = count[b];
         xs[n] = lo + wbin * (b + 1);
         ys[n++] = count[b];
+        top = fmax(top, count[b]);
     }
+    xs[n] = hi;
+    ys[n++] = 0.0;
     char title[128];
     snprintf(title, sizeof title, "Distribution: %s", quantity_title(q));
     sl_plot_t *plot = sl_plot_new(title, quantity_label(q), "variants per bin");
     if (!plot)
         return -1;
-    sl_plot_add_series(plot, xs, ys, n, 1.0, NULL);
+    int target = q == Q_CASE_LIFE && isfinite(s->target_hours);
+    sl_plot_add_series(plot, xs, ys, n, 1.0, target ? "variants" : NULL);
     sl_plot_include_y(plot, 0.0);
-    if (q == Q_CASE_LIFE && isfinite(s->target_hours))
-        sl_plot_include_x(plot, s->target_hours);
+    sl_plot_include_y(plot, 1.08 * top); /* the bars and the target clear of the frame */
+    double xlo = target ? fmin(lo, s->target_hours) : lo, pad = 0.03 * (hi - xlo);
+    sl_plot_include_x(plot, xlo - pad);
+    sl_plot_include_x(plot, hi + pad);
+    double tx[2] = {s->target_hours, s->target_hours}, ty[2] = {0.0, top};
+    char tlabel[64];
+    snprintf(tlabel, sizeof tlabel, "the target life, %.6g h", s->target_hours);
+    if (target)
+        sl_plot_add_series(plot, tx, ty, 2, 1.0, tlabel);
     int cs = sl_plot_draw(plot, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, PLOT_H);
     sl_plot_free(plot);
     return cs;
@@ -492,8 +517,8 @@ static int pages_mc(doc_t *d, double y)
     escape(bearing, sizeof bearing, s->case_bearing);
     snprintf(buf, sizeof buf, "The case's bearing %s in every sample. Seed %llu, %zu samples counted, %zu in error. "
              "P(L<sub>nm</sub> &lt; target) = %.4g (the case's target %.6g h) "
-             "(%zu misses; 95 %% Wilson interval %.4g to %.4g). L<sub>nm</sub>: mean %.4g h, 5 / 50 / 95 %% "
-             "quantiles %.4g / %.4g / %.4g h. S<sub>0</sub>: mean %.4g, quantiles %.4g / %.4g / %.4g.",
+             "(%zu misses; 95 %% Wilson interval %.4g to %.4g). L<sub>nm</sub>: mean %.0f h, 5 / 50 / 95 %% "
+             "quantiles %.0f / %.0f / %.0f h. S<sub>0</sub>: mean %.4g, quantiles %.4g / %.4g / %.4g.",
              bearing, s->seed, mc.n, mc.failed, mc.p_miss, s->target_hours, mc.misses, mc.p_lo, mc.p_hi, mc.life_mean,
              mc.life_p05, mc.life_p50, mc.life_p95, mc.safety_mean, mc.safety_p05, mc.safety_p50, mc.safety_p95);
     y += sl_text(d->cr, MARGIN, y, buf, 8.5, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 10.0;
