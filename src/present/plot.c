@@ -630,7 +630,7 @@ int sl_plot_heatmap(cairo_t *cr, double x, double y, double w, double h, const c
     cairo_rectangle(cr, sx, f.py, sw, f.ph);
     cairo_stroke(cr);
     char buf[64];
-    snprintf(buf, sizeof buf, "%.3g", top);
+    snprintf(buf, sizeof buf, top >= 1e3 && top < 1e9 ? "%.0f" : "%.3g", top); /* 80123, not 8.01e+04 */
     sl_text(cr, sx + sw + 3.0, f.py - 4.0, buf, 7.0, SL_ALIGN_LEFT, 0.0);
     sl_text(cr, sx + sw + 3.0, f.py + f.ph - 5.0, "0", 7.0, SL_ALIGN_LEFT, 0.0);
     cairo_save(cr);
