@@ -137,7 +137,14 @@ for c in checks:
     assert row["pass"] in "01"
 close(float(row["Lnm_h"]), cand[0]["Lnm_life"]["value"] / 3600.0, "Lnm")
 close(float(row["L10_h"]), cand[0]["L10_life"]["value"] / 3600.0, "L10")
-close(float(row["static_safety"]), cand[0]["static_safety"]["value"], "static safety")
+def verdict_safety(c):  # the static safety the verdict takes: the distribution's, where a raceway is given
+    rp = [k for k in c["checks"] if k["id"] == "raceway_pressure"]
+    return rp[0]["value"]["value"] if rp else c["static_safety"]["value"]
+close(float(row["static_safety"]), verdict_safety(cand[0]), "static safety")
+own = [c for c in run["candidates"] if c["name"] == row["case_bearing"]]
+assert len(own) == 1, row["case_bearing"]
+close(float(row["case_bearing_Lnm_h"]), own[0]["Lnm_life"]["value"] / 3600.0, "the case bearing's Lnm")
+close(float(row["case_bearing_static_safety"]), verdict_safety(own[0]), "the case bearing's static safety")
 assert row["pass"] == ("1" if run["verdict"] == "pass" else "0"), (row["pass"], run["verdict"])
 for sig, col in (("Fa", "Fa_peak_N"), ("Fr", "Fr_peak_N"), ("M", "M_peak_Nm")):
     peak = max(max(abs(c["extremes"][sig]["min"]["value"]), abs(c["extremes"][sig]["max"]["value"])) for c in run["cycles"])
@@ -306,5 +313,12 @@ cp "$ROOT/standards/catalogue-sample.xml" rw/standards/
 head -1 o/rw-sweep.csv | grep -q "raceway_pressure" && ok || bad "a sweep with raceways lacks the raceway_pressure column"
 [ "$(wc -l < o/rw-sweep.csv)" = 3 ] && ok || bad "a sweep of two variants has not two rows"
 python3 compare.py o/rw-sweep.csv ref/base.json "$MASS=900" && ok || bad "a sweep with raceways: row 900 kg against its run"
+# 2000 kg: SL4P-1120 is chosen and the case's own SL4P-1000 fails its life; the study still
+# solves the latter's distribution, whose static safety its columns give
+edit 2000 150 cases/m2000.xml
+"$SL" run -q cases/m2000.xml -o ref/m2000.pdf --json ref/m2000.json; [ $? -le 1 ] || bad "run of the edited copy m2000"
+"$SL" sweep $CASE --vary "$MASS=2000" -o o/heavy -q; [ $? -le 1 ] || bad "a sweep of 2000 kg"
+python3 compare.py o/heavy-sweep.csv ref/m2000.json "$MASS=2000" && ok || bad "row 2000 kg (another bearing chosen) against its run"
+grep -q ",SL4P-1120,SL4P-1120," o/heavy-sweep.csv && ok || bad "2000 kg: SL4P-1120 is not the chosen bearing"
 
 check_report test_sweep

@@ -1101,6 +1101,14 @@ int sl_sizing_check_replaced_by_raceway(const sl_check_t *c)
     return strcmp(c->id, SL_CHECK_STATIC_SAFETY) == 0 || strcmp(c->id, SL_CHECK_LOADCASE_STATIC) == 0;
 }
 
+double sl_sizing_verdict_static_safety(const sl_sizing_t *s)
+{
+    for (size_t k = 0; k < s->n_checks; k++)
+        if (strcmp(s->check[k].id, SL_CHECK_RACEWAY_PRESSURE) == 0)
+            return s->check[k].value;
+    return s->raceway_deferred ? NAN : s->static_safety;
+}
+
 int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *b, size_t index_b)
 {
     double da = a->bearing->pitch_diameter, db = b->bearing->pitch_diameter;

@@ -298,6 +298,11 @@ int sl_sizing_begin_study(const sl_dutycycle_t *dc, const sl_bearing_t *b, int d
  * static checks, which it keeps as cross-checks. */
 int sl_sizing_check_replaced_by_raceway(const sl_check_t *c);
 
+/* The static safety the verdict takes: with <raceway> the load distribution's (p_lim/p_max)^3
+ * (the raceway_pressure check's value), else the closed form's minimum (s->static_safety); NAN
+ * for a study's candidate whose distribution was left out. */
+double sl_sizing_verdict_static_safety(const sl_sizing_t *s);
+
 /* 1 when candidate a comes before b in the choice's order: the smaller pitch diameter, then the
  * smaller C0a, then the first (index_a < index_b). */
 int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *b, size_t index_b);

@@ -41,6 +41,7 @@ int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_op
     run->chosen = -1;
     run->shown = -1;
     run->study = options && options->study;
+    run->study_bearing = options ? options->study_bearing : NULL;
     const sl_dutycycle_t *d = &run->dc;
     size_t nc = d->n_cycles ? d->n_cycles : 1;
     run->cycle = calloc(nc, sizeof *run->cycle);
@@ -106,15 +107,19 @@ static int study_next(const sl_run_t *run)
 }
 
 /* a study's deferred candidates (sl_run_options_t.study): the load distribution of each one the
- * choice can fall on, then, when none passes, of every one (the shown one is the closest) */
+ * choice can fall on, then, when none passes, of every one (the shown one is the closest), and
+ * of the study's own bearing */
 static int study_raceways(sl_run_t *run, sl_diag_t *diag)
 {
     int st = SL_OK, b;
     while (st == SL_OK && (b = study_next(run)) >= 0)
         st = study_candidate(run, (size_t)b, diag);
-    for (size_t k = 0; st == SL_OK && sl_sizing_choose(run->sizing, run->dc.n_bearings) < 0 && k < run->dc.n_bearings; k++)
-        if (run->sizing[k].raceway_deferred)
+    int none = sl_sizing_choose(run->sizing, run->dc.n_bearings) < 0;
+    for (size_t k = 0; st == SL_OK && k < run->dc.n_bearings; k++) {
+        int own = run->study_bearing && strcmp(run->dc.bearing[k].name, run->study_bearing) == 0;
+        if (run->sizing[k].raceway_deferred && (none || own))
             st = study_candidate(run, k, diag);
+    }
     return st;
 }
 

@@ -32,6 +32,7 @@ typedef struct {
     sl_pose_t pose;                  /* the machine at the governing instant (pose.h) */
     sl_hydraulics_t hydraulics;      /* the cylinders (n_cylinders 0 when the case has none) */
     int study;                       /* a design study's variant (sl_run_options_t.study) */
+    const char *study_bearing;       /* and the candidate it always solves in full, or NULL */
 } sl_run_t;
 
 /* What a run may be asked for besides the default. */
@@ -45,6 +46,8 @@ typedef struct {
                                         the choice can fall on it (in the choice's order, until the
                                         choice is certain; every one when none passes), so only the
                                         chosen, the shown and the undecided candidates carry it */
+    const char *study_bearing;       /* a candidate the study always solves in full (the case's own
+                                        bearing, which a tornado and a Monte Carlo follow); may be NULL */
 } sl_run_options_t;
 
 /* Compute everything for a loaded case in one streaming pass per cycle (the kernel runs once

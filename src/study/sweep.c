@@ -533,7 +533,7 @@ static void fill_row(const sl_sweep_t *s, sl_sweep_row_t *row, const sl_run_t *r
             put_check(s, row, &z->check[c]);
         row->lnm_hours = z->lnm_hours;
         row->l10_hours = z->l10_hours;
-        row->static_safety = z->static_safety;
+        row->static_safety = sl_sizing_verdict_static_safety(z);
     }
     for (size_t c = 0; run->has_structure && c < run->structure.n_checks; c++)
         put_check(s, row, &run->structure.check[c]);
@@ -543,7 +543,7 @@ static void fill_row(const sl_sweep_t *s, sl_sweep_row_t *row, const sl_run_t *r
     for (size_t b = 0; run->sizing && b < dc->n_bearings; b++)
         if (s->case_bearing[0] && strcmp(run->sizing[b].bearing->name, s->case_bearing) == 0) {
             row->case_lnm_hours = run->sizing[b].lnm_hours;
-            row->case_static_safety = run->sizing[b].static_safety;
+            row->case_static_safety = sl_sizing_verdict_static_safety(&run->sizing[b]);
         }
     if (dc->duty.present)
         row->target_hours = dc->duty.target_hours;
@@ -591,7 +591,8 @@ static void run_variant(sl_sweep_t *s, size_t i)
     xmlFree(text);
     if (st == SL_OK) {
         sl_run_t run;
-        sl_run_options_t study = {.study = 1}; /* the checks and the choice, nothing drawn (run.h) */
+        /* the checks and the choice, nothing drawn; the case's own bearing in full (run.h) */
+        sl_run_options_t study = {.study = 1, .study_bearing = s->case_bearing[0] ? s->case_bearing : NULL};
         st = sl_run_compute_with(&run, &dc, &study, &diag);
         if (st == SL_OK)
             fill_row(s, row, &run);
