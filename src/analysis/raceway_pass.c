@@ -71,6 +71,7 @@ int sl_raceway_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *
                            "for the raceway", a->s->bearing->name, a->cy->name);
     }
     r->p = p;
+    r->with_life = !a->s->study; /* information, in no check: a study leaves it out */
     r->cy = cy;
     r->dc = a->dc;
     r->c = a->c;
@@ -174,7 +175,7 @@ void sl_raceway_stream_sample(sl_raceway_stream_t *r, const sl_ringload_sample_t
      * both ends of a step times its revolutions |dq1| / 2 pi (as the sizing's rolling weighting) */
     double q1 = x->q[0], dtheta = k > 0 ? fabs(q1 - r->prev_q1) : 0.0;
     r->prev_q1 = q1;
-    if (dtheta > 0.0) {
+    if (dtheta > 0.0 && r->with_life) {
         double rate[8];
         if (!r->rate_valid && had_prev)
             life_rate(&p->model, &prev, r->rate);
@@ -276,6 +277,8 @@ static int static_points(const sl_dutycycle_t *dc, sl_sizing_t *s, double *damag
                 return sl_diag_set(diag, st, dc->path, 0, "sizing of bearing '%s': %s: %s", name, source, why);
             }
             double rate[8];
+            if (s->study)
+                continue; /* the life is information, in no check: a study leaves it out */
             life_rate(&p->model, &pt.result.disp, rate);
             for (int i = 0; i < 8; i++)
                 damage_h[i] += use->share * row->revolutions_per_hour * rate[i]; /* revolutions per hour / life */
@@ -463,16 +466,15 @@ static void closed_form_cross_checks(sl_sizing_t *s)
 
 /* the Tresca shear on the axis of the peak contact from the surface down to the deeper of
  * 1.25 x the required depth, 1.25 x the given depth and 4 z(tau_max) */
-static void case_profile(sl_raceway_pass_t *p)
+static int case_profile(sl_raceway_pass_t *p)
 {
     const sl_raceway_result_t *r = &p->peak.result;
     const sl_raceway_case_t *c = &p->case_check;
     double z_end = fmax(1.25 * fmax(c->required_depth, c->given_depth), 4.0 * c->z_tau_max);
-    for (int i = 0; i < SL_RACEWAY_PASS_CASE_POINTS; i++) {
-        double z = z_end * (double)(i + 1) / (double)SL_RACEWAY_PASS_CASE_POINTS;
-        p->case_z[i] = z;
-        p->case_tau[i] = sl_raceway_axis_shear(r->p_max, r->a, r->b, p->model.g.poisson_ratio, z);
-    }
+    for (int i = 0; i < SL_RACEWAY_PASS_CASE_POINTS; i++)
+        p->case_z[i] = z_end * (double)(i + 1) / (double)SL_RACEWAY_PASS_CASE_POINTS;
+    return sl_raceway_axis_shear_profile(r->p_max, r->a, r->b, p->model.g.poisson_ratio, p->case_z, p->case_tau,
+                                         SL_RACEWAY_PASS_CASE_POINTS);
 }
 
 int sl_raceway_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag)
@@ -502,11 +504,19 @@ int sl_raceway_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *
         sl_diag_t d;
         p->has_case = sl_raceway_case_check(&p->model, &p->peak.result, &p->case_check, &d) == SL_OK;
     }
-    if (p->has_case && p->peak.result.p_max > 0.0) /* the shear profile for the report, down past both depths */
-        case_profile(p);
+    /* the shear profile for the report (drawn: not in a study), down past both depths */
+    if (!s->study && p->has_case && p->peak.result.p_max > 0.0 && case_profile(p) != SL_OK)
+        return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing of bearing '%s': out of memory for the shear "
+                           "profile", s->bearing->name);
     if (!s->study && (st = limit_diagram(dc, s, diag)) != SL_OK) /* drawn, not checked */
         return st;
-    life_over_duty(s, damage_h);
+    if (!s->study)
+        life_over_duty(s, damage_h);
+    else {
+        p->l10r_hours = p->l10_closed_hours = p->life_difference = NAN;
+        for (int i = 0; i < 8; i++)
+            p->raceway_hours[i] = NAN;
+    }
     raceway_checks(dc, s);
     closed_form_cross_checks(s);
     char text[256];

@@ -14,7 +14,8 @@
  * With the raceway given these decide the static verdict; the closed form (C0a / P0 or the
  * maker's curve) stays as a labelled cross-check (sl_check_t.cross_check) outside the verdict.
  * The life from the element loads (ISO/TS 16281 style, sl_raceway_life) is information beside
- * the closed-form L10; it never drives the verdict.
+ * the closed-form L10; it never drives the verdict, and a design study's variant (sizing.h,
+ * study) leaves it out (NAN).
  * Memory per cycle does not depend on the number of samples. */
 #ifndef SL_RACEWAY_PASS_H
 #define SL_RACEWAY_PASS_H
@@ -102,6 +103,7 @@ typedef struct sl_raceway_stream {
     sl_raceway_displacement_t warm;  /* the previous sample's displacement */
     sl_raceway_displacement_t before, before2; /* and the two before it */
     double t_warm, t_before, t_before2; /* their times, s */
+    int with_life;                   /* the life from the element loads (not in a study: sizing.h) */
     int rate_valid;
     double rate[8];                  /* 1 / life of each raceway at the previous sample */
     double prev_q1;

@@ -286,7 +286,8 @@ int sl_sizing_stream_pause(sl_sizing_stream_t *a, sl_diag_t *diag);
 int sl_sizing_stream_join(sl_sizing_stream_t *a, sl_sizing_stream_t *b, sl_diag_t *diag);
 
 /* sl_sizing_begin for a variant of a design study, which draws nothing: its traces keep one
- * bucket and the raceway's limiting load diagram is not computed; every check is the same.
+ * bucket, and the raceway's limiting load diagram and its life from the element loads
+ * (information, in no check) are not computed; every check is the same.
  * With defer_raceway a bearing with <raceway> begins without its load distribution
  * (raceway_deferred): its result is undecided (pass 0; may_pass: 1 when every check the
  * distribution leaves in the verdict passes), for run.h to begin it again in full when the

@@ -990,15 +990,22 @@ static double grid_shear(const shear_grid_t *g, double nu, double z)
     return 0.5 * (hi - lo); /* Tresca: half the largest principal stress difference */
 }
 
-double sl_raceway_axis_shear(double p0, double a, double b, double nu, double z)
+int sl_raceway_axis_shear_profile(double p0, double a, double b, double nu, const double *z, double *tau, int n)
 {
     shear_grid_t *g = malloc(sizeof *g);
     if (!g)
-        return NAN;
+        return SL_ENOMEM;
     shear_grid(g, p0, a, b);
-    double tau = grid_shear(g, nu, z);
+    for (int i = 0; i < n; i++)
+        tau[i] = grid_shear(g, nu, z[i]);
     free(g);
-    return tau;
+    return SL_OK;
+}
+
+double sl_raceway_axis_shear(double p0, double a, double b, double nu, double z)
+{
+    double tau;
+    return sl_raceway_axis_shear_profile(p0, a, b, nu, &z, &tau, 1) == SL_OK ? tau : NAN;
 }
 
 int sl_raceway_case_check(const sl_raceway_model_t *m, const sl_raceway_result_t *r, sl_raceway_case_t *c,

@@ -214,6 +214,9 @@ int sl_raceway_limit_axial(const sl_raceway_model_t *m, sl_raceway_limit_t crite
 /* Tresca shear on the axis of a Hertz contact (p0, semi-axes a >= b) at depth z, Pa. */
 double sl_raceway_axis_shear(double p0, double a, double b, double nu, double z);
 
+/* The same at the n depths z[] into tau[] (one quadrature grid for all): SL_OK or SL_ENOMEM. */
+int sl_raceway_axis_shear_profile(double p0, double a, double b, double nu, const double *z, double *tau, int n);
+
 /* Case-core check of the most loaded contact of a result: the required hardened depth is
  * the deepest point at which the Tresca shear on the contact axis reaches the core's shear
  * yield Rp0.2/2 (the case-core interface check as MESYS describes it [S]; Tresca [textbook]).
