@@ -52,7 +52,7 @@ int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_op
         if (!run->sizing)
             st = sl_diag_set(diag, SL_ENOMEM, d->path, 0, "out of memory");
         for (size_t b = 0; st == SL_OK && b < d->n_bearings; b++)
-            st = run->study ? sl_sizing_begin_study(d, &d->bearing[b], 1, &run->sizing[b], diag)
+            st = run->study ? sl_sizing_begin_study(d, &d->bearing[b], !options->study_every_candidate, &run->sizing[b], diag)
                             : sl_sizing_begin(d, &d->bearing[b], &run->sizing[b], diag);
     }
     for (size_t c = 0; st == SL_OK && c < d->n_cycles; c++) {

@@ -48,6 +48,8 @@ typedef struct {
                                         chosen, the shown and the undecided candidates carry it */
     const char *study_bearing;       /* a candidate the study always solves in full (the case's own
                                         bearing, which a tornado and a Monte Carlo follow); may be NULL */
+    int study_every_candidate;       /* with study: every candidate's distribution at once (the study's
+                                        base run, whose columns are every candidate's checks) */
 } sl_run_options_t;
 
 /* Compute everything for a loaded case in one streaming pass per cycle (the kernel runs once

@@ -16,6 +16,9 @@
 #include "signals.h"
 
 #include <errno.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -182,7 +185,8 @@ int sl_sweep_open(sl_sweep_t *s, const char *case_path, sl_diag_t *diag)
     if (st != SL_OK)
         return st;
     sl_run_t run;
-    st = sl_run_compute(&run, &dc, diag);
+    sl_run_options_t base = {.study = 1, .study_every_candidate = 1}; /* every candidate's columns, nothing drawn */
+    st = sl_run_compute_with(&run, &dc, &base, diag);
     if (st == SL_OK) {
         for (size_t b = 0; run.sizing && b < run.dc.n_bearings; b++)
             for (size_t c = 0; c < run.sizing[b].n_checks; c++)
@@ -603,9 +607,24 @@ static void run_variant(sl_sweep_t *s, size_t i)
     row->done = 1;
 }
 
+/* A worker runs many variants of one size one after the other: freed memory is kept for the
+ * next instead of going back to the kernel and coming again as fresh pages, whose faults cost
+ * more than a variant's arithmetic on this kind of machine (glibc returns blocks over its mmap
+ * threshold, 128 KiB until a larger one is freed, and trims the heap's top).  Measured on the
+ * working-cycle case: sweep_1000 15.6 s with the thresholds left as they are, 10.8 s when the
+ * base run before had raised them. */
+static void keep_freed_memory(void)
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024); /* glibc's largest; blocks under it come from the heap */
+    mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+#endif
+}
+
 /* worker w of jobs: the w-th, (w + jobs)-th, ... variant of the slice */
 static void run_share(sl_sweep_t *s, size_t w, size_t jobs)
 {
+    keep_freed_memory();
     for (size_t i = s->slice_k + w * s->slice_m; i < s->n_variants; i += jobs * s->slice_m)
         run_variant(s, i);
 }
