@@ -85,6 +85,8 @@ slewlife_stage(kernel SOURCES src/kernel/motion.c src/kernel/ringload.c src/kern
 # fused multiply-add anywhere in the kernels, so that every lane equals the scalar kernel
 set_property(SOURCE src/kernel/motion.c src/kernel/ringload.c src/kernel/ringload_avx2.c src/kernel/ringload_avx512.c
              APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
+# the raceway's energy evaluation has an AVX2 copy (target_clones): no FMA, so that both give the same bits
+set_property(SOURCE src/bearing/raceway.c APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_property(SOURCE src/kernel/ringload_avx2.c APPEND PROPERTY COMPILE_OPTIONS -mavx2)
   set_property(SOURCE src/kernel/ringload_avx512.c APPEND PROPERTY COMPILE_OPTIONS -mavx512f)

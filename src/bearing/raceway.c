@@ -313,6 +313,12 @@ typedef struct {
  * one contact after the other. */
 #define CHUNK 64
 
+/* on x86-64 a second copy for AVX2 processors, chosen at load time, runs the chunk loops four
+ * wide; raceway.c is compiled without FMA contraction (CMakeLists.txt), so both copies give the
+ * same bits (checked on the reference cases) */
+#if defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 static void evaluate(const sl_raceway_model_t *m, const double *x, eval_t *ev)
 {
     memset(ev, 0, sizeof *ev);
