@@ -598,6 +598,44 @@ static void test_limit_diagram(void)
     CHECK_CLOSE(r.truncation, ex, 1e-9, 0);
 }
 
+/* The edge reach of a solve (result.reach, found with the truncation scan's bounds) against a
+ * brute force over every contact from the element loads: max over the loaded contacts and the
+ * rings with an edge of (alpha + asin(2 a_coef Q^(1/3) / Dw)) / edge (the definition, raceway.h).
+ * Random combined loads, tilts past the reversal and lift-off, edges unequal on the two rings,
+ * one and two rows. */
+static void test_reach_brute_force(void)
+{
+    unsigned long long seed = 0x9E3779B97F4A7C15ULL;
+    for (int trial = 0; trial < 300; trial++) {
+        sl_raceway_geometry_t g = slewing(60 + (int)(40 * uniform(&seed)), 0.2e-3 * uniform(&seed));
+        g.edge_angle_inner = (60.0 + 20.0 * uniform(&seed)) * PI / 180.0;
+        g.edge_angle_outer = trial % 3 == 0 ? 0.0 : (60.0 + 20.0 * uniform(&seed)) * PI / 180.0;
+        if (trial % 4 == 1) {
+            g.rows = 2;
+            g.row_distance = 0.06;
+        }
+        sl_raceway_model_t m;
+        init(&m, &g);
+        sl_raceway_load_t l = {(uniform(&seed) - 0.3) * 2e6, uniform(&seed) * 2e5, uniform(&seed) * 1.5e6,
+                               (uniform(&seed) - 0.5) * 1e5, (uniform(&seed) - 0.5) * 5e5};
+        sl_raceway_result_t r;
+        if (sl_raceway_solve(&m, &l, NULL, &r, NULL) != SL_OK)
+            continue;
+        sl_raceway_elements(&m, &r.disp, q1, q2, a1, a2);
+        double edge[2] = {g.edge_angle_inner, g.edge_angle_outer}, coef[2] = {m.inner.a_coef, m.outer.a_coef};
+        double best = 0.0;
+        for (int j = 0; j < m.rows * g.balls; j++)
+            for (int pair = 0; pair < 2; pair++) {
+                double q = pair == 0 ? q1[j] : q2[j], alpha = pair == 0 ? a1[j] : a2[j];
+                for (int ring = 0; q > 0.0 && ring < 2; ring++)
+                    if (edge[ring] > 0.0)
+                        best = fmax(best, (alpha + asin(fmin(1.0, 2.0 * coef[ring] * cbrt(q) / g.ball_diameter))) /
+                                              edge[ring]);
+            }
+        CHECK(r.reach == best);
+    }
+}
+
 /* ISO 281 Table 4: Ca = fc (cos a)^0.7 tan a Z^(2/3) Dw^1.8 (N, mm), fc including the
  * reduction lambda eta = 0.9 (1 - sin(a)/3) (ISO/TR 1281-1; test_bearing.c's closed form)
  * and f = 0.535.  Lundberg-Palmgren: all balls equal Q, both pair-1 raceways at Qe = Q:
@@ -781,6 +819,7 @@ int main(void)
     test_validation();
     test_limit_diagram();
     test_life_iso281();
+    test_reach_brute_force();
     test_axis_shear();
     test_case_check();
     test_two_rows();
