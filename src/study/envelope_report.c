@@ -159,7 +159,7 @@ static double classes_table(cairo_t *cr, const sl_envelope_t *env, double y)
         const sl_envelope_class_t *c = &env->cls[k];
         snprintf(buf[k][0], 64, "%.0f … %.0f", c->m_lo * 1e-3, c->m_hi * 1e-3);
         snprintf(buf[k][1], 64, "%zu", c->count);
-        snprintf(buf[k][2], 64, "%.3f", env->n_ok ? (double)c->count / (double)env->n_ok : 0.0);
+        snprintf(buf[k][2], 64, "%.3g", env->n_ok ? (double)c->count / (double)env->n_ok : 0.0); /* 1 of 3780: 0.000265 */
         snprintf(buf[k][3], 64, c->count ? "%.1f" : "—", c->fa_mean * 1e-3);
         snprintf(buf[k][4], 64, c->count ? "%.1f" : "—", c->fr_max * 1e-3);
         for (int j = 0; j < NC; j++) cells[(k + 1) * NC + j] = buf[k][j];
