@@ -133,6 +133,11 @@ int sl_analysis_piece_sample(sl_analysis_piece_t *p, const sl_ringload_sample_t 
     for (size_t d = 0; p->det && d < p->n_details; d++)
         if (p->det[d].rf)
             sl_damage_count_add(&p->det[d], p->row[p->det_signal[d]]);
+    sl_diag_t d;
+    if (p->hydraulics && p->status == SL_OK && sl_hydraulics_sample(p->hydraulics, p->dc, p->c, x, &d) != SL_OK) {
+        p->status = d.status;
+        snprintf(p->message, sizeof p->message, "%.300s", d.message);
+    }
     return p->status;
 }
 
@@ -275,6 +280,8 @@ int sl_analysis_piece_begin(sl_analysis_piece_t *p, const sl_dutycycle_t *dc, si
     for (size_t s = 0; s < r->n_signals; s++)
         p->sig[s] = sl_signals_at(r->n_joints, s);
     p->m_index = sl_signals_find(r->n_joints, "M");
+    if (pass->hydraulics && k0 == 0 && k1 == r->n && sl_hydraulics_takes(dc, c))
+        p->hydraulics = pass->hydraulics;
     for (size_t b = 0; b < p->n_sizing; b++) {
         int st = sl_sizing_stream_begin_piece(&p->cand[b], dc, c, &pass->sizing[b], r->n, k0, &p->cand_cycle[b], diag);
         if (st != SL_OK)
@@ -323,6 +330,8 @@ int sl_analysis_piece_run(sl_analysis_piece_t *p, sl_diag_t *diag)
 {
     const sl_dutycycle_t *dc = p->dc;
     int st = sl_analysis_stream(dc, p->c, on_sample, p, diag);
+    if (st != SL_OK && p->message[0])
+        return sl_diag_set(diag, st, dc->path, 0, "%s", p->message);
     if (st == SL_ENOMEM && !(diag && diag->status == SL_ENOMEM))
         sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "cycle '%s': out of memory for the turning points of M",
                     dc->cycle[p->c].name);

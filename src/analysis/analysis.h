@@ -17,6 +17,7 @@
 
 #include "collective.h"
 #include "dutycycle.h"
+#include "hydraulics.h"
 #include "rainflow.h"
 #include "ringload.h"
 #include "signals.h"
@@ -76,6 +77,7 @@ typedef struct {
     size_t n_probes;
     size_t trace_buckets;           /* the most buckets of the traces and static points (0: SL_TRACE_BUCKETS);
                                        a design study's variant draws nothing and keeps 1 */
+    sl_hydraulics_t *hydraulics;    /* the cylinders (begun), fed the samples of whole cycles they take; or NULL */
 } sl_analysis_pass_t;
 
 /* A piece of one cycle's pass: the samples [k0, k1) of cycle c, streamed with their global
@@ -105,6 +107,8 @@ typedef struct {
     size_t n_details;
     sl_damage_count_t *det;         /* per detail (rf NULL: outside the duty) */
     long *det_signal;
+    sl_hydraulics_t *hydraulics;    /* the pass's cylinders, when they take this cycle (whole cycles only) */
+    char message[320];              /* a cylinder's dead centre: what the piece failed on */
     int status;
 } sl_analysis_piece_t;
 

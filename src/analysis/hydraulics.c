@@ -73,44 +73,60 @@ void sl_cylinder_force_limits(const sl_cylinder_t *cy, double *push, double *pul
 
 /* ---- over the cycles ---------------------------------------------------------------------- */
 
-typedef struct {
-    const sl_dutycycle_t *dc;
-    sl_hydraulics_t *h;
-    size_t c;
-    sl_diag_t *diag;
-} pass_t;
-
 static void peak_put(sl_hyd_peak_t *p, int first, int larger, double v, size_t c, const sl_ringload_sample_t *x)
 {
     if (first || (larger ? v > p->value : v < p->value))
         *p = (sl_hyd_peak_t){v, c, x->info.phase, x->index, x->info.t};
 }
 
-static int pass_sample(void *ctx, const sl_ringload_sample_t *x)
+int sl_hydraulics_begin(const sl_dutycycle_t *dc, sl_hydraulics_t *h, sl_diag_t *diag)
 {
-    pass_t *p = ctx;
-    const sl_dutycycle_t *dc = p->dc;
-    sl_hydraulics_t *h = p->h;
-    int first = p->c == 0 && x->index == 0;
+    memset(h, 0, sizeof *h);
+    h->pass = 1;
+    h->n_cylinders = dc->n_cylinders;
+    if (dc->n_cylinders == 0 || dc->n_cycles == 0)
+        return SL_OK;
+    h->trace = calloc(dc->n_cycles, sizeof *h->trace);
+    if (!h->trace)
+        return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "cylinders: out of memory");
+    h->n_cycles = dc->n_cycles;
+    size_t c = sl_dutycycle_main_cycle(dc);
+    if (!sl_hydraulics_takes(dc, c))
+        return SL_OK;
+    if (sl_trace_init(&h->trace[c], dc->n_cylinders * SL_HYD_COLUMNS, sl_cycle_sample_count(&dc->cycle[c])) != SL_OK)
+        return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "cylinders: out of memory");
+    return SL_OK;
+}
+
+int sl_hydraulics_takes(const sl_dutycycle_t *dc, size_t c)
+{
+    return dc->n_cylinders > 0 && !(dc->measured && dc->measured[c].present);
+}
+
+int sl_hydraulics_sample(sl_hydraulics_t *h, const sl_dutycycle_t *dc, size_t c, const sl_ringload_sample_t *x,
+                         sl_diag_t *diag)
+{
+    int first = !h->seen;
+    h->seen = 1;
     for (size_t j = 0; j < dc->n_cylinders; j++) {
         const sl_cylinder_t *cy = &dc->cylinder[j];
         double len, rate, f, pp, pr;
         sl_cylinder_geometry(&dc->machine, cy, x->q[cy->body], &len, &rate);
         if (sl_cylinder_force(rate, x->joint_force[cy->body], &f) != SL_OK)
-            return sl_diag_set(p->diag, SL_EINVAL, dc->path, 0, "cylinder '%s': at a dead centre in cycle '%s' at "
+            return sl_diag_set(diag, SL_EINVAL, dc->path, 0, "cylinder '%s': at a dead centre in cycle '%s' at "
                                "t = %.3f s (lever arm %.3g m below %g m): no finite force drives the joint of '%s' "
-                               "there; check the pins", cy->name, dc->cycle[p->c].name, x->info.t, fabs(rate),
+                               "there; check the pins", cy->name, dc->cycle[c].name, x->info.t, fabs(rate),
                                SL_CYLINDER_DEAD_CENTRE, dc->machine.body[cy->body].name);
         sl_cylinder_pressures(cy, f, &pp, &pr);
-        peak_put(&h->force_max[j], first, 1, f, p->c, x);
-        peak_put(&h->force_min[j], first, 0, f, p->c, x);
-        peak_put(&h->p_piston[j], first, 1, pp, p->c, x);
-        peak_put(&h->p_rod[j], first, 1, pr, p->c, x);
-        peak_put(&h->length_min[j], first, 0, len, p->c, x);
-        peak_put(&h->length_max[j], first, 1, len, p->c, x);
+        peak_put(&h->force_max[j], first, 1, f, c, x);
+        peak_put(&h->force_min[j], first, 0, f, c, x);
+        peak_put(&h->p_piston[j], first, 1, pp, c, x);
+        peak_put(&h->p_rod[j], first, 1, pr, c, x);
+        peak_put(&h->length_min[j], first, 0, len, c, x);
+        peak_put(&h->length_max[j], first, 1, len, c, x);
         if (cy->max_length > 0.0 && (len < cy->min_length || len > cy->max_length))
             h->beyond_stroke[j]++;
-        sl_trace_t *t = &h->trace[p->c];
+        sl_trace_t *t = &h->trace[c];
         double v[SL_HYD_COLUMNS] = {f, pp, pr, len};
         for (size_t k = 0; t->b && k < SL_HYD_COLUMNS; k++) /* only the main cycle is traced */
             sl_trace_add(t, j * SL_HYD_COLUMNS + k, x->index, x->info.t, v[k]);
@@ -137,7 +153,7 @@ static void make_check(const sl_dutycycle_t *dc, sl_hydraulics_t *h, size_t j)
     snprintf(c->basis, sizeof c->basis, "%s side: p = %s / (%u A%s), F = Q%zu / (dL/dq%zu) (virtual work)",
              rod ? "rod" : "piston", rod ? "-F" : "F", cy->count, rod ? "_annulus" : "_piston", cy->body + 1,
              cy->body + 1);
-    if (dc->n_cycles > 0) {
+    if (dc->n_cycles > 0 && h->seen) {
         const sl_cycle_t *cyc = &dc->cycle[pk->cycle];
         snprintf(c->where, sizeof c->where, "%s / %s, t = %.2f s", cyc->name, cyc->phase[pk->phase].name, pk->time);
         snprintf(c->source, sizeof c->source, "cycle '%s' / %s, t = %.2f s", cyc->name, cyc->phase[pk->phase].name,
@@ -152,35 +168,43 @@ static void make_check(const sl_dutycycle_t *dc, sl_hydraulics_t *h, size_t j)
         h->pass = 0;
 }
 
+void sl_hydraulics_end(const sl_dutycycle_t *dc, sl_hydraulics_t *h)
+{
+    h->n_checks = 0;
+    for (size_t j = 0; j < dc->n_cylinders && dc->n_cycles > 0; j++)
+        make_check(dc, h, j);
+}
+
+typedef struct {
+    const sl_dutycycle_t *dc;
+    sl_hydraulics_t *h;
+    size_t c;
+    sl_diag_t *diag;
+} pass_t;
+
+static int pass_sample(void *ctx, const sl_ringload_sample_t *x)
+{
+    pass_t *p = ctx;
+    return sl_hydraulics_sample(p->h, p->dc, p->c, x, p->diag);
+}
+
 int sl_hydraulics_compute(const sl_dutycycle_t *dc, sl_hydraulics_t *h, sl_diag_t *diag)
 {
-    memset(h, 0, sizeof *h);
-    h->pass = 1;
-    h->n_cylinders = dc->n_cylinders;
-    if (dc->n_cylinders == 0 || dc->n_cycles == 0)
-        return SL_OK;
-    h->trace = calloc(dc->n_cycles, sizeof *h->trace);
-    if (!h->trace)
-        return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "cylinders: out of memory");
-    h->n_cycles = dc->n_cycles;
+    int st = sl_hydraulics_begin(dc, h, diag);
+    if (st != SL_OK || dc->n_cylinders == 0 || dc->n_cycles == 0)
+        return st;
     sl_ringload_t *w = sl_ringload_new(&dc->machine, diag);
     if (!w)
         return diag && diag->status ? (int)diag->status : SL_EINTERNAL;
-    int st = SL_OK;
     for (size_t c = 0; st == SL_OK && c < dc->n_cycles; c++) {
-        if (dc->measured && dc->measured[c].present)
+        if (!sl_hydraulics_takes(dc, c))
             continue; /* a measured history holds no joint motion for the pins: its cylinders are not computed */
-        if (c == sl_dutycycle_main_cycle(dc) &&
-            sl_trace_init(&h->trace[c], dc->n_cylinders * SL_HYD_COLUMNS, sl_cycle_sample_count(&dc->cycle[c])) != SL_OK) {
-            st = sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "cylinders: out of memory");
-            break;
-        }
         pass_t p = {.dc = dc, .h = h, .c = c, .diag = diag};
         st = sl_ringload_run(w, &dc->cycle[c], pass_sample, &p, diag);
     }
     sl_ringload_free(w);
-    for (size_t j = 0; st == SL_OK && j < dc->n_cylinders; j++)
-        make_check(dc, h, j);
+    if (st == SL_OK)
+        sl_hydraulics_end(dc, h);
     return st;
 }
 

@@ -75,12 +75,30 @@ typedef struct {
     size_t n_checks;
     sl_check_t check[SL_DUTYCYCLE_MAX_CYLINDERS]; /* cylinder_pressure_NAME, one per cylinder */
     int pass;
+    int seen;               /* a sample was taken (the peaks hold values) */
 } sl_hydraulics_t;
 
-/* Stream every cycle of dc through the kernel once more and fill h (release with
- * sl_hydraulics_clear, also on failure): the cylinders' peaks, traces and checks.  A case
- * without cylinders gives n_cylinders 0 and passes.  SL_EINVAL with the sample when a
+/* The cylinders over the cycles in three steps, so that they ride the analysis pass
+ * (analysis.h: sl_analysis_pass_t.hydraulics) or a kernel pass of their own
+ * (sl_hydraulics_compute): begin (release h with sl_hydraulics_clear, also on failure), every
+ * sample of every cycle that sl_hydraulics_takes, in order, then end (the checks).  A case
+ * without cylinders gives n_cylinders 0 and passes. */
+int sl_hydraulics_begin(const sl_dutycycle_t *dc, sl_hydraulics_t *h, sl_diag_t *diag);
+
+/* 1 when the cylinders take cycle c's samples: a measured history holds no joint motion for
+ * the pins, so its cylinders are not computed. */
+int sl_hydraulics_takes(const sl_dutycycle_t *dc, size_t c);
+
+/* Sample x of cycle c: SL_OK, or SL_EINVAL (naming the cylinder, cycle and time) when a
  * cylinder passes a dead centre. */
+int sl_hydraulics_sample(sl_hydraulics_t *h, const sl_dutycycle_t *dc, size_t c, const sl_ringload_sample_t *x,
+                         sl_diag_t *diag);
+
+/* After the last sample: the checks. */
+void sl_hydraulics_end(const sl_dutycycle_t *dc, sl_hydraulics_t *h);
+
+/* All three with a kernel pass of their own over every cycle (for a merge of analysis
+ * states, which do not carry the cylinders). */
 int sl_hydraulics_compute(const sl_dutycycle_t *dc, sl_hydraulics_t *h, sl_diag_t *diag);
 
 void sl_hydraulics_clear(sl_hydraulics_t *h);

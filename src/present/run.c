@@ -55,10 +55,12 @@ int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_op
             st = run->study ? sl_sizing_begin_study(d, &d->bearing[b], !options->study_every_candidate, &run->sizing[b], diag)
                             : sl_sizing_begin(d, &d->bearing[b], &run->sizing[b], diag);
     }
+    if (st == SL_OK && (st = sl_hydraulics_begin(d, &run->hydraulics, diag)) == SL_OK)
+        run->cylinders_in_pass = 1; /* the cylinders ride the same pass (hydraulics.h) */
     for (size_t c = 0; st == SL_OK && c < d->n_cycles; c++) {
         sl_analysis_pass_t pass = {.sizing = run->sizing, .n_sizing = run->sizing ? d->n_bearings : 0,
                                    .detail_damage = d->n_details > 0 ? damage : NULL,
-                                   .trace_buckets = run->study ? 1 : 0};
+                                   .trace_buckets = run->study ? 1 : 0, .hydraulics = &run->hydraulics};
         if (options && options->probes) {
             pass.probes = options->probes[c];
             pass.n_probes = options->n_probes[c];
@@ -143,7 +145,9 @@ int sl_run_finish(sl_run_t *run, const double *damage, sl_diag_t *diag)
         sl_sizing_structure_from(d, damage, &run->structure);
         run->has_structure = 1;
     }
-    if (st == SL_OK) /* the cylinders: one more pass of the kernel per cycle (hydraulics.h) */
+    if (st == SL_OK && run->cylinders_in_pass)
+        sl_hydraulics_end(d, &run->hydraulics);
+    else if (st == SL_OK) /* a merge of states, which do not carry them: a kernel pass of their own */
         st = sl_hydraulics_compute(d, &run->hydraulics, diag);
     return st;
 }

@@ -31,6 +31,7 @@ typedef struct {
     sl_collective_t collective;      /* the duty's load collective for the bearing maker */
     sl_pose_t pose;                  /* the machine at the governing instant (pose.h) */
     sl_hydraulics_t hydraulics;      /* the cylinders (n_cylinders 0 when the case has none) */
+    int cylinders_in_pass;           /* they rode the cycles' analysis pass (else sl_run_finish computes them) */
     int study;                       /* a design study's variant (sl_run_options_t.study) */
     const char *study_bearing;       /* and the candidate it always solves in full, or NULL */
 } sl_run_t;

@@ -10,6 +10,7 @@ int sl_run_merge_states(sl_run_t *run, sl_state_t *st, const char *const *names,
     sl_dutycycle_t *d = &run->dc;
     run->chosen = -1;
     run->shown = -1;
+    run->cylinders_in_pass = 0; /* states do not carry the cylinders: sl_run_finish computes them */
     size_t nc = d->n_cycles ? d->n_cycles : 1;
     run->cycle = calloc(nc, sizeof *run->cycle);
     double *damage = calloc(d->n_details * nc + 1, sizeof *damage);
