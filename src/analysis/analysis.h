@@ -76,7 +76,7 @@ typedef struct {
     const sl_probe_t *probes;       /* the samples asked for (copied), may be NULL */
     size_t n_probes;
     size_t trace_buckets;           /* the most buckets of the traces and static points (0: SL_TRACE_BUCKETS);
-                                       a design study's variant draws nothing and keeps 1 */
+                                       a design study's variant: SL_STUDY_TRACE_BUCKETS */
     sl_hydraulics_t *hydraulics;    /* the cylinders (begun), fed the samples of whole cycles they take; or NULL */
 } sl_analysis_pass_t;
 

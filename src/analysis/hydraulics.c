@@ -79,7 +79,7 @@ static void peak_put(sl_hyd_peak_t *p, int first, int larger, double v, size_t c
         *p = (sl_hyd_peak_t){v, c, x->info.phase, x->index, x->info.t};
 }
 
-int sl_hydraulics_begin(const sl_dutycycle_t *dc, sl_hydraulics_t *h, sl_diag_t *diag)
+int sl_hydraulics_begin(const sl_dutycycle_t *dc, size_t trace_buckets, sl_hydraulics_t *h, sl_diag_t *diag)
 {
     memset(h, 0, sizeof *h);
     h->pass = 1;
@@ -93,7 +93,8 @@ int sl_hydraulics_begin(const sl_dutycycle_t *dc, sl_hydraulics_t *h, sl_diag_t 
     size_t c = sl_dutycycle_main_cycle(dc);
     if (!sl_hydraulics_takes(dc, c))
         return SL_OK;
-    if (sl_trace_init(&h->trace[c], dc->n_cylinders * SL_HYD_COLUMNS, sl_cycle_sample_count(&dc->cycle[c])) != SL_OK)
+    if (sl_trace_init_buckets(&h->trace[c], dc->n_cylinders * SL_HYD_COLUMNS, sl_cycle_sample_count(&dc->cycle[c]),
+                              trace_buckets) != SL_OK)
         return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "cylinders: out of memory");
     return SL_OK;
 }
@@ -190,7 +191,7 @@ static int pass_sample(void *ctx, const sl_ringload_sample_t *x)
 
 int sl_hydraulics_compute(const sl_dutycycle_t *dc, sl_hydraulics_t *h, sl_diag_t *diag)
 {
-    int st = sl_hydraulics_begin(dc, h, diag);
+    int st = sl_hydraulics_begin(dc, 0, h, diag);
     if (st != SL_OK || dc->n_cylinders == 0 || dc->n_cycles == 0)
         return st;
     sl_ringload_t *w = sl_ringload_new(&dc->machine, diag);

@@ -81,9 +81,10 @@ typedef struct {
 /* The cylinders over the cycles in three steps, so that they ride the analysis pass
  * (analysis.h: sl_analysis_pass_t.hydraulics) or a kernel pass of their own
  * (sl_hydraulics_compute): begin (release h with sl_hydraulics_clear, also on failure), every
- * sample of every cycle that sl_hydraulics_takes, in order, then end (the checks).  A case
+ * sample of every cycle that sl_hydraulics_takes, in order, then end (the checks).
+ * trace_buckets: the most buckets of the main cycle's trace (0: SL_TRACE_BUCKETS).  A case
  * without cylinders gives n_cylinders 0 and passes. */
-int sl_hydraulics_begin(const sl_dutycycle_t *dc, sl_hydraulics_t *h, sl_diag_t *diag);
+int sl_hydraulics_begin(const sl_dutycycle_t *dc, size_t trace_buckets, sl_hydraulics_t *h, sl_diag_t *diag);
 
 /* 1 when the cylinders take cycle c's samples: a measured history holds no joint motion for
  * the pins, so its cylinders are not computed. */

@@ -65,7 +65,7 @@ int sl_raceway_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *
     sl_raceway_cycle_t *cy = &p->cycle[a->c];
     sl_trace_clear(&cy->p_max);
     memset(cy, 0, sizeof *cy);
-    if (!r || sl_trace_init_buckets(&cy->p_max, 1, n_samples, a->s->study ? 1 : 0) != SL_OK) {
+    if (!r || sl_trace_init_buckets(&cy->p_max, 1, n_samples, a->s->study ? SL_STUDY_TRACE_BUCKETS : 0) != SL_OK) {
         free(r);
         return sl_diag_set(diag, SL_ENOMEM, a->dc->path, 0, "sizing of bearing '%s' in cycle '%s': out of memory "
                            "for the raceway", a->s->bearing->name, a->cy->name);

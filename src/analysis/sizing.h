@@ -35,6 +35,7 @@
 
 #define SL_SIZING_MAX_CHECKS 160 /* 12 kinds, two per load case (at most 64): never full */
 #define SL_SIZING_MAX_NOTES 16
+#define SL_STUDY_TRACE_BUCKETS 1 /* a design study's variant draws nothing: its traces keep one bucket */
 
 /* The stable identifiers of the kinds of check (sl_check_t.id, the JSON's "id"): one per
  * kind, never renamed (a new kind gets a new identifier).  name is the human label. */
@@ -285,8 +286,8 @@ int sl_sizing_stream_pause(sl_sizing_stream_t *a, sl_diag_t *diag);
  * b's counters are freed (its cycle record's film trace is left to its owner). */
 int sl_sizing_stream_join(sl_sizing_stream_t *a, sl_sizing_stream_t *b, sl_diag_t *diag);
 
-/* sl_sizing_begin for a variant of a design study, which draws nothing: its traces keep one
- * bucket, and the raceway's limiting load diagram and its life from the element loads
+/* sl_sizing_begin for a variant of a design study, which draws nothing: its traces keep
+ * SL_STUDY_TRACE_BUCKETS, and the raceway's limiting load diagram and its life from the element loads
  * (information, in no check) are not computed; every check is the same.
  * With defer_raceway a bearing with <raceway> begins without its load distribution
  * (raceway_deferred): its result is undecided (pass 0; may_pass: 1 when every check the

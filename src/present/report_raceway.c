@@ -48,12 +48,14 @@ static void distribution_plot(doc_t *d, const sl_raceway_pass_t *p, double y, do
     int z = g->balls, rows = p->model.rows;
     double *psi = malloc((size_t)z * sizeof *psi), *q = malloc(4 * (size_t)z * sizeof *q);
     int *order = malloc((size_t)z * sizeof *order);
+    double *x = malloc((size_t)z * sizeof *x);
     sl_plot_t *pl = sl_plot_new("Element loads around the ring at the governing load (unrolled)",
                                 "element position ψ, deg", "element load Q, kN");
-    if (!psi || !q || !order || !pl) {
+    if (!psi || !q || !order || !x || !pl) {
         free(psi);
         free(q);
         free(order);
+        free(x);
         sl_plot_free(pl);
         rpt_fail(d, "the element-load distribution");
         return;
@@ -69,15 +71,6 @@ static void distribution_plot(doc_t *d, const sl_raceway_pass_t *p, double y, do
             order[k] = order[k - 1];
             order[k - 1] = t;
         }
-    double *x = malloc((size_t)z * sizeof *x);
-    if (!x) {
-        free(psi);
-        free(q);
-        free(order);
-        sl_plot_free(pl);
-        rpt_fail(d, "the element-load distribution");
-        return;
-    }
     for (int j = 0; j < z; j++)
         x[j] = psi[order[j]];
     for (int r = 0; r < rows; r++)

@@ -55,12 +55,13 @@ int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_op
             st = run->study ? sl_sizing_begin_study(d, &d->bearing[b], !options->study_every_candidate, &run->sizing[b], diag)
                             : sl_sizing_begin(d, &d->bearing[b], &run->sizing[b], diag);
     }
-    if (st == SL_OK && (st = sl_hydraulics_begin(d, &run->hydraulics, diag)) == SL_OK)
+    size_t buckets = run->study ? SL_STUDY_TRACE_BUCKETS : 0; /* a study draws nothing */
+    if (st == SL_OK && (st = sl_hydraulics_begin(d, buckets, &run->hydraulics, diag)) == SL_OK)
         run->cylinders_in_pass = 1; /* the cylinders ride the same pass (hydraulics.h) */
     for (size_t c = 0; st == SL_OK && c < d->n_cycles; c++) {
         sl_analysis_pass_t pass = {.sizing = run->sizing, .n_sizing = run->sizing ? d->n_bearings : 0,
                                    .detail_damage = d->n_details > 0 ? damage : NULL,
-                                   .trace_buckets = run->study ? 1 : 0, .hydraulics = &run->hydraulics};
+                                   .trace_buckets = buckets, .hydraulics = &run->hydraulics};
         if (options && options->probes) {
             pass.probes = options->probes[c];
             pass.n_probes = options->n_probes[c];
@@ -82,7 +83,7 @@ static int study_candidate(sl_run_t *run, size_t b, sl_diag_t *diag)
     sl_sizing_clear(s);
     int st = sl_sizing_begin_study(d, &d->bearing[b], 0, s, diag);
     for (size_t c = 0; st == SL_OK && c < d->n_cycles; c++) {
-        sl_analysis_pass_t pass = {.sizing = s, .n_sizing = 1, .trace_buckets = 1};
+        sl_analysis_pass_t pass = {.sizing = s, .n_sizing = 1, .trace_buckets = SL_STUDY_TRACE_BUCKETS};
         sl_cycle_result_t scratch;
         st = sl_analysis_cycle(d, c, &pass, &scratch, diag);
         sl_cycle_result_clear(&scratch);
