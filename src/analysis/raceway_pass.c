@@ -1396,28 +1396,35 @@ static void life_over_duty(sl_sizing_t *s, const double *damage_h)
                              ? (p->l10r_hours / p->l10_closed_hours - 1.0) * 100.0 : NAN;
 }
 
+void sl_raceway_pass_governed_by(sl_check_t *c, const sl_dutycycle_t *dc, const sl_raceway_pass_governing_t *g)
+{
+    if (!c)
+        return;
+    if (g->at_sample) {
+        snprintf(c->where, sizeof c->where, "%.63s / %.63s, t = %.2f s", dc->cycle[g->cycle].name,
+                 dc->cycle[g->cycle].phase[g->phase].name, g->time);
+        c->at_sample = 1;
+        c->cycle = g->cycle;
+        c->phase = g->phase;
+        c->sample = g->sample;
+        c->time = g->time;
+    } else {
+        snprintf(c->where, sizeof c->where, "%.159s", g->source);
+    }
+    snprintf(c->source, sizeof c->source, "%s", g->source);
+    c->has_loads = 1;
+    c->fa = g->fa;
+    c->fr = hypot(g->fr, g->fr_t); /* |Fr| as every check gives it; its direction is in the raceway's points */
+    c->m = g->m;
+    c->factor = g->factor;
+}
+
 /* the governing point of a check: its sample or its source, and its load */
 static void governed_by(sl_check_t *c, const sl_dutycycle_t *dc, const sl_raceway_point_t *pt)
 {
-    if (!c || !pt->valid)
-        return;
-    if (pt->at_sample) {
-        snprintf(c->where, sizeof c->where, "%.63s / %.63s, t = %.2f s", dc->cycle[pt->cycle].name,
-                 dc->cycle[pt->cycle].phase[pt->phase].name, pt->time);
-        c->at_sample = 1;
-        c->cycle = pt->cycle;
-        c->phase = pt->phase;
-        c->sample = pt->sample;
-        c->time = pt->time;
-    } else {
-        snprintf(c->where, sizeof c->where, "%.159s", pt->source);
-    }
-    snprintf(c->source, sizeof c->source, "%s", pt->source);
-    c->has_loads = 1;
-    c->fa = pt->fa;
-    c->fr = hypot(pt->fr, pt->fr_t); /* |Fr| as every check gives it; its direction is in the raceway's points */
-    c->m = pt->m;
-    c->factor = pt->factor;
+    if (pt->valid)
+        sl_raceway_pass_governed_by(c, dc, &(sl_raceway_pass_governing_t){pt->source, pt->at_sample, pt->cycle,
+                                    pt->phase, pt->sample, pt->time, pt->fa, pt->fr, pt->fr_t, pt->m, pt->factor});
 }
 
 static void add_note(sl_sizing_t *s, const char *text)

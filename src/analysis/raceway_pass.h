@@ -244,6 +244,20 @@ void sl_raceway_pass_load_frame(const double lambda[5], double q1, double frame[
 /* The same load times factor. */
 sl_raceway_load_t sl_raceway_pass_factored(const sl_raceway_load_t *load, double factor);
 
+/* A check's governing point as the raceway's and the roller's passes hold it: its source, its
+ * sample when it is one, its working ring load (Fr along and across, N; M, N m) and the factor. */
+typedef struct {
+    const char *source;
+    int at_sample;
+    size_t cycle, phase, sample;
+    double time;
+    double fa, fr, fr_t, m, factor;
+} sl_raceway_pass_governing_t;
+
+/* The governing point of check c (c may be NULL: nothing): where (its sample or its source), the
+ * source, the load with |Fr| = hypot(fr, fr_t), and the factor. */
+void sl_raceway_pass_governed_by(sl_check_t *c, const sl_dutycycle_t *dc, const sl_raceway_pass_governing_t *g);
+
 /* Start the raceway figures of s (begun, bearing with has_raceway): s->raceway.  SL_EINVAL when
  * the geometry is refused (the message names the bearing). */
 int sl_raceway_pass_begin(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag);

@@ -588,27 +588,12 @@ static int governing_loads(sl_roller_pass_t *p)
     return SL_OK;
 }
 
+/* the governing point of a check (raceway_pass.h's form) */
 static void governed_by(sl_check_t *c, const sl_dutycycle_t *dc, const sl_roller_point_t *pt)
 {
-    if (!c || !pt->valid)
-        return;
-    if (pt->at_sample) {
-        snprintf(c->where, sizeof c->where, "%.63s / %.63s, t = %.2f s", dc->cycle[pt->cycle].name,
-                 dc->cycle[pt->cycle].phase[pt->phase].name, pt->time);
-        c->at_sample = 1;
-        c->cycle = pt->cycle;
-        c->phase = pt->phase;
-        c->sample = pt->sample;
-        c->time = pt->time;
-    } else {
-        snprintf(c->where, sizeof c->where, "%.159s", pt->source);
-    }
-    snprintf(c->source, sizeof c->source, "%s", pt->source);
-    c->has_loads = 1;
-    c->fa = pt->fa;
-    c->fr = hypot(pt->fr, pt->fr_t);
-    c->m = pt->m;
-    c->factor = pt->factor;
+    if (pt->valid)
+        sl_raceway_pass_governed_by(c, dc, &(sl_raceway_pass_governing_t){pt->source, pt->at_sample, pt->cycle,
+                                    pt->phase, pt->sample, pt->time, pt->fa, pt->fr, pt->fr_t, pt->m, pt->factor});
 }
 
 static void add_note(sl_sizing_t *s, const char *text)

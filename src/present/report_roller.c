@@ -164,30 +164,48 @@ static void slice_plot(doc_t *d, const sl_roller_pass_t *p, double x, double y, 
     sl_plot_free(pl);
 }
 
-/* the computed limiting diagram (unfactored) and the governing load times its required safety */
-static void limit_plot(doc_t *d, const sl_sizing_t *s, double x, double y, double w, double h)
+/* the second line a diagram of the slices sets against their limit: its points and label */
+typedef struct {
+    const double *fa, *m;
+    size_t n;
+    const char *label;
+} line_t;
+
+_Static_assert(SL_ROLLER_PASS_LIMIT_POINTS <= SL_BEARING_MAX_CURVE, "a line's points fit the curve's buffer");
+
+/* the computed limiting diagram (unfactored) against a second line, with the governing load
+ * times its required safety; what names the plot in a failure */
+static void slices_diagram(doc_t *d, const sl_roller_pass_t *p, const char *title, const char *prefix,
+                           const line_t *other, const char *what, double x, double y, double w, double h)
 {
-    const sl_roller_pass_t *p = s->roller;
     double lx[SL_ROLLER_PASS_LIMIT_POINTS], ly[SL_ROLLER_PASS_LIMIT_POINTS];
-    double rx[SL_ROLLER_PASS_LIMIT_POINTS], ry[SL_ROLLER_PASS_LIMIT_POINTS];
-    sl_plot_t *pl = sl_plot_new("Limiting diagram from the slices (F<sub>r</sub> = 0)",
-                                "axial force F<sub>a</sub>, kN", "tilting moment M, kN·m");
+    double ox[SL_BEARING_MAX_CURVE], oy[SL_BEARING_MAX_CURVE];
+    sl_plot_t *pl = sl_plot_new(title, "axial force F<sub>a</sub>, kN", "tilting moment M, kN·m");
     if (!pl) {
-        rpt_fail(d, "the computed limiting load diagram");
+        rpt_fail(d, what);
         return;
     }
     rpt_line_by_x(p->limit_fa, p->limit_m_pressure, p->n_limit, 1e-3, lx, ly);
-    rpt_line_by_x(p->limit_fa_required, p->limit_m_required, p->n_limit, 1e-3, rx, ry);
+    rpt_line_by_x(other->fa, other->m, other->n, 1e-3, ox, oy);
     char lab[96];
-    snprintf(lab, sizeof lab, "p<sub>max</sub> = %.0f MPa", p->model.p_limit * 1e-6);
+    snprintf(lab, sizeof lab, "%sp<sub>max</sub> = %.0f MPa", prefix, p->model.p_limit * 1e-6);
     sl_plot_add_series(pl, lx, ly, p->n_limit, 1e-3, lab);
-    sl_plot_add_series(pl, rx, ry, p->n_limit, 1e-3, "the limit / f<sub>s</sub>");
+    sl_plot_add_series(pl, ox, oy, other->n, 1e-3, other->label);
     double gm = p->pressure.factor * p->pressure.m, gfa = p->pressure.factor * fabs(p->pressure.fa);
     sl_plot_add_points(pl, &gfa, &gm, 1, 1e-3, 1e-3, "governing load × f<sub>s</sub>");
     sl_plot_include_x(pl, 0.0);
     sl_plot_include_y(pl, 0.0);
-    rpt_plot_status(d, sl_plot_draw(pl, d->cr, x, y, w, h), "the computed limiting load diagram");
+    rpt_plot_status(d, sl_plot_draw(pl, d->cr, x, y, w, h), what);
     sl_plot_free(pl);
+}
+
+/* the computed limiting diagram (unfactored) and the limit over the required safety */
+static void limit_plot(doc_t *d, const sl_sizing_t *s, double x, double y, double w, double h)
+{
+    const sl_roller_pass_t *p = s->roller;
+    line_t required = {p->limit_fa_required, p->limit_m_required, p->n_limit, "the limit / f<sub>s</sub>"};
+    slices_diagram(d, p, "Limiting diagram from the slices (F<sub>r</sub> = 0)", "", &required,
+                   "the computed limiting load diagram", x, y, w, h);
 }
 
 /* p_max(t) of cycle c at fs x load, with p_lim */
@@ -432,28 +450,11 @@ static double annex_text(doc_t *d, const sl_sizing_t *s, double y)
 static void annex_plot(doc_t *d, const sl_sizing_t *s, double y, double h)
 {
     const sl_roller_pass_t *p = s->roller;
-    double lx[SL_ROLLER_PASS_LIMIT_POINTS], ly[SL_ROLLER_PASS_LIMIT_POINTS];
-    double cx[SL_BEARING_MAX_CURVE], cy[SL_BEARING_MAX_CURVE];
-    sl_plot_t *pl = sl_plot_new("The closed form against the slices (F<sub>r</sub> = 0, without f<sub>s</sub>)",
-                                "axial force F<sub>a</sub>, kN", "tilting moment M, kN·m");
-    if (!pl) {
-        rpt_fail(d, "the closed forms against the distribution");
-        return;
-    }
-    rpt_line_by_x(p->limit_fa, p->limit_m_pressure, p->n_limit, 1e-3, lx, ly);
-    rpt_line_by_x(p->annex_line_fa, p->annex_line_m, p->annex_n_line, 1e-3, cx, cy);
-    char lab[96];
-    snprintf(lab, sizeof lab, "slices: p<sub>max</sub> = %.0f MPa", p->model.p_limit * 1e-6);
-    sl_plot_add_series(pl, lx, ly, p->n_limit, 1e-3, lab);
-    sl_plot_add_series(pl, cx, cy, p->annex_n_line, 1e-3,
-                       p->annex_curve ? "the maker's static curve" : "closed form C<sub>0a</sub> = P<sub>0</sub>");
-    double gm = p->pressure.factor * p->pressure.m, gfa = p->pressure.factor * fabs(p->pressure.fa);
-    sl_plot_add_points(pl, &gfa, &gm, 1, 1e-3, 1e-3, "governing load × f<sub>s</sub>");
-    sl_plot_include_x(pl, 0.0);
-    sl_plot_include_y(pl, 0.0);
-    rpt_plot_status(d, sl_plot_draw(pl, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, h),
-                    "the closed forms against the distribution");
-    sl_plot_free(pl);
+    line_t closed = {p->annex_line_fa, p->annex_line_m, p->annex_n_line,
+                     p->annex_curve ? "the maker's static curve" : "closed form C<sub>0a</sub> = P<sub>0</sub>"};
+    slices_diagram(d, p, "The closed form against the slices (F<sub>r</sub> = 0, without f<sub>s</sub>)", "slices: ",
+                   &closed, "the closed forms against the distribution", MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0,
+                   h);
 }
 
 static void draw_second_page(doc_t *d, const sl_sizing_t *s)

@@ -206,6 +206,19 @@ static void write_lubrication_json(json_t *j, const sl_lube_sizing_t *l)
     fprintf(f, "},\n");
 }
 
+/* a solved point's head: its source, its working ring load and the factor at it (raceway, roller) */
+static void write_point_load(json_t *j, const char *source, double fa, double fr, double fr_t, double m, double factor)
+{
+    fprintf(j->f, "{\"source\": ");
+    json_string(j, source);
+    fprintf(j->f, ", ");
+    json_field(j, "Fa", fa, "N", ", ");
+    json_field(j, "Fr", fr, "N", ", ");
+    json_field(j, "Fr_across", fr_t, "N", ", ");
+    json_field(j, "M", m, "N m", ", ");
+    json_field(j, "factor", factor, "1", ",\n          ");
+}
+
 /* a solved load point of the raceway: its source, load and most loaded contact */
 static void write_raceway_point(json_t *j, const sl_raceway_pass_t *p, const sl_raceway_point_t *pt, const char *key,
                                 const char *after)
@@ -217,14 +230,7 @@ static void write_raceway_point(json_t *j, const sl_raceway_pass_t *p, const sl_
         fprintf(f, "null%s", after);
         return;
     }
-    fprintf(f, "{\"source\": ");
-    json_string(j, pt->source);
-    fprintf(f, ", ");
-    json_field(j, "Fa", pt->fa, "N", ", ");
-    json_field(j, "Fr", pt->fr, "N", ", ");
-    json_field(j, "Fr_across", pt->fr_t, "N", ", ");
-    json_field(j, "M", pt->m, "N m", ", ");
-    json_field(j, "factor", pt->factor, "1", ",\n          ");
+    write_point_load(j, pt->source, pt->fa, pt->fr, pt->fr_t, pt->m, pt->factor);
     json_field(j, "q_max", r->q_max, "N", ", ");
     fprintf(f, "\"q_max_element\": %d, \"q_max_row\": %d, \"q_max_pair\": %d, ", r->q_max_ball % p->model.g.balls,
             r->q_max_ball / p->model.g.balls, r->q_max_pair);
@@ -262,6 +268,33 @@ static void write_limit_line(json_t *j, const char *key, const double *fa, const
         json_field(j, "M", m[k], "N m", k + 1 < n ? "}, " : "}");
     }
     fprintf(j->f, "]%s", after);
+}
+
+/* the limiting load diagram's opening and its pressure and required lines (raceway, roller) */
+static void write_limit_diagram(json_t *j, const double *fa, const double *m, const double *fa_required,
+                                const double *m_required, size_t n, const char *after)
+{
+    fprintf(j->f, "        \"limit_diagram\": {\n");
+    write_limit_line(j, "pressure", fa, m, n, n > 0, ",\n");
+    write_limit_line(j, "required", fa_required, m_required, n, n > 0, after);
+}
+
+/* the life from the distribution against the closed form's (hours; difference in %, null when none) */
+static void write_life_head(json_t *j, double l10r_hours, double l10_closed_hours, double difference,
+                            const char *after)
+{
+    json_quantity(j, "L10r_life", l10r_hours, 3600.0, "s", 1, ", ");
+    json_quantity(j, "closed_form_L10_life", l10_closed_hours, 3600.0, "s", 1, ", ");
+    json_quantity(j, "difference", isnan(difference) ? INFINITY : difference * 0.01, 1.0, "1", 1, after);
+}
+
+/* a cycle's entry of the raceway's or the roller's "cycles" through its governing sample */
+static void write_cycle_head(json_t *j, int *first, const char *name, size_t sample)
+{
+    fprintf(j->f, "%s\n          {\"cycle\": ", *first ? "" : ",");
+    *first = 0;
+    json_string(j, name);
+    fprintf(j->f, ", \"sample\": %zu, ", sample);
 }
 
 /* with a <structure>: the flexible rings' figures (raceway_flexible.c) and the bolts on them */
@@ -331,17 +364,13 @@ static void write_raceway_json(json_t *j, const sl_dutycycle_t *dc, const sl_siz
     } else {
         fprintf(f, "null,\n");
     }
-    fprintf(f, "        \"limit_diagram\": {\n");
-    write_limit_line(j, "pressure", p->limit_fa, p->limit_m_pressure, p->n_limit, p->n_limit > 0, ",\n");
-    write_limit_line(j, "required", p->limit_fa_required, p->limit_m_required, p->n_limit, p->n_limit > 0, ",\n");
+    write_limit_diagram(j, p->limit_fa, p->limit_m_pressure, p->limit_fa_required, p->limit_m_required, p->n_limit,
+                        ",\n");
     write_limit_line(j, "truncation", p->limit_fa_truncation, p->limit_m_truncation, p->n_limit,
                      p->has_truncation_limit, ",\n");
     write_limit_line(j, "truncation_required", p->limit_fa_truncation_required, p->limit_m_truncation_required,
                      p->n_limit, p->has_truncation_limit, "},\n        \"life\": {");
-    json_quantity(j, "L10r_life", p->l10r_hours, 3600.0, "s", 1, ", ");
-    json_quantity(j, "closed_form_L10_life", p->l10_closed_hours, 3600.0, "s", 1, ", ");
-    json_quantity(j, "difference", isnan(p->life_difference) ? INFINITY : p->life_difference * 0.01, 1.0, "1", 1,
-                  ", ");
+    write_life_head(j, p->l10r_hours, p->l10_closed_hours, p->life_difference, ", ");
     json_quantity(j, "contact_rating_basis_Ca", s->ratings.ca, 1.0, "N", 1, ", ");
     fprintf(f, "\"verdict_uses\": \"%s\"},\n        \"cycles\": [",
             dc->duty.life_basis == SL_LIFE_SERVICE_CURVE ? "service_curve" : "closed_form");
@@ -350,10 +379,7 @@ static void write_raceway_json(json_t *j, const sl_dutycycle_t *dc, const sl_siz
         const sl_raceway_cycle_t *cy = &p->cycle[c];
         if (!cy->valid)
             continue;
-        fprintf(f, "%s\n          {\"cycle\": ", first ? "" : ",");
-        first = 0;
-        json_string(j, dc->cycle[c].name);
-        fprintf(f, ", \"sample\": %zu, ", cy->governing.sample);
+        write_cycle_head(j, &first, dc->cycle[c].name, cy->governing.sample);
         json_field(j, "time", cy->governing.time, "s", ", ");
         json_field(j, "p_max", cy->governing.result.p_max, "Pa", ", ");
         json_field(j, "q_max", cy->governing.result.q_max, "N", ", ");
@@ -443,14 +469,7 @@ static void write_roller_json(json_t *j, const sl_dutycycle_t *dc, const sl_sizi
     if (!pt->valid) {
         fprintf(f, "null,\n");
     } else {
-        fprintf(f, "{\"source\": ");
-        json_string(j, pt->source);
-        fprintf(f, ", ");
-        json_field(j, "Fa", pt->fa, "N", ", ");
-        json_field(j, "Fr", pt->fr, "N", ", ");
-        json_field(j, "Fr_across", pt->fr_t, "N", ", ");
-        json_field(j, "M", pt->m, "N m", ", ");
-        json_field(j, "factor", pt->factor, "1", ",\n          ");
+        write_point_load(j, pt->source, pt->fa, pt->fr, pt->fr_t, pt->m, pt->factor);
         json_field(j, "p_max", r->p_max, "Pa", ", ");
         fprintf(f, "\"p_max_row\": %d, ", r->p_max_row + 1);
         json_field(j, "q_max", r->q_max, "N", ", ");
@@ -493,14 +512,9 @@ static void write_roller_json(json_t *j, const sl_dutycycle_t *dc, const sl_sizi
     } else {
         fprintf(f, "null,\n");
     }
-    fprintf(f, "        \"limit_diagram\": {\n");
-    write_limit_line(j, "pressure", p->limit_fa, p->limit_m_pressure, p->n_limit, p->n_limit > 0, ",\n");
-    write_limit_line(j, "required", p->limit_fa_required, p->limit_m_required, p->n_limit, p->n_limit > 0,
-                     "},\n        \"life\": {");
-    json_quantity(j, "L10r_life", p->l10r_hours, 3600.0, "s", 1, ", ");
-    json_quantity(j, "closed_form_L10_life", p->l10_closed_hours, 3600.0, "s", 1, ", ");
-    json_quantity(j, "difference", isnan(p->life_difference) ? INFINITY : p->life_difference * 0.01, 1.0, "1", 1,
-                  ",\n          \"raceways\": [");
+    write_limit_diagram(j, p->limit_fa, p->limit_m_pressure, p->limit_fa_required, p->limit_m_required, p->n_limit,
+                        "},\n        \"life\": {");
+    write_life_head(j, p->l10r_hours, p->l10_closed_hours, p->life_difference, ",\n          \"raceways\": [");
     int nr = m->g.arrangement == SL_ROLLER_CROSSED ? 4 : 6;
     for (int k = 0; k < nr; k++) {
         fprintf(f, "%s{\"raceway\": %d, ", k ? ", " : "", k + 1);
@@ -513,10 +527,8 @@ static void write_roller_json(json_t *j, const sl_dutycycle_t *dc, const sl_sizi
         const sl_roller_cycle_t *cy = &p->cycle[c];
         if (!cy->valid)
             continue;
-        fprintf(f, "%s\n          {\"cycle\": ", first ? "" : ",");
-        first = 0;
-        json_string(j, dc->cycle[c].name);
-        fprintf(f, ", \"sample\": %zu, \"solved\": %zu, ", cy->governing.sample, cy->solved);
+        write_cycle_head(j, &first, dc->cycle[c].name, cy->governing.sample);
+        fprintf(f, "\"solved\": %zu, ", cy->solved);
         json_field(j, "time", cy->governing.time, "s", ", ");
         json_field(j, "p_max", cy->governing.result.p_max, "Pa", ", ");
         json_field(j, "q_max", cy->governing.result.q_max, "N", "}");
