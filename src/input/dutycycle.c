@@ -22,6 +22,7 @@
 #include "dutycycle.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -519,47 +520,55 @@ static void note_force_peak(loader_t *ld, const xmlNode *node, const char *field
     snprintf(ld->force_field, sizeof ld->force_field, "%s", field);
 }
 
-static int read_phase(loader_t *ld, const xmlNode *node, sl_cycle_t *cy, size_t p,
-                      double cycle_step, int has_cycle_step, int has_tool)
+/* the times of a <phase> read after its temperature, in this order */
+typedef struct {
+    double duration, step, start;
+} phase_times_t;
+
+static const dcx_field_t phase_times[] = {
+    {"duration", offsetof(phase_times_t, duration), 1, DCX_PLAIN},
+    {"step", offsetof(phase_times_t, step), 0, DCX_PLAIN},
+    {"start", offsetof(phase_times_t, start), 0, DCX_PLAIN},
+};
+enum { PHASE_TIMES = sizeof phase_times / sizeof phase_times[0] };
+static const double phase_scale[DCX_N_SCALES] = {1.0, 1.0, 1.0, 1.0}; /* s, as the schema says */
+static const dcx_range_t phase_temperature = {"temperature", -60.0, 200.0, 1, 1, "-60 ... 200 °C"};
+
+/* the phase's own operating temperature (NAN when not given: the lubricant's) */
+static int read_phase_temperature(loader_t *ld, const xmlNode *node, const char *field, sl_phase_t *ph)
 {
-    const sl_machine_t *mc = &ld->dc->machine;
-    sl_phase_t *ph = &cy->phase[p];
-    char field[160];
-    int st, has_step, has_start;
-    double start = 0.0;
-    snprintf(field, sizeof field, "cycle '%s': phase", cy->name);
-    if ((st = dcx_attr_string(ld, node, field, "name", ph->name, sizeof ph->name, NULL)))
-        return st;
-    snprintf(field, sizeof field, "cycle '%s': phase '%s'@", cy->name, ph->name);
-    ph->payload = -1;
     int has_temperature;
-    if ((st = dcx_attr_number(ld, node, field, "temperature", &ph->temperature, &has_temperature)))
+    int st = dcx_attr_number(ld, node, field, "temperature", &ph->temperature, &has_temperature);
+    if (st != SL_OK)
         return st;
-    if (!has_temperature)
+    if (!has_temperature) {
         ph->temperature = NAN;
-    else if (!(ph->temperature > -60.0 && ph->temperature < 200.0))
-        return dcx_fail(ld, node, "%stemperature: must be -60 ... 200 °C, got %g", field, ph->temperature);
-    if ((st = dcx_attr_required(ld, node, field, "duration", &ph->duration)) ||
-        (st = dcx_attr_number(ld, node, field, "step", &ph->step, &has_step)) ||
-        (st = dcx_attr_number(ld, node, field, "start", &start, &has_start)))
-        return st;
-    if (!(ph->duration > 0.0) || ph->duration > SL_DUTYCYCLE_MAX_DURATION)
-        return dcx_fail(ld, node, "%sduration: must be > 0 s and at most %g s (a day), got %g", field,
-                        SL_DUTYCYCLE_MAX_DURATION, ph->duration);
-    ph->start = p ? cy->phase[p - 1].start + cy->phase[p - 1].duration : 0.0;
-    if (has_start && fabs(start - ph->start) > 1e-9 * (1.0 + ph->start))
-        return dcx_fail(ld, node, "%sstart: %g s %s %g s %s at %g s; phases must join up", field,
+        return SL_OK;
+    }
+    return dcx_check_range(ld, node, field, &phase_temperature, ph->temperature);
+}
+
+/* a given start must be where the previous phase (or the cycle) ends */
+static int check_phase_start(loader_t *ld, const xmlNode *node, const char *field, size_t p, double start,
+                             const sl_phase_t *ph)
+{
+    if (fabs(start - ph->start) <= 1e-9 * (1.0 + ph->start))
+        return SL_OK;
+    return dcx_fail(ld, node, "%sstart: %g s %s %g s %s at %g s; phases must join up", field,
                     start, start > ph->start ? "leaves a gap of" : "overlaps by",
                     fabs(start - ph->start), p ? "with the previous phase, which ends" : "with the cycle, which starts",
                     ph->start);
-    if (!has_step) {
-        if (!has_cycle_step)
-            return dcx_fail(ld, node, "%sstep: no sampling step on the phase or its cycle", field);
-        ph->step = cycle_step;
-    }
-    if (!(ph->step > 0.0) || ph->step > ph->duration)
-        return dcx_fail(ld, node, "%sstep: must be > 0 and <= the duration %g s, got %g", field,
-                    ph->duration, ph->step);
+}
+
+/* the sampling step within the duration, a whole number of steps, the samples of all cycles bounded */
+static int phase_steps(loader_t *ld, const xmlNode *node, const char *field, sl_phase_t *ph)
+{
+    char allowed[64];
+    snprintf(allowed, sizeof allowed, "> 0 and <= the duration %g s", ph->duration);
+    const dcx_range_t step = {"step", 0.0, ph->duration, 1, 0, allowed};
+    int st = dcx_check_range(ld, node, field, &step, ph->step);
+    if (st != SL_OK)
+        return st;
     double steps = ph->duration / ph->step;
     if (ld->samples + steps > (double)SL_DUTYCYCLE_MAX_SAMPLES)
         return dcx_fail(ld, node, "%sstep: %g s over %g s makes %.0f samples in all cycles, more than the %lu "
@@ -568,8 +577,132 @@ static int read_phase(loader_t *ld, const xmlNode *node, sl_cycle_t *cy, size_t 
     ph->n_steps = (size_t)llround(steps);
     if (fabs((double)ph->n_steps * ph->step - ph->duration) > 1e-9 * ph->duration)
         return dcx_fail(ld, node, "%sstep: the duration %g s is not a whole number of steps of %g s",
-                    field, ph->duration, ph->step);
+                        field, ph->duration, ph->step);
+    return SL_OK;
+}
 
+/* temperature, duration, step (the phase's or its cycle's) and start of phase p */
+static int read_phase_times(loader_t *ld, const xmlNode *node, const char *field, sl_cycle_t *cy, size_t p,
+                            double cycle_step, int has_cycle_step)
+{
+    sl_phase_t *ph = &cy->phase[p];
+    phase_times_t t = {0.0, 0.0, 0.0};
+    unsigned long given;
+    int st;
+    if ((st = read_phase_temperature(ld, node, field, ph)) ||
+        (st = dcx_read_fields(ld, node, field, phase_times, PHASE_TIMES, phase_scale, &t, &given)))
+        return st;
+    ph->duration = t.duration;
+    char allowed[64];
+    snprintf(allowed, sizeof allowed, "> 0 s and at most %g s (a day)", SL_DUTYCYCLE_MAX_DURATION);
+    const dcx_range_t duration = {"duration", 0.0, SL_DUTYCYCLE_MAX_DURATION, 1, 0, allowed};
+    if ((st = dcx_check_range(ld, node, field, &duration, ph->duration)))
+        return st;
+    ph->start = p ? cy->phase[p - 1].start + cy->phase[p - 1].duration : 0.0;
+    if (dcx_field_given(phase_times, PHASE_TIMES, given, "start") &&
+        (st = check_phase_start(ld, node, field, p, t.start, ph)))
+        return st;
+    ph->step = t.step;
+    if (!dcx_field_given(phase_times, PHASE_TIMES, given, "step")) {
+        if (!has_cycle_step)
+            return dcx_fail(ld, node, "%sstep: no sampling step on the phase or its cycle", field);
+        ph->step = cycle_step;
+    }
+    return phase_steps(ld, node, field, ph);
+}
+
+/* a <joint>'s law (seen: the joints given so far in the phase) */
+static int read_joint(loader_t *ld, const xmlNode *c, const char *field, sl_phase_t *ph, int *seen)
+{
+    char sub[256], body[64] = "";
+    double scale;
+    snprintf(sub, sizeof sub, "%s: joint", field);
+    int st = dcx_attr_string(ld, c, sub, "body", body, sizeof body, NULL);
+    if (st != SL_OK)
+        return st;
+    snprintf(sub, sizeof sub, "%s: joint '%s'", field, body);
+    int j = dcx_body_index(&ld->dc->machine, body);
+    if (j < 0)
+        return dcx_fail(ld, c, "%s@body: no body is named '%s'", sub, body);
+    if (seen[j])
+        return dcx_fail(ld, c, "%s: a second law for the same joint", sub);
+    if ((st = dcx_attr_unit(ld, c, sub, "unit", SL_UNIT_ANGLE, &scale)))
+        return st;
+    seen[j] = 1;
+    if ((st = read_law(ld, c, sub, scale, ph, 0, &ph->joint[j])) || j == 0)
+        return st;
+    /* a front joint (boom, stick, bucket) stated beyond a full turn: degrees declared rad; the
+     * slewing platform (j = 0) may turn any number of times */
+    return dcx_plausible(ld, c, sub, "angle", dcx_law_stated_peak(&ph->joint[j]), scale == 1.0 ? "unit" : NULL);
+}
+
+/* a <digging-force>'s law, at the tool of the last body */
+static int read_force(loader_t *ld, const xmlNode *c, const char *field, sl_phase_t *ph, int has_tool)
+{
+    char sub[256];
+    double scale;
+    int st;
+    snprintf(sub, sizeof sub, "%s: digging-force", field);
+    if (!has_tool)
+        return dcx_fail(ld, c, "%s: the last body has no <tool>, so no digging force can act", sub);
+    if ((st = dcx_attr_unit(ld, c, sub, "unit", SL_UNIT_FORCE, &scale)) ||
+        (st = read_law(ld, c, sub, scale, ph, 1, &ph->force)))
+        return st;
+    note_force_peak(ld, c, sub, dcx_law_peak(&ph->force, ph));
+    return SL_OK;
+}
+
+/* a <carry>: the payload the phase carries */
+static int read_carry(loader_t *ld, const xmlNode *c, const char *field, sl_phase_t *ph)
+{
+    const sl_machine_t *mc = &ld->dc->machine;
+    char sub[256], name[64] = "";
+    snprintf(sub, sizeof sub, "%s: carry", field);
+    int st = dcx_attr_string(ld, c, sub, "payload", name, sizeof name, NULL);
+    if (st != SL_OK)
+        return st;
+    for (size_t k = 0; k < mc->n_payloads; k++)
+        if (strcmp(mc->payload[k].name, name) == 0)
+            ph->payload = (int)k;
+    if (ph->payload < 0)
+        return dcx_fail(ld, c, "%s: carry@payload: no payload is named '%s'", field, name);
+    return SL_OK;
+}
+
+/* the children of a <phase> in document order: joint laws, a digging force, a dig, a carry */
+static int read_phase_children(loader_t *ld, const xmlNode *node, const char *field, sl_phase_t *ph, int has_tool,
+                               int *seen, const xmlNode **dig, const xmlNode **force)
+{
+    int st = SL_OK;
+    for (const xmlNode *c = node->children; c && st == SL_OK; c = c->next) {
+        if (dcx_is_element(c, "joint")) {
+            st = read_joint(ld, c, field, ph, seen);
+        } else if (dcx_is_element(c, "digging-force")) {
+            *force = c;
+            st = read_force(ld, c, field, ph, has_tool);
+        } else if (dcx_is_element(c, "dig")) {
+            *dig = c;
+        } else if (dcx_is_element(c, "carry")) {
+            st = read_carry(ld, c, field, ph);
+        }
+    }
+    return st;
+}
+
+static int read_phase(loader_t *ld, const xmlNode *node, sl_cycle_t *cy, size_t p,
+                      double cycle_step, int has_cycle_step, int has_tool)
+{
+    const sl_machine_t *mc = &ld->dc->machine;
+    sl_phase_t *ph = &cy->phase[p];
+    char field[160];
+    int st;
+    snprintf(field, sizeof field, "cycle '%s': phase", cy->name);
+    if ((st = dcx_attr_string(ld, node, field, "name", ph->name, sizeof ph->name, NULL)))
+        return st;
+    snprintf(field, sizeof field, "cycle '%s': phase '%s'@", cy->name, ph->name);
+    ph->payload = -1;
+    if ((st = read_phase_times(ld, node, field, cy, p, cycle_step, has_cycle_step)))
+        return st;
     ph->joint = calloc(cy->n_joints, sizeof *ph->joint);
     if (!ph->joint)
         return sl_diag_set(ld->diag, SL_ENOMEM, ld->path, 0, "%s: out of memory", field);
@@ -577,58 +710,14 @@ static int read_phase(loader_t *ld, const xmlNode *node, sl_cycle_t *cy, size_t 
     if (!seen)
         return sl_diag_set(ld->diag, SL_ENOMEM, ld->path, 0, "%s: out of memory", field);
     snprintf(field, sizeof field, "cycle '%s': phase '%s'", cy->name, ph->name);
-    st = SL_OK;
     const xmlNode *dig = NULL, *force = NULL;
-    for (const xmlNode *c = node->children; c && st == SL_OK; c = c->next) {
-        char sub[256], body[64] = "";
-        double scale;
-        if (dcx_is_element(c, "joint")) {
-            snprintf(sub, sizeof sub, "%s: joint", field);
-            if ((st = dcx_attr_string(ld, c, sub, "body", body, sizeof body, NULL)))
-                break;
-            snprintf(sub, sizeof sub, "%s: joint '%s'", field, body);
-            int j = dcx_body_index(mc, body);
-            if (j < 0)
-                st = dcx_fail(ld, c, "%s@body: no body is named '%s'", sub, body);
-            else if (seen[j])
-                st = dcx_fail(ld, c, "%s: a second law for the same joint", sub);
-            else if (!(st = dcx_attr_unit(ld, c, sub, "unit", SL_UNIT_ANGLE, &scale))) {
-                seen[j] = 1;
-                st = read_law(ld, c, sub, scale, ph, 0, &ph->joint[j]);
-                /* a front joint (boom, stick, bucket) stated beyond a full turn: degrees
-                 * declared rad; the slewing platform (j = 0) may turn any number of times */
-                if (st == SL_OK && j > 0)
-                    st = dcx_plausible(ld, c, sub, "angle", dcx_law_stated_peak(&ph->joint[j]),
-                                       scale == 1.0 ? "unit" : NULL);
-            }
-        } else if (dcx_is_element(c, "digging-force")) {
-            force = c;
-            snprintf(sub, sizeof sub, "%s: digging-force", field);
-            if (!has_tool)
-                st = dcx_fail(ld, c, "%s: the last body has no <tool>, so no digging force can act", sub);
-            else if (!(st = dcx_attr_unit(ld, c, sub, "unit", SL_UNIT_FORCE, &scale)) &&
-                     !(st = read_law(ld, c, sub, scale, ph, 1, &ph->force)))
-                note_force_peak(ld, c, sub, dcx_law_peak(&ph->force, ph));
-        } else if (dcx_is_element(c, "dig")) {
-            dig = c;
-        } else if (dcx_is_element(c, "carry")) {
-            char name[64] = "";
-            snprintf(sub, sizeof sub, "%s: carry", field);
-            if ((st = dcx_attr_string(ld, c, sub, "payload", name, sizeof name, NULL)))
-                break;
-            for (size_t k = 0; k < mc->n_payloads; k++)
-                if (strcmp(mc->payload[k].name, name) == 0)
-                    ph->payload = (int)k;
-            if (ph->payload < 0)
-                st = dcx_fail(ld, c, "%s: carry@payload: no payload is named '%s'", field, name);
-        }
-    }
+    st = read_phase_children(ld, node, field, ph, has_tool, seen, &dig, &force);
     if (st == SL_OK)
         ld->samples += (double)ph->n_steps;
     for (size_t j = 0; j < cy->n_joints && st == SL_OK; j++)
         if (!seen[j])
             st = dcx_fail(ld, node, "%s: no law for joint '%s'; every joint needs one in every phase",
-                      field, mc->body[j].name);
+                          field, mc->body[j].name);
     free(seen);
     if (st == SL_OK && dig && force)
         st = dcx_fail(ld, dig, "%s: both <digging-force> and <dig>: F_W comes from one of them", field);

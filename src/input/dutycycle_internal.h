@@ -97,6 +97,17 @@ int dcx_read_fields(loader_t *ld, const xmlNode *node, const char *field, const 
 /* 1 when the attribute name of table is among the given of dcx_read_fields */
 int dcx_field_given(const dcx_field_t *table, size_t n, unsigned long given, const char *name);
 
+/* A value's range as the readers refuse it: "<field><name>: must be <allowed>, got <v>". */
+typedef struct {
+    const char *name;     /* the attribute */
+    double lo, hi;
+    int lo_open, hi_open; /* 1: the end itself is outside the range */
+    const char *allowed;  /* the range in the message's words: "in (0, 8760]", "within 1 ... 10" */
+} dcx_range_t;
+
+/* SL_OK when the finite value v lies in r, else the refusal naming field, the attribute and v */
+int dcx_check_range(loader_t *ld, const xmlNode *node, const char *field, const dcx_range_t *r, double v);
+
 /* The SI scale factor of the unit attribute `name`, a unit of kind (1 when absent). */
 int dcx_attr_unit(loader_t *ld, const xmlNode *node, const char *field, const char *name, sl_unit_kind_t kind,
                   double *scale);

@@ -55,6 +55,40 @@ static void note_once(loader_t *ld, const char *text)
     dcx_note_default(ld, "%s", text);
 }
 
+/* a field table of ranged attributes, read in its order: each optional, scaled to SI, in range */
+typedef struct {
+    const char *name;
+    double scale;       /* SI per the element's unit */
+    double lo, hi;
+    int closed_lo;      /* 1: [lo, hi], else (lo, hi] */
+    const char *unit;   /* as the message shows the value, unit_scale SI per unit */
+    double unit_scale;
+    double *out;        /* 0 when absent */
+    int *present;
+} ranged_t;
+
+static int read_ranged(loader_t *ld, const xmlNode *node, const char *field, const ranged_t *t, size_t n)
+{
+    int st = SL_OK;
+    for (size_t k = 0; k < n && st == SL_OK; k++)
+        st = ranged(ld, node, field, t[k].name, t[k].scale, t[k].lo, t[k].hi, t[k].closed_lo, t[k].unit,
+                    t[k].unit_scale, t[k].out, t[k].present);
+    return st;
+}
+
+/* the defaults a raceway used, each noted once: the note of every entry not given */
+typedef struct {
+    int given;
+    const char *note;
+} default_note_t;
+
+static void note_defaults(loader_t *ld, const default_note_t *t, size_t n)
+{
+    for (size_t k = 0; k < n; k++)
+        if (!t[k].given)
+            note_once(ld, t[k].note);
+}
+
 /* a keyword attribute: the index of its value in names (def when absent) */
 static int keyword(loader_t *ld, const xmlNode *node, const char *field, const char *name, const char *const *names,
                    int n, int def, int *out, int *present)
@@ -121,6 +155,35 @@ static int read_case_material(loader_t *ld, const xmlNode *node, const char *f, 
         (st = ranged(ld, node, f, "core-strength", ss, 100e6, 2000e6, 1, "MPa", 1e6, core_yield, &present)))
         return st;
     return SL_OK;
+}
+
+/* the elastic constants' default, the same for ball and roller raceways */
+static const char steel_note[] = "raceway: steel E = 207 GPa and nu = 0.3 (the ISO 76 basis) where youngs-modulus or "
+                                 "poisson-ratio is not given";
+
+/* the raceway's length, angle and stress units */
+static int raceway_units(loader_t *ld, const xmlNode *node, const char *f, double *ls, double *as, double *ss)
+{
+    int st;
+    if ((st = dcx_attr_unit(ld, node, f, "unit", SL_UNIT_LENGTH, ls)) ||
+        (st = dcx_attr_unit(ld, node, f, "angle-unit", SL_UNIT_ANGLE, as)))
+        return st;
+    return stress_unit(ld, node, f, ss);
+}
+
+/* steel-like E and nu, the contact pressure limit, the first element's angle (ball and roller
+ * raceways); given[0 .. 2] tell which of E, nu and the limit were given */
+static int read_elastic(loader_t *ld, const xmlNode *node, const char *f, double ss, double as, double *youngs,
+                        double *poisson, double *limit, double *first_angle, int given[3])
+{
+    int present;
+    const ranged_t t[] = {
+        {"youngs-modulus", ss, 50e9, 500e9, 1, "GPa", 1e9, youngs, &given[0]},
+        {"poisson-ratio", 1.0, 0.0, 0.49, 0, "", 1.0, poisson, &given[1]},
+        {"pressure-limit", ss, 1000e6, 6000e6, 1, "MPa", 1e6, limit, &given[2]},
+        {"first-ball-angle", as, -2.0 * SL_PI, 2.0 * SL_PI, 1, "deg", SL_PI / 180.0, first_angle, &present},
+    };
+    return read_ranged(ld, node, f, t, sizeof t / sizeof t[0]);
 }
 
 /* one <row> of a roller <raceway>: its kind and the data it gives over the geometry's */
@@ -210,9 +273,8 @@ static int read_roller_raceway(loader_t *ld, const xmlNode *node, sl_bearing_t *
     if (!crossed)
         g->row[1] = from_geometry;
     double ls, as, ss, v;
-    int present, kind, has_e, has_nu, has_limit, has_ring, has_profile, given_radial = 0, st;
-    if ((st = dcx_attr_unit(ld, node, f, "unit", SL_UNIT_LENGTH, &ls)) || (st = dcx_attr_unit(ld, node, f, "angle-unit", SL_UNIT_ANGLE, &as)) ||
-        (st = stress_unit(ld, node, f, &ss)))
+    int present, kind, given[3], has_ring, has_profile, given_radial = 0, st;
+    if ((st = raceway_units(ld, node, f, &ls, &as, &ss)))
         return st;
     if ((st = keyword(ld, node, f, "profile", profiles, 3, 0, &kind, &has_profile)))
         return st;
@@ -236,11 +298,8 @@ static int read_roller_raceway(loader_t *ld, const xmlNode *node, sl_bearing_t *
         return dcx_fail(ld, node, "%sslices: %g is out of range; allowed: 1 ... %d (a whole number)", f, v,
                         SL_ROLLER_MAX_SLICES);
     g->slices = present ? (int)v : 0;
-    if ((st = ranged(ld, node, f, "youngs-modulus", ss, 50e9, 500e9, 1, "GPa", 1e9, &g->youngs_modulus, &has_e)) ||
-        (st = ranged(ld, node, f, "poisson-ratio", 1.0, 0.0, 0.49, 0, "", 1.0, &g->poisson_ratio, &has_nu)) ||
-        (st = ranged(ld, node, f, "pressure-limit", ss, 1000e6, 6000e6, 1, "MPa", 1e6, &g->pressure_limit, &has_limit)) ||
-        (st = ranged(ld, node, f, "first-ball-angle", as, -2.0 * SL_PI, 2.0 * SL_PI, 1, "deg", SL_PI / 180.0,
-                     &g->first_roller_angle, &present)) ||
+    if ((st = read_elastic(ld, node, f, ss, as, &g->youngs_modulus, &g->poisson_ratio, &g->pressure_limit,
+                           &g->first_roller_angle, given)) ||
         (st = keyword(ld, node, f, "rotating-ring", rings, 2, 0, &kind, &has_ring)))
         return st;
     g->rotating_ring = (sl_raceway_rotating_t)kind;
@@ -261,39 +320,22 @@ static int read_roller_raceway(loader_t *ld, const xmlNode *node, sl_bearing_t *
     free(m);
     if (st != SL_OK)
         return dcx_fail(ld, node, "%s %s", bf, inner.message);
-    if (!has_e || !has_nu)
-        note_once(ld, "raceway: steel E = 207 GPa and nu = 0.3 (the ISO 76 basis) where youngs-modulus or "
-                      "poisson-ratio is not given");
-    if (!has_limit)
-        note_once(ld, "raceway: roller contact pressure limit 4000 MPa (ISO 76:2006, rollers) where pressure-limit is "
-                      "not given");
-    if (!has_profile)
-        note_once(ld, "raceway: straight rollers (no crown) where profile is not given");
-    if (!has_ring)
-        note_once(ld, "raceway: the inner ring rotates (ISO/TS 16281 equivalent slice loads) where rotating-ring "
-                      "is not given");
+    const default_note_t notes[] = {
+        {given[0] && given[1], steel_note},
+        {given[2], "raceway: roller contact pressure limit 4000 MPa (ISO 76:2006, rollers) where pressure-limit is "
+                   "not given"},
+        {has_profile, "raceway: straight rollers (no crown) where profile is not given"},
+        {has_ring, "raceway: the inner ring rotates (ISO/TS 16281 equivalent slice loads) where rotating-ring "
+                   "is not given"},
+    };
+    note_defaults(ld, notes, sizeof notes / sizeof notes[0]);
     b->has_roller_raceway = 1;
     return SL_OK;
 }
 
-int dcx_read_raceway(loader_t *ld, const xmlNode *node, sl_bearing_t *b)
+/* a ball raceway takes none of a roller raceway's data */
+static int refuse_roller_data(loader_t *ld, const xmlNode *node, const char *bf, const char *f)
 {
-    if (!node)
-        return SL_OK;
-    if (!sl_bearing_is_ball(b->type)) {
-        char rbf[96], rf[128];
-        snprintf(rbf, sizeof rbf, "bearing '%s':", b->name);
-        snprintf(rf, sizeof rf, "bearing '%s': raceway@", b->name);
-        return read_roller_raceway(ld, node, b, rbf, rf);
-    }
-    static const char *const plays[] = {"diametral", "axial"};
-    static const char *const rings[] = {"inner", "outer"};
-    char bf[96], f[128];
-    snprintf(bf, sizeof bf, "bearing '%s':", b->name);
-    snprintf(f, sizeof f, "bearing '%s': raceway@", b->name);
-    int rows = 0, st = raceway_rows(ld, node, b, bf, &rows);
-    if (st)
-        return st;
     static const char *const roller_only[] = {"profile", "edge-radius", "crown-radius", "profile-load", "slices"};
     for (size_t k = 0; k < sizeof roller_only / sizeof roller_only[0]; k++)
         if (xmlHasProp(node, (const xmlChar *)roller_only[k]))
@@ -302,6 +344,111 @@ int dcx_read_raceway(loader_t *ld, const xmlNode *node, sl_bearing_t *b)
     if (dcx_child(node, "row"))
         return dcx_fail(ld, node, "%s <raceway><row>: belongs to a roller raceway; a ball raceway's rows are "
                         "<geometry>@rows and row-distance", bf);
+    return SL_OK;
+}
+
+/* conformity f = groove radius / Dw: a gothic arch needs f > 0.5; makers give 0.52 ... 0.56 */
+static int read_conformities(loader_t *ld, const xmlNode *node, const char *f, sl_raceway_geometry_t *g)
+{
+    int st;
+    if ((st = dcx_attr_required(ld, node, f, "conformity-inner", &g->conformity_inner)) ||
+        (st = dcx_attr_required(ld, node, f, "conformity-outer", &g->conformity_outer)))
+        return st;
+    const char *names[2] = {"conformity-inner", "conformity-outer"};
+    const double v[2] = {g->conformity_inner, g->conformity_outer};
+    for (int k = 0; k < 2; k++)
+        if (!(v[k] > 0.5 && v[k] <= 0.6))
+            return dcx_fail(ld, node, "%s%s: %g (groove radius / ball diameter) is out of range; allowed: "
+                            "above 0.5 ... 0.6 (the groove must be wider than the ball)", f, names[k], v[k]);
+    return SL_OK;
+}
+
+/* clearance: signed (negative = preload), bounded by a tenth of Dw (makers: tens of um), with its kind */
+static int read_clearance(loader_t *ld, const xmlNode *node, const char *f, double ls, double dw,
+                          sl_raceway_geometry_t *g, int *has_play)
+{
+    static const char *const plays[] = {"diametral", "axial"};
+    int kind, present, st;
+    if ((st = ranged(ld, node, f, "clearance", ls, -0.1 * dw, 0.1 * dw, 1, "mm", 1e-3, &g->clearance, has_play)) ||
+        (st = keyword(ld, node, f, "clearance-kind", plays, 2, 0, &kind, &present)))
+        return st;
+    g->clearance_kind = (sl_raceway_play_t)kind;
+    if (present && !*has_play)
+        return dcx_fail(ld, node, "%sclearance-kind: says what clearance is, and clearance is not given", f);
+    if (*has_play && !present)
+        return dcx_fail(ld, node, "%sclearance-kind: is required with clearance (axial or diametral play)", f);
+    /* the free travel along the contact line must stay below half the distance of the groove
+     * curvature centres A = (f_i + f_o - 1) Dw (Harris), the model's bound */
+    double half_a = 0.5 * (g->conformity_inner + g->conformity_outer - 1.0) * dw;
+    if (!(fabs(g->clearance) < half_a))
+        return dcx_fail(ld, node, "%sclearance: |%g| mm must be below half the distance of the groove curvature "
+                        "centres, (f_i + f_o - 1) Dw / 2 = %g mm", f, g->clearance * 1e3, half_a * 1e3);
+    return SL_OK;
+}
+
+/* the groove's extent: the angle of each arc's edge, from the radial plane at the ball centre */
+static int read_edge_angles(loader_t *ld, const xmlNode *node, const char *f, double as, sl_raceway_geometry_t *g)
+{
+    int present[2];
+    const ranged_t t[] = {
+        {"edge-angle-inner", as, g->contact_angle, 0.5 * SL_PI, 0, "deg", SL_PI / 180.0, &g->edge_angle_inner,
+         &present[0]},
+        {"edge-angle-outer", as, g->contact_angle, 0.5 * SL_PI, 0, "deg", SL_PI / 180.0, &g->edge_angle_outer,
+         &present[1]},
+    };
+    int st = read_ranged(ld, node, f, t, 2);
+    if (st != SL_OK)
+        return st;
+    if (g->edge_angle_inner >= 0.5 * SL_PI || g->edge_angle_outer >= 0.5 * SL_PI)
+        return dcx_fail(ld, node, "%s%s: must be below 90 deg (the edge of the groove, from the radial plane)", f,
+                        g->edge_angle_inner >= 0.5 * SL_PI ? "edge-angle-inner" : "edge-angle-outer");
+    return SL_OK;
+}
+
+/* the axial distance of the two rows' ball centres: a double-row bearing's, required there */
+static int read_row_distance(loader_t *ld, const xmlNode *node, const char *f, double ls, double dw, int rows,
+                             sl_raceway_geometry_t *g)
+{
+    int present;
+    int st = ranged(ld, node, f, "row-distance", ls, dw, 10.0, 0, "mm", 1e-3, &g->row_distance, &present);
+    if (st != SL_OK)
+        return st;
+    if (rows == 2 && !present)
+        return dcx_fail(ld, node, "%srow-distance: is required for a double-row-ball bearing (the axial distance "
+                        "of the two rows' ball centres)", f);
+    if (rows == 1 && present)
+        return dcx_fail(ld, node, "%srow-distance: belongs to a double-row-ball bearing; a four-point-ball "
+                        "bearing has one row", f);
+    return SL_OK;
+}
+
+/* the raceway domain's own checks of the geometry (sl_raceway_model_init) */
+static int check_ball_model(loader_t *ld, const xmlNode *node, const char *bf, const sl_raceway_geometry_t *g)
+{
+    sl_raceway_model_t *m = malloc(sizeof *m); /* about 17 kB: not on the loader's stack */
+    if (!m)
+        return sl_diag_set(ld->diag, SL_ENOMEM, ld->path, xmlGetLineNo(node), "%s out of memory", bf);
+    sl_diag_t inner;
+    int st = sl_raceway_model_init(m, g, &inner);
+    free(m);
+    if (st != SL_OK)
+        return dcx_fail(ld, node, "%s %s", bf, inner.message);
+    return SL_OK;
+}
+
+int dcx_read_raceway(loader_t *ld, const xmlNode *node, sl_bearing_t *b)
+{
+    if (!node)
+        return SL_OK;
+    char bf[96], f[128];
+    snprintf(bf, sizeof bf, "bearing '%s':", b->name);
+    snprintf(f, sizeof f, "bearing '%s': raceway@", b->name);
+    if (!sl_bearing_is_ball(b->type))
+        return read_roller_raceway(ld, node, b, bf, f);
+    static const char *const rings[] = {"inner", "outer"};
+    int rows = 0, st;
+    if ((st = raceway_rows(ld, node, b, bf, &rows)) || (st = refuse_roller_data(ld, node, bf, f)))
+        return st;
     sl_raceway_geometry_t *g = &b->raceway;
     memset(g, 0, sizeof *g);
     g->ball_diameter = b->element_diameter;
@@ -310,82 +457,27 @@ int dcx_read_raceway(loader_t *ld, const xmlNode *node, sl_bearing_t *b)
     g->contact_angle = b->contact_angle;
     g->rows = rows;
     double ls, as, ss, dw = b->element_diameter;
-    int present, kind, has_e, has_nu, has_limit, has_play, has_ring;
-    if ((st = dcx_attr_unit(ld, node, f, "unit", SL_UNIT_LENGTH, &ls)) || (st = dcx_attr_unit(ld, node, f, "angle-unit", SL_UNIT_ANGLE, &as)) ||
-        (st = stress_unit(ld, node, f, &ss)))
-        return st;
-    /* conformity f = groove radius / Dw: a gothic arch needs f > 0.5; makers give 0.52 ... 0.56 */
-    if ((st = dcx_attr_required(ld, node, f, "conformity-inner", &g->conformity_inner)) ||
-        (st = dcx_attr_required(ld, node, f, "conformity-outer", &g->conformity_outer)))
-        return st;
-    if (!(g->conformity_inner > 0.5 && g->conformity_inner <= 0.6))
-        return dcx_fail(ld, node, "%sconformity-inner: %g (groove radius / ball diameter) is out of range; allowed: "
-                        "above 0.5 ... 0.6 (the groove must be wider than the ball)", f, g->conformity_inner);
-    if (!(g->conformity_outer > 0.5 && g->conformity_outer <= 0.6))
-        return dcx_fail(ld, node, "%sconformity-outer: %g (groove radius / ball diameter) is out of range; allowed: "
-                        "above 0.5 ... 0.6 (the groove must be wider than the ball)", f, g->conformity_outer);
-    /* clearance: signed (negative = preload), bounded by a tenth of Dw (makers: tens of um) */
-    if ((st = ranged(ld, node, f, "clearance", ls, -0.1 * dw, 0.1 * dw, 1, "mm", 1e-3, &g->clearance, &has_play)) ||
-        (st = keyword(ld, node, f, "clearance-kind", plays, 2, 0, &kind, &present)))
-        return st;
-    g->clearance_kind = (sl_raceway_play_t)kind;
-    if (present && !has_play)
-        return dcx_fail(ld, node, "%sclearance-kind: says what clearance is, and clearance is not given", f);
-    if (has_play && !present)
-        return dcx_fail(ld, node, "%sclearance-kind: is required with clearance (axial or diametral play)", f);
-    /* the free travel along the contact line must stay below half the distance of the groove
-     * curvature centres A = (f_i + f_o - 1) Dw (Harris), the model's bound */
-    double half_a = 0.5 * (g->conformity_inner + g->conformity_outer - 1.0) * dw;
-    if (!(fabs(g->clearance) < half_a))
-        return dcx_fail(ld, node, "%sclearance: |%g| mm must be below half the distance of the groove curvature "
-                        "centres, (f_i + f_o - 1) Dw / 2 = %g mm", f, g->clearance * 1e3, half_a * 1e3);
-    /* the groove's extent: the angle of each arc's edge, from the radial plane at the ball centre */
-    if ((st = ranged(ld, node, f, "edge-angle-inner", as, g->contact_angle, 0.5 * SL_PI, 0, "deg", SL_PI / 180.0,
-                     &g->edge_angle_inner, &present)) ||
-        (st = ranged(ld, node, f, "edge-angle-outer", as, g->contact_angle, 0.5 * SL_PI, 0, "deg", SL_PI / 180.0,
-                     &g->edge_angle_outer, &present)))
-        return st;
-    if (g->edge_angle_inner >= 0.5 * SL_PI || g->edge_angle_outer >= 0.5 * SL_PI)
-        return dcx_fail(ld, node, "%s%s: must be below 90 deg (the edge of the groove, from the radial plane)", f,
-                        g->edge_angle_inner >= 0.5 * SL_PI ? "edge-angle-inner" : "edge-angle-outer");
-    if ((st = read_case_material(ld, node, f, ls, ss, dw, &g->hardness, &g->hardness_scale, &g->case_depth,
-                                 &g->core_yield)))
-        return st;
-    /* steel-like E and nu */
-    if ((st = ranged(ld, node, f, "youngs-modulus", ss, 50e9, 500e9, 1, "GPa", 1e9, &g->youngs_modulus, &has_e)) ||
-        (st = ranged(ld, node, f, "poisson-ratio", 1.0, 0.0, 0.49, 0, "", 1.0, &g->poisson_ratio, &has_nu)) ||
-        (st = ranged(ld, node, f, "pressure-limit", ss, 1000e6, 6000e6, 1, "MPa", 1e6, &g->pressure_limit, &has_limit)) ||
-        (st = ranged(ld, node, f, "first-ball-angle", as, -2.0 * SL_PI, 2.0 * SL_PI, 1, "deg", SL_PI / 180.0,
-                     &g->first_ball_angle, &present)) ||
-        (st = ranged(ld, node, f, "row-distance", ls, dw, 10.0, 0, "mm", 1e-3, &g->row_distance, &present)))
-        return st;
-    if (rows == 2 && !present)
-        return dcx_fail(ld, node, "%srow-distance: is required for a double-row-ball bearing (the axial distance "
-                        "of the two rows' ball centres)", f);
-    if (rows == 1 && present)
-        return dcx_fail(ld, node, "%srow-distance: belongs to a double-row-ball bearing; a four-point-ball "
-                        "bearing has one row", f);
-    if ((st = keyword(ld, node, f, "rotating-ring", rings, 2, 0, &kind, &has_ring)))
+    int kind, given[3], has_play, has_ring;
+    if ((st = raceway_units(ld, node, f, &ls, &as, &ss)) || (st = read_conformities(ld, node, f, g)) ||
+        (st = read_clearance(ld, node, f, ls, dw, g, &has_play)) || (st = read_edge_angles(ld, node, f, as, g)) ||
+        (st = read_case_material(ld, node, f, ls, ss, dw, &g->hardness, &g->hardness_scale, &g->case_depth,
+                                 &g->core_yield)) ||
+        (st = read_elastic(ld, node, f, ss, as, &g->youngs_modulus, &g->poisson_ratio, &g->pressure_limit,
+                           &g->first_ball_angle, given)) ||
+        (st = read_row_distance(ld, node, f, ls, dw, rows, g)) ||
+        (st = keyword(ld, node, f, "rotating-ring", rings, 2, 0, &kind, &has_ring)))
         return st;
     g->rotating_ring = (sl_raceway_rotating_t)kind;
-    sl_raceway_model_t *m = malloc(sizeof *m); /* about 17 kB: not on the loader's stack */
-    if (!m)
-        return sl_diag_set(ld->diag, SL_ENOMEM, ld->path, xmlGetLineNo(node), "%s out of memory", bf);
-    sl_diag_t inner;
-    st = sl_raceway_model_init(m, g, &inner); /* the raceway domain's own checks */
-    free(m);
-    if (st != SL_OK)
-        return dcx_fail(ld, node, "%s %s", bf, inner.message);
-    if (!has_e || !has_nu)
-        note_once(ld, "raceway: steel E = 207 GPa and nu = 0.3 (the ISO 76 basis) where youngs-modulus or "
-                      "poisson-ratio is not given");
-    if (!has_limit)
-        note_once(ld, "raceway: contact pressure limit 4200 MPa (ISO 76:2006, balls) where pressure-limit is not given");
-    if (!has_play)
-        note_once(ld, "raceway: no clearance (0, neither play nor preload) where clearance is not given");
-    if (!has_ring)
-        note_once(ld, "raceway: the inner ring rotates (ISO/TS 16281 equivalent element loads) where rotating-ring "
-                      "is not given");
+    if ((st = check_ball_model(ld, node, bf, g)))
+        return st;
+    const default_note_t notes[] = {
+        {given[0] && given[1], steel_note},
+        {given[2], "raceway: contact pressure limit 4200 MPa (ISO 76:2006, balls) where pressure-limit is not given"},
+        {has_play, "raceway: no clearance (0, neither play nor preload) where clearance is not given"},
+        {has_ring, "raceway: the inner ring rotates (ISO/TS 16281 equivalent element loads) where rotating-ring "
+                   "is not given"},
+    };
+    note_defaults(ld, notes, sizeof notes / sizeof notes[0]);
     if ((st = dcx_read_ring_structure(ld, node, b))) /* flexible rings (issue 27) */
         return st;
     b->has_raceway = 1;

@@ -751,23 +751,38 @@ int dcx_read_lubricant(loader_t *ld, const xmlNode *node)
     return SL_OK;
 }
 
-int dcx_read_duty(loader_t *ld, const xmlNode *node)
+/* the numbers of <duty> read first, in this order (target-years becomes target-hours) */
+typedef struct {
+    double hours_per_year, years, target_hours, reliability, application_factor;
+} duty_numbers_t;
+
+static const dcx_field_t duty_numbers[] = {
+    {"hours-per-year", offsetof(duty_numbers_t, hours_per_year), 1, DCX_PLAIN},
+    {"target-years", offsetof(duty_numbers_t, years), 0, DCX_PLAIN},
+    {"target-hours", offsetof(duty_numbers_t, target_hours), 0, DCX_PLAIN},
+    {"reliability", offsetof(duty_numbers_t, reliability), 0, DCX_PLAIN},
+    {"application-factor", offsetof(duty_numbers_t, application_factor), 0, DCX_PLAIN},
+};
+enum { DUTY_NUMBERS = sizeof duty_numbers / sizeof duty_numbers[0] };
+static const double duty_scale[DCX_N_SCALES] = {1.0, 1.0, 1.0, 1.0}; /* the duty's numbers have no units */
+
+/* the ranges of the duty's and its uses' numbers (the XSD's documentation says the same) */
+static const dcx_range_t duty_life_factor = {"life-factor", 1.0, 10.0, 0, 0, "within 1 ... 10"};
+static const dcx_range_t duty_hours_per_year = {"hours-per-year", 0.0, 8760.0, 1, 0, "in (0, 8760]"};
+static const dcx_range_t duty_reliability = {"reliability", 90.0, 99.95, 0, 0, "within 90 ... 99.95 %"};
+static const dcx_range_t duty_application_factor = {"application-factor", 1.0, 10.0, 0, 0, "within 1 ... 10"};
+static const dcx_range_t duty_full_rotations = {"full-rotations-per-hour", 0.0, 3600.0, 0, 0,
+                                                "within 0 ... 3600 per hour"};
+static const dcx_range_t use_share = {"share", 0.0, 1.0, 1, 0, "in (0, 1]"};
+static const dcx_range_t use_rate = {"cycles-per-hour", 0.0, 36000.0, 1, 0, "in (0, 36000]"};
+
+/* life-basis and life-factor (fL belongs to the service curve, which needs it) */
+static int read_life_basis(loader_t *ld, const xmlNode *node, sl_duty_t *d)
 {
-    sl_dutycycle_t *dc = ld->dc;
-    sl_duty_t *d = &dc->duty;
-    double years = 0.0;
-    int has_years, has_hours, has_rel, has_fs, st;
-    const char *f = "duty@";
-    if ((st = dcx_attr_required(ld, node, f, "hours-per-year", &d->hours_per_year)) ||
-        (st = dcx_attr_number(ld, node, f, "target-years", &years, &has_years)) ||
-        (st = dcx_attr_number(ld, node, f, "target-hours", &d->target_hours, &has_hours)) ||
-        (st = dcx_attr_number(ld, node, f, "reliability", &d->reliability, &has_rel)) ||
-        (st = dcx_attr_number(ld, node, f, "application-factor", &d->application_factor, &has_fs)))
-        return st;
     char basis[16] = "";
-    int has_basis, has_fl;
+    int has_basis, has_fl, st;
     if ((st = dcx_attr_string(ld, node, "duty", "life-basis", basis, sizeof basis, &has_basis)) ||
-        (st = dcx_attr_number(ld, node, f, "life-factor", &d->life_factor, &has_fl)))
+        (st = dcx_attr_number(ld, node, "duty@", "life-factor", &d->life_factor, &has_fl)))
         return st;
     d->life_basis = !has_basis || strcmp(basis, "rating") == 0 ? SL_LIFE_RATING
                     : strcmp(basis, "service-curve") == 0    ? SL_LIFE_SERVICE_CURVE
@@ -778,105 +793,153 @@ int dcx_read_duty(loader_t *ld, const xmlNode *node)
     if (d->life_basis == SL_LIFE_SERVICE_CURVE && !has_fl)
         return dcx_fail(ld, node, "duty@life-factor: life-basis service-curve needs the maker's load factor fL of "
                         "the application (Rothe Erde's Table 1); there is no default");
-    if (has_fl && !(d->life_factor >= 1.0 && d->life_factor <= 10.0))
-        return dcx_fail(ld, node, "duty@life-factor: must be within 1 ... 10, got %g", d->life_factor);
+    if (has_fl && (st = dcx_check_range(ld, node, "duty@", &duty_life_factor, d->life_factor)))
+        return st;
     if (has_fl && d->life_basis != SL_LIFE_SERVICE_CURVE)
         return dcx_fail(ld, node, "duty@life-factor: belongs to life-basis service-curve (this duty's basis is %s)",
                         basis[0] ? basis : "rating");
-    if (!(d->hours_per_year > 0.0) || d->hours_per_year > 8760.0)
-        return dcx_fail(ld, node, "duty@hours-per-year: must be in (0, 8760], got %g", d->hours_per_year);
+    return SL_OK;
+}
+
+/* exactly one of target-years and target-hours: the target life in operating hours */
+static int duty_target(loader_t *ld, const xmlNode *node, const duty_numbers_t *n, int has_years, int has_hours,
+                       sl_duty_t *d)
+{
     if (has_years == has_hours)
         return dcx_fail(ld, node, "duty: give exactly one of target-years and target-hours");
-    if (has_years)
-        d->target_hours = years * d->hours_per_year;
+    d->target_hours = has_years ? n->years * d->hours_per_year : n->target_hours;
     if (!(d->target_hours > 0.0))
         return dcx_fail(ld, node, "duty: the target life must be > 0");
-    if (!(d->target_hours <= SL_DUTYCYCLE_MAX_TARGET_HOURS))
-        return has_years
-            ? dcx_fail(ld, node, "duty@target-years: %g years of %g h make a target life of %g h, out of range; "
-                       "allowed: > 0 ... %g h", years, d->hours_per_year, d->target_hours, SL_DUTYCYCLE_MAX_TARGET_HOURS)
-            : dcx_fail(ld, node, "duty@target-hours: %g h is out of range; allowed: > 0 ... %g h",
-                       d->target_hours, SL_DUTYCYCLE_MAX_TARGET_HOURS);
-    if (!has_rel) {
-        d->reliability = sl_bearing_default_reliability.value;
-        dcx_note(ld, sl_bearing_default_reliability.note);
+    if (d->target_hours <= SL_DUTYCYCLE_MAX_TARGET_HOURS)
+        return SL_OK;
+    return has_years
+        ? dcx_fail(ld, node, "duty@target-years: %g years of %g h make a target life of %g h, out of range; "
+                   "allowed: > 0 ... %g h", n->years, d->hours_per_year, d->target_hours, SL_DUTYCYCLE_MAX_TARGET_HOURS)
+        : dcx_fail(ld, node, "duty@target-hours: %g h is out of range; allowed: > 0 ... %g h",
+                   d->target_hours, SL_DUTYCYCLE_MAX_TARGET_HOURS);
+}
+
+/* a number the bearing domain defaults (noted) when not given, then its range */
+static int defaulted(loader_t *ld, const xmlNode *node, int given, double value, const sl_bearing_default_t *def,
+                     const dcx_range_t *range, double *out)
+{
+    *out = value;
+    if (!given) {
+        *out = def->value;
+        dcx_note(ld, def->note);
     }
-    if (!(d->reliability >= 90.0 && d->reliability <= 99.95))
-        return dcx_fail(ld, node, "duty@reliability: must be within 90 ... 99.95 %%, got %g", d->reliability);
-    if (!has_fs) {
-        d->application_factor = sl_bearing_default_application_factor.value;
-        dcx_note(ld, sl_bearing_default_application_factor.note);
-    }
-    if (!(d->application_factor >= 1.0) || d->application_factor > 10.0)
-        return dcx_fail(ld, node, "duty@application-factor: must be within 1 ... 10, got %g", d->application_factor);
+    return dcx_check_range(ld, node, "duty@", range, *out);
+}
+
+/* oscillation-rule (noted when not given) and full-rotations-per-hour */
+static int read_oscillations(loader_t *ld, const xmlNode *node, sl_duty_t *d)
+{
     char rule[16] = "";
-    int has_rule;
+    int has_rule, has_full, st;
     if ((st = dcx_attr_string(ld, node, "duty", "oscillation-rule", rule, sizeof rule, &has_rule)))
         return st;
     if (has_rule)
         d->dg03_oscillations = strcmp(rule, "dg03") == 0;
     else
         dcx_note_default(ld, "oscillations to revolutions by the kinematic rule (theta/180 deg per oscillation)");
-    int has_full;
-    if ((st = dcx_attr_number(ld, node, f, "full-rotations-per-hour", &d->full_rotations_per_hour, &has_full)))
+    if ((st = dcx_attr_number(ld, node, "duty@", "full-rotations-per-hour", &d->full_rotations_per_hour, &has_full)))
         return st;
-    if (has_full && !(d->full_rotations_per_hour >= 0.0 && d->full_rotations_per_hour <= 3600.0))
-        return dcx_fail(ld, node, "duty@full-rotations-per-hour: must be within 0 ... 3600 per hour, got %g",
-                        d->full_rotations_per_hour);
+    return has_full ? dcx_check_range(ld, node, "duty@", &duty_full_rotations, d->full_rotations_per_hour) : SL_OK;
+}
+
+/* the cycle or spectrum a <use> names: its index in u */
+static int use_target(loader_t *ld, const xmlNode *c, const sl_dutycycle_t *dc, sl_use_t *u, int *has_spectrum)
+{
+    char name[64] = "", spectrum[64] = "";
+    int has_cycle, st;
+    if ((st = dcx_attr_string(ld, c, "duty: use", "cycle", name, sizeof name, &has_cycle)) ||
+        (st = dcx_attr_string(ld, c, "duty: use", "spectrum", spectrum, sizeof spectrum, has_spectrum)))
+        return st;
+    if (has_cycle == *has_spectrum)
+        return dcx_fail(ld, c, "duty: use: give exactly one of cycle and spectrum");
+    u->cycle = u->spectrum = (size_t)-1;
+    for (size_t k = 0; has_cycle && k < dc->n_cycles; k++)
+        if (strcmp(dc->cycle[k].name, name) == 0)
+            u->cycle = k;
+    for (size_t k = 0; *has_spectrum && k < dc->n_spectra; k++)
+        if (strcmp(dc->spectrum[k].name, spectrum) == 0)
+            u->spectrum = k;
+    if (has_cycle && u->cycle == (size_t)-1)
+        return dcx_fail(ld, c, "duty: use@cycle: no cycle is named '%s'", name);
+    if (*has_spectrum && u->spectrum == (size_t)-1)
+        return dcx_fail(ld, c, "duty: use@spectrum: no spectrum is named '%s'", spectrum);
+    return SL_OK;
+}
+
+/* a cycle's rate: required, in range, and the cycles an hour must fit in the hour */
+static int use_rate_fits(loader_t *ld, const xmlNode *c, const sl_dutycycle_t *dc, const sl_use_t *u, int has_rate)
+{
+    int st;
+    if (!has_rate)
+        return dcx_fail(ld, c, "duty: use@cycles-per-hour: is required with a cycle");
+    if ((st = dcx_check_range(ld, c, "duty: use@", &use_rate, u->cycles_per_hour)))
+        return st;
+    const sl_cycle_t *cy = &dc->cycle[u->cycle];
+    double length = 0.0; /* s: the cycle's phases end to end */
+    for (size_t p = 0; p < cy->n_phases; p++)
+        length += cy->phase[p].duration;
+    if (u->cycles_per_hour * length > 3600.0 * (1.0 + 1e-9)) /* a rate while the cycle is worked */
+        return dcx_fail(ld, c, "duty: use@cycles-per-hour: %g cycles '%s' of %g s an hour take %g s, more than "
+                        "the hour has; at most %g of them fit in an hour", u->cycles_per_hour, cy->name, length,
+                        u->cycles_per_hour * length, 3600.0 / length);
+    return SL_OK;
+}
+
+/* one <use>: a cycle at its rate or a spectrum, and its share of the operating time */
+static int read_use(loader_t *ld, const xmlNode *c, sl_dutycycle_t *dc, double *shares)
+{
+    sl_duty_t *d = &dc->duty;
+    if (d->n_uses == SL_DUTY_MAX_USES) /* the XSD says so too */
+        return dcx_fail(ld, c, "duty: use: at most %d uses are allowed", SL_DUTY_MAX_USES);
+    sl_use_t *u = &d->use[d->n_uses];
+    int has_spectrum, has_rate, st;
+    if ((st = use_target(ld, c, dc, u, &has_spectrum)) ||
+        (st = dcx_attr_required(ld, c, "duty: use@", "share", &u->share)) ||
+        (st = dcx_attr_number(ld, c, "duty: use@", "cycles-per-hour", &u->cycles_per_hour, &has_rate)) ||
+        (st = dcx_check_range(ld, c, "duty: use@", &use_share, u->share)))
+        return st;
+    if (has_spectrum && has_rate)
+        return dcx_fail(ld, c, "duty: use@cycles-per-hour: a spectrum has no cycles (its rows give the "
+                        "revolutions)");
+    if (has_spectrum)
+        u->cycles_per_hour = 0.0;
+    else if ((st = use_rate_fits(ld, c, dc, u, has_rate)))
+        return st;
+    *shares += u->share;
+    d->n_uses++;
+    return SL_OK;
+}
+
+int dcx_read_duty(loader_t *ld, const xmlNode *node)
+{
+    sl_dutycycle_t *dc = ld->dc;
+    sl_duty_t *d = &dc->duty;
+    duty_numbers_t n = {0.0, 0.0, d->target_hours, 0.0, 0.0};
+    unsigned long given;
+    int st;
+    if ((st = dcx_read_fields(ld, node, "duty@", duty_numbers, DUTY_NUMBERS, duty_scale, &n, &given)) ||
+        (st = read_life_basis(ld, node, d)))
+        return st;
+    d->hours_per_year = n.hours_per_year;
+    if ((st = dcx_check_range(ld, node, "duty@", &duty_hours_per_year, d->hours_per_year)) ||
+        (st = duty_target(ld, node, &n, dcx_field_given(duty_numbers, DUTY_NUMBERS, given, "target-years"),
+                          dcx_field_given(duty_numbers, DUTY_NUMBERS, given, "target-hours"), d)) ||
+        (st = defaulted(ld, node, dcx_field_given(duty_numbers, DUTY_NUMBERS, given, "reliability"), n.reliability,
+                        &sl_bearing_default_reliability, &duty_reliability, &d->reliability)) ||
+        (st = defaulted(ld, node, dcx_field_given(duty_numbers, DUTY_NUMBERS, given, "application-factor"),
+                        n.application_factor, &sl_bearing_default_application_factor, &duty_application_factor,
+                        &d->application_factor)) ||
+        (st = read_oscillations(ld, node, d)))
+        return st;
     double shares = 0.0;
-    for (const xmlNode *c = node->children; c; c = c->next) {
-        if (!dcx_is_element(c, "use"))
-            continue;
-        if (d->n_uses == SL_DUTY_MAX_USES) /* the XSD says so too */
-            return dcx_fail(ld, c, "duty: use: at most %d uses are allowed", SL_DUTY_MAX_USES);
-        sl_use_t *u = &d->use[d->n_uses];
-        char name[64] = "", spectrum[64] = "";
-        int has_cycle, has_spectrum, has_rate;
-        if ((st = dcx_attr_string(ld, c, "duty: use", "cycle", name, sizeof name, &has_cycle)) ||
-            (st = dcx_attr_string(ld, c, "duty: use", "spectrum", spectrum, sizeof spectrum, &has_spectrum)))
+    for (const xmlNode *c = node->children; c; c = c->next)
+        if (dcx_is_element(c, "use") && (st = read_use(ld, c, dc, &shares)))
             return st;
-        if (has_cycle == has_spectrum)
-            return dcx_fail(ld, c, "duty: use: give exactly one of cycle and spectrum");
-        u->cycle = u->spectrum = (size_t)-1;
-        for (size_t k = 0; has_cycle && k < dc->n_cycles; k++)
-            if (strcmp(dc->cycle[k].name, name) == 0)
-                u->cycle = k;
-        for (size_t k = 0; has_spectrum && k < dc->n_spectra; k++)
-            if (strcmp(dc->spectrum[k].name, spectrum) == 0)
-                u->spectrum = k;
-        if (has_cycle && u->cycle == (size_t)-1)
-            return dcx_fail(ld, c, "duty: use@cycle: no cycle is named '%s'", name);
-        if (has_spectrum && u->spectrum == (size_t)-1)
-            return dcx_fail(ld, c, "duty: use@spectrum: no spectrum is named '%s'", spectrum);
-        if ((st = dcx_attr_required(ld, c, "duty: use@", "share", &u->share)) ||
-            (st = dcx_attr_number(ld, c, "duty: use@", "cycles-per-hour", &u->cycles_per_hour, &has_rate)))
-            return st;
-        if (!(u->share > 0.0) || u->share > 1.0)
-            return dcx_fail(ld, c, "duty: use@share: must be in (0, 1], got %g", u->share);
-        if (has_spectrum) {
-            if (has_rate)
-                return dcx_fail(ld, c, "duty: use@cycles-per-hour: a spectrum has no cycles (its rows give the "
-                                "revolutions)");
-            u->cycles_per_hour = 0.0;
-            shares += u->share;
-            d->n_uses++;
-            continue;
-        }
-        if (!has_rate)
-            return dcx_fail(ld, c, "duty: use@cycles-per-hour: is required with a cycle");
-        if (!(u->cycles_per_hour > 0.0) || u->cycles_per_hour > 36000.0)
-            return dcx_fail(ld, c, "duty: use@cycles-per-hour: must be in (0, 36000], got %g", u->cycles_per_hour);
-        const sl_cycle_t *cy = &dc->cycle[u->cycle];
-        double length = 0.0; /* s: the cycle's phases end to end */
-        for (size_t p = 0; p < cy->n_phases; p++)
-            length += cy->phase[p].duration;
-        if (u->cycles_per_hour * length > 3600.0 * (1.0 + 1e-9)) /* a rate while the cycle is worked */
-            return dcx_fail(ld, c, "duty: use@cycles-per-hour: %g cycles '%s' of %g s an hour take %g s, more than "
-                            "the hour has; at most %g of them fit in an hour", u->cycles_per_hour, cy->name, length,
-                            u->cycles_per_hour * length, 3600.0 / length);
-        shares += u->share;
-        d->n_uses++;
-    }
     if (fabs(shares - 1.0) > 1e-6)
         return dcx_fail(ld, node, "duty: the shares of operating time add up to %g; they must add up to 1", shares);
     d->present = 1;

@@ -216,6 +216,14 @@ int dcx_field_given(const dcx_field_t *table, size_t n, unsigned long given, con
     return 0;
 }
 
+int dcx_check_range(loader_t *ld, const xmlNode *node, const char *field, const dcx_range_t *r, double v)
+{
+    int above_lo = r->lo_open ? v > r->lo : v >= r->lo, below_hi = r->hi_open ? v < r->hi : v <= r->hi;
+    if (above_lo && below_hi)
+        return SL_OK;
+    return dcx_fail(ld, node, "%s%s: must be %s, got %g", field, r->name, r->allowed, v);
+}
+
 /* Whitespace-separated numbers of an element's text, malloc'ed into *out. */
 int dcx_text_numbers(loader_t *ld, const xmlNode *node, const char *field, double **out,
                         size_t *count)
