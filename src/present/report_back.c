@@ -147,12 +147,19 @@ static double paragraph(doc_t *d, double y, const char *markup)
 typedef enum {
     HAS_CHECK,        /* a check of kind arg that was made */
     HAS_NOT_VERIFIED, /* a check of kind arg that could not be made for lack of data */
-    HAS_RACEWAY,      /* the load distribution was computed */
+    HAS_RACEWAY,      /* a load distribution was computed (the balls' or the rollers') */
     NO_RACEWAY,
+    BALL_RACEWAY,     /* the balls' distribution (raceway_pass.h) */
+    RIGID_BALLS,      /* ... decided on rigid rings */
+    FLEXIBLE_BALLS,   /* ... decided on the flexible rings of a <structure> */
+    ROLLER_RACEWAY,   /* the rollers' slice distribution (roller_pass.h) */
+    GENERIC_P0_OF,    /* the generic P0 of the bearing type whose token is arg */
     ON_CURVE,         /* the static check on the maker's curve by the series' rule */
     GENERIC_P0,
     HAS_VDI,
     BOLTS_LIMIT,      /* bolts against a permissible force */
+    BOLTS_RIGID,      /* ... the most loaded bolt of a rigid ring on every circle */
+    BOLTS_FLEXIBLE,   /* ... a circle's bolt force from the flexible ring of a <structure> */
     NO_BOLTS,
     TWO_CIRCLES,      /* both rings bolted: a second bolt circle */
     HAS_TORQUE,       /* the turning torque was computed */
@@ -175,12 +182,19 @@ static int fact(const sl_sizing_t *s, fact_t f, const char *arg)
     switch (f) {
     case HAS_CHECK: return has_check(s, arg, 0);
     case HAS_NOT_VERIFIED: return has_check(s, arg, 1);
-    case HAS_RACEWAY: return s->raceway != NULL;
-    case NO_RACEWAY: return s->raceway == NULL;
+    case HAS_RACEWAY: return s->raceway != NULL || s->roller != NULL;
+    case NO_RACEWAY: return s->raceway == NULL && s->roller == NULL;
+    case BALL_RACEWAY: return s->raceway != NULL;
+    case RIGID_BALLS: return s->raceway != NULL && !s->raceway->flexible;
+    case FLEXIBLE_BALLS: return s->raceway != NULL && s->raceway->flexible;
+    case ROLLER_RACEWAY: return s->roller != NULL;
+    case GENERIC_P0_OF: return !s->static_on_curve && strcmp(sl_bearing_type_info(b->type)->token, arg) == 0;
     case ON_CURVE: return s->static_on_curve;
     case GENERIC_P0: return !s->static_on_curve;
     case HAS_VDI: return b->has_bolts && b->has_vdi;
     case BOLTS_LIMIT: return b->has_bolts && b->bolt_limit > 0.0;
+    case BOLTS_RIGID: return b->has_bolts && b->bolt_limit > 0.0 && !s->bolt_flexible[0] && !s->bolt_flexible[1];
+    case BOLTS_FLEXIBLE: return b->has_bolts && (s->bolt_flexible[0] || s->bolt_flexible[1]);
     case NO_BOLTS: return !b->has_bolts;
     case TWO_CIRCLES: return b->has_bolts && b->bolts2.present;
     case HAS_TORQUE: return s->has_turning_torque;
@@ -343,11 +357,27 @@ void rpt_page_assumptions(doc_t *d)
             snprintf(line + n, sizeof line - (size_t)n, "; required: the application factor f<sub>s</sub> = %.3g%s.",
                      dc->duty.application_factor, dc->n_loadcases ? ", a load case its own f<sub>stat</sub>" : "");
         y = paragraph(d, y, line);
-        if (who(in, HAS_RACEWAY, NULL, w1, sizeof w1)) {
+        if (who(in, RIGID_BALLS, NULL, w1, sizeof w1)) {
             snprintf(line, sizeof line, "• Raceway load distribution for %s (rigid rings, exact Hertz): every static "
                      "check of the raceway (contact pressure, truncation, case depth) at f<sub>s</sub> × load decides "
                      "the static verdict; the closed form is a cross-check beside it; the life from the element loads "
                      "is information, not the verdict.", w1);
+            y = paragraph(d, y, line);
+        }
+        if (who(in, FLEXIBLE_BALLS, NULL, w1, sizeof w1)) {
+            snprintf(line, sizeof line, "• Raceway load distribution for %s on the flexible rings of the "
+                     "&lt;structure&gt; (exact Hertz): every sample screened on rigid rings, the screen's %d largest "
+                     "utilisations re-solved on the flexible rings, whose static checks of the raceway (contact "
+                     "pressure, truncation, case depth) at f<sub>s</sub> × load decide the static verdict; the closed "
+                     "form is a cross-check beside it; the life from the element loads is information, not the "
+                     "verdict.", w1, SL_RACEWAY_PASS_CANDIDATES);
+            y = paragraph(d, y, line);
+        }
+        if (who(in, ROLLER_RACEWAY, NULL, w1, sizeof w1)) {
+            snprintf(line, sizeof line, "• Roller raceway load distribution for %s (rigid rings, rollers cut into "
+                     "slices, line contact, ISO/TS 16281): every sample solved at f<sub>s</sub> × load; its contact "
+                     "pressure, case depth and truncation decide the static verdict; the closed form is a cross-check "
+                     "beside it; the life from the roller loads is information, not the verdict.", w1);
             y = paragraph(d, y, line);
         }
         life_method(in, line, sizeof line);
@@ -358,10 +388,17 @@ void rpt_page_assumptions(doc_t *d)
                      "raceways); a verdict to sign off needs the maker's C<sub>a</sub>, C<sub>0a</sub> and curves.", w1);
             y = paragraph(d, y, line);
         }
-        if (who(in, BOLTS_LIMIT, NULL, w1, sizeof w1)) {
+        if (who(in, BOLTS_RIGID, NULL, w1, sizeof w1)) {
             snprintf(line, sizeof line, "• Fixing bolts of %s: the most loaded bolt of a rigid ring against the "
                      "permissible force; fatigue by rainflow of each working cycle (residue closed as a repeated "
                      "history), Palmgren–Miner on EN 1993-1-9 category 50 (no mean-stress correction).", w1);
+            y = paragraph(d, y, line);
+        }
+        if (who(in, BOLTS_FLEXIBLE, NULL, w1, sizeof w1)) {
+            snprintf(line, sizeof line, "• Fixing bolts of %s on the flexible ring of the &lt;structure&gt;: the "
+                     "working force of the most loaded bolt from the flexible ring at each cycle's governing load "
+                     "(the bolt force, the load cases and VDI 2230 R5, R8, R12 take it); the fatigue from the rigid "
+                     "ring's history (4M/(n D<sub>b</sub>) − F<sub>a</sub>/n), rainflow of each working cycle.", w1);
             y = paragraph(d, y, line);
         }
         if (who(in, HAS_VDI, NULL, w1, sizeof w1)) {
@@ -565,10 +602,19 @@ void rpt_page_annex(doc_t *d)
                         "C<sub>0</sub>/8.2 (100/D<sub>pw</sub>)<sup>0.3</sup> (roller) (ISO 281 Annex B, simplified).");
     int n = snprintf(line, sizeof line, "<b>Equivalent loads</b>: dynamic P = 0.75 F<sub>r</sub> + |F<sub>a</sub>| + "
                      "2 M/D<sub>pw</sub> (NREL DG03); P<sub>e</sub> = (∫P<sup>p</sup>|dθ| / ∫|dθ|)<sup>1/p</sup>");
-    if (who(in, GENERIC_P0, NULL, w, sizeof w) && n > 0 && (size_t)n < sizeof line)
+    /* each bearing type's own generic P0 (bearing.h sl_bearing_type_info: the coefficients the check took) */
+    for (int t = 0; t < SL_BEARING_TYPES && n > 0 && (size_t)n < sizeof line; t++) {
+        const sl_bearing_type_info_t *ti = sl_bearing_type_info((sl_bearing_type_t)t);
+        if (!ti || !who(in, GENERIC_P0_OF, ti->token, w, sizeof w))
+            continue;
+        char fr[64] = "", src[96];
+        if (ti->p0_radial > 0.0)
+            snprintf(fr, sizeof fr, " + %.3g F<sub>r</sub>", ti->p0_radial);
+        rpt_escape(src, sizeof src, ti->p0_source);
         n += snprintf(line + n, sizeof line - (size_t)n, "; static, for %s, the generic P<sub>0</sub> = |F<sub>a</sub>| + "
-                      "4.37 M/D<sub>pw</sub> + 3.44 F<sub>r</sub> (makers' formula, ball), safety C<sub>0a</sub> / "
-                      "P<sub>0</sub>", w);
+                      "%.3g M/D<sub>pw</sub>%s (%s, %s), safety C<sub>0a</sub> / P<sub>0</sub>", w, ti->p0_moment, fr,
+                      src, ti->name);
+    }
     if (n > 0 && (size_t)n < sizeof line)
         snprintf(line + n, sizeof line - (size_t)n, ".");
     y = paragraph(d, y, line);
@@ -593,7 +639,12 @@ void rpt_page_annex(doc_t *d)
                  rules, w);
         y = paragraph(d, y, line);
     }
-    if (who(in, HAS_RACEWAY, NULL, w, sizeof w)) {
+    if (who(in, BALL_RACEWAY, NULL, w, sizeof w)) {
+        char flex[1000] = "", wf[700];
+        if (who(in, FLEXIBLE_BALLS, NULL, wf, sizeof wf))
+            snprintf(flex, sizeof flex, " With the &lt;structure&gt; (for %s) the rigid screen's %d largest "
+                     "utilisations are re-solved on the flexible rings (ring.h, a level-1 beam of each ring on its "
+                     "structure), and those decide.", wf, SL_RACEWAY_PASS_CANDIDATES);
         snprintf(line, sizeof line, "<b>Raceway load distribution</b> (for %s): rigid rings, gothic arch of two arcs per "
                  "ring; approach of a contact pair δ = |d| − (r<sub>i</sub> + r<sub>o</sub> − D<sub>w</sub>) (Harris &amp; "
                  "Kotzalas; Amasorrain et al. 2003); equilibrium as the unique minimum of U − F·q, U = Σ 2/5 K "
@@ -604,7 +655,17 @@ void rpt_page_annex(doc_t *d)
                  "angle plus the ellipse's half-angle inside the edge; case depth: the Tresca shear on the contact "
                  "axis (Johnson, Contact Mechanics, eq. 3.21) against the core strength. Life from the element "
                  "loads (information): Lundberg–Palmgren contact ratings Q<sub>c</sub> (ISO/TR 1281-1), equivalent "
-                 "element loads per raceway (ISO/TS 16281), raceway lives combined with the exponent 10/9.", w);
+                 "element loads per raceway (ISO/TS 16281), raceway lives combined with the exponent 10/9.%s", w, flex);
+        y = paragraph(d, y, line);
+    }
+    if (who(in, ROLLER_RACEWAY, NULL, w, sizeof w)) {
+        snprintf(line, sizeof line, "<b>Roller raceway load distribution</b> (for %s): rigid rings, each roller cut "
+                 "into slices, line contact q = c l w δ<sup>10/9</sup> (ISO/TS 16281), every sample solved at "
+                 "f<sub>s</sub> × load: p<sub>max</sub> ≤ p<sub>lim</sub> (4000 MPa, ISO 76:2006's basis for rollers, unless given), shown as "
+                 "f<sub>s</sub>(p<sub>lim</sub>/p<sub>max</sub>)<sup>2</sup>; case depth: the Hertz line contact at each "
+                 "row's largest line load, the Tresca shear on its axis (McEwen, Johnson §4.2) against the core "
+                 "strength; truncation: the loaded length shifted by the axial play on the raceway's width. Life "
+                 "from the roller loads (information): the ISO/TS 16281 slice method.", w);
         y = paragraph(d, y, line);
     }
     char label[48];
