@@ -116,17 +116,41 @@ if N:
     expect(assump, "Fixing bolts: the most loaded bolt against its permissible force", bf > 0, "assumptions")
     nb = n_with(lambda i, c: not ({"bolt_force", "bolt_working_stress", "bolt_static_safety"} & ids[i]))
     expect(assump, "Fixing bolts: not checked", nb > 0, "assumptions")
-    # the raceway load distribution
+    # the raceway load distribution: the balls' (rigid or flexible rings) and the rollers'
     rw = n_with(lambda i, c: "raceway" in c)
-    expect(assump, "Raceway load distribution (pressure, truncation", rw > 0, "assumptions")
-    expect(assump, "the raceway's contact pressure: not computed", rw < N, "assumptions")
+    rr = n_with(lambda i, c: "roller_raceway" in c)
+    fl = n_with(lambda i, c: "flexible" in c.get("raceway", {}))
+    none = n_with(lambda i, c: "raceway" not in c and "roller_raceway" not in c)
+    expect(assump, "Raceway load distribution (pressure, truncation", rw + rr > 0, "assumptions")
+    expect(assump, "the raceway's contact pressure: not computed", none > 0, "assumptions")
     expect(annex, "Raceway load distribution (for", rw > 0, "annex")
+    expect(assump, "(rigid rings, exact Hertz): every static check", rw - fl > 0, "assumptions")
+    expect(assump, "on the flexible rings of the <structure> (exact Hertz)", fl > 0, "assumptions")
+    expect(annex, "are re-solved on the flexible rings", fl > 0, "annex")
+    expect(assump, "Roller raceway load distribution for", rr > 0, "assumptions")
+    expect(annex, "Roller raceway load distribution (for", rr > 0, "annex")
+    # the bolts on the flexible ring of a <structure> (JSON raceway.flexible.bolts)
+    fb = n_with(lambda i, c: bool(c.get("raceway", {}).get("flexible", {}).get("bolts")))
+    rb = n_with(lambda i, c: "bolt_force" in ids[i] and not c.get("raceway", {}).get("flexible", {}).get("bolts"))
+    expect(assump, "the most loaded bolt of a rigid ring against the permissible force", rb > 0, "assumptions")
+    expect(assump, "on the flexible ring of the <structure>: the working force", fb > 0, "assumptions")
     nv = n_with(lambda i, c: any(k["id"] == "raceway_truncation" and k.get("not_verified") for k in c["checks"]))
     expect(assump, "Raceway truncation and case depth: not verified", nv > 0, "assumptions")
     # the series' static rule on the maker's curve, and the generic P0
     sr = n_with(lambda i, c: any("by the rule of series" in k["basis"] for k in c["checks"] if k["id"] == "static_safety"))
     expect(annex, "Static rule of the maker's series", sr > 0, "annex")
-    expect(annex, "the generic P0 = |Fa| + 4.37", sr < N, "annex")
+    # the annex's generic P0 is each closed-form check's own (its basis in the JSON), never the ball's on a roller
+    p0s = set()
+    for c in cands:
+        for k in c["checks"]:
+            m = re.search(r"generic P0 = (\|Fa\| \+ [0-9.]+ M/Dpw( \+ [0-9.]+ Fr)?)", k["basis"]) \
+                if k["id"] == "static_safety" else None
+            if m: p0s.add(m.group(1))
+    if (len(p0s) > 0) != (sr < N):
+        fail("JSON: generic P0 bases %s with %d of %d on the series rule" % (sorted(p0s), sr, N))
+    for f in p0s:
+        expect(annex, "the generic P0 = " + f + " (", True, "annex")
+    expect(annex, "the generic P0 = |Fa| + 4.37", any("4.37" in f for f in p0s), "annex")
     # the life basis, the life's names and a_ISO
     basis = cands[0]["life_basis"]
     sv = n_with(lambda i, c: "service_life" in ids[i])
