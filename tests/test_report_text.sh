@@ -87,6 +87,15 @@ def expect(t, s, want, where):
 ids = [set(k["id"] for k in c["checks"] if not k.get("not_verified")) for c in cands]
 def n_with(pred): return sum(1 for i, c in enumerate(cands) if pred(i, c))
 N = len(cands)
+# a signal the run does not have (a measured cycle's FW, Q) is said so, never printed "nan" or drawn blank
+if re.search(r"(?<![A-Za-z])nan(?![A-Za-z])", layout):
+    fail("the report prints nan")
+for m in re.finditer(r"Not measured, not computed: ([^;]*);", layout.replace("\n", " ")):
+    miss = squash(m.group(1)).split(",")
+    if "FW" in miss:
+        expect(whole, "digging force FW (paper Fig. 5): not in the data", True, "the report")
+    if "Q1" in miss:
+        expect(whole, "slew drive torque Q1: not in the data", True, "the report")
 # sentences that contradicted the results before: never
 for s in ("1 when κ < 0.1", "Test and overload cases: only the working cycles given are checked",
           "used in the life", "permissible force 0.0 kN", "Turning torque, seals, wear and fretting life: only flagged"):

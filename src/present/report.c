@@ -570,6 +570,12 @@ static double page_machine(doc_t *d)
 
 static void extremes(const sl_peak_t *p, double scale, char out[4][32])
 {
+    if (!isfinite(p->min) && !isfinite(p->max)) { /* a signal the cycle does not have (a measured cycle's) */
+        snprintf(out[0], 32, "not in the data");
+        for (int k = 1; k < 4; k++)
+            snprintf(out[k], 32, "—");
+        return;
+    }
     rpt_fmt_sig(out[0], 32, p->min * scale, 5);
     snprintf(out[1], 32, "%.3f", p->t_min);
     rpt_fmt_sig(out[2], 32, p->max * scale, 5);
@@ -710,22 +716,32 @@ void rpt_cycle_plot(doc_t *d, size_t c, double y, const char *title, const char 
 void rpt_trace_plot(doc_t *d, size_t c, double y, const char *title, const char *ylabel, const sl_trace_t *tr,
                     const size_t *cols, const char *const *labels, size_t n_series, double scale)
 {
-    sl_plot_t *p = sl_plot_new(title, "time t, s", ylabel);
-    size_t cap = SL_TRACE_POINTS(tr);
+    size_t cap = SL_TRACE_POINTS(tr), n[16] = {0}, finite = 0;
     double *x = malloc(cap * n_series * sizeof *x), *v = malloc(cap * n_series * sizeof *v);
-    if (!p || !x || !v) {
-        sl_plot_free(p);
+    if (n_series > 16 || !x || !v) {
+        free(x);
+        free(v);
+        rpt_fail(d, title);
+        return;
+    }
+    for (size_t s = 0; s < n_series; s++) {
+        n[s] = sl_trace_points(tr, cols[s], x + cap * s, v + cap * s);
+        for (size_t i = 0; i < n[s]; i++)
+            finite += isfinite(v[cap * s + i]) ? 1 : 0;
+    }
+    /* nothing to draw (a measured cycle without the signal): the title says so, never a blank plot */
+    char empty[600];
+    snprintf(empty, sizeof empty, "%s: not in the data", title);
+    sl_plot_t *p = sl_plot_new(finite ? title : empty, "time t, s", ylabel);
+    if (!p) {
         free(x);
         free(v);
         rpt_fail(d, title);
         return;
     }
     add_phase_bands(p, &d->in->dutycycle->cycle[c]);
-    for (size_t s = 0; s < n_series; s++) {
-        double *xs = x + cap * s, *vs = v + cap * s;
-        size_t n = sl_trace_points(tr, cols[s], xs, vs);
-        sl_plot_add_series(p, xs, vs, n, scale, labels ? labels[s] : NULL);
-    }
+    for (size_t s = 0; s < n_series; s++)
+        sl_plot_add_series(p, x + cap * s, v + cap * s, n[s], scale, labels ? labels[s] : NULL);
     rpt_plot_status(d, sl_plot_draw(p, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, 236.0), title);
     sl_plot_free(p);
     free(x);

@@ -613,7 +613,7 @@ void rpt_page_annex(doc_t *d)
         rpt_escape(src, sizeof src, ti->p0_source);
         n += snprintf(line + n, sizeof line - (size_t)n, "; static, for %s, the generic P<sub>0</sub> = |F<sub>a</sub>| + "
                       "%.3g M/D<sub>pw</sub>%s (%s, %s), safety C<sub>0a</sub> / P<sub>0</sub>", w, ti->p0_moment, fr,
-                      src, ti->name);
+                      src, ti->ball ? "ball" : ti->name);
     }
     if (n > 0 && (size_t)n < sizeof line)
         snprintf(line + n, sizeof line - (size_t)n, ".");
