@@ -87,6 +87,15 @@ def expect(t, s, want, where):
 ids = [set(k["id"] for k in c["checks"] if not k.get("not_verified")) for c in cands]
 def n_with(pred): return sum(1 for i, c in enumerate(cands) if pred(i, c))
 N = len(cands)
+# a measured cycle's ring load is the file's: no sentence of the model's for it (JSON cycles[].measured)
+nm = sum(1 for c in r.get("cycles", []) if "measured" in c)
+nc = len(r.get("cycles", []))
+if (r["method"].startswith("ring load measured")) != (nm == nc and nm > 0):
+    fail("JSON method '%s' with %d of %d cycles measured" % (r["method"], nm, nc))
+expect(whole, "method ring load measured (every cycle read from its file)", nm == nc and nm > 0, "document control")
+expect(assump, "Ring load: rigid bodies", nm == 0, "assumptions")
+expect(assump, "Ring load of the measured cycle", nm > 0, "assumptions")
+expect(annex, "Kinematics (Šalinić et al., eqs. 1–6)", nm < nc, "annex")
 # a signal the run does not have (a measured cycle's FW, Q) is said so, never printed "nan" or drawn blank
 if re.search(r"(?<![A-Za-z])nan(?![A-Za-z])", layout):
     fail("the report prints nan")

@@ -298,6 +298,18 @@ static double page_front(doc_t *d)
     char program[64];
     snprintf(program, sizeof program, "slewlife %s", d->in->version);
     doc_cells[7] = program;
+    size_t n_measured = 0;
+    for (size_t c = 0; c < d->in->dutycycle->n_cycles; c++)
+        n_measured += d->in->dutycycle->measured && d->in->dutycycle->measured[c].present ? 1 : 0;
+    char method[200];
+    if (n_measured == d->in->dutycycle->n_cycles && n_measured) {
+        snprintf(method, sizeof method, "ring load measured (every cycle read from its file), no model of the machine");
+        doc_cells[11] = method;
+    } else if (n_measured) {
+        snprintf(method, sizeof method, "ring load by Kane's equations with undetermined multipliers (Šalinić et al., "
+                 "eqs. 1–14), N bodies, 3-D; %zu of %zu cycles measured", n_measured, d->in->dutycycle->n_cycles);
+        doc_cells[11] = method;
+    }
     double w2[] = {90.0, PAGE_W - 2 * MARGIN - 90.0};
     sl_align_t a2[] = {SL_ALIGN_LEFT, SL_ALIGN_LEFT};
     y = rpt_table(cr, y, 2, w2, a2, doc_cells, sizeof doc_cells / sizeof doc_cells[0] / 2);

@@ -336,9 +336,32 @@ void rpt_page_assumptions(doc_t *d)
         y = paragraph(d, y, line);
     }
     y += sl_text(d->cr, MARGIN, y + 4.0, "<b>Choices of method</b>", 8.5, SL_ALIGN_LEFT, 0.0) + 6.0;
-    y = paragraph(d, y, "• Ring load: rigid bodies, rigid ground and undercarriage; the digging force acts at the tool "
-                        "point along the direction of the paper's eq. (7); a payload is carried rigidly by its body "
-                        "from the start of the first phase that names it.");
+    size_t n_measured = 0;
+    char measured[400] = "";
+    for (size_t c = 0; c < dc->n_cycles; c++) {
+        if (!dc->measured || !dc->measured[c].present)
+            continue;
+        char nm[96];
+        rpt_escape(nm, sizeof nm, dc->cycle[c].name);
+        size_t o = strlen(measured);
+        if (o + strlen(nm) + 8 < sizeof measured)
+            snprintf(measured + o, sizeof measured - o, "%s'%s'", n_measured ? ", " : "", nm);
+        n_measured++;
+    }
+    if (n_measured < dc->n_cycles)
+        y = paragraph(d, y, n_measured ? "• Ring load of the computed cycles: rigid bodies, rigid ground and undercarriage; "
+                                         "the digging force acts at the tool point along the direction of the paper's eq. "
+                                         "(7); a payload is carried rigidly by its body from the start of the first phase "
+                                         "that names it."
+                                       : "• Ring load: rigid bodies, rigid ground and undercarriage; the digging force acts "
+                                         "at the tool point along the direction of the paper's eq. (7); a payload is "
+                                         "carried rigidly by its body from the start of the first phase that names it.");
+    if (n_measured) {
+        snprintf(line, sizeof line, "• Ring load of the measured cycle%s %s: the file's loads and slewing angle mapped "
+                 "to the ring load as given (no model of the machine); what the file does not give (the working "
+                 "cycles' page names it) is not computed either.", n_measured > 1 ? "s" : "", measured);
+        y = paragraph(d, y, line);
+    }
     y = paragraph(d, y, "• Bearing loads: F<sub>a</sub> = −λ<sub>3</sub>, F<sub>r</sub> = hypot(λ<sub>1</sub>, λ<sub>2</sub>), "
                         "M = hypot(λ<sub>4</sub>, λ<sub>5</sub>) at every sample; the slew drive carries the moment "
                         "about the slewing axis.");
@@ -588,7 +611,10 @@ void rpt_page_annex(doc_t *d)
         "<b>Rainflow</b>: ASTM E1049-85 (2017) §5.4.4, three-point; streaming form of McInnes &amp; Meehan, Int. J. "
         "Fatigue 30 (2008).",
     };
-    for (size_t k = 0; k < sizeof frame / sizeof frame[0]; k++)
+    size_t n_computed = 0; /* the model's kinematics and ring load only where a cycle was computed */
+    for (size_t c = 0; c < in->dutycycle->n_cycles; c++)
+        n_computed += in->dutycycle->measured && in->dutycycle->measured[c].present ? 0 : 1;
+    for (size_t k = n_computed ? 0 : 2; k < sizeof frame / sizeof frame[0]; k++)
         y = paragraph(d, y, frame[k]);
     if (!sh) {
         (void)y;

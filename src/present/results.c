@@ -866,8 +866,18 @@ int sl_results_write_json(const sl_report_t *run, const char *path, sl_diag_t *d
     json_string(j, run->input_name);
     fprintf(f, ",\n  \"input_sha256\": \"%s\",\n", sha);
     write_document(j, dc, run->date);
-    fprintf(f, "  \"method\": \"ring load by Kane's equations with undetermined multipliers "
-               "(Salinic et al., eqs. 1-14), generalised to N bodies and 3-D\",\n");
+    size_t n_measured = 0; /* the report's document control says the same (report.c) */
+    for (size_t c = 0; c < dc->n_cycles; c++)
+        n_measured += dc->measured && dc->measured[c].present ? 1 : 0;
+    if (n_measured && n_measured == dc->n_cycles)
+        fprintf(f, "  \"method\": \"ring load measured (every cycle read from its file), no model of the machine\",\n");
+    else if (n_measured)
+        fprintf(f, "  \"method\": \"ring load by Kane's equations with undetermined multipliers "
+                   "(Salinic et al., eqs. 1-14), generalised to N bodies and 3-D; %zu of %zu cycles measured\",\n",
+                n_measured, dc->n_cycles);
+    else
+        fprintf(f, "  \"method\": \"ring load by Kane's equations with undetermined multipliers "
+                   "(Salinic et al., eqs. 1-14), generalised to N bodies and 3-D\",\n");
     fprintf(f, "  \"cycles\": [\n");
     for (size_t c = 0; c < dc->n_cycles; c++) {
         const sl_cycle_result_t *h = &run->cycle[c];
