@@ -180,6 +180,18 @@ if N:
     expect(assump, "(life basis rating, as slewing-ring makers rate)", basis["basis"] == "rating", "assumptions")
     expect(assump, "(life basis iso281)", basis["basis"] == "iso281", "assumptions")
     lube = "lubrication" in cands[0]
+    # a_ISO's x: the divisor the run applied, from the JSON's e_C Cu / (x Pe) (ISO 281: thrust ball 3,
+    # thrust roller 2.5, radial form 1), never "3 or 2.5"
+    expect(whole, "(3 or 2.5)", False, "the report")
+    shown = [c for c in cands if c["name"] == r.get("chosen_bearing")] or cands[:1]
+    lu = shown[0].get("lubrication")
+    if lu and lu["x"]["value"]:
+        dv = lu["e_C"]["value"] * shown[0]["ratings"]["Cu"]["value"] / (lu["x"]["value"] * shown[0]["equivalent_load"]["value"])
+        want = {3.0: "x = eCCu/(3 P)", 2.5: "x = eCCu/(2.5 P)", 1.0: "x = eCCu/P ="}.get(round(dv * 2) / 2)
+        if want is None:
+            fail("JSON: x = e_C Cu / (%.4g Pe): no ISO 281 form" % dv)
+        else:
+            expect(whole, want, True, "the lubrication page")
     expect(assump, "Lubrication: not checked", not lube, "assumptions")
     expect(annex, "Lubrication: log log", lube, "annex")
     for c in cands:

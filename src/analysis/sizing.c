@@ -1227,6 +1227,7 @@ static void lube_figures(const sl_dutycycle_t *dc, sl_sizing_t *s)
     lu->h_min = film.h_min;
     lu->lambda_min = film.lambda;
     double divisor = l->thrust_a_iso ? (ball ? 3.0 : 2.5) : 1.0; /* thrust form of ISO 281 [S] */
+    lu->x_divisor = divisor;
     lu->x = s->equivalent_load > 0.0 ? lu->ec * s->ratings.cu / (divisor * s->equivalent_load) : 0.0;
     lu->kappa_clamped = sl_lube_kappa_clamp(lu->kappa);
     lu->a_iso_at_kappa = sl_lube_a_iso(ball, lu->kappa, lu->x, l->a_iso_cap);

@@ -163,6 +163,7 @@ typedef struct {
     double nu, nu1, kappa;      /* mm^2/s, mm^2/s, -; nu weighted by rolling over the phases */
     int boundary;               /* kappa < 0.1 */
     double ec, x;               /* e_C and e_C Cu / P (thrust form: / 3 or / 2.5) */
+    double x_divisor;           /* the divisor of x: 3 (thrust ball), 2.5 (thrust roller), 1 (radial form) */
     double kappa_clamped;       /* kappa within ISO 281's range [0.1, 4] (sl_lube_kappa_clamp): a_ISO's argument */
     double a_iso_at_kappa;      /* a_ISO at the clamped kappa */
     double ball_load;           /* N: the largest ball load while the ring turns (DG03 App. B) */

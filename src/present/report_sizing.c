@@ -857,13 +857,16 @@ static void page_lubrication(doc_t *d)
         snprintf(nu1, sizeof nu1, "= %.4g mm²/s (ISO 281)", lu->nu1);
     else
         snprintf(nu1, sizeof nu1, "(ISO 281) is unbounded (no rolling)");
+    char divisor[24] = "P"; /* the thrust form's divisor the analysis applied (ISO 281: 3 ball, 2.5 roller) */
+    if (lu->x_divisor != 1.0)
+        snprintf(divisor, sizeof divisor, "(%.2g P)", lu->x_divisor);
     snprintf(line, sizeof line, "%s <b>%s</b> (base oil ν<sub>40</sub> %.4g, ν<sub>100</sub> %.4g mm²/s%s) at %.4g °C "
              "in bearing <b>%s</b>: ν = %.4g mm²/s; the ring turns at n = %.3g r/min on average while slewing, so "
-             "ν<sub>1</sub> %s and <b>κ = %.3g</b>: %s. e<sub>C</sub> = %.3g, x = e<sub>C</sub>C<sub>u</sub>/%sP = %.3g, "
+             "ν<sub>1</sub> %s and <b>κ = %.3g</b>: %s. e<sub>C</sub> = %.3g, x = e<sub>C</sub>C<sub>u</sub>/%s = %.3g, "
              "a<sub>ISO</sub>(κ) = %.3g; %s. %s Relubrication every <b>%.0f h</b>: %s.",
              l->grease ? "Grease" : "Oil", name, l->nu40, l->nu100, "", l->temperature, bname,
              lu->nu, lu->n_effective, nu1, lu->kappa, regime, lu->ec,
-             l->thrust_a_iso ? "(3 or 2.5)" : "", lu->x, lu->a_iso_at_kappa, a_iso_use, film, lu->relubrication_hours,
+             divisor, lu->x, lu->a_iso_at_kappa, a_iso_use, film, lu->relubrication_hours,
              relub);
     y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 2.0;
     if (lu->grease_per_interval > 0.0)
