@@ -87,6 +87,24 @@ def expect(t, s, want, where):
 ids = [set(k["id"] for k in c["checks"] if not k.get("not_verified")) for c in cands]
 def n_with(pred): return sum(1 for i, c in enumerate(cands) if pred(i, c))
 N = len(cands)
+# a measured cycle's ring load is the file's: no sentence of the model's for it (JSON cycles[].measured)
+nm = sum(1 for c in r.get("cycles", []) if "measured" in c)
+nc = len(r.get("cycles", []))
+if (r["method"].startswith("ring load measured")) != (nm == nc and nm > 0):
+    fail("JSON method '%s' with %d of %d cycles measured" % (r["method"], nm, nc))
+expect(whole, "method ring load measured (every cycle read from its file)", nm == nc and nm > 0, "document control")
+expect(assump, "Ring load: rigid bodies", nm == 0, "assumptions")
+expect(assump, "Ring load of the measured cycle", nm > 0, "assumptions")
+expect(annex, "Kinematics (Šalinić et al., eqs. 1–6)", nm < nc, "annex")
+# a signal the run does not have (a measured cycle's FW, Q) is said so, never printed "nan" or drawn blank
+if re.search(r"(?<![A-Za-z])nan(?![A-Za-z])", layout):
+    fail("the report prints nan")
+for m in re.finditer(r"Not measured, not computed: ([^;]*);", layout.replace("\n", " ")):
+    miss = squash(m.group(1)).split(",")
+    if "FW" in miss:
+        expect(whole, "digging force FW (paper Fig. 5): not in the data", True, "the report")
+    if "Q1" in miss:
+        expect(whole, "slew drive torque Q1: not in the data", True, "the report")
 # sentences that contradicted the results before: never
 for s in ("1 when κ < 0.1", "Test and overload cases: only the working cycles given are checked",
           "used in the life", "permissible force 0.0 kN", "Turning torque, seals, wear and fretting life: only flagged"):
@@ -116,17 +134,41 @@ if N:
     expect(assump, "Fixing bolts: the most loaded bolt against its permissible force", bf > 0, "assumptions")
     nb = n_with(lambda i, c: not ({"bolt_force", "bolt_working_stress", "bolt_static_safety"} & ids[i]))
     expect(assump, "Fixing bolts: not checked", nb > 0, "assumptions")
-    # the raceway load distribution
+    # the raceway load distribution: the balls' (rigid or flexible rings) and the rollers'
     rw = n_with(lambda i, c: "raceway" in c)
-    expect(assump, "Raceway load distribution (pressure, truncation", rw > 0, "assumptions")
-    expect(assump, "the raceway's contact pressure: not computed", rw < N, "assumptions")
+    rr = n_with(lambda i, c: "roller_raceway" in c)
+    fl = n_with(lambda i, c: "flexible" in c.get("raceway", {}))
+    none = n_with(lambda i, c: "raceway" not in c and "roller_raceway" not in c)
+    expect(assump, "Raceway load distribution (pressure, truncation", rw + rr > 0, "assumptions")
+    expect(assump, "the raceway's contact pressure: not computed", none > 0, "assumptions")
     expect(annex, "Raceway load distribution (for", rw > 0, "annex")
+    expect(assump, "(rigid rings, exact Hertz): every static check", rw - fl > 0, "assumptions")
+    expect(assump, "on the flexible rings of the <structure> (exact Hertz)", fl > 0, "assumptions")
+    expect(annex, "are re-solved on the flexible rings", fl > 0, "annex")
+    expect(assump, "Roller raceway load distribution for", rr > 0, "assumptions")
+    expect(annex, "Roller raceway load distribution (for", rr > 0, "annex")
+    # the bolts on the flexible ring of a <structure> (JSON raceway.flexible.bolts)
+    fb = n_with(lambda i, c: bool(c.get("raceway", {}).get("flexible", {}).get("bolts")))
+    rb = n_with(lambda i, c: "bolt_force" in ids[i] and not c.get("raceway", {}).get("flexible", {}).get("bolts"))
+    expect(assump, "the most loaded bolt of a rigid ring against the permissible force", rb > 0, "assumptions")
+    expect(assump, "on the flexible ring of the <structure>: the working force", fb > 0, "assumptions")
     nv = n_with(lambda i, c: any(k["id"] == "raceway_truncation" and k.get("not_verified") for k in c["checks"]))
     expect(assump, "Raceway truncation and case depth: not verified", nv > 0, "assumptions")
     # the series' static rule on the maker's curve, and the generic P0
     sr = n_with(lambda i, c: any("by the rule of series" in k["basis"] for k in c["checks"] if k["id"] == "static_safety"))
     expect(annex, "Static rule of the maker's series", sr > 0, "annex")
-    expect(annex, "the generic P0 = |Fa| + 4.37", sr < N, "annex")
+    # the annex's generic P0 is each closed-form check's own (its basis in the JSON), never the ball's on a roller
+    p0s = set()
+    for c in cands:
+        for k in c["checks"]:
+            m = re.search(r"generic P0 = (\|Fa\| \+ [0-9.]+ M/Dpw( \+ [0-9.]+ Fr)?)", k["basis"]) \
+                if k["id"] == "static_safety" else None
+            if m: p0s.add(m.group(1))
+    if (len(p0s) > 0) != (sr < N):
+        fail("JSON: generic P0 bases %s with %d of %d on the series rule" % (sorted(p0s), sr, N))
+    for f in p0s:
+        expect(annex, "the generic P0 = " + f + " (", True, "annex")
+    expect(annex, "the generic P0 = |Fa| + 4.37", any("4.37" in f for f in p0s), "annex")
     # the life basis, the life's names and a_ISO
     basis = cands[0]["life_basis"]
     sv = n_with(lambda i, c: "service_life" in ids[i])
@@ -138,6 +180,18 @@ if N:
     expect(assump, "(life basis rating, as slewing-ring makers rate)", basis["basis"] == "rating", "assumptions")
     expect(assump, "(life basis iso281)", basis["basis"] == "iso281", "assumptions")
     lube = "lubrication" in cands[0]
+    # a_ISO's x: the divisor the run applied, from the JSON's e_C Cu / (x Pe) (ISO 281: thrust ball 3,
+    # thrust roller 2.5, radial form 1), never "3 or 2.5"
+    expect(whole, "(3 or 2.5)", False, "the report")
+    shown = [c for c in cands if c["name"] == r.get("chosen_bearing")] or cands[:1]
+    lu = shown[0].get("lubrication")
+    if lu and lu["x"]["value"]:
+        dv = lu["e_C"]["value"] * shown[0]["ratings"]["Cu"]["value"] / (lu["x"]["value"] * shown[0]["equivalent_load"]["value"])
+        want = {3.0: "x = eCCu/(3 P)", 2.5: "x = eCCu/(2.5 P)", 1.0: "x = eCCu/P ="}.get(round(dv * 2) / 2)
+        if want is None:
+            fail("JSON: x = e_C Cu / (%.4g Pe): no ISO 281 form" % dv)
+        else:
+            expect(whole, want, True, "the lubrication page")
     expect(assump, "Lubrication: not checked", not lube, "assumptions")
     expect(annex, "Lubrication: log log", lube, "annex")
     for c in cands:

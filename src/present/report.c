@@ -298,6 +298,18 @@ static double page_front(doc_t *d)
     char program[64];
     snprintf(program, sizeof program, "slewlife %s", d->in->version);
     doc_cells[7] = program;
+    size_t n_measured = 0;
+    for (size_t c = 0; c < d->in->dutycycle->n_cycles; c++)
+        n_measured += d->in->dutycycle->measured && d->in->dutycycle->measured[c].present ? 1 : 0;
+    char method[200];
+    if (n_measured == d->in->dutycycle->n_cycles && n_measured) {
+        snprintf(method, sizeof method, "ring load measured (every cycle read from its file), no model of the machine");
+        doc_cells[11] = method;
+    } else if (n_measured) {
+        snprintf(method, sizeof method, "ring load by Kane's equations with undetermined multipliers (Šalinić et al., "
+                 "eqs. 1–14), N bodies, 3-D; %zu of %zu cycles measured", n_measured, d->in->dutycycle->n_cycles);
+        doc_cells[11] = method;
+    }
     double w2[] = {90.0, PAGE_W - 2 * MARGIN - 90.0};
     sl_align_t a2[] = {SL_ALIGN_LEFT, SL_ALIGN_LEFT};
     y = rpt_table(cr, y, 2, w2, a2, doc_cells, sizeof doc_cells / sizeof doc_cells[0] / 2);
@@ -570,6 +582,12 @@ static double page_machine(doc_t *d)
 
 static void extremes(const sl_peak_t *p, double scale, char out[4][32])
 {
+    if (!isfinite(p->min) && !isfinite(p->max)) { /* a signal the cycle does not have (a measured cycle's) */
+        snprintf(out[0], 32, "not in the data");
+        for (int k = 1; k < 4; k++)
+            snprintf(out[k], 32, "—");
+        return;
+    }
     rpt_fmt_sig(out[0], 32, p->min * scale, 5);
     snprintf(out[1], 32, "%.3f", p->t_min);
     rpt_fmt_sig(out[2], 32, p->max * scale, 5);
@@ -710,22 +728,32 @@ void rpt_cycle_plot(doc_t *d, size_t c, double y, const char *title, const char 
 void rpt_trace_plot(doc_t *d, size_t c, double y, const char *title, const char *ylabel, const sl_trace_t *tr,
                     const size_t *cols, const char *const *labels, size_t n_series, double scale)
 {
-    sl_plot_t *p = sl_plot_new(title, "time t, s", ylabel);
-    size_t cap = SL_TRACE_POINTS(tr);
+    size_t cap = SL_TRACE_POINTS(tr), n[16] = {0}, finite = 0;
     double *x = malloc(cap * n_series * sizeof *x), *v = malloc(cap * n_series * sizeof *v);
-    if (!p || !x || !v) {
-        sl_plot_free(p);
+    if (n_series > 16 || !x || !v) {
+        free(x);
+        free(v);
+        rpt_fail(d, title);
+        return;
+    }
+    for (size_t s = 0; s < n_series; s++) {
+        n[s] = sl_trace_points(tr, cols[s], x + cap * s, v + cap * s);
+        for (size_t i = 0; i < n[s]; i++)
+            finite += isfinite(v[cap * s + i]) ? 1 : 0;
+    }
+    /* nothing to draw (a measured cycle without the signal): the title says so, never a blank plot */
+    char empty[600];
+    snprintf(empty, sizeof empty, "%s: not in the data", title);
+    sl_plot_t *p = sl_plot_new(finite ? title : empty, "time t, s", ylabel);
+    if (!p) {
         free(x);
         free(v);
         rpt_fail(d, title);
         return;
     }
     add_phase_bands(p, &d->in->dutycycle->cycle[c]);
-    for (size_t s = 0; s < n_series; s++) {
-        double *xs = x + cap * s, *vs = v + cap * s;
-        size_t n = sl_trace_points(tr, cols[s], xs, vs);
-        sl_plot_add_series(p, xs, vs, n, scale, labels ? labels[s] : NULL);
-    }
+    for (size_t s = 0; s < n_series; s++)
+        sl_plot_add_series(p, x + cap * s, v + cap * s, n[s], scale, labels ? labels[s] : NULL);
     rpt_plot_status(d, sl_plot_draw(p, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, 236.0), title);
     sl_plot_free(p);
     free(x);
