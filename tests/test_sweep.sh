@@ -41,7 +41,10 @@ expect_status 2 "an XPath syntax error" "$SL" sweep $CASE --vary '/dutycycle/[[=
 expect_message "an XPath syntax error" "not an XPath expression"
 expect_status 2 "an XPath that is a number" "$SL" sweep $CASE --vary 'count(//body)=1:2:2' -o o/bad
 expect_message "an XPath that is a number" "selects no node"
-for r in '1:2' '1:x:3' '1:2:3:4' '1:2:2.5' '1,,2' 'a,b' '1:2:-3' ':2:3'; do
+# (issue 24: numbers the user types are plain decimals: hexadecimal, blanks, inf and nan were read by
+# strtod, 0x10:900:2 swept the payload from 16 kg with exit 0, ±0x10 a tornado of 16 %)
+for r in '1:2' '1:x:3' '1:2:3:4' '1:2:2.5' '1,,2' 'a,b' '1:2:-3' ':2:3' '0x10:900:2' '800:900:0x2' '800,0X1P4' \
+         ' 800,900' '800, 900' '800:900: 2' 'inf,1' '1e400,1'; do
   expect_status 2 "malformed values '$r'" "$SL" sweep $CASE --vary "$MASS=$r" -o o/bad
 done
 expect_status 2 "no '=' in a parameter" "$SL" sweep $CASE --vary "$MASS" -o o/bad
@@ -64,6 +67,8 @@ expect_status 2 "an unknown distribution" "$SL" sweep $CASE --dist "$MASS=cauchy
 expect_status 2 "a uniform with LO >= HI" "$SL" sweep $CASE --dist "$MASS=uniform:9:1" --mc 5 -o o/bad
 expect_status 2 "a tornado of 0 %" "$SL" sweep $CASE --tornado "$MASS=±0" -o o/bad
 expect_status 2 "a tornado of 100 %" "$SL" sweep $CASE --tornado "$MASS=100" -o o/bad
+expect_status 2 "a tornado of 0x10 %" "$SL" sweep $CASE --tornado "$MASS=±0x10" -o o/bad
+expect_status 2 "a normal of SD 0x10" "$SL" sweep $CASE --dist "$MASS=normal:900:0x10" --mc 5 -o o/bad
 expect_status 2 "a tornado of a zero value" "$SL" sweep $CASE --tornado '//body[@name="boom"]/next-joint/@angle=10' -o o/bad
 expect_message "a tornado of a zero value" "moves nothing"
 expect_status 2 "--vary with --tornado" "$SL" sweep $CASE --vary "$MASS=1,2" --tornado "$RATE=10" -o o/bad

@@ -36,6 +36,7 @@
 #include "base.h"
 #include "dutycycle.h"
 #include "numfmt.h"
+#include "numparse.h"
 #include "progress.h"
 #include "roller_pass.h"
 #include "run.h"
@@ -310,7 +311,7 @@ int sl_sweep_open(sl_sweep_t *s, const char *case_path, sl_diag_t *diag)
 
 /* ---- parameters ----------------------------------------------------------------------- */
 
-/* a whole text as one finite number (surrounding blanks allowed) */
+/* a whole text of the case as one finite number (surrounding blanks allowed: an XML number) */
 static int parse_number(const char *text, double *v)
 {
     char *end;
@@ -323,7 +324,8 @@ static int parse_number(const char *text, double *v)
     return *end == '\0';
 }
 
-/* text between p and q as a number */
+/* text between p and q as a number the user typed: a plain finite decimal (no blanks, no
+ * hexadecimal, no inf or nan: numparse.h sl_numparse_decimal; strtod read 0x10 as 16) */
 static int parse_span(const char *p, const char *q, double *v)
 {
     char buf[64];
@@ -332,7 +334,7 @@ static int parse_span(const char *p, const char *q, double *v)
         return 0;
     memcpy(buf, p, n);
     buf[n] = '\0';
-    return parse_number(buf, v);
+    return sl_numparse_decimal(buf, v);
 }
 
 static const char *node_kind(const xmlNode *n)
@@ -503,7 +505,7 @@ static int parse_grid(sl_sweep_param_t *p, const char *spec, const char *v, sl_d
         const char *c2 = strchr(c1 + 1, ':');
         double from, to, nv;
         if (!c2 || strchr(c2 + 1, ':') || !parse_span(v, c1, &from) || !parse_span(c1 + 1, c2, &to) ||
-            !parse_number(c2 + 1, &nv))
+            !sl_numparse_decimal(c2 + 1, &nv))
             return bad_spec(spec, "a range is FROM:TO:N with finite numbers and a count", diag);
         if (nv != floor(nv) || nv < 1)
             return bad_spec(spec, "N, the number of values of a range, must be a whole number >= 1", diag);
@@ -544,7 +546,7 @@ static int parse_tornado(sl_sweep_param_t *p, const char *spec, const char *v, s
         v += 2;
     else if (strncmp(v, "+-", 2) == 0)
         v += 2;
-    if (!parse_number(v, &p->percent) || !(p->percent > 0.0 && p->percent < 100.0))
+    if (!sl_numparse_decimal(v, &p->percent) || !(p->percent > 0.0 && p->percent < 100.0))
         return bad_spec(spec, "a tornado parameter is PATH=±PCT with 0 < PCT < 100", diag);
     for (size_t k = 0; k < p->n_nodes; k++)
         if (p->node_base[k] == 0.0)
