@@ -31,6 +31,13 @@ static void test_en1993_constants(void)
     CHECK(sl_sn_parse(&c, "EN1993:71", &d) == SL_EINVAL);
     CHECK_CONTAINS(d.message, "not in standards/sn-curves.csv");
     CHECK(sl_sn_parse(&c, "EN1993-1-9:-5", &d) == SL_EINVAL);
+    /* the FAT class as the user typed it, a plain decimal: hexadecimal (0x47 = 71), blanks and
+     * trailing text refused (issue 24: strtod read 0x47 as FAT 71, exit 0) */
+    CHECK(sl_sn_parse(&c, "EN1993-1-9:0x47", &d) == SL_EINVAL);
+    CHECK(sl_sn_parse(&c, "EN1993-1-9: 71", &d) == SL_EINVAL);
+    CHECK(sl_sn_parse(&c, "EN1993-1-9:71 ", &d) == SL_EINVAL);
+    CHECK(sl_sn_parse(&c, "EN1993-1-9:inf", &d) == SL_EINVAL);
+    CHECK(sl_sn_parse(&c, "EN1993-1-9:71.0", NULL) == SL_OK);
     CHECK(sl_sn_parse(&c, "EN1993-1-9", &d) == SL_EINVAL);
 }
 

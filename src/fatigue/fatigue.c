@@ -5,6 +5,7 @@
  * n_ref <= n_knee <= n_cutoff; sl_sn_cycles never returns a value <= 0.
  */
 #include "fatigue.h"
+#include "numparse.h"
 #include "table.h"
 
 #include <math.h>
@@ -87,9 +88,8 @@ int sl_sn_parse(sl_sn_curve_t *c, const char *text, sl_diag_t *diag)
                            "(EN1993-1-9, IIW-2016, Haibach)", text);
     memcpy(family, text, (size_t)(colon - text));
     family[colon - text] = '\0';
-    char *end;
-    double fat = strtod(colon + 1, &end);
-    if (end == colon + 1 || *end != '\0' || !(fat > 0.0) || !isfinite(fat))
+    double fat; /* a plain decimal (numparse.h): strtod read 0x47 as FAT 71 and skipped blanks */
+    if (!sl_numparse_decimal(colon + 1, &fat) || !(fat > 0.0))
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "'%s': the FAT class must be a number > 0 (MPa)", text);
     return sl_sn_category(c, family, fat, diag);
 }
