@@ -75,6 +75,13 @@ expect_status 2 "--vary with --tornado" "$SL" sweep $CASE --vary "$MASS=1,2" --t
 expect_status 2 "--mc with --vary" "$SL" sweep $CASE --vary "$MASS=1,2" --mc 5 -o o/bad
 expect_status 2 "two parameters on one node" "$SL" sweep $CASE --vary "$MASS=1,2" --vary '//payload/@mass=3,4' -o o/bad
 expect_message "two parameters on one node" "selects too"
+# an element and its text are one value (issue 24's adversarial test: setting the element freed the
+# text node the second parameter then wrote into, a use-after-free; the CSV listed values never used)
+POLY='//joint[@body="stick"]/polynomial'
+expect_status 2 "an element and its text" "$SL" sweep $CASE --vary "$POLY=0.3,0.5" --vary "$POLY/text()=0.1,0.2" -o o/bad
+expect_message "an element and its text" "selects too"
+expect_status 2 "an element and its text in one path" "$SL" sweep $CASE --vary "$POLY | $POLY/text()=0.3,0.5" -o o/bad
+expect_message "an element and its text in one path" "selects one value twice"
 expect_status 2 "no parameter" "$SL" sweep $CASE -o o/bad
 expect_status 2 "--slice 2/2" "$SL" sweep $CASE --vary "$MASS=1,2" --slice 2/2 -o o/bad
 expect_status 2 "--slice x" "$SL" sweep $CASE --vary "$MASS=1,2" --slice x -o o/bad

@@ -365,6 +365,13 @@ static int node_number(const xmlNode *n, double *v, char *why, size_t size)
     return ok;
 }
 
+/* the node whose value a selected node sets: a text's element (setting the element's content
+ * frees its text node, which a second parameter on that text would then write into) */
+static const xmlNode *value_owner(const xmlNode *n)
+{
+    return n->type == XML_TEXT_NODE && n->parent ? n->parent : n;
+}
+
 /* select the nodes of a path: at least one, every one numeric */
 static int select_nodes(sl_sweep_t *s, sl_sweep_param_t *p, sl_diag_t *diag)
 {
@@ -400,11 +407,15 @@ static int select_nodes(sl_sweep_t *s, sl_sweep_param_t *p, sl_diag_t *diag)
             st = sl_diag_set(diag, SL_EUSAGE, s->case_path, xmlGetLineNo(node), "path '%s': %s", p->path, why);
         for (const sl_sweep_param_t *q = s->param; st == SL_OK && q < p; q++)
             for (size_t j = 0; j < q->n_nodes; j++)
-                if (q->nodes[j] == node) {
+                if (value_owner(q->nodes[j]) == value_owner(node)) {
                     st = sl_diag_set(diag, SL_EUSAGE, s->case_path, xmlGetLineNo(node), "path '%s' selects a node that "
                                      "'%s' selects too: one value each node", p->path, q->path);
                     break;
                 }
+        for (size_t j = 0; st == SL_OK && j < k; j++)
+            if (value_owner(p->nodes[j]) == value_owner(node))
+                st = sl_diag_set(diag, SL_EUSAGE, s->case_path, xmlGetLineNo(node), "path '%s' selects one value twice "
+                                 "(an element and its text): one value each node", p->path);
         p->nodes[k] = node;
     }
     p->n_nodes = n;
