@@ -120,6 +120,19 @@ grep -q "^check: 1 cases, 0 ok, 1 drifted (1 of" "$T/out" && ok || bad "check en
 cp cases/salinic-digging.xml "$T/no-expected.xml"
 expect_status 3 "check without an expected file" "$SL" check "$T/no-expected.xml"
 grep -q "slewlife check --update" "$T/err" && ok || bad "check names --update when the expected file is missing"
+# check --update never overwrites what the case reads: a catalogue or a measured history named
+# CASE.expected (issue 24's adversarial test: both were overwritten, exit 0)
+mkdir -p "$T/ck/cases" "$T/ck/standards"
+sed 's|"../standards/catalogue-sample.xml"|"c.expected"|' cases/excavator-working-cycle.xml > "$T/ck/cases/c.xml"
+cp standards/catalogue-sample.xml "$T/ck/cases/c.expected"
+expect_status 2 "check --update over the case's catalogue" "$SL" check --update "$T/ck/cases/c.xml"
+grep -q "would overwrite the input" "$T/err" && cmp -s standards/catalogue-sample.xml "$T/ck/cases/c.expected" && ok ||
+  bad "check --update overwrote the catalogue named CASE.expected"
+cp standards/catalogue-sample.xml "$T/ck/standards/"
+sed 's|file="excavator-measured.csv"|file="m.expected"|' cases/excavator-measured.xml > "$T/ck/cases/m.xml"
+cp cases/excavator-measured.csv "$T/ck/cases/m.expected"
+expect_status 2 "check --update over the measured history" "$SL" check --update "$T/ck/cases/m.xml"
+cmp -s cases/excavator-measured.csv "$T/ck/cases/m.expected" && ok || bad "check --update overwrote the measured history named CASE.expected"
 
 # the command line's conventions (GNU, clig.dev)
 for cmd in run loads rainflow check validate; do

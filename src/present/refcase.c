@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "output.h"
+#include "run_outputs.h"
 #include "signals.h"
 
 
@@ -287,7 +288,9 @@ int sl_refcase_write(const sl_refcase_t *rc, const char *path, const char *versi
     if (!set)
         return diag->status;
     sl_output_t out;
-    int st = sl_outset_protect(set, dc->path, diag);
+    /* the case, its catalogue and its measured histories (a catalogue named CASE.expected was
+     * overwritten, exit 0) */
+    int st = sl_run_protect_inputs(set, dc->path, dc, diag);
     if (st == SL_OK)
         st = sl_output_open(&out, set, path, diag);
     if (st != SL_OK) {
