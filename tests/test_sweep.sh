@@ -424,4 +424,19 @@ expect_status 2 "a sweep whose CSV is the measured history" "$SL" sweep "$T/msw/
   --vary '/dutycycle/duty/@hours-per-year=1500' -o "$T/msw/cases/o" -q
 cmp -s "$T/msw/cases/o-sweep.csv" "$ROOT/cases/excavator-measured.csv" && ok || bad "a sweep overwrote the measured history"
 
+# a sweep killed outright (SIGKILL) takes its workers with it (issue 24's adversarial test: its two
+# workers went on computing their shares, 26 s of 200 variants, a large study for hours)
+cd "$ROOT"
+"$SL" sweep $CASE -q -j 2 --vary "$MASS=800:900:400" -o "$T/killed/s" & sweep_pid=$!
+workers=""
+for i in $(seq 1 100); do workers=$(pgrep -P $sweep_pid | tr '\n' ' '); [ -n "$workers" ] && break; sleep 0.1; done
+sleep 1; kill -9 $sweep_pid; wait $sweep_pid 2>/dev/null
+sleep 3
+alive=""
+for w in $workers; do
+  [ "$(awk '{print $3}' /proc/$w/stat 2>/dev/null)" = R ] || [ "$(awk '{print $3}' /proc/$w/stat 2>/dev/null)" = S ] && alive="$alive $w"
+done
+[ -n "$workers" ] && [ -z "$alive" ] && ok || bad "a killed sweep's workers ($workers) still run:$alive"
+for w in $alive; do kill -9 $w 2>/dev/null; done
+
 check_report test_sweep

@@ -23,7 +23,11 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/mman.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -824,12 +828,27 @@ static void run_share(sl_sweep_t *s, size_t w, size_t jobs)
 {
     keep_freed_memory();
     size_t done = 0;
+    pid_t parent = getppid();
     for (size_t i = s->slice_k + w * s->slice_m; i < s->n_variants; i += jobs * s->slice_m) {
+        if (jobs > 1 && getppid() != parent) /* a worker whose sweep died */
+            _exit(1);
         run_variant(s, i);
         if (jobs == 1) /* in the process that began the progress line; a worker never reports */
             sl_progress_set(++done);
     }
     sl_run_study_release(); /* the distributions kept for the next variant (run.h) */
+}
+
+/* a worker ends with the sweep that started it (a SIGKILLed sweep left its workers computing
+ * their whole share, 26 s of 200 variants, hours of a large study): Linux kills it when the
+ * parent dies; elsewhere it stops before its next variant */
+static void worker_follow_parent(pid_t parent)
+{
+#ifdef __linux__
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+#endif
+    if (getppid() != parent) /* the parent died before the line above */
+        _exit(1);
 }
 
 /* the rows of the slice done so far (the workers mark them in the shared mapping) */
@@ -881,9 +900,11 @@ int sl_sweep_run(sl_sweep_t *s, size_t k, size_t m, int jobs, sl_diag_t *diag)
     fflush(stderr);
     int st = SL_OK;
     size_t started = 0;
+    pid_t self = getpid();
     for (; started < n_jobs; started++) {
         pid[started] = fork();
         if (pid[started] == 0) {
+            worker_follow_parent(self);
             run_share(s, started, n_jobs);
             _exit(0);
         }
