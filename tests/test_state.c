@@ -349,12 +349,15 @@ static void test_split(const char *label, const char *xml, size_t min_per_bucket
 
 /* ---- forged states: a valid SHA-256 over a field out of its range ------------------------- */
 
-/* the record kinds a state stores, each given one value a pass never makes */
+/* the record kinds a state stores, each given one value a pass never makes (the negative sums,
+ * safeties, revolutions and damages: accepted until issue 24's adversarial test, a damage of -1
+ * lengthening the life) */
 enum {
     FORGE_HOURS, FORGE_PIECE_RANGE, FORGE_PEAK_TIME, FORGE_BUCKET_SAMPLE, FORGE_BUCKET_VALUE, FORGE_POINT_PHASE,
     FORGE_POINT_SAMPLE, FORGE_OSCILLATION, FORGE_COLLECTIVE, FORGE_TURNING_POINT, FORGE_COUNTER, FORGE_STREAM_PHASE,
     FORGE_STREAM_COUNT, FORGE_STREAM_TIME, FORGE_FILM_PICKS, FORGE_FILM_PICK, FORGE_XSUM, FORGE_RECORD_SAMPLE,
-    FORGE_RECORD_COUNT, FORGE_RECORD_VALUE, FORGE_RECORD_DUTY, FORGE_DETAIL_XSUM, FORGE_KINDS
+    FORGE_RECORD_COUNT, FORGE_RECORD_VALUE, FORGE_RECORD_DUTY, FORGE_DETAIL_XSUM, FORGE_SUM_NEG, FORGE_SERVICE_NEG,
+    FORGE_SAFETY_NEG, FORGE_BOLT_DAMAGE_NEG, FORGE_REVS_NEG, FORGE_RULE_NEG, FORGE_OSC_NEG, FORGE_SLEW_NEG, FORGE_DETAIL_NEG, FORGE_KINDS
 };
 
 static const char *const forge_name[FORGE_KINDS] = {
@@ -364,7 +367,11 @@ static const char *const forge_name[FORGE_KINDS] = {
     "after the piece", "a stream's phase", "a stream's sample count", "a stream's time infinite", "7 film picks",
     "a film pick's phase", "an exact sum's special part NaN", "a cycle record's sample index",
     "a cycle record's sample count", "a cycle record's value NaN", "a cycle record's duty flag 0",
-    "a detail's damage sum NaN"};
+    "a detail's damage sum NaN", "a stream's rolling-angle sum negative", "a stream's service damage sum negative",
+    "a cycle record's static safety negative", "a cycle record's bolt damage negative",
+    "a cycle record's revolutions negative", "a cycle record's Fr/Fa share negative",
+    "a stream's oscillation total negative", "a stream's slewing time sum negative",
+    "a detail's damage sum negative"};
 
 /* forge one field of the in-memory state s (read from a valid file); 0 when s has no such record */
 static int forge(sl_state_t *s, int kind)
@@ -417,6 +424,20 @@ static int forge(sl_state_t *s, int kind)
     case FORGE_RECORD_COUNT: if (!a) return 0; a->cs->lift_off_samples = r->n + 1; return 1;
     case FORGE_RECORD_VALUE: if (!a) return 0; a->cs->fr_max = NAN; return 1;
     case FORGE_RECORD_DUTY: if (!a) return 0; a->cs->in_duty = 0; return 1;
+    case FORGE_SUM_NEG: if (!a) return 0; sl_xsum_zero(&a->sum_theta); sl_xsum_add(&a->sum_theta, -1e9); return 1;
+    case FORGE_SERVICE_NEG: if (!a) return 0; sl_xsum_zero(&a->service_damage); sl_xsum_add(&a->service_damage, -1.0); return 1;
+    case FORGE_SAFETY_NEG: if (!a) return 0; a->cs->static_safety = -2.0; return 1;
+    case FORGE_BOLT_DAMAGE_NEG: if (!a) return 0; a->cs->bolt_damage = -1.0; return 1;
+    case FORGE_REVS_NEG: if (!a) return 0; a->cs->revolutions = -1.0; return 1;
+    case FORGE_RULE_NEG: if (!a) return 0; a->cs->rule_share = -1.0; return 1;
+    case FORGE_OSC_NEG: if (!a) return 0; a->osc_total = -1e6; return 1;
+    case FORGE_SLEW_NEG: if (!a) return 0; sl_xsum_zero(&a->slewing_time); sl_xsum_add(&a->slewing_time, -1e6); return 1;
+    case FORGE_DETAIL_NEG:
+        if (!p->det || !p->det[0].rf)
+            return 0;
+        sl_xsum_zero(&p->det[0].damage[0]);
+        sl_xsum_add(&p->det[0].damage[0], -0.5);
+        return 1;
     case FORGE_DETAIL_XSUM:
         if (!p->det || !p->det[0].rf)
             return 0;

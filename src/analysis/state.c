@@ -380,12 +380,22 @@ static void get_xsum(io_t *io, sl_xsum_t *x)
     }
 }
 
+/* an exact sum of amounts (each term >= 0): a negative sum is a forgery */
+static void get_xsum_amount(io_t *io, sl_xsum_t *x)
+{
+    get_xsum(io, x);
+    if (!io->bad && !(sl_xsum_value(x) >= 0.0))
+        io->bad = 1;
+}
+
 /* ---- records, field by field --------------------------------------------------------------- */
 
 /* what a stored field is, and what it must be when read back */
 typedef enum {
     F_REAL,     /* double, finite */
     F_EXTREME,  /* double, finite or an infinity (an extreme not yet met) */
+    F_AMOUNT,   /* double, finite and >= 0 (a count, a time, a damage, a magnitude) */
+    F_SAFETY,   /* double, >= 0 or +infinity (a safety or a life not yet bounded) */
     F_SAMPLE,   /* size_t, a sample index of the cycle (< its samples) */
     F_PHASE,    /* size_t, a phase index of the cycle (< its phases) */
     F_COUNT,    /* size_t, a count of samples (<= the cycle's) */
@@ -412,7 +422,7 @@ static void put_fields(io_t *io, const void *rec, const field_t *f, size_t n)
     const char *base = rec;
     for (size_t i = 0; i < n; i++) {
         const void *at = base + f[i].offset;
-        if (f[i].kind == F_REAL || f[i].kind == F_EXTREME)
+        if (f[i].kind == F_REAL || f[i].kind == F_EXTREME || f[i].kind == F_AMOUNT || f[i].kind == F_SAFETY)
             put_f64(io, *(const double *)at);
         else if (f[i].kind == F_FLAG || f[i].kind == F_PICKS || f[i].kind == F_ITER || f[i].kind == F_PAIR ||
                  f[i].kind == F_BALL)
@@ -431,6 +441,12 @@ static void get_fields(io_t *io, void *rec, const field_t *f, size_t n, bounds_t
         case F_REAL:
         case F_EXTREME:
             *(double *)at = get_real(io, f[i].kind == F_EXTREME);
+            break;
+        case F_AMOUNT:
+        case F_SAFETY: /* a pass never makes one negative (a forged -1 damage lengthened the life) */
+            *(double *)at = get_real(io, f[i].kind == F_SAFETY);
+            if (!(*(double *)at >= 0.0))
+                io->bad = 1;
             break;
         case F_FLAG:
             *(int *)at = (int)get_count(io, 1);
@@ -464,31 +480,31 @@ static void get_fields(io_t *io, void *rec, const field_t *f, size_t n, bounds_t
 
 /* a candidate's cycle record (sizing.h sl_cycle_sizing_t), its film trace aside */
 static const field_t cycle_fields[] = {
-    {offsetof(sl_cycle_sizing_t, rolling_angle), F_REAL},
-    {offsetof(sl_cycle_sizing_t, revolutions), F_REAL},
-    {offsetof(sl_cycle_sizing_t, equivalent_load), F_REAL},
-    {offsetof(sl_cycle_sizing_t, oscillations), F_REAL},
-    {offsetof(sl_cycle_sizing_t, small_oscillations), F_REAL},
-    {offsetof(sl_cycle_sizing_t, full_rotations), F_REAL},
-    {offsetof(sl_cycle_sizing_t, max_oscillation), F_REAL},
-    {offsetof(sl_cycle_sizing_t, mean_oscillation), F_REAL},
-    {offsetof(sl_cycle_sizing_t, static_safety), F_EXTREME},
+    {offsetof(sl_cycle_sizing_t, rolling_angle), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, revolutions), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, equivalent_load), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, oscillations), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, small_oscillations), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, full_rotations), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, max_oscillation), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, mean_oscillation), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, static_safety), F_SAFETY},
     {offsetof(sl_cycle_sizing_t, static_sample), F_SAMPLE},
     {offsetof(sl_cycle_sizing_t, bolt_force_max), F_EXTREME},
     {offsetof(sl_cycle_sizing_t, bolt_sample), F_SAMPLE},
-    {offsetof(sl_cycle_sizing_t, bolt_damage), F_REAL},
-    {offsetof(sl_cycle_sizing_t, slewing_time), F_REAL},
-    {offsetof(sl_cycle_sizing_t, l10_hours), F_EXTREME},
-    {offsetof(sl_cycle_sizing_t, ball_load_turning), F_REAL},
+    {offsetof(sl_cycle_sizing_t, bolt_damage), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, slewing_time), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, l10_hours), F_SAFETY},
+    {offsetof(sl_cycle_sizing_t, ball_load_turning), F_AMOUNT},
     {offsetof(sl_cycle_sizing_t, load_temperature), F_REAL},
-    {offsetof(sl_cycle_sizing_t, viscosity_rolling), F_REAL},
+    {offsetof(sl_cycle_sizing_t, viscosity_rolling), F_AMOUNT},
     {offsetof(sl_cycle_sizing_t, static_phase), F_PHASE},
     {offsetof(sl_cycle_sizing_t, static_time), F_REAL},
     {offsetof(sl_cycle_sizing_t, static_m), F_REAL},
     {offsetof(sl_cycle_sizing_t, static_fa), F_REAL},
     {offsetof(sl_cycle_sizing_t, bolt_phase), F_PHASE},
     {offsetof(sl_cycle_sizing_t, bolt_time), F_REAL},
-    {offsetof(sl_cycle_sizing_t, bolt_curve_safety), F_EXTREME},
+    {offsetof(sl_cycle_sizing_t, bolt_curve_safety), F_SAFETY},
     {offsetof(sl_cycle_sizing_t, bolt_curve_sample), F_SAMPLE},
     {offsetof(sl_cycle_sizing_t, bolt_curve_phase), F_PHASE},
     {offsetof(sl_cycle_sizing_t, bolt_curve_time), F_REAL},
@@ -500,15 +516,15 @@ static const field_t cycle_fields[] = {
     {offsetof(sl_cycle_sizing_t, bolt_fa), F_REAL},
     {offsetof(sl_cycle_sizing_t, bolt_fr), F_REAL},
     {offsetof(sl_cycle_sizing_t, bolt_force_min), F_EXTREME},
-    {offsetof(sl_cycle_sizing_t, service_damage), F_REAL},
-    {offsetof(sl_cycle_sizing_t, vdi_damage), F_REAL},
-    {offsetof(sl_cycle_sizing_t, fr_max), F_REAL},
+    {offsetof(sl_cycle_sizing_t, service_damage), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, vdi_damage), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, fr_max), F_AMOUNT},
     {offsetof(sl_cycle_sizing_t, samples), F_COUNT},
     {offsetof(sl_cycle_sizing_t, lift_off_samples), F_COUNT},
     {offsetof(sl_cycle_sizing_t, lift_off_time), F_REAL},
     {offsetof(sl_cycle_sizing_t, lift_off_phase), F_PHASE},
     {offsetof(sl_cycle_sizing_t, reversed_samples), F_COUNT},
-    {offsetof(sl_cycle_sizing_t, rule_share), F_REAL},
+    {offsetof(sl_cycle_sizing_t, rule_share), F_AMOUNT},
     {offsetof(sl_cycle_sizing_t, rule_sample), F_SAMPLE},
     {offsetof(sl_cycle_sizing_t, rule_phase), F_PHASE},
     {offsetof(sl_cycle_sizing_t, rule_time), F_REAL},
@@ -521,15 +537,15 @@ static const field_t cycle_fields[] = {
     {offsetof(sl_cycle_sizing_t, torque_phase), F_PHASE},
     {offsetof(sl_cycle_sizing_t, torque_sample), F_SAMPLE},
     {offsetof(sl_cycle_sizing_t, torque_unknown), F_FLAG},
-    {offsetof(sl_cycle_sizing_t, gear_time[0]), F_REAL},
-    {offsetof(sl_cycle_sizing_t, gear_time[1]), F_REAL},
-    {offsetof(sl_cycle_sizing_t, gear_time[2]), F_REAL},
-    {offsetof(sl_cycle_sizing_t, gear_time[3]), F_REAL},
-    {offsetof(sl_cycle_sizing_t, gear_time[4]), F_REAL},
-    {offsetof(sl_cycle_sizing_t, gear_time[5]), F_REAL},
-    {offsetof(sl_cycle_sizing_t, gear_time[6]), F_REAL},
-    {offsetof(sl_cycle_sizing_t, gear_time[7]), F_REAL},
-    {offsetof(sl_cycle_sizing_t, gear_excursions), F_REAL},
+    {offsetof(sl_cycle_sizing_t, gear_time[0]), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, gear_time[1]), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, gear_time[2]), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, gear_time[3]), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, gear_time[4]), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, gear_time[5]), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, gear_time[6]), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, gear_time[7]), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, gear_excursions), F_AMOUNT},
     {offsetof(sl_cycle_sizing_t, bolt2_force_max), F_EXTREME},
     {offsetof(sl_cycle_sizing_t, bolt2_force_min), F_EXTREME},
     {offsetof(sl_cycle_sizing_t, bolt2_sample), F_SAMPLE},
@@ -538,8 +554,8 @@ static const field_t cycle_fields[] = {
     {offsetof(sl_cycle_sizing_t, bolt2_fa), F_REAL},
     {offsetof(sl_cycle_sizing_t, bolt2_fr), F_REAL},
     {offsetof(sl_cycle_sizing_t, bolt2_m), F_REAL},
-    {offsetof(sl_cycle_sizing_t, bolt2_damage), F_REAL},
-    {offsetof(sl_cycle_sizing_t, vdi2_damage), F_REAL},
+    {offsetof(sl_cycle_sizing_t, bolt2_damage), F_AMOUNT},
+    {offsetof(sl_cycle_sizing_t, vdi2_damage), F_AMOUNT},
 };
 
 /* a candidate's stream (sl_sizing_stream_t): the figures it carries to the next piece; its links,
@@ -551,10 +567,10 @@ static const field_t stream_fields[] = {
     {offsetof(sl_sizing_stream_t, prev_qd1), F_REAL},
     {offsetof(sl_sizing_stream_t, prev_t), F_REAL},
     {offsetof(sl_sizing_stream_t, phase), F_PHASE},
-    {offsetof(sl_sizing_stream_t, osc_small), F_REAL},
-    {offsetof(sl_sizing_stream_t, osc_total), F_REAL},
-    {offsetof(sl_sizing_stream_t, osc_largest), F_REAL},
-    {offsetof(sl_sizing_stream_t, osc_full), F_REAL},
+    {offsetof(sl_sizing_stream_t, osc_small), F_AMOUNT},
+    {offsetof(sl_sizing_stream_t, osc_total), F_AMOUNT},
+    {offsetof(sl_sizing_stream_t, osc_largest), F_AMOUNT},
+    {offsetof(sl_sizing_stream_t, osc_full), F_AMOUNT},
     {offsetof(sl_sizing_stream_t, first_q1), F_REAL},
     {offsetof(sl_sizing_stream_t, first_qd1), F_REAL},
     {offsetof(sl_sizing_stream_t, first_load), F_REAL},
@@ -735,7 +751,7 @@ static int put_damage(io_t *io, const sl_damage_count_t *d)
 static int get_damage(io_t *io, sl_damage_count_t *d, uint64_t k0, uint64_t next)
 {
     for (size_t i = 0; i < d->n_curves; i++)
-        get_xsum(io, &d->damage[i]);
+        get_xsum_amount(io, &d->damage[i]);
     return get_counter(io, d->rf, k0, next);
 }
 
@@ -1183,10 +1199,10 @@ static int get_stream(io_t *io, sl_sizing_stream_t *a, const sl_analysis_piece_t
         io->bad = 1;
     sl_xsum_t *sums[6] = {&a->sum_p, &a->sum_theta, &a->slewing_time, &a->viscosity_rolling, &a->service_damage,
                           &a->osc_sum_range};
-    for (int i = 0; i < 6; i++)
-        get_xsum(io, sums[i]);
+    for (int i = 0; i < 6; i++) /* sums of amounts (loads to a power, angles, times, damages): never negative */
+        get_xsum_amount(io, sums[i]);
     for (size_t l = 0; l < SL_GEAR_LEVELS; l++)
-        get_xsum(io, &a->gear_time[l]);
+        get_xsum_amount(io, &a->gear_time[l]);
     for (int i = 0; i < 6; i++)
         get_fields(io, &a->film_head[i], pick_fields, N_FIELDS(pick_fields), bd);
     for (int i = 0; i < 6; i++)
