@@ -216,10 +216,21 @@ cp standards/catalogue-sample.xml "$T/catalogue.keep"
 sed -i 's/element-diameter="30"/element-diameter="31"/' standards/catalogue-sample.xml
 expect_status 2 "a state of another catalogue" "$SL" merge -q ms/*.state -o "$T/cat/r.pdf"
 expect_message "a state of another catalogue" "another catalogue than"
+# the catalogue with its raceways back (the states' candidates then have records the pieces never
+# wrote): named as another catalogue too (issue 24's adversarial test: "truncated or damaged")
+cp "$OLDPWD_ROOT/standards/catalogue-sample.xml" standards/catalogue-sample.xml
+expect_status 2 "a state of the catalogue without its raceways" "$SL" merge -q ms/*.state -o "$T/cat2/r.pdf"
+expect_message "a state of the catalogue without its raceways" "another catalogue than"
 cp "$T/catalogue.keep" standards/catalogue-sample.xml
 mkfifo "$T/fifo.state"
 expect_status 2 "merge of a FIFO" timeout 20 "$SL" merge -q "$T/fifo.state" -o "$T/fifo/r.pdf"
 expect_status 2 "merge --case /dev/zero" timeout 20 "$SL" merge -q ms/*.state --case=/dev/zero -o "$T/zero/r.pdf"
+# a regular file beyond a duty cycle's 64 MiB (sparse, 50 GB) named as the case: refused by its size
+# (issue 24's adversarial test: it was hashed without end, 30 s and counting)
+truncate -s 50G "$T/huge.xml"
+expect_status 2 "merge --case a 50 GB file" timeout 20 "$SL" merge -q ms/*.state --case="$T/huge.xml" -o "$T/huge/r.pdf"
+expect_message "merge --case a 50 GB file" "file is larger than the limit for a duty cycle"
+rm -f "$T/huge.xml"
 rm -rf out
 # merge -o a device or '-' writes the PDF alone there, as run does: nothing beside it (it wrote
 # the JSON and ten CSVs beside a device; '-' was refused)
@@ -344,6 +355,9 @@ fi
 
 # usage errors
 expect_status 2 "--piece without --state" "$SL" run "$CASE" --piece=1/2
+expect_status 2 "an empty --state=" "$SL" run "$CASE" --state= --piece=1/2
+expect_status 2 "a machine name with a newline" "$SL" run "$CASE" --state=x.state --piece=1/2 --machine="$(printf 'a\nb')"
+[ ! -e x.state ] && ok || bad "a refused --machine wrote a state"
 expect_status 2 "--piece=0/3" "$SL" run "$CASE" --state=x.state --piece=0/3
 expect_status 2 "--piece=4/3" "$SL" run "$CASE" --state=x.state --piece=4/3
 expect_status 2 "merge without -o" "$SL" merge s2/1.state

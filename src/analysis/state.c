@@ -1768,12 +1768,40 @@ int sl_state_merge_add(sl_state_merge_t *m, sl_state_t *s, const char *name, sl_
     return st;
 }
 
+/* two heads that name the same files (the digests the merge checked, and those the whole read found) */
+static int same_inputs(const sl_state_info_t *a, const sl_state_info_t *b)
+{
+    if (a->n_inputs != b->n_inputs)
+        return 0;
+    for (size_t k = 0; k < a->n_inputs; k++) {
+        const sl_state_input_t *x = &a->input[k], *y = &b->input[k];
+        if (x->measured != y->measured || x->cycle != y->cycle || x->rows != y->rows || x->first != y->first ||
+            x->end != y->end || memcmp(x->sha256, y->sha256, 32) != 0)
+            return 0;
+    }
+    return 1;
+}
+
 int sl_state_merge_read(sl_state_merge_t *m, const char *path, sl_diag_t *diag)
 {
+    /* every file the piece read is the one the case reads now, byte for byte: checked on the head
+     * first, so that a state of another catalogue is named so (its records no longer fit the
+     * candidates: read whole, it was "truncated or damaged") */
+    sl_state_info_t *head = malloc(sizeof *head);
+    if (!head)
+        return sl_diag_set(diag, SL_ENOMEM, path, 0, "out of memory for the analysis state");
+    int st = sl_state_read_info(path, head, diag);
+    if (st == SL_OK)
+        st = sl_state_inputs_check(head, m->dc, path, diag);
+    if (st != SL_OK) {
+        free(head);
+        return st;
+    }
     sl_state_t s;
-    int st = state_read(path, m->dc, m->sizing, &s, diag);
-    if (st == SL_OK) /* every file the piece read is the one the case reads now, byte for byte */
-        st = sl_state_inputs_check(&s.info, m->dc, path, diag);
+    st = state_read(path, m->dc, m->sizing, &s, diag);
+    if (st == SL_OK && !same_inputs(head, &s.info)) /* the file changed between the two reads */
+        st = sl_diag_set(diag, SL_EINVAL, path, 0, "the analysis state changed while it was read");
+    free(head);
     if (st == SL_OK)
         st = sl_state_merge_add(m, &s, path, diag);
     sl_state_clear(&s);

@@ -58,6 +58,12 @@ void sl_sha256(const void *data, size_t len, unsigned char out[32])
 
 int sl_sha256_file(const char *path, unsigned char out[32], sl_diag_t *diag)
 {
+    return sl_sha256_file_max(path, ~0ULL, NULL, out, diag);
+}
+
+int sl_sha256_file_max(const char *path, unsigned long long max, const char *what, unsigned char out[32],
+                       sl_diag_t *diag)
+{
     int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC); /* a FIFO must not block the open */
     if (fd < 0)
         return sl_diag_set(diag, SL_EIO, path, 0, "cannot open: %s", strerror(errno));
@@ -67,7 +73,12 @@ int sl_sha256_file(const char *path, unsigned char out[32], sl_diag_t *diag)
         return sl_diag_set(diag, SL_EINVAL, path, 0, "not a regular file (a FIFO, a device or a folder): its "
                            "SHA-256 is refused");
     }
+    if ((unsigned long long)sb.st_size > max) {
+        close(fd);
+        return sl_diag_set(diag, SL_EINVAL, path, 0, "file is larger than %s (%llu bytes)", what, max);
+    }
     enum { PIECE = 1 << 20 };
+    unsigned long long total = 0;
     sl_sha256_t *h = sl_sha256_new();
     unsigned char *buf = malloc(PIECE);
     int st = h && buf ? SL_OK : sl_diag_set(diag, SL_ENOMEM, path, 0, "out of memory");
@@ -76,6 +87,8 @@ int sl_sha256_file(const char *path, unsigned char out[32], sl_diag_t *diag)
             continue;
         if (got < 0)
             st = sl_diag_set(diag, SL_EIO, path, 0, "read error: %s", strerror(errno));
+        else if ((total += (unsigned long long)got) > max) /* it grew past the limit while read */
+            st = sl_diag_set(diag, SL_EINVAL, path, 0, "file is larger than %s (%llu bytes)", what, max);
         else
             sl_sha256_update(h, buf, (size_t)got);
     }

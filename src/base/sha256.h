@@ -21,6 +21,12 @@ void sl_sha256_finish(sl_sha256_t *h, unsigned char out[32]);
  * folder is refused: a file is named, never a stream); SL_EIO, SL_EINVAL, SL_ENOMEM with diag. */
 int sl_sha256_file(const char *path, unsigned char out[32], sl_diag_t *diag);
 
+/* The same, of a file of at most max bytes: a longer one (its size, or what it turns out to
+ * hold) is refused, SL_EINVAL, "larger than what" (a duty cycle's limit for a case a state
+ * names: a sparse 50 GB file was hashed without end). */
+int sl_sha256_file_max(const char *path, unsigned long long max, const char *what, unsigned char out[32],
+                       sl_diag_t *diag);
+
 /* Lower-case hex of a digest into hex[65] (NUL-terminated). */
 void sl_sha256_hex(const unsigned char digest[32], char hex[65]);
 

@@ -40,6 +40,8 @@ int cli_state_option(cli_state_options_t *o, int c, const char *arg)
 {
     switch (c) {
     case CLI_OPT_STATE:
+        if (!arg[0]) /* it was exit 3, "cannot write output", naming no file */
+            return cli_usage_error("%s", "run: --state= needs a file name");
         o->path = arg;
         return 0;
     case CLI_OPT_PIECE: {
@@ -68,6 +70,9 @@ int cli_state_option(cli_state_options_t *o, int c, const char *arg)
     case CLI_OPT_MACHINE:
         if (strlen(arg) >= sizeof ((sl_state_info_t *)0)->machine)
             return cli_usage_error("run: --machine=%s: a name of at most 63 characters", arg);
+        for (const char *q = arg; *q; q++) /* the name goes into messages, the JSON and the PDF */
+            if ((unsigned char)*q < 0x20 || *q == 0x7f)
+                return cli_usage_error("%s", "run: --machine: a name without control characters (a newline, a tab)");
         o->machine = arg;
         return 0;
     case CLI_OPT_HOURS:
@@ -198,7 +203,9 @@ static int merge_case(char *const *states, size_t n, const char *given, char *pa
     unsigned char sha[32];
     if (st == SL_OK) {
         snprintf(path, size, "%s", given ? given : head->case_path);
-        st = sl_sha256_file(path, sha, diag);
+        /* a case is read whole, within a duty cycle's limit: so is the file a state names */
+        st = sl_sha256_file_max(path, (unsigned long long)SL_DUTYCYCLE_MAX_BYTES, "the limit for a duty cycle",
+                                sha, diag);
     }
     if (st == SL_OK && memcmp(sha, head->case_sha256, sizeof sha) != 0)
         st = sl_diag_set(diag, SL_EINVAL, path, 0, "the case is not the one the states were made from (its SHA-256 "
