@@ -41,7 +41,10 @@ expect_status 2 "an XPath syntax error" "$SL" sweep $CASE --vary '/dutycycle/[[=
 expect_message "an XPath syntax error" "not an XPath expression"
 expect_status 2 "an XPath that is a number" "$SL" sweep $CASE --vary 'count(//body)=1:2:2' -o o/bad
 expect_message "an XPath that is a number" "selects no node"
-for r in '1:2' '1:x:3' '1:2:3:4' '1:2:2.5' '1,,2' 'a,b' '1:2:-3' ':2:3'; do
+# (issue 24: numbers the user types are plain decimals: hexadecimal, blanks, inf and nan were read by
+# strtod, 0x10:900:2 swept the payload from 16 kg with exit 0, ±0x10 a tornado of 16 %)
+for r in '1:2' '1:x:3' '1:2:3:4' '1:2:2.5' '1,,2' 'a,b' '1:2:-3' ':2:3' '0x10:900:2' '800:900:0x2' '800,0X1P4' \
+         ' 800,900' '800, 900' '800:900: 2' 'inf,1' '1e400,1'; do
   expect_status 2 "malformed values '$r'" "$SL" sweep $CASE --vary "$MASS=$r" -o o/bad
 done
 expect_status 2 "no '=' in a parameter" "$SL" sweep $CASE --vary "$MASS" -o o/bad
@@ -64,12 +67,21 @@ expect_status 2 "an unknown distribution" "$SL" sweep $CASE --dist "$MASS=cauchy
 expect_status 2 "a uniform with LO >= HI" "$SL" sweep $CASE --dist "$MASS=uniform:9:1" --mc 5 -o o/bad
 expect_status 2 "a tornado of 0 %" "$SL" sweep $CASE --tornado "$MASS=±0" -o o/bad
 expect_status 2 "a tornado of 100 %" "$SL" sweep $CASE --tornado "$MASS=100" -o o/bad
+expect_status 2 "a tornado of 0x10 %" "$SL" sweep $CASE --tornado "$MASS=±0x10" -o o/bad
+expect_status 2 "a normal of SD 0x10" "$SL" sweep $CASE --dist "$MASS=normal:900:0x10" --mc 5 -o o/bad
 expect_status 2 "a tornado of a zero value" "$SL" sweep $CASE --tornado '//body[@name="boom"]/next-joint/@angle=10' -o o/bad
 expect_message "a tornado of a zero value" "moves nothing"
 expect_status 2 "--vary with --tornado" "$SL" sweep $CASE --vary "$MASS=1,2" --tornado "$RATE=10" -o o/bad
 expect_status 2 "--mc with --vary" "$SL" sweep $CASE --vary "$MASS=1,2" --mc 5 -o o/bad
 expect_status 2 "two parameters on one node" "$SL" sweep $CASE --vary "$MASS=1,2" --vary '//payload/@mass=3,4' -o o/bad
 expect_message "two parameters on one node" "selects too"
+# an element and its text are one value (issue 24's adversarial test: setting the element freed the
+# text node the second parameter then wrote into, a use-after-free; the CSV listed values never used)
+POLY='//joint[@body="stick"]/polynomial'
+expect_status 2 "an element and its text" "$SL" sweep $CASE --vary "$POLY=0.3,0.5" --vary "$POLY/text()=0.1,0.2" -o o/bad
+expect_message "an element and its text" "selects too"
+expect_status 2 "an element and its text in one path" "$SL" sweep $CASE --vary "$POLY | $POLY/text()=0.3,0.5" -o o/bad
+expect_message "an element and its text in one path" "selects one value twice"
 expect_status 2 "no parameter" "$SL" sweep $CASE -o o/bad
 expect_status 2 "--slice 2/2" "$SL" sweep $CASE --vary "$MASS=1,2" --slice 2/2 -o o/bad
 expect_status 2 "--slice x" "$SL" sweep $CASE --vary "$MASS=1,2" --slice x -o o/bad
@@ -411,5 +423,20 @@ cp "$ROOT/cases/excavator-measured.csv" "$T/msw/cases/o-sweep.csv"
 expect_status 2 "a sweep whose CSV is the measured history" "$SL" sweep "$T/msw/cases/m.xml" \
   --vary '/dutycycle/duty/@hours-per-year=1500' -o "$T/msw/cases/o" -q
 cmp -s "$T/msw/cases/o-sweep.csv" "$ROOT/cases/excavator-measured.csv" && ok || bad "a sweep overwrote the measured history"
+
+# a sweep killed outright (SIGKILL) takes its workers with it (issue 24's adversarial test: its two
+# workers went on computing their shares, 26 s of 200 variants, a large study for hours)
+cd "$ROOT"
+"$SL" sweep $CASE -q -j 2 --vary "$MASS=800:900:400" -o "$T/killed/s" & sweep_pid=$!
+workers=""
+for i in $(seq 1 100); do workers=$(pgrep -P $sweep_pid | tr '\n' ' '); [ -n "$workers" ] && break; sleep 0.1; done
+sleep 1; kill -9 $sweep_pid; wait $sweep_pid 2>/dev/null
+sleep 3
+alive=""
+for w in $workers; do
+  [ "$(awk '{print $3}' /proc/$w/stat 2>/dev/null)" = R ] || [ "$(awk '{print $3}' /proc/$w/stat 2>/dev/null)" = S ] && alive="$alive $w"
+done
+[ -n "$workers" ] && [ -z "$alive" ] && ok || bad "a killed sweep's workers ($workers) still run:$alive"
+for w in $alive; do kill -9 $w 2>/dev/null; done
 
 check_report test_sweep

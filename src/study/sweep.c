@@ -23,7 +23,11 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/mman.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -36,6 +40,7 @@
 #include "base.h"
 #include "dutycycle.h"
 #include "numfmt.h"
+#include "numparse.h"
 #include "progress.h"
 #include "roller_pass.h"
 #include "run.h"
@@ -310,7 +315,7 @@ int sl_sweep_open(sl_sweep_t *s, const char *case_path, sl_diag_t *diag)
 
 /* ---- parameters ----------------------------------------------------------------------- */
 
-/* a whole text as one finite number (surrounding blanks allowed) */
+/* a whole text of the case as one finite number (surrounding blanks allowed: an XML number) */
 static int parse_number(const char *text, double *v)
 {
     char *end;
@@ -323,7 +328,8 @@ static int parse_number(const char *text, double *v)
     return *end == '\0';
 }
 
-/* text between p and q as a number */
+/* text between p and q as a number the user typed: a plain finite decimal (no blanks, no
+ * hexadecimal, no inf or nan: numparse.h sl_numparse_decimal; strtod read 0x10 as 16) */
 static int parse_span(const char *p, const char *q, double *v)
 {
     char buf[64];
@@ -332,7 +338,7 @@ static int parse_span(const char *p, const char *q, double *v)
         return 0;
     memcpy(buf, p, n);
     buf[n] = '\0';
-    return parse_number(buf, v);
+    return sl_numparse_decimal(buf, v);
 }
 
 static const char *node_kind(const xmlNode *n)
@@ -361,6 +367,13 @@ static int node_number(const xmlNode *n, double *v, char *why, size_t size)
                  text ? (const char *)text : "");
     xmlFree(text);
     return ok;
+}
+
+/* the node whose value a selected node sets: a text's element (setting the element's content
+ * frees its text node, which a second parameter on that text would then write into) */
+static const xmlNode *value_owner(const xmlNode *n)
+{
+    return n->type == XML_TEXT_NODE && n->parent ? n->parent : n;
 }
 
 /* select the nodes of a path: at least one, every one numeric */
@@ -398,11 +411,15 @@ static int select_nodes(sl_sweep_t *s, sl_sweep_param_t *p, sl_diag_t *diag)
             st = sl_diag_set(diag, SL_EUSAGE, s->case_path, xmlGetLineNo(node), "path '%s': %s", p->path, why);
         for (const sl_sweep_param_t *q = s->param; st == SL_OK && q < p; q++)
             for (size_t j = 0; j < q->n_nodes; j++)
-                if (q->nodes[j] == node) {
+                if (value_owner(q->nodes[j]) == value_owner(node)) {
                     st = sl_diag_set(diag, SL_EUSAGE, s->case_path, xmlGetLineNo(node), "path '%s' selects a node that "
                                      "'%s' selects too: one value each node", p->path, q->path);
                     break;
                 }
+        for (size_t j = 0; st == SL_OK && j < k; j++)
+            if (value_owner(p->nodes[j]) == value_owner(node))
+                st = sl_diag_set(diag, SL_EUSAGE, s->case_path, xmlGetLineNo(node), "path '%s' selects one value twice "
+                                 "(an element and its text): one value each node", p->path);
         p->nodes[k] = node;
     }
     p->n_nodes = n;
@@ -503,7 +520,7 @@ static int parse_grid(sl_sweep_param_t *p, const char *spec, const char *v, sl_d
         const char *c2 = strchr(c1 + 1, ':');
         double from, to, nv;
         if (!c2 || strchr(c2 + 1, ':') || !parse_span(v, c1, &from) || !parse_span(c1 + 1, c2, &to) ||
-            !parse_number(c2 + 1, &nv))
+            !sl_numparse_decimal(c2 + 1, &nv))
             return bad_spec(spec, "a range is FROM:TO:N with finite numbers and a count", diag);
         if (nv != floor(nv) || nv < 1)
             return bad_spec(spec, "N, the number of values of a range, must be a whole number >= 1", diag);
@@ -544,7 +561,7 @@ static int parse_tornado(sl_sweep_param_t *p, const char *spec, const char *v, s
         v += 2;
     else if (strncmp(v, "+-", 2) == 0)
         v += 2;
-    if (!parse_number(v, &p->percent) || !(p->percent > 0.0 && p->percent < 100.0))
+    if (!sl_numparse_decimal(v, &p->percent) || !(p->percent > 0.0 && p->percent < 100.0))
         return bad_spec(spec, "a tornado parameter is PATH=±PCT with 0 < PCT < 100", diag);
     for (size_t k = 0; k < p->n_nodes; k++)
         if (p->node_base[k] == 0.0)
@@ -811,12 +828,27 @@ static void run_share(sl_sweep_t *s, size_t w, size_t jobs)
 {
     keep_freed_memory();
     size_t done = 0;
+    pid_t parent = getppid();
     for (size_t i = s->slice_k + w * s->slice_m; i < s->n_variants; i += jobs * s->slice_m) {
+        if (jobs > 1 && getppid() != parent) /* a worker whose sweep died */
+            _exit(1);
         run_variant(s, i);
         if (jobs == 1) /* in the process that began the progress line; a worker never reports */
             sl_progress_set(++done);
     }
     sl_run_study_release(); /* the distributions kept for the next variant (run.h) */
+}
+
+/* a worker ends with the sweep that started it (a SIGKILLed sweep left its workers computing
+ * their whole share, 26 s of 200 variants, hours of a large study): Linux kills it when the
+ * parent dies; elsewhere it stops before its next variant */
+static void worker_follow_parent(pid_t parent)
+{
+#ifdef __linux__
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+#endif
+    if (getppid() != parent) /* the parent died before the line above */
+        _exit(1);
 }
 
 /* the rows of the slice done so far (the workers mark them in the shared mapping) */
@@ -868,9 +900,11 @@ int sl_sweep_run(sl_sweep_t *s, size_t k, size_t m, int jobs, sl_diag_t *diag)
     fflush(stderr);
     int st = SL_OK;
     size_t started = 0;
+    pid_t self = getpid();
     for (; started < n_jobs; started++) {
         pid[started] = fork();
         if (pid[started] == 0) {
+            worker_follow_parent(self);
             run_share(s, started, n_jobs);
             _exit(0);
         }
