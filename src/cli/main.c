@@ -80,7 +80,8 @@ static const char run_usage[] =
     "      --piece=I/N           only piece I of N of every cycle's samples: the state alone\n"
     "      --cycle=NAME          only this cycle (repeatable): the state alone\n"
     "      --machine=NAME        the machine whose history it is (a fleet's states differ)\n"
-    "      --hours=H             the machine's operating hours (a fleet's shares)\n"
+    "      --hours=H             the operating hours this state stands for (a fleet's shares;\n"
+    "                            the pieces of one machine add theirs: give each its part)\n"
     "  -q, --quiet               no summary lines, only warnings and errors\n"
     "  -v, --verbose             notes on what was computed, and how long it took\n"
     "  -h, --help                this text\n";
