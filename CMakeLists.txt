@@ -282,6 +282,10 @@ add_test(NAME merge COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_merge.sh $<TARGET_
          $<TARGET_FILE:measured_h5gen>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(merge PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+# a bucketed measured history that repeats itself bit for bit: its pieces merge to the one run
+add_test(NAME pieces_known COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_pieces_known.sh $<TARGET_FILE:slewlife>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(pieces_known PROPERTIES LABELS cli)
 add_test(NAME matrix COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_matrix.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(matrix PROPERTIES LABELS cli)

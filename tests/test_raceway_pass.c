@@ -124,6 +124,84 @@ static void test_stream_equals_brute_force(void)
     sl_ringload_history_free(h);
 }
 
+/* R repetitions of a period of P samples (q1 = 0.6 sin(2 pi t / 20) over the whole history), the loads
+ * of each period the same bits (u = (k mod P) / P: Fa = 1e5 + 2.5e5 sin(2 pi u), Fr = 3e4 |cos(4 pi u)|,
+ * M = 4e5 + 3e5 sin(6 pi u + 0.4)), or with shift each period's loads times (1 + shift x its index) */
+static sl_ringload_history_t *repeated_history(size_t p, size_t reps, double shift)
+{
+    size_t n = p * reps;
+    sl_ringload_history_t *h = sl_ringload_history_new(n, 1, NULL);
+    for (size_t k = 0; h && k < n; k++) {
+        double t = 20.0 * (double)k / (double)(n - 1), u = (double)(k % p) / (double)p;
+        double f = 1.0 + shift * (double)(k / p);
+        h->t[k] = t;
+        h->q[k] = 0.6 * sin(2.0 * PI * t / 20.0);
+        h->qd[k] = 0.6 * 2.0 * PI / 20.0 * cos(2.0 * PI * t / 20.0);
+        h->fa[k] = (1.0e5 + 2.5e5 * sin(2.0 * PI * u)) * f;
+        h->fr[k] = 3.0e4 * fabs(cos(4.0 * PI * u)) * f;
+        h->m[k] = (4.0e5 + 3.0e5 * sin(6.0 * PI * u + 0.4)) * f;
+        h->lambda[0][k] = h->fr[k]; /* as synthetic_history: Fr towards the side M presses down */
+        h->lambda[1][k] = 0.0;
+        h->lambda[2][k] = -h->fa[k];
+        h->lambda[3][k] = 0.0;
+        h->lambda[4][k] = h->m[k];
+        h->phase[k] = 0;
+    }
+    return h;
+}
+
+/* A bucketed cycle that repeats its loads bit for bit (raceway_pass.h, SL_RACEWAY_PASS_KNOWN).  The
+ * reference is the brute force over one period, independent of the pass's buckets, bounds and table:
+ * a solve from the solver's own start at each of its samples (sl_raceway_solve, factor 1), the
+ * largest p_max and the first sample that has it.  The pass solves every sample from that start, so
+ * its governing p_max is that maximum bit for bit, at that sample of the first period (of equal
+ * loads the first); the periods after it need no solve of a load seen before, so it solves less
+ * than half of what the same history whose periods differ by 1e-12 solves (no load seen before),
+ * whose maximum is the brute force's times 1 + 1e-12 x 79 within the solver's 1e-9. */
+static void test_repeated_loads(void)
+{
+    sl_dutycycle_t dc;
+    sl_cycle_t cy;
+    sl_phase_t ph;
+    duty_of_one_cycle(&dc, &cy, &ph, 1.0);
+    sl_bearing_t b;
+    raceway_bearing(&b, 1);
+    size_t p = 249, reps = 81; /* 20169 samples: 5 a time bucket (bucketed), a period not a whole number of them */
+    CHECK(!sl_raceway_pass_splits(p * reps));
+    sl_ringload_history_t *h = repeated_history(p, reps, 0.0), *hs = repeated_history(p, reps, 1e-12);
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &b.raceway, NULL) == SL_OK);
+    double best = -1.0;
+    size_t k_best = 0;
+    for (size_t k = 0; k < p; k++) {
+        sl_raceway_load_t l = {h->fa[k], h->fr[k], h->m[k], 0, 0};
+        sl_raceway_result_t r;
+        CHECK(sl_raceway_solve(&m, &l, NULL, &r, NULL) == SL_OK);
+        if (r.p_max > best) {
+            best = r.p_max;
+            k_best = k;
+        }
+    }
+    sl_sizing_t s, ss;
+    CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+    CHECK(hs && evaluate(&dc, hs, &b, &ss) == SL_OK);
+    const sl_raceway_cycle_t *rc = &s.raceway->cycle[0], *rs = &ss.raceway->cycle[0];
+    fprintf(stderr, "repeated loads: %zu samples, %zu solved (periods apart by 1e-12: %zu); governing sample %zu "
+            "(brute force %zu), p_max %.17g (brute force %.17g, apart %.17g)\n", rc->samples, rc->solved, rs->solved,
+            rc->governing.sample, k_best, rc->governing.result.p_max, best, rs->governing.result.p_max);
+    CHECK(rc->valid && rc->samples == p * reps && rc->bucket_samples > 0);
+    CHECK(rc->governing.sample == k_best);
+    CHECK(rc->governing.result.p_max == best); /* bit for bit: the same solve of the same load */
+    CHECK(rc->truncation.valid == 0 || rc->truncation.sample < p); /* every maximum in the first period */
+    CHECK_CLOSE(rs->governing.result.p_max, best * (1.0 + 1e-12 * (double)(reps - 1)), 1e-9, 0);
+    CHECK(rc->solved <= 2 * p); /* each load at most twice: screened, and with its edge scan as a representative */
+    CHECK(2 * rc->solved < rs->solved);
+    sl_sizing_clear(&s);
+    sl_sizing_clear(&ss);
+    sl_ringload_history_free(h);
+    sl_ringload_history_free(hs);
+}
+
 /* The computed limiting diagram: at each Fa its M gives p_max = p_lim when solved again (cold),
  * and the check's line gives (p_lim/p_max)^3 = fs. */
 static void test_limit_diagram(void)
@@ -539,6 +617,7 @@ int main(void)
     test_bound_never_below_solve();
     test_fr_direction();
     test_stream_equals_brute_force();
+    test_repeated_loads();
     test_limit_diagram();
     test_pressure_flips_at_fstat();
     test_spectrum_row_governs();

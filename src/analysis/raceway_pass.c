@@ -372,18 +372,131 @@ static void add_life(sl_raceway_stream_t *r, const sl_ringload_sample_t *x, size
     r->t_before_sample = x->info.t;
 }
 
+/* ---- the loads of a bucketed cycle seen before (raceway_pass.h, SL_RACEWAY_PASS_KNOWN) ------- */
+
+typedef struct {                         /* what a lookup and a dismissal read */
+    double key[4];                       /* the working load, bit for bit: fa, fr, m, fr_t (m_t 0) */
+    double p, reach;                     /* have_res: its solve's p_max and reach; else have_bound: the bound */
+    unsigned char have_res, have_rate, have_bound;
+    unsigned char reach_exact;           /* have_res and its edge scanned (reach not a bound) */
+    unsigned after;                      /* 1 + the place of the load looked up after it last time (0: none) */
+} known_load_t;
+
+typedef struct {
+    sl_raceway_result_t res;             /* have_res: its static solve at fs x load from the solver's own start */
+    double rate[8];                      /* have_rate: its life rate (node_rate) */
+} known_figures_t;
+
+#define KNOWN_ROOM (3 * SL_RACEWAY_PASS_KNOWN / 4) /* the loads kept: the index at most 3/4 full */
+
+struct sl_raceway_known {
+    size_t n;                            /* loads kept, in the order first seen */
+    unsigned last;                       /* 1 + the place of the last load looked up (0: none) */
+    unsigned *index;                     /* SL_RACEWAY_PASS_KNOWN slots by hash, open addressing: 0 empty,
+                                            else 1 + the load's place in e and f */
+    known_load_t *e;                     /* KNOWN_ROOM of them (a periodic history reads them in order) */
+    known_figures_t *f;                  /* beside each */
+};
+
+static void known_free(struct sl_raceway_known *z)
+{
+    if (z) {
+        free(z->index);
+        free(z->e);
+        free(z->f);
+    }
+    free(z);
+}
+
+static struct sl_raceway_known *known_new(void)
+{
+    struct sl_raceway_known *z = calloc(1, sizeof *z);
+    if (z && (!(z->index = calloc(SL_RACEWAY_PASS_KNOWN, sizeof *z->index)) ||
+              !(z->e = malloc(KNOWN_ROOM * sizeof *z->e)) || !(z->f = malloc(KNOWN_ROOM * sizeof *z->f)))) {
+        known_free(z);
+        return NULL;
+    }
+    return z;
+}
+
+/* the bits of a load mixed into a slot of the index (each word times an odd constant, then
+ * splitmix64's finalizer, Steele, Lea and Flood, OOPSLA 2014: the low bits of a float32's double
+ * are zero, so every bit is mixed down) */
+static size_t known_hash(const unsigned long long u[4])
+{
+    unsigned long long x = u[0] * 0x9E3779B97F4A7C15ULL ^ u[1] * 0xC2B2AE3D27D4EB4FULL ^
+                           u[2] * 0x165667B19E3779F9ULL ^ u[3] * 0xD6E8FEB86659FD93ULL;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+    return (size_t)((x ^ (x >> 31)) & (SL_RACEWAY_PASS_KNOWN - 1));
+}
+
+/* the load at place slot - 1 looked up after the last one: remembered there as its follower */
+static known_load_t *known_follows(struct sl_raceway_known *z, unsigned slot)
+{
+    if (z->last)
+        z->e[z->last - 1].after = slot;
+    z->last = slot;
+    return &z->e[slot - 1];
+}
+
+/* the entry of a load, or (add) a new one while there is room; NULL: none (a load with a moment
+ * across, which no sample has, is never kept).  The table is allocated on its first use */
+static known_load_t *known_entry(sl_raceway_stream_t *r, const sl_raceway_load_t *f, int add)
+{
+    double key[4] = {f->fa, f->fr, f->m, f->fr_t}, zero = 0.0;
+    if (!r->bucketed || memcmp(&f->m_t, &zero, sizeof zero) != 0 || (!r->known && !(r->known = known_new())))
+        return NULL; /* no table: every load solved (the same bits, more time) */
+    struct sl_raceway_known *z = r->known;
+    unsigned after = z->last ? z->e[z->last - 1].after : 0;
+    if (after && memcmp(z->e[after - 1].key, key, sizeof key) == 0) /* a history repeating itself */
+        return &z->e[(z->last = after) - 1];
+    unsigned long long u[4];
+    memcpy(u, key, sizeof u);
+    for (size_t i = 0, at = known_hash(u); i < SL_RACEWAY_PASS_KNOWN; i++, at = (at + 1) & (SL_RACEWAY_PASS_KNOWN - 1)) {
+        unsigned slot = z->index[at]; /* linear probing */
+        if (slot != 0 && memcmp(z->e[slot - 1].key, key, sizeof key) == 0)
+            return known_follows(z, slot);
+        if (slot == 0) {
+            if (!add || z->n >= KNOWN_ROOM)
+                return NULL;
+            known_load_t *e = &z->e[z->n];
+            memset(e, 0, sizeof *e);
+            memcpy(e->key, key, sizeof key);
+            z->index[at] = (unsigned)++z->n;
+            return known_follows(z, z->index[at]);
+        }
+    }
+    return NULL;
+}
+
+/* the figures beside entry e of r's table */
+static known_figures_t *known_figures(const sl_raceway_stream_t *r, const known_load_t *e)
+{
+    return &r->known->f[e - r->known->e];
+}
+
 /* the life rate at a node of the bucketed life: its working load solved from the solver's own
  * start (fs = 1 too: the node's factored solve may be screened out), so that the rate depends on
- * the node's load alone, whatever piece solves it; 0 when the solve fails */
-static void node_rate(const sl_raceway_stream_t *r, const sl_raceway_load_t *load, double rate[8])
+ * the node's load alone, whatever piece solves it (a load seen before: its rate kept); 0 when the
+ * solve fails */
+static void node_rate(sl_raceway_stream_t *r, const sl_raceway_load_t *load, double rate[8])
 {
-    sl_raceway_displacement_t disp;
-    sl_diag_t d;
-    if (sl_raceway_solve_displacement(&r->p->model, load, NULL, &disp, &d) != SL_OK) {
-        memset(rate, 0, 8 * sizeof *rate);
+    known_load_t *e = known_entry(r, load, 1);
+    if (e && e->have_rate) {
+        memcpy(rate, known_figures(r, e)->rate, 8 * sizeof *rate);
         return;
     }
-    life_rate(&r->p->model, &disp, rate);
+    sl_raceway_displacement_t disp;
+    sl_diag_t d;
+    if (sl_raceway_solve_displacement(&r->p->model, load, NULL, &disp, &d) != SL_OK)
+        memset(rate, 0, 8 * sizeof *rate);
+    else
+        life_rate(&r->p->model, &disp, rate);
+    if (e) {
+        memcpy(known_figures(r, e)->rate, rate, 8 * sizeof *rate);
+        e->have_rate = 1;
+    }
 }
 
 /* the step into sample k (|dq1| = dtheta) joins the open bucket's rolling sums: R, and R_b its
@@ -526,8 +639,9 @@ static double load_scale(const sl_raceway_model_t *m, const sl_raceway_load_t *f
 
 /* a solved sample against the cycle's largest p_max and reach; of equal values the earlier sample
  * (the per-sample pass keeps the first; here the samples come out of time order).  Every solved
- * sample's figures depend on its bucket alone (held_close), and a sample left unsolved is bounded
- * below the maxima so far, so the maxima are the cycle's own whatever the order and the split. */
+ * sample's figures depend on its load alone (held_solve), a sample left unsolved is bounded below
+ * the maxima so far or known below them (or equal at a later sample: known_below), so the maxima
+ * are the cycle's own whatever the order and the split. */
 static void consider_sample(sl_raceway_stream_t *r, const struct sl_raceway_held *h, size_t i,
                             const sl_raceway_result_t *res)
 {
@@ -545,27 +659,43 @@ static void consider_sample(sl_raceway_stream_t *r, const struct sl_raceway_held
         point_at(&cy->truncation, r, x->phase, x->t, &load, k, res);
 }
 
-/* the static solve of held sample i from start (NULL: the solver's own), considered; its residual
- * force in *error; screen 0: the edge scan made whatever the maxima (the representative's) */
-static int held_solve(sl_raceway_stream_t *r, const struct sl_raceway_held *h, size_t i,
-                      const sl_raceway_displacement_t *start, int screen, sl_raceway_result_t *res, double *error)
+/* the static solve of held sample i from the solver's own start (so that its figures are its load's
+ * alone: a load solved before in the stream is not solved again), considered; its residual force in
+ * *error; screen 0: the edge scan made whatever the maxima (the representative's).  The scan is left
+ * out only below the largest p_max so far (not at it: a sample equal to it may govern, the earlier
+ * of equal ones), so a load's figures kept with their scan are those of a screened solve wherever
+ * either can change a maximum, and kept without it (the floors only rise) those of any later one */
+static int held_solve(sl_raceway_stream_t *r, const struct sl_raceway_held *h, size_t i, int screen,
+                      sl_raceway_result_t *res, double *error)
 {
     sl_raceway_cycle_t *cy = r->cy;
     const sl_raceway_model_t *m = &r->p->model;
     sl_raceway_load_t f = held_factored(r, h, i);
-    double p_floor = screen && cy->governing.valid ? cy->governing.result.p_max : -HUGE_VAL;
-    double reach_floor = screen && cy->truncation.valid ? cy->truncation.result.reach : -HUGE_VAL;
-    sl_diag_t d;
-    int st = sl_raceway_solve_screened(m, &f, start, p_floor, reach_floor, res, &d);
-    if (st != SL_OK) {
-        r->status = SL_ECHECK;
-        snprintf(r->message, sizeof r->message, "the raceway distribution at %.3g x the load at t = %.3f s (phase "
-                 "'%.63s'): %.200s", r->factor, h->s[i].t, r->dc->cycle[r->c].phase[h->s[i].phase].name, d.message);
-        return st;
+    known_load_t *e = known_entry(r, &h->load[i], 1);
+    if (e && e->have_res && (screen || e->reach_exact)) {
+        *res = known_figures(r, e)->res;
+    } else {
+        double p_floor = screen && cy->governing.valid ? nextafter(cy->governing.result.p_max, -HUGE_VAL) : -HUGE_VAL;
+        double reach_floor = screen && cy->truncation.valid ? cy->truncation.result.reach : -HUGE_VAL;
+        sl_diag_t d;
+        int st = sl_raceway_solve_screened(m, &f, NULL, p_floor, reach_floor, res, &d);
+        if (st != SL_OK) {
+            r->status = SL_ECHECK;
+            snprintf(r->message, sizeof r->message, "the raceway distribution at %.3g x the load at t = %.3f s (phase "
+                     "'%.63s'): %.200s", r->factor, h->s[i].t, r->dc->cycle[r->c].phase[h->s[i].phase].name, d.message);
+            return st;
+        }
+        cy->solved++;
+        if (res->iterations > cy->max_iterations)
+            cy->max_iterations = res->iterations;
+        if (e) {
+            known_figures(r, e)->res = *res;
+            e->p = res->p_max;
+            e->reach = res->reach;
+            e->reach_exact = (unsigned char)!res->reach_is_bound;
+            e->have_res = 1;
+        }
     }
-    cy->solved++;
-    if (res->iterations > cy->max_iterations)
-        cy->max_iterations = res->iterations;
     *error = sqrt(5.0) * res->residual * load_scale(m, &f); /* |residual| <= sqrt(5) x its largest component */
     consider_sample(r, h, i, res);
     return SL_OK;
@@ -608,6 +738,54 @@ static int below_maxima(const sl_raceway_stream_t *r, const sl_raceway_near_t *b
     return !has_edge(&r->p->model) || (cy->truncation.valid && b->reach < cy->truncation.result.reach);
 }
 
+/* held sample i's load is known and can change no maximum: its solve's figures (the sample's own: a
+ * function of its load) below the maxima, or equal to one at a later sample (of equal values the
+ * earlier governs; not with the flexible rings' candidates), or its bound below them */
+static int known_below(sl_raceway_stream_t *r, const struct sl_raceway_held *h, size_t i)
+{
+    const sl_raceway_cycle_t *cy = r->cy;
+    known_load_t *e = cy->governing.valid && r->known ? known_entry(r, &h->load[i], 0) : NULL;
+    if (!e || !(e->have_res || e->have_bound))
+        return 0;
+    size_t k = h->k0 + i;
+    int ties = !r->p->collect_candidates, p_exact = e->have_res, reach_exact = e->reach_exact;
+    double p = e->p, reach = e->reach;
+    const sl_raceway_point_t *g = &cy->governing, *t = &cy->truncation;
+    int p_ok = p < g->result.p_max || (ties && p_exact && p == g->result.p_max && k > g->sample);
+    if (!p_ok || !has_edge(&r->p->model))
+        return p_ok;
+    return t->valid && (reach < t->result.reach || (ties && reach_exact && reach == t->result.reach && k > t->sample));
+}
+
+/* every held sample of [lo, hi) known below the maxima */
+static int known_range(sl_raceway_stream_t *r, const struct sl_raceway_held *h, size_t lo, size_t hi)
+{
+    for (size_t i = lo; i < hi; i++)
+        if (!known_below(r, h, i))
+            return 0;
+    return 1;
+}
+
+/* the loads of held samples [lo, hi), a range dismissed below the maxima by its bound b, keep b (the
+ * tighter of two); none once the table is 3/4 full */
+static void known_bounded(sl_raceway_stream_t *r, const struct sl_raceway_held *h, size_t lo, size_t hi,
+                          const sl_raceway_near_t *b)
+{
+    double reach = has_edge(&r->p->model) ? b->reach : 0.0;
+    for (size_t i = lo; i < hi; i++) {
+        known_load_t *e = known_entry(r, &h->load[i], 1);
+        if (!e)
+            return;
+        if (e->have_res) /* its own figures, exact */
+            continue;
+        if (!e->have_bound || b->p_max < e->p)
+            e->p = b->p_max;
+        if (!e->have_bound || reach < e->reach)
+            e->reach = reach;
+        e->have_bound = 1;
+    }
+}
+
 /* one half of a bisected range: its solved sample, that solve's bound over the half, and the bound */
 typedef struct {
     size_t lo, hi, s;
@@ -622,7 +800,8 @@ typedef struct {
 static int held_range_known(sl_raceway_stream_t *r, const struct sl_raceway_held *h, held_half_t *x);
 
 /* held samples [lo, hi), sample s of them solved (its bound nr): bounded from s, or bisected (each
- * half bounded from s or from its own middle, solved from s's displacement) down to single samples */
+ * half bounded from s or from its own middle, solved from the solver's own start) down to single
+ * samples */
 static int held_range(sl_raceway_stream_t *r, const struct sl_raceway_held *h, size_t lo, size_t hi, size_t s,
                       const sl_raceway_displacement_t *disp, const held_near_t *nr, double s_error)
 {
@@ -638,13 +817,23 @@ static int held_range(sl_raceway_stream_t *r, const struct sl_raceway_held *h, s
  * raises the maxima the other is bounded against, as on a rising load) */
 static int held_range_known(sl_raceway_stream_t *r, const struct sl_raceway_held *h, held_half_t *x)
 {
-    if (x->hi - x->lo <= 1 || (x->found && below_maxima(r, &x->b)))
+    if (x->hi - x->lo <= 1)
+        return SL_OK;
+    if (x->found && below_maxima(r, &x->b)) {
+        known_bounded(r, h, x->lo, x->hi, &x->b);
+        return SL_OK;
+    }
+    if (known_range(r, h, x->lo, x->hi)) /* every load seen before, below the maxima */
         return SL_OK;
     size_t mid = x->lo + (x->hi - x->lo) / 2;
     held_half_t half[2] = {{.lo = x->lo, .hi = mid}, {.lo = mid, .hi = x->hi}};
     int st = SL_OK;
     for (int i = 0; i < 2 && st == SL_OK; i++) {
         held_half_t *y = &half[i];
+        if (known_range(r, h, y->lo, y->hi)) { /* no solve: every load seen before, below the maxima */
+            y->hi = y->lo;
+            continue;
+        }
         if (x->s >= y->lo && x->s < y->hi) { /* bounded from the parent's solve */
             y->s = x->s;
             y->disp = x->disp;
@@ -653,7 +842,7 @@ static int held_range_known(sl_raceway_stream_t *r, const struct sl_raceway_held
         } else {
             sl_raceway_result_t res;
             y->s = y->lo + (y->hi - y->lo) / 2;
-            if ((st = held_solve(r, h, y->s, &x->disp, 1, &res, &y->error)) != SL_OK)
+            if ((st = held_solve(r, h, y->s, 1, &res, &y->error)) != SL_OK)
                 break;
             y->disp = res.disp;
             if (y->hi - y->lo > 1)
@@ -673,11 +862,10 @@ static int held_range_known(sl_raceway_stream_t *r, const struct sl_raceway_held
     return st;
 }
 
-/* a full bucket: its middle sample solved from the solver's own start, its edge scan made (so that
- * its figures depend on its own load alone: the bisection's solves start from it, whatever piece
- * holds the bucket), drawn and offered to the flexible rings' candidates; the others bounded from
- * it against the maxima so far, or held back (the bucket of the lowest bound bisected when the
- * room is full) */
+/* a full bucket: its middle sample solved from the solver's own start, its edge scan made (its
+ * figures its own load's alone, whatever piece holds the bucket), drawn and offered to the flexible
+ * rings' candidates; the others known below the maxima so far, or bounded from it against them, or
+ * held back (the bucket of the lowest bound bisected when the room is full) */
 static void held_close(sl_raceway_stream_t *r)
 {
     struct sl_raceway_held *h = r->held;
@@ -686,18 +874,23 @@ static void held_close(sl_raceway_stream_t *r)
     sl_raceway_cycle_t *cy = r->cy;
     h->rep = h->n / 2;
     sl_raceway_result_t res;
-    if (held_solve(r, h, h->rep, NULL, 0, &res, &h->rep_force_error) != SL_OK)
+    if (held_solve(r, h, h->rep, 0, &res, &h->rep_force_error) != SL_OK)
         return;
     h->rep_disp = res.disp;
     size_t k = h->k0 + h->rep;
     sl_trace_put(&cy->p_max, 0, k, h->s[h->rep].t, res.p_max, h->k0 % cy->p_max.per_bucket == 0);
     cycle_candidate(r, h->s[h->rep].phase, h->s[h->rep].t, &h->load[h->rep], k, &res); /* its frame: held_solve's */
+    if (known_range(r, h, 0, h->n)) { /* every load seen before, below the maxima: no bound needed */
+        h->n = 0;
+        return;
+    }
     const sl_raceway_model_t *m = &r->p->model;
     sl_raceway_metric_free(h->rep_near.k);
     h->rep_near.k = sl_raceway_metric_new(m, &h->rep_disp);
     sl_raceway_near_t b;
     int found = range_bound(r, h, 0, h->n, h->rep, &h->rep_near, h->rep_force_error, &b);
     if (found && below_maxima(r, &b)) {
+        known_bounded(r, h, 0, h->n, &b);
         h->n = 0;
         return;
     }
@@ -1158,6 +1351,7 @@ void sl_raceway_stream_free(sl_raceway_stream_t *r)
     sl_trace_clear(&r->own.p_max);
     held_free(r->held);
     hold_free(r->hold);
+    known_free(r->known);
     for (int i = 0; i < r->n_deferred; i++)
         held_free(r->deferred[i]);
     for (int i = 0; i < r->n_spare; i++)

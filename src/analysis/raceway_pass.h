@@ -141,6 +141,8 @@ typedef struct {
 struct sl_raceway_held;
 /* A study's cycle held to its end (raceway_pass.c: the cache of a study's cycles). */
 struct sl_raceway_hold;
+/* The loads of a bucketed cycle seen before and their figures (raceway_pass.c: SL_RACEWAY_PASS_KNOWN). */
+struct sl_raceway_known;
 #define SL_RACEWAY_PASS_DEFERRED 4       /* buckets held back until the cycle's end, per candidate */
 
 /* The streaming state of one cycle for one candidate. */
@@ -184,6 +186,7 @@ typedef struct sl_raceway_stream {
     int n_deferred;
     struct sl_raceway_held *spare[SL_RACEWAY_PASS_DEFERRED]; /* empty ones */
     int n_spare;
+    struct sl_raceway_known *known;  /* bucketed: the loads solved or bounded so far in this stream (NULL: none yet) */
     size_t k;
     int want;                        /* sl_sizing_t.raceway_want (SL_SIZING_RACEWAY_ALL when it cannot apply) */
     struct sl_raceway_hold *hold;    /* a study's cycle: its samples held, solved at its end unless cached */
@@ -196,6 +199,17 @@ typedef struct sl_raceway_stream {
  * working load is solved for the life, as the static checks at fs x load; above it the life is
  * integrated per bucket from the solves at its ends (raceway_pass.c bucket_life). */
 #define SL_RACEWAY_PASS_EXACT_PER_BUCKET 2
+
+/* A bucketed cycle solves every held sample from the solver's own start, so a sample's figures are a
+ * function of its working load alone (bit for bit), and keeps, for up to 3/4 of SL_RACEWAY_PASS_KNOWN
+ * distinct working loads of its stream, that solve's figures, the life rate of a node, and the
+ * bound of a range the load was dismissed in: a load seen before is not solved again, and a sample
+ * whose load is known below the maxima so far (or equal to one, later than its sample: of equal
+ * values the earlier governs) needs no solve and no bound, nor does a range of them.  What a piece
+ * keeps changes only what it solves, never a figure, so the split stays bit for bit (the table is
+ * each stream's own, a piece starts with none); a history that repeats itself bit for bit (a
+ * synthetic one, a measured cycle looped) is solved about once a period. */
+#define SL_RACEWAY_PASS_KNOWN 16384 /* a power of two (the index is the hash's low bits) */
 
 /* The bucketed life's largest relative difference from every sample's, as measured
  * (test_raceway_bucket: the working cycle at 1e5 and 1e6 samples 5.1e-7, the measured case
@@ -256,7 +270,7 @@ int sl_raceway_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *
  * samples before it (sl_raceway_stream_replay).  0: the bucketed pass (longer cycles), which
  * splits bit for bit on the time-bucket grid (trace.h: ceil(n / SL_TRACE_BUCKETS) samples a
  * bucket) without replaying: each bucket's representative is solved from the solver's own start
- * and the others from it, a sample left unsolved is bounded below the maxima so far, the life's
+ * and so is every other sample solved (SL_RACEWAY_PASS_KNOWN), a sample left unsolved is bounded below the maxima so far, the life's
  * nodes are solved from the solver's own start and its damage summed exactly (xsum.h); a piece
  * there begins and ends on that grid (sl_raceway_piece_grain) and each solves only its own. */
 int sl_raceway_pass_splits(size_t n_samples);
