@@ -453,7 +453,8 @@ static known_load_t *known_entry(sl_raceway_stream_t *r, const sl_raceway_load_t
         return &z->e[(z->last = after) - 1];
     unsigned long long u[4];
     memcpy(u, key, sizeof u);
-    for (size_t i = 0, at = known_hash(u); i < SL_RACEWAY_PASS_KNOWN; i++, at = (at + 1) & (SL_RACEWAY_PASS_KNOWN - 1)) {
+    size_t mask = SL_RACEWAY_PASS_KNOWN - 1;
+    for (size_t i = 0, at = known_hash(u); i < SL_RACEWAY_PASS_KNOWN; i++, at = (at + 1) & mask) {
         unsigned slot = z->index[at]; /* linear probing */
         if (slot != 0 && memcmp(z->e[slot - 1].key, key, sizeof key) == 0)
             return known_follows(z, slot);

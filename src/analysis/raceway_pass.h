@@ -270,8 +270,9 @@ int sl_raceway_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *
  * samples before it (sl_raceway_stream_replay).  0: the bucketed pass (longer cycles), which
  * splits bit for bit on the time-bucket grid (trace.h: ceil(n / SL_TRACE_BUCKETS) samples a
  * bucket) without replaying: each bucket's representative is solved from the solver's own start
- * and so is every other sample solved (SL_RACEWAY_PASS_KNOWN), a sample left unsolved is bounded below the maxima so far, the life's
- * nodes are solved from the solver's own start and its damage summed exactly (xsum.h); a piece
+ * and so is every other sample solved (SL_RACEWAY_PASS_KNOWN), a sample left unsolved is bounded
+ * below the maxima so far, the life's nodes are solved from the solver's own start and its damage
+ * summed exactly (xsum.h); a piece
  * there begins and ends on that grid (sl_raceway_piece_grain) and each solves only its own. */
 int sl_raceway_pass_splits(size_t n_samples);
 
