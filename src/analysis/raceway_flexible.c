@@ -12,6 +12,8 @@
 #include "ring.h"
 
 #include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -284,4 +286,164 @@ int sl_flexible_bolts_lift_off(const sl_flexible_bolts_t *fb, const sl_sizing_t 
     if (st != SL_OK) return st;
     lift->iterated = 1;
     return sl_ring_lift_off(f, POINTS, f_open, &lift->arc, &lift->span, &lift->centre, diag);
+}
+
+/* ---------------------------------------------------------------- the bolts' fatigue on the flexible rings */
+
+int sl_flexible_fatigue_open(const sl_sizing_t *s, sl_flexible_fatigue_t *fa, sl_diag_t *diag)
+{
+    memset(fa, 0, sizeof *fa);
+    int st = sl_flexible_bolts_open(s, &fa->fb, diag);
+    if (st != SL_OK) return st;
+    for (int k = 0; k < 2 && st == SL_OK; k++) {
+        if (!fa->fb.on[k]) continue;
+        sl_bearing_bolts_t c;
+        sl_bearing_bolts_of(s->bearing, k, &c);
+        double h = c.stress_area * SL_FLEXIBLE_FATIGUE_STRESS; /* the rigid ring's force step between nodes */
+        fa->step[k][0] = fa->step[k][1] = c.count * h;          /* -Fa / n moves by h */
+        fa->step[k][2] = c.count * c.circle * h / 4.0;          /* 4 M / (n Db) moves by h */
+        fa->f_open[k] = INFINITY;
+        fa->phi[k] = 1.0;
+        if (c.has_vdi) { /* the opening force (FM,min - FZ) / (1 - Phi), F_KR = 0 (VDI 2230 R5), as the static check's */
+            sl_bolt_result_t r;
+            st = sl_bolt_check(&c.vdi, 0.0, 0.0, &r, diag);
+            if (st == SL_OK && r.phi_clamp < 1.0) {
+                fa->f_open[k] = (r.fm_min - r.fz) / (1.0 - r.phi_clamp);
+                fa->phi[k] = r.phi_clamp;
+            }
+        }
+        fa->cap[k] = 64;
+        fa->node[k] = calloc(fa->cap[k], sizeof *fa->node[k]);
+        if (!fa->node[k]) st = sl_diag_set(diag, SL_ENOMEM, NULL, 0, "out of memory for the bolts' fatigue grid");
+        fa->on[k] = st == SL_OK;
+    }
+    if (st != SL_OK) sl_flexible_fatigue_close(s, fa);
+    return st;
+}
+
+void sl_flexible_fatigue_close(const sl_sizing_t *s, sl_flexible_fatigue_t *fa)
+{
+    for (int k = 0; k < 2; k++) {
+        free(fa->node[k]);
+        fa->node[k] = NULL;
+        fa->on[k] = 0;
+    }
+    sl_flexible_bolts_close(s, &fa->fb);
+}
+
+int sl_flexible_fatigue_solve(sl_flexible_fatigue_t *fa, const sl_sizing_t *s, int k, double fa_, double fr,
+                              double m, double *force, int *lifted, sl_diag_t *diag)
+{
+    enum { POINTS = 1440 }; /* the static check's resolution (sl_flexible_bolts_force) */
+    sl_flexible_bolts_t *fb = &fa->fb;
+    const sl_raceway_model_t *mod = &s->raceway->model;
+    sl_raceway_load_t load = {fa_, fr, fabs(m), 0.0, 0.0}; /* psi = 0 the side M presses down */
+    double g[SL_RACEWAY_MAX_BALLS], f[POINTS];
+    int r_ = fb->ring[k];
+    *force = -INFINITY;
+    *lifted = 0;
+    for (int t = 0; t < fb->turns; t++) { /* the envelope over the orientations, as the static check's */
+        sl_ring_result_t r;
+        double fmax_, psi, arc, span, centre, open_arc;
+        int it;
+        int st = sl_ring_solve(mod, &fb->model[t], &load, &r, NULL, NULL, NULL, g, diag);
+        if (st == SL_OK)
+            st = sl_ring_prep_bolt_forces(&fb->prep, r_, mod, fb->angle[t][r_], &load, g, fb->count[k], fb->circle[k],
+                                          POINTS, f, &fmax_, &psi, diag);
+        if (st == SL_OK && isfinite(fa->f_open[k]) && fmax_ > fa->f_open[k])
+            st = sl_ring_lift_off(f, POINTS, fa->f_open[k], &arc, &span, &centre, diag);
+        if (st == SL_OK && isfinite(fa->f_open[k]) && fmax_ > fa->f_open[k] && arc > 0.0) {
+            /* the face opens at this level: the compression-only support's solution (ring.h) */
+            st = sl_ring_bolt_forces_open(&fb->rings[r_], mod, fb->angle[t][r_], &load, g, fb->count[k], fb->circle[k],
+                                          fa->f_open[k], fa->phi[k], POINTS, f, &fmax_, &psi, &open_arc, &it, diag);
+            *lifted = 1;
+        }
+        if (st == SL_ECHECK) st = SL_EINTERNAL; /* no equilibrium found: not a verdict on the bearing */
+        if (st != SL_OK) return st;
+        *force = fmax(*force, fmax_);
+    }
+    return SL_OK;
+}
+
+/* the slot of node (i, j, l) in circle k's table: its own or the empty one it goes into */
+static size_t node_slot(const sl_flexible_fatigue_t *fa, int k, int i, int j, int l)
+{
+    uint64_t h = (uint64_t)(uint32_t)i * 0x9E3779B97F4A7C15ull ^ (uint64_t)(uint32_t)j * 0xC2B2AE3D27D4EB4Full ^
+                 (uint64_t)(uint32_t)l * 0x165667B19E3779F9ull; /* multiplicative hashing (Knuth, TAOCP 3, 6.4) */
+    size_t mask = fa->cap[k] - 1, x = (size_t)(h ^ (h >> 29)) & mask;
+    while (fa->node[k][x].used && !(fa->node[k][x].i == i && fa->node[k][x].j == j && fa->node[k][x].l == l))
+        x = (x + 1) & mask;
+    return x;
+}
+
+static int grow(sl_flexible_fatigue_t *fa, int k, sl_diag_t *diag)
+{
+    sl_flexible_node_t *old = fa->node[k];
+    size_t cap = fa->cap[k];
+    fa->node[k] = calloc(2 * cap, sizeof *old);
+    if (!fa->node[k]) {
+        fa->node[k] = old;
+        return sl_diag_set(diag, SL_ENOMEM, NULL, 0, "out of memory for the bolts' fatigue grid");
+    }
+    fa->cap[k] = 2 * cap;
+    for (size_t x = 0; x < cap; x++)
+        if (old[x].used) fa->node[k][node_slot(fa, k, old[x].i, old[x].j, old[x].l)] = old[x];
+    free(old);
+    return SL_OK;
+}
+
+/* node (i, j, l)'s force, solved the first time it is asked for */
+static int node_force(sl_flexible_fatigue_t *fa, const sl_sizing_t *s, int k, int i, int j, int l, double *force,
+                      int *opened, sl_diag_t *diag)
+{
+    size_t x = node_slot(fa, k, i, j, l);
+    if (fa->node[k][x].used) {
+        *force = fa->node[k][x].force;
+        *opened |= fa->node[k][x].lifted;
+        return SL_OK;
+    }
+    int lifted;
+    int st = sl_flexible_fatigue_solve(fa, s, k, i * fa->step[k][0], j * fa->step[k][1], l * fa->step[k][2], force,
+                                       &lifted, diag);
+    if (st != SL_OK) return st;
+    if (2 * (fa->n[k] + 1) > fa->cap[k]) { /* at most half full */
+        if ((st = grow(fa, k, diag)) != SL_OK) return st;
+        x = node_slot(fa, k, i, j, l);
+    }
+    fa->node[k][x] = (sl_flexible_node_t){i, j, l, 1, lifted, *force};
+    fa->n[k]++;
+    fa->lifted[k] += lifted;
+    *opened |= lifted;
+    return SL_OK;
+}
+
+int sl_flexible_fatigue_force(sl_flexible_fatigue_t *fa, const sl_sizing_t *s, int k, double fa_, double fr,
+                              double m, double *force, int *opened, sl_diag_t *diag)
+{
+    *opened = 0;
+    double x[3] = {fa_, fr, fabs(m)}, u[3];
+    int lo[3];
+    for (int d = 0; d < 3; d++) {
+        double q = x[d] / fa->step[k][d], c = floor(q);
+        if (!(fabs(c) < 1e9)) return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bolts' fatigue grid: load %g out of range", x[d]);
+        lo[d] = (int)c;
+        u[d] = q - c; /* the position in the cell, [0, 1) */
+    }
+    double sum = 0.0;
+    for (int corner = 0; corner < 8; corner++) { /* trilinear: the cell's corners weighted */
+        double w = 1.0;
+        int at[3];
+        for (int d = 0; d < 3; d++) {
+            int up = corner >> d & 1;
+            at[d] = lo[d] + up;
+            w *= up ? u[d] : 1.0 - u[d];
+        }
+        if (w == 0.0) continue; /* a corner of no weight is not solved */
+        double f;
+        int st = node_force(fa, s, k, at[0], at[1], at[2], &f, opened, diag);
+        if (st != SL_OK) return st;
+        sum += w * f;
+    }
+    *force = sum;
+    return SL_OK;
 }

@@ -377,4 +377,48 @@ int sl_flexible_bolts_lift_off(const sl_flexible_bolts_t *fb, const sl_sizing_t 
                                sl_flexible_lift_t *lift, sl_diag_t *diag);
 void sl_flexible_bolts_close(const sl_sizing_t *s, sl_flexible_bolts_t *fb);
 
+/* The bolts' fatigue on the flexible rings (issue 27): the most loaded bolt's working force of a
+ * circle on a level-1 ring as a function of the ring load, for the bolt stress history of the
+ * cycles.  The structure is linear, the balls' contacts are not (the load zone, the contact
+ * angles): the force is solved exactly (sl_flexible_bolts_force's envelope over the orientations)
+ * at the nodes of a grid of load levels, Fa, Fr and M at the spacings
+ *   dFa = dFr = n h, dM = n Db h / 4, h = A_s x SL_FLEXIBLE_FATIGUE_STRESS
+ * (the rigid ring's 4 M / (n Db) - Fa / n moves by h from node to node), nodes solved when a
+ * sample first needs them, and interpolated linearly in each of Fa, Fr and M in between (no ratio
+ * of one load applied to others).  Where the linear solution opens the mounting face at a node
+ * (with VDI 2230 data: a bolt beyond (FM,min - FZ) / (1 - Phi), R5) the node is the open face's
+ * non-linear solution (ring.h sl_ring_bolt_forces_open) at that load.  Interpolation error: zero
+ * where the force is linear in the loads (the rigid ring's limit is reproduced to rounding); else
+ * bounded by the second differences over a cell (tests/test_boltfat.c measures it at the cells'
+ * centres).  The grid is the stream's own (no state shared between pieces). */
+#define SL_FLEXIBLE_FATIGUE_STRESS 10e6 /* Pa of working force over A_s between nodes */
+typedef struct {
+    int i, j, l;                     /* the node: Fa = i dFa, Fr = j dFr, M = l dM */
+    int used;
+    int lifted;                      /* 1: the face opens there (the open face's solution) */
+    double force;                    /* N, the most loaded bolt's working force there */
+} sl_flexible_node_t;
+typedef struct sl_flexible_fatigue {
+    sl_flexible_bolts_t fb;          /* the flexible rings of both circles (sl_flexible_bolts_open) */
+    int on[2];                       /* circle k's fatigue from the grid */
+    double step[2][3];               /* circle k's spacings dFa, dFr (N), dM (N m) */
+    double f_open[2], phi[2];        /* the opening force (INFINITY: not known) and Phi */
+    sl_flexible_node_t *node[2];     /* open addressing on (i, j, l) */
+    size_t cap[2], n[2];
+    int lifted[2];                   /* nodes where the face opened */
+} sl_flexible_fatigue_t;
+
+/* Open the grids of s's bolt circles (fa->on[] 0 for both, SL_OK, when no circle's bolts are on
+ * the flexible rings).  SL_EINVAL, SL_ENOMEM. */
+int sl_flexible_fatigue_open(const sl_sizing_t *s, sl_flexible_fatigue_t *fa, sl_diag_t *diag);
+/* The most loaded bolt's working force (N) of circle k at the ring load (fa, fr, m >= 0), from
+ * the grid; *opened 1 when a node it used opens the face.  SL_EINTERNAL when a node's equilibrium
+ * is not found, SL_ENOMEM. */
+int sl_flexible_fatigue_force(sl_flexible_fatigue_t *fa, const sl_sizing_t *s, int k, double fa_, double fr,
+                              double m, double *force, int *opened, sl_diag_t *diag);
+/* The node's force solved directly (no grid): for the tests and the grid itself. */
+int sl_flexible_fatigue_solve(sl_flexible_fatigue_t *fa, const sl_sizing_t *s, int k, double fa_, double fr,
+                              double m, double *force, int *lifted, sl_diag_t *diag);
+void sl_flexible_fatigue_close(const sl_sizing_t *s, sl_flexible_fatigue_t *fa);
+
 #endif

@@ -19,6 +19,8 @@
 
 /* the basis of a bolt force from the flexible rings (raceway_pass.h sl_flexible_bolts_t) */
 #define FLEXIBLE_BOLT_BASIS "most loaded bolt on the flexible ring and its structure (ring.h sl_ring_bolt_forces)"
+/* the bolts' fatigue from the flexible rings (raceway_pass.h sl_flexible_fatigue_t) */
+#define FLEXIBLE_FATIGUE_BASIS "; flexible rings on this structure (the most loaded bolt at load levels solved on them)"
 
 
 static void note(sl_sizing_t *s, const char *fmt, const char *arg)
@@ -395,6 +397,41 @@ int sl_sizing_stream_begin(sl_sizing_stream_t *a, const sl_dutycycle_t *dc, size
     return sl_sizing_stream_begin_piece(a, dc, c, s, n_samples, 0, &s->cycle[c], diag);
 }
 
+/* the bolts' force for their fatigue on the flexible rings (raceway_pass.h sl_flexible_fatigue_t):
+ * the stream's own grid, NULL when no circle is on a flexible ring */
+static int bolt_flex_begin(sl_sizing_stream_t *a, sl_diag_t *diag)
+{
+    a->bolt_flex = calloc(1, sizeof *a->bolt_flex);
+    if (!a->bolt_flex)
+        return SL_ENOMEM;
+    int st = sl_flexible_fatigue_open(a->s, a->bolt_flex, diag);
+    if (st != SL_OK || (!a->bolt_flex->on[0] && !a->bolt_flex->on[1])) {
+        free(a->bolt_flex);
+        a->bolt_flex = NULL;
+    }
+    return st;
+}
+
+/* the working force of circle k's most loaded bolt for the fatigue: the flexible rings' (grid) or
+ * the rigid ring's f; a failed solve stops the count */
+static double fatigue_bolt_force(sl_sizing_stream_t *a, int k, const sl_ringload_sample_t *x, double f)
+{
+    sl_flexible_fatigue_t *fl = a->bolt_flex;
+    if (!fl || !fl->on[k] || a->status != SL_OK)
+        return f;
+    int opened;
+    sl_diag_t d;
+    int st = sl_flexible_fatigue_force(fl, a->s, k, x->fa, x->fr, x->m, &f, &opened, &d);
+    if (st != SL_OK) {
+        a->status = st;
+        a->what = k ? "the second circle's bolts on the flexible rings (their fatigue)"
+                    : "the bolts on the flexible rings (their fatigue)";
+        return 0.0;
+    }
+    a->cs->bolt_fatigue_opened[k] += opened;
+    return f;
+}
+
 /* the bolt stress counter of one circle: EN 1993-1-9 category 50 and, with VDI 2230 data, R9's line */
 static int bolt_counter_begin(sl_sizing_stream_t *a, const sl_bearing_bolts_t *c, sl_fatigue_t *bf, sl_fatigue_t *vf,
                               sl_damage_count_t *cnt, int *reported, sl_diag_t *diag)
@@ -489,6 +526,8 @@ int sl_sizing_stream_begin_piece(sl_sizing_stream_t *a, const sl_dutycycle_t *dc
         if (reported)
             return st; /* the message is set, the stream freed */
     }
+    if (st == SL_OK && b->has_structure && s->raceway) /* the bolts' fatigue on the flexible rings */
+        st = bolt_flex_begin(a, diag);
     if (st != SL_OK) {
         sl_sizing_stream_abort(a);
         return sl_diag_set(diag, st, dc->path, 0, "sizing of bearing '%s' in cycle '%s': cannot start the "
@@ -799,6 +838,7 @@ void sl_sizing_stream_sample(sl_sizing_stream_t *a, const sl_ringload_sample_t *
             cs->bolt_force_min = f;
         if (fabs(x->fr) > cs->fr_max)
             cs->fr_max = fabs(x->fr);
+        f = fatigue_bolt_force(a, 0, x, f);
         sl_damage_count_add(&a->bolts, b->bolt_load_factor * f / b->bolt_stress_area * 1e-6); /* MPa in the bolt */
     }
     if (b->bolts2.present) { /* the second circle: its own closed form and stress stream */
@@ -815,6 +855,7 @@ void sl_sizing_stream_sample(sl_sizing_stream_t *a, const sl_ringload_sample_t *
         }
         if (f < cs->bolt2_force_min)
             cs->bolt2_force_min = f;
+        f = fatigue_bolt_force(a, 1, x, f);
         sl_damage_count_add(&a->bolts2, c2->load_factor * f / c2->stress_area * 1e-6);
     }
     if (b->n_bolt_curve >= 2) { /* the maker's limiting curve of the fixing bolts */
@@ -1158,6 +1199,10 @@ void sl_sizing_stream_abort(sl_sizing_stream_t *a)
     a->q1 = NULL;
     sl_damage_count_abort(&a->bolts);
     sl_damage_count_abort(&a->bolts2);
+    if (a->bolt_flex)
+        sl_flexible_fatigue_close(a->s, a->bolt_flex);
+    free(a->bolt_flex);
+    a->bolt_flex = NULL;
     sl_raceway_stream_free(a->raceway);
     a->raceway = NULL;
     sl_roller_stream_free(a->roller);
@@ -1929,7 +1974,8 @@ static int vdi_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, const circle_t *
     circle_check(s, cc, SL_CHECK_BOLT_CLAMP_LOAD, "bolt residual clamp load (VDI 2230)", r.fkr, need, "N",
               need > 0.0 || r.fkr <= 0.0 ? util : 0.0, basis);
     snprintf(basis, sizeof basis, "VDI 2230 R9 [S]: the rainflow spectrum of Phi FA / As against sigma_ASV = %.1f MPa "
-             "at 2e6 cycles, Palmgren-Miner over the target life", r.sigma_as * 1e-6);
+             "at 2e6 cycles, Palmgren-Miner over the target life%.90s", r.sigma_as * 1e-6,
+             s->bolt_flexible[cc->k] ? FLEXIBLE_FATIGUE_BASIS : "");
     double damage = 0.0;
     for (size_t c = 0; c < s->n_cycles; c++)
         damage += (cc->k ? s->cycle[c].vdi2_damage : s->cycle[c].vdi_damage) * cycles_per_hour(dc, c) * dc->duty.target_hours;
@@ -2168,8 +2214,10 @@ static int circle_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, int k, const 
     bolt_not_verified(s, &cc, SL_CHECK_BOLT_CLAMP_LOAD, "bolt residual clamp load (VDI 2230)", needs, "N");
     bolt_not_verified(s, &cc, SL_CHECK_BOLT_SLIP, "bolt slip (Fr and turning torque, VDI 2230)", needs, "N");
     double life = k ? s->bolt2_damage_life : s->bolt_damage_life;
-    circle_check(s, &cc, SL_CHECK_BOLT_FATIGUE_DAMAGE, "bolt fatigue damage", life, 1.0, "", life,
-                 "Palmgren-Miner over the target life, EN 1993-1-9 category 50 (bolts in tension)");
+    char basis[256];
+    snprintf(basis, sizeof basis, "Palmgren-Miner over the target life, EN 1993-1-9 category 50 (bolts in tension)%s",
+             s->bolt_flexible[k] ? FLEXIBLE_FATIGUE_BASIS : "");
+    circle_check(s, &cc, SL_CHECK_BOLT_FATIGUE_DAMAGE, "bolt fatigue damage", life, 1.0, "", life, basis);
     return SL_OK;
 }
 
@@ -2283,8 +2331,8 @@ static int flexible_bolts_note(sl_sizing_t *s, const sl_flexible_bolts_t *fb, sl
         double f = k ? s->bolt2_force_max : s->bolt_force_max, r = s->bolt_rigid_max[k];
         char text[256];
         snprintf(text, sizeof text, "with this structure: the %s ring's bolts on the flexible ring (ring.h): the most "
-                 "loaded %.4g kN, %.3g x the rigid ring's %.4g kN (%d orientations; the bolt fatigue from the rigid "
-                 "ring's history)", k ? s->bearing->bolts2.ring : s->bearing->bolt_ring, f * 1e-3, r > 0.0 ? f / r : 1.0,
+                 "loaded %.4g kN, %.3g x the rigid ring's %.4g kN (%d orientations; the bolt fatigue on the flexible "
+                 "rings too)", k ? s->bearing->bolts2.ring : s->bearing->bolt_ring, f * 1e-3, r > 0.0 ? f / r : 1.0,
                  r * 1e-3, fb->turns);
         note(s, "%s", text);
         int st = flexible_lift_off(s, fb, k, diag);

@@ -119,6 +119,8 @@ typedef struct {
     double bolt_force_min;      /* N, the smallest force in the most loaded bolt (VDI 2230's FA,min) */
     double service_damage;      /* per cycle: sum of the revolutions over the service-curve life at each sample */
     double vdi_damage;          /* per cycle: Miner damage of the bolt stress on VDI 2230's S-N line */
+    size_t bolt_fatigue_opened[2]; /* samples whose bolt stress (circle k) came from levels where the face opens
+                                      (the flexible rings, raceway_pass.h sl_flexible_fatigue_t) */
     double fr_max;              /* N, the largest |Fr| (the bolts' transverse load, VDI 2230 R12) */
     size_t samples;             /* samples of the cycle */
     size_t lift_off_samples;    /* samples with Fa < 0: the upper carriage lifts off the ring */
@@ -346,6 +348,7 @@ typedef struct {
     sl_damage_count_t bolts;    /* the bolt stress: damage on bolt_fatigue's and vdi_fatigue's lines */
     sl_fatigue_t bolt2_fatigue, vdi2_fatigue; /* the same for the second circle (bearing bolts2) */
     sl_damage_count_t bolts2;
+    struct sl_flexible_fatigue *bolt_flex; /* the bolts' force on the flexible rings for the fatigue, or NULL */
     /* the piece of history this stream sees, samples k0.. (all of the cycle: k0 = 0), and its
      * sums kept exact (xsum.h) so that pieces join into the sums of the whole */
     size_t k0;
