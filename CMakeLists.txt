@@ -270,6 +270,10 @@ set_tests_properties(distribution PROPERTIES LABELS cli)
 add_test(NAME distribution_flexible COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_flexible.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(distribution_flexible PROPERTIES LABELS cli)
+# the bolts' fatigue on the flexible rings: the rigid limit and the soft sector (issue 27)
+add_test(NAME boltfat COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_boltfat.sh $<TARGET_FILE:slewlife>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(boltfat PROPERTIES LABELS cli)
 # the CalculiX route (gmsh and ccx: Debian's gmsh, calculix-ccx): skipped without them
 add_test(NAME distribution_fe COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_fe.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -299,9 +299,11 @@ int sl_flexible_fatigue_open(const sl_sizing_t *s, sl_flexible_fatigue_t *fa, sl
         if (!fa->fb.on[k]) continue;
         sl_bearing_bolts_t c;
         sl_bearing_bolts_of(s->bearing, k, &c);
-        double h = c.stress_area * SL_FLEXIBLE_FATIGUE_STRESS; /* the rigid ring's force step between nodes */
-        fa->step[k][0] = fa->step[k][1] = c.count * h;          /* -Fa / n moves by h */
-        fa->step[k][2] = c.count * c.circle * h / 4.0;          /* 4 M / (n Db) moves by h */
+        double c0 = s->ratings.c0a, dpw = s->bearing->pitch_diameter;
+        fa->step[k][0] = fa->step[k][1] = c0 / SL_FLEXIBLE_FATIGUE_LEVELS;          /* Fa, Fr: C0a / levels */
+        fa->step[k][2] = c0 * dpw / (4.0 * SL_FLEXIBLE_FATIGUE_LEVELS);             /* M: C0a Dpw / (4 levels) */
+        if (!(fa->step[k][0] > 0.0) || !(fa->step[k][2] > 0.0))
+            return sl_diag_set(diag, SL_EINVAL, NULL, 0, "the bolts' fatigue grid needs the static rating C0a");
         fa->f_open[k] = INFINITY;
         fa->phi[k] = 1.0;
         if (c.has_vdi) { /* the opening force (FM,min - FZ) / (1 - Phi), F_KR = 0 (VDI 2230 R5), as the static check's */
@@ -347,6 +349,12 @@ int sl_flexible_fatigue_solve(sl_flexible_fatigue_t *fa, const sl_sizing_t *s, i
         double fmax_, psi, arc, span, centre, open_arc;
         int it;
         int st = sl_ring_solve(mod, &fb->model[t], &load, &r, NULL, NULL, NULL, g, diag);
+        if (st == SL_ECHECK && r.residual < SL_FLEXIBLE_FATIGUE_RESIDUAL) { /* ring.h's stall: the bolt forces
+                                                                               err by about residual x the load */
+            st = SL_OK;
+            fa->stalled[k]++;
+            fa->residual[k] = fmax(fa->residual[k], r.residual);
+        }
         if (st == SL_OK)
             st = sl_ring_prep_bolt_forces(&fb->prep, r_, mod, fb->angle[t][r_], &load, g, fb->count[k], fb->circle[k],
                                           POINTS, f, &fmax_, &psi, diag);

@@ -382,16 +382,20 @@ void sl_flexible_bolts_close(const sl_sizing_t *s, sl_flexible_bolts_t *fb);
  * cycles.  The structure is linear, the balls' contacts are not (the load zone, the contact
  * angles): the force is solved exactly (sl_flexible_bolts_force's envelope over the orientations)
  * at the nodes of a grid of load levels, Fa, Fr and M at the spacings
- *   dFa = dFr = n h, dM = n Db h / 4, h = A_s x SL_FLEXIBLE_FATIGUE_STRESS
- * (the rigid ring's 4 M / (n Db) - Fa / n moves by h from node to node), nodes solved when a
+ *   dFa = dFr = C0a / L, dM = C0a Dpw / (4 L), L = SL_FLEXIBLE_FATIGUE_LEVELS
+ * (the bearing's own load scale: the load zone and the contacts change with the loads relative to
+ * the rating, not with the bolts' size), nodes solved when a
  * sample first needs them, and interpolated linearly in each of Fa, Fr and M in between (no ratio
- * of one load applied to others).  Where the linear solution opens the mounting face at a node
+ * of one load applied to others).  A node whose Newton stalls (ring.h sl_ring_solve) below a residual of
+ * SL_FLEXIBLE_FATIGUE_RESIDUAL of its load is taken (counted: its forces err by about that fraction of
+ * the load, far below the interpolation's).  Where the linear solution opens the mounting face at a node
  * (with VDI 2230 data: a bolt beyond (FM,min - FZ) / (1 - Phi), R5) the node is the open face's
  * non-linear solution (ring.h sl_ring_bolt_forces_open) at that load.  Interpolation error: zero
  * where the force is linear in the loads (the rigid ring's limit is reproduced to rounding); else
  * bounded by the second differences over a cell (tests/test_boltfat.c measures it at the cells'
  * centres).  The grid is the stream's own (no state shared between pieces). */
-#define SL_FLEXIBLE_FATIGUE_STRESS 10e6 /* Pa of working force over A_s between nodes */
+#define SL_FLEXIBLE_FATIGUE_LEVELS 64      /* the grid's spacing: C0a / 64 in Fa and Fr, C0a Dpw / 256 in M */
+#define SL_FLEXIBLE_FATIGUE_RESIDUAL 1e-4  /* a stalled node's largest residual taken */
 typedef struct {
     int i, j, l;                     /* the node: Fa = i dFa, Fr = j dFr, M = l dM */
     int used;
@@ -406,6 +410,8 @@ typedef struct sl_flexible_fatigue {
     sl_flexible_node_t *node[2];     /* open addressing on (i, j, l) */
     size_t cap[2], n[2];
     int lifted[2];                   /* nodes where the face opened */
+    int stalled[2];                  /* node solves taken at a stalled residual, and its largest */
+    double residual[2];
 } sl_flexible_fatigue_t;
 
 /* Open the grids of s's bolt circles (fa->on[] 0 for both, SL_OK, when no circle's bolts are on

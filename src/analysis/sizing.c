@@ -422,10 +422,11 @@ static double fatigue_bolt_force(sl_sizing_stream_t *a, int k, const sl_ringload
     int opened;
     sl_diag_t d;
     int st = sl_flexible_fatigue_force(fl, a->s, k, x->fa, x->fr, x->m, &f, &opened, &d);
-    if (st != SL_OK) {
+    if (st != SL_OK) { /* in the stream's own words (as a rule's refusal): the load and the solver's message */
         a->status = st;
-        a->what = k ? "the second circle's bolts on the flexible rings (their fatigue)"
-                    : "the bolts on the flexible rings (their fatigue)";
+        snprintf(a->refusal, sizeof a->refusal, "the %sbolts on the flexible rings (their fatigue) at Fa %.6g N, "
+                 "Fr %.6g N, M %.6g N m: %.150s", k ? "second circle's " : "", x->fa, x->fr, x->m, d.message);
+        a->what = a->refusal;
         return 0.0;
     }
     a->cs->bolt_fatigue_opened[k] += opened;

@@ -7,6 +7,7 @@
 #include "base.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -648,15 +649,23 @@ static void evaluate(const sl_raceway_model_t *m, const double *x, const double 
             }
 }
 
-/* the rings' part: 1/2 (w - w0)' K (w - w0) and its gradient K (w - w0) into kw */
-static double ring_energy(const double *kmat, int z, const double *w, const double *w0, double *u, double *kw)
+/* the rings' part: 1/2 (w - w0)' K (w - w0) and its gradient K (w - w0) into kw; *magnitude the
+ * largest sum_j |K_ij u_j| (what K u's rounding is relative to) */
+static double ring_energy(const double *kmat, int z, const double *w, const double *w0, double *u, double *kw,
+                          double *magnitude)
 {
     double e = 0.0;
+    *magnitude = 0.0;
     for (int j = 0; j < z; j++) u[j] = w[j] - w0[j];
     for (int i = 0; i < z; i++) {
-        double s = 0.0;
-        for (int j = 0; j < z; j++) s += kmat[(size_t)i * z + j] * u[j];
+        double s = 0.0, a = 0.0;
+        for (int j = 0; j < z; j++) {
+            double t = kmat[(size_t)i * z + j] * u[j];
+            s += t;
+            a += fabs(t);
+        }
         kw[i] = s;
+        *magnitude = fmax(*magnitude, a);
         e += 0.5 * u[i] * s;
     }
     return e;
@@ -669,13 +678,14 @@ typedef struct {
     int z;
     eval_t ev;
     double *u, *kw, *a, *y, *yy; /* work */
+    double kw_magnitude;         /* the last potential()'s largest sum_j |K_ij u_j|, N */
 } solver_t;
 
 /* the total potential and its gradient at (x, w): gx, gw (the contacts' plus the rings') */
 static double potential(solver_t *s, const double *x, const double *w, double *gx, double *gw)
 {
     evaluate(s->m, x, w, &s->ev);
-    double e = s->ev.energy + ring_energy(s->kmat, s->z, w, s->w0, s->u, s->kw);
+    double e = s->ev.energy + ring_energy(s->kmat, s->z, w, s->w0, s->u, s->kw, &s->kw_magnitude);
     for (int i = 0; i < NDOF; i++) {
         e -= s->f[i] * x[i];
         gx[i] = s->ev.gx[i] - s->f[i];
@@ -750,7 +760,12 @@ static int newton(solver_t *s, double *x, double *w, double fscale, double *resi
     double e = potential(s, x, w, gx, gw);
     for (*iterations = 0; *iterations < NEWTON_MAX; (*iterations)++) {
         *residual = residual_of(gx, gw, z, fscale);
-        if (*residual < 1e-10) { /* the rings' K (w - w0) sums terms ~1e4 times the residual: its rounding */
+        /* the gradient's own resolution: K (w - w0) sums terms up to s->kw_magnitude (a soft structure
+         * under a stiff ring: the ring's seat moves as a body by centimetres, K's entries ~1e12 N/m,
+         * their sum cancels to the ring's force by 1e8), each rounded to DBL_EPSILON; below 64 times
+         * that (z = 97..300 terms, their roundings' random sum ~ sqrt(z) eps) no step can resolve more */
+        double floor_ = 64.0 * DBL_EPSILON * s->kw_magnitude / fscale;
+        if (*residual < 1e-10 || *residual < floor_) {
             st = SL_OK;
             break;
         }
@@ -764,12 +779,27 @@ static int newton(solver_t *s, double *x, double *w, double fscale, double *resi
             for (int i = 0; i < NDOF; i++) xt[i] = x[i] + t * px[i];
             for (int j = 0; j < z; j++) wt[j] = w[j] + t * pw[j];
             et = potential(s, xt, wt, gxt, gwt);
-            if (et <= e + 1e-4 * t * slope || fabs(et - e) <= 1e-15 * fabs(e)) {
+            if (et <= e + 1e-4 * t * slope || (ls == 0 && fabs(et - e) <= 1e-15 * fabs(e))) { /* a shorter step
+                                           at the potential's rounding is no progress: the merit below */
                 accepted = 1;
                 break;
             }
         }
-        if (!accepted) {
+        if (!accepted) { /* the potential is flat to second order at its minimum: its rounding (the rings'
+                            1/2 u' K u sums terms up to kw_magnitude |u|) can hide the Newton step's decrease;
+                            the full step is then taken while it halves the residual (the gradient's norm as
+                            the merit, Nocedal and Wright, Numerical Optimization, 2nd ed. 2006, 11.2) */
+            for (int i = 0; i < NDOF; i++) xt[i] = x[i] + px[i];
+            for (int j = 0; j < z; j++) wt[j] = w[j] + pw[j];
+            et = potential(s, xt, wt, gxt, gwt);
+            if (residual_of(gxt, gwt, z, fscale) < 0.5 * residual_of(gx, gw, z, fscale)) {
+                memcpy(x, xt, sizeof xt);
+                memcpy(w, wt, sizeof(double) * (size_t)z);
+                memcpy(gx, gxt, sizeof gxt);
+                memcpy(gw, gwt, sizeof(double) * (size_t)z);
+                e = et;
+                continue;
+            }
             *residual = residual_of(gx, gw, z, fscale);
             if (*residual < 1e-7) st = SL_OK; /* at the potential's resolution */
             potential(s, x, w, gx, gw);
@@ -907,12 +937,10 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     for (int i = 0; i < NDOF; i++) fscale = fmax(fscale, fabs(f[i]));
     if (!(fscale > 0.0)) fscale = m->k_pair * pow(m->g.ball_diameter * 1e-3, 1.5) * z; /* no load: a small Hertz load */
     st = newton(&s, x, wv, fscale, &r->residual, &r->iterations);
-    if (st == SL_ECHECK) {
+    if (st != SL_OK && st != SL_ECHECK) goto out;
+    if (st == SL_ECHECK) /* the last iterate is filled in all the same, its residual said */
         sl_diag_set(diag, SL_ECHECK, NULL, 0, "the flexible rings' equilibrium did not converge (residual %.3g)",
                     r->residual);
-        goto out;
-    }
-    if (st) goto out;
     evaluate(m, x, wv, &s.ev);
     memcpy(gwc, s.ev.gw, sizeof(double) * (size_t)z);
     result_fill(m, rm, x, wv, gwc, r, q1, q2);

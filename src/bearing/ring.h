@@ -256,7 +256,14 @@ typedef struct {
  * receive the element loads of both pairs, the rings' relative deflection at the balls (closing
  * pair 1) and the balls' axial force on the rings at each position (N, the sense that opens
  * pair 1: what the structure carries there).
- * SL_EINVAL for a non-finite load, SL_ECHECK when Newton fails, SL_ENOMEM. */
+ * SL_EINVAL for a non-finite load, SL_ECHECK when Newton fails (r and the arrays then hold its last
+ * iterate, r->residual its residual: a caller may take it where that residual is small enough for
+ * its purpose), SL_ENOMEM.  Newton stops at a residual of 1e-10 or, above it, at the gradient's own
+ * rounding (64 eps max_i sum_j |K_ij (w - w0)_j| / load scale); known stall: a soft structure
+ * under a stiff ring (k / k_2 below ~1e-3) leaves the Schur complement on the rigid displacements
+ * the small difference of the contacts' stiffness (~1e11 N/m) and the rings' rigid-body modes on
+ * their foundation (~1e6 N/m): its step is lost to rounding and the residual stalls at 1e-7..1e-5
+ * (a formulation in x + w would remove the near-degeneracy; not done). */
 int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const sl_raceway_load_t *load,
                   sl_ring_result_t *r, double *q1, double *q2, double *w, double *f, sl_diag_t *diag);
 

@@ -1,0 +1,98 @@
+#!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
+# test_boltfat.sh — the bolts' fatigue on the flexible rings (issue 27; raceway_pass.h
+# sl_flexible_fatigue_t): with a <structure> each sample's most loaded bolt comes from the flexible
+# rings.  Cases: cases/excavator-soft-sector.xml without VDI 2230 data (so that EN 1993-1-9's
+# category 50 check bolt_fatigue_damage is reported) and with load-factor 1 (so that the rigid
+# ring's stress ranges reach the S-N line: a damage of 0 on both sides could not fail).
+#   bad input first: a structure whose inner ring is stiffer than the schema allows is refused;
+#   the rigid limit: the same case with no <structure> (today's rigid 4 M / (n Db) - Fa / n) against
+#     rings of 1000 x 1000 mm and 500 x 500 mm on uniform structures: the bolt force and the bolt
+#     fatigue damage approach the rigid ones as the thin ring's k / (k + k_2) falls (Hetenyi, Beams on
+#     Elastic Foundation, 1946: a ring's n-th harmonic passes the foundation by k / (k + k_n), k_n
+#     ring.h's closed form with Timoshenko's shear in series): |F / F_rigid - 1| <= k / (k + k_2) and
+#     |D / D_rigid - 1| <= (1 + k / (k + k_2))^5 - 1 (category 50's S-N slope m <= 5), and the
+#     deviations order as the ratios do; the input ranges (width <= 1 m, stiffness >= 1 N/mm per mm,
+#     and ring.h's solver stall on softer structures) do not reach a rigid limit to 1e-9;
+#   the soft sector: the shipped structure (200 against 8000 N/mm per mm under the boom foot) raises
+#     the most loaded bolt 2.6 x (the static check) and so its stress ranges: the damage rises above
+#     the rigid ring's; the check's basis says "flexible rings on this structure" (the rigid case's
+#     does not).
+# usage: test_boltfat.sh path/to/slewlife   (run from the source folder)
+set -u
+SL=$1
+. "$(dirname "$0")/check.sh"
+PY=/usr/bin/python3
+[ -x "$PY" ] || PY=python3
+S=cases/excavator-soft-sector.xml
+sed -e 's/ property-class="10.9"//' -e 's/load-factor="0.3"/load-factor="1"/' "$S" > "$T/soft.xml"
+grep -q 'load-factor="1"' "$T/soft.xml" && ! grep -q 'property-class' "$T/soft.xml" && ok || bad "soft.xml not made"
+# structure NAME WIDTH STIFFNESS: both rings WIDTH x WIDTH mm on a uniform STIFFNESS (N/mm per mm)
+structure() {
+  "$PY" - "$T/soft.xml" "$T/$1.xml" "$2" "$3" <<'PY'
+import re, sys
+s = open(sys.argv[1]).read()
+w, k = sys.argv[3], sys.argv[4]
+new = ('<structure unit="mm" stress-unit="MPa">'
+       '<ring side="inner" frame="upper" width="%s" height="%s" stiffness="%s"/>'
+       '<ring side="outer" frame="lower" width="%s" height="%s" stiffness="%s"/></structure>' % (w, w, k, w, w, k))
+s2 = re.sub(r'<structure unit="mm".*?</structure>', new if w != "none" else "", s, flags=re.S)
+assert s2 != s
+open(sys.argv[2], "w").write(s2)
+PY
+}
+# ---- bad input first
+structure wide 2000 4000
+"$SL" validate "$T/wide.xml" >"$T/out" 2>"$T/err"; st=$?
+[ "$st" = 2 ] && ok || bad "a 2 m ring: exit $st, expected 2"
+expect_message "a 2 m ring" "@width"
+# ---- the runs
+structure rigid none 0
+structure w1000k4000 1000 4000
+structure w1000k1000 1000 1000
+structure w500k4000 500 4000
+for c in soft rigid w1000k4000 w1000k1000 w500k4000; do
+  "$SL" run -q "$T/$c.xml" -o "$T/$c.pdf" >"$T/out" 2>"$T/err"
+  [ -s "$T/$c.json" ] && ok || { bad "$c: no results"; cat "$T/err" >&2; }
+done
+"$PY" - "$T" <<'PY' && ok || bad "the rigid limit and the soft sector"
+import json, math, sys
+T = sys.argv[1]
+def check(name, cid):
+    c = json.load(open("%s/%s.json" % (T, name)))["candidates"][0]
+    return next(ch for ch in c["checks"] if ch["id"] == cid)
+def fd(name):
+    return check(name, "bolt_force")["value"]["value"], check(name, "bolt_fatigue_damage")["value"]["value"]
+fr, dr = fd("rigid")
+assert dr > 0.01, "the rigid damage %g: the test needs the S-N line reached" % dr
+# the thin ring's k_2 (ring.h): n^2 (n^2-1)^2 EI GJ / (R^4 (EI + n^2 GJ)), shear R^2/(n^2 kappa G A) in series
+E, nu = 207e9, 0.3
+G = E / (2 * (1 + nu))
+R = 0.625  # Dpw / 2
+def ratio(width_mm, k_nmm):
+    b = h = width_mm * 1e-3
+    area, i = b * h, h * b ** 3 / 12
+    j = b * b ** 3 * (1 / 3 - 0.21 * (b / b) * (1 - b ** 4 / (12 * b ** 4)))  # Roark table 10.7 case 4
+    n = 2
+    kn = n ** 2 * (n ** 2 - 1) ** 2 * E * i * G * j / (R ** 4 * (E * i + n ** 2 * G * j))
+    kn = 1 / (1 / kn + R ** 2 / (n ** 2 * 5 / 6 * G * area))
+    k = k_nmm * 1e6
+    return k / (k + kn)
+dev = []
+for name, w, k in (("w1000k1000", 1000, 1000), ("w1000k4000", 1000, 4000), ("w500k4000", 500, 4000)):
+    f, d = fd(name)
+    eps = ratio(w, k)
+    ef, ed = f / fr - 1, d / dr - 1
+    print("%-11s k/(k+k2) %.2e: force %+.2e, damage %+.2e (bounds %.2e, %.2e)" % (name, eps, ef, ed, eps, (1 + eps) ** 5 - 1))
+    assert abs(ef) <= eps, (name, ef, eps)
+    assert abs(ed) <= (1 + eps) ** 5 - 1, (name, ed, eps)
+    dev.append((eps, abs(ef), abs(ed)))
+assert dev[0][0] < dev[1][0] < dev[2][0]
+assert dev[0][1] < dev[1][1] < dev[2][1] and dev[0][2] < dev[1][2] < dev[2][2], dev
+fs, ds = fd("soft")
+print("soft sector: force %.4g kN (rigid %.4g), damage %.4g (rigid %.4g)" % (fs * 1e-3, fr * 1e-3, ds, dr))
+assert fs > fr and ds > dr
+assert "flexible rings on this structure" in check("soft", "bolt_fatigue_damage")["basis"]
+assert "flexible rings" not in check("rigid", "bolt_fatigue_damage")["basis"]
+PY
+check_report test_boltfat
