@@ -444,7 +444,7 @@ static void check_old_version(sl_run_t *out, const char *cut, unsigned char vers
     }
     CHECK(sl_state_read(cut, &out->dc, &s, &d) == SL_EINVAL);
     CHECK_CONTAINS(d.message, want);
-    CHECK_CONTAINS(d.message, "reads version 8");
+    CHECK_CONTAINS(d.message, "reads version 9");
     sl_state_clear(&s);
 }
 
@@ -479,7 +479,8 @@ static void test_forgeries(sl_run_t *out, const char *valid, const char *cut)
     sl_state_clear(&s);
     /* versions 2 (raw records), 3 (no raceway pass, every measured history by the digest of its
      * file), 4 (no candidates of the flexible rings, issue 27), 5 (no load frame of a raceway
-     * point) and 6 (no bucketed raceway pass): the magic, then the version as
+     * point), 6 (no bucketed raceway pass), 7 (no roller raceway pass) and 8 (no split roller pass
+     * of a long cycle): the magic, then the version as
      * a 4-byte little-endian number; each refused by name */
     check_old_version(out, cut, 2, "version 2");
     check_old_version(out, cut, 3, "version 3 (no raceway pass");
@@ -487,6 +488,7 @@ static void test_forgeries(sl_run_t *out, const char *valid, const char *cut)
     check_old_version(out, cut, 5, "version 5 (no load frame of the raceway's points");
     check_old_version(out, cut, 6, "version 6 (no bucketed raceway pass");
     check_old_version(out, cut, 7, "version 7 (no roller raceway pass");
+    check_old_version(out, cut, 8, "version 8 (no split roller pass of a long cycle");
 }
 
 /* ---- the raceway pass's records forged ------------------------------------------------------ */

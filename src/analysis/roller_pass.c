@@ -65,8 +65,22 @@ int sl_roller_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *d
     r->c = a->c;
     r->k_first = a->k0;
     r->factor = a->dc->duty.application_factor;
+    r->grain = sl_roller_piece_grain(n_samples);
+    for (int i = 0; i < SL_ROLLER_RACEWAYS; i++)
+        sl_xsum_zero(&r->damage_sum[i]);
     a->roller = r;
     return SL_OK;
+}
+
+size_t sl_roller_piece_grain(size_t n_samples)
+{
+    size_t per_bucket = sl_trace_bucket_samples(n_samples); /* trace.h's grid */
+    return per_bucket <= SL_ROLLER_PASS_EXACT_PER_BUCKET ? 1 : per_bucket;
+}
+
+int sl_roller_stream_replays(const sl_roller_stream_t *r)
+{
+    return r->grain == 1;
 }
 
 /* 1 / (life of each raceway in revolutions) at a displacement (sl_roller_life: ISO/TS 16281's
@@ -137,11 +151,58 @@ static void sample_point(sl_roller_point_t *g, const sl_roller_stream_t *r, cons
              r->dc->cycle[r->c].phase[x->info.phase].name, x->info.t);
 }
 
+/* one step's damage of each raceway: the trapezoid of the damage rate over the rolling angle |dq1| / 2 pi
+ * (Palmgren-Miner, raceway_pass.c add_life) */
+static void step_damage(const double before[SL_ROLLER_RACEWAYS], const double rate[SL_ROLLER_RACEWAYS], double dtheta,
+                        double step[SL_ROLLER_RACEWAYS])
+{
+    for (int i = 0; i < SL_ROLLER_RACEWAYS; i++)
+        step[i] = 0.5 * (before[i] + rate[i]) * dtheta / (2.0 * SL_PI);
+}
+
+/* a step's damage into the sum: the running sum of one chain, or the split pass's exact sum */
+static void add_damage(sl_roller_stream_t *r, const double step[SL_ROLLER_RACEWAYS])
+{
+    for (int i = 0; i < SL_ROLLER_RACEWAYS; i++) {
+        if (r->grain > 1)
+            sl_xsum_add(&r->damage_sum[i], step[i]);
+        else
+            r->damage[i] += step[i];
+    }
+}
+
+/* the split pass's grid point k: its life rate whatever its step (the next step's first end); at the
+ * piece's first sample k0 > 0 also its head, the join's end of the step into k0 */
+static void grid_rate(sl_roller_stream_t *r, const sl_ringload_sample_t *x, size_t k, const sl_raceway_load_t *load,
+                      const sl_roller_result_t *res)
+{
+    if (!working_rate(r, load, res, r->rate)) {
+        stream_fail(r, x, 1.0, "the working load's solve for the life failed");
+        return;
+    }
+    r->rate_valid = 1;
+    if (k > 0 && k == r->k_first) {
+        r->head = 1;
+        r->head_q1 = x->q[0];
+        r->head_load = *load;
+        r->head_warm = res->disp;
+        memcpy(r->head_rate, r->rate, sizeof r->head_rate);
+    }
+}
+
 /* sample k: solved and accumulated, or (replay) solved and its damage step added only */
 static void stream_sample(sl_roller_stream_t *r, const sl_ringload_sample_t *x, size_t k, int replay)
 {
     if (r->status != SL_OK)
         return;
+    if (replay && r->grain > 1) { /* the split pass replays nothing (sl_roller_stream_replays): never reached */
+        r->status = SL_EINTERNAL;
+        snprintf(r->message, sizeof r->message, "the split roller pass of a long cycle replays no sample");
+        return;
+    }
+    int grid = r->grain > 1 && k % r->grain == 0;
+    if (grid) /* a grid point: both chains restart from the solver's own start (roller_pass.h) */
+        r->have_warm = r->have_life_warm = 0;
     sl_roller_cycle_t *cy = &r->own;
     sl_raceway_load_t load;
     sl_raceway_pass_ring_load(x->fa, x->fr, x->m, x->lambda, &load); /* Fr and M as vectors in the ring plane */
@@ -168,12 +229,14 @@ static void stream_sample(sl_roller_stream_t *r, const sl_ringload_sample_t *x, 
     }
     /* the life: Palmgren-Miner along the rolling, the trapezoid of the damage rate over |dq1| / 2 pi
      * (raceway_pass.c add_life), at the working load (the life has no safety factor) */
-    double q1 = x->q[0], dtheta = k > 0 ? fabs(q1 - r->prev_q1) : 0.0;
-    r->prev_q1 = q1;
+    double q1 = x->q[0], dtheta = k > 0 && !(grid && k == r->k_first) ? fabs(q1 - r->prev_q1) : 0.0;
+    r->prev_q1 = q1; /* the step into a split piece's first sample is the join's (its head) */
     sl_raceway_load_t load_before = r->load_before;
     r->load_before = load;
     if (!(dtheta > 0.0)) {
         r->rate_valid = 0;
+        if (grid)
+            grid_rate(r, x, k, &load, &res);
         return;
     }
     double rate[SL_ROLLER_RACEWAYS];
@@ -190,8 +253,9 @@ static void stream_sample(sl_roller_stream_t *r, const sl_ringload_sample_t *x, 
         stream_fail(r, x, 1.0, "the working load's solve for the life failed");
         return;
     }
-    for (int i = 0; i < SL_ROLLER_RACEWAYS; i++) /* a replay too: the sum runs from the cycle's first sample */
-        r->damage[i] += 0.5 * (r->rate[i] + rate[i]) * dtheta / (2.0 * SL_PI);
+    double step[SL_ROLLER_RACEWAYS];
+    step_damage(r->rate, rate, dtheta, step);
+    add_damage(r, step); /* a replay too: the sum runs from the cycle's first sample */
     memcpy(r->rate, rate, sizeof rate);
     r->rate_valid = 1;
 }
@@ -206,6 +270,37 @@ void sl_roller_stream_replay(sl_roller_stream_t *r, const sl_ringload_sample_t *
     stream_sample(r, x, k, 1);
 }
 
+/* the split pass's life across the join: the step from a's last sample into b's first (b's head),
+ * its first end's rate solved as the one run solves it where a's last step did not roll (from the
+ * solve at b's first sample), then b's exact sums and its last sample's q1, load and rate */
+static void life_join(sl_roller_stream_t *a, const sl_roller_stream_t *b)
+{
+    double dtheta = b->head && a->own.samples > 0 ? fabs(b->head_q1 - a->prev_q1) : 0.0;
+    if (dtheta > 0.0 && a->status == SL_OK) {
+        if (!a->rate_valid) {
+            sl_roller_result_t before;
+            sl_diag_t d;
+            if (sl_roller_solve(&a->p->model, &a->load_before, &b->head_warm, &before, &d) != SL_OK) {
+                a->status = SL_ECHECK;
+                snprintf(a->message, sizeof a->message, "the roller raceway distribution at the working load of "
+                         "sample %zu (the step into the piece from sample %zu): %.200s", b->k_first - 1, b->k_first,
+                         d.message);
+                return;
+            }
+            life_rate(&a->p->model, &before.disp, a->rate);
+        }
+        double step[SL_ROLLER_RACEWAYS];
+        step_damage(a->rate, b->head_rate, dtheta, step);
+        add_damage(a, step);
+    }
+    for (int i = 0; i < SL_ROLLER_RACEWAYS; i++)
+        sl_xsum_merge(&a->damage_sum[i], &b->damage_sum[i]);
+    a->rate_valid = b->rate_valid;
+    memcpy(a->rate, b->rate, sizeof a->rate);
+    a->load_before = b->load_before;
+    a->prev_q1 = b->prev_q1;
+}
+
 void sl_roller_stream_join(sl_roller_stream_t *a, const sl_roller_stream_t *b)
 {
     if (a->status == SL_OK && b->status != SL_OK) {
@@ -214,6 +309,8 @@ void sl_roller_stream_join(sl_roller_stream_t *a, const sl_roller_stream_t *b)
     }
     sl_roller_cycle_t *x = &a->own;
     const sl_roller_cycle_t *y = &b->own;
+    if (a->grain > 1 && y->samples > 0) /* before a's counts grow: it reads whether a has samples */
+        life_join(a, b);
     x->samples += y->samples;
     x->solved += y->solved;
     if (y->max_iterations > x->max_iterations)
@@ -227,7 +324,7 @@ void sl_roller_stream_join(sl_roller_stream_t *a, const sl_roller_stream_t *b)
                                                                x->row_peak[w].result.row[w].line_max))
             x->row_peak[w] = y->row_peak[w];
     sl_trace_join(&x->p_max, &y->p_max, b->k_first);
-    if (y->samples > 0) /* b's sum runs from the cycle's first sample, through a's */
+    if (y->samples > 0 && a->grain == 1) /* b's sum runs from the cycle's first sample, through a's */
         memcpy(a->damage, b->damage, sizeof a->damage);
 }
 
@@ -238,7 +335,8 @@ int sl_roller_stream_end(sl_roller_stream_t *r, const char *bearing, sl_diag_t *
                            r->dc->cycle[r->c].name, r->message);
     sl_roller_cycle_t *cy = &r->own;
     cy->valid = cy->governing.valid;
-    memcpy(cy->damage, r->damage, sizeof cy->damage);
+    for (int i = 0; i < SL_ROLLER_RACEWAYS; i++) /* the split pass's exact sum rounded once */
+        cy->damage[i] = r->grain > 1 ? sl_xsum_value(&r->damage_sum[i]) : r->damage[i];
     sl_roller_cycle_t *to = &r->p->cycle[r->c]; /* the figures move to the candidate */
     sl_trace_clear(&to->p_max);
     *to = *cy;

@@ -14,7 +14,16 @@
  * piece of a cycle (state.h) that begins at sample k0 > 0 replays the samples before it
  * (sl_roller_stream_replay: their solves and the life's damage sum only), so that each of its
  * solves starts from the bits the one run starts it from and its damage sum goes on from the same
- * partial sum; its figures join onto the pieces before (sl_roller_stream_join) bit for bit.
+ * partial sum; its figures join onto the pieces before (sl_roller_stream_join) bit for bit.  A
+ * long cycle (more than SL_ROLLER_PASS_EXACT_PER_BUCKET samples a time bucket of trace.h, i.e. more
+ * than 2 x SL_TRACE_BUCKETS samples) splits instead on that bucket grid without replaying
+ * (sl_roller_piece_grain): at each grid point (a sample k, k a multiple of the bucket's samples) both
+ * warm-start chains restart from the solver's own start, so a solve depends only on the samples of
+ * its own bucket; the grid point's life rate is solved whatever its step (the next step's first end,
+ * in one run and in pieces alike); the damage steps are summed exactly (xsum.h); a piece that begins
+ * at a grid point k0 > 0 keeps its head (q1, working load, solve and rate at k0) and the merge adds
+ * the step from k0 - 1 into k0, so that each piece solves only its own samples and any split gives
+ * the one run's bits.
  * Then the load cases and spectrum rows, the limiting load diagram from the geometry (Fr = 0,
  * Fa >= 0: the largest M with p_max = p_lim, bisection on M with the solver) and the checks:
  *   raceway_pressure   p_max(fs x load) <= p_lim (4000 MPa, ISO 76:2006's roller basis, or the
@@ -55,8 +64,11 @@
 #include "sizing.h"
 #include "status.h"
 #include "trace.h"
+#include "xsum.h"
 
 #define SL_ROLLER_PASS_LIMIT_POINTS 17 /* points of the computed limiting load diagram */
+#define SL_ROLLER_PASS_EXACT_PER_BUCKET 2 /* at most this many samples a time bucket: one warm-start chain,
+                                             a piece replays the samples before it */
 
 /* A solved load point: where it comes from, its ring load and the distribution. */
 typedef struct {
@@ -154,6 +166,14 @@ typedef struct sl_roller_stream {
     double rate[SL_ROLLER_RACEWAYS];
     sl_raceway_load_t load_before;   /* the sample before's working load */
     double prev_q1;
+    /* the split pass of a long cycle (grain > 1, sl_roller_piece_grain) */
+    size_t grain;                    /* samples between the chains' restarts; 1: one chain, pieces replay */
+    sl_xsum_t damage_sum[SL_ROLLER_RACEWAYS]; /* the damage steps within the piece, exact */
+    int head;                        /* the piece begins at a grid point k0 > 0: the join's step into it */
+    double head_q1;                  /* q1 at k0, rad */
+    sl_raceway_load_t head_load;     /* its working load */
+    sl_raceway_displacement_t head_warm; /* its solve at fs x load (the start of the sample before's rate) */
+    double head_rate[SL_ROLLER_RACEWAYS]; /* its life rate at the working load */
     int status;
     char message[400];
 } sl_roller_stream_t;
@@ -165,6 +185,15 @@ int sl_roller_pass_begin(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *di
 /* Start cycle c of n_samples samples, or a piece of it from sample a->k0: a->roller. */
 int sl_roller_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *diag);
 
+/* The grain of a piece's sample range in a cycle of n_samples samples: 1 where the roller pass
+ * replays (at most SL_ROLLER_PASS_EXACT_PER_BUCKET samples a time bucket), else the time bucket's
+ * samples (trace.h sl_trace_bucket_samples): a piece's first and end sample multiples of it. */
+size_t sl_roller_piece_grain(size_t n_samples);
+
+/* 1 when a piece of r's cycle that begins after its first sample replays the samples before it
+ * (sl_roller_stream_replay); 0 for the split pass of a long cycle. */
+int sl_roller_stream_replays(const sl_roller_stream_t *r);
+
 /* Sample k of the cycle. */
 void sl_roller_stream_sample(sl_roller_stream_t *r, const sl_ringload_sample_t *x, size_t k);
 
@@ -174,8 +203,9 @@ void sl_roller_stream_replay(sl_roller_stream_t *r, const sl_ringload_sample_t *
 
 /* The figures of b (the piece that follows a's samples) joined onto a's as one stream makes them:
  * counts added, the largest utilisation with its sample (of equal ones the earlier), the p_max
- * trace, the most evaluations; the damage is b's (its sum runs from the cycle's first sample).  A
- * failure of b becomes a's. */
+ * trace, the most evaluations; the damage is b's (its sum runs from the cycle's first sample); the
+ * split pass: the step into b's first sample added (one solve where a's last rate is not held), the
+ * exact sums merged.  A failure of b becomes a's. */
 void sl_roller_stream_join(sl_roller_stream_t *a, const sl_roller_stream_t *b);
 
 /* End the cycle: the figures moved into p->cycle[c]; the first failure of a solve, with its sample. */

@@ -832,14 +832,15 @@ void sl_sizing_stream_sample(sl_sizing_stream_t *a, const sl_ringload_sample_t *
 
 int sl_sizing_stream_replays(const sl_sizing_stream_t *a)
 {
-    return (a->raceway != NULL && sl_raceway_stream_replays(a->raceway)) || a->roller != NULL;
+    return (a->raceway != NULL && sl_raceway_stream_replays(a->raceway)) ||
+           (a->roller != NULL && sl_roller_stream_replays(a->roller));
 }
 
 void sl_sizing_stream_replay(sl_sizing_stream_t *a, const sl_ringload_sample_t *x)
 {
     if (a->raceway && a->cs->in_duty && sl_raceway_stream_replays(a->raceway))
         sl_raceway_stream_replay(a->raceway, x, x->index);
-    if (a->roller && a->cs->in_duty)
+    if (a->roller && a->cs->in_duty && sl_roller_stream_replays(a->roller))
         sl_roller_stream_replay(a->roller, x, x->index);
 }
 

@@ -23,13 +23,19 @@ static const char magic[16] = "SLEWLIFE-STATE\n";
 /* ---- the case's fingerprint --------------------------------------------------------------- */
 
 /* the grain of cycle c's pieces: the bucketed raceway pass's time bucket where a bearing has a ball
- * <raceway> (raceway_pass.h sl_raceway_piece_grain), else 1 */
+ * <raceway> (raceway_pass.h sl_raceway_piece_grain), the split roller pass's where one has a roller
+ * <raceway> (roller_pass.h sl_roller_piece_grain), else 1; each is 1 or trace.h's bucket, so the
+ * largest is a multiple of every one */
 static size_t cycle_grain(const sl_dutycycle_t *dc, size_t c)
 {
-    for (size_t b = 0; b < dc->n_bearings; b++)
-        if (dc->bearing[b].has_raceway)
-            return sl_raceway_piece_grain(sl_cycle_sample_count(&dc->cycle[c]));
-    return 1;
+    size_t n = sl_cycle_sample_count(&dc->cycle[c]), grain = 1;
+    for (size_t b = 0; b < dc->n_bearings; b++) {
+        size_t g = dc->bearing[b].has_raceway          ? sl_raceway_piece_grain(n)
+                   : dc->bearing[b].has_roller_raceway ? sl_roller_piece_grain(n)
+                                                       : 1;
+        grain = g > grain ? g : grain;
+    }
+    return grain;
 }
 
 /* the samples [k0, k1) of piece `part` of `parts` of cycle c (sl_state_compute): n part / parts
@@ -1051,6 +1057,82 @@ static void put_roller_point(io_t *io, const sl_roller_point_t *g)
         put_fields(io, &g->result.row[k], roller_row_fields, N_FIELDS(roller_row_fields));
 }
 
+/* a displacement of the rings: its five components (finite when read back) */
+static void put_displacement(io_t *io, const sl_raceway_displacement_t *d)
+{
+    const double v[5] = {d->axial, d->radial, d->tilt, d->radial_t, d->tilt_t};
+    for (int i = 0; i < 5; i++)
+        put_f64(io, v[i]);
+}
+
+static void get_displacement(io_t *io, sl_raceway_displacement_t *d)
+{
+    double v[5];
+    for (int i = 0; i < 5; i++)
+        v[i] = get_real(io, 0);
+    *d = (sl_raceway_displacement_t){v[0], v[1], v[2], v[3], v[4]};
+}
+
+/* life rates of the roller raceways: finite, not negative (when read back) */
+static void put_roller_rates(io_t *io, const double rate[SL_ROLLER_RACEWAYS])
+{
+    for (int i = 0; i < SL_ROLLER_RACEWAYS; i++)
+        put_f64(io, rate[i]);
+}
+
+static void get_roller_rates(io_t *io, double rate[SL_ROLLER_RACEWAYS])
+{
+    for (int i = 0; i < SL_ROLLER_RACEWAYS; i++) {
+        rate[i] = get_real(io, 0);
+        if (!(rate[i] >= 0.0))
+            io->bad = 1;
+    }
+}
+
+/* the split roller pass of a long cycle (roller_pass.c life_join): the piece's exact damage sums, its
+ * head (the first sample's q1, load, solve and rate, for the join's step into it) and its tail (the
+ * last sample's rate when held, load and q1, for the step out of it) */
+static void put_roller_split(io_t *io, const sl_roller_stream_t *r)
+{
+    for (int i = 0; i < SL_ROLLER_RACEWAYS; i++)
+        put_xsum(io, &r->damage_sum[i]);
+    put_u64(io, (uint64_t)r->head);
+    put_f64(io, r->head_q1);
+    put_load(io, &r->head_load);
+    put_displacement(io, &r->head_warm);
+    put_roller_rates(io, r->head_rate);
+    put_u64(io, (uint64_t)r->rate_valid);
+    put_roller_rates(io, r->rate);
+    put_load(io, &r->load_before);
+    put_f64(io, r->prev_q1);
+}
+
+/* read back as a split pass over samples [k0, k1) makes it: on the grid, the head exactly when the
+ * piece begins after the cycle's first sample and has samples, sums, rates and angles finite, the
+ * sums and rates not negative */
+static void get_roller_split(io_t *io, sl_roller_stream_t *r, const sl_analysis_piece_t *p)
+{
+    if (p->k0 % r->grain != 0 || (p->k1 % r->grain != 0 && p->k1 != p->r.n))
+        io->bad = 1;
+    for (int i = 0; i < SL_ROLLER_RACEWAYS; i++) {
+        get_xsum(io, &r->damage_sum[i]);
+        double v = sl_xsum_value(&r->damage_sum[i]);
+        if (!(v >= 0.0 && v < 1e300))
+            io->bad = 1;
+    }
+    r->head = (int)get_count(io, 1);
+    if (r->head != (p->k0 > 0 && p->k1 > p->k0))
+        io->bad = 1;
+    r->head_q1 = get_real(io, 0);
+    get_load(io, &r->head_load);
+    get_displacement(io, &r->head_warm);
+    get_roller_rates(io, r->head_rate);
+    r->rate_valid = (int)get_count(io, 1);
+    get_roller_rates(io, r->rate);
+    get_load(io, &r->load_before);
+    r->prev_q1 = get_real(io, 0);
+}
+
 /* a candidate's roller raceway pass over the piece (roller_pass.h): its counts, governing point
  * (the largest utilisation), each row's peak (its largest line load: the case depth's slice), p_max
  * trace and the damage's running sum; the warm starts and rates are the next piece's own (it
@@ -1067,6 +1149,8 @@ static void put_roller(io_t *io, const sl_roller_stream_t *r, const sl_analysis_
     put_trace(io, &cy->p_max, p->k0, p->k1);
     for (int i = 0; i < SL_ROLLER_RACEWAYS; i++)
         put_f64(io, r->damage[i]);
+    if (r->grain > 1)
+        put_roller_split(io, r);
 }
 
 /* 1 when a roller distribution read back is one the model makes: its rows' rollers, slices and
@@ -1141,6 +1225,8 @@ static void get_roller(io_t *io, sl_roller_stream_t *r, const sl_analysis_piece_
         if (!(r->damage[i] >= 0.0 && r->damage[i] < 1e300))
             io->bad = 1;
     }
+    if (r->grain > 1)
+        get_roller_split(io, r, p);
 }
 
 /* a candidate's stream and its cycle record */
@@ -1331,7 +1417,7 @@ static int read_head(io_t *io, sl_state_info_t *info, uint64_t counts[3], size_t
         return sl_diag_set(diag, SL_EINVAL, io->path, 0, "not an analysis state of slewlife (no magic "
                            "'SLEWLIFE-STATE')");
     uint32_t version = (uint32_t)get_uint(io, 4);
-    if (version >= 2 && version <= 7)
+    if (version >= 2 && version <= 8)
         return sl_diag_set(diag, SL_EINVAL, io->path, 0, "analysis state version %u (%s, written by an older "
                            "slewlife): this slewlife reads version %u only; run the pieces again with it",
                            (unsigned)version, version == 2 ? "raw records"
@@ -1339,7 +1425,8 @@ static int read_head(io_t *io, sl_state_info_t *info, uint64_t counts[3], size_t
                            : version == 4 ? "no candidates of the flexible rings"
                            : version == 5 ? "no load frame of the raceway's points"
                            : version == 6 ? "no bucketed raceway pass"
-                                          : "no roller raceway pass",
+                           : version == 7 ? "no roller raceway pass"
+                                          : "no split roller pass of a long cycle",
                            (unsigned)SL_STATE_VERSION);
     if (version != SL_STATE_VERSION)
         return sl_diag_set(diag, SL_EINVAL, io->path, 0, "analysis state version %u; this slewlife reads version %u",

@@ -24,13 +24,17 @@
  * the infinities an extreme starts from), sizes against the case; a state that fails any
  * check is "truncated or damaged".  Versions 2 (raw records), 3 (every history by the digest
  * of its file, and no raceway pass), 4 (no candidates of the flexible rings), 5 (no load frame of
- * a raceway point), 6 (no bucketed raceway pass) and 7 (no roller raceway pass) are refused with
- * their own messages.
+ * a raceway point), 6 (no bucketed raceway pass), 7 (no roller raceway pass) and 8 (no split roller
+ * pass of a long cycle) are refused with their own messages.
  *
  * A candidate with a roller <raceway> (roller_pass.h) stores per piece its counts, its governing
  * point (the largest utilisation: the sample, its load, its distribution with every row), its
  * p_max trace and the life's damage sum from the cycle's first sample (a piece replays the
- * samples before it, as the ball pass that does not go by time bucket).
+ * samples before it, as the ball pass that does not go by time bucket).  A long cycle (more than
+ * 2 x SL_TRACE_BUCKETS samples) splits on the same bucket grid as the ball pass's and replays
+ * nothing (roller_pass.h sl_roller_piece_grain): it stores too the piece's damage steps as exact
+ * sums, its head (the first sample's q1, load, solve and life rate) and its tail (the last
+ * sample's rate flag and rate, load and q1), for the merge's step across the join.
  *
  * A candidate with <raceway> (raceway_pass.h) stores per piece its counts, its governing points
  * (largest p_max, largest reach: the sample, its load and its distribution), with a <structure>
@@ -59,9 +63,10 @@
 #include "sizing.h"
 #include "status.h"
 
-#define SL_STATE_VERSION 8 /* the format above; 2: raw records, 3: no digests of rows, no raceway pass, 4: no
+#define SL_STATE_VERSION 9 /* the format above; 2: raw records, 3: no digests of rows, no raceway pass, 4: no
                               candidates of the flexible rings, 5: no load frame of a raceway point, 6: no
-                              bucketed raceway pass, 7: no roller raceway pass: refused */
+                              bucketed raceway pass, 7: no roller raceway pass, 8: no split roller pass of
+                              a long cycle: refused */
 #define SL_STATE_MAX_PATH 4096
 #define SL_STATE_MAX_INPUTS 257 /* the catalogue and one measured history a cycle */
 #define SL_STATE_MAX_PIECES 65536 /* pieces a state file may hold (one a cycle) */

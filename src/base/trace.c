@@ -7,6 +7,12 @@
 
 #include "status.h"
 
+size_t sl_trace_bucket_samples(size_t n_samples)
+{
+    size_t per = n_samples / SL_TRACE_BUCKETS + (n_samples % SL_TRACE_BUCKETS != 0); /* ceil(n / buckets) */
+    return per ? per : 1;
+}
+
 int sl_trace_init(sl_trace_t *t, size_t n_cols, size_t n_samples)
 {
     return sl_trace_init_buckets(t, n_cols, n_samples, SL_TRACE_BUCKETS);

@@ -27,6 +27,10 @@ typedef struct {
     sl_bucket_t *b;     /* [col * n_buckets + bucket] */
 } sl_trace_t;
 
+/* The samples of one time bucket of a cycle of n_samples samples, ceil(n / SL_TRACE_BUCKETS) (1 for
+ * an empty cycle): the grid a run's traces share and a split pass's pieces begin on. */
+size_t sl_trace_bucket_samples(size_t n_samples);
+
 /* A trace of n_cols columns for a stream of n_samples samples: SL_OK or SL_ENOMEM. */
 int sl_trace_init(sl_trace_t *t, size_t n_cols, size_t n_samples);
 
