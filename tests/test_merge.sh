@@ -403,6 +403,24 @@ for N in $PIECES; do
   diff -r rw/ref-roller out >&2 && ok || bad "the roller case, $N pieces: the merged outputs differ from the one run"
   rm -rf out
 done
+# the same case at a tenth of its step (10001 samples, 3 a trace bucket): the roller pass splits on
+# a grid of every 16th bucket instead (roller_pass.h: the warm starts restart at each grid point, the damage
+# summed exactly, the merge adds the step across each join), a piece replays nothing, and 1, 2 and
+# 7 pieces under parallel, merged in reverse order, give the one run's outputs byte for byte
+sed 's/<cycle name="truck-loading" step="0.02">/<cycle name="truck-loading" step="0.002">/' \
+  rw/cases/excavator-40t-roller.xml > rw/cases/long-roller.xml
+grep -q 'step="0.002"' rw/cases/long-roller.xml && ok || bad "the long roller case was not made"
+LR=$(pwd -P)/rw/cases/long-roller.xml
+"$SL" run "$LR" -o out/r.pdf -q; [ $? -le 1 ] && ok || bad "the long roller case: the one run failed"
+grep -q '"roller_raceway"' out/r.json && ok || bad "the long roller case: the one run has no roller raceway figures"
+rm -rf rw/ref-long-roller; mv out rw/ref-long-roller
+for N in 1 2 7; do
+  run_pieces "$LR" "rw/long-roller-$N" "$N" && ok || bad "the long roller case, $N pieces: a piece failed under parallel"
+  "$SL" merge -q $(ls "rw/long-roller-$N"/*.state | sort -r) -o out/r.pdf; [ $? -le 1 ] && ok ||
+    bad "the long roller case, $N pieces: merge failed"
+  diff -r rw/ref-long-roller out >&2 && ok || bad "the long roller case, $N pieces: the merged outputs differ from the one run"
+  rm -rf out
+done
 # a piece's state with raceways is byte-reproducible too
 "$SL" run "$(pwd -P)/rw/cases/excavator-measured.xml" -q --state=rw/again.state --piece=5/7 &&
   cmp rw/again.state rw/excavator-measured-7/5.state >&2 && ok || bad "two runs of piece 5/7 (raceways) wrote different states"

@@ -205,6 +205,22 @@ typedef struct {
     int status;
 } route_t;
 
+static size_t replayed; /* samples route gave a piece as replays (sl_analysis_piece_replay) */
+
+/* the grain of cycle c's pieces, as sl_state_add_piece asks for it: the time bucket of the bucketed
+ * ball pass or of the split roller pass of a long cycle, else 1 */
+static size_t piece_grain(const sl_dutycycle_t *dc, size_t c)
+{
+    size_t n = sl_cycle_sample_count(&dc->cycle[c]), grain = 1;
+    for (size_t b = 0; b < dc->n_bearings; b++) {
+        size_t g = dc->bearing[b].has_raceway          ? sl_raceway_piece_grain(n)
+                   : dc->bearing[b].has_roller_raceway ? sl_roller_piece_grain(n)
+                                                       : 1;
+        grain = g > grain ? g : grain;
+    }
+    return grain;
+}
+
 /* one kernel pass, each sample to the piece whose range holds it, and replayed to every later
  * piece that needs the samples before it (sl_analysis_piece_replays: the raceway pass) */
 static int route(void *ctx, const sl_ringload_sample_t *x)
@@ -213,8 +229,10 @@ static int route(void *ctx, const sl_ringload_sample_t *x)
     while (r->at + 1 < r->parts && x->index >= r->piece[r->at]->k1)
         r->at++;
     for (size_t j = r->at + 1; j < r->parts; j++)
-        if (x->index < r->piece[j]->k0 && sl_analysis_piece_replays(r->piece[j]))
+        if (x->index < r->piece[j]->k0 && sl_analysis_piece_replays(r->piece[j])) {
             sl_analysis_piece_replay(r->piece[j], x);
+            replayed++;
+        }
     return sl_analysis_piece_sample(r->piece[r->at], x);
 }
 
@@ -239,9 +257,10 @@ static int split_states(const sl_dutycycle_t *dc, size_t parts, const int *cycle
     for (size_t c = 0; rc == SL_OK && c < dc->n_cycles; c++) {
         if (cycles && !cycles[c])
             continue;
-        size_t n = sl_cycle_sample_count(&dc->cycle[c]);
+        size_t n = sl_cycle_sample_count(&dc->cycle[c]), g = piece_grain(dc, c);
         for (size_t i = 0; i < parts && rc == SL_OK; i++) {
-            piece[i] = sl_state_add_piece(&st[first + i], c, n * i / parts, n * (i + 1) / parts, &d);
+            size_t k0 = n * i / parts / g * g, k1 = i + 1 == parts ? n : n * (i + 1) / parts / g * g;
+            piece[i] = sl_state_add_piece(&st[first + i], c, k0, k1, &d);
             rc = piece[i] ? SL_OK : d.status;
         }
         route_t r = {piece, parts, 0, SL_OK};
@@ -563,7 +582,9 @@ static void test_roller_forgeries(const char *xml)
     sl_run_t ref, merged;
     CHECK(reference_run(xml, &ref) == SL_OK);
     CHECK(write_outputs(&ref, "ref") == 0);
+    replayed = 0;
     CHECK(merged_run(xml, 2, &merged) == SL_OK);
+    CHECK(replayed > 0); /* a short cycle's second piece replays the first's samples */
     CHECK(write_outputs(&merged, "merged") == 0);
     CHECK(same_outputs("ref", "merged", NULL));
     sl_run_clear(&merged);
@@ -621,6 +642,100 @@ static void test_roller_forgeries(const char *xml)
     sl_state_t s;
     CHECK(sl_state_read(names[1], &dc, &s, &d) == SL_OK);
     sl_state_clear(&s);
+    for (size_t i = 0; i < n; i++)
+        remove(names[i]);
+    remove(cut);
+    sl_dutycycle_clear(&dc);
+    keep_raceway = 0;
+}
+
+/* the 40 t roller case at a tenth of its step (10001 samples, 3 a trace bucket: the split roller pass,
+ * roller_pass.h, its grid every 16 buckets: 48 samples) split 1, 2 and 7 ways on that grid gives the one run's outputs (a second
+ * formulation: sl_run_compute, which never splits) byte for byte, no piece replays a sample and each
+ * piece solves exactly its own samples; each field of the split life forged in the second piece's
+ * state (written by the writer itself: a valid SHA-256) is "truncated or damaged" */
+enum { SFORGE_HEAD, SFORGE_HEAD_RATE, SFORGE_HEAD_LOAD, SFORGE_SUM, SFORGE_RATE_FLAG, SFORGE_Q1, SFORGE_KINDS };
+static const char *const sforge_name[SFORGE_KINDS] = {
+    "no head after the cycle's first sample", "the head's rate negative", "the head's load 1e300",
+    "a damage sum negative", "the rate flag 2", "the last q1 NaN"};
+
+static void test_roller_split(const char *xml)
+{
+    sl_diag_t d;
+    sl_diag_clear(&d);
+    keep_raceway = 1;
+    sl_run_t ref;
+    CHECK(reference_run(xml, &ref) == SL_OK);
+    CHECK(ref.cycle && ref.cycle[0].per_bucket == 3); /* 10001 samples: the split pass, not the replaying one */
+    CHECK(write_outputs(&ref, "ref") == 0);
+    sl_run_clear(&ref);
+    static const size_t ways[] = {1, 2, 7};
+    for (size_t w = 0; w < sizeof ways / sizeof ways[0]; w++) {
+        sl_run_t m;
+        replayed = 0;
+        int rc = merged_run(xml, ways[w], &m);
+        CHECK(rc == SL_OK);
+        CHECK(replayed == 0);
+        if (rc == SL_OK) {
+            CHECK(write_outputs(&m, "merged") == 0);
+            int same = same_outputs("ref", "merged", NULL);
+            if (!same)
+                fprintf(stderr, "long roller cycle split %zu ways: outputs differ\n", ways[w]);
+            CHECK(same);
+        }
+        sl_run_clear(&m);
+    }
+    sl_dutycycle_t dc;
+    CHECK(load_case(xml, strlen(xml), "cases/case.xml", &dc, &d) == SL_OK);
+    sl_state_t st[7];
+    char names[7][300], cut[400];
+    size_t n = 0;
+    CHECK(split_states(&dc, 7, NULL, "ls", 100.0, st, names, &n) == SL_OK);
+    size_t own = 0;
+    for (size_t i = 0; i < n; i++) { /* every candidate's roller pass solved its piece's samples, no more */
+        const sl_analysis_piece_t *p = st[i].n_pieces ? st[i].piece[0] : NULL;
+        CHECK(p && p->n_sizing > 0);
+        for (size_t b = 0; p && b < p->n_sizing; b++) {
+            const sl_roller_stream_t *r = p->cand[b].roller;
+            CHECK(r && r->grain == 48 && !sl_roller_stream_replays(r));
+            CHECK(r && r->own.samples == p->k1 - p->k0 && r->own.solved == p->k1 - p->k0);
+            CHECK(r && r->head == (p->k0 > 0));
+        }
+        own += p ? p->k1 - p->k0 : 0;
+        sl_state_clear(&st[i]);
+    }
+    CHECK(own == sl_cycle_sample_count(&dc.cycle[0]));
+    snprintf(cut, sizeof cut, "%s/sforged.state", tmp);
+    for (int kind = 0; kind < SFORGE_KINDS; kind++) {
+        sl_state_t s;
+        CHECK(sl_state_read(names[1], &dc, &s, &d) == SL_OK);
+        sl_analysis_piece_t *p = s.n_pieces ? s.piece[0] : NULL;
+        sl_roller_stream_t *r = p && p->n_sizing ? p->cand[0].roller : NULL;
+        CHECK(r != NULL);
+        if (!r) {
+            sl_state_clear(&s);
+            continue;
+        }
+        switch (kind) {
+        case SFORGE_HEAD: r->head = 0; break;
+        case SFORGE_HEAD_RATE: r->head_rate[0] = -1e-12; break;
+        case SFORGE_HEAD_LOAD: r->head_load.fa = 1e300; break;
+        case SFORGE_SUM: sl_xsum_add(&r->damage_sum[1], -1.0); break;
+        case SFORGE_RATE_FLAG: r->rate_valid = 2; break;
+        case SFORGE_Q1: r->prev_q1 = NAN; break;
+        }
+        FILE *f = fopen(cut, "wb");
+        CHECK(f && sl_state_write(&s, f, cut, &d) == SL_OK);
+        if (f)
+            fclose(f);
+        sl_state_clear(&s);
+        int rc = sl_state_read(cut, &dc, &s, &d);
+        if (rc != SL_EINVAL || !strstr(d.message, "truncated or damaged"))
+            fprintf(stderr, "split roller forged '%s': read %d, %s\n", sforge_name[kind], rc, d.message);
+        CHECK(rc == SL_EINVAL);
+        CHECK_CONTAINS(d.message, "truncated or damaged");
+        sl_state_clear(&s);
+    }
     for (size_t i = 0; i < n; i++)
         remove(names[i]);
     remove(cut);
@@ -986,6 +1101,11 @@ int main(void)
     CHECK(work && maker && roller);
     if (roller)
         test_roller_forgeries(roller);
+    char *long_roller = roller ? replace(roller, "step=\"0.02\"", "step=\"0.002\"") : NULL;
+    CHECK(long_roller != NULL);
+    if (long_roller)
+        test_roller_split(long_roller);
+    free(long_roller);
     free(roller);
     if (work && maker) {
         /* the working cycle (a structural detail, a lubricant) at its own step: one sample a bucket */

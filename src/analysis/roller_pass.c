@@ -75,7 +75,7 @@ int sl_roller_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *d
 size_t sl_roller_piece_grain(size_t n_samples)
 {
     size_t per_bucket = sl_trace_bucket_samples(n_samples); /* trace.h's grid */
-    return per_bucket <= SL_ROLLER_PASS_EXACT_PER_BUCKET ? 1 : per_bucket;
+    return per_bucket <= SL_ROLLER_PASS_EXACT_PER_BUCKET ? 1 : per_bucket * SL_ROLLER_PASS_RESTART_BUCKETS;
 }
 
 int sl_roller_stream_replays(const sl_roller_stream_t *r)

@@ -16,8 +16,9 @@
  * solves starts from the bits the one run starts it from and its damage sum goes on from the same
  * partial sum; its figures join onto the pieces before (sl_roller_stream_join) bit for bit.  A
  * long cycle (more than SL_ROLLER_PASS_EXACT_PER_BUCKET samples a time bucket of trace.h, i.e. more
- * than 2 x SL_TRACE_BUCKETS samples) splits instead on that bucket grid without replaying
- * (sl_roller_piece_grain): at each grid point (a sample k, k a multiple of the bucket's samples) both
+ * than 2 x SL_TRACE_BUCKETS samples) splits instead on a grid of every SL_ROLLER_PASS_RESTART_BUCKETS
+ * time buckets without replaying (sl_roller_piece_grain): at each grid point (a sample k, k a
+ * multiple of the grid's samples) both
  * warm-start chains restart from the solver's own start, so a solve depends only on the samples of
  * its own bucket; the grid point's life rate is solved whatever its step (the next step's first end,
  * in one run and in pieces alike); the damage steps are summed exactly (xsum.h); a piece that begins
@@ -69,6 +70,11 @@
 #define SL_ROLLER_PASS_LIMIT_POINTS 17 /* points of the computed limiting load diagram */
 #define SL_ROLLER_PASS_EXACT_PER_BUCKET 2 /* at most this many samples a time bucket: one warm-start chain,
                                              a piece replays the samples before it */
+#define SL_ROLLER_PASS_RESTART_BUCKETS 16 /* longer cycles: time buckets between the warm starts' restarts
+                                             (a solve from the solver's own start costs several warm ones:
+                                             on the 40 t case at 10^4 samples a restart every bucket, 3
+                                             samples, took 2.4 x one chain's CPU time; every 16 buckets,
+                                             at most 256 restarts a cycle, the same within the noise) */
 
 /* A solved load point: where it comes from, its ring load and the distribution. */
 typedef struct {
@@ -186,8 +192,9 @@ int sl_roller_pass_begin(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *di
 int sl_roller_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *diag);
 
 /* The grain of a piece's sample range in a cycle of n_samples samples: 1 where the roller pass
- * replays (at most SL_ROLLER_PASS_EXACT_PER_BUCKET samples a time bucket), else the time bucket's
- * samples (trace.h sl_trace_bucket_samples): a piece's first and end sample multiples of it. */
+ * replays (at most SL_ROLLER_PASS_EXACT_PER_BUCKET samples a time bucket), else the samples of
+ * SL_ROLLER_PASS_RESTART_BUCKETS time buckets (trace.h sl_trace_bucket_samples), the chains'
+ * restart grid: a piece's first and end sample multiples of it (the cycle's end aside). */
 size_t sl_roller_piece_grain(size_t n_samples);
 
 /* 1 when a piece of r's cycle that begins after its first sample replays the samples before it

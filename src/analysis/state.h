@@ -31,8 +31,8 @@
  * point (the largest utilisation: the sample, its load, its distribution with every row), its
  * p_max trace and the life's damage sum from the cycle's first sample (a piece replays the
  * samples before it, as the ball pass that does not go by time bucket).  A long cycle (more than
- * 2 x SL_TRACE_BUCKETS samples) splits on the same bucket grid as the ball pass's and replays
- * nothing (roller_pass.h sl_roller_piece_grain): it stores too the piece's damage steps as exact
+ * 2 x SL_TRACE_BUCKETS samples) splits on a grid of every 16th bucket of the ball pass's (roller_pass.h
+ * sl_roller_piece_grain) and replays nothing: it stores too the piece's damage steps as exact
  * sums, its head (the first sample's q1, load, solve and life rate) and its tail (the last
  * sample's rate flag and rate, load and q1), for the merge's step across the join.
  *
