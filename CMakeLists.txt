@@ -117,7 +117,7 @@ slewlife_stage(input SOURCES src/input/dutycycle.c src/input/dutycycle_xml.c src
                src/input/dutycycle_soil.c ${generated}/sl_standard_plausibility.c ${generated}/sl_standard_soil_classes.c
                DEPENDS slewlife_bearing slewlife_lubrication slewlife_fatigue slewlife_kernel slewlife_base
                        PkgConfig::LIBXML2 PkgConfig::HDF5 m)
-slewlife_stage(analysis SOURCES src/analysis/analysis.c src/analysis/sizing.c src/analysis/loadcase.c
+slewlife_stage(analysis SOURCES src/analysis/analysis.c src/analysis/sizing.c src/analysis/sizing_stream.c src/analysis/sizing_life.c src/analysis/sizing_gear.c src/analysis/sizing_bolts.c src/analysis/loadcase.c
                src/analysis/collective.c src/analysis/pose.c src/analysis/state.c src/analysis/hydraulics.c
                src/analysis/raceway_pass.c src/analysis/raceway_flexible.c src/analysis/roller_pass.c src/analysis/run.c src/analysis/run_state.c
                DEPENDS slewlife_input slewlife_bearing slewlife_lubrication slewlife_fatigue slewlife_rainflow
