@@ -278,10 +278,15 @@ set_tests_properties(distribution_fe PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 add_test(NAME distribution_fe_full COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_fe_full.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(distribution_fe_full PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
-add_test(NAME merge COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_merge.sh $<TARGET_FILE:slewlife>
-         $<TARGET_FILE:measured_h5gen>
-         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(merge PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+# the map/merge recipe in five independent parts (tests/test_merge.sh PART), so that ctest -j runs
+# them side by side: the computed cycle (refusals, fleets, the 22 t case), the measured history
+# (CSV, HDF5, forged states), the shipped cases with raceways, the roller case, the bucketed pass
+foreach(part computed measured raceways roller bucketed)
+  add_test(NAME merge_${part} COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_merge.sh $<TARGET_FILE:slewlife>
+           $<TARGET_FILE:measured_h5gen> ${part}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(merge_${part} PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+endforeach()
 add_test(NAME matrix COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_matrix.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(matrix PROPERTIES LABELS cli)
@@ -312,9 +317,9 @@ endif()
 if(SLEWLIFE_SANITIZE)
   get_property(all_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${all_tests} PROPERTIES ENVIRONMENT
-    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0;SLEWLIFE_TEST_PIECES=1 2 7;SLEWLIFE_TEST_MC=100")
-  # (the merge and sweep tests' largest counts only in the release build: under ASan the same
-  # code runs at ten times the cost, and make test must stay within 15 minutes)
+    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0;SLEWLIFE_TEST_PIECES=1 7;SLEWLIFE_TEST_MC=100")
+  # (the merge, state and sweep tests' largest counts only in the release build: under ASan the
+  # same code runs at ten times the cost, and make test must stay within 15 minutes)
 endif()
 
 # benchmarks: built with the project, run on demand (make bench)

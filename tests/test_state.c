@@ -5,7 +5,9 @@
  * merge against a second formulation of the same figures, the one-pass run of the whole
  * case (sl_run_compute, which never splits): a history split 1, 2, 7 and 64 ways, fed
  * sample range by sample range from one kernel pass, the pieces written to state files and
- * read back, must give byte-identical outputs (JSON, CSVs, PDF with SOURCE_DATE_EPOCH).
+ * read back, must give byte-identical outputs (JSON, CSVs, PDF with SOURCE_DATE_EPOCH).  The
+ * sanitizer build splits 1 and 7 ways only (SLEWLIFE_TEST_PIECES="1 7": ASan finds the same
+ * memory errors in 7 pieces as in 2 or 64, and the release build proves all four counts).
  * A fleet of two machines must equal the one run of the case that holds both cycles with
  * the machines' hours as the duty's shares. */
 #define _POSIX_C_SOURCE 200809L
@@ -312,7 +314,31 @@ static int reference_run(const char *xml, sl_run_t *ref)
     return rc;
 }
 
-/* the case xml split 1, 2, 7 and 64 ways gives the outputs of the one-pass run, byte for byte */
+/* the piece counts into ways (at most max): 1, 2, 7 and 64, or the whole numbers of the
+ * environment's SLEWLIFE_TEST_PIECES (the sanitizer build's "1 7"); the count of counts */
+static size_t piece_counts(size_t *ways, size_t max)
+{
+    static const size_t all[] = {1, 2, 7, 64};
+    const char *env = getenv("SLEWLIFE_TEST_PIECES");
+    size_t n = 0;
+    if (!env || !*env) {
+        for (; n < sizeof all / sizeof all[0] && n < max; n++)
+            ways[n] = all[n];
+        return n;
+    }
+    char *end;
+    for (const char *p = env; n < max; p = end) {
+        unsigned long v = strtoul(p, &end, 10);
+        if (end == p)
+            break;
+        if (v >= 1)
+            ways[n++] = v;
+    }
+    return n;
+}
+
+/* the case xml split 1, 2, 7 and 64 ways (piece_counts) gives the outputs of the one-pass run,
+ * byte for byte */
 static void test_split(const char *label, const char *xml, size_t min_per_bucket)
 {
     sl_run_t ref;
@@ -326,8 +352,10 @@ static void test_split(const char *label, const char *xml, size_t min_per_bucket
     CHECK(access(path, R_OK) == 0);
     snprintf(path, sizeof path, "%s/ref/out-truck-loading-loads.csv", tmp);
     CHECK(access(path, R_OK) == 0);
-    static const size_t ways[] = {1, 2, 7, 64};
-    for (size_t w = 0; w < sizeof ways / sizeof ways[0]; w++) {
+    size_t ways[8];
+    size_t n_ways = piece_counts(ways, sizeof ways / sizeof ways[0]);
+    CHECK(n_ways > 0); /* a split into no count of pieces would prove nothing */
+    for (size_t w = 0; w < n_ways; w++) {
         sl_run_t m;
         int rc = merged_run(xml, ways[w], &m);
         CHECK(rc == SL_OK);
