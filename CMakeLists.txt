@@ -216,7 +216,10 @@ if(SLEWLIFE_SANITIZE) # the installed archives are instrumented: so is the progr
 endif()
 add_test(NAME install COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_install.sh ${CMAKE_BINARY_DIR} "${install_test_flags}"
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-add_test(NAME outputs COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_outputs.sh $<TARGET_FILE:slewlife>
+# the outputs around hostile file systems, the cycle of 1200001 samples a test of its own (ctest -j)
+add_test(NAME outputs COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_outputs.sh $<TARGET_FILE:slewlife> files
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME outputs_long COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_outputs.sh $<TARGET_FILE:slewlife> long
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME bad_input COMMAND sh ${CMAKE_SOURCE_DIR}/tests/bad-input/run.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -305,7 +308,7 @@ set_tests_properties(motion soil ringload collective dutycycle rainflow fatigue 
                      ring units api
                      PROPERTIES LABELS unit)
 set_tests_properties(reference_cases readme_tutorial measured_case PROPERTIES LABELS cases)
-set_tests_properties(bad_input outputs PROPERTIES LABELS bad-input)
+set_tests_properties(bad_input outputs outputs_long PROPERTIES LABELS bad-input)
 set_tests_properties(report report_text report_pages schema PROPERTIES LABELS report)
 set_tests_properties(cli PROPERTIES LABELS cli)
 set_tests_properties(install PROPERTIES LABELS install)

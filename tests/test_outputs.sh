@@ -7,9 +7,10 @@
 # away on SIGINT/SIGTERM and under a file size limit; no operand is dropped; stdout errors
 # are file errors; closed standard fds are reopened; names that are not UTF-8 stay valid
 # JSON; a signal constant up to round-off does not hang the report.
-# usage: test_outputs.sh path/to/slewlife   (run from the source folder)
+# usage: test_outputs.sh path/to/slewlife [files | long]   (run from the source folder)
 set -u
 SL=$1
+PART=${2:-all}
 SRC=$(pwd)
 . "$(dirname "$0")/check.sh"
 expect_status() { # expected-status description command...
@@ -27,6 +28,28 @@ cp cases/excavator-working-cycle.xml cases/salinic-digging.xml cases/salinic-dig
 cp standards/catalogue-sample.xml "$T/w/standards/"
 cd "$T/w"
 CASE=cases/excavator-working-cycle.xml
+
+# the long cycle below is a ctest of its own (outputs_long: PART long), the rest another
+# (outputs: PART files), so that ctest -j runs them side by side; without PART, both
+if [ "$PART" != files ]; then
+  # ---- a long cycle: no full-rate loads CSV unless asked for (run_outputs.h: SL_RUN_CSV_MAX_SAMPLES) ------------
+  # the digging task sampled every 2.5 us: 3 s / 2.5e-6 + 1 = 1200001 samples, over the 1e6 threshold
+  sed -e 's/step="0.01"/step="2.5e-6"/' cases/salinic-digging.xml > cases/long-digging.xml
+  expect_status 0 "run a cycle of 1200001 samples" "$SL" run cases/long-digging.xml -o "$T/long/long.pdf"
+  [ ! -e "$T/long/long-digging-loads.csv" ] && [ ! -e "$T/long/long-digging-drives.csv" ] && ok || bad "a long cycle wrote its full-rate CSVs by default"
+  grep -q 'loads.csv' "$T/long/long.json" && bad "the JSON lists a loads CSV that was not written" || ok
+  [ -s "$T/long/long-peaks.csv" ] && [ -s "$T/long/long-spectrum.csv" ] && ok || bad "a long cycle lost its tables"
+  expect_status 0 "run --full-csv on a cycle of 1200001 samples" "$SL" run --full-csv cases/long-digging.xml -o "$T/long/long.pdf"
+  [ "$(wc -l < "$T/long/long-digging-loads.csv")" = 1200002 ] && ok || bad "--full-csv: the loads CSV has not a row a sample (and a header)"
+  [ "$(wc -l < "$T/long/long-digging-drives.csv")" = 1200002 ] && ok || bad "--full-csv: the drives CSV has not a row a sample"
+  "$SL" loads cases/long-digging.xml | cmp -s - "$T/long/long-digging-loads.csv" && ok || bad "--full-csv: the loads CSV differs from slewlife loads"
+  rm -rf "$T/long" cases/long-digging.xml
+fi
+if [ "$PART" = long ]; then
+  cd "$SRC"
+  check_report "test_outputs long"
+  exit
+fi
 
 # ---- inputs are never overwritten -----------------------------------------------------
 cp standards/catalogue-sample.xml "$T/catalogue.orig"
@@ -111,7 +134,12 @@ grep -q "would both write reports/case.pdf" "$T/err" && ok || bad "same output n
 [ ! -e reports/case.pdf ] && ok || bad "same output names: something was written"
 
 # ---- signals and limits leave no temporary file -------------------------------------------
-sed 's/step="0.01"/step="0.00002"/' $CASE > cases/long.xml   # ~850,000 samples: a few seconds
+# (its catalogue without the raceways: what is tested is the outputs' temporaries, not the raceway
+# pass, whose solves at 850,000 samples took most of this test's time; the long raceway pass is
+# tested by merge_bucketed and raceway_bucket)
+sed '/<raceway /d' standards/catalogue-sample.xml > standards/catalogue-long.xml
+sed -e 's/step="0.01"/step="0.00002"/' -e 's|catalogue-sample.xml|catalogue-long.xml|' $CASE > cases/long.xml   # ~850,000 samples: a few seconds
+grep -q 'catalogue-long.xml' cases/long.xml && ok || bad "the long case does not name the catalogue without raceways"
 mkdir "$T/sig"
 # a background job of a script ignores SIGINT (POSIX), and slewlife keeps an ignored signal
 # ignored: the job is started with SIGINT at its default, as from a terminal
@@ -133,7 +161,7 @@ done
 [ "$got" = 3 ] && ok || bad "a file size limit: exit $got, expected 3"
 grep -q "File too large" "$T/err" && ok || bad "file size limit: the message says so"
 no_temps "$T/sig" "file size limit"
-rm cases/long.xml
+rm cases/long.xml standards/catalogue-long.xml
 
 # ---- no operand is dropped; stdout and stderr -------------------------------------------------
 set --
@@ -174,18 +202,5 @@ sed -e '/<cycle name/,/<\/cycle>/c\
 expect_status 0 "run a machine slewing at constant speed in a fixed pose" timeout 60 "$SL" run cases/constant-slew.xml -o "$T/const.pdf"
 [ -s "$T/const.pdf" ] && ok || bad "constant slewing: no report"
 
-# ---- a long cycle: no full-rate loads CSV unless asked for (run_outputs.h: SL_RUN_CSV_MAX_SAMPLES) ------------
-# the digging task sampled every 2.5 us: 3 s / 2.5e-6 + 1 = 1200001 samples, over the 1e6 threshold
-sed -e 's/step="0.01"/step="2.5e-6"/' cases/salinic-digging.xml > cases/long-digging.xml
-expect_status 0 "run a cycle of 1200001 samples" "$SL" run cases/long-digging.xml -o "$T/long/long.pdf"
-[ ! -e "$T/long/long-digging-loads.csv" ] && [ ! -e "$T/long/long-digging-drives.csv" ] && ok || bad "a long cycle wrote its full-rate CSVs by default"
-grep -q 'loads.csv' "$T/long/long.json" && bad "the JSON lists a loads CSV that was not written" || ok
-[ -s "$T/long/long-peaks.csv" ] && [ -s "$T/long/long-spectrum.csv" ] && ok || bad "a long cycle lost its tables"
-expect_status 0 "run --full-csv on a cycle of 1200001 samples" "$SL" run --full-csv cases/long-digging.xml -o "$T/long/long.pdf"
-[ "$(wc -l < "$T/long/long-digging-loads.csv")" = 1200002 ] && ok || bad "--full-csv: the loads CSV has not a row a sample (and a header)"
-[ "$(wc -l < "$T/long/long-digging-drives.csv")" = 1200002 ] && ok || bad "--full-csv: the drives CSV has not a row a sample"
-"$SL" loads cases/long-digging.xml | cmp -s - "$T/long/long-digging-loads.csv" && ok || bad "--full-csv: the loads CSV differs from slewlife loads"
-rm -rf "$T/long"
-
 cd "$SRC"
-check_report test_outputs
+check_report "test_outputs $PART"
