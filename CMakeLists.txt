@@ -238,8 +238,18 @@ add_test(NAME report_text COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report_text.
 add_test(NAME report_pages COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report_pages.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 if(NOT SLEWLIFE_SANITIZE) # valgrind and ASan do not mix
-  add_test(NAME valgrind COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_valgrind.sh $<TARGET_FILE:slewlife>
-           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # memcheck: `check` of each reference case its own test (valgrind_CASE), and run, rainflow and a
+  # refused case (valgrind_commands), so that ctest -j runs them side by side
+  file(GLOB valgrind_cases RELATIVE ${CMAKE_SOURCE_DIR}/cases CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/*.xml)
+  set(valgrind_tests valgrind_commands)
+  foreach(c ${valgrind_cases})
+    string(REGEX REPLACE "\\.xml$" "" name ${c})
+    add_test(NAME valgrind_${name} COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_valgrind.sh $<TARGET_FILE:slewlife>
+             cases/${c} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    list(APPEND valgrind_tests valgrind_${name})
+  endforeach()
+  add_test(NAME valgrind_commands COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_valgrind.sh $<TARGET_FILE:slewlife>
+           commands WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endif()
 add_test(NAME readme_reference COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_readme.sh reference
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -314,7 +324,21 @@ set_tests_properties(cli PROPERTIES LABELS cli)
 set_tests_properties(install PROPERTIES LABELS install)
 set_tests_properties(readme_reference labels mutation_anchors PROPERTIES LABELS docs)
 if(NOT SLEWLIFE_SANITIZE)
-  set_tests_properties(valgrind PROPERTIES LABELS memcheck)
+  set_tests_properties(${valgrind_tests} PROPERTIES LABELS memcheck)
+endif()
+# the slowest tests first: ctest -j starts the tests of the highest COST first, and a fresh build
+# has no timings of its own yet (Testing/Temporary/CTestCostData.txt), so a long test started
+# last would run alone at the end; the figures are rough seconds under ASan + UBSan, in order
+foreach(t_cost rainflow:500 merge_bucketed:300 merge_raceways:250 merge_measured:200 merge_roller:150
+               merge_computed:150 sweep:150 state:100 outputs:80 raceway_bucket:70 sizing:70 outputs_long:60
+               matrix:50 report_text:40 distribution_fe_full:30 numfmt:30 series:30)
+  string(REPLACE ":" ";" t_cost ${t_cost})
+  list(GET t_cost 0 t)
+  list(GET t_cost 1 cost)
+  set_tests_properties(${t} PROPERTIES COST ${cost})
+endforeach()
+if(NOT SLEWLIFE_SANITIZE) # memcheck, in the release build the longest (the 40 t roller case's the most)
+  set_tests_properties(${valgrind_tests} PROPERTIES COST 600)
 endif()
 
 if(SLEWLIFE_SANITIZE)
