@@ -245,13 +245,18 @@ EOF
 cmp -s o/m-sweep.csv o/m2-sweep.csv && ok || bad "Monte Carlo: the same seed, other rows"
 "$SL" sweep -q $CASE --dist '//duty/@target-years=uniform:5:20' --mc $MC --seed 12 -o o/m3
 cmp -s o/m-sweep.csv o/m3-sweep.csv && bad "Monte Carlo: another seed, the same rows" || ok
-# a normal distribution: the sample mean and sd within 4 standard errors of 900 and 100
-"$SL" sweep -q $CASE --dist "$MASS=normal:900:100" --mc 200 --seed 5 -o o/n
-python3 - o/n-sweep.csv <<'EOF' && ok || bad "Monte Carlo: the normal samples"
+# a normal distribution: the sample mean and sd within 4 standard errors of 900 and 100; 200
+# samples (the sanitizer build the MC samples, 100: each variant a full solve of the same code;
+# the release build draws all 200), 40 draws against the reference generators below (20)
+if [ "$MC" -lt 200 ]; then NMC=$MC; else NMC=200; fi
+DRAWS=$((NMC / 5))
+"$SL" sweep -q $CASE --dist "$MASS=normal:900:100" --mc $NMC --seed 5 -o o/n
+python3 - o/n-sweep.csv "$NMC" <<'EOF' && ok || bad "Monte Carlo: the normal samples"
 import csv, statistics, sys
 v = [float(r["payload_mass_kg"]) for r in csv.DictReader(open(sys.argv[1]))]
-assert len(v) == 200 and abs(statistics.mean(v) - 900) < 4 * 100 / 200 ** 0.5, statistics.mean(v)
-assert 80 < statistics.stdev(v) < 120, statistics.stdev(v)  # the sd of a sample of 200: standard error 100 / sqrt(400) = 5
+n = int(sys.argv[2])
+assert len(v) == n and abs(statistics.mean(v) - 900) < 4 * 100 / n ** 0.5, statistics.mean(v)
+assert 80 < statistics.stdev(v) < 120, statistics.stdev(v)  # the sd of a sample of 200: standard error 100 / sqrt(400) = 5 (of 100: 7.1)
 EOF
 
 # the draws against a second formulation of the published generators, written out here:
@@ -260,8 +265,8 @@ EOF
 # triangular by inversion of its CDF, the normal by Box-Muller.  The generator's first
 # outputs from the state {1, 2, 3, 4} are checked by hand: rotl(2 * 5, 7) * 9 = 11520, then
 # s1 becomes 2 ^ (3 ^ 1) = 0: 0, then rotl(262149 * 5, 7) * 9 = 1509978240.
-"$SL" sweep -q $CASE --dist "$MASS=uniform:800:1000" --dist "$RATE=triangular:120:150:200" --mc 40 --seed 42 -o o/u
-"$SL" sweep -q $CASE --dist "$MASS=normal:900:100" --mc 40 --seed 42 -o o/nn
+"$SL" sweep -q $CASE --dist "$MASS=uniform:800:1000" --dist "$RATE=triangular:120:150:200" --mc $DRAWS --seed 42 -o o/u
+"$SL" sweep -q $CASE --dist "$MASS=normal:900:100" --mc $DRAWS --seed 42 -o o/nn
 python3 - o/u-sweep.csv o/nn-sweep.csv <<'EOF2' && ok || bad "Monte Carlo: the draws against the reference generators"
 import csv, math, sys
 M = (1 << 64) - 1
