@@ -248,6 +248,7 @@ PY
 
   # every output is protected from the case it reads, a whole run's state included (the measured
   # history's protection is in part_measured)
+  cp "$CASE" "$T/keep"
   expect_status 2 "--state= the case of a whole run" "$SL" run "$CASE" -q -o "$T/w2/r.pdf" --state="$CASE"
   cmp -s "$CASE" "$T/keep" && ok || bad "a whole run's --state overwrote the case"
   # the state is published with the set: a run that fails after its state was written leaves none
@@ -381,7 +382,6 @@ part_measured() {
   expect_status 2 "loads -o the measured history" "$SL" loads "$MCASE" -o cases/history.csv
   expect_status 2 "loads -o the catalogue" "$SL" loads "$CASE" -o standards/catalogue-sample.xml
   cmp -s cases/history.csv "$T/keep" && ok || bad "an output overwrote the measured history"
-  cp "$CASE" "$T/keep"
 }
 
 part_raceways() {
