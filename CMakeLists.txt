@@ -216,7 +216,10 @@ if(SLEWLIFE_SANITIZE) # the installed archives are instrumented: so is the progr
 endif()
 add_test(NAME install COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_install.sh ${CMAKE_BINARY_DIR} "${install_test_flags}"
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-add_test(NAME outputs COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_outputs.sh $<TARGET_FILE:slewlife>
+# the outputs around hostile file systems, the cycle of 1200001 samples a test of its own (ctest -j)
+add_test(NAME outputs COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_outputs.sh $<TARGET_FILE:slewlife> files
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME outputs_long COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_outputs.sh $<TARGET_FILE:slewlife> long
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME bad_input COMMAND sh ${CMAKE_SOURCE_DIR}/tests/bad-input/run.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -235,8 +238,18 @@ add_test(NAME report_text COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report_text.
 add_test(NAME report_pages COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report_pages.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 if(NOT SLEWLIFE_SANITIZE) # valgrind and ASan do not mix
-  add_test(NAME valgrind COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_valgrind.sh $<TARGET_FILE:slewlife>
-           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # memcheck: `check` of each reference case its own test (valgrind_CASE), and run, rainflow and a
+  # refused case (valgrind_commands), so that ctest -j runs them side by side
+  file(GLOB valgrind_cases RELATIVE ${CMAKE_SOURCE_DIR}/cases CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/*.xml)
+  set(valgrind_tests valgrind_commands)
+  foreach(c ${valgrind_cases})
+    string(REGEX REPLACE "\\.xml$" "" name ${c})
+    add_test(NAME valgrind_${name} COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_valgrind.sh $<TARGET_FILE:slewlife>
+             cases/${c} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    list(APPEND valgrind_tests valgrind_${name})
+  endforeach()
+  add_test(NAME valgrind_commands COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_valgrind.sh $<TARGET_FILE:slewlife>
+           commands WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endif()
 add_test(NAME readme_reference COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_readme.sh reference
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -282,10 +295,15 @@ set_tests_properties(distribution_fe PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 add_test(NAME distribution_fe_full COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_fe_full.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(distribution_fe_full PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
-add_test(NAME merge COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_merge.sh $<TARGET_FILE:slewlife>
-         $<TARGET_FILE:measured_h5gen>
-         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(merge PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+# the map/merge recipe in five independent parts (tests/test_merge.sh PART), so that ctest -j runs
+# them side by side: the computed cycle (refusals, fleets, the 22 t case), the measured history
+# (CSV, HDF5, forged states), the shipped cases with raceways, the roller case, the bucketed pass
+foreach(part computed measured raceways roller bucketed)
+  add_test(NAME merge_${part} COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_merge.sh $<TARGET_FILE:slewlife>
+           $<TARGET_FILE:measured_h5gen> ${part}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(merge_${part} PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+endforeach()
 # a bucketed measured history that repeats itself bit for bit: its pieces merge to the one run
 add_test(NAME pieces_known COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_pieces_known.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -308,21 +326,35 @@ set_tests_properties(motion soil ringload collective dutycycle rainflow fatigue 
                      ring units api
                      PROPERTIES LABELS unit)
 set_tests_properties(reference_cases readme_tutorial measured_case PROPERTIES LABELS cases)
-set_tests_properties(bad_input outputs PROPERTIES LABELS bad-input)
+set_tests_properties(bad_input outputs outputs_long PROPERTIES LABELS bad-input)
 set_tests_properties(report report_text report_pages schema PROPERTIES LABELS report)
 set_tests_properties(cli PROPERTIES LABELS cli)
 set_tests_properties(install PROPERTIES LABELS install)
 set_tests_properties(readme_reference labels mutation_anchors PROPERTIES LABELS docs)
 if(NOT SLEWLIFE_SANITIZE)
-  set_tests_properties(valgrind PROPERTIES LABELS memcheck)
+  set_tests_properties(${valgrind_tests} PROPERTIES LABELS memcheck)
+endif()
+# the slowest tests first: ctest -j starts the tests of the highest COST first, and a fresh build
+# has no timings of its own yet (Testing/Temporary/CTestCostData.txt), so a long test started
+# last would run alone at the end; the figures are rough seconds under ASan + UBSan, in order
+foreach(t_cost rainflow:500 merge_bucketed:300 merge_raceways:250 merge_measured:200 merge_roller:150
+               merge_computed:150 sweep:150 state:100 outputs:80 raceway_bucket:70 sizing:70 outputs_long:60
+               matrix:50 report_text:40 distribution_fe_full:30 numfmt:30 series:30)
+  string(REPLACE ":" ";" t_cost ${t_cost})
+  list(GET t_cost 0 t)
+  list(GET t_cost 1 cost)
+  set_tests_properties(${t} PROPERTIES COST ${cost})
+endforeach()
+if(NOT SLEWLIFE_SANITIZE) # memcheck, in the release build the longest (the 40 t roller case's the most)
+  set_tests_properties(${valgrind_tests} PROPERTIES COST 600)
 endif()
 
 if(SLEWLIFE_SANITIZE)
   get_property(all_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${all_tests} PROPERTIES ENVIRONMENT
-    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0;SLEWLIFE_TEST_PIECES=1 2 7;SLEWLIFE_TEST_MC=100")
-  # (the merge and sweep tests' largest counts only in the release build: under ASan the same
-  # code runs at ten times the cost, and make test must stay within 15 minutes)
+    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0;SLEWLIFE_TEST_PIECES=1 7;SLEWLIFE_TEST_MC=100")
+  # (the merge, state and sweep tests' largest counts only in the release build: under ASan the
+  # same code runs at ten times the cost, and make test must stay within 15 minutes)
 endif()
 
 # benchmarks: built with the project, run on demand (make bench)
