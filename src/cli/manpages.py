@@ -408,8 +408,9 @@ CSV_FILES = [
     ("run", "BASE-lubrication-curves.csv", "With a lubricant: the curves of the lubrication page (viscosity "
                                            "against temperature, a_ISO against kappa)."),
     ("rainflow", "CYCLES.csv", "`slewlife rainflow`: the cycles in the order they close, the residue last."),
-    ("sweep", "BASE-sweep.csv", "`slewlife sweep`: one row a variant.  The parameters' columns are named by "
-                                "their paths; ID_value and ID_utilisation follow for every check of the "
+    ("sweep", "BASE-sweep.csv", "`slewlife sweep`: one row a variant.  The parameters' columns are named "
+                                "ELEMENT_ATTRIBUTE_UNIT (payload_mass_kg; `BASE-sweep-parameters.csv` "
+                                "gives each one's XPath); ID_value and ID_utilisation follow for every check of the "
                                 "shown candidate, of the structure and of the cylinders (here those of "
                                 "cases/excavator-working-cycle.xml); with a roller `<raceway>` candidate "
                                 "the shown candidate's roller rows N at its governing point (N = 1 the "
@@ -418,6 +419,9 @@ CSV_FILES = [
                                 "the largest slice pressure (Pa), the load safety fs (p_lim / p_max)^2 "
                                 "and the row's slice life over the duty, its raceways in series (s) (here "
                                 "those of cases/excavator-40t-roller.xml)."),
+    ("sweep", "BASE-sweep-parameters.csv", "`slewlife sweep`: one row a parameter: its column in "
+                                           "`BASE-sweep.csv`, its unit, its XPath, the number of nodes it "
+                                           "selects and the case's value."),
     ("sweep", "BASE-tornado.csv", "`slewlife sweep --tornado`: one row a parameter."),
     ("sweep", "BASE-mc.csv", "`slewlife sweep --mc`: the Monte Carlo summary of the case's own bearing."),
     ("envelope", "BASE-envelope.csv", "`slewlife envelope`: one row a pose and state (the joint columns are named "
@@ -482,7 +486,7 @@ def csv_headers(slewlife):
 def csv_roff(files):
     names = {"BASE-CYCLE-loads.csv": "wc-truck-loading-loads.csv", "BASE-CYCLE-drives.csv": "wc-truck-loading-drives.csv",
              "BASE-CYCLE-cylinders.csv": "hy-truck-loading-cylinders.csv", "CYCLES.csv": "rf.csv",
-             "BASE-sweep.csv": "g-sweep.csv", "BASE-tornado.csv": "t-tornado.csv", "BASE-mc.csv": "m-mc.csv",
+             "BASE-sweep.csv": "g-sweep.csv", "BASE-sweep-parameters.csv": "g-sweep-parameters.csv", "BASE-tornado.csv": "t-tornado.csv", "BASE-mc.csv": "m-mc.csv",
              "BASE-envelope.csv": "e-envelope.csv"}
     known = set()
     out = []
