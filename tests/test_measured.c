@@ -469,6 +469,97 @@ static int gone(long pid)
     return got && state == 'Z';
 }
 
+/* column name of layout: chunked by chunk samples (0: contiguous), deflate-compressed when
+ * deflate (shuffled first when it is 2) */
+static void h5_chunked(hid_t file, const char *name, hid_t type, const double *v, hsize_t n, const char *unit,
+                       hsize_t chunk, int deflate)
+{
+    hid_t space = H5Screate_simple(1, &n, NULL), dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    if (chunk)
+        H5Pset_chunk(dcpl, 1, &chunk);
+    if (deflate == 2)
+        H5Pset_shuffle(dcpl);
+    if (deflate)
+        H5Pset_deflate(dcpl, 1);
+    hid_t set = H5Dcreate2(file, name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v);
+    hid_t t = H5Tcopy(H5T_C_S1), as = H5Screate(H5S_SCALAR);
+    H5Tset_size(t, strlen(unit) + 1);
+    hid_t a = H5Acreate2(set, "unit", t, as, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, t, unit);
+    H5Aclose(a);
+    H5Sclose(as);
+    H5Tclose(t);
+    H5Dclose(set);
+    H5Pclose(dcpl);
+    H5Sclose(space);
+}
+
+/* the values written for sample i (each exact in a float: integers below 2^24 plus a power of 2) */
+static double chunks_fa(size_t i) { return (double)(i % 9973) + 0.25; }
+static double chunks_fr(size_t i) { return (double)(i % 7919) + 0.5; }
+static double chunks_m(size_t i) { return (double)(i % 8191) + 0.125; }
+
+typedef struct {
+    size_t n, bad, first;
+} chunks_t;
+
+/* every sample against the values written, in SI (kN and kN m times 1000, units.c) */
+static int chunks_sink(void *ctx, const sl_ringload_sample_t *x)
+{
+    chunks_t *c = ctx;
+    size_t i = x->index;
+    c->bad += i != c->first + c->n || x->info.t != 0.01 * (double)i || x->fa != chunks_fa(i) * 1000.0 ||
+              x->fr != chunks_fr(i) * 1000.0 || x->m != chunks_m(i) * 1000.0 || x->q[0] != 1e-4 * (double)i;
+    c->n++;
+    return SL_OK;
+}
+
+/* the datasets' layouts as exporters write them, chunks that do not meet the blocks of
+ * SL_MEASURED_CHUNK (65536) rows: the time contiguous, Fa float32 in chunks of 1000, Fr in
+ * deflated chunks of 700, M in chunks of 65553 (each one across two blocks), q1 shuffled and
+ * deflated in chunks of 3000; 150000 samples (blocks of 65536, 65536, 18928).  Unfiltered
+ * chunks are read without the library's chunk cache, filtered ones through it
+ * (measured_hdf5.c dataset_open): every sample of a run and of a piece (70001 to 140002,
+ * across both block ends) is the value written (the reference: the functions above) */
+static void test_hdf5_chunks(void)
+{
+    enum { N = 150000 };
+    static double t[N], fa[N], fr[N], mm[N], q1[N];
+    for (size_t i = 0; i < N; i++) {
+        t[i] = 0.01 * (double)i;
+        fa[i] = chunks_fa(i);
+        fr[i] = chunks_fr(i);
+        mm[i] = chunks_m(i);
+        q1[i] = 1e-4 * (double)i;
+    }
+    char path[256];
+    snprintf(path, sizeof path, "%s/chunks.h5", dir);
+    hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    h5_chunked(f, "/time", H5T_IEEE_F64LE, t, N, "s", 0, 0);
+    h5_chunked(f, "/Fa", H5T_IEEE_F32LE, fa, N, "kN", 1000, 0);
+    h5_chunked(f, "/Fr", H5T_IEEE_F64LE, fr, N, "kN", 700, 1);
+    h5_chunked(f, "/M", H5T_IEEE_F64LE, mm, N, "kN·m", 65553, 0);
+    h5_chunked(f, "/q1", H5T_IEEE_F64LE, q1, N, "rad", 3000, 2);
+    H5Fclose(f);
+    sl_measured_t m;
+    sl_diag_t d;
+    setup(&m, path);
+    m.format = SL_MEASURED_HDF5;
+    add_column(&m, "t", "/time", "");
+    add_column(&m, "Fa", "/Fa", "");
+    add_column(&m, "Fr", "/Fr", "");
+    add_column(&m, "M", "/M", "");
+    add_column(&m, "q1", "/q1", "");
+    CHECK(sl_measured_scan(&m, &d) == SL_OK && m.n_samples == N);
+    chunks_t c = {0, 0, 0};
+    CHECK(sl_measured_run(&m, chunks_sink, &c, &d) == SL_OK);
+    CHECK(c.n == N && c.bad == 0);
+    c = (chunks_t){0, 0, 70001};
+    CHECK(sl_measured_run_range(&m, 70001, 140003, chunks_sink, &c, &d) == SL_OK);
+    CHECK(c.n == 70002 && c.bad == 0);
+}
+
 /* the reading process killed or stopped mid-read: a refusal, and no process left behind; the
  * reader's process killed (SIGKILL): the reading process dies with it (PR_SET_PDEATHSIG).  A
  * history of 10^6 samples: 16 blocks of SL_MEASURED_CHUNK, more than the 3 read ahead */
@@ -649,6 +740,7 @@ int main(void)
     test_case();
     test_csv_light();
     test_hdf5();
+    test_hdf5_chunks();
     test_hdf5_child();
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
     if (system(cmd) != 0)

@@ -147,11 +147,23 @@ static herr_t elink_refuse(const char *parent_file, const char *parent_group, co
     return -1;
 }
 
-/* the dataset of name, through hard and soft links only (a negative id when it is not one) */
-static hid_t dataset_open(lib_t *src, const char *name, int *external)
+/* 1 when the dataset's samples pass through filters (compression): 0 none, -1 unknown */
+static int filtered(hid_t set)
+{
+    hid_t dcpl = H5Dget_create_plist(set);
+    int n = dcpl >= 0 ? H5Pget_nfilters(dcpl) : -1;
+    if (dcpl >= 0)
+        H5Pclose(dcpl);
+    return n < 0 ? -1 : n > 0;
+}
+
+/* the dataset of name, through hard and soft links only (a negative id when it is not one);
+ * cache 0: with no chunk cache */
+static hid_t dataset_open_cached(lib_t *src, const char *name, int *external, int cache)
 {
     hid_t lapl = H5Pcreate(H5P_DATASET_ACCESS); /* a link access list too */
-    if (lapl < 0 || H5Pset_elink_cb(lapl, elink_refuse, external) < 0) {
+    if (lapl < 0 || H5Pset_elink_cb(lapl, elink_refuse, external) < 0 ||
+        (!cache && H5Pset_chunk_cache(lapl, 0, 0, H5D_CHUNK_CACHE_W0_DEFAULT) < 0)) {
         if (lapl >= 0)
             H5Pclose(lapl);
         return -1;
@@ -159,6 +171,21 @@ static hid_t dataset_open(lib_t *src, const char *name, int *external)
     htri_t exists = H5Lexists(src->file, name, lapl);
     hid_t set = exists > 0 ? H5Dopen2(src->file, name, lapl) : -1;
     H5Pclose(lapl);
+    return set;
+}
+
+/* the dataset of name as dataset_open_cached.  Unfiltered, it is opened without a chunk cache:
+ * each chunk is then read from the file straight into the block (with the cache, the library
+ * reads a chunk of up to 1 MiB into it and copies it on: a second copy of every sample;
+ * H5Pset_chunk_cache).  A filtered (compressed) one keeps the cache, where a decompressed
+ * chunk that two reads share stays */
+static hid_t dataset_open(lib_t *src, const char *name, int *external)
+{
+    hid_t set = dataset_open_cached(src, name, external, 0);
+    if (set >= 0 && filtered(set) != 0) {
+        H5Dclose(set);
+        set = dataset_open_cached(src, name, external, 1);
+    }
     return set;
 }
 
