@@ -518,9 +518,10 @@ static int chunks_sink(void *ctx, const sl_ringload_sample_t *x)
 /* the datasets' layouts as exporters write them, chunks that do not meet the blocks of
  * SL_MEASURED_CHUNK (65536) rows: the time contiguous, Fa float32 in chunks of 1000, Fr in
  * deflated chunks of 700, M in chunks of 65553 (each one across two blocks), q1 shuffled and
- * deflated in chunks of 3000; 150000 samples (blocks of 65536, 65536, 18928).  Unfiltered
- * chunks are read without the library's chunk cache, filtered ones through it
- * (measured_hdf5.c dataset_open): every sample of a run and of a piece (70001 to 140002,
+ * deflated in chunks of 140000 (1.12 MB, more than the library's chunk cache of 1 MiB);
+ * 150000 samples (blocks of 65536, 65536, 18928).  Unfiltered chunks are read without the
+ * library's chunk cache, Fr's through it, q1's through a cache of one chunk (measured_hdf5.c
+ * dataset_open, chunk_cache_for): every sample of a run and of a piece (70001 to 140002,
  * across both block ends) is the value written (the reference: the functions above) */
 static void test_hdf5_chunks(void)
 {
@@ -540,7 +541,7 @@ static void test_hdf5_chunks(void)
     h5_chunked(f, "/Fa", H5T_IEEE_F32LE, fa, N, "kN", 1000, 0);
     h5_chunked(f, "/Fr", H5T_IEEE_F64LE, fr, N, "kN", 700, 1);
     h5_chunked(f, "/M", H5T_IEEE_F64LE, mm, N, "kN·m", 65553, 0);
-    h5_chunked(f, "/q1", H5T_IEEE_F64LE, q1, N, "rad", 3000, 2);
+    h5_chunked(f, "/q1", H5T_IEEE_F64LE, q1, N, "rad", 140000, 2);
     H5Fclose(f);
     sl_measured_t m;
     sl_diag_t d;

@@ -147,23 +147,42 @@ static herr_t elink_refuse(const char *parent_file, const char *parent_group, co
     return -1;
 }
 
-/* 1 when the dataset's samples pass through filters (compression): 0 none, -1 unknown */
-static int filtered(hid_t set)
+/* the chunk cache of a filtered dataset whose chunks are larger than the library's 1 MiB, as
+ * large as one chunk while the columns' chunks take at most this much: each chunk is then
+ * decompressed once, not again for every block it meets (a chunk the cache cannot hold is
+ * decompressed for every read of a part of it; H5D__chunk_cacheable).  Larger chunks keep the
+ * 1 MiB cache: a zip bomb is refused as before (CHILD_MEMORY) */
+#define FILTERED_CACHE (256.0 * 1024.0 * 1024.0)
+#define LIBRARY_CACHE (1024.0 * 1024.0) /* the library's chunk cache of a dataset (H5Pset_cache: rdcc_nbytes) */
+
+/* the chunk cache, in bytes, a dataset is read with: 0 when it is not filtered (compressed),
+ * the library's (LIBRARY_CACHE) or one chunk's (FILTERED_CACHE) when it is, or when that cannot
+ * be read */
+static double chunk_cache_for(hid_t set, size_t n_columns)
 {
-    hid_t dcpl = H5Dget_create_plist(set);
-    int n = dcpl >= 0 ? H5Pget_nfilters(dcpl) : -1;
+    hid_t dcpl = H5Dget_create_plist(set), type = H5Dget_type(set);
+    int filters = dcpl >= 0 ? H5Pget_nfilters(dcpl) : -1;
+    hsize_t chunk = 0;
+    size_t size = type >= 0 ? H5Tget_size(type) : 0;
+    if (filters > 0 && H5Pget_layout(dcpl) == H5D_CHUNKED && H5Pget_chunk(dcpl, 1, &chunk) != 1)
+        chunk = 0;
+    if (type >= 0)
+        H5Tclose(type);
     if (dcpl >= 0)
         H5Pclose(dcpl);
-    return n < 0 ? -1 : n > 0;
+    if (filters == 0)
+        return 0.0;
+    double bytes = (double)chunk * (double)size; /* a decompressed chunk */
+    return bytes > LIBRARY_CACHE && bytes * (double)n_columns <= FILTERED_CACHE ? bytes : LIBRARY_CACHE;
 }
 
-/* the dataset of name, through hard and soft links only (a negative id when it is not one);
- * cache 0: with no chunk cache */
-static hid_t dataset_open_cached(lib_t *src, const char *name, int *external, int cache)
+/* the dataset of name, through hard and soft links only (a negative id when it is not one),
+ * with a chunk cache of cache bytes */
+static hid_t dataset_open_cached(lib_t *src, const char *name, int *external, double cache)
 {
     hid_t lapl = H5Pcreate(H5P_DATASET_ACCESS); /* a link access list too */
     if (lapl < 0 || H5Pset_elink_cb(lapl, elink_refuse, external) < 0 ||
-        (!cache && H5Pset_chunk_cache(lapl, 0, 0, H5D_CHUNK_CACHE_W0_DEFAULT) < 0)) {
+        H5Pset_chunk_cache(lapl, H5D_CHUNK_CACHE_NSLOTS_DEFAULT, (size_t)cache, H5D_CHUNK_CACHE_W0_DEFAULT) < 0) {
         if (lapl >= 0)
             H5Pclose(lapl);
         return -1;
@@ -177,14 +196,15 @@ static hid_t dataset_open_cached(lib_t *src, const char *name, int *external, in
 /* the dataset of name as dataset_open_cached.  Unfiltered, it is opened without a chunk cache:
  * each chunk is then read from the file straight into the block (with the cache, the library
  * reads a chunk of up to 1 MiB into it and copies it on: a second copy of every sample;
- * H5Pset_chunk_cache).  A filtered (compressed) one keeps the cache, where a decompressed
- * chunk that two reads share stays */
+ * H5Pset_chunk_cache).  A filtered (compressed) one is opened again with a cache
+ * (chunk_cache_for), where a decompressed chunk that two reads share stays */
 static hid_t dataset_open(lib_t *src, const char *name, int *external)
 {
-    hid_t set = dataset_open_cached(src, name, external, 0);
-    if (set >= 0 && filtered(set) != 0) {
+    hid_t set = dataset_open_cached(src, name, external, 0.0);
+    double cache = set >= 0 ? chunk_cache_for(set, src->m->n_columns) : 0.0;
+    if (cache > 0.0) {
         H5Dclose(set);
-        set = dataset_open_cached(src, name, external, 1);
+        set = dataset_open_cached(src, name, external, cache);
     }
     return set;
 }
