@@ -5,12 +5,14 @@
  * attribute "unit" (fixed or variable length).  A dataset is read by hyperslabs of
  * SL_MEASURED_CHUNK samples converted to double by the library (H5Dread into
  * H5T_NATIVE_DOUBLE), so memory does not depend on the length; chunked and compressed
- * datasets are read the same way.  Every sample must be stored in the file itself, so that
- * the file's SHA-256 covers the data and nothing but a regular file is ever opened: external
- * links (never traversed), external raw storage and virtual datasets are refused, and so is
- * storage never written (unwritten chunks, a dataset never written), which the library reads
- * as the fill value, zeros.  libhdf5's own error printing is switched off: every failure
- * becomes one diagnostic naming the file and the dataset.
+ * datasets are read the same way (unfiltered chunks straight into the block, without the
+ * library's chunk cache; compressed ones through a cache that holds a chunk: dataset_open).
+ * Every sample must be stored in the file itself, so that the file's SHA-256 covers the data
+ * and nothing but a regular file is ever opened: external links (never traversed), external
+ * raw storage and virtual datasets are refused, and so is storage never written (unwritten
+ * chunks, a dataset never written), which the library reads as the fill value, zeros.
+ * libhdf5's own error printing is switched off: every failure becomes one diagnostic naming
+ * the file and the dataset.
  *
  * libhdf5 (1.10) is not robust against a damaged file: fuzz_hdf5 found files that crash it
  * (a SEGV in H5Lexists) and one that makes it allocate without bound (4.2 GB).  So this
@@ -48,9 +50,10 @@
 
 #include <hdf5.h>
 
-/* the child's memory beyond the address space it inherits: the library's chunk cache (1 MiB a
- * dataset), a decompressed chunk of up to some 10^8 doubles and the SLOTS blocks (at most
- * 3 x 32 columns x 512 KiB = 48 MiB) fit; exporters write chunks of KiB to a few MiB.  It is
+/* the child's memory beyond the address space it inherits: the library's chunk caches (of the
+ * compressed datasets: 1 MiB each, or one chunk while they take 256 MiB at most), a
+ * decompressed chunk of up to some 10^8 doubles and the SLOTS blocks (at most 3 x 32 columns
+ * x 512 KiB = 48 MiB) fit; exporters write chunks of KiB to a few MiB.  It is
  * half of the 2 GiB a fuzz run allows a process (run.sh -rss_limit_mb=2048), so a damaged file
  * is refused well before it takes the machine's memory */
 #define CHILD_MEMORY (1024.0 * 1024.0 * 1024.0)
