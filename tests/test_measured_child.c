@@ -99,6 +99,64 @@ static void refused(const char *what, const void *bytes, size_t len, int read)
     CHECK(no_children());
 }
 
+/* a dataset of 10 doubles (chunk samples a chunk, deflated when deflate; contiguous when chunk
+ * is 0) in file, opened as the child opens it (dataset_open), and the chunk cache it is read
+ * with for n_columns columns */
+static double cache_of(hid_t file, const char *name, hsize_t chunk, int deflate, size_t n_columns)
+{
+    hsize_t n = 10, max = H5S_UNLIMITED;
+    hid_t space = H5Screate_simple(1, &n, chunk ? &max : NULL), dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    if (chunk)
+        H5Pset_chunk(dcpl, 1, &chunk);
+    if (deflate)
+        H5Pset_deflate(dcpl, 1);
+    H5Dclose(H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT));
+    H5Pclose(dcpl);
+    H5Sclose(space);
+    sl_measured_t m;
+    memset(&m, 0, sizeof m);
+    m.n_columns = n_columns;
+    lib_t lib;
+    memset(&lib, 0, sizeof lib);
+    lib.m = &m;
+    lib.file = file;
+    int external = 0;
+    hid_t set = dataset_open(&lib, name, &external);
+    double cache = set >= 0 ? chunk_cache_for(set, n_columns) : -1.0;
+    hid_t dapl = set >= 0 ? H5Dget_access_plist(set) : -1;
+    size_t slots = 0, bytes = 0;
+    double w0 = 0.0;
+    if (dapl < 0 || H5Pget_chunk_cache(dapl, &slots, &bytes, &w0) < 0 || (chunk && (double)bytes != cache))
+        cache = -2.0; /* chunked, not opened with the cache chunk_cache_for gives (a contiguous
+                       * dataset's list holds the default, H5Dget_access_plist) */
+    if (dapl >= 0)
+        H5Pclose(dapl);
+    if (set >= 0)
+        H5Dclose(set);
+    return cache;
+}
+
+/* the chunk caches (dataset_open, chunk_cache_for).  Hand: unfiltered, none (0); deflated in
+ * chunks of 1000 doubles (8000 bytes), the library's 1 MiB (1048576 bytes); of 140000 (1120000
+ * bytes, above 1 MiB), one chunk; of 2^23 (64 MiB): with 3 columns 192 MiB, within the 256
+ * MiB, one chunk (67108864 bytes), with 5 columns 320 MiB, the library's 1 MiB */
+static void test_chunk_cache(void)
+{
+    char path[128];
+    snprintf(path, sizeof path, "/tmp/slewlife_test_measured_child_%ld.h5", (long)getpid());
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    CHECK(f >= 0);
+    CHECK(cache_of(f, "contiguous", 0, 0, 5) == 0.0);
+    CHECK(cache_of(f, "chunked", 1000, 0, 5) == 0.0);
+    CHECK(cache_of(f, "deflated", 1000, 1, 5) == 1048576.0);
+    CHECK(cache_of(f, "deflated_large", 140000, 1, 5) == 1120000.0);
+    CHECK(cache_of(f, "deflated_64MiB_3", 8388608, 1, 3) == 67108864.0);
+    CHECK(cache_of(f, "deflated_64MiB_5", 8388608, 1, 5) == 1048576.0);
+    H5Fclose(f);
+    unlink(path);
+}
+
 int main(void)
 {
     static unsigned char b[1 << 16];
@@ -192,5 +250,6 @@ int main(void)
         sl_measured_hdf5_set_timeout(0);
     }
     CHECK(no_children());
+    test_chunk_cache();
     return check_report("test_measured_child");
 }
