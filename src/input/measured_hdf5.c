@@ -5,12 +5,14 @@
  * attribute "unit" (fixed or variable length).  A dataset is read by hyperslabs of
  * SL_MEASURED_CHUNK samples converted to double by the library (H5Dread into
  * H5T_NATIVE_DOUBLE), so memory does not depend on the length; chunked and compressed
- * datasets are read the same way.  Every sample must be stored in the file itself, so that
- * the file's SHA-256 covers the data and nothing but a regular file is ever opened: external
- * links (never traversed), external raw storage and virtual datasets are refused, and so is
- * storage never written (unwritten chunks, a dataset never written), which the library reads
- * as the fill value, zeros.  libhdf5's own error printing is switched off: every failure
- * becomes one diagnostic naming the file and the dataset.
+ * datasets are read the same way (unfiltered chunks straight into the block, without the
+ * library's chunk cache; compressed ones through a cache that holds a chunk: dataset_open).
+ * Every sample must be stored in the file itself, so that the file's SHA-256 covers the data
+ * and nothing but a regular file is ever opened: external links (never traversed), external
+ * raw storage and virtual datasets are refused, and so is storage never written (unwritten
+ * chunks, a dataset never written), which the library reads as the fill value, zeros.
+ * libhdf5's own error printing is switched off: every failure becomes one diagnostic naming
+ * the file and the dataset.
  *
  * libhdf5 (1.10) is not robust against a damaged file: fuzz_hdf5 found files that crash it
  * (a SEGV in H5Lexists) and one that makes it allocate without bound (4.2 GB).  So this
@@ -48,9 +50,10 @@
 
 #include <hdf5.h>
 
-/* the child's memory beyond the address space it inherits: the library's chunk cache (1 MiB a
- * dataset), a decompressed chunk of up to some 10^8 doubles and the SLOTS blocks (at most
- * 3 x 32 columns x 512 KiB = 48 MiB) fit; exporters write chunks of KiB to a few MiB.  It is
+/* the child's memory beyond the address space it inherits: the library's chunk caches (of the
+ * compressed datasets: 1 MiB each, or one chunk while they take 256 MiB at most), a
+ * decompressed chunk of up to some 10^8 doubles and the SLOTS blocks (at most 3 x 32 columns
+ * x 512 KiB = 48 MiB) fit; exporters write chunks of KiB to a few MiB.  It is
  * half of the 2 GiB a fuzz run allows a process (run.sh -rss_limit_mb=2048), so a damaged file
  * is refused well before it takes the machine's memory */
 #define CHILD_MEMORY (1024.0 * 1024.0 * 1024.0)
@@ -147,11 +150,42 @@ static herr_t elink_refuse(const char *parent_file, const char *parent_group, co
     return -1;
 }
 
-/* the dataset of name, through hard and soft links only (a negative id when it is not one) */
-static hid_t dataset_open(lib_t *src, const char *name, int *external)
+/* the chunk cache of a filtered dataset whose chunks are larger than the library's 1 MiB, as
+ * large as one chunk while the columns' chunks take at most this much: each chunk is then
+ * decompressed once, not again for every block it meets (a chunk the cache cannot hold is
+ * decompressed for every read of a part of it; H5D__chunk_cacheable).  Larger chunks keep the
+ * 1 MiB cache: a zip bomb is refused as before (CHILD_MEMORY) */
+#define FILTERED_CACHE (256.0 * 1024.0 * 1024.0)
+#define LIBRARY_CACHE (1024.0 * 1024.0) /* the library's chunk cache of a dataset (H5Pset_cache: rdcc_nbytes) */
+
+/* the chunk cache, in bytes, a dataset is read with: 0 when it is not filtered (compressed),
+ * the library's (LIBRARY_CACHE) or one chunk's (FILTERED_CACHE) when it is, or when that cannot
+ * be read */
+static double chunk_cache_for(hid_t set, size_t n_columns)
+{
+    hid_t dcpl = H5Dget_create_plist(set), type = H5Dget_type(set);
+    int filters = dcpl >= 0 ? H5Pget_nfilters(dcpl) : -1;
+    hsize_t chunk = 0;
+    size_t size = type >= 0 ? H5Tget_size(type) : 0;
+    if (filters > 0 && H5Pget_layout(dcpl) == H5D_CHUNKED && H5Pget_chunk(dcpl, 1, &chunk) != 1)
+        chunk = 0;
+    if (type >= 0)
+        H5Tclose(type);
+    if (dcpl >= 0)
+        H5Pclose(dcpl);
+    if (filters == 0)
+        return 0.0;
+    double bytes = (double)chunk * (double)size; /* a decompressed chunk */
+    return bytes > LIBRARY_CACHE && bytes * (double)n_columns <= FILTERED_CACHE ? bytes : LIBRARY_CACHE;
+}
+
+/* the dataset of name, through hard and soft links only (a negative id when it is not one),
+ * with a chunk cache of cache bytes */
+static hid_t dataset_open_cached(lib_t *src, const char *name, int *external, double cache)
 {
     hid_t lapl = H5Pcreate(H5P_DATASET_ACCESS); /* a link access list too */
-    if (lapl < 0 || H5Pset_elink_cb(lapl, elink_refuse, external) < 0) {
+    if (lapl < 0 || H5Pset_elink_cb(lapl, elink_refuse, external) < 0 ||
+        H5Pset_chunk_cache(lapl, H5D_CHUNK_CACHE_NSLOTS_DEFAULT, (size_t)cache, H5D_CHUNK_CACHE_W0_DEFAULT) < 0) {
         if (lapl >= 0)
             H5Pclose(lapl);
         return -1;
@@ -159,6 +193,22 @@ static hid_t dataset_open(lib_t *src, const char *name, int *external)
     htri_t exists = H5Lexists(src->file, name, lapl);
     hid_t set = exists > 0 ? H5Dopen2(src->file, name, lapl) : -1;
     H5Pclose(lapl);
+    return set;
+}
+
+/* the dataset of name as dataset_open_cached.  Unfiltered, it is opened without a chunk cache:
+ * each chunk is then read from the file straight into the block (with the cache, the library
+ * reads a chunk of up to 1 MiB into it and copies it on: a second copy of every sample;
+ * H5Pset_chunk_cache).  A filtered (compressed) one is opened again with a cache
+ * (chunk_cache_for), where a decompressed chunk that two reads share stays */
+static hid_t dataset_open(lib_t *src, const char *name, int *external)
+{
+    hid_t set = dataset_open_cached(src, name, external, 0.0);
+    double cache = set >= 0 ? chunk_cache_for(set, src->m->n_columns) : 0.0;
+    if (cache > 0.0) {
+        H5Dclose(set);
+        set = dataset_open_cached(src, name, external, cache);
+    }
     return set;
 }
 
