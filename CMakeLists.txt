@@ -190,11 +190,20 @@ install(FILES ${CMAKE_BINARY_DIR}/slewlifeConfig.cmake ${CMAKE_BINARY_DIR}/slewl
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slewlife)
 
 enable_testing()
-foreach(t motion soil ringload collective dutycycle rainflow fatigue series plot bearing bolt sizing loadcase lubrication numfmt
+foreach(t motion soil ringload collective dutycycle fatigue series plot bearing bolt sizing loadcase lubrication numfmt
           raceway numparse measured measured_child state hydraulics envelope raceway_pass raceway_bucket study study_cache roller roller_pass roller_case ring units api)
   add_executable(test_${t} tests/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE slewlife_core)
   add_test(NAME ${t} COMMAND test_${t} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+# the rainflow counter's test in five parts (test_rainflow PART: the examples and properties, the
+# ring-downs of 2,049 to 5,000 reversals, of 100,000, of 10^6, the textbook comparison), so that
+# ctest -j runs them side by side (test_rainflow alone runs them all)
+add_executable(test_rainflow tests/test_rainflow.c)
+target_link_libraries(test_rainflow PRIVATE slewlife_core)
+foreach(part examples ringdown ringdown_100k ringdown_1m textbook)
+  add_test(NAME rainflow_${part} COMMAND test_rainflow ${part} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(rainflow_${part} PROPERTIES LABELS unit)
 endforeach()
 add_test(NAME hydraulics_cli COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_hydraulics_cli.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -321,7 +330,7 @@ add_test(NAME mutation_anchors COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/mutatio
 # labels, so that one kind can be run alone: ctest -L unit | cases | bad-input | report | cli |
 # install | memcheck | docs | alloc (and fuzz, in the fuzzing build); the test labels fails when
 # a test has none.  mutation_anchors is docs, not unit: under a mutation its FIND string is gone
-set_tests_properties(motion soil ringload collective dutycycle rainflow fatigue series plot bearing bolt sizing loadcase
+set_tests_properties(motion soil ringload collective dutycycle fatigue series plot bearing bolt sizing loadcase
                      lubrication numfmt raceway numparse measured measured_child state hydraulics envelope raceway_pass raceway_bucket study study_cache roller roller_pass roller_case
                      ring units api
                      PROPERTIES LABELS unit)
@@ -337,9 +346,10 @@ endif()
 # the slowest tests first: ctest -j starts the tests of the highest COST first, and a fresh build
 # has no timings of its own yet (Testing/Temporary/CTestCostData.txt), so a long test started
 # last would run alone at the end; the figures are rough seconds under ASan + UBSan, in order
-foreach(t_cost rainflow:500 merge_bucketed:300 merge_raceways:250 merge_measured:200 merge_roller:150
+foreach(t_cost merge_bucketed:300 merge_raceways:250 merge_measured:200 merge_roller:150
                merge_computed:150 sweep:150 state:100 outputs:80 raceway_bucket:70 sizing:70 outputs_long:60
-               matrix:50 report_text:40 distribution_fe_full:30 numfmt:30 series:30)
+               matrix:50 report_text:40 distribution_fe_full:30 numfmt:30 series:30
+               rainflow_ringdown_100k:130 rainflow_ringdown_1m:50 rainflow_textbook:35 rainflow_ringdown:20)
   string(REPLACE ":" ";" t_cost ${t_cost})
   list(GET t_cost 0 t)
   list(GET t_cost 1 cost)

@@ -10,9 +10,9 @@
 # next mutation's build, and once more at the end).  The repository itself is never touched.
 #
 # Tests run: the labels unit|cases|report|cli (MUTATE_LABELS), in three stages, each only when
-# the one before passed: the unit tests (MUTATE_FIRST) but the slow rainflow and numfmt, then
+# the one before passed: the unit tests (MUTATE_FIRST) but the slow rainflow parts and numfmt, then
 # the other labels' tests (cli, report and cases: a minute or more of CPU), both stopping at the
-# first failure; then rainflow and numfmt (MUTATE_SLOW).  Left out: bad-input (about 2 min of CPU a
+# first failure; then rainflow's ring-downs of 10^5 and 10^6 and numfmt (MUTATE_SLOW).  Left out: bad-input (about 2 min of CPU a
 # run), memcheck, install, docs.
 #
 # usage: tests/mutate.sh [NAME...]     (no NAME: every mutation of the list)
@@ -30,7 +30,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 LIST=${MUTATIONS:-$ROOT/tests/mutations.txt}
 JOBS=${JOBS:-2}
 LABELS=${MUTATE_LABELS:-unit|cases|report|cli}
-SLOW=${MUTATE_SLOW:-^(rainflow|numfmt)\$}
+SLOW=${MUTATE_SLOW:-^(rainflow_ringdown_100k|rainflow_ringdown_1m|numfmt)\$}
 FIRST=${MUTATE_FIRST:-unit}
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3

@@ -866,7 +866,8 @@ static void check_ring(const double *x, size_t n, const size_t *chunks, size_t n
     free(want_m);
 }
 
-static void test_ring_down_then_impact(void)
+/* the ring-downs of sizes[from .. to) (their parts: 2,049 to 5,000 reversals, 100,000, 10^6) */
+static void test_ring_down_then_impact(size_t from, size_t to)
 {
     /* 2,049 reversals close 1,023 or 1,024 cycles at the impact (the old buffer just held
      * them), 2,053 close 1,025 or more (it overflowed) */
@@ -879,7 +880,7 @@ static void test_ring_down_then_impact(void)
     static const size_t chunks_huge[] = {0, 1, 7, 1000};
 #endif
     double *x = malloc((2 * 2 * 1000000 + 8) * sizeof *x);
-    for (size_t s = 0; s < sizeof sizes / sizeof *sizes; s++) {
+    for (size_t s = from; s < to && s < sizeof sizes / sizeof *sizes; s++) {
         int big = sizes[s] >= 100000;
         double min_full = (double)((sizes[s] - 3) / 2);
         const size_t *chunks = sizes[s] >= 1000000 ? chunks_huge : big ? chunks_big : chunks_small;
@@ -1053,24 +1054,51 @@ static void test_random_against_textbook(void)
     }
 }
 
-int main(void)
+/* the parts of this test, each a ctest of its own (rainflow_PART) so that ctest -j runs them side
+ * by side; each starts from the same seed, so that a part alone and the whole run (no argument,
+ * or "all") count the same series */
+static const char *const parts[] = {"examples", "ringdown", "ringdown_100k", "ringdown_1m", "textbook"};
+
+static int run_part(const char *part)
 {
-    test_astm_example();
-    test_iamlikeme_case2();
-    test_wikipedia_example();
-    test_iso12110_four_point();
-    test_small_series();
-    test_bad_input();
-    test_three_point_equivalence();
-    test_plain_fast_path();
-    test_methods_agree_without_ties();
-    test_chunks_and_merge();
-    test_repeat_is_steady_state();
-    test_repeat_method_free();
-    test_gate();
-    test_gate_groups();
-    test_matrices();
-    test_ring_down_then_impact();
-    test_random_against_textbook();
+    int all = strcmp(part, "all") == 0, known = all;
+    if (all || strcmp(part, "examples") == 0) {
+        known = 1;
+        rng = 0x9E3779B97F4A7C15ULL;
+        test_astm_example();
+        test_iamlikeme_case2();
+        test_wikipedia_example();
+        test_iso12110_four_point();
+        test_small_series();
+        test_bad_input();
+        test_three_point_equivalence();
+        test_plain_fast_path();
+        test_methods_agree_without_ties();
+        test_chunks_and_merge();
+        test_repeat_is_steady_state();
+        test_repeat_method_free();
+        test_gate();
+        test_gate_groups();
+        test_matrices();
+    }
+    if (all || strcmp(part, "ringdown") == 0) { known = 1; test_ring_down_then_impact(0, 3); }
+    if (all || strcmp(part, "ringdown_100k") == 0) { known = 1; test_ring_down_then_impact(3, 4); }
+    if (all || strcmp(part, "ringdown_1m") == 0) { known = 1; test_ring_down_then_impact(4, 5); }
+    if (all || strcmp(part, "textbook") == 0) {
+        known = 1;
+        rng = 0x9E3779B97F4A7C15ULL;
+        test_random_against_textbook();
+    }
+    return known;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc > 2 || !run_part(argc == 2 ? argv[1] : "all")) {
+        fprintf(stderr, "usage: test_rainflow [all");
+        for (size_t i = 0; i < sizeof parts / sizeof *parts; i++) fprintf(stderr, " | %s", parts[i]);
+        fprintf(stderr, "]\n");
+        return 2;
+    }
     return check_report("test_rainflow");
 }
