@@ -254,37 +254,48 @@ static int synthetic(hid_t file, double n, double step)
     return 0;
 }
 
-/* the zlib stream of `bytes` zero bytes (deflate, as HDF5's deflate filter writes it) into a
- * new buffer, its size into *size; NULL when out of memory */
+/* the zlib stream of `bytes` zero bytes (a multiple of 1 MiB; deflate, as HDF5's deflate filter
+ * reads it) into a new buffer, its size into *size; NULL when out of memory.  One MiB of zeros is
+ * deflated once, ended by a full flush (byte-aligned, no reference behind it: RFC 1951 3.2.3 and
+ * zlib's Z_FULL_FLUSH), and that block repeated: the same stream as deflating them all at a
+ * thousandth of the cost; the zlib header 78 01 and the Adler-32 of n zeros, a = 1 and b = n mod
+ * 65521 (RFC 1950 2.2, 8.2) */
 static unsigned char *zeros_deflated(size_t bytes, size_t *size)
 {
-    static unsigned char in[1 << 20];
+    static unsigned char in[1 << 20], block[1 << 16];
     z_stream z;
     memset(&z, 0, sizeof z);
-    size_t cap = bytes / 512 + 65536, done = 0;
-    unsigned char *out = malloc(cap);
-    if (!out || deflateInit2(&z, 9, Z_DEFLATED, 15, 9, Z_RLE) != Z_OK) { /* runs: some 1000:1 on zeros */
-        free(out);
+    if (bytes % sizeof in || deflateInit2(&z, 9, Z_DEFLATED, -15, 9, Z_RLE) != Z_OK) /* raw deflate */
         return NULL;
-    }
-    z.next_out = out;
-    z.avail_out = (uInt)cap;
-    int st = Z_OK;
-    while (st == Z_OK) {
-        size_t n = bytes - done < sizeof in ? bytes - done : sizeof in;
-        z.next_in = in;
-        z.avail_in = (uInt)n;
-        done += n;
-        st = deflate(&z, done == bytes ? Z_FINISH : Z_NO_FLUSH);
-        if (st == Z_OK && z.avail_out == 0)
-            st = Z_BUF_ERROR; /* zeros compress 1000:1: the buffer is ample */
-    }
-    *size = cap - z.avail_out;
+    z.next_in = in;
+    z.avail_in = (uInt)sizeof in;
+    z.next_out = block;
+    z.avail_out = (uInt)sizeof block;
+    int st = deflate(&z, Z_FULL_FLUSH); /* runs: some 1000:1 on zeros, the block ample */
+    size_t n_block = sizeof block - z.avail_out, repeats = bytes / sizeof in;
+    unsigned char tail[16];
+    z.next_out = tail;
+    z.avail_out = (uInt)sizeof tail;
+    if (st == Z_OK && z.avail_in == 0 && z.avail_out == sizeof tail && n_block < sizeof block)
+        st = deflate(&z, Z_FINISH); /* the last, empty block */
+    else
+        st = Z_BUF_ERROR;
+    size_t n_tail = sizeof tail - z.avail_out;
     deflateEnd(&z);
-    if (st != Z_STREAM_END) {
-        free(out);
+    unsigned char *out = st == Z_STREAM_END ? malloc(2 + repeats * n_block + n_tail + 4) : NULL;
+    if (!out)
         return NULL;
-    }
+    unsigned long adler = (unsigned long)(bytes % 65521u) << 16 | 1u;
+    size_t at = 0;
+    out[at++] = 0x78; /* deflate, 32 KiB window */
+    out[at++] = 0x01; /* (0x78 * 256 + 0x01) % 31 == 0 */
+    for (size_t i = 0; i < repeats; i++, at += n_block)
+        memcpy(out + at, block, n_block);
+    memcpy(out + at, tail, n_tail);
+    at += n_tail;
+    for (int k = 3; k >= 0; k--)
+        out[at++] = (unsigned char)(adler >> (8 * k));
+    *size = at;
     return out;
 }
 
