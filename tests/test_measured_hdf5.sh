@@ -71,8 +71,8 @@ done
 # a file of 2 MB that makes libhdf5 allocate 2 GiB (M deflate-compressed in one chunk of 2^28
 # doubles, measured_h5gen --bomb): the library runs in a child process limited to 1 GiB more
 # than it inherits, so validate refuses it (exit 2) and no process of it grows past 1.5 GiB
-# (without the limit: exit 0 after a 2.1 GB resident set).  The refusal costs some 2 s of CPU
-# (5 under ASan: the library inflates half a GiB before its allocation fails); the timeout only
+# (without the limit: exit 0 after a 2.1 GB resident set).  The refusal costs 2 to 3 s of CPU in
+# either build (the library inflates half a GiB before its allocation of 1 GiB fails); the timeout only
 # stops a run that hangs, and is 300 s, not 60, because a machine at a load average of 10 made
 # the sanitizer build's run take more than 60 s of wall time
 "$GEN" "$T/bomb.h5" --bomb 1000 2>"$T/err" && ok || { bad "measured_h5gen --bomb failed"; cat "$T/err" >&2; }
