@@ -253,16 +253,10 @@ z = 1.959963984540054; ph = misses / n; d = 1 + z * z / n
 c = (ph + z * z / (2 * n)) / d; h = z / d * math.sqrt(ph * (1 - ph) / n + z * z / (4 * n * n))
 assert math.isclose(float(mc["p_miss_lo95"]), c - h, rel_tol=1e-12) and math.isclose(float(mc["p_miss_hi95"]), c + h, rel_tol=1e-12)
 EOF
-# the same seed with --jobs 1: the same rows; another seed: others.  The release build compares
-# whole studies of MC samples; the sanitizer build (MC < 400) the first 20 rows of o/m with
-# studies of 20 samples: a row depends on the seed and the variant only (sweep.h), so a study's
-# first rows are a shorter study's rows (160 solves under ASan saved, the comparison the same)
-if [ "$MC" -lt 400 ]; then MC2=20; else MC2=$MC; fi
-head -n $((MC2 + 1)) o/m-sweep.csv > o/m-first.csv
-"$SL" sweep -q $CASE --dist '//duty/@target-years=uniform:10:30' --mc $MC2 --seed 11 -o o/m2 --jobs 1
-cmp -s o/m-first.csv o/m2-sweep.csv && ok || bad "Monte Carlo: the same seed, other rows"
-"$SL" sweep -q $CASE --dist '//duty/@target-years=uniform:5:20' --mc $MC2 --seed 12 -o o/m3
-cmp -s o/m-first.csv o/m3-sweep.csv && bad "Monte Carlo: another seed, the same rows" || ok
+"$SL" sweep -q $CASE --dist '//duty/@target-years=uniform:10:30' --mc $MC --seed 11 -o o/m2 --jobs 1
+cmp -s o/m-sweep.csv o/m2-sweep.csv && ok || bad "Monte Carlo: the same seed, other rows"
+"$SL" sweep -q $CASE --dist '//duty/@target-years=uniform:5:20' --mc $MC --seed 12 -o o/m3
+cmp -s o/m-sweep.csv o/m3-sweep.csv && bad "Monte Carlo: another seed, the same rows" || ok
 # a normal distribution: the sample mean and sd within 4 standard errors of 900 and 100; 200
 # samples (the sanitizer build the MC samples, 100: each variant a full solve of the same code;
 # the release build draws all 200), 40 draws against the reference generators below (20)
