@@ -890,10 +890,72 @@ static void test_prepared_rings(void)
     CHECK(sl_ring_prep_bolt_forces(&p, 0, &m, 1.7, &l, gv, 36, 1.08, 720, f1, &m1, &s1, NULL) == SL_OK);
     CHECK(sl_ring_bolt_forces(&a, &m, 1.7, &l, gv, 36, 1.08, 720, f2, &m2, &s2, NULL) == SL_OK);
     CHECK(memcmp(f1, f2, sizeof f1) == 0 && m1 == m2 && s1 == s2);
+    sl_ring_bolt_map_t map; /* the map on the turned, varying, wavy ring: the same to rounding */
+    CHECK(sl_ring_prep_bolt_map(&p, 0, &m, 1.7, 36, 1.08, 720, &map, NULL) == SL_OK);
+    sl_ring_bolt_map_force(&map, &l, gv, &m2, &s2);
+    CHECK_CLOSE(m2, m1, 1e-12, 0);
+    CHECK(s2 == s1);
+    sl_ring_bolt_map_free(&map);
     CHECK(sl_ring_prep_bolt_forces(&p, 1, &m, 0.0, &l, gv, 0, 1.08, 720, f1, &m1, &s1, &d) == SL_EINVAL);
     for (int t = 0; t < 4; t++) sl_ring_model_free(&rp[t]);
     sl_ring_prep_free(&p);
     free(gv);
+}
+
+/* the bolts' map (ring.h sl_ring_bolt_map_t) under pure M on a uniform structure, against the thin
+ * ring on a Winkler foundation (Hetenyi, Beams on Elastic Foundation, 1946, the ring's harmonics
+ * as test_bolt_forces writes them out): the balls' forces g_j from the flexible solve, the
+ * structure's n-th harmonic k / (k + k_n) of theirs (n = 2 .. min(Z, n_b)/2), n = 1 the statics
+ * -4 M cos psi / (n_b Db) (psi = 0 the side M presses down); a bolt at psi carries
+ *   F(psi) = -4 M cos psi / (n_b Db) - (2 / n_b) sum_n k / (k + k_n) sum_j g_j cos n (psi - psi_j) */
+static void test_bolt_map(void)
+{
+    int z = 60, nb = 36, np = 720;
+    double db = 1.08, e = 207e9, k = 2e9, rad = 0.5;
+    sl_raceway_geometry_t g = slewing(z, 0.0);
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    sl_ring_t eb = beam_ring(k);
+    eb.area = 0.0; /* no shear flexibility: the closed form's k_n */
+    sl_ring_prep_t p;
+    sl_ring_bolt_map_t map;
+    sl_diag_t d;
+    CHECK(sl_ring_prep_init(&p, &m, &eb, NULL, NULL) == SL_OK);
+    CHECK(sl_ring_prep_bolt_map(&p, 0, &m, 0.0, 0, db, np, &map, &d) == SL_EINVAL); /* bad input first: no bolts */
+    CHECK(sl_ring_prep_bolt_map(&p, 1, &m, 0.0, nb, db, np, &map, &d) == SL_EINVAL); /* a rigid ring */
+    CHECK(sl_ring_prep_bolt_map(&p, 0, &m, 0.0, nb, db, np, &map, NULL) == SL_OK);
+    sl_ring_model_t rm;
+    sl_ring_result_t res;
+    sl_raceway_load_t l = {0};
+    l.m = 150e3;
+    double gv[60], f[720], fmax_direct, psi_direct, fmax_map, psi_map;
+    CHECK(sl_ring_model_init(&rm, &m, &eb, NULL, NULL) == SL_OK);
+    CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, gv, NULL) == SL_OK);
+    CHECK(sl_ring_bolt_forces(&eb, &m, 0.0, &l, gv, nb, db, np, f, &fmax_direct, &psi_direct, NULL) == SL_OK);
+    sl_ring_bolt_map_force(&map, &l, gv, &fmax_map, &psi_map);
+    double ei = e * eb.i_bending, gj = e / 2.6 * eb.torsion, rigid = 4.0 * l.m / (nb * db), worst = 0.0, hand_max = -INFINITY;
+    for (int i = 0; i < np; i++) {
+        double psi = 2.0 * PI * i / np, hand = -rigid * cos(psi);
+        for (int n = 2; n <= 18; n++) {
+            double nn = (double)n * n, kn = nn * (nn - 1.0) * (nn - 1.0) * ei * gj / (pow(rad, 4.0) * (ei + nn * gj));
+            double sum = 0.0;
+            for (int j = 0; j < z; j++) sum += gv[j] * cos(n * (psi - atan2(m.sin_psi[j], m.cos_psi[j])));
+            hand -= 2.0 / nb * k / (k + kn) * sum;
+        }
+        worst = fmax(worst, fabs(f[i] - hand));
+        hand_max = fmax(hand_max, hand);
+    }
+    CHECK(worst < 1e-9 * rigid);                          /* the direct forces: the closed form */
+    CHECK_CLOSE(fmax_map, hand_max, 1e-9, 0);             /* the map's most loaded bolt: the same */
+    CHECK_CLOSE(fmax_map, fmax_direct, 1e-12, 0);         /* and the direct one's to rounding */
+    CHECK(psi_map == psi_direct && fabs(psi_map - PI) < 1e-12); /* opposite the pressed side */
+    CHECK(fabs(fmax_map / rigid - 1.0) < 0.1 && fmax_map != rigid); /* cosine-distributed, the load zone's
+                                                             harmonics a few per cent (printed) */
+    printf("bolt map: pure M on a uniform structure, most loaded bolt %.4f kN, 4M/(n Db) %.4f kN (x %.4f); "
+           "closed form to %.2g of it\n", fmax_map * 1e-3, rigid * 1e-3, fmax_map / rigid, worst / rigid);
+    sl_ring_model_free(&rm);
+    sl_ring_bolt_map_free(&map);
+    sl_ring_prep_free(&p);
 }
 
 
@@ -1052,5 +1114,6 @@ int main(void)
     test_frame_condensed();
     test_prepared_rings();
     test_open_face();
+    test_bolt_map();
     return check_report("test_ring");
 }

@@ -314,6 +314,12 @@ int sl_flexible_fatigue_open(const sl_sizing_t *s, sl_flexible_fatigue_t *fa, sl
                 fa->phi[k] = r.phi_clamp;
             }
         }
+        for (int t = 0; t < fa->fb.turns && st == SL_OK; t++) {
+            int r = fa->fb.ring[k];
+            st = sl_ring_prep_bolt_map(&fa->fb.prep, r, &s->raceway->model, fa->fb.angle[t][r], fa->fb.count[k],
+                                       fa->fb.circle[k], SL_FLEXIBLE_FATIGUE_POINTS, &fa->map[k][t], diag);
+        }
+        if (st != SL_OK) break;
         fa->cap[k] = 64;
         fa->node[k] = calloc(fa->cap[k], sizeof *fa->node[k]);
         if (!fa->node[k]) st = sl_diag_set(diag, SL_ENOMEM, NULL, 0, "out of memory for the bolts' fatigue grid");
@@ -326,6 +332,7 @@ int sl_flexible_fatigue_open(const sl_sizing_t *s, sl_flexible_fatigue_t *fa, sl
 void sl_flexible_fatigue_close(const sl_sizing_t *s, sl_flexible_fatigue_t *fa)
 {
     for (int k = 0; k < 2; k++) {
+        for (int t = 0; t < SL_FLEXIBLE_BOLT_TURNS; t++) sl_ring_bolt_map_free(&fa->map[k][t]);
         free(fa->node[k]);
         fa->node[k] = NULL;
         fa->on[k] = 0;
@@ -336,7 +343,7 @@ void sl_flexible_fatigue_close(const sl_sizing_t *s, sl_flexible_fatigue_t *fa)
 int sl_flexible_fatigue_solve(sl_flexible_fatigue_t *fa, const sl_sizing_t *s, int k, double fa_, double fr,
                               double m, double *force, int *lifted, sl_diag_t *diag)
 {
-    enum { POINTS = 1440 }; /* the static check's resolution (sl_flexible_bolts_force) */
+    enum { POINTS = SL_FLEXIBLE_FATIGUE_POINTS }; /* the static check's resolution (sl_flexible_bolts_force) */
     sl_flexible_bolts_t *fb = &fa->fb;
     const sl_raceway_model_t *mod = &s->raceway->model;
     sl_raceway_load_t load = {fa_, fr, fabs(m), 0.0, 0.0}; /* psi = 0 the side M presses down */
@@ -355,7 +362,9 @@ int sl_flexible_fatigue_solve(sl_flexible_fatigue_t *fa, const sl_sizing_t *s, i
             fa->stalled[k]++;
             fa->residual[k] = fmax(fa->residual[k], r.residual);
         }
-        if (st == SL_OK)
+        if (st == SL_OK) /* the map (ring.h); where the face may open, the forces all round as the static check's */
+            sl_ring_bolt_map_force(&fa->map[k][t], &load, g, &fmax_, &psi);
+        if (st == SL_OK && isfinite(fa->f_open[k]) && fmax_ > fa->f_open[k])
             st = sl_ring_prep_bolt_forces(&fb->prep, r_, mod, fb->angle[t][r_], &load, g, fb->count[k], fb->circle[k],
                                           POINTS, f, &fmax_, &psi, diag);
         if (st == SL_OK && isfinite(fa->f_open[k]) && fmax_ > fa->f_open[k])

@@ -424,6 +424,7 @@ void sl_flexible_bolts_close(const sl_sizing_t *s, sl_flexible_bolts_t *fb);
  * bounded by the second differences over a cell (tests/test_boltfat.c measures it at the cells'
  * centres).  The grid is the stream's own (no state shared between pieces). */
 #define SL_FLEXIBLE_FATIGUE_LEVELS 64      /* the grid's spacing: C0a / 64 in Fa and Fr, C0a Dpw / 256 in M */
+#define SL_FLEXIBLE_FATIGUE_POINTS 1440   /* the bolts' circle resolved as the static check's */
 #define SL_FLEXIBLE_FATIGUE_RESIDUAL 1e-4  /* a stalled node's largest residual taken */
 typedef struct {
     int i, j, l;                     /* the node: Fa = i dFa, Fr = j dFr, M = l dM */
@@ -441,6 +442,8 @@ typedef struct sl_flexible_fatigue {
     int lifted[2];                   /* nodes where the face opened */
     int stalled[2];                  /* node solves taken at a stalled residual, and its largest */
     double residual[2];
+    sl_ring_bolt_map_t map[2][SL_FLEXIBLE_BOLT_TURNS]; /* circle k's bolt forces at each turn as a map of
+                                                         the balls' forces (ring.h) */
 } sl_flexible_fatigue_t;
 
 /* Open the grids of s's bolt circles (fa->on[] 0 for both, SL_OK, when no circle's bolts are on

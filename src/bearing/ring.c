@@ -1252,6 +1252,100 @@ int sl_ring_prep_bolt_forces(const sl_ring_prep_t *p, int k, const sl_raceway_mo
                        points, force, force_max, psi_max);
 }
 
+/* the bolts' forces as an affine map of the balls' forces (ring.h sl_ring_bolt_map_t): bolt_forces'
+ * chain is linear in g (the Galerkin solve, the Winkler compression, its harmonics); each harmonic
+ * n = 2 .. keep of the compression, c_r = a_r - e_r' K^-1 (b_h - Phi_b g) with e_r = sum_i d_r(psi_i)
+ * R k(theta_i) phi(theta_i) (d_r the trapezoidal rule's cos or sin n psi 2 / points) */
+int sl_ring_prep_bolt_map(const sl_ring_prep_t *p, int k, const sl_raceway_model_t *m, double angle, int bolts,
+                          double db, int points, sl_ring_bolt_map_t *map, sl_diag_t *diag)
+{
+    memset(map, 0, sizeof *map);
+    if (k < 0 || k > 1 || !bolt_args_ok(p->ring[k], bolts, db, points) || p->balls != m->g.balls)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bolt forces: a level-1 ring, bolts and a bolt circle needed");
+    const sl_ring_t *ring = p->ring[k];
+    int z = m->g.balls, keep = (z < bolts ? z : bolts) / 2, nh = p->nh[k], nb = 2 * nh + 1;
+    int rows = keep >= 2 ? 2 * (keep - 1) : 0; /* (cos, sin) of n = 2 .. keep */
+    if (keep > SL_RING_BOLT_MAP_KEEP)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bolt map: %d harmonics, at most %d", keep, SL_RING_BOLT_MAP_KEEP);
+    map->balls = z, map->keep = keep, map->rows = rows, map->points = points, map->bolts = bolts, map->db = db;
+    map->c0 = calloc((size_t)rows + 1, sizeof(double));
+    map->h = calloc((size_t)rows * z + 1, sizeof(double));
+    map->cs = malloc(sizeof(double) * (size_t)points * (keep + 1));
+    map->sn = malloc(sizeof(double) * (size_t)points * (keep + 1));
+    double *e = calloc((size_t)rows * nb + 1, sizeof(double)), *phi = malloc(sizeof(double) * (size_t)nb);
+    double *d = malloc(sizeof(double) * ((size_t)rows + 1));
+    int st = SL_ENOMEM;
+    if (!map->c0 || !map->h || !map->cs || !map->sn || !e || !phi || !d) goto out;
+    for (int i = 0; i < points; i++) {
+        double psi = 2.0 * SL_PI * i / points, th = psi + angle;
+        for (int n = 0; n <= keep; n++) { /* the synthesis' table */
+            map->cs[(size_t)i * (keep + 1) + n] = cos(n * psi);
+            map->sn[(size_t)i * (keep + 1) + n] = sin(n * psi);
+        }
+        double w = p->radius[k] * foundation_at(ring, p->radius[k], th), hgt = face_height(ring, th);
+        for (int n = 2; n <= keep; n++) { /* the trapezoidal rule's weights times R k */
+            d[2 * (n - 2)] = w * map->cs[(size_t)i * (keep + 1) + n] * 2.0 / points;
+            d[2 * (n - 2) + 1] = w * map->sn[(size_t)i * (keep + 1) + n] * 2.0 / points;
+        }
+        basis_at(nh, th, phi);
+        for (int r = 0; r < rows; r++) {
+            map->c0[r] += d[r] * hgt; /* a_r: the face's own compression */
+            for (int q = 0; q < nb; q++) e[(size_t)r * nb + q] += d[r] * phi[q];
+        }
+    }
+    for (int r = 0; r < rows; r++) { /* y_r = K^-1 e_r (K symmetric): c_r = a_r - y_r' b_h + y_r' Phi_b g */
+        double *y = e + (size_t)r * nb;
+        cholesky_solve(p->factor[k], nb, y);
+        for (int q = 0; q < nb; q++) map->c0[r] -= y[q] * p->face[k][q];
+    }
+    for (int j = 0; j < z; j++) {
+        basis_at(nh, atan2(m->sin_psi[j], m->cos_psi[j]) + angle, phi);
+        for (int r = 0; r < rows; r++) {
+            double v = 0.0;
+            for (int q = 0; q < nb; q++) v += e[(size_t)r * nb + q] * phi[q];
+            map->h[(size_t)r * z + j] = v;
+        }
+    }
+    st = SL_OK;
+out:
+    free(e), free(phi), free(d);
+    if (st != SL_OK) sl_ring_bolt_map_free(map);
+    return st;
+}
+
+void sl_ring_bolt_map_free(sl_ring_bolt_map_t *map)
+{
+    free(map->c0), free(map->h), free(map->cs), free(map->sn);
+    memset(map, 0, sizeof *map);
+}
+
+void sl_ring_bolt_map_force(const sl_ring_bolt_map_t *map, const sl_raceway_load_t *load, const double *g,
+                            double *force_max, double *psi_max)
+{
+    int keep = map->keep, z = map->balls;
+    double ca[SL_RING_BOLT_MAP_KEEP + 1] = {0}, cb[SL_RING_BOLT_MAP_KEEP + 1] = {0};
+    ca[0] = load->fa / (2.0 * SL_PI); /* n = 0 and 1 by the statics of the load, as bolt_forces */
+    if (keep >= 1) {
+        ca[1] = load->m / (SL_PI * 0.5 * map->db);
+        cb[1] = load->m_t / (SL_PI * 0.5 * map->db);
+    }
+    for (int n = 2; n <= keep; n++) { /* c_r = c0_r + H_r g */
+        const double *hc = map->h + (size_t)(2 * (n - 2)) * z, *hs = hc + z;
+        double vc = map->c0[2 * (n - 2)], vs = map->c0[2 * (n - 2) + 1];
+        for (int j = 0; j < z; j++) vc += hc[j] * g[j], vs += hs[j] * g[j];
+        ca[n] = vc, cb[n] = vs;
+    }
+    *force_max = -INFINITY;
+    *psi_max = 0.0;
+    for (int i = 0; i < map->points; i++) {
+        const double *c = map->cs + (size_t)i * (keep + 1), *s = map->sn + (size_t)i * (keep + 1);
+        double v = ca[0];
+        for (int n = 1; n <= keep; n++) v += ca[n] * c[n] + cb[n] * s[n];
+        double f = -2.0 * SL_PI / map->bolts * v; /* the bolt's pitch share, tension > 0 */
+        if (f > *force_max) *force_max = f, *psi_max = 2.0 * SL_PI * i / map->points;
+    }
+}
+
 /* the support's stiffness per unit length where the face is open: the structure in series with the
  * bolts alone, phi times the clamped joint's smeared n_b k_b / (2 pi R) (VDI 2230: a bolt's share
  * of the clamped joint's stiffness is Phi = k_b / (k_b + k_p)); bolts given rigid: the structure's */

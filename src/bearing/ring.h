@@ -187,6 +187,27 @@ int sl_ring_prep_bolt_forces(const sl_ring_prep_t *p, int k, const sl_raceway_mo
                              const sl_raceway_load_t *load, const double *g, int bolts, double db, int points,
                              double *force, double *force_max, double *psi_max, sl_diag_t *diag);
 
+/* sl_ring_prep_bolt_forces as an affine map of the balls' forces, for many loads at one turn of
+ * the structure: its chain (the Galerkin solve, the Winkler compression R k (h - u), its harmonics
+ * n <= keep by the trapezoidal rule over `points`) is linear in g, so each harmonic n = 2 .. keep
+ * is c0 + H g, H (2 (keep - 1) x Z) built once from the same system; n = 0 and 1 the load's statics.
+ * The same forces as sl_ring_prep_bolt_forces to rounding (the sums in another order; tests/test_ring.c).
+ * keep = min(Z, n_b) / 2 at most SL_RING_BOLT_MAP_KEEP (SL_EINVAL), SL_ENOMEM. */
+#define SL_RING_BOLT_MAP_KEEP 256
+typedef struct {
+    int balls, keep, rows, points, bolts;
+    double db;
+    double *c0;                  /* rows: harmonic n's cos (row 2 (n - 2)) and sin (the next) at g = 0 */
+    double *h;                   /* rows x Z: their change per N of ball j's force */
+    double *cs, *sn;             /* points x (keep + 1): cos n psi_i, sin n psi_i */
+} sl_ring_bolt_map_t;
+int sl_ring_prep_bolt_map(const sl_ring_prep_t *p, int k, const sl_raceway_model_t *m, double angle, int bolts,
+                          double db, int points, sl_ring_bolt_map_t *map, sl_diag_t *diag);
+/* The most loaded bolt's force (N, tension > 0) and its psi at the load and the balls' forces g. */
+void sl_ring_bolt_map_force(const sl_ring_bolt_map_t *map, const sl_raceway_load_t *load, const double *g,
+                            double *force_max, double *psi_max);
+void sl_ring_bolt_map_free(sl_ring_bolt_map_t *map);
+
 /* The bolts' working forces where the mounting face opens (sl_ring_bolt_forces' arguments): the face
  * as a support in compression only beyond the clamp, iterated to equilibrium.  A point of the
  * circumference stays closed while the support's tension per radian stays under the opening force's
