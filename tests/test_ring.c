@@ -930,7 +930,12 @@ static void test_bolt_map(void)
     l.m = 150e3;
     double gv[60], f[720], fmax_direct, psi_direct, fmax_map, psi_map;
     CHECK(sl_ring_model_init(&rm, &m, &eb, NULL, NULL) == SL_OK);
+    rm.newton_max = 1; /* the caller's cap (ring.h newton_max): one step from the rigid start does not converge */
+    CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, gv, &d) == SL_ECHECK);
+    CHECK(res.iterations == 1 && res.residual > 1e-7);
+    rm.newton_max = 0;
     CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, gv, NULL) == SL_OK);
+    CHECK(res.iterations > 1 && res.residual < 1e-7);
     CHECK(sl_ring_bolt_forces(&eb, &m, 0.0, &l, gv, nb, db, np, f, &fmax_direct, &psi_direct, NULL) == SL_OK);
     sl_ring_bolt_map_force(&map, &l, gv, &fmax_map, &psi_map);
     double ei = e * eb.i_bending, gj = e / 2.6 * eb.torsion, rigid = 4.0 * l.m / (nb * db), worst = 0.0, hand_max = -INFINITY;

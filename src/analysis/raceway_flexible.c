@@ -295,6 +295,8 @@ int sl_flexible_fatigue_open(const sl_sizing_t *s, sl_flexible_fatigue_t *fa, sl
     memset(fa, 0, sizeof *fa);
     int st = sl_flexible_bolts_open(s, &fa->fb, diag);
     if (st != SL_OK) return st;
+    for (int t = 0; t < fa->fb.turns; t++) /* a solve stalled at the rounding ends there (raceway_pass.h) */
+        fa->fb.model[t].newton_max = SL_FLEXIBLE_FATIGUE_NEWTON;
     for (int k = 0; k < 2 && st == SL_OK; k++) {
         if (!fa->fb.on[k]) continue;
         sl_bearing_bolts_t c;

@@ -426,6 +426,8 @@ void sl_flexible_bolts_close(const sl_sizing_t *s, sl_flexible_bolts_t *fb);
 #define SL_FLEXIBLE_FATIGUE_LEVELS 64      /* the grid's spacing: C0a / 64 in Fa and Fr, C0a Dpw / 256 in M */
 #define SL_FLEXIBLE_FATIGUE_POINTS 1440   /* the bolts' circle resolved as the static check's */
 #define SL_FLEXIBLE_FATIGUE_RESIDUAL 1e-4  /* a stalled node's largest residual taken */
+#define SL_FLEXIBLE_FATIGUE_NEWTON 20      /* a node's Newton iterations at most (ring.h newton_max): a converging
+                                              solve takes 4 .. 15 here, one stalled at the rounding 200 */
 typedef struct {
     int i, j, l;                     /* the node: Fa = i dFa, Fr = j dFr, M = l dM */
     int used;

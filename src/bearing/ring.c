@@ -443,6 +443,7 @@ void sl_ring_model_free(sl_ring_model_t *rm)
     if (!rm) return;
     free(rm->compliance);
     free(rm->w0);
+    free(rm->stiffness);
     for (int k = 0; k < 2; k++) {
         free(rm->ring_compliance[k]);
         free(rm->ring_w0[k]);
@@ -538,6 +539,25 @@ static int prep_ring_at(sl_ring_prep_t *p, const sl_raceway_model_t *m, int k, d
     return SL_OK;
 }
 
+/* the compliance's inverse for sl_ring_solve, once per model (left NULL where it is not positive
+ * definite: the solve reports it) */
+static int model_stiffness(sl_ring_model_t *rm, int z)
+{
+    rm->stiffness = malloc(sizeof(double) * (size_t)z * z);
+    double *work = malloc(sizeof(double) * (size_t)z * z);
+    int inv = rm->stiffness && work ? spd_inverse(rm->compliance, z, rm->stiffness, work) : -1;
+    free(work);
+    if (inv <= 0) {
+        free(rm->stiffness);
+        rm->stiffness = NULL;
+    }
+    if (inv < 0) {
+        sl_ring_model_free(rm);
+        return SL_ENOMEM;
+    }
+    return SL_OK;
+}
+
 int sl_ring_model_init_prep(sl_ring_model_t *rm, const sl_raceway_model_t *m, sl_ring_prep_t *p,
                             const double angle[2], sl_diag_t *diag)
 {
@@ -567,7 +587,7 @@ int sl_ring_model_init_prep(sl_ring_model_t *rm, const sl_raceway_model_t *m, sl
         for (size_t i = 0; i < (size_t)z * z; i++) rm->compliance[i] += rm->ring_compliance[k][i];
         for (int j = 0; j < z; j++) rm->w0[j] += rm->ring_w0[k][j];
     }
-    return SL_OK;
+    return rm->rigid ? SL_OK : model_stiffness(rm, z);
 }
 
 int sl_ring_model_init_at(sl_ring_model_t *rm, const sl_raceway_model_t *m, const sl_ring_t *inner,
@@ -679,6 +699,7 @@ typedef struct {
     eval_t ev;
     double *u, *kw, *a, *y, *yy; /* work */
     double kw_magnitude;         /* the last potential()'s largest sum_j |K_ij u_j|, N */
+    int newton_max;              /* the iterations' cap (ring.h sl_ring_model_t) */
 } solver_t;
 
 /* the total potential and its gradient at (x, w): gx, gw (the contacts' plus the rings') */
@@ -758,7 +779,7 @@ static int newton(solver_t *s, double *x, double *w, double fscale, double *resi
     }
     double gx[NDOF], px[NDOF], xt[NDOF], gxt[NDOF];
     double e = potential(s, x, w, gx, gw);
-    for (*iterations = 0; *iterations < NEWTON_MAX; (*iterations)++) {
+    for (*iterations = 0; *iterations < s->newton_max; (*iterations)++) {
         *residual = residual_of(gx, gw, z, fscale);
         /* the gradient's own resolution: K (w - w0) sums terms up to s->kw_magnitude (a soft structure
          * under a stiff ring: the ring's seat moves as a body by centimetres, K's entries ~1e12 N/m,
@@ -923,7 +944,11 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
         st = SL_OK;
         goto out;
     }
-    int inv = spd_inverse(rm->compliance, z, kmat, work);
+    int inv = 1;
+    if (rm->stiffness) /* the model's own (sl_ring_model_init_prep), the same bits */
+        memcpy(kmat, rm->stiffness, sizeof(double) * (size_t)z * z);
+    else
+        inv = spd_inverse(rm->compliance, z, kmat, work);
     if (inv <= 0) {
         st = inv < 0 ? SL_ENOMEM
                      : sl_diag_set(diag, SL_EINVAL, NULL, 0, "the rings' compliance at the balls is not positive definite");
@@ -931,6 +956,7 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     }
     memcpy(wv, rm->w0, sizeof(double) * (size_t)z); /* the rigid rings seated on their faces */
     s.m = m, s.kmat = kmat, s.w0 = rm->w0, s.z = z;
+    s.newton_max = rm->newton_max > 0 ? rm->newton_max : NEWTON_MAX;
     double f[NDOF] = {load->fa, load->fr, load->m / rr, load->fr_t, load->m_t / rr};
     memcpy(s.f, f, sizeof f);
     double fscale = 0.0;

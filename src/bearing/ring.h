@@ -108,6 +108,10 @@ typedef struct {
     double *ring_compliance[2];  /* each ring's own (inner 0, outer 1), Z x Z, m/N, or NULL if rigid */
     double *w0;                  /* Z: the initial gap from the faces' flatness, m (closes pair 1) */
     double *ring_w0[2];          /* each ring's, Z (NULL if rigid) */
+    double *stiffness;           /* Z x Z, N/m: the compliance's inverse, made once for every solve (NULL: rigid, or
+                                    not positive definite: sl_ring_solve then says so) */
+    int newton_max;              /* the caller's cap on sl_ring_solve's Newton iterations (0: its own 200); a
+                                    solve stalled at the rounding (residual 1e-10 .. 1e-7) ends there, SL_OK */
 } sl_ring_model_t;
 
 /* Validate the rings and compute the model at the raceway's ball positions (m: its Z, Dpw,
