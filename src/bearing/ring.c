@@ -1298,10 +1298,12 @@ int sl_ring_prep_bolt_map(const sl_ring_prep_t *p, int k, const sl_raceway_model
     map->h = calloc((size_t)rows * z + 1, sizeof(double));
     map->cs = malloc(sizeof(double) * (size_t)points * (keep + 1));
     map->sn = malloc(sizeof(double) * (size_t)points * (keep + 1));
+    int mm = nh + keep; /* the foundation's harmonics C_m, S_m that e_r's products reach */
     double *e = calloc((size_t)rows * nb + 1, sizeof(double)), *phi = malloc(sizeof(double) * (size_t)nb);
-    double *d = malloc(sizeof(double) * ((size_t)rows + 1));
+    double *d = malloc(sizeof(double) * ((size_t)rows + 1)), *cw = calloc((size_t)mm + 1, sizeof(double));
+    double *sw = calloc((size_t)mm + 1, sizeof(double));
     int st = SL_ENOMEM;
-    if (!map->c0 || !map->h || !map->cs || !map->sn || !e || !phi || !d) goto out;
+    if (!map->c0 || !map->h || !map->cs || !map->sn || !e || !phi || !d || !cw || !sw) goto out;
     for (int i = 0; i < points; i++) {
         double psi = 2.0 * SL_PI * i / points, th = psi + angle;
         for (int n = 0; n <= keep; n++) { /* the synthesis' table */
@@ -1309,14 +1311,37 @@ int sl_ring_prep_bolt_map(const sl_ring_prep_t *p, int k, const sl_raceway_model
             map->sn[(size_t)i * (keep + 1) + n] = sin(n * psi);
         }
         double w = p->radius[k] * foundation_at(ring, p->radius[k], th), hgt = face_height(ring, th);
-        for (int n = 2; n <= keep; n++) { /* the trapezoidal rule's weights times R k */
-            d[2 * (n - 2)] = w * map->cs[(size_t)i * (keep + 1) + n] * 2.0 / points;
-            d[2 * (n - 2) + 1] = w * map->sn[(size_t)i * (keep + 1) + n] * 2.0 / points;
+        for (int n = 2; n <= keep; n++) { /* a_r: the face's own compression's harmonics */
+            map->c0[2 * (n - 2)] += w * map->cs[(size_t)i * (keep + 1) + n] * 2.0 / points * hgt;
+            map->c0[2 * (n - 2) + 1] += w * map->sn[(size_t)i * (keep + 1) + n] * 2.0 / points * hgt;
         }
-        basis_at(nh, th, phi);
-        for (int r = 0; r < rows; r++) {
-            map->c0[r] += d[r] * hgt; /* a_r: the face's own compression */
-            for (int q = 0; q < nb; q++) e[(size_t)r * nb + q] += d[r] * phi[q];
+        /* C_m, S_m = (2 / points) sum_i R k(theta_i) (cos, sin) m theta_i; m theta by the angle addition */
+        double c1 = cos(th), s1 = sin(th), c = 1.0, sn = 0.0, wt = 2.0 * w / points;
+        for (int m_ = 0; m_ <= mm; m_++) {
+            cw[m_] += wt * c, sw[m_] += wt * sn;
+            double cn = c * c1 - sn * s1;
+            sn = sn * c1 + c * s1, c = cn;
+        }
+    }
+    /* e_r = sum_i d_r(psi_i) R k phi(theta_i), psi = theta - angle, by the products' sums:
+     * cos n psi = cos n th cos na + sin n th sin na, sin n psi = sin n th cos na - cos n th sin na, and
+     * sum w cos n th cos p th = (C_{n+p} + C_|n-p|) / 2, sin sin = (C_|n-p| - C_{n+p}) / 2,
+     * cos n th sin p th = (S_{n+p} - S_{n-p}) / 2, sin n th cos p th = (S_{n+p} + S_{n-p}) / 2 (S_-m = -S_m) */
+    for (int n = 2; n <= keep; n++) {
+        double ca = cos(n * angle), sa = sin(n * angle);
+        double *ec = e + (size_t)(2 * (n - 2)) * nb, *es = ec + nb;
+        for (int q = 0; q < nb; q++) {
+            int pq = (q + 1) / 2, dn = n - pq, ad = dn < 0 ? -dn : dn;
+            double sd = dn < 0 ? -sw[ad] : sw[ad]; /* S_{n-p} */
+            double cc, sc; /* sum w cos n th phi_q, sum w sin n th phi_q */
+            if (q == 0)
+                cc = cw[n], sc = sw[n];
+            else if (q % 2) /* phi_q = cos p th */
+                cc = 0.5 * (cw[n + pq] + cw[ad]), sc = 0.5 * (sw[n + pq] + sd);
+            else /* phi_q = sin p th */
+                cc = 0.5 * (sw[n + pq] - sd), sc = 0.5 * (cw[ad] - cw[n + pq]);
+            ec[q] = cc * ca + sc * sa;
+            es[q] = sc * ca - cc * sa;
         }
     }
     for (int r = 0; r < rows; r++) { /* y_r = K^-1 e_r (K symmetric): c_r = a_r - y_r' b_h + y_r' Phi_b g */
@@ -1334,7 +1359,7 @@ int sl_ring_prep_bolt_map(const sl_ring_prep_t *p, int k, const sl_raceway_model
     }
     st = SL_OK;
 out:
-    free(e), free(phi), free(d);
+    free(e), free(phi), free(d), free(cw), free(sw);
     if (st != SL_OK) sl_ring_bolt_map_free(map);
     return st;
 }
