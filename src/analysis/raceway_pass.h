@@ -422,7 +422,13 @@ void sl_flexible_bolts_close(const sl_sizing_t *s, sl_flexible_bolts_t *fb);
  * non-linear solution (ring.h sl_ring_bolt_forces_open) at that load.  Interpolation error: zero
  * where the force is linear in the loads (the rigid ring's limit is reproduced to rounding); else
  * bounded by the second differences over a cell (tests/test_boltfat.c measures it at the cells'
- * centres).  The grid is the stream's own (no state shared between pieces). */
+ * centres).  The grid is the stream's own (no state shared between pieces).  A node's bolt force at each
+ * turn comes from the turn's bolt map (ring.h sl_ring_bolt_map_t: the same forces as the static
+ * check's sl_ring_prep_bolt_forces to rounding, 1e-12 in tests/test_ring.c), the full forces all
+ * round only where the face may open; its Newton stops after SL_FLEXIBLE_FATIGUE_NEWTON steps (a
+ * solve stalled at the rounding, residual 1e-10 .. 1e-7, is taken there: its forces err by about
+ * that fraction of the load).  On cases/excavator-soft-sector.xml the figures are the same to the
+ * last printed digit as the direct solves'. */
 #define SL_FLEXIBLE_FATIGUE_LEVELS 64      /* the grid's spacing: C0a / 64 in Fa and Fr, C0a Dpw / 256 in M */
 #define SL_FLEXIBLE_FATIGUE_POINTS 1440   /* the bolts' circle resolved as the static check's */
 #define SL_FLEXIBLE_FATIGUE_RESIDUAL 1e-4  /* a stalled node's largest residual taken */
