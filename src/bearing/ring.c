@@ -443,6 +443,7 @@ void sl_ring_model_free(sl_ring_model_t *rm)
     if (!rm) return;
     free(rm->compliance);
     free(rm->w0);
+    free(rm->stiffness);
     for (int k = 0; k < 2; k++) {
         free(rm->ring_compliance[k]);
         free(rm->ring_w0[k]);
@@ -538,6 +539,25 @@ static int prep_ring_at(sl_ring_prep_t *p, const sl_raceway_model_t *m, int k, d
     return SL_OK;
 }
 
+/* the compliance's inverse for sl_ring_solve, once per model (left NULL where it is not positive
+ * definite: the solve reports it) */
+static int model_stiffness(sl_ring_model_t *rm, int z)
+{
+    rm->stiffness = malloc(sizeof(double) * (size_t)z * z);
+    double *work = malloc(sizeof(double) * (size_t)z * z);
+    int inv = rm->stiffness && work ? spd_inverse(rm->compliance, z, rm->stiffness, work) : -1;
+    free(work);
+    if (inv <= 0) {
+        free(rm->stiffness);
+        rm->stiffness = NULL;
+    }
+    if (inv < 0) {
+        sl_ring_model_free(rm);
+        return SL_ENOMEM;
+    }
+    return SL_OK;
+}
+
 int sl_ring_model_init_prep(sl_ring_model_t *rm, const sl_raceway_model_t *m, sl_ring_prep_t *p,
                             const double angle[2], sl_diag_t *diag)
 {
@@ -567,7 +587,7 @@ int sl_ring_model_init_prep(sl_ring_model_t *rm, const sl_raceway_model_t *m, sl
         for (size_t i = 0; i < (size_t)z * z; i++) rm->compliance[i] += rm->ring_compliance[k][i];
         for (int j = 0; j < z; j++) rm->w0[j] += rm->ring_w0[k][j];
     }
-    return SL_OK;
+    return rm->rigid ? SL_OK : model_stiffness(rm, z);
 }
 
 int sl_ring_model_init_at(sl_ring_model_t *rm, const sl_raceway_model_t *m, const sl_ring_t *inner,
@@ -679,6 +699,7 @@ typedef struct {
     eval_t ev;
     double *u, *kw, *a, *y, *yy; /* work */
     double kw_magnitude;         /* the last potential()'s largest sum_j |K_ij u_j|, N */
+    int newton_max;              /* the iterations' cap (ring.h sl_ring_model_t) */
 } solver_t;
 
 /* the total potential and its gradient at (x, w): gx, gw (the contacts' plus the rings') */
@@ -758,7 +779,7 @@ static int newton(solver_t *s, double *x, double *w, double fscale, double *resi
     }
     double gx[NDOF], px[NDOF], xt[NDOF], gxt[NDOF];
     double e = potential(s, x, w, gx, gw);
-    for (*iterations = 0; *iterations < NEWTON_MAX; (*iterations)++) {
+    for (*iterations = 0; *iterations < s->newton_max; (*iterations)++) {
         *residual = residual_of(gx, gw, z, fscale);
         /* the gradient's own resolution: K (w - w0) sums terms up to s->kw_magnitude (a soft structure
          * under a stiff ring: the ring's seat moves as a body by centimetres, K's entries ~1e12 N/m,
@@ -923,7 +944,11 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
         st = SL_OK;
         goto out;
     }
-    int inv = spd_inverse(rm->compliance, z, kmat, work);
+    int inv = 1;
+    if (rm->stiffness) /* the model's own (sl_ring_model_init_prep), the same bits */
+        memcpy(kmat, rm->stiffness, sizeof(double) * (size_t)z * z);
+    else
+        inv = spd_inverse(rm->compliance, z, kmat, work);
     if (inv <= 0) {
         st = inv < 0 ? SL_ENOMEM
                      : sl_diag_set(diag, SL_EINVAL, NULL, 0, "the rings' compliance at the balls is not positive definite");
@@ -931,6 +956,7 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     }
     memcpy(wv, rm->w0, sizeof(double) * (size_t)z); /* the rigid rings seated on their faces */
     s.m = m, s.kmat = kmat, s.w0 = rm->w0, s.z = z;
+    s.newton_max = rm->newton_max > 0 ? rm->newton_max : NEWTON_MAX;
     double f[NDOF] = {load->fa, load->fr, load->m / rr, load->fr_t, load->m_t / rr};
     memcpy(s.f, f, sizeof f);
     double fscale = 0.0;
@@ -1250,6 +1276,125 @@ int sl_ring_prep_bolt_forces(const sl_ring_prep_t *p, int k, const sl_raceway_mo
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bolt forces: a level-1 ring, bolts and a bolt circle needed");
     return bolt_forces(p->ring[k], p->radius[k], p->nh[k], p->factor[k], p->face[k], m, angle, load, g, bolts, db,
                        points, force, force_max, psi_max);
+}
+
+/* the bolts' forces as an affine map of the balls' forces (ring.h sl_ring_bolt_map_t): bolt_forces'
+ * chain is linear in g (the Galerkin solve, the Winkler compression, its harmonics); each harmonic
+ * n = 2 .. keep of the compression, c_r = a_r - e_r' K^-1 (b_h - Phi_b g) with e_r = sum_i d_r(psi_i)
+ * R k(theta_i) phi(theta_i) (d_r the trapezoidal rule's cos or sin n psi 2 / points) */
+int sl_ring_prep_bolt_map(const sl_ring_prep_t *p, int k, const sl_raceway_model_t *m, double angle, int bolts,
+                          double db, int points, sl_ring_bolt_map_t *map, sl_diag_t *diag)
+{
+    memset(map, 0, sizeof *map);
+    if (k < 0 || k > 1 || !bolt_args_ok(p->ring[k], bolts, db, points) || p->balls != m->g.balls)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bolt forces: a level-1 ring, bolts and a bolt circle needed");
+    const sl_ring_t *ring = p->ring[k];
+    int z = m->g.balls, keep = (z < bolts ? z : bolts) / 2, nh = p->nh[k], nb = 2 * nh + 1;
+    int rows = keep >= 2 ? 2 * (keep - 1) : 0; /* (cos, sin) of n = 2 .. keep */
+    if (keep > SL_RING_BOLT_MAP_KEEP)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bolt map: %d harmonics, at most %d", keep, SL_RING_BOLT_MAP_KEEP);
+    map->balls = z, map->keep = keep, map->rows = rows, map->points = points, map->bolts = bolts, map->db = db;
+    map->c0 = calloc((size_t)rows + 1, sizeof(double));
+    map->h = calloc((size_t)rows * z + 1, sizeof(double));
+    map->cs = malloc(sizeof(double) * (size_t)points * (keep + 1));
+    map->sn = malloc(sizeof(double) * (size_t)points * (keep + 1));
+    int mm = nh + keep; /* the foundation's harmonics C_m, S_m that e_r's products reach */
+    double *e = calloc((size_t)rows * nb + 1, sizeof(double)), *phi = malloc(sizeof(double) * (size_t)nb);
+    double *d = malloc(sizeof(double) * ((size_t)rows + 1)), *cw = calloc((size_t)mm + 1, sizeof(double));
+    double *sw = calloc((size_t)mm + 1, sizeof(double));
+    int st = SL_ENOMEM;
+    if (!map->c0 || !map->h || !map->cs || !map->sn || !e || !phi || !d || !cw || !sw) goto out;
+    for (int i = 0; i < points; i++) {
+        double psi = 2.0 * SL_PI * i / points, th = psi + angle;
+        for (int n = 0; n <= keep; n++) { /* the synthesis' table */
+            map->cs[(size_t)i * (keep + 1) + n] = cos(n * psi);
+            map->sn[(size_t)i * (keep + 1) + n] = sin(n * psi);
+        }
+        double w = p->radius[k] * foundation_at(ring, p->radius[k], th), hgt = face_height(ring, th);
+        for (int n = 2; n <= keep; n++) { /* a_r: the face's own compression's harmonics */
+            map->c0[2 * (n - 2)] += w * map->cs[(size_t)i * (keep + 1) + n] * 2.0 / points * hgt;
+            map->c0[2 * (n - 2) + 1] += w * map->sn[(size_t)i * (keep + 1) + n] * 2.0 / points * hgt;
+        }
+        /* C_m, S_m = (2 / points) sum_i R k(theta_i) (cos, sin) m theta_i; m theta by the angle addition */
+        double c1 = cos(th), s1 = sin(th), c = 1.0, sn = 0.0, wt = 2.0 * w / points;
+        for (int m_ = 0; m_ <= mm; m_++) {
+            cw[m_] += wt * c, sw[m_] += wt * sn;
+            double cn = c * c1 - sn * s1;
+            sn = sn * c1 + c * s1, c = cn;
+        }
+    }
+    /* e_r = sum_i d_r(psi_i) R k phi(theta_i), psi = theta - angle, by the products' sums:
+     * cos n psi = cos n th cos na + sin n th sin na, sin n psi = sin n th cos na - cos n th sin na, and
+     * sum w cos n th cos p th = (C_{n+p} + C_|n-p|) / 2, sin sin = (C_|n-p| - C_{n+p}) / 2,
+     * cos n th sin p th = (S_{n+p} - S_{n-p}) / 2, sin n th cos p th = (S_{n+p} + S_{n-p}) / 2 (S_-m = -S_m) */
+    for (int n = 2; n <= keep; n++) {
+        double ca = cos(n * angle), sa = sin(n * angle);
+        double *ec = e + (size_t)(2 * (n - 2)) * nb, *es = ec + nb;
+        for (int q = 0; q < nb; q++) {
+            int pq = (q + 1) / 2, dn = n - pq, ad = dn < 0 ? -dn : dn;
+            double sd = dn < 0 ? -sw[ad] : sw[ad]; /* S_{n-p} */
+            double cc, sc; /* sum w cos n th phi_q, sum w sin n th phi_q */
+            if (q == 0)
+                cc = cw[n], sc = sw[n];
+            else if (q % 2) /* phi_q = cos p th */
+                cc = 0.5 * (cw[n + pq] + cw[ad]), sc = 0.5 * (sw[n + pq] + sd);
+            else /* phi_q = sin p th */
+                cc = 0.5 * (sw[n + pq] - sd), sc = 0.5 * (cw[ad] - cw[n + pq]);
+            ec[q] = cc * ca + sc * sa;
+            es[q] = sc * ca - cc * sa;
+        }
+    }
+    for (int r = 0; r < rows; r++) { /* y_r = K^-1 e_r (K symmetric): c_r = a_r - y_r' b_h + y_r' Phi_b g */
+        double *y = e + (size_t)r * nb;
+        cholesky_solve(p->factor[k], nb, y);
+        for (int q = 0; q < nb; q++) map->c0[r] -= y[q] * p->face[k][q];
+    }
+    for (int j = 0; j < z; j++) {
+        basis_at(nh, atan2(m->sin_psi[j], m->cos_psi[j]) + angle, phi);
+        for (int r = 0; r < rows; r++) {
+            double v = 0.0;
+            for (int q = 0; q < nb; q++) v += e[(size_t)r * nb + q] * phi[q];
+            map->h[(size_t)r * z + j] = v;
+        }
+    }
+    st = SL_OK;
+out:
+    free(e), free(phi), free(d), free(cw), free(sw);
+    if (st != SL_OK) sl_ring_bolt_map_free(map);
+    return st;
+}
+
+void sl_ring_bolt_map_free(sl_ring_bolt_map_t *map)
+{
+    free(map->c0), free(map->h), free(map->cs), free(map->sn);
+    memset(map, 0, sizeof *map);
+}
+
+void sl_ring_bolt_map_force(const sl_ring_bolt_map_t *map, const sl_raceway_load_t *load, const double *g,
+                            double *force_max, double *psi_max)
+{
+    int keep = map->keep, z = map->balls;
+    double ca[SL_RING_BOLT_MAP_KEEP + 1] = {0}, cb[SL_RING_BOLT_MAP_KEEP + 1] = {0};
+    ca[0] = load->fa / (2.0 * SL_PI); /* n = 0 and 1 by the statics of the load, as bolt_forces */
+    if (keep >= 1) {
+        ca[1] = load->m / (SL_PI * 0.5 * map->db);
+        cb[1] = load->m_t / (SL_PI * 0.5 * map->db);
+    }
+    for (int n = 2; n <= keep; n++) { /* c_r = c0_r + H_r g */
+        const double *hc = map->h + (size_t)(2 * (n - 2)) * z, *hs = hc + z;
+        double vc = map->c0[2 * (n - 2)], vs = map->c0[2 * (n - 2) + 1];
+        for (int j = 0; j < z; j++) vc += hc[j] * g[j], vs += hs[j] * g[j];
+        ca[n] = vc, cb[n] = vs;
+    }
+    *force_max = -INFINITY;
+    *psi_max = 0.0;
+    for (int i = 0; i < map->points; i++) {
+        const double *c = map->cs + (size_t)i * (keep + 1), *s = map->sn + (size_t)i * (keep + 1);
+        double v = ca[0];
+        for (int n = 1; n <= keep; n++) v += ca[n] * c[n] + cb[n] * s[n];
+        double f = -2.0 * SL_PI / map->bolts * v; /* the bolt's pitch share, tension > 0 */
+        if (f > *force_max) *force_max = f, *psi_max = 2.0 * SL_PI * i / map->points;
+    }
 }
 
 /* the support's stiffness per unit length where the face is open: the structure in series with the
