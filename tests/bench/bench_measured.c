@@ -10,8 +10,10 @@
  * twice that free plus 8 GB, the largest power of ten that fits is run instead and named so
  * (measured_1e8, ...).  SLEWLIFE_BENCH_SKIP_1E9=1 in the environment leaves it out.  These long
  * lines run with SLEWLIFE_BENCH_FULL=1 only: by default (make bench within 10 minutes) the pieces
- * run on 10^7 samples and the whole run on 10^6 (measured_1e6, and measured_1e9 as its linear
- * extrapolation, said so in the line).
+ * and the whole run go on 10^7 samples (measured_1e7, and measured_1e9 as its linear
+ * extrapolation, said so in the line; 10^7 is above SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no
+ * full-rate loads CSV is written; a 10^6-sample run writes it, and with the fixed costs over fewer
+ * samples took 3.7 us CPU a sample against 1.3 us at 10^7, measured side by side).
  * First: hdf5_read (MB/s of the file's data through our reader, every row checked and made a
  * kernel sample, no sink) beside hdf5_library_read (the library's own hyperslab read of the
  * same 10^7-sample file into doubles) and hdf5_read_ratio (our reader's libhdf5 calls run in a
@@ -359,16 +361,16 @@ int main(int argc, char **argv)
         return 4;
     if (e_piece >= 5 && e_piece <= 9 && piece_lines_csv(dir, pow10_of(e_piece), e_piece) != 0)
         return 4;
-    if (!is_full) { /* make bench within its 10 minutes: the raceway catalogue's run scaled to 10^6 samples */
-        double cpu = 0.0;
-        if (run_case(gen, 1e6, "measured_1e6", &cpu) != 0)
-            return 4;
-        printf("measured_1e9: scaled to 1e6, CPU extrapolated linearly %.0f s (%.0f ns a sample; "
-               "SLEWLIFE_BENCH_FULL=1 runs 1e7 and 1e9)\n", cpu * 1e3, cpu / 1e6 * 1e9);
+    /* the raceway catalogue's whole run on 10^7 samples: above SL_RUN_CSV_MAX_SAMPLES, so, like
+     * the 10^9 run, it writes no full-rate loads CSV (a 10^6-sample run does, and timed that) */
+    double cpu = 0.0;
+    if (run_case(gen, 1e7, "measured_1e7", &cpu) != 0)
+        return 4;
+    if (!is_full) { /* make bench within its 10 minutes: 10^9 extrapolated from 10^7 */
+        printf("measured_1e9: scaled to 1e7, CPU extrapolated linearly %.0f s (%.0f ns a sample; "
+               "SLEWLIFE_BENCH_FULL=1 runs 1e9)\n", cpu * 1e2, cpu / 1e7 * 1e9);
         return 0;
     }
-    if (run_case(gen, 1e7, "measured_1e7", NULL) != 0)
-        return 4;
     const char *skip = getenv("SLEWLIFE_BENCH_SKIP_1E9");
     if (skip && strcmp(skip, "1") == 0)
         return 0;
