@@ -481,8 +481,12 @@ static void service_sample(sl_sizing_stream_t *a, const sl_ringload_sample_t *x,
 static void rolling_step(sl_sizing_stream_t *a, const sl_ringload_sample_t *x, double load, double q1, double qd1)
 {
     const sl_dutycycle_t *dc = a->dc;
-    double dtheta = fabs(q1 - a->prev_q1);
-    sl_xsum_add(&a->sum_p, pow(0.5 * (load + a->prev_load), a->s->ratings.life_exponent) * dtheta); /* integral P^p |dtheta| */
+    double dtheta = fabs(q1 - a->prev_q1), mean = 0.5 * (load + a->prev_load), p = a->s->ratings.life_exponent;
+    /* at rest the term is P^p 0 = 0, which adds nothing: pow is left out where P^p is surely
+     * finite (0 <= P <= 1e30, 0 < p <= 10), so that an infinite or NaN P^p still makes its NaN */
+    int at_rest = dtheta == 0.0 && mean >= 0.0 && mean <= 1e30 && p > 0.0 && p <= 10.0;
+    if (!at_rest)
+        sl_xsum_add(&a->sum_p, pow(mean, p) * dtheta); /* integral P^p |dtheta| */
     sl_xsum_add(&a->sum_theta, dtheta);
     if (dc->duty.life_basis == SL_LIFE_SERVICE_CURVE && dtheta > 0.0)
         service_sample(a, x, dtheta);
