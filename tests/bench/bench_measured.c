@@ -13,7 +13,7 @@
  * and the whole run go on 10^7 samples (measured_1e7, and measured_1e9 as its linear
  * extrapolation, said so in the line; 10^7 is above SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no
  * full-rate loads CSV is written; a 10^6-sample run writes it, and with the fixed costs over fewer
- * samples took 3.7 us CPU a sample against 1.3 us at 10^7, measured side by side).
+ * samples took 2.7 us CPU a sample against 1.2 us at 10^7, measured side by side).
  * First: hdf5_read (MB/s of the file's data through our reader, every row checked and made a
  * kernel sample, no sink) beside hdf5_library_read (the library's own hyperslab read of the
  * same 10^7-sample file into doubles) and hdf5_read_ratio (our reader's libhdf5 calls run in a
