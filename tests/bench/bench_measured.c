@@ -6,11 +6,11 @@
  * the case loaded (every row checked, the file hashed), the streaming analysis and every
  * output timed.  Prints measured_1e9 (load + run, wall), measured_1e9_load, measured_1e9_cpu,
  * measured_1e9_rss (peak resident set, getrusage) and measured_1e9_file (MB); and the same
- * for 10^7 samples.  The 10^9 file needs 24 GB: when the disk holding /tmp has less than
+ * for 10^7 samples (measured_raceways_1e7_*).  The 10^9 file needs 24 GB: when the disk holding /tmp has less than
  * twice that free plus 8 GB, the largest power of ten that fits is run instead and named so
  * (measured_1e8, ...).  SLEWLIFE_BENCH_SKIP_1E9=1 in the environment leaves it out.  These long
  * lines run with SLEWLIFE_BENCH_FULL=1 only: by default (make bench within 10 minutes) the pieces
- * and the whole run go on 10^7 samples (measured_1e7, and measured_1e9 as its linear
+ * and the whole run go on 10^7 samples (measured_raceways_1e7, and measured_1e9 as its linear
  * extrapolation, said so in the line; 10^7 is above SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no
  * full-rate loads CSV is written; a 10^6-sample run writes it, and with the fixed costs over fewer
  * samples took 2.7 us CPU a sample against 1.2 us at 10^7, measured side by side).
@@ -363,8 +363,8 @@ int main(int argc, char **argv)
         return 4;
     /* the raceway catalogue's whole run on 10^7 samples: above SL_RUN_CSV_MAX_SAMPLES, so, like
      * the 10^9 run, it writes no full-rate loads CSV (a 10^6-sample run does, and timed that) */
-    double cpu = 0.0;
-    if (run_case(gen, 1e7, "measured_1e7", &cpu) != 0)
+    double cpu = 0.0; /* named apart from piece_lines' measured_1e7 (the CLI's run, no raceways) */
+    if (run_case(gen, 1e7, "measured_raceways_1e7", &cpu) != 0)
         return 4;
     if (!is_full) { /* make bench within its 10 minutes: 10^9 extrapolated from 10^7 */
         printf("measured_1e9: scaled to 1e7, CPU extrapolated linearly %.0f s (%.0f ns a sample; "
