@@ -6,14 +6,15 @@
  * the case loaded (every row checked, the file hashed), the streaming analysis and every
  * output timed.  Prints measured_1e9 (load + run, wall), measured_1e9_load, measured_1e9_cpu,
  * measured_1e9_rss (peak resident set, getrusage) and measured_1e9_file (MB); and the same
- * for 10^7 samples (measured_raceways_1e7_*).  The 10^9 file needs 24 GB: when the disk holding /tmp has less than
- * twice that free plus 8 GB, the largest power of ten that fits is run instead and named so
- * (measured_1e8, ...).  SLEWLIFE_BENCH_SKIP_1E9=1 in the environment leaves it out.  These long
- * lines run with SLEWLIFE_BENCH_FULL=1 only: by default (make bench within 10 minutes) the pieces
- * and the whole run go on 10^7 samples (measured_raceways_1e7, and measured_1e9 as its linear
- * extrapolation, said so in the line; 10^7 is above SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no
- * full-rate loads CSV is written; a 10^6-sample run writes it, and with the fixed costs over fewer
- * samples took 2.7 us CPU a sample against 1.2 us at 10^7, measured side by side).
+ * for 10^7 samples (measured_raceways_1e7_*).  The 10^9 file needs 24 GB: when the disk
+ * holding /tmp has less than twice that free plus 8 GB, the largest power of ten that fits is
+ * run instead and named so (measured_1e8, ...).  SLEWLIFE_BENCH_SKIP_1E9=1 in the environment
+ * leaves it out.  These long lines run with SLEWLIFE_BENCH_FULL=1 only: by default (make bench
+ * within 10 minutes) the pieces and the whole run go on 10^7 samples (measured_raceways_1e7,
+ * and measured_1e9 as its linear extrapolation, said so in the line).  10^7 is above
+ * SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no full-rate loads CSV is written; a 10^6-sample run
+ * writes it, and with the fixed costs over fewer samples took 2.7 us CPU a sample against
+ * 1.2 us at 10^7, measured side by side.
  * First: hdf5_read (MB/s of the file's data through our reader, every row checked and made a
  * kernel sample, no sink) beside hdf5_library_read (the library's own hyperslab read of the
  * same 10^7-sample file into doubles) and hdf5_read_ratio (our reader's libhdf5 calls run in a
