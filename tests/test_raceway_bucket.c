@@ -99,7 +99,7 @@ static double compare(const char *path, double n, int verbose)
         return INFINITY;
     }
     double worst = 0.0;
-    for (size_t b = 0; b < ref.dc.n_bearings; b++) {
+    for (size_t b = 0; b < ref.dc->n_bearings; b++) {
         const sl_raceway_pass_t *p = ref.sizing[b].raceway, *q = buck.sizing[b].raceway;
         if (!p || !q)
             continue;
@@ -132,7 +132,7 @@ static double compare(const char *path, double n, int verbose)
     }
     if (verbose)
         printf("%s, %zu samples: lives within %.3g relative; CPU every sample %.2f s, bucketed %.2f s\n", path,
-               sl_cycle_sample_count(&ref.dc.cycle[0]), worst, cpu_ref, cpu_buck);
+               sl_cycle_sample_count(&ref.dc->cycle[0]), worst, cpu_ref, cpu_buck);
     sl_run_clear(&ref);
     sl_run_clear(&buck);
     return worst;
@@ -363,7 +363,7 @@ int main(int argc, char **argv)
         double cpu;
         if (compute(argv[1], atof(argv[2]), 0, &run, &cpu) != SL_OK)
             return 1;
-        for (size_t b = 0; b < run.dc.n_bearings; b++)
+        for (size_t b = 0; b < run.dc->n_bearings; b++)
             if (run.sizing[b].raceway)
                 printf("  %-24s solved %zu of %zu samples\n", run.sizing[b].bearing->name,
                        run.sizing[b].raceway->cycle[0].solved, run.sizing[b].raceway->cycle[0].samples);

@@ -41,6 +41,15 @@ static int load_case(const char *xml, size_t n, const char *name, sl_dutycycle_t
     return rc;
 }
 
+/* the case loaded from xml and taken over by the zeroed run, which the merges read */
+static int load_run(const char *xml, size_t n, const char *name, sl_run_t *run, sl_diag_t *d)
+{
+    sl_dutycycle_t dc;
+    memset(run, 0, sizeof *run);
+    int rc = load_case(xml, n, name, &dc, d);
+    return rc == SL_OK ? sl_run_take_case(run, &dc, d) : rc;
+}
+
 static char tmp[256];
 
 /* ---- exact sums ------------------------------------------------------------------------- */
@@ -297,13 +306,13 @@ static int merged_run(const char *xml, size_t parts, sl_run_t *out)
     sl_diag_t d;
     sl_diag_clear(&d);
     memset(out, 0, sizeof *out);
-    int rc = load_case(xml, strlen(xml), "cases/case.xml", &out->dc, &d);
+    int rc = load_run(xml, strlen(xml), "cases/case.xml", out, &d);
     sl_state_t *st = calloc(parts, sizeof *st);
     char (*names)[300] = calloc(parts, sizeof *names);
     const char **nm = calloc(parts, sizeof *nm);
     size_t n = 0;
     if (rc == SL_OK)
-        rc = split_states(&out->dc, parts, NULL, "m", 1000.0, st, names, &n);
+        rc = split_states(out->dc, parts, NULL, "m", 1000.0, st, names, &n);
     for (size_t i = 0; i < parts; i++)
         nm[i] = names[i];
     if (rc == SL_OK)
@@ -510,7 +519,7 @@ static void check_old_version(sl_run_t *out, const char *cut, unsigned char vers
             fputc(0, f);
         fclose(f);
     }
-    CHECK(sl_state_read(cut, &out->dc, &s, &d) == SL_EINVAL);
+    CHECK(sl_state_read(cut, out->dc, &s, &d) == SL_EINVAL);
     CHECK_CONTAINS(d.message, want);
     CHECK_CONTAINS(d.message, "reads version 9");
     sl_state_clear(&s);
@@ -524,7 +533,7 @@ static void test_forgeries(sl_run_t *out, const char *valid, const char *cut)
     sl_diag_clear(&d);
     for (int kind = 0; kind < FORGE_KINDS; kind++) {
         sl_state_t s;
-        CHECK(sl_state_read(valid, &out->dc, &s, &d) == SL_OK);
+        CHECK(sl_state_read(valid, out->dc, &s, &d) == SL_OK);
         int made = forge(&s, kind);
         if (!made)
             fprintf(stderr, "forge: no record for '%s'\n", forge_name[kind]);
@@ -534,7 +543,7 @@ static void test_forgeries(sl_run_t *out, const char *valid, const char *cut)
         if (f)
             fclose(f);
         sl_state_clear(&s);
-        int rc = sl_state_read(cut, &out->dc, &s, &d);
+        int rc = sl_state_read(cut, out->dc, &s, &d);
         if (rc != SL_EINVAL || !strstr(d.message, "truncated or damaged"))
             fprintf(stderr, "forged '%s': read %d, %s\n", forge_name[kind], rc, d.message);
         CHECK(rc == SL_EINVAL);
@@ -543,7 +552,7 @@ static void test_forgeries(sl_run_t *out, const char *valid, const char *cut)
     }
     /* the writer's own state reads back (the forgeries above are refused for their field alone) */
     sl_state_t s;
-    CHECK(sl_state_read(valid, &out->dc, &s, &d) == SL_OK);
+    CHECK(sl_state_read(valid, out->dc, &s, &d) == SL_OK);
     sl_state_clear(&s);
     /* versions 2 (raw records), 3 (no raceway pass, every measured history by the digest of its
      * file), 4 (no candidates of the flexible rings, issue 27), 5 (no load frame of a raceway
@@ -927,11 +936,11 @@ static void test_refusals(const char *xml)
     sl_diag_clear(&d);
     sl_run_t out;
     memset(&out, 0, sizeof out);
-    CHECK(load_case(xml, strlen(xml), "cases/case.xml", &out.dc, &d) == SL_OK);
+    CHECK(load_run(xml, strlen(xml), "cases/case.xml", &out, &d) == SL_OK);
     sl_state_t st[3];
     char names[3][300];
     size_t n = 0;
-    CHECK(split_states(&out.dc, 3, NULL, "m", 30.0, st, names, &n) == SL_OK);
+    CHECK(split_states(out.dc, 3, NULL, "m", 30.0, st, names, &n) == SL_OK);
     const char *nm[3] = {names[0], names[2], names[1]};
     sl_state_t two[2] = {st[0], st[2]}; /* a gap: the middle piece missing */
     int rc = sl_run_merge_states(&out, two, nm, 2, &d);
@@ -943,11 +952,11 @@ static void test_refusals(const char *xml)
         sl_state_clear(&st[i]);
     /* an overlap: the same piece twice */
     memset(&out, 0, sizeof out);
-    CHECK(load_case(xml, strlen(xml), "cases/case.xml", &out.dc, &d) == SL_OK);
+    CHECK(load_run(xml, strlen(xml), "cases/case.xml", &out, &d) == SL_OK);
     n = 0;
-    CHECK(split_states(&out.dc, 2, NULL, "m", 30.0, st, names, &n) == SL_OK);
+    CHECK(split_states(out.dc, 2, NULL, "m", 30.0, st, names, &n) == SL_OK);
     sl_state_t again;
-    CHECK(sl_state_read(names[1], &out.dc, &again, &d) == SL_OK);
+    CHECK(sl_state_read(names[1], out.dc, &again, &d) == SL_OK);
     sl_state_t three[3] = {st[0], st[1], again};
     const char *nm3[3] = {names[0], names[1], names[1]};
     rc = sl_run_merge_states(&out, three, nm3, 3, &d);
@@ -967,15 +976,15 @@ static void test_refusals(const char *xml)
     fclose(f);
     free(buf);
     memset(&out, 0, sizeof out);
-    CHECK(load_case(xml, strlen(xml), "cases/case.xml", &out.dc, &d) == SL_OK);
-    rc = sl_state_read(cut, &out.dc, &st[0], &d);
+    CHECK(load_run(xml, strlen(xml), "cases/case.xml", &out, &d) == SL_OK);
+    rc = sl_state_read(cut, out.dc, &st[0], &d);
     CHECK(rc == SL_EINVAL);
     CHECK_CONTAINS(d.message, "truncated or damaged");
     sl_state_clear(&st[0]);
     /* a forged state with a valid SHA-256 (written by the writer itself): a NaN peak, a peak of
      * 1e300 N m, a peak's sample outside the piece; each is damaged, never a result */
     for (int forge = 0; forge < 3; forge++) {
-        CHECK(sl_state_read(names[0], &out.dc, &st[0], &d) == SL_OK);
+        CHECK(sl_state_read(names[0], out.dc, &st[0], &d) == SL_OK);
         sl_peak_t *pk = &st[0].piece[0]->r.peak[st[0].piece[0]->r.n_signals - 1];
         if (forge == 0) pk->max = NAN;
         if (forge == 1) pk->max = 1e300;
@@ -985,7 +994,7 @@ static void test_refusals(const char *xml)
         if (f)
             fclose(f);
         sl_state_clear(&st[0]);
-        rc = sl_state_read(cut, &out.dc, &st[0], &d);
+        rc = sl_state_read(cut, out.dc, &st[0], &d);
         CHECK(rc == SL_EINVAL);
         CHECK_CONTAINS(d.message, "truncated or damaged");
         sl_state_clear(&st[0]);
@@ -1012,14 +1021,14 @@ static void test_empty_piece_and_nan(const char *xml)
         sl_diag_clear(&d);
         sl_run_t m;
         memset(&m, 0, sizeof m);
-        CHECK(load_case(xml, strlen(xml), "cases/case.xml", &m.dc, &d) == SL_OK);
+        CHECK(load_run(xml, strlen(xml), "cases/case.xml", &m, &d) == SL_OK);
         sl_state_t st[2];
         char names[2][300];
         size_t n = 0;
-        CHECK(split_states(&m.dc, 1, NULL, "m", 1000.0, st, names, &n) == SL_OK);
+        CHECK(split_states(m.dc, 1, NULL, "m", 1000.0, st, names, &n) == SL_OK);
         sl_state_info_t info = st[0].info;
-        CHECK(sl_state_begin(&st[1], &m.dc, &info, &d) == SL_OK);
-        for (size_t c = 0; c < m.dc.n_cycles; c++) {
+        CHECK(sl_state_begin(&st[1], m.dc, &info, &d) == SL_OK);
+        for (size_t c = 0; c < m.dc->n_cycles; c++) {
             sl_analysis_piece_t *p = sl_state_add_piece(&st[1], c, 0, 0, &d);
             CHECK(p && sl_analysis_piece_pause(p, &d) == SL_OK);
         }
@@ -1042,11 +1051,11 @@ static void test_empty_piece_and_nan(const char *xml)
     sl_diag_clear(&d);
     sl_run_t m;
     memset(&m, 0, sizeof m);
-    CHECK(load_case(xml, strlen(xml), "cases/case.xml", &m.dc, &d) == SL_OK);
+    CHECK(load_run(xml, strlen(xml), "cases/case.xml", &m, &d) == SL_OK);
     sl_state_t st[1];
     char names[1][300];
     size_t n = 0;
-    CHECK(split_states(&m.dc, 1, NULL, "m", 1000.0, st, names, &n) == SL_OK);
+    CHECK(split_states(m.dc, 1, NULL, "m", 1000.0, st, names, &n) == SL_OK);
     sl_analysis_piece_t *p = st[0].piece[0];
     CHECK(p->n_rev > 0);
     if (p->n_rev > 0)
@@ -1103,21 +1112,21 @@ static void test_fleet(const char *base_xml)
     sl_diag_clear(&d);
     sl_run_t m;
     memset(&m, 0, sizeof m);
-    CHECK(load_case(fleet, strlen(fleet), "cases/case.xml", &m.dc, &d) == SL_OK);
+    CHECK(load_run(fleet, strlen(fleet), "cases/case.xml", &m, &d) == SL_OK);
     sl_state_t st[5];
     char names[5][300];
     const char *nm[5];
     size_t n = 0;
     int only_a[2] = {1, 0}, only_b[2] = {0, 1};
-    CHECK(split_states(&m.dc, 2, only_a, "a", 1200.0, st, names, &n) == SL_OK);
-    CHECK(split_states(&m.dc, 3, only_b, "b", 1800.0, st, names, &n) == SL_OK);
+    CHECK(split_states(m.dc, 2, only_a, "a", 1200.0, st, names, &n) == SL_OK);
+    CHECK(split_states(m.dc, 3, only_b, "b", 1800.0, st, names, &n) == SL_OK);
     for (size_t i = 0; i < n; i++)
         nm[i] = names[i];
     int rc = sl_run_merge_states(&m, st, nm, n, &d);
     CHECK(rc == SL_OK);
     if (rc != SL_OK)
         fprintf(stderr, "fleet: %s\n", d.message);
-    CHECK(m.dc.duty.use[0].share == 0.4 && m.dc.duty.use[1].share == 0.6);
+    CHECK(m.dc->duty.use[0].share == 0.4 && m.dc->duty.use[1].share == 0.6);
     if (rc == SL_OK) {
         CHECK(write_outputs(&m, "merged") == 0);
         /* the two cases differ in their text: their fingerprints and the PDF (which prints it) aside */

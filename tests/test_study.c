@@ -110,7 +110,7 @@ static void test_situation(const char *what, const situation_t *sit, int expect_
     CHECK((expect_chosen != 0) == (full.chosen >= 0));
     check_same(&full, &study, full.shown);
     size_t deferred = 0; /* the study left some distributions out, where it could */
-    for (size_t b = 0; b < study.dc.n_bearings; b++)
+    for (size_t b = 0; b < study.dc->n_bearings; b++)
         deferred += study.sizing[b].raceway_deferred;
     if (full.chosen >= 0)
         CHECK(deferred > 0);
@@ -140,7 +140,7 @@ static void test_cut_short(void)
     CHECK(compute(&(situation_t){0}, 0, &full) == SL_OK);
     CHECK(compute(&(situation_t){0}, 1, &study) == SL_OK);
     size_t partial = 0;
-    for (size_t b = 0; b < study.dc.n_bearings; b++) {
+    for (size_t b = 0; b < study.dc->n_bearings; b++) {
         if (!study.sizing[b].raceway_partial)
             continue;
         partial++;
@@ -158,7 +158,7 @@ static void test_own(size_t b)
 {
     sl_run_t full, study;
     CHECK(compute(&(situation_t){0}, 0, &full) == SL_OK);
-    const char *own = full.dc.bearing[b].name;
+    const char *own = full.dc->bearing[b].name;
     CHECK(compute_own(&(situation_t){0}, 1, own, &study) == SL_OK);
     const sl_sizing_t *f = &full.sizing[b], *s = &study.sizing[b];
     fprintf(stderr, "own %s: static safety %.17g (study %.17g), partial %d\n", own,

@@ -78,7 +78,7 @@ static int same_point(const sl_raceway_point_t *a, const sl_raceway_point_t *b)
 static void check_same(const char *what, const sl_run_t *ref, const sl_run_t *got)
 {
     int same = ref->chosen == got->chosen && ref->shown == got->shown;
-    for (size_t b = 0; b < ref->dc.n_bearings; b++) {
+    for (size_t b = 0; b < ref->dc->n_bearings; b++) {
         const sl_sizing_t *r = &ref->sizing[b], *g = &got->sizing[b];
         same = same && r->n_checks == g->n_checks && r->pass == g->pass && r->raceway_deferred == g->raceway_deferred &&
                r->raceway_partial == g->raceway_partial && same_number(r->lnm_hours, g->lnm_hours) &&

@@ -11,36 +11,51 @@
 /* the duty's load collective from the cycles' accumulators */
 static int duty_collective(sl_run_t *run, sl_diag_t *diag)
 {
-    size_t nc = run->dc.n_cycles;
+    size_t nc = run->dc->n_cycles;
     const sl_collective_acc_t **acc = calloc(nc ? nc : 1, sizeof *acc);
     if (!acc)
-        return sl_diag_set(diag, SL_ENOMEM, run->dc.path, 0, "out of memory for the load collective");
+        return sl_diag_set(diag, SL_ENOMEM, run->dc->path, 0, "out of memory for the load collective");
     for (size_t c = 0; c < nc; c++)
         acc[c] = run->cycle[c].collective;
     /* the revolutions are the sizing's (one home for them): the life's revolutions per hour */
     double *revs = NULL;
     if (run->sizing && run->shown >= 0 && nc > 0 && (revs = calloc(nc, sizeof *revs)) == NULL) {
         free(acc);
-        return sl_diag_set(diag, SL_ENOMEM, run->dc.path, 0, "out of memory for the load collective");
+        return sl_diag_set(diag, SL_ENOMEM, run->dc->path, 0, "out of memory for the load collective");
     }
     for (size_t c = 0; revs && c < nc; c++)
         revs[c] = run->sizing[run->shown].cycle[c].revolutions;
-    int st = sl_collective_duty(&run->dc, acc, revs, &run->collective, diag);
+    int st = sl_collective_duty(run->dc, acc, revs, &run->collective, diag);
     free(revs);
     free(acc);
     return st;
 }
 
-int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_options_t *options,
-                        sl_diag_t *diag)
+int sl_run_take_case(sl_run_t *run, const sl_dutycycle_t *dc, sl_diag_t *diag)
 {
     memset(run, 0, sizeof *run);
-    run->dc = *dc;
+    run->chosen = -1;
+    run->shown = -1;
+    run->owned = malloc(sizeof *run->owned);
+    if (!run->owned) {
+        int st = sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "out of memory");
+        sl_dutycycle_t lost = *dc; /* taken over, so released here */
+        sl_dutycycle_clear(&lost);
+        return st;
+    }
+    *run->owned = *dc;
+    run->dc = run->owned;
+    return SL_OK;
+}
+
+/* the passes and the finish over run->dc, for a run zeroed with its case set */
+static int run_compute(sl_run_t *run, const sl_run_options_t *options, sl_diag_t *diag)
+{
     run->chosen = -1;
     run->shown = -1;
     run->study = options && options->study;
     run->study_bearing = options ? options->study_bearing : NULL;
-    const sl_dutycycle_t *d = &run->dc;
+    const sl_dutycycle_t *d = run->dc;
     size_t nc = d->n_cycles ? d->n_cycles : 1;
     run->cycle = calloc(nc, sizeof *run->cycle);
     double *damage = calloc(d->n_details * nc + 1, sizeof *damage);
@@ -72,12 +87,27 @@ int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_op
     return st;
 }
 
+int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_options_t *options,
+                        sl_diag_t *diag)
+{
+    int st = sl_run_take_case(run, dc, diag);
+    return st == SL_OK ? run_compute(run, options, diag) : st;
+}
+
+int sl_run_compute_borrowed(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_options_t *options,
+                            sl_diag_t *diag)
+{
+    memset(run, 0, sizeof *run);
+    run->dc = dc;
+    return run_compute(run, options, diag);
+}
+
 /* a study's candidate b begun again with its load distribution, the kernel run once more per
  * cycle for it alone (the cycles' own results are kept); want: what of it the study gives
  * (SL_SIZING_RACEWAY_*) */
 static int study_candidate(sl_run_t *run, size_t b, int want, sl_diag_t *diag)
 {
-    const sl_dutycycle_t *d = &run->dc;
+    const sl_dutycycle_t *d = run->dc;
     sl_sizing_t *s = &run->sizing[b];
     sl_sizing_clear(s);
     int st = sl_sizing_begin_study(d, &d->bearing[b], 0, s, diag);
@@ -94,14 +124,14 @@ static int study_candidate(sl_run_t *run, size_t b, int want, sl_diag_t *diag)
 /* 1 when candidate b is the study's own bearing, whose figures the study always gives */
 static int study_own(const sl_run_t *run, size_t b)
 {
-    return run->study_bearing && strcmp(run->dc.bearing[b].name, run->study_bearing) == 0;
+    return run->study_bearing && strcmp(run->dc->bearing[b].name, run->study_bearing) == 0;
 }
 
 /* the deferred candidate that comes first in the choice's order and can still come before the
  * chosen one (-1: the choice is certain) */
 static int study_next(const sl_run_t *run)
 {
-    size_t n = run->dc.n_bearings;
+    size_t n = run->dc->n_bearings;
     int chosen = sl_sizing_choose(run->sizing, n), next = -1;
     for (size_t b = 0; b < n; b++) {
         const sl_sizing_t *s = &run->sizing[b];
@@ -135,8 +165,8 @@ static int study_raceways(sl_run_t *run, sl_diag_t *diag)
     while (st == SL_OK && (b = study_next(run)) >= 0)
         st = study_candidate(run, (size_t)b, study_own(run, (size_t)b) ? SL_SIZING_RACEWAY_SAFETY
                                                                        : SL_SIZING_RACEWAY_VERDICT, diag);
-    int chosen = sl_sizing_choose(run->sizing, run->dc.n_bearings);
-    for (size_t k = 0; st == SL_OK && k < run->dc.n_bearings; k++) {
+    int chosen = sl_sizing_choose(run->sizing, run->dc->n_bearings);
+    for (size_t k = 0; st == SL_OK && k < run->dc->n_bearings; k++) {
         const sl_sizing_t *s = &run->sizing[k];
         if (chosen < 0 && (s->raceway_deferred || s->raceway_partial))
             st = study_candidate(run, k, SL_SIZING_RACEWAY_ALL, diag);
@@ -148,7 +178,7 @@ static int study_raceways(sl_run_t *run, sl_diag_t *diag)
 
 int sl_run_finish(sl_run_t *run, const double *damage, sl_diag_t *diag)
 {
-    const sl_dutycycle_t *d = &run->dc;
+    const sl_dutycycle_t *d = run->dc;
     int st = SL_OK;
     for (size_t b = 0; st == SL_OK && run->sizing && b < d->n_bearings; b++)
         st = sl_sizing_finish(d, &run->sizing[b], diag);
@@ -198,15 +228,18 @@ int sl_run_verdict(const sl_run_t *run)
 
 void sl_run_clear(sl_run_t *run)
 {
-    for (size_t b = 0; run->sizing && b < run->dc.n_bearings; b++)
+    size_t nb = run->dc ? run->dc->n_bearings : 0, nc = run->dc ? run->dc->n_cycles : 0;
+    for (size_t b = 0; run->sizing && b < nb; b++)
         sl_sizing_clear(&run->sizing[b]);
     free(run->sizing);
-    for (size_t c = 0; run->cycle && c < run->dc.n_cycles; c++)
+    for (size_t c = 0; run->cycle && c < nc; c++)
         sl_cycle_result_clear(&run->cycle[c]);
     free(run->cycle);
     sl_collective_clear(&run->collective);
     sl_hydraulics_clear(&run->hydraulics);
-    sl_dutycycle_clear(&run->dc);
+    if (run->owned) /* a borrowed case stays the caller's */
+        sl_dutycycle_clear(run->owned);
+    free(run->owned);
     memset(run, 0, sizeof *run);
     run->chosen = -1;
 }

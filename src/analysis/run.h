@@ -18,7 +18,9 @@
 #include "status.h"
 
 typedef struct {
-    sl_dutycycle_t dc;
+    const sl_dutycycle_t *dc;        /* the case the run reads: its own (owned) or the caller's */
+    sl_dutycycle_t *owned;           /* the case taken over (sl_run_take_case), released by sl_run_clear;
+                                        NULL when borrowed (sl_run_compute_borrowed) */
     sl_cycle_result_t *cycle;        /* one per cycle: the streaming analysis (analysis.h) */
     sl_sizing_t *sizing;             /* one per candidate, NULL when there are none */
     int chosen;                      /* index into sizing, -1 when none passes */
@@ -50,11 +52,21 @@ typedef struct {
                                         base run, whose columns are every candidate's checks) */
 } sl_run_options_t;
 
+/* Zero run and take over the loaded case dc: its record moves to the heap (run->owned; the arrays
+ * it points to are not copied), released by sl_run_clear, and here on failure.  The merges
+ * (run_state.h) need a run that owns its case. */
+int sl_run_take_case(sl_run_t *run, const sl_dutycycle_t *dc, sl_diag_t *diag);
+
 /* Compute everything for a loaded case in one streaming pass per cycle (the kernel runs once
  * per cycle, every candidate and detail updated per sample); takes over dc (cleared by
  * sl_run_clear, also on failure).  Errors name the case file.  options may be NULL. */
 int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_options_t *options,
                         sl_diag_t *diag);
+
+/* sl_run_compute_with over a case the caller keeps (run->owned NULL): dc must outlive the run,
+ * and is never written; several runs may read one case. */
+int sl_run_compute_borrowed(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_options_t *options,
+                            sl_diag_t *diag);
 
 /* After every cycle's pass (or the merge of their states): the sizing's checks and choice, the
  * load collective, the governing pose and the structural details (damage[d * n_cycles + c]). */

@@ -8,7 +8,9 @@
 /* the run's cycle results, damage array and candidates, begun for a merge */
 static int merge_begin(sl_run_t *run, double **damage, sl_diag_t *diag)
 {
-    sl_dutycycle_t *d = &run->dc;
+    sl_dutycycle_t *d = run->owned; /* a merge may rewrite the case (the fleet's shares) */
+    if (!d)
+        return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "a merge needs a run that owns its case (sl_run_take_case)");
     run->chosen = -1;
     run->shown = -1;
     run->cylinders_in_pass = 0; /* states do not carry the cylinders: sl_run_finish computes them */
@@ -31,7 +33,7 @@ int sl_run_merge_states(sl_run_t *run, sl_state_t *st, const char *const *names,
     double *damage = NULL;
     int rc = merge_begin(run, &damage, diag);
     if (rc == SL_OK)
-        rc = sl_state_merge(st, names, n, &run->dc, run->cycle, run->sizing, damage, diag);
+        rc = sl_state_merge(st, names, n, run->owned, run->cycle, run->sizing, damage, diag);
     if (rc == SL_OK) /* as sl_run_compute_with after its passes */
         rc = sl_run_finish(run, damage, diag);
     free(damage);
@@ -45,7 +47,7 @@ int sl_run_merge_files(sl_run_t *run, const char *const *paths, size_t n, sl_dia
     memset(&m, 0, sizeof m);
     int rc = merge_begin(run, &damage, diag);
     if (rc == SL_OK)
-        rc = sl_state_merge_begin(&m, &run->dc, diag);
+        rc = sl_state_merge_begin(&m, run->owned, diag);
     for (size_t i = 0; rc == SL_OK && i < n; i++) /* one state in memory at a time, folded in */
         rc = sl_state_merge_read(&m, paths[i], diag);
     if (rc == SL_OK)

@@ -7,8 +7,8 @@
 #include "run.h"
 #include "state.h"
 
-/* Merge the states st[0..n), read over run->dc (the case, loaded into the zeroed run by the
- * caller), into run: every cycle's result, the candidates' checks and the choice, the
+/* Merge the states st[0..n), read over run->dc (the case, loaded and taken over by sl_run_take_case
+ * by the caller), into run: every cycle's result, the candidates' checks and the choice, the
  * structural details.  names: the states' files, for messages.  Release run with
  * sl_run_clear (also on failure); the states are consumed (clear them after). */
 int sl_run_merge_states(sl_run_t *run, sl_state_t *st, const char *const *names, size_t n, sl_diag_t *diag);

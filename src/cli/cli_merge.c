@@ -129,9 +129,8 @@ static int write_state(const sl_state_t *s, const char *path, sl_outset_t *set, 
 int cli_state_run(sl_run_t *run, const sl_dutycycle_t *dc, const char *input, const cli_state_options_t *o,
                   sl_outset_t *set, sl_diag_t *diag)
 {
-    memset(run, 0, sizeof *run);
-    run->dc = *dc; /* taken over, as sl_run_compute does */
-    run->chosen = run->shown = -1;
+    if (sl_run_take_case(run, dc, diag) != SL_OK) /* taken over, as sl_run_compute does */
+        return diag->status;
     sl_state_info_t info;
     memset(&info, 0, sizeof info);
     char *real = realpath(input, NULL);
@@ -147,11 +146,11 @@ int cli_state_run(sl_run_t *run, const sl_dutycycle_t *dc, const char *input, co
     memset(&s, 0, sizeof s);
     int st = sl_sha256_file(input, info.case_sha256, diag);
     if (st == SL_OK)
-        st = covered_cycles(&run->dc, o, cycles, diag);
+        st = covered_cycles(run->dc, o, cycles, diag);
     if (st == SL_OK) /* a history a piece opened light: the digest of the rows it reads */
-        st = sl_state_input_digests_piece(&run->dc, cycles, o->parts ? o->part : 0, o->parts ? o->parts : 1, &info, diag);
+        st = sl_state_input_digests_piece(run->dc, cycles, o->parts ? o->part : 0, o->parts ? o->parts : 1, &info, diag);
     if (st == SL_OK)
-        st = sl_state_begin(&s, &run->dc, &info, diag);
+        st = sl_state_begin(&s, run->dc, &info, diag);
     if (st == SL_OK)
         st = sl_state_compute(&s, cycles, o->parts ? o->part : 0, o->parts ? o->parts : 1, diag);
     if (st == SL_OK)
@@ -243,6 +242,7 @@ static int merge_run(char *const *states, size_t n, const merge_options_t *o)
     char case_path[SL_STATE_MAX_PATH];
     sl_run_t run;
     memset(&run, 0, sizeof run);
+    sl_dutycycle_t dc;
     size_t *first = calloc(n, sizeof *first);
     const char **order = calloc(n, sizeof *order);
     struct stat sb; /* as run: '-' or a device (a character device, a FIFO) takes the PDF alone */
@@ -260,7 +260,9 @@ static int merge_run(char *const *states, size_t n, const merge_options_t *o)
     if (rc == SL_OK)
         rc = merge_case(states, n, o->case_path, case_path, sizeof case_path, first, &diag);
     if (rc == SL_OK)
-        rc = sl_dutycycle_load(case_path, &run.dc, &diag);
+        rc = sl_dutycycle_load(case_path, &dc, &diag);
+    if (rc == SL_OK)
+        rc = sl_run_take_case(&run, &dc, &diag);
     if (rc == SL_OK) { /* each state read, its inputs checked and folded in, one at a time */
         order_states(order, states, first, n);
         rc = sl_run_merge_files(&run, order, n, &diag);
@@ -268,7 +270,7 @@ static int merge_run(char *const *states, size_t n, const merge_options_t *o)
     if (rc == SL_OK && !(set = sl_outset_new(&diag)))
         rc = diag.status;
     if (rc == SL_OK)
-        rc = sl_run_protect_inputs(set, case_path, &run.dc, &diag);
+        rc = sl_run_protect_inputs(set, case_path, run.dc, &diag);
     for (size_t i = 0; rc == SL_OK && i < n; i++)
         rc = sl_outset_protect(set, states[i], &diag);
     if (rc == SL_OK) {
@@ -280,7 +282,7 @@ static int merge_run(char *const *states, size_t n, const merge_options_t *o)
     }
     if (rc == SL_OK && o->common.verbose)
         fprintf(stderr, "slewlife: note: %s: %zu states merged, %zu cycles, %zu candidates\n", case_path, n,
-                run.dc.n_cycles, run.dc.n_bearings);
+                run.dc->n_cycles, run.dc->n_bearings);
     if (rc == SL_OK)
         rc = cli_print_verdict(data_on_stdout(o) ? stderr : stdout, case_path, &run, pdf, json, o->common.quiet);
     else

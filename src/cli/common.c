@@ -105,7 +105,7 @@ char *cli_with_suffix(const char *base, const char *suffix)
 int cli_print_verdict(FILE *out, const char *input, const sl_run_t *run, const char *pdf, const char *json,
                       int quiet)
 {
-    const sl_dutycycle_t *dc = &run->dc;
+    const sl_dutycycle_t *dc = run->dc;
     if (quiet)
         return sl_run_verdict(run);
     if (json)

@@ -371,8 +371,8 @@ static int check_one(const char *path, int update, const cli_common_t *common, c
     sl_refcase_expected_path(path, expected, sizeof expected);
     int st = compute_case(path, expected, update, &run, &diag);
     size_t compared = 0, drifted = 0;
-    sl_refcase_t rc = {.dutycycle = &run.dc, .cycle = run.cycle,
-                       .sizing = run.sizing, .n_sizing = run.sizing ? run.dc.n_bearings : 0, .chosen = run.chosen};
+    sl_refcase_t rc = {.dutycycle = run.dc, .cycle = run.cycle,
+                       .sizing = run.sizing, .n_sizing = run.sizing ? run.dc->n_bearings : 0, .chosen = run.chosen};
     if (st == SL_OK && update)
         st = sl_refcase_write(&rc, expected, SLEWLIFE_VERSION, &diag);
     else if (st == SL_OK)
@@ -520,7 +520,7 @@ static int run_one(const char *input, const run_options_t *o, const case_list_t 
         return st;
     }
     if (st == SL_OK) {
-        cli_print_warnings(&run.dc);
+        cli_print_warnings(run.dc);
         sl_run_names_t names = {.base = base, .pdf = pdf, .json = json, .input_name = input,
                                 .version = SLEWLIFE_VERSION, .full_csv = o->full_csv};
         progress(o, samples, input, "writing the report, JSON and CSVs");
@@ -531,7 +531,7 @@ static int run_one(const char *input, const run_options_t *o, const case_list_t 
     progress(o, samples, input, NULL);
     if (st == SL_OK && o->common.verbose)
         fprintf(stderr, "slewlife: note: %s: %zu cycles, %zu samples, %zu candidates; computed in %.3g s, "
-                "%zu outputs written in %.3g s\n", input, run.dc.n_cycles, samples, run.dc.n_bearings, t_compute,
+                "%zu outputs written in %.3g s\n", input, run.dc->n_cycles, samples, run.dc->n_bearings, t_compute,
                 sl_outset_count(set), seconds_since(&t0) - t_compute);
     /* the summary goes to stdout unless stdout carries the PDF or the JSON */
     int data_on_stdout = (o->pdf && strcmp(o->pdf, "-") == 0) || (o->json && strcmp(o->json, "-") == 0);

@@ -143,7 +143,7 @@ int sl_run_protect_inputs(sl_outset_t *set, const char *input, const sl_dutycycl
 
 int sl_run_write(const sl_run_t *run, const sl_run_names_t *names, sl_outset_t *set, sl_diag_t *diag)
 {
-    const sl_dutycycle_t *dc = &run->dc;
+    const sl_dutycycle_t *dc = run->dc;
     sl_report_t rep = {.dutycycle = dc, .cycle = run->cycle,
                        .input_name = names->input_name, .version = names->version, .date = sl_report_date(),
                        .sizing = run->sizing, .n_sizing = run->sizing ? dc->n_bearings : 0, .chosen = run->chosen,

@@ -49,11 +49,11 @@ void sl_result_free(sl_result_t *r)
 
 int sl_result_verdict(const sl_result_t *r) { return sl_run_verdict(&r->run); }
 
-size_t sl_result_candidates(const sl_result_t *r) { return r->run.sizing ? r->run.dc.n_bearings : 0; }
+size_t sl_result_candidates(const sl_result_t *r) { return r->run.sizing ? r->run.dc->n_bearings : 0; }
 
 const char *sl_result_candidate(const sl_result_t *r, size_t k)
 {
-    return k < sl_result_candidates(r) ? r->run.dc.bearing[k].name : NULL;
+    return k < sl_result_candidates(r) ? r->run.dc->bearing[k].name : NULL;
 }
 
 long sl_result_chosen(const sl_result_t *r) { return r->run.sizing ? (long)r->run.chosen : -1; }
@@ -91,7 +91,7 @@ int sl_result_write(const sl_result_t *r, const char *base, sl_diag_t *diag)
             st = diag->status;
     }
     if (st == SL_OK) /* nothing the case reads may be overwritten */
-        st = sl_run_protect_inputs(set, r->path, &r->run.dc, diag);
+        st = sl_run_protect_inputs(set, r->path, r->run.dc, diag);
     sl_run_names_t names = {.base = base, .pdf = pdf, .json = json, .input_name = r->path, .version = SLEWLIFE_VERSION};
     if (st == SL_OK)
         st = sl_run_write(&r->run, &names, set, diag);

@@ -280,7 +280,7 @@ int sl_sweep_open(sl_sweep_t *s, const char *case_path, sl_diag_t *diag)
     sl_run_options_t base = {.study = 1, .study_every_candidate = 1}; /* every candidate's columns, nothing drawn */
     st = sl_run_compute_with(&run, &dc, &base, diag);
     if (st == SL_OK) {
-        for (size_t b = 0; run.sizing && b < run.dc.n_bearings; b++) {
+        for (size_t b = 0; run.sizing && b < run.dc->n_bearings; b++) {
             for (size_t c = 0; c < run.sizing[b].n_checks; c++)
                 add_column(s, &run.sizing[b].check[c]);
             if (run.sizing[b].roller && run.sizing[b].roller->model.rows > s->roller_rows)
@@ -291,12 +291,12 @@ int sl_sweep_open(sl_sweep_t *s, const char *case_path, sl_diag_t *diag)
         for (size_t c = 0; c < run.hydraulics.n_checks; c++) /* the cylinders' (hydraulics.h) */
             add_column(s, &run.hydraulics.check[c]);
         label_columns(s);
-        if (keep_reads(s, &run.dc) != SL_OK)
+        if (keep_reads(s, run.dc) != SL_OK)
             st = sl_diag_set(diag, SL_ENOMEM, s->case_path, 0, "out of memory");
         if (run.shown >= 0)
             snprintf(s->case_bearing, sizeof s->case_bearing, "%s", run.sizing[run.shown].bearing->name);
-        if (run.dc.duty.present)
-            s->target_hours = run.dc.duty.target_hours;
+        if (run.dc->duty.present)
+            s->target_hours = run.dc->duty.target_hours;
     }
     sl_run_clear(&run);
     if (st != SL_OK)
@@ -718,7 +718,7 @@ static void put_check(const sl_sweep_t *s, sl_sweep_row_t *row, const sl_check_t
 
 static void fill_row(const sl_sweep_t *s, sl_sweep_row_t *row, const sl_run_t *run)
 {
-    const sl_dutycycle_t *dc = &run->dc;
+    const sl_dutycycle_t *dc = run->dc;
     if (run->chosen >= 0)
         snprintf(row->chosen, sizeof row->chosen, "%s", run->sizing[run->chosen].bearing->name);
     int structure_ok = !run->has_structure || run->structure.pass;

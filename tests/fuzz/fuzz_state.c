@@ -89,10 +89,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     sl_run_t run;
     memset(&run, 0, sizeof run);
     /* a state that reads is merged into a run of a case of its own, as `slewlife merge` does */
-    if (sl_dutycycle_load(case_path, &run.dc, &diag) != SL_OK)
+    sl_dutycycle_t dc;
+    if (sl_dutycycle_load(case_path, &dc, &diag) != SL_OK)
         abort();
-    strip_raceways(&run.dc);
-    if (sl_state_read(path, &run.dc, &s, &diag) == SL_OK) {
+    strip_raceways(&dc);
+    if (sl_run_take_case(&run, &dc, &diag) != SL_OK)
+        abort();
+    if (sl_state_read(path, run.dc, &s, &diag) == SL_OK) {
         const char *name = path;
         sl_run_merge_states(&run, &s, &name, 1, &diag);
     }
