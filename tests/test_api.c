@@ -1,11 +1,15 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* test_api.c — the library's opaque interface (slewlife.h): bad input first (no path, a
- * missing file, indices out of range, an output over the case itself), then the shipped
- * working-cycle case through it.  Expected values from outside the code: the candidates are
- * the <bearing> elements of standards/catalogue-sample.xml counted in the file's text here;
- * the choice is SL4P-1120, the bearing the sign-off review measured for this case with every
- * static raceway check at fstat x load (issue 23: "measured that way the shipped case chooses
- * SL4P-1120, edge at 1.493 x"); the written JSON names the same choice and verdict. */
+ * missing file, no case, indices out of range, no folder, an output over the case itself), then
+ * the shipped working-cycle case through it.  Expected values from outside the code: the
+ * candidates are the <bearing> elements of standards/catalogue-sample.xml counted in the file's
+ * text here; the choice is SL4P-1120, the bearing the sign-off review measured for this case
+ * with every static raceway check at fstat x load (issue 23: "measured that way the shipped case
+ * chooses SL4P-1120, edge at 1.493 x"), whose pitch diameter is the catalogue's 1120 mm; as it
+ * passes, its life is at least the case's 1500 h a year x 10 years and its smallest static
+ * safety at least the case's factor 1.45 (<duty> of the case file); the written JSON names the
+ * same choice and verdict.  A case run twice gives the same figures (the run does not change
+ * it). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -57,6 +61,59 @@ static void test_bad_input(void)
     CHECK(sl_result_compute("cases/no-such-case.xml", &d) == NULL && d.status != SL_OK);
     CHECK_CONTAINS(d.file, "no-such-case.xml");
     sl_result_free(NULL); /* a no-op */
+    CHECK(sl_case_load(NULL, &d) == NULL && d.status == SL_EINVAL);
+    CHECK(sl_case_load("cases/no-such-case.xml", &d) == NULL && d.status == SL_EIO);
+    CHECK(sl_result_run(NULL, &d) == NULL && d.status == SL_EINVAL);
+    sl_case_free(NULL); /* a no-op */
+}
+
+/* the case handle: one case, two results; the chosen candidate's figures */
+static void test_case_handle(const char *tmp)
+{
+    sl_diag_t d;
+    sl_case_t *c = sl_case_load(CASE, &d);
+    CHECK(c != NULL);
+    if (!c)
+        return;
+    CHECK(strcmp(sl_case_path(c), CASE) == 0);
+    CHECK(sl_case_candidates(c) == catalogue_bearings());
+    sl_result_t *a = sl_result_run(c, &d), *b = sl_result_run(c, &d);
+    CHECK(a != NULL && b != NULL);
+    if (!a || !b) {
+        sl_result_free(a);
+        sl_result_free(b);
+        sl_case_free(c);
+        return;
+    }
+    long k = sl_result_chosen(a);
+    CHECK(k >= 0 && k == sl_result_chosen(b));
+    sl_candidate_view_t v, w;
+    CHECK(sl_result_candidate_view(a, sl_result_candidates(a), &v) == SL_EINVAL);
+    CHECK(k >= 0 && sl_result_candidate_view(a, (size_t)k, &v) == SL_OK);
+    if (k >= 0) {
+        CHECK(strcmp(v.name, "SL4P-1120") == 0);
+        CHECK(fabs(v.pitch_diameter - 1.120) < 1e-12); /* pitch-diameter="1120" unit="mm" */
+        CHECK(v.pass == 1 && v.not_verified == 0);
+        CHECK(v.lnm_life >= 1500.0 * 10.0 * 3600.0); /* 15,000 h in s */
+        CHECK(v.smallest_static_safety >= 1.45 && v.static_safety > 0 && v.equivalent_load > 0);
+        CHECK(sl_result_candidate_view(b, (size_t)k, &w) == SL_OK);
+        CHECK(w.l10_life == v.l10_life && w.static_safety == v.static_safety
+              && w.smallest_static_safety == v.smallest_static_safety);
+    }
+    /* into a folder made for it, under the case's name */
+    char folder[512], json[700];
+    snprintf(folder, sizeof folder, "%s/into/reports", tmp);
+    CHECK(sl_result_write_into(a, NULL, &d) == SL_EINVAL);
+    CHECK(sl_result_write_into(a, folder, &d) == SL_OK);
+    snprintf(json, sizeof json, "%s/excavator-working-cycle.json", folder);
+    char *text = slurp(json);
+    CHECK(text != NULL);
+    if (text)
+        CHECK_CONTAINS(text, "\"chosen_bearing\": \"SL4P-1120\"");
+    free(text);
+    sl_result_free(a);
+    sl_result_free(b);
+    sl_case_free(c);
 }
 
 static void test_case(const char *tmp)
@@ -131,6 +188,7 @@ int main(void)
         return 1;
     test_bad_input();
     test_case(tmp);
+    test_case_handle(tmp);
     char cmd[600];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
     if (system(cmd) != 0)
