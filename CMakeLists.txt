@@ -143,12 +143,13 @@ target_include_directories(slewlife PRIVATE ${CMAKE_SOURCE_DIR}/src/cli)
 target_link_libraries(slewlife PRIVATE slewlife_core)
 
 # installation: the program and its three man pages, the ten stage archives (libslewlife_base.a ..
-# libslewlife_study.a, one a stage of src/) with their public headers, a pkg-config file and a
-# CMake package (find_package(slewlife) -> slewlife::slewlife_core, which links all ten), and
-# the documentation: README, the examples (the shipped cases, the case with cylinders, the
-# tutorial's case) and the sample catalogue they name
-file(GLOB public_headers ${CMAKE_SOURCE_DIR}/src/*/*.h)
-list(FILTER public_headers EXCLUDE REGEX "_internal\\.h$|_lanes\\.h$|/cli/")
+# libslewlife_study.a, one a stage of src/) with the one public header slewlife.h (its opaque
+# case and result) and the status.h it needs -- the stages' headers are internal, their
+# structures free to change --, a pkg-config file and a CMake package (find_package(slewlife) ->
+# slewlife::slewlife_core, which links all ten), and the documentation: README, the examples
+# (the shipped cases, the case with cylinders, the tutorial's case) and the sample catalogue
+# they name
+set(public_headers ${CMAKE_SOURCE_DIR}/src/present/slewlife.h ${CMAKE_SOURCE_DIR}/src/base/status.h)
 install(TARGETS slewlife RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS slewlife_core slewlife_study slewlife_present slewlife_analysis slewlife_input slewlife_fatigue slewlife_lubrication
                 slewlife_bearing slewlife_rainflow slewlife_kernel slewlife_base EXPORT slewlifeTargets

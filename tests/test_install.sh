@@ -4,9 +4,11 @@
 # `make install DESTDIR=... PREFIX=...` does), then the installed program run from outside
 # the source tree on the installed examples, its three man pages rendered by man without
 # warnings, their EXAMPLES naming installed files, the pkg-config file naming the install
-# prefix and linking exactly the archives installed, and a tiny C program built against the
-# installed library through pkg-config and through CMake's find_package, and run; a program on
-# the opaque interface slewlife.h, which chooses the bearing the program chooses.
+# prefix and linking exactly the archives installed, the one public header slewlife.h (and the
+# status.h it needs) installed and no internal one, and a C program on it built against the
+# installed library through pkg-config and through CMake's find_package and run on an installed
+# example: its choice, verdict, every candidate's figures and checks are those of the installed
+# program's JSON for that case (read by Python's json module, compared to the last bit).
 # usage: test_install.sh BUILD_DIR [EXTRA_CFLAGS]   (run from the source folder; the flags of
 #        a sanitizer build, whose installed archives are instrumented)
 set -u
@@ -19,7 +21,7 @@ PREFIX=/opt/slewlife-test
 DESTDIR=$STAGE cmake --install "$B" --prefix "$PREFIX" >"$T/install.log" 2>&1 && ok || { bad "cmake --install failed"; cat "$T/install.log" >&2; }
 ROOT=$STAGE$PREFIX
 for f in bin/slewlife share/man/man1/slewlife.1 share/man/man5/slewlife-case.5 share/man/man5/slewlife-results.5 \
-         include/slewlife/rainflow.h include/slewlife/dutycycle.h \
+         include/slewlife/slewlife.h include/slewlife/status.h \
          share/doc/slewlife/LICENSE share/doc/slewlife/README.md share/slewlife/catalogue-sample.xml \
          share/slewlife/dutycycle.xsd share/doc/slewlife/standards/catalogue-sample.xml \
          share/doc/slewlife/examples/excavator-working-cycle.xml share/doc/slewlife/examples/excavator-22t-maker.xml \
@@ -35,9 +37,8 @@ done
 for stage in base kernel rainflow bearing lubrication fatigue input analysis present study; do
   ls "$ROOT"/lib*/libslewlife_$stage.a >/dev/null 2>&1 && ok || bad "not installed: libslewlife_$stage.a"
 done
-for h in base kernel input present; do
-  [ -f "$ROOT/include/slewlife/$h.h" ] && ok || bad "not installed: include/slewlife/$h.h"
-done
+# the installed API is slewlife.h alone (with status.h): no stage's header
+[ "$(ls "$ROOT/include/slewlife" | tr '\n' ' ')" = "slewlife.h status.h " ] && ok || bad "installed headers: $(ls "$ROOT/include/slewlife")"
 [ "$(ls "$ROOT"/lib*/libslewlife*.a | wc -l)" = 10 ] && ok || bad "installed archives: $(ls "$ROOT"/lib*/libslewlife*.a)"
 PC=$(ls -d "$ROOT"/lib*/pkgconfig | head -1)
 [ -f "$PC/slewlife.pc" ] && ok || bad "not installed: slewlife.pc"
@@ -77,70 +78,98 @@ if command -v man >/dev/null 2>&1; then
   done
 fi
 
-# a C program against the installed library
-cat > "$T/count.c" <<'C'
-#include <stdio.h>
-#include <slewlife/rainflow.h>
-int main(void)
-{
-    /* ASTM E1049-85 fig. 6 example: -2 1 -3 5 -1 3 -4 4 -2 */
-    const double x[] = {-2, 1, -3, 5, -1, 3, -4, 4, -2};
-    sl_rainflow_options_t o = sl_rainflow_default_options();
-    int st;
-    sl_rainflow_t *rf = sl_rainflow_new(&o, &st);
-    if (!rf || sl_rainflow_feed(rf, x, 9) != SL_RAINFLOW_OK || sl_rainflow_finish(rf) != SL_RAINFLOW_OK)
-        return 1;
-    const sl_rainflow_stats_t *s = sl_rainflow_stats(rf);
-    printf("%g %g %g\n", s->full_cycles, s->half_cycles, s->max_range);
-    sl_rainflow_free(rf);
-    return 0;
-}
-C
-# (staged, not yet at the prefix: the build reads the files where they are)
-flags=$(pkg-config --define-variable=prefix="$ROOT" --cflags --libs slewlife 2>"$T/err") && ok || { bad "pkg-config slewlife"; cat "$T/err" >&2; }
-cc $EXTRA -o "$T/count" "$T/count.c" $flags 2>"$T/err" && ok || { bad "building against the installed library"; cat "$T/err" >&2; }
-# ASTM E1049-85 5.4.4 on that series (its fig. 6 and table): one full cycle (range 4) and half
-# cycles of ranges 3, 4, 6, 8, 8 and 9
-[ "$("$T/count" 2>/dev/null)" = "1 6 9" ] && ok || bad "the program built against the library: got '$("$T/count" 2>&1)'"
-
-# the opaque interface (slewlife.h) against the installed library, on an installed example:
-# the choice it gives is the one the installed program prints, and its outputs are written
+# a C program on the installed header alone (-Werror, C11): the choice, the verdict, every
+# candidate's figures and checks, as %.17g (Python's '%.17g' prints the same digits)
 cat > "$T/size.c" <<'C'
 #include <stdio.h>
 #include <slewlife/slewlife.h>
 int main(int argc, char **argv)
 {
     sl_diag_t diag;
-    sl_result_t *r = argc == 3 ? sl_result_compute(argv[1], &diag) : NULL;
-    if (!r)
+    sl_case_t *c = argc == 3 ? sl_case_load(argv[1], &diag) : NULL;
+    sl_result_t *r = c ? sl_result_run(c, &diag) : NULL;
+    if (!r) {
+        fprintf(stderr, "%s: %s\n", diag.file, diag.message);
+        sl_case_free(c);
         return 2;
+    }
     long k = sl_result_chosen(r);
-    printf("%s\n", k >= 0 ? sl_result_candidate(r, (size_t)k) : "none");
-    int st = sl_result_write(r, argv[2], &diag);
+    printf("chosen %s\nverdict %s\n", k >= 0 ? sl_result_candidate(r, (size_t)k) : "none",
+           sl_result_verdict(r) == SL_OK ? "pass" : "fail");
+    for (size_t b = 0; b < sl_result_candidates(r); b++) {
+        sl_candidate_view_t v;
+        if (sl_result_candidate_view(r, b, &v) != SL_OK)
+            return 4;
+        printf("candidate %s %d %zu %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", v.name, v.pass, v.not_verified,
+               v.pitch_diameter, v.static_safety, v.smallest_static_safety, v.equivalent_load, v.l10_life,
+               v.lnm_life, (double)sl_result_checks(r, b));
+        for (size_t i = 0; i < sl_result_checks(r, b); i++) {
+            sl_check_view_t x;
+            if (sl_result_check(r, b, i, &x) != SL_OK)
+                return 4;
+            printf("check %s %s %d %d %d %.17g %.17g %.17g\n", x.id, x.unit, x.pass, x.not_verified, x.in_verdict,
+                   x.value, x.limit, x.utilisation);
+        }
+    }
+    int st = sl_result_write_into(r, argv[2], &diag);
     sl_result_free(r);
+    sl_case_free(c);
     return st;
 }
 C
-cc $EXTRA -o "$T/size" "$T/size.c" $flags 2>"$T/err" && ok || { bad "building slewlife.h against the installed library"; cat "$T/err" >&2; }
-got=$(cd "$T/elsewhere" && "$T/size" "$EX/excavator-working-cycle.xml" api-out 2>&1)
-want=$(cd "$T/elsewhere" && "$ROOT/bin/slewlife" run "$EX/excavator-working-cycle.xml" -o cli-out.pdf 2>/dev/null | sed -n 's/.*: bearing \([^ ]*\) passes.*/\1/p')
-[ -n "$want" ] && [ "$got" = "$want" ] && ok || bad "slewlife.h chose '$got', the program '$want'"
-[ -s "$T/elsewhere/api-out.pdf" ] && [ -s "$T/elsewhere/api-out.json" ] && ok || bad "slewlife.h wrote no report and JSON"
+# the same lines from the program's JSON
+cat > "$T/want.py" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+def num(q, missing):
+    return missing if q is None or q['value'] is None else q['value']
+f = lambda x: '%.17g' % x
+print('chosen', d['chosen_bearing'] or 'none')
+print('verdict', 'pass' if d['verdict'] == 'pass' else 'fail')
+for c in d['candidates']:
+    s = c['smallest_static_safety']
+    print('candidate', c['name'], int(c['pass']), c['not_verified'], f(c['pitch_diameter']['value']),
+          f(num(c['static_safety'], float('inf'))), f(s['safety']['value'] if s else float('nan')),
+          f(c['equivalent_load']['value']), f(num(c['L10_life'], float('inf'))), f(num(c['Lnm_life'], float('inf'))),
+          f(len(c['checks'])))
+    for k in c['checks']:
+        nv = int(k.get('not_verified', False))
+        miss = float('nan') if nv else float('inf')
+        print('check', k['id'], k['value']['unit'], int(k['pass'] and not nv), nv, int(not k.get('cross_check', False)),
+              f(num(k['value'], miss)), f(num(k['limit'], miss)), f(num(k['utilisation'], miss)))
+PY
+# (staged, not yet at the prefix: the build reads the files where they are)
+flags=$(pkg-config --define-variable=prefix="$ROOT" --cflags --libs slewlife 2>"$T/err") && ok || { bad "pkg-config slewlife"; cat "$T/err" >&2; }
+cc -std=c11 -Wall -Wextra -Werror $EXTRA -o "$T/size" "$T/size.c" $flags 2>"$T/err" && ok || { bad "building slewlife.h against the installed library"; cat "$T/err" >&2; }
+(cd "$T/elsewhere" && "$T/size" "$EX/excavator-working-cycle.xml" api-out >"$T/got" 2>"$T/err") && ok || { bad "the slewlife.h program failed"; cat "$T/err" >&2; }
+(cd "$T/elsewhere" && "$ROOT/bin/slewlife" run -q "$EX/excavator-working-cycle.xml" -o cli-out.pdf >/dev/null 2>&1)
+python3 "$T/want.py" "$T/elsewhere/cli-out.json" >"$T/want" 2>"$T/err" && ok || { bad "reading the program's JSON"; cat "$T/err" >&2; }
+# the shipped case's choice (test_api: SL4P-1120), then every line the same
+grep -qx "chosen SL4P-1120" "$T/want" && [ "$(grep -c '^candidate ' "$T/want")" -gt 1 ] && [ "$(grep -c '^check ' "$T/want")" -gt 10 ] \
+  && ok || bad "the program's JSON: no choice SL4P-1120 or too few candidates and checks"
+diff "$T/want" "$T/got" >"$T/diff" && ok || { bad "slewlife.h's figures differ from the program's JSON"; head -20 "$T/diff" >&2; }
+# written into the folder under the case's name, as the program's JSON
+for x in pdf json; do
+  [ -s "$T/elsewhere/api-out/excavator-working-cycle.$x" ] && ok || bad "slewlife.h wrote no $x into api-out/"
+done
+cmp -s "$T/elsewhere/api-out/excavator-working-cycle-checks.csv" "$T/elsewhere/cli-out-checks.csv" && ok \
+  || bad "slewlife.h's checks CSV differs from the program's"
 
 # and through CMake's find_package
 mkdir -p "$T/cm"
-cp "$T/count.c" "$T/cm/count.c"
+cp "$T/size.c" "$T/cm/size.c"
 cat > "$T/cm/CMakeLists.txt" <<'CM'
 cmake_minimum_required(VERSION 3.18)
-project(count C)
+project(size C)
 find_package(slewlife REQUIRED)
-add_executable(count count.c)
-target_link_libraries(count PRIVATE slewlife::slewlife_core)
+add_executable(size size.c)
+target_link_libraries(size PRIVATE slewlife::slewlife_core)
 CM
 cmake -S "$T/cm" -B "$T/cm/build" -DCMAKE_PREFIX_PATH="$ROOT" -DCMAKE_C_FLAGS="$EXTRA" \
   -DCMAKE_EXE_LINKER_FLAGS="$EXTRA" >"$T/cm.log" 2>&1 && cmake --build "$T/cm/build" >>"$T/cm.log" 2>&1 \
   && ok || { bad "find_package(slewlife)"; tail -20 "$T/cm.log" >&2; }
-[ "$("$T/cm/build/count" 2>/dev/null)" = "1 6 9" ] && ok || bad "the find_package program"
+(cd "$T/elsewhere" && "$T/cm/build/size" "$EX/excavator-working-cycle.xml" cm-out >"$T/got-cm" 2>/dev/null)
+cmp -s "$T/got" "$T/got-cm" && ok || bad "the find_package program gives other figures"
 # every source file names its licence (SPDX), and the licence is the Apache License 2.0
 for f in $(find "$SRC/src" "$SRC/tests" -name '*.c' -o -name '*.h' -o -name '*.sh' -o -name '*.py' | grep -v /bad-input/) \
          "$SRC/CMakeLists.txt" "$SRC/Makefile" "$SRC/.ci/run"; do

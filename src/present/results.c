@@ -108,7 +108,7 @@ static void json_extremes(json_t *j, const char *name, const char *unit, const s
 
 /* the SI unit of a check's figures and the factor from the check's own unit ("" is a
  * dimensionless figure, "h" a life in hours) */
-static const char *check_unit(const sl_check_t *c, double *scale)
+const char *sl_results_check_unit(const sl_check_t *c, double *scale)
 {
     *scale = 1.0;
     if (c->unit[0] == '\0')
@@ -128,7 +128,7 @@ static void write_check(json_t *j, const sl_dutycycle_t *dc, const sl_check_t *c
 {
     FILE *f = j->f;
     double scale;
-    const char *unit = check_unit(c, &scale);
+    const char *unit = sl_results_check_unit(c, &scale);
     fprintf(f, "          {\"id\": \"%s\", \"name\": ", c->id);
     json_string(j, c->name);
     if (detail) {
@@ -1029,7 +1029,7 @@ static void csv_num(FILE *f, double v)
 static void csv_check(FILE *f, const sl_dutycycle_t *dc, const char *owner, const sl_check_t *c)
 {
     double scale;
-    const char *unit = check_unit(c, &scale);
+    const char *unit = sl_results_check_unit(c, &scale);
     csv_text(f, owner);
     fprintf(f, ",%s,", c->id);
     csv_text(f, c->name);

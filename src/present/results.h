@@ -32,4 +32,8 @@ int sl_results_previous_outputs(const char *path, char ***list, size_t *n, sl_di
  * (nu(T), a_ISO(kappa), units in x_unit, y_unit).  Each through a temporary file. */
 int sl_results_write_tables(const sl_report_t *run, const char *base, sl_diag_t *diag);
 
+/* The SI unit in which the JSON and the CSVs give check c's value and limit ("1" for a ratio,
+ * "s" for a life the check holds in hours, "1/s" for a rate per hour), and the factor to it. */
+const char *sl_results_check_unit(const sl_check_t *c, double *scale);
+
 #endif

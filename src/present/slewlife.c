@@ -11,6 +11,7 @@
 
 #include "dutycycle.h"
 #include "output.h"
+#include "results.h"
 #include "run.h"
 #include "run_outputs.h"
 
@@ -133,9 +134,12 @@ int sl_result_check(const sl_result_t *r, size_t k, size_t i, sl_check_view_t *o
         return SL_EINVAL;
     const sl_sizing_t *s = &r->run.sizing[k];
     const sl_check_t *c = &s->check[i];
-    *out = (sl_check_view_t){.id = c->id, .name = c->name, .unit = c->unit, .value = c->value,
-                             .limit = c->limit, .utilisation = c->utilisation, .pass = c->pass && !c->not_verified,
-                             .not_verified = c->not_verified, .in_verdict = !c->cross_check, .basis = c->basis};
+    double scale; /* to the JSON's SI unit */
+    const char *unit = sl_results_check_unit(c, &scale);
+    *out = (sl_check_view_t){.id = c->id, .name = c->name, .unit = unit, .value = c->value * scale,
+                             .limit = c->limit * scale, .utilisation = c->utilisation,
+                             .pass = c->pass && !c->not_verified, .not_verified = c->not_verified,
+                             .in_verdict = !c->cross_check, .basis = c->basis};
     return SL_OK;
 }
 

@@ -43,11 +43,11 @@ typedef struct {
     double lnm_life;               /* s, the life of the verdict's basis (Lnm_life) */
 } sl_candidate_view_t;
 
-/* One check of a candidate, as the report's table of checks gives it (JSON checks[]). */
+/* One check of a candidate, as the JSON's candidates[].checks[] give it (SI units). */
 typedef struct {
     const char *id;     /* the kind of check, a stable identifier ("static_safety", "rating_life", ...) */
     const char *name;   /* what is checked, in words */
-    const char *unit;   /* of value and limit ("" for a ratio) */
+    const char *unit;   /* of value and limit, SI as the JSON's ("1" for a ratio, "s" for a life) */
     double value;       /* the figure (NAN when not verified) */
     double limit;       /* its limit */
     double utilisation; /* demand over capacity, 1 at the limit (NAN when not verified) */
