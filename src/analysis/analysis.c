@@ -486,7 +486,7 @@ int sl_analysis_piece_end(sl_analysis_piece_t *p, const sl_analysis_pass_t *pass
         st = sl_diag_set(diag, SL_EINVAL, dc->path, 0, "cycle '%s': the pieces cover samples %zu to %zu of its %zu",
                          dc->cycle[p->c].name, p->k0, p->k1, p->r.n);
     for (size_t b = 0; st == SL_OK && b < p->n_sizing; b++) {
-        sl_sizing_t *from = p->cand[b].s; /* the candidate the piece was begun over (a state's, in a merge) */
+        const sl_sizing_t *from = p->cand[b].s; /* the candidate the piece was begun over (a state's, in a merge) */
         st = sl_sizing_stream_end(&p->cand[b], diag);
         if (st == SL_OK) { /* the raceway's figures too, ball or roller */
             sl_raceway_pass_take_cycle(pass->sizing[b].raceway, from->raceway, p->c);

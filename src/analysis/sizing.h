@@ -182,6 +182,12 @@ typedef struct {
     double curve_a_iso[SL_LUBE_CURVE_X][SL_LUBE_CURVE_KAPPA];
 } sl_lube_sizing_t;
 
+/* One candidate's sizing, filled in three steps: sl_sizing_begin (the bearing, its ratings, rule,
+ * critical angle, gear levels, the cycle records zeroed), which the streams read and do not
+ * write (sl_sizing_stream_t.s is const); the streams, which add only to the cycle records
+ * cycle[c] and the raceway's pass; sl_sizing_finish (the duty's figures, the checks, the notes,
+ * pass), after which the outputs read it, const.  (Issue 29: the product is not yet a type of
+ * its own; check[] is 221 kB of it.) */
 typedef struct {
     const sl_bearing_t *bearing;
     sl_bearing_ratings_t ratings;
@@ -333,8 +339,8 @@ typedef struct {
     const sl_dutycycle_t *dc;
     const sl_cycle_t *cy;
     size_t c;
-    sl_sizing_t *s;
-    sl_cycle_sizing_t *cs;
+    const sl_sizing_t *s;       /* read only: what sl_sizing_begin set (bearing, ratings, rule, ...) */
+    sl_cycle_sizing_t *cs;      /* the accumulator the stream adds to (with the raceway's pass) */
     size_t k;                   /* samples seen */
     double prev_load, prev_q1, prev_qd1, prev_t;
     size_t phase;               /* the phase whose lubricant is cached */
@@ -381,7 +387,7 @@ int sl_sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, sl_sizing_t
 
 /* Start the piece of cycle c (n_samples samples in all) that begins at sample k0, for s
  * (begun), into the cycle record cs (s->cycle[c] or the piece's own). */
-int sl_sizing_stream_begin_piece(sl_sizing_stream_t *a, const sl_dutycycle_t *dc, size_t c, sl_sizing_t *s,
+int sl_sizing_stream_begin_piece(sl_sizing_stream_t *a, const sl_dutycycle_t *dc, size_t c, const sl_sizing_t *s,
                                  size_t n_samples, size_t k0, sl_cycle_sizing_t *cs, sl_diag_t *diag);
 
 /* The piece has ended (its last sample given): count what is buffered; the stream stays open
@@ -417,7 +423,7 @@ double sl_sizing_verdict_static_safety(const sl_sizing_t *s);
 int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *b, size_t index_b);
 
 /* Start cycle c of n_samples samples for s (begun). */
-int sl_sizing_stream_begin(sl_sizing_stream_t *a, const sl_dutycycle_t *dc, size_t c, sl_sizing_t *s,
+int sl_sizing_stream_begin(sl_sizing_stream_t *a, const sl_dutycycle_t *dc, size_t c, const sl_sizing_t *s,
                            size_t n_samples, sl_diag_t *diag);
 
 /* The next sample of the cycle. */

@@ -160,7 +160,7 @@ void sl_damage_count_abort(sl_damage_count_t *d)
     d->n = 0;
 }
 
-int sl_sizing_stream_begin(sl_sizing_stream_t *a, const sl_dutycycle_t *dc, size_t c, sl_sizing_t *s,
+int sl_sizing_stream_begin(sl_sizing_stream_t *a, const sl_dutycycle_t *dc, size_t c, const sl_sizing_t *s,
                            size_t n_samples, sl_diag_t *diag)
 {
     return sl_sizing_stream_begin_piece(a, dc, c, s, n_samples, 0, &s->cycle[c], diag);
@@ -235,7 +235,7 @@ static int bolt_counter_begin(sl_sizing_stream_t *a, const sl_bearing_bolts_t *c
     return st;
 }
 
-int sl_sizing_stream_begin_piece(sl_sizing_stream_t *a, const sl_dutycycle_t *dc, size_t c, sl_sizing_t *s,
+int sl_sizing_stream_begin_piece(sl_sizing_stream_t *a, const sl_dutycycle_t *dc, size_t c, const sl_sizing_t *s,
                                  size_t n_samples, size_t k0, sl_cycle_sizing_t *cs, sl_diag_t *diag)
 {
     memset(a, 0, sizeof *a);
