@@ -6,8 +6,9 @@
  * text here; the choice is SL4P-1120, the bearing the sign-off review measured for this case
  * with every static raceway check at fstat x load (issue 23: "measured that way the shipped case
  * chooses SL4P-1120, edge at 1.493 x"), whose pitch diameter is the catalogue's 1120 mm; as it
- * passes, its life is at least the case's 1500 h a year x 10 years and its smallest static
- * safety at least the case's factor 1.45 (<duty> of the case file); the written JSON names the
+ * passes, its life is at least the case's 1500 h a year x 10 years (the rating life check's
+ * limit, in s), its L10 its Lnm at the case's reliability 90 % (a1 = 1, ISO 281 table 12), and
+ * its smallest static safety at least the case's factor 1.45 (<duty> of the case file); the written JSON names the
  * same choice and verdict.  A case run twice gives the same figures (the run does not change
  * it). */
 #include <math.h>
@@ -95,6 +96,16 @@ static void test_case_handle(const char *tmp)
         CHECK(fabs(v.pitch_diameter - 1.120) < 1e-12); /* pitch-diameter="1120" unit="mm" */
         CHECK(v.pass == 1 && v.not_verified == 0);
         CHECK(v.lnm_life >= 1500.0 * 10.0 * 3600.0); /* 15,000 h in s */
+        CHECK(v.l10_life == v.lnm_life); /* reliability 90 %: a1 = 1 (ISO 281 table 12), Lnm = L10 */
+        /* the rating life check in the JSON's SI unit: its limit the case's 15,000 h in s */
+        sl_check_view_t x;
+        int found = 0;
+        for (size_t i = 0; i < sl_result_checks(a, (size_t)k); i++)
+            if (sl_result_check(a, (size_t)k, i, &x) == SL_OK && strcmp(x.id, "rating_life") == 0) {
+                found = 1;
+                CHECK(strcmp(x.unit, "s") == 0 && x.limit == 1500.0 * 10.0 * 3600.0 && x.value == v.lnm_life);
+            }
+        CHECK(found);
         CHECK(v.smallest_static_safety >= 1.45 && v.static_safety > 0 && v.equivalent_load > 0);
         CHECK(sl_result_candidate_view(b, (size_t)k, &w) == SL_OK);
         CHECK(w.l10_life == v.l10_life && w.static_safety == v.static_safety
