@@ -1039,8 +1039,60 @@ static void test_soft_raceway_static(void)
     sl_sizing_clear(&soft);
 }
 
+/* The notes' limit (sizing.h SL_SIZING_MAX_NOTES = 16), like the checks': a note beyond it fails
+ * the sizing with SL_EINTERNAL naming the limit, never a silent drop.  Bad input first: a
+ * candidate whose own n0 notes (the maker's bearing without <lubricant>: at least the a_ISO = 1
+ * note) come after 16 - n0 + 1 notes given by hand; then 16 - n0, which fill it exactly. */
+static int notes_run(size_t prefill, sl_sizing_t *s, sl_diag_t *d)
+{
+    sl_dutycycle_t dc;
+    sl_cycle_t cycle;
+    sl_phase_t phase;
+    duty_of_one_cycle(&dc, &cycle, &phase);
+    sl_bearing_t b;
+    maker_bearing(&b, 1);
+    sl_ringload_history_t *h = moment_swing(400e3, 100e3);
+    int st = sl_sizing_begin(&dc, &b, s, d);
+    for (size_t k = 0; st == SL_OK && k < prefill; k++)
+        sl_sizing_note(s, "a note given by hand");
+    double buf[8];
+    sl_sizing_stream_t a;
+    if (st == SL_OK)
+        st = sl_sizing_stream_begin(&a, &dc, 0, s, h->n, d);
+    for (size_t k = 0; st == SL_OK && k < h->n; k++) {
+        sl_ringload_sample_t x;
+        sl_sizing_history_sample(h, k, buf, buf + 2, buf + 4, buf + 6, &x);
+        sl_sizing_stream_sample(&a, &x);
+    }
+    if (st == SL_OK)
+        st = sl_sizing_stream_end(&a, d);
+    if (st == SL_OK)
+        st = sl_sizing_finish(&dc, s, d);
+    sl_ringload_history_free(h);
+    return st;
+}
+
+static void test_notes_limit(void)
+{
+    sl_sizing_t s;
+    sl_diag_t d;
+    CHECK(notes_run(0, &s, &d) == SL_OK);
+    size_t n0 = s.n_notes;
+    CHECK(n0 >= 1 && n0 < SL_SIZING_MAX_NOTES && !s.notes_full);
+    sl_sizing_clear(&s);
+    CHECK(notes_run(SL_SIZING_MAX_NOTES - n0 + 1, &s, &d) == SL_EINTERNAL);
+    CHECK_CONTAINS(d.message, "more than 16 notes (SL_SIZING_MAX_NOTES)");
+    CHECK(s.notes_full && !s.pass && s.n_notes == SL_SIZING_MAX_NOTES);
+    sl_sizing_clear(&s);
+    CHECK(notes_run(SL_SIZING_MAX_NOTES - n0, &s, &d) == SL_OK);
+    CHECK(!s.notes_full && s.n_notes == SL_SIZING_MAX_NOTES);
+    CHECK(strcmp(s.note[SL_SIZING_MAX_NOTES - n0 - 1], "a note given by hand") == 0);
+    sl_sizing_clear(&s);
+}
+
 int main(void)
 {
+    test_notes_limit();
     test_small_oscillations();
     test_dg03_cap();
     test_gear_normal_limit();

@@ -209,20 +209,6 @@ typedef struct {
 
 static size_t replayed; /* samples route gave a piece as replays (sl_analysis_piece_replay) */
 
-/* the grain of cycle c's pieces, as sl_state_add_piece asks for it: the time bucket of the bucketed
- * ball pass or of the split roller pass of a long cycle, else 1 */
-static size_t piece_grain(const sl_dutycycle_t *dc, size_t c)
-{
-    size_t n = sl_cycle_sample_count(&dc->cycle[c]), grain = 1;
-    for (size_t b = 0; b < dc->n_bearings; b++) {
-        size_t g = dc->bearing[b].has_raceway          ? sl_raceway_piece_grain(n)
-                   : dc->bearing[b].has_roller_raceway ? sl_roller_piece_grain(n)
-                                                       : 1;
-        grain = g > grain ? g : grain;
-    }
-    return grain;
-}
-
 /* one kernel pass, each sample to the piece whose range holds it, and replayed to every later
  * piece that needs the samples before it (sl_analysis_piece_replays: the raceway pass) */
 static int route(void *ctx, const sl_ringload_sample_t *x)
@@ -259,7 +245,7 @@ static int split_states(const sl_dutycycle_t *dc, size_t parts, const int *cycle
     for (size_t c = 0; rc == SL_OK && c < dc->n_cycles; c++) {
         if (cycles && !cycles[c])
             continue;
-        size_t n = sl_cycle_sample_count(&dc->cycle[c]), g = piece_grain(dc, c);
+        size_t n = sl_cycle_sample_count(&dc->cycle[c]), g = sl_state_piece_grain(dc, c);
         for (size_t i = 0; i < parts && rc == SL_OK; i++) {
             size_t k0 = n * i / parts / g * g, k1 = i + 1 == parts ? n : n * (i + 1) / parts / g * g;
             piece[i] = sl_state_add_piece(&st[first + i], c, k0, k1, &d);

@@ -1622,12 +1622,6 @@ static void governed_by(sl_check_t *c, const sl_dutycycle_t *dc, const sl_racewa
                                     pt->phase, pt->sample, pt->time, pt->fa, pt->fr, pt->fr_t, pt->m, pt->factor});
 }
 
-static void add_note(sl_sizing_t *s, const char *text)
-{
-    if (s->n_notes < SL_SIZING_MAX_NOTES)
-        snprintf(s->note[s->n_notes++], sizeof s->note[0], "%s", text);
-}
-
 static void raceway_checks(const sl_dutycycle_t *dc, sl_sizing_t *s)
 {
     sl_raceway_pass_t *p = s->raceway;
@@ -1760,14 +1754,14 @@ int sl_raceway_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *
     snprintf(text, sizeof text, "raceway given: the static verdict is the load distribution's (raceway_pressure%s%s); "
              "C0a/P0 or the maker's curve is shown as a cross-check", has_edge(&p->model) ? ", raceway_truncation" : "",
              p->has_case && p->model.g.case_depth > 0.0 ? ", raceway_case_depth" : "");
-    add_note(s, text);
+    sl_sizing_note(s, text);
     if (isfinite(p->life_difference)) {
         int curve = dc->duty.life_basis == SL_LIFE_SERVICE_CURVE;
         snprintf(text, sizeof text, "life from the element loads (ISO/TS 16281 style, Qc from Ca %.4g kN, information): "
                  "L10r %.4g h against the closed form L10 %.4g h (%+.1f %%: the loaded contact angles and the "
                  "distribution); the verdict takes %s", s->ratings.ca * 1e-3, p->l10r_hours, p->l10_closed_hours,
                  p->life_difference, curve ? "the maker's service-life curve" : "the closed form");
-        add_note(s, text);
+        sl_sizing_note(s, text);
         size_t per = 0;
         for (size_t c = 0; c < p->n_cycles; c++)
             if (s->cycle[c].in_duty && p->cycle[c].valid && p->cycle[c].bucket_samples > per)
@@ -1776,7 +1770,7 @@ int sl_raceway_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *
             snprintf(text, sizeof text, "element-load life on a long cycle (%zu samples a time bucket): integrated per bucket from solves "
                      "at its ends, within %.0e of every sample solved (measured: working cycle 1e5, 1e6 samples; "
                      "measured case at 20 x its rate)", per, SL_RACEWAY_PASS_LIFE_BOUND);
-            add_note(s, text);
+            sl_sizing_note(s, text);
         }
     }
     return SL_OK;

@@ -694,12 +694,6 @@ static void governed_by(sl_check_t *c, const sl_dutycycle_t *dc, const sl_roller
                                     pt->phase, pt->sample, pt->time, pt->fa, pt->fr, pt->fr_t, pt->m, pt->factor});
 }
 
-static void add_note(sl_sizing_t *s, const char *text)
-{
-    if (s->n_notes < SL_SIZING_MAX_NOTES)
-        snprintf(s->note[s->n_notes++], sizeof s->note[0], "%s", text);
-}
-
 static const char *row_word(sl_roller_row_kind_t k)
 {
     static const char *const w[] = {"main axial row", "retaining row", "radial row", "crossed row"};
@@ -878,7 +872,7 @@ int sl_roller_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *d
         closed_forms(s);
     raceway_checks(dc, s);
     closed_form_cross_checks(s);
-    add_note(s, p->has_width ? "roller raceway given: the static verdict is the slice distribution's (raceway_pressure, "
+    sl_sizing_note(s, p->has_width ? "roller raceway given: the static verdict is the slice distribution's (raceway_pressure, "
                                "every sample solved; raceway_case_depth from the line contact's shear; "
                                "raceway_truncation from the raceway width); C0a/P0 or the maker's curve is a "
                                "cross-check"
@@ -892,7 +886,7 @@ int sl_roller_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *d
                  "information): L10r %.4g h against the closed form L10 %.4g h (%+.1f %%); the verdict takes %s",
                  p->l10r_hours, p->l10_closed_hours, p->life_difference,
                  curve ? "the maker's service-life curve" : "the closed form");
-        add_note(s, text);
+        sl_sizing_note(s, text);
     }
     return SL_OK;
 }

@@ -20,10 +20,21 @@
 #include "raceway_pass.h"
 #include "roller_pass.h"
 
+void sl_sizing_note(sl_sizing_t *s, const char *text)
+{
+    if (s->n_notes >= SL_SIZING_MAX_NOTES) {
+        s->notes_full = 1;
+        s->pass = 0;
+        return;
+    }
+    snprintf(s->note[s->n_notes++], sizeof s->note[0], "%s", text);
+}
+
 void sizing_note(sl_sizing_t *s, const char *fmt, const char *arg)
 {
-    if (s->n_notes < SL_SIZING_MAX_NOTES)
-        snprintf(s->note[s->n_notes++], sizeof s->note[0], fmt, arg);
+    char text[sizeof s->note[0]];
+    snprintf(text, sizeof text, fmt, arg);
+    sl_sizing_note(s, text);
 }
 
 sl_check_t *sl_sizing_new_check(sl_sizing_t *s)
@@ -776,6 +787,9 @@ int sl_sizing_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag)
     if (s->checks_full)
         return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "bearing '%s': more than %d checks (SL_SIZING_MAX_CHECKS)",
                            b->name, SL_SIZING_MAX_CHECKS);
+    if (s->notes_full)
+        return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "bearing '%s': more than %d notes (SL_SIZING_MAX_NOTES)",
+                           b->name, SL_SIZING_MAX_NOTES);
     return SL_OK;
 }
 

@@ -275,6 +275,7 @@ typedef struct {
     int pass;
     size_t n_notes;
     char note[SL_SIZING_MAX_NOTES][256];
+    int notes_full;              /* a note found the array full (sl_sizing_note): the sizing fails */
     struct sl_raceway_pass *raceway; /* the load distribution (raceway_pass.h), owned; NULL without <raceway> */
     struct sl_roller_pass *roller;   /* a roller <raceway>'s distribution (roller_pass.h), owned; or NULL */
     int study;                   /* a design study's variant (sl_sizing_begin_study): nothing is drawn */
@@ -472,6 +473,10 @@ double sl_sizing_cycles_per_hour(const sl_dutycycle_t *dc, size_t c);
 /* The next free check of s, cleared; NULL when SL_SIZING_MAX_CHECKS are taken (then s fails:
  * checks_full, pass 0, and sl_sizing_finish returns SL_EINTERNAL naming it). */
 sl_check_t *sl_sizing_new_check(sl_sizing_t *s);
+
+/* A note of the candidate (s->note; text cut at 255 characters); beyond SL_SIZING_MAX_NOTES s
+ * fails as with the checks: notes_full, pass 0, and sl_sizing_finish returns SL_EINTERNAL naming it. */
+void sl_sizing_note(sl_sizing_t *s, const char *text);
 
 /* A new check filled in (id, name, value, limit, unit, utilisation, basis; pass when the
  * utilisation is at most 1), or NULL when the array is full; the candidate's verdict is left

@@ -22,18 +22,14 @@ static const char magic[16] = "SLEWLIFE-STATE\n";
 
 /* ---- the case's fingerprint --------------------------------------------------------------- */
 
-/* the grain of cycle c's pieces: the bucketed raceway pass's time bucket where a bearing has a ball
- * <raceway> (raceway_pass.h sl_raceway_piece_grain), the split roller pass's where one has a roller
- * <raceway> (roller_pass.h sl_roller_piece_grain), else 1; each is 1 or trace.h's bucket, so the
- * largest is a multiple of every one */
-static size_t cycle_grain(const sl_dutycycle_t *dc, size_t c)
+size_t sl_state_piece_grain(const sl_dutycycle_t *dc, size_t c)
 {
     size_t n = sl_cycle_sample_count(&dc->cycle[c]), grain = 1;
     for (size_t b = 0; b < dc->n_bearings; b++) {
         size_t g = dc->bearing[b].has_raceway          ? sl_raceway_piece_grain(n)
                    : dc->bearing[b].has_roller_raceway ? sl_roller_piece_grain(n)
                                                        : 1;
-        grain = g > grain ? g : grain;
+        grain = g > grain ? g : grain; /* each is 1 or trace.h's bucket: the largest is a multiple of all */
     }
     return grain;
 }
@@ -42,7 +38,7 @@ static size_t cycle_grain(const sl_dutycycle_t *dc, size_t c)
  * rounded down to the grain, the last piece to the cycle's end */
 static void piece_samples(const sl_dutycycle_t *dc, size_t c, size_t part, size_t parts, size_t *k0, size_t *k1)
 {
-    size_t n = sl_cycle_sample_count(&dc->cycle[c]), grain = cycle_grain(dc, c);
+    size_t n = sl_cycle_sample_count(&dc->cycle[c]), grain = sl_state_piece_grain(dc, c);
     *k0 = (size_t)((unsigned long long)n * part / parts) / grain * grain;
     *k1 = part + 1 == parts ? n : (size_t)((unsigned long long)n * (part + 1) / parts) / grain * grain;
 }
@@ -185,7 +181,7 @@ sl_analysis_piece_t *sl_state_add_piece(sl_state_t *s, size_t c, size_t k0, size
             sl_diag_set(diag, SL_EINVAL, dc->path, 0, "the analysis state holds cycle '%s' once", dc->cycle[c].name);
             return NULL;
         }
-    size_t grain = cycle_grain(dc, c), n = sl_cycle_sample_count(&dc->cycle[c]);
+    size_t grain = sl_state_piece_grain(dc, c), n = sl_cycle_sample_count(&dc->cycle[c]);
     if (k0 % grain != 0 || (k1 % grain != 0 && k1 != n)) {
         sl_diag_set(diag, SL_EINVAL, dc->path, 0, "the analysis state: a piece of cycle '%s' begins and ends on its "
                     "raceway pass's time buckets (%zu samples each)", dc->cycle[c].name, grain);

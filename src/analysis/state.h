@@ -132,6 +132,12 @@ int sl_state_begin(sl_state_t *s, const sl_dutycycle_t *dc, const sl_state_info_
  * sl_state_add_piece refuses a piece off that grain. */
 int sl_state_compute(sl_state_t *s, const int *cycles, size_t part, size_t parts, sl_diag_t *diag);
 
+/* The grain of cycle c's pieces (sl_state_compute, sl_state_add_piece): the bucketed raceway
+ * pass's time bucket where a bearing has a ball <raceway> (raceway_pass.h sl_raceway_piece_grain),
+ * the split roller pass's where one has a roller <raceway> (roller_pass.h sl_roller_piece_grain),
+ * else 1; each is 1 or trace.h's bucket, so the largest is a multiple of every one. */
+size_t sl_state_piece_grain(const sl_dutycycle_t *dc, size_t c);
+
 /* Add the piece [k0, k1) of cycle c, fed sample by sample by the caller (for library users
  * that hold samples: the returned piece is begun; give it sl_analysis_piece_sample for each
  * sample, then sl_analysis_piece_pause).  NULL and a diagnostic on failure. */
