@@ -29,6 +29,34 @@ static void duty_of_one_cycle(sl_dutycycle_t *dc, sl_cycle_t *cycle, sl_phase_t 
     dc->duty.use[0] = (sl_use_t){.cycle = 0, .share = 1.0, .cycles_per_hour = 120};
 }
 
+/* a test's set-up: the one-cycle duty (duty_of_one_cycle; dc points at cy, cy at ph) and the
+ * candidate bearing b, filled by the test's own function (its bearing on this duty) */
+typedef struct {
+    sl_dutycycle_t dc;
+    sl_cycle_t cy;
+    sl_phase_t ph;
+    sl_bearing_t b;
+} synthetic_case_t;
+
+/* sample k of history h at time t: q1 = 0.6 sin(2 pi t / 20), its rate, the loads Fa, Fr, M and
+ * their directions (Fr along +x, towards the side M presses down, +x), phase 0 */
+static void synthetic_sample(sl_ringload_history_t *h, size_t k, double t, double fa, double fr, double m)
+{
+    const double pi = SYNTHETIC_PI;
+    h->t[k] = t;
+    h->q[k] = 0.6 * sin(2.0 * pi * t / 20.0);
+    h->qd[k] = 0.6 * 2.0 * pi / 20.0 * cos(2.0 * pi * t / 20.0);
+    h->fa[k] = fa;
+    h->fr[k] = fr;
+    h->m[k] = m;
+    h->lambda[0][k] = fr;
+    h->lambda[1][k] = 0.0;
+    h->lambda[2][k] = -fa;
+    h->lambda[3][k] = 0.0;
+    h->lambda[4][k] = m;
+    h->phase[k] = 0;
+}
+
 /* n samples over 20 s, q1 = 0.6 sin(2 pi t / 20); with vary the loads Fa = fa0 + 2.5e5 sin(2 pi t
  * / 7.3), Fr = fr1 |cos(2 pi t / 5.1)|, M = m0 + 3e5 sin(2 pi t / 11.7 + 0.4), else (fa, fr, m) */
 static sl_ringload_history_t *synthetic_history(size_t n, int vary, double fa, double fr, double m, double fa0,
@@ -38,18 +66,9 @@ static sl_ringload_history_t *synthetic_history(size_t n, int vary, double fa, d
     sl_ringload_history_t *h = sl_ringload_history_new(n, 1, NULL);
     for (size_t k = 0; h && k < n; k++) {
         double t = 20.0 * (double)k / (double)(n - 1);
-        h->t[k] = t;
-        h->q[k] = 0.6 * sin(2.0 * pi * t / 20.0);
-        h->qd[k] = 0.6 * 2.0 * pi / 20.0 * cos(2.0 * pi * t / 20.0);
-        h->fa[k] = vary ? fa0 + 2.5e5 * sin(2.0 * pi * t / 7.3) : fa;
-        h->fr[k] = vary ? fr1 * fabs(cos(2.0 * pi * t / 5.1)) : fr;
-        h->m[k] = vary ? m0 + 3.0e5 * sin(2.0 * pi * t / 11.7 + 0.4) : m;
-        h->lambda[0][k] = h->fr[k]; /* Fr along +x, towards the side M presses down (+x) */
-        h->lambda[1][k] = 0.0;
-        h->lambda[2][k] = -h->fa[k];
-        h->lambda[3][k] = 0.0;
-        h->lambda[4][k] = h->m[k];
-        h->phase[k] = 0;
+        synthetic_sample(h, k, t, vary ? fa0 + 2.5e5 * sin(2.0 * pi * t / 7.3) : fa,
+                         vary ? fr1 * fabs(cos(2.0 * pi * t / 5.1)) : fr,
+                         vary ? m0 + 3.0e5 * sin(2.0 * pi * t / 11.7 + 0.4) : m);
     }
     return h;
 }

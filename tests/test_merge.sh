@@ -80,6 +80,23 @@ measured_pieces() { # CASE REF-DIR LABEL: 1, 2, 7 and 64 pieces merge into the o
   done
 }
 
+reverse_pieces() { # CASE REF-DIR DIR LABEL N...: each N pieces under parallel into DIR-N/, merged in
+  # reverse order, give REF-DIR's outputs byte for byte
+  rp_case=$1; rp_ref=$2; rp_dir=$3; rp_label=$4; shift 4
+  for N in "$@"; do
+    run_pieces "$rp_case" "$rp_dir-$N" "$N" && ok || bad "$rp_label, $N pieces: a piece failed under parallel"
+    "$SL" merge -q $(ls "$rp_dir-$N"/*.state | sort -r) -o out/r.pdf; [ $? -le 1 ] && ok ||
+      bad "$rp_label, $N pieces: merge failed"
+    diff -r "$rp_ref" out >&2 && ok || bad "$rp_label, $N pieces: the merged outputs differ from the one run"
+    rm -rf out
+  done
+}
+one_run() { # CASE REF-DIR LABEL KEY: the one run of CASE, its JSON holding "KEY", its outputs kept as REF-DIR
+  "$SL" run "$1" -o out/r.pdf -q; [ $? -le 1 ] && ok || bad "$3: the one run failed"
+  grep -q "\"$4\"" out/r.json && ok || bad "$3: the one run has no $4"
+  rm -rf "$2"; mv out "$2"
+}
+
 part_computed() {
   # the reference: one run of the whole case, its outputs under out/ kept as ref/
   "$SL" run "$CASE" -o out/r.pdf -q; [ $? -le 1 ] && ok || bad "the reference run failed"
@@ -411,16 +428,8 @@ part_raceways() {
   [ "$(grep -c '<raceway ' rw/standards/catalogue-sample.xml)" -ge 5 ] && ok || bad "the shipped catalogue has no raceways"
   for name in excavator-working-cycle excavator-measured; do
     RW=$(pwd -P)/rw/cases/$name.xml
-    "$SL" run "$RW" -o out/r.pdf -q; [ $? -le 1 ] && ok || bad "$name with raceways: the one run failed"
-    grep -q '"raceway_pressure"' out/r.json && ok || bad "$name: the one run has no raceway check"
-    rm -rf "rw/ref-$name"; mv out "rw/ref-$name"
-    for N in $PIECES; do
-      run_pieces "$RW" "rw/$name-$N" "$N" && ok || bad "$name with raceways, $N pieces: a piece failed under parallel"
-      "$SL" merge -q $(ls "rw/$name-$N"/*.state | sort -r) -o out/r.pdf; [ $? -le 1 ] && ok ||
-        bad "$name with raceways, $N pieces: merge failed"
-      diff -r "rw/ref-$name" out >&2 && ok || bad "$name with raceways, $N pieces: the merged outputs differ from the one run"
-      rm -rf out
-    done
+    one_run "$RW" "rw/ref-$name" "$name with raceways" raceway_pressure
+    reverse_pieces "$RW" "rw/ref-$name" "rw/$name" "$name with raceways" $PIECES
   done
   # a piece's state with raceways is byte-reproducible too
   "$SL" run "$(pwd -P)/rw/cases/excavator-measured.xml" -q --state=rw/again.state --piece=5/7 &&
@@ -437,16 +446,8 @@ part_roller() {
   cp "$OLDPWD_ROOT/cases/excavator-40t-roller.xml" rw/cases/
   cp "$OLDPWD_ROOT/standards/catalogue-sample-roller.xml" rw/standards/
   RL=$(pwd -P)/rw/cases/excavator-40t-roller.xml
-  "$SL" run "$RL" -o out/r.pdf -q; [ $? -le 1 ] && ok || bad "the roller case: the one run failed"
-  grep -q '"roller_raceway"' out/r.json && ok || bad "the roller case: the one run has no roller raceway figures"
-  rm -rf rw/ref-roller; mv out rw/ref-roller
-  for N in $PIECES; do
-    run_pieces "$RL" "rw/roller-$N" "$N" && ok || bad "the roller case, $N pieces: a piece failed under parallel"
-    "$SL" merge -q $(ls "rw/roller-$N"/*.state | sort -r) -o out/r.pdf; [ $? -le 1 ] && ok ||
-      bad "the roller case, $N pieces: merge failed"
-    diff -r rw/ref-roller out >&2 && ok || bad "the roller case, $N pieces: the merged outputs differ from the one run"
-    rm -rf out
-  done
+  one_run "$RL" rw/ref-roller "the roller case" roller_raceway
+  reverse_pieces "$RL" rw/ref-roller rw/roller "the roller case" $PIECES
   # the same case at a tenth of its step (10001 samples, 3 a trace bucket): the roller pass splits on
   # a grid of every 16th bucket instead (roller_pass.h: the warm starts restart at each grid point, the damage
   # summed exactly, the merge adds the step across each join), a piece replays nothing, and 1, 2 and
@@ -455,16 +456,8 @@ part_roller() {
     rw/cases/excavator-40t-roller.xml > rw/cases/long-roller.xml
   grep -q 'step="0.002"' rw/cases/long-roller.xml && ok || bad "the long roller case was not made"
   LR=$(pwd -P)/rw/cases/long-roller.xml
-  "$SL" run "$LR" -o out/r.pdf -q; [ $? -le 1 ] && ok || bad "the long roller case: the one run failed"
-  grep -q '"roller_raceway"' out/r.json && ok || bad "the long roller case: the one run has no roller raceway figures"
-  rm -rf rw/ref-long-roller; mv out rw/ref-long-roller
-  for N in 1 2 7; do
-    run_pieces "$LR" "rw/long-roller-$N" "$N" && ok || bad "the long roller case, $N pieces: a piece failed under parallel"
-    "$SL" merge -q $(ls "rw/long-roller-$N"/*.state | sort -r) -o out/r.pdf; [ $? -le 1 ] && ok ||
-      bad "the long roller case, $N pieces: merge failed"
-    diff -r rw/ref-long-roller out >&2 && ok || bad "the long roller case, $N pieces: the merged outputs differ from the one run"
-    rm -rf out
-  done
+  one_run "$LR" rw/ref-long-roller "the long roller case" roller_raceway
+  reverse_pieces "$LR" rw/ref-long-roller rw/long-roller "the long roller case" 1 2 7
 }
 
 part_bucketed() {
@@ -484,18 +477,10 @@ part_bucketed() {
   (cd rw && measured_case history.csv csv cases/fine-measured.xml)
   for name in fine fine-measured; do
     RW=$(pwd -P)/rw/cases/$name.xml
-    "$SL" run "$RW" -o out/r.pdf -q; [ $? -le 1 ] && ok || bad "$name with raceways: the one run failed"
-    grep -q '"raceway_pressure"' out/r.json && ok || bad "$name: the one run has no raceway check"
-    grep -q 'element-load life on a long cycle (22 samples a time bucket)' out/r.json && ok ||
+    one_run "$RW" "rw/ref-$name" "$name with raceways" raceway_pressure
+    grep -q 'element-load life on a long cycle (22 samples a time bucket)' "rw/ref-$name/r.json" && ok ||
       bad "$name: the one run's raceway pass does not go by time bucket"
-    rm -rf "rw/ref-$name"; mv out "rw/ref-$name"
-    for N in $PIECES; do
-      run_pieces "$RW" "rw/$name-$N" "$N" && ok || bad "$name (bucketed raceways), $N pieces: a piece failed under parallel"
-      "$SL" merge -q $(ls "rw/$name-$N"/*.state | sort -r) -o out/r.pdf; [ $? -le 1 ] && ok ||
-        bad "$name (bucketed raceways), $N pieces: merge failed"
-      diff -r "rw/ref-$name" out >&2 && ok || bad "$name (bucketed raceways), $N pieces: the merged outputs differ from the one run"
-      rm -rf out
-    done
+    reverse_pieces "$RW" "rw/ref-$name" "rw/$name" "$name (bucketed raceways)" $PIECES
   done
   # a bucketed piece is byte-reproducible
   "$SL" run "$(pwd -P)/rw/cases/fine.xml" -q --state=rw/again.state --piece=4/7 &&

@@ -37,6 +37,13 @@ static void raceway_bearing(sl_bearing_t *b, int with_raceway)
     g->conformity_outer = 0.53;
 }
 
+/* the one-cycle duty at application factor fs and the bearing (raceway_bearing) */
+static void raceway_case(synthetic_case_t *u, double fs, int with_raceway)
+{
+    duty_of_one_cycle(&u->dc, &u->cy, &u->ph, fs);
+    raceway_bearing(&u->b, with_raceway);
+}
+
 /* the synthetic history about this test's levels (Fa crosses zero: lift-off to pair 2) */
 static sl_ringload_history_t *history(size_t n, int vary, double fa, double fr, double m)
 {
@@ -48,18 +55,14 @@ static sl_ringload_history_t *history(size_t n, int vary, double fa, double fr, 
  * p_max trace is (n <= SL_TRACE_BUCKETS) the brute-force p_max sample by sample. */
 static void test_stream_equals_brute_force(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
-    duty_of_one_cycle(&dc, &cy, &ph, 1.0);
-    sl_bearing_t b;
-    raceway_bearing(&b, 1);
+    synthetic_case_t u;
+    raceway_case(&u, 1.0, 1);
     size_t n = 301;
     sl_ringload_history_t *h = history(n, 1, 0, 0, 0);
     sl_sizing_t s;
-    CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+    CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
     sl_raceway_model_t m;
-    CHECK(sl_raceway_model_init(&m, &b.raceway, NULL) == SL_OK);
+    CHECK(sl_raceway_model_init(&m, &u.b.raceway, NULL) == SL_OK);
     CHECK(sl_raceway_model_rate(&m, s.ratings.ca, NULL) == SL_OK); /* the pass's Qc: from Ca (ISO/TS 16281) */
     double best = -1.0, *p_all = calloc(n, sizeof *p_all), damage[8] = {0}, prev_rate[8] = {0};
     size_t k_best = 0;
@@ -134,18 +137,8 @@ static sl_ringload_history_t *repeated_history(size_t p, size_t reps, double shi
     for (size_t k = 0; h && k < n; k++) {
         double t = 20.0 * (double)k / (double)(n - 1), u = (double)(k % p) / (double)p;
         double f = 1.0 + shift * (double)(k / p);
-        h->t[k] = t;
-        h->q[k] = 0.6 * sin(2.0 * PI * t / 20.0);
-        h->qd[k] = 0.6 * 2.0 * PI / 20.0 * cos(2.0 * PI * t / 20.0);
-        h->fa[k] = (1.0e5 + 2.5e5 * sin(2.0 * PI * u)) * f;
-        h->fr[k] = 3.0e4 * fabs(cos(4.0 * PI * u)) * f;
-        h->m[k] = (4.0e5 + 3.0e5 * sin(6.0 * PI * u + 0.4)) * f;
-        h->lambda[0][k] = h->fr[k]; /* as synthetic_history: Fr towards the side M presses down */
-        h->lambda[1][k] = 0.0;
-        h->lambda[2][k] = -h->fa[k];
-        h->lambda[3][k] = 0.0;
-        h->lambda[4][k] = h->m[k];
-        h->phase[k] = 0;
+        synthetic_sample(h, k, t, (1.0e5 + 2.5e5 * sin(2.0 * PI * u)) * f, 3.0e4 * fabs(cos(4.0 * PI * u)) * f,
+                         (4.0e5 + 3.0e5 * sin(6.0 * PI * u + 0.4)) * f);
     }
     return h;
 }
@@ -160,17 +153,13 @@ static sl_ringload_history_t *repeated_history(size_t p, size_t reps, double shi
  * whose maximum is the brute force's times 1 + 1e-12 x 79 within the solver's 1e-9. */
 static void test_repeated_loads(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
-    duty_of_one_cycle(&dc, &cy, &ph, 1.0);
-    sl_bearing_t b;
-    raceway_bearing(&b, 1);
+    synthetic_case_t u;
+    raceway_case(&u, 1.0, 1);
     size_t p = 249, reps = 81; /* 20169 samples: 5 a time bucket (bucketed), a period not a whole number of them */
     CHECK(!sl_raceway_pass_splits(p * reps));
     sl_ringload_history_t *h = repeated_history(p, reps, 0.0), *hs = repeated_history(p, reps, 1e-12);
     sl_raceway_model_t m;
-    CHECK(sl_raceway_model_init(&m, &b.raceway, NULL) == SL_OK);
+    CHECK(sl_raceway_model_init(&m, &u.b.raceway, NULL) == SL_OK);
     double best = -1.0;
     size_t k_best = 0;
     for (size_t k = 0; k < p; k++) {
@@ -183,8 +172,8 @@ static void test_repeated_loads(void)
         }
     }
     sl_sizing_t s, ss;
-    CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
-    CHECK(hs && evaluate(&dc, hs, &b, &ss) == SL_OK);
+    CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
+    CHECK(hs && evaluate(&u.dc, hs, &u.b, &ss) == SL_OK);
     const sl_raceway_cycle_t *rc = &s.raceway->cycle[0], *rs = &ss.raceway->cycle[0];
     fprintf(stderr, "repeated loads: %zu samples, %zu solved (periods apart by 1e-12: %zu); governing sample %zu "
             "(brute force %zu), p_max %.17g (brute force %.17g, apart %.17g)\n", rc->samples, rc->solved, rs->solved,
@@ -206,18 +195,14 @@ static void test_repeated_loads(void)
  * and the check's line gives (p_lim/p_max)^3 = fs. */
 static void test_limit_diagram(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
-    duty_of_one_cycle(&dc, &cy, &ph, 1.5);
-    sl_bearing_t b;
-    raceway_bearing(&b, 1);
-    b.raceway.edge_angle_inner = b.raceway.edge_angle_outer = 70.0 * PI / 180.0;
+    synthetic_case_t u;
+    raceway_case(&u, 1.5, 1);
+    u.b.raceway.edge_angle_inner = u.b.raceway.edge_angle_outer = 70.0 * PI / 180.0;
     sl_ringload_history_t *h = history(41, 0, 2e5, 0, 3e5);
     sl_sizing_t s;
-    CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+    CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
     sl_raceway_model_t m;
-    CHECK(sl_raceway_model_init(&m, &b.raceway, NULL) == SL_OK);
+    CHECK(sl_raceway_model_init(&m, &u.b.raceway, NULL) == SL_OK);
     const sl_raceway_pass_t *p = s.raceway;
     CHECK(p && p->n_limit == SL_RACEWAY_PASS_LIMIT_POINTS && p->has_truncation_limit);
     for (size_t i = 1; p && i + 1 < p->n_limit; i += 3) {
@@ -335,24 +320,20 @@ static void test_pressure_flips_at_fstat(void)
  * its rolling enters the life. */
 static void test_spectrum_row_governs(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
-    duty_of_one_cycle(&dc, &cy, &ph, 1.0);
+    synthetic_case_t u;
+    raceway_case(&u, 1.0, 1);
     sl_spectrum_row_t row = {.fa = 9e5, .fr = 0, .m = 8e5, .revolutions_per_hour = 30};
     sl_spectrum_t sp = {.name = "overload", .n_rows = 1, .row = &row};
-    dc.spectrum = &sp;
-    dc.n_spectra = 1;
-    dc.duty.use[0].share = 0.9;
-    dc.duty.use[1] = (sl_use_t){.cycle = (size_t)-1, .spectrum = 0, .share = 0.1};
-    dc.duty.n_uses = 2;
-    sl_bearing_t b;
-    raceway_bearing(&b, 1);
+    u.dc.spectrum = &sp;
+    u.dc.n_spectra = 1;
+    u.dc.duty.use[0].share = 0.9;
+    u.dc.duty.use[1] = (sl_use_t){.cycle = (size_t)-1, .spectrum = 0, .share = 0.1};
+    u.dc.duty.n_uses = 2;
     sl_ringload_history_t *h = history(41, 0, 2e5, 1e4, 3e5);
     sl_sizing_t s;
-    CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+    CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
     sl_raceway_model_t m;
-    CHECK(sl_raceway_model_init(&m, &b.raceway, NULL) == SL_OK);
+    CHECK(sl_raceway_model_init(&m, &u.b.raceway, NULL) == SL_OK);
     sl_raceway_load_t l = {row.fa, row.fr, row.m, 0, 0};
     sl_raceway_result_t r;
     CHECK(sl_raceway_solve(&m, &l, NULL, &r, NULL) == SL_OK);
@@ -372,24 +353,20 @@ static void test_spectrum_row_governs(void)
  * against sl_raceway_axis_shear here, a second evaluation of the stress field). */
 static void test_truncation_and_case_depth(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
-    duty_of_one_cycle(&dc, &cy, &ph, 1.0);
-    sl_bearing_t b;
-    raceway_bearing(&b, 1);
-    b.raceway.edge_angle_inner = b.raceway.edge_angle_outer = 70.0 * PI / 180.0;
-    b.raceway.core_yield = 600e6;
-    b.raceway.case_depth = 3e-3;
+    synthetic_case_t u;
+    raceway_case(&u, 1.0, 1);
+    u.b.raceway.edge_angle_inner = u.b.raceway.edge_angle_outer = 70.0 * PI / 180.0;
+    u.b.raceway.core_yield = 600e6;
+    u.b.raceway.case_depth = 3e-3;
     sl_raceway_model_t m;
-    CHECK(sl_raceway_model_init(&m, &b.raceway, NULL) == SL_OK);
+    CHECK(sl_raceway_model_init(&m, &u.b.raceway, NULL) == SL_OK);
     double fa = 5e5, m_lim = 0.0;
     CHECK(sl_raceway_limit_moment(&m, fa, SL_RACEWAY_LIMIT_TRUNCATION, &m_lim, NULL) == SL_OK);
     double required = 0.0;
     for (int side = 0; side < 2; side++) {
         sl_ringload_history_t *h = history(21, 0, fa, 0, (side == 0 ? 0.999 : 1.001) * m_lim);
         sl_sizing_t s;
-        CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+        CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
         const sl_check_t *c = find_check(&s, SL_CHECK_RACEWAY_TRUNCATION);
         CHECK(c && c->pass == (side == 0));
         if (c)
@@ -407,9 +384,9 @@ static void test_truncation_and_case_depth(void)
     CHECK(required > 0.0);
     sl_ringload_history_t *h = history(21, 0, fa, 0, 0.999 * m_lim);
     for (int side = 0; side < 2; side++) {
-        b.raceway.case_depth = required * (side == 0 ? 1.01 : 0.99);
+        u.b.raceway.case_depth = required * (side == 0 ? 1.01 : 0.99);
         sl_sizing_t s;
-        CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+        CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
         const sl_check_t *cd = find_check(&s, SL_CHECK_RACEWAY_CASE_DEPTH);
         CHECK(cd && cd->pass == (side == 0));
         sl_sizing_clear(&s);
@@ -418,13 +395,13 @@ static void test_truncation_and_case_depth(void)
     /* at fs = 1.45 the truncation and the case depth are checked at 1.45 x the load: a working
      * moment just below m_lim / 1.45 passes, just above fails (at the working load alone both
      * would pass: the ellipse reaches the edge only at the factored load) */
-    duty_of_one_cycle(&dc, &cy, &ph, 1.45);
+    duty_of_one_cycle(&u.dc, &u.cy, &u.ph, 1.45);
     CHECK(sl_raceway_limit_moment(&m, fa, SL_RACEWAY_LIMIT_TRUNCATION, &m_lim, NULL) == SL_OK);
-    b.raceway.case_depth = 3e-3;
+    u.b.raceway.case_depth = 3e-3;
     for (int side = 0; side < 2; side++) {
         sl_ringload_history_t *hf = history(21, 0, fa / 1.45, 0, (side == 0 ? 0.999 : 1.001) * m_lim / 1.45);
         sl_sizing_t s;
-        CHECK(hf && evaluate(&dc, hf, &b, &s) == SL_OK);
+        CHECK(hf && evaluate(&u.dc, hf, &u.b, &s) == SL_OK);
         const sl_check_t *c = find_check(&s, SL_CHECK_RACEWAY_TRUNCATION);
         CHECK(c && c->pass == (side == 0));
         const sl_check_t *cd = find_check(&s, SL_CHECK_RACEWAY_CASE_DEPTH);
@@ -448,17 +425,13 @@ static void test_truncation_and_case_depth(void)
  * raceways combine by (sum L^(-10/9))^(-0.9), which is sl_raceway_life's l10r at one load. */
 static void test_life_constant_load(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
-    duty_of_one_cycle(&dc, &cy, &ph, 1.0);
-    sl_bearing_t b;
-    raceway_bearing(&b, 1);
+    synthetic_case_t u;
+    raceway_case(&u, 1.0, 1);
     sl_ringload_history_t *h = history(2001, 0, 3e5, 1e4, 4e5);
     sl_sizing_t s;
-    CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+    CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
     sl_raceway_model_t m;
-    CHECK(sl_raceway_model_init(&m, &b.raceway, NULL) == SL_OK);
+    CHECK(sl_raceway_model_init(&m, &u.b.raceway, NULL) == SL_OK);
     CHECK(sl_raceway_model_rate(&m, s.ratings.ca, NULL) == SL_OK); /* the pass's Qc: from Ca (ISO/TS 16281) */
     sl_raceway_load_t l = {3e5, 1e4, 4e5, 0, 0};
     sl_raceway_result_t r;
@@ -486,14 +459,10 @@ static void test_life_constant_load(void)
  * two ball pitches with Fr along psi = 0 is the same distribution as Fr turned back by them. */
 static void test_fr_direction(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
-    duty_of_one_cycle(&dc, &cy, &ph, 1.0);
-    sl_bearing_t b;
-    raceway_bearing(&b, 1);
+    synthetic_case_t u;
+    raceway_case(&u, 1.0, 1);
     sl_raceway_model_t m;
-    CHECK(sl_raceway_model_init(&m, &b.raceway, NULL) == SL_OK);
+    CHECK(sl_raceway_model_init(&m, &u.b.raceway, NULL) == SL_OK);
     const double fa = 2e5, fr = 5e4, mm = 3e5;
     double toward_q = 0.0;
     for (int i = 0; i < 4; i++) {
@@ -507,7 +476,7 @@ static void test_fr_direction(void)
             h->lambda[1][k] = fr * sin(phi);
         }
         sl_sizing_t s;
-        CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+        CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
         sl_raceway_load_t l = {fa, fr * cos(phi), mm, fr * sin(phi), 0};
         sl_raceway_result_t r;
         CHECK(sl_raceway_solve(&m, &l, NULL, &r, NULL) == SL_OK);

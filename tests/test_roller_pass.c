@@ -60,6 +60,13 @@ static void roller_bearing(sl_bearing_t *b, int crossed)
     }
 }
 
+/* the one-cycle duty at application factor fs and the bearing (roller_bearing) */
+static void roller_case(synthetic_case_t *u, double fs, int crossed)
+{
+    duty_of_one_cycle(&u->dc, &u->cy, &u->ph, fs);
+    roller_bearing(&u->b, crossed);
+}
+
 /* the synthetic history about this test's levels */
 static sl_ringload_history_t *history(size_t n, int vary, double fa, double fr, double m)
 {
@@ -69,16 +76,12 @@ static sl_ringload_history_t *history(size_t n, int vary, double fa, double fr, 
 /* the three-row ring under pure Fa at fs = 1.5: every main-row roller carries fs Fa / Z */
 static void test_three_row_pure_axial(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
+    synthetic_case_t u;
     double fs = 1.5, fa = 1.2e6;
-    duty_of_one_cycle(&dc, &cy, &ph, fs);
-    sl_bearing_t b;
-    roller_bearing(&b, 0);
+    roller_case(&u, fs, 0);
     sl_ringload_history_t *h = history(21, 0, fa, 0.0, 0.0);
     sl_sizing_t s;
-    CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+    CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
     CHECK(s.roller != NULL);
     if (!s.roller)
         return;
@@ -128,18 +131,14 @@ static void test_three_row_pure_axial(void)
  * 888.9 kN m alone (the three-row P0), the safety C0a / Fa = 3.333 at the governing load */
 static void test_three_row_case_depth(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
+    synthetic_case_t u;
     double fs = 1.5, fa = 1.2e6;
-    duty_of_one_cycle(&dc, &cy, &ph, fs);
-    sl_bearing_t b;
-    roller_bearing(&b, 0);
-    b.roller.case_depth = 0.002;
-    b.roller.core_yield = 650e6;
+    roller_case(&u, fs, 0);
+    u.b.roller.case_depth = 0.002;
+    u.b.roller.core_yield = 650e6;
     sl_ringload_history_t *h = history(21, 0, fa, 0.0, 0.0);
     sl_sizing_t s;
-    CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+    CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
     CHECK(s.roller != NULL);
     if (!s.roller)
         return;
@@ -173,14 +172,14 @@ static void test_three_row_case_depth(void)
     CHECK_CLOSE(p->annex_k_rigid, 4.08499, 1e-5, 0); /* two identical axial rows: the reference is shown */
     sl_sizing_clear(&s);
     /* deeper than given: the check fails, the verdict with it */
-    b.roller.case_depth = 0.5 * depth;
-    CHECK(evaluate(&dc, h, &b, &s) == SL_OK);
+    u.b.roller.case_depth = 0.5 * depth;
+    CHECK(evaluate(&u.dc, h, &u.b, &s) == SL_OK);
     c = find_check(&s, SL_CHECK_RACEWAY_CASE_DEPTH);
     CHECK(c && !c->pass && !c->not_verified && !s.pass);
     sl_sizing_clear(&s);
     /* a case depth without the core strength: not verified, naming it */
-    b.roller.core_yield = 0.0;
-    CHECK(evaluate(&dc, h, &b, &s) == SL_OK);
+    u.b.roller.core_yield = 0.0;
+    CHECK(evaluate(&u.dc, h, &u.b, &s) == SL_OK);
     c = find_check(&s, SL_CHECK_RACEWAY_CASE_DEPTH);
     CHECK(c && c->not_verified);
     if (c)
@@ -195,18 +194,14 @@ static void test_three_row_case_depth(void)
  * as the ball raceway's; the closed-form ratings x f_H and f_s as well (hand) */
 static void test_three_row_hardness(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
+    synthetic_case_t u;
     double fs = 1.5, fa = 1.2e6, f_s = pow(50.0 / 58.0, 2.0);
-    duty_of_one_cycle(&dc, &cy, &ph, fs);
-    sl_bearing_t b;
-    roller_bearing(&b, 0);
-    b.roller.hardness = 50.0;
-    b.roller.hardness_scale = SL_RACEWAY_HRC;
+    roller_case(&u, fs, 0);
+    u.b.roller.hardness = 50.0;
+    u.b.roller.hardness_scale = SL_RACEWAY_HRC;
     sl_ringload_history_t *h = history(11, 0, fa, 0.0, 0.0);
     sl_sizing_t s;
-    CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+    CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
     if (s.roller) {
         CHECK_CLOSE(s.roller->model.p_limit, 4000e6 * 50.0 / 58.0, 1e-14, 0);
         CHECK_CLOSE(s.ratings.c0a, 4.0e6 * f_s, 1e-14, 0);
@@ -223,16 +218,12 @@ static void test_three_row_hardness(void)
 /* the crossed ring under pure Fa: the Z/2 rollers facing it carry 2 fs Fa / (Z sin a), the others none */
 static void test_crossed_pure_axial(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
+    synthetic_case_t u;
     double fs = 1.25, fa = 3e5;
-    duty_of_one_cycle(&dc, &cy, &ph, fs);
-    sl_bearing_t b;
-    roller_bearing(&b, 1);
+    roller_case(&u, fs, 1);
     sl_ringload_history_t *h = history(11, 0, fa, 0.0, 0.0);
     sl_sizing_t s;
-    CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+    CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
     CHECK(s.roller != NULL);
     if (!s.roller)
         return;
@@ -265,19 +256,15 @@ static void test_crossed_pure_axial(void)
  * roller's edge stress.  The retaining and radial rows carry nothing and need no width. */
 static const sl_check_t *truncation_of(double edge_radius, double width, int has_play, double play, sl_sizing_t *s)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
+    synthetic_case_t u;
     double fs = 1.5, fa = 1.2e6;
-    duty_of_one_cycle(&dc, &cy, &ph, fs);
-    sl_bearing_t b;
-    roller_bearing(&b, 0);
-    b.roller.edge_radius = edge_radius;
-    b.roller.row[0].raceway_width = width;
-    b.roller.row[0].has_axial_play = has_play;
-    b.roller.row[0].axial_play = play;
+    roller_case(&u, fs, 0);
+    u.b.roller.edge_radius = edge_radius;
+    u.b.roller.row[0].raceway_width = width;
+    u.b.roller.row[0].has_axial_play = has_play;
+    u.b.roller.row[0].axial_play = play;
     sl_ringload_history_t *h = history(11, 0, fa, 0.0, 0.0);
-    CHECK(h && evaluate(&dc, h, &b, s) == SL_OK);
+    CHECK(h && evaluate(&u.dc, h, &u.b, s) == SL_OK);
     sl_ringload_history_free(h);
     return s->roller ? find_check(s, SL_CHECK_RACEWAY_TRUNCATION) : NULL;
 }
@@ -352,24 +339,20 @@ static void test_crossed_crowned_truncation(void)
     double gam = 0.025 * cos(PI / 4.0) / 0.9, r_in = 0.5 * 0.025 * (1.0 - gam);
     double estar = 207e9 / (2.0 * (1.0 - 0.09)), p_end = sqrt(q_end / (w * 1e-3) * estar / (PI * r_in));
     for (int fail = 0; fail < 2; fail++) {
-        sl_dutycycle_t dc;
-        sl_cycle_t cy;
-        sl_phase_t ph;
-        duty_of_one_cycle(&dc, &cy, &ph, fs);
-        sl_bearing_t b;
-        roller_bearing(&b, 1);
-        b.roller.profile = SL_ROLLER_CROWNED;
-        b.roller.crown_radius = rc * 1e-3;
-        b.roller.row[0].raceway_width = 0.026; /* no play given: W - L = 1 mm; or the play 0.5 mm past the edge */
-        b.roller.row[0].has_axial_play = fail;
-        b.roller.row[0].axial_play = fail ? 0.026 - 2.0 * reach * 1e-3 + 0.0005 : 0.0;
+        synthetic_case_t u;
+        roller_case(&u, fs, 1);
+        u.b.roller.profile = SL_ROLLER_CROWNED;
+        u.b.roller.crown_radius = rc * 1e-3;
+        u.b.roller.row[0].raceway_width = 0.026; /* no play given: W - L = 1 mm; or the play 0.5 mm past the edge */
+        u.b.roller.row[0].has_axial_play = fail;
+        u.b.roller.row[0].axial_play = fail ? 0.026 - 2.0 * reach * 1e-3 + 0.0005 : 0.0;
         sl_ringload_history_t *h = history(11, 0, fa, 0.0, 0.0);
         sl_sizing_t s;
-        CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+        CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
         const sl_check_t *c = s.roller ? find_check(&s, SL_CHECK_RACEWAY_TRUNCATION) : NULL;
         CHECK(c && !c->not_verified && c->pass == !fail);
         if (c && s.roller) {
-            double e = fail ? b.roller.row[0].axial_play : 0.001;
+            double e = fail ? u.b.roller.row[0].axial_play : 0.001;
             CHECK_CLOSE(s.roller->reach[0].reach, reach * 1e-3, 1e-12, 0);
             CHECK_CLOSE(s.roller->trunc_required[0], 2.0 * reach * 1e-3 + e, 1e-12, 0);
             CHECK_CLOSE(c->value, (2.0 * reach * 1e-3 + e) / 0.026, 1e-12, 0);
@@ -387,22 +370,18 @@ static void test_crossed_crowned_truncation(void)
 /* the run's check is the distribution at the governing sample x fs; the life is the trapezoid */
 static void test_run_equals_distribution(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
+    synthetic_case_t u;
     double fs = 1.45;
-    duty_of_one_cycle(&dc, &cy, &ph, fs);
-    sl_bearing_t b;
-    roller_bearing(&b, 0);
+    roller_case(&u, fs, 0);
     size_t n = 61;
     sl_ringload_history_t *h = history(n, 1, 0, 0, 0);
     sl_sizing_t s;
-    CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+    CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
     CHECK(s.roller != NULL);
     if (!s.roller)
         return;
     sl_roller_model_t *m = malloc(sizeof *m);
-    CHECK(m && sl_roller_model_init(m, &b.roller, NULL) == SL_OK);
+    CHECK(m && sl_roller_model_init(m, &u.b.roller, NULL) == SL_OK);
     double best = -1.0, damage[SL_ROLLER_RACEWAYS] = {0}, prev[SL_ROLLER_RACEWAYS] = {0};
     size_t k_best = 0;
     int lift_off = 0;
@@ -461,17 +440,13 @@ static void test_run_equals_distribution(void)
  * 4.2065 (hand; the slices' moment arms change M only to second order in s/R: 0.5 %) */
 static void test_rigid_integral(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cy;
-    sl_phase_t ph;
-    duty_of_one_cycle(&dc, &cy, &ph, 1.45);
-    sl_bearing_t b;
-    roller_bearing(&b, 0);
-    b.roller.row[1].clearance = 0.0;
-    b.roller.row[2].clearance = 0.0;
+    synthetic_case_t u;
+    roller_case(&u, 1.45, 0);
+    u.b.roller.row[1].clearance = 0.0;
+    u.b.roller.row[2].clearance = 0.0;
     sl_ringload_history_t *h = history(11, 0, 1e6, 0.0, 2e5);
     sl_sizing_t s;
-    CHECK(h && evaluate(&dc, h, &b, &s) == SL_OK);
+    CHECK(h && evaluate(&u.dc, h, &u.b, &s) == SL_OK);
     if (s.roller) {
         CHECK_CLOSE(s.roller->annex_k_rigid, 4.08499, 1e-5, 0);
         CHECK_CLOSE(s.roller->annex_k_dist, 4.08499 * pow(513.3 / 500.0, 10.0 / 9.0), 0.005, 0);

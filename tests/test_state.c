@@ -502,6 +502,37 @@ static void check_old_version(sl_run_t *out, const char *cut, unsigned char vers
     sl_state_clear(&s);
 }
 
+/* s, forged in memory, written by the writer itself (so its SHA-256 is valid), cleared and read
+ * back: refused as "truncated or damaged", never a result (label and what name it in a failure) */
+static void forged_is_refused(sl_state_t *s, const sl_dutycycle_t *dc, const char *cut, const char *label,
+                              const char *what)
+{
+    sl_diag_t d;
+    sl_diag_clear(&d);
+    FILE *f = fopen(cut, "wb");
+    CHECK(f && sl_state_write(s, f, cut, &d) == SL_OK);
+    if (f)
+        fclose(f);
+    sl_state_clear(s);
+    int rc = sl_state_read(cut, dc, s, &d);
+    if (rc != SL_EINVAL || !strstr(d.message, "truncated or damaged"))
+        fprintf(stderr, "%s '%s': read %d, %s\n", label, what, rc, d.message);
+    CHECK(rc == SL_EINVAL);
+    CHECK_CONTAINS(d.message, "truncated or damaged");
+    sl_state_clear(s);
+}
+
+/* the state file name read into s, and the roller pass of its first piece's first candidate (NULL:
+ * none; s is to be cleared either way) */
+static sl_roller_stream_t *read_roller_stream(const char *name, const sl_dutycycle_t *dc, sl_state_t *s)
+{
+    sl_diag_t d;
+    sl_diag_clear(&d);
+    CHECK(sl_state_read(name, dc, s, &d) == SL_OK);
+    sl_analysis_piece_t *p = s->n_pieces ? s->piece[0] : NULL;
+    return p && p->n_sizing ? p->cand[0].roller : NULL;
+}
+
 /* each record kind forged in a state written by the writer itself (so its SHA-256 is valid):
  * damaged, never a result; a state of version 2 (raw records) is refused by its version */
 static void test_forgeries(sl_run_t *out, const char *valid, const char *cut)
@@ -515,17 +546,7 @@ static void test_forgeries(sl_run_t *out, const char *valid, const char *cut)
         if (!made)
             fprintf(stderr, "forge: no record for '%s'\n", forge_name[kind]);
         CHECK(made); /* the working cycle holds every kind */
-        FILE *f = fopen(cut, "wb");
-        CHECK(f && sl_state_write(&s, f, cut, &d) == SL_OK);
-        if (f)
-            fclose(f);
-        sl_state_clear(&s);
-        int rc = sl_state_read(cut, &out->dc, &s, &d);
-        if (rc != SL_EINVAL || !strstr(d.message, "truncated or damaged"))
-            fprintf(stderr, "forged '%s': read %d, %s\n", forge_name[kind], rc, d.message);
-        CHECK(rc == SL_EINVAL);
-        CHECK_CONTAINS(d.message, "truncated or damaged");
-        sl_state_clear(&s);
+        forged_is_refused(&s, &out->dc, cut, "forged", forge_name[kind]);
     }
     /* the writer's own state reads back (the forgeries above are refused for their field alone) */
     sl_state_t s;
@@ -636,9 +657,8 @@ static void test_roller_forgeries(const char *xml)
     snprintf(cut, sizeof cut, "%s/lforged.state", tmp);
     for (int kind = 0; kind < LFORGE_KINDS; kind++) {
         sl_state_t s;
-        CHECK(sl_state_read(names[1], &dc, &s, &d) == SL_OK);
-        sl_analysis_piece_t *p = s.n_pieces ? s.piece[0] : NULL;
-        sl_roller_stream_t *r = p && p->n_sizing ? p->cand[0].roller : NULL;
+        sl_roller_stream_t *r = read_roller_stream(names[1], &dc, &s);
+        sl_analysis_piece_t *p = r ? s.piece[0] : NULL;
         CHECK(r && r->own.governing.valid);
         if (!r || !r->own.governing.valid) {
             sl_state_clear(&s);
@@ -662,17 +682,7 @@ static void test_roller_forgeries(const char *xml)
         case LFORGE_DAMAGE: r->damage[0] = -1e-9; break;
         case LFORGE_TRACE: cy->p_max.b[p->k0 / cy->p_max.per_bucket].hi = NAN; break;
         }
-        FILE *f = fopen(cut, "wb");
-        CHECK(f && sl_state_write(&s, f, cut, &d) == SL_OK);
-        if (f)
-            fclose(f);
-        sl_state_clear(&s);
-        int rc = sl_state_read(cut, &dc, &s, &d);
-        if (rc != SL_EINVAL || !strstr(d.message, "truncated or damaged"))
-            fprintf(stderr, "roller forged '%s': read %d, %s\n", lforge_name[kind], rc, d.message);
-        CHECK(rc == SL_EINVAL);
-        CHECK_CONTAINS(d.message, "truncated or damaged");
-        sl_state_clear(&s);
+        forged_is_refused(&s, &dc, cut, "roller forged", lforge_name[kind]);
     }
     sl_state_t s;
     CHECK(sl_state_read(names[1], &dc, &s, &d) == SL_OK);
@@ -743,9 +753,7 @@ static void test_roller_split(const char *xml)
     snprintf(cut, sizeof cut, "%s/sforged.state", tmp);
     for (int kind = 0; kind < SFORGE_KINDS; kind++) {
         sl_state_t s;
-        CHECK(sl_state_read(names[1], &dc, &s, &d) == SL_OK);
-        sl_analysis_piece_t *p = s.n_pieces ? s.piece[0] : NULL;
-        sl_roller_stream_t *r = p && p->n_sizing ? p->cand[0].roller : NULL;
+        sl_roller_stream_t *r = read_roller_stream(names[1], &dc, &s);
         CHECK(r != NULL);
         if (!r) {
             sl_state_clear(&s);
@@ -759,17 +767,7 @@ static void test_roller_split(const char *xml)
         case SFORGE_RATE_FLAG: r->rate_valid = 2; break;
         case SFORGE_Q1: r->prev_q1 = NAN; break;
         }
-        FILE *f = fopen(cut, "wb");
-        CHECK(f && sl_state_write(&s, f, cut, &d) == SL_OK);
-        if (f)
-            fclose(f);
-        sl_state_clear(&s);
-        int rc = sl_state_read(cut, &dc, &s, &d);
-        if (rc != SL_EINVAL || !strstr(d.message, "truncated or damaged"))
-            fprintf(stderr, "split roller forged '%s': read %d, %s\n", sforge_name[kind], rc, d.message);
-        CHECK(rc == SL_EINVAL);
-        CHECK_CONTAINS(d.message, "truncated or damaged");
-        sl_state_clear(&s);
+        forged_is_refused(&s, &dc, cut, "split roller forged", sforge_name[kind]);
     }
     for (size_t i = 0; i < n; i++)
         remove(names[i]);
@@ -817,17 +815,7 @@ static void test_bucket_forgeries(const sl_dutycycle_t *dc, const char *cut)
         case BFORGE_Q1: r->prev_q1 = NAN; break;
         case BFORGE_SOLVED: r->cy->solved = r->cy->samples + 1; break;
         }
-        FILE *f = fopen(cut, "wb");
-        CHECK(f && sl_state_write(&s, f, cut, &d) == SL_OK);
-        if (f)
-            fclose(f);
-        sl_state_clear(&s);
-        int rc = sl_state_read(cut, dc, &s, &d);
-        if (rc != SL_EINVAL || !strstr(d.message, "truncated or damaged"))
-            fprintf(stderr, "bucketed forged '%s': read %d, %s\n", bforge_name[kind], rc, d.message);
-        CHECK(rc == SL_EINVAL);
-        CHECK_CONTAINS(d.message, "truncated or damaged");
-        sl_state_clear(&s);
+        forged_is_refused(&s, dc, cut, "bucketed forged", bforge_name[kind]);
     }
     for (size_t i = 0; i < n; i++)
         remove(names[i]);
@@ -859,17 +847,7 @@ static void test_raceway_forgeries(const char *xml)
         if (!made)
             fprintf(stderr, "raceway forge: no record for '%s'\n", rforge_name[kind]);
         CHECK(made);
-        FILE *f = fopen(cut, "wb");
-        CHECK(f && sl_state_write(&s, f, cut, &d) == SL_OK);
-        if (f)
-            fclose(f);
-        sl_state_clear(&s);
-        int rc = sl_state_read(cut, &dc, &s, &d);
-        if (rc != SL_EINVAL || !strstr(d.message, "truncated or damaged"))
-            fprintf(stderr, "raceway forged '%s': read %d, %s\n", rforge_name[kind], rc, d.message);
-        CHECK(rc == SL_EINVAL);
-        CHECK_CONTAINS(d.message, "truncated or damaged");
-        sl_state_clear(&s);
+        forged_is_refused(&s, &dc, cut, "raceway forged", rforge_name[kind]);
     }
     sl_state_t s;
     CHECK(sl_state_read(names[1], &dc, &s, &d) == SL_OK);
@@ -966,15 +944,8 @@ static void test_refusals(const char *xml)
         if (forge == 0) pk->max = NAN;
         if (forge == 1) pk->max = 1e300;
         if (forge == 2) pk->k_max = st[0].piece[0]->k1 + 5;
-        f = fopen(cut, "wb");
-        CHECK(f && sl_state_write(&st[0], f, cut, &d) == SL_OK);
-        if (f)
-            fclose(f);
-        sl_state_clear(&st[0]);
-        rc = sl_state_read(cut, &out.dc, &st[0], &d);
-        CHECK(rc == SL_EINVAL);
-        CHECK_CONTAINS(d.message, "truncated or damaged");
-        sl_state_clear(&st[0]);
+        static const char *const peak_forge[3] = {"a NaN peak", "a peak of 1e300 N m", "a peak's sample outside"};
+        forged_is_refused(&st[0], &out.dc, cut, "peak forged", peak_forge[forge]);
     }
     test_forgeries(&out, names[0], cut);
     sl_run_clear(&out);
