@@ -242,84 +242,125 @@ static int read_roller_row(loader_t *ld, const xmlNode *node, const char *f, int
     return SL_OK;
 }
 
-/* the <raceway> of a crossed-roller or three-row-roller bearing (roller.h): the geometry's
- * rollers for the crossed row and both axial rows, the <row>s' data over them (the radial row's
- * required), the profile, slices and material */
-static int read_roller_raceway(loader_t *ld, const xmlNode *node, sl_bearing_t *b, const char *bf, const char *f)
+/* a roller raceway takes its rollers from the bearing's <geometry>, none of a ball raceway's data,
+ * and no <structure> (the slice model's rings are rigid, roller.h: it would be ignored) */
+static int refuse_ball_data(loader_t *ld, const xmlNode *node, const sl_bearing_t *b, const char *bf, const char *f)
 {
-    static const char *const profiles[] = {"straight", "crowned", "logarithmic"};
-    static const char *const rings[] = {"inner", "outer"};
+    static const char *const ball_only[] = {"conformity-inner", "conformity-outer", "clearance", "clearance-kind",
+                                            "edge-angle-inner", "edge-angle-outer", "row-distance"};
     if (!b->has_geometry)
         return dcx_fail(ld, node, "%s <raceway> needs the bearing's <geometry> (element-diameter, roller-length, "
                         "elements-per-row, contact-angle), which it does not repeat", bf);
-    static const char *const ball_only[] = {"conformity-inner", "conformity-outer", "clearance", "clearance-kind",
-                                            "edge-angle-inner", "edge-angle-outer", "row-distance"};
     for (size_t k = 0; k < sizeof ball_only / sizeof ball_only[0]; k++)
         if (xmlHasProp(node, (const xmlChar *)ball_only[k]))
             return dcx_fail(ld, node, "%s%s: belongs to a ball raceway; a %s bearing gives its rows' data "
                             "(clearance per <row>)", f, ball_only[k], sl_bearing_type_name(b->type));
-    /* the slice model's rings are rigid (roller.h): a structure would be ignored without a word */
     if (dcx_child(node, "structure"))
         return dcx_fail(ld, dcx_child(node, "structure"), "%s <raceway><structure>: flexible rings are modelled for "
                         "ball raceways only; the %s bearing's roller slices sit on rigid rings: drop the structure",
                         bf, sl_bearing_type_name(b->type));
-    sl_roller_geometry_t *g = &b->roller;
-    memset(g, 0, sizeof *g);
+    return SL_OK;
+}
+
+/* the rows the <geometry> gives: the crossed row, or both axial rows of a three-row ring */
+static void roller_rows_of_geometry(const sl_bearing_t *b, sl_roller_geometry_t *g)
+{
     int crossed = b->type == SL_BEARING_CROSSED_ROLLER;
+    memset(g, 0, sizeof *g);
     g->arrangement = crossed ? SL_ROLLER_CROSSED : SL_ROLLER_THREE_ROW;
     g->contact_angle = crossed ? b->contact_angle : 0.0;
-    sl_roller_row_t from_geometry = {b->element_diameter, b->roller_length, b->elements_per_row, b->pitch_diameter, 0, 0, 0, 0, 0};
+    sl_roller_row_t from_geometry = {b->element_diameter, b->roller_length, b->elements_per_row, b->pitch_diameter,
+                                     0, 0, 0, 0, 0};
     g->row[0] = from_geometry;
     if (!crossed)
         g->row[1] = from_geometry;
-    double ls, as, ss, v;
-    int present, kind, given[3], has_ring, has_profile, given_radial = 0, st;
-    if ((st = raceway_units(ld, node, f, &ls, &as, &ss)))
-        return st;
-    if ((st = keyword(ld, node, f, "profile", profiles, 3, 0, &kind, &has_profile)))
+}
+
+/* the rollers' profile (roller.h): its kind, the edge radius up to half the roller length, the
+ * crown radius (crowned only, above Dwe ... 1 km), the logarithmic profile's design load, the slices */
+static int read_roller_profile(loader_t *ld, const xmlNode *node, const char *f, double ls, const sl_bearing_t *b,
+                               sl_roller_geometry_t *g, int *has_profile)
+{
+    static const char *const profiles[] = {"straight", "crowned", "logarithmic"};
+    int kind, has_edge, has_crown, has_load, st;
+    if ((st = keyword(ld, node, f, "profile", profiles, 3, 0, &kind, has_profile)))
         return st;
     g->profile = (sl_roller_profile_kind_t)kind;
-    double dwe = b->element_diameter;
-    if ((st = ranged(ld, node, f, "edge-radius", ls, 0.0, 0.5 * b->roller_length, 1, "mm", 1e-3, &g->edge_radius,
-                     &present)) ||
-        (st = ranged(ld, node, f, "crown-radius", ls, dwe, 1000.0, 0, "mm", 1e-3, &g->crown_radius, &present)))
+    const ranged_t t[] = {
+        {"edge-radius", ls, 0.0, 0.5 * b->roller_length, 1, "mm", 1e-3, &g->edge_radius, &has_edge},
+        {"crown-radius", ls, b->element_diameter, 1000.0, 0, "mm", 1e-3, &g->crown_radius, &has_crown},
+    };
+    if ((st = read_ranged(ld, node, f, t, 2)))
         return st;
-    if (present && g->profile != SL_ROLLER_CROWNED)
+    if (has_crown && g->profile != SL_ROLLER_CROWNED)
         return dcx_fail(ld, node, "%scrown-radius: belongs to profile=\"crowned\"", f);
-    if (!present && g->profile == SL_ROLLER_CROWNED)
+    if (!has_crown && g->profile == SL_ROLLER_CROWNED)
         return dcx_fail(ld, node, "%scrown-radius: is required with profile=\"crowned\"", f);
-    if ((st = ranged(ld, node, f, "profile-load", 1.0, 0.0, 1e8, 0, "N", 1.0, &g->profile_load, &present)))
+    if ((st = ranged(ld, node, f, "profile-load", 1.0, 0.0, 1e8, 0, "N", 1.0, &g->profile_load, &has_load)))
         return st;
-    if (present && g->profile != SL_ROLLER_LOGARITHMIC)
+    if (has_load && g->profile != SL_ROLLER_LOGARITHMIC)
         return dcx_fail(ld, node, "%sprofile-load: belongs to profile=\"logarithmic\"", f);
+    double v;
+    int present;
     if ((st = dcx_attr_number(ld, node, f, "slices", &v, &present)))
         return st;
     if (present && !(v == floor(v) && v >= 1 && v <= SL_ROLLER_MAX_SLICES))
         return dcx_fail(ld, node, "%sslices: %g is out of range; allowed: 1 ... %d (a whole number)", f, v,
                         SL_ROLLER_MAX_SLICES);
     g->slices = present ? (int)v : 0;
-    if ((st = read_elastic(ld, node, f, ss, as, &g->youngs_modulus, &g->poisson_ratio, &g->pressure_limit,
-                           &g->first_roller_angle, given)) ||
-        (st = keyword(ld, node, f, "rotating-ring", rings, 2, 0, &kind, &has_ring)))
-        return st;
-    g->rotating_ring = (sl_raceway_rotating_t)kind;
-    if ((st = read_case_material(ld, node, f, ls, ss, dwe, &g->hardness, &g->hardness_scale, &g->case_depth,
-                                 &g->core_yield)))
-        return st;
+    return SL_OK;
+}
+
+/* the <row>s' data over the geometry's; a three-row ring's radial row is required */
+static int read_roller_rows(loader_t *ld, const xmlNode *node, const char *bf, const char *f, sl_roller_geometry_t *g)
+{
+    int crossed = g->arrangement == SL_ROLLER_CROSSED, given_radial = 0, st;
     for (const xmlNode *c = node->children; c; c = c->next)
         if (dcx_is_element(c, "row") && (st = read_roller_row(ld, c, f, crossed, g, &given_radial)))
             return st;
     if (!crossed && !given_radial)
         return dcx_fail(ld, node, "%s <raceway> of a three-row-roller bearing needs <row kind=\"radial\"> (its "
                         "rollers, roller-diameter, roller-length, pitch-diameter): the geometry gives the axial rows", bf);
+    return SL_OK;
+}
+
+/* the slice model's own checks of the geometry (sl_roller_model_init) */
+static int check_roller_model(loader_t *ld, const xmlNode *node, const char *bf, const sl_roller_geometry_t *g)
+{
     sl_roller_model_t *m = malloc(sizeof *m);
     if (!m)
         return sl_diag_set(ld->diag, SL_ENOMEM, ld->path, xmlGetLineNo(node), "%s out of memory", bf);
     sl_diag_t inner;
-    st = sl_roller_model_init(m, g, &inner); /* the slice model's own checks */
+    int st = sl_roller_model_init(m, g, &inner);
     free(m);
     if (st != SL_OK)
         return dcx_fail(ld, node, "%s %s", bf, inner.message);
+    return SL_OK;
+}
+
+/* the <raceway> of a crossed-roller or three-row-roller bearing (roller.h): the geometry's
+ * rollers for the crossed row and both axial rows, the <row>s' data over them (the radial row's
+ * required), the profile, slices and material */
+static int read_roller_raceway(loader_t *ld, const xmlNode *node, sl_bearing_t *b, const char *bf, const char *f)
+{
+    static const char *const rings[] = {"inner", "outer"};
+    sl_roller_geometry_t *g = &b->roller;
+    double ls, as, ss;
+    int kind, given[3], has_ring, has_profile, st;
+    if ((st = refuse_ball_data(ld, node, b, bf, f)))
+        return st;
+    roller_rows_of_geometry(b, g);
+    if ((st = raceway_units(ld, node, f, &ls, &as, &ss)) ||
+        (st = read_roller_profile(ld, node, f, ls, b, g, &has_profile)) ||
+        (st = read_elastic(ld, node, f, ss, as, &g->youngs_modulus, &g->poisson_ratio, &g->pressure_limit,
+                           &g->first_roller_angle, given)) ||
+        (st = keyword(ld, node, f, "rotating-ring", rings, 2, 0, &kind, &has_ring)))
+        return st;
+    g->rotating_ring = (sl_raceway_rotating_t)kind;
+    if ((st = read_case_material(ld, node, f, ls, ss, b->element_diameter, &g->hardness, &g->hardness_scale,
+                                 &g->case_depth, &g->core_yield)) ||
+        (st = read_roller_rows(ld, node, bf, f, g)) || (st = check_roller_model(ld, node, bf, g)))
+        return st;
     const default_note_t notes[] = {
         {given[0] && given[1], steel_note},
         {given[2], "raceway: roller contact pressure limit 4000 MPa (ISO 76:2006, rollers) where pressure-limit is "
