@@ -18,7 +18,16 @@ grep -q "usage: slewlife" "$T/out" && ok || bad "--help prints the usage on stdo
 expect_status 0 "--version" "$SL" --version
 grep -q "libxml2 .*cairo .*pango" "$T/out" && ok || bad "--version names the libraries"
 expect_status 2 "no command" "$SL"
+grep -qx "(slewlife --help lists the commands)" "$T/err" && ok || bad "no command: points to the general help"
 expect_status 2 "unknown command" "$SL" frobnicate
+grep -qx "(slewlife --help lists the commands)" "$T/err" && ok || bad "unknown command: points to the general help"
+# a usage error of a command points to that command's own help, which lists its options
+expect_status 2 "run --piece without I/N" "$SL" run cases/salinic-digging.xml --state="$T/s.state" --piece=3
+grep -qx "(slewlife run --help lists its options)" "$T/err" && ok || bad "run usage error: points to run --help"
+expect_status 2 "loads without a case" "$SL" loads
+grep -qx "(slewlife loads --help lists its options)" "$T/err" && ok || bad "loads usage error: points to loads --help"
+expect_status 2 "rainflow --residue x" "$SL" rainflow --residue x -
+grep -qx "(slewlife rainflow --help lists its options)" "$T/err" && ok || bad "rainflow usage error: points to its help"
 expect_status 2 "unknown option" "$SL" loads cases/salinic-digging.xml --bogus
 expect_status 3 "missing file" "$SL" validate /nonexistent/case.xml
 grep -q "^slewlife: /nonexistent/case.xml: error: cannot open" "$T/err" && ok || bad "missing file message"
@@ -107,7 +116,7 @@ expect_status 0 "rainflow --quiet" "$SL" rainflow --quiet "$T/astm.csv" -o "$T/q
 
 # validate and check
 expect_status 0 "validate" "$SL" validate cases/salinic-digging.xml
-grep -q "valid: 4 bodies, 1 cycles, 301 samples" "$T/out" && ok || bad "validate summary"
+grep -q "valid: 4 bodies, 1 cycle, 301 samples" "$T/out" && ok || bad "validate summary (one cycle: '1 cycle')"
 expect_status 0 "check" "$SL" check cases/salinic-digging.xml
 # a drifted expected value makes check fail with status 1
 cp cases/salinic-digging.xml "$T/drift.xml"
@@ -116,7 +125,7 @@ expect_status 1 "check detects drift" "$SL" check "$T/drift.xml"
 grep -q "drift: digging at of lambda3" "$T/err" && ok || bad "check names the drifted value"
 
 grep -q "DRIFT: 1 of" "$T/out" && ok || bad "check counts the drifted values"
-grep -q "^check: 1 cases, 0 ok, 1 drifted (1 of" "$T/out" && ok || bad "check ends with a summary line"
+grep -q "^check: 1 case, 0 ok, 1 drifted (1 of" "$T/out" && ok || bad "check ends with a summary line (one case: '1 case')"
 cp cases/salinic-digging.xml "$T/no-expected.xml"
 expect_status 3 "check without an expected file" "$SL" check "$T/no-expected.xml"
 grep -q "slewlife check --update" "$T/err" && ok || bad "check names --update when the expected file is missing"

@@ -105,6 +105,10 @@ for m in re.finditer(r"Not measured, not computed: ([^;]*);", layout.replace("\n
         expect(whole, "digging force FW (paper Fig. 5): not in the data", True, "the report")
     if "Q1" in miss:
         expect(whole, "slew drive torque Q1: not in the data", True, "the report")
+# a count of one in the plural ("1 phases", "chosen of 1 candidates"): never
+m = re.search(r"(?<![0-9.,])1 (phases|candidates|rows|slices|cycles|states|bodies|values|variants)\b", layout)
+if m:
+    fail("the report says '%s'" % m.group(0))
 # sentences that contradicted the results before: never
 for s in ("1 when κ < 0.1", "Test and overload cases: only the working cycles given are checked",
           "used in the life", "permissible force 0.0 kN", "Turning torque, seals, wear and fretting life: only flagged"):

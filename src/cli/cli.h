@@ -13,8 +13,9 @@ void cli_error(const sl_diag_t *diag);
 /* The exit statuses, the environment and the manual, printed after every command's help. */
 extern const char cli_exit_text[];
 
-/* Print a usage error (fmt has one %s for arg) and return exit status 2. */
-int cli_usage_error(const char *fmt, const char *arg);
+/* Print a usage error (fmt has one %s for arg), pointing to the help of command cmd (NULL: to the
+ * general help, which lists the commands), and return exit status 2. */
+int cli_usage_error(const char *cmd, const char *fmt, const char *arg);
 
 /* The options every command takes: -q/--quiet, -v/--verbose, -h/--help. */
 typedef struct {

@@ -102,12 +102,12 @@ static int parse_args(int argc, char **argv, dist_args_t *a, sl_raceway_load_t *
         }
     }
     if (optind >= argc)
-        return cli_usage_error("%s", "distribution: CASE.xml is missing");
+        return cli_usage_error("distribution", "%s", "distribution: CASE.xml is missing");
     if (optind + 1 < argc)
-        return cli_usage_error("distribution: one CASE.xml only, got also '%s'", argv[optind + 1]);
+        return cli_usage_error("distribution", "distribution: one CASE.xml only, got also '%s'", argv[optind + 1]);
     a->input = argv[optind];
     if (!a->load)
-        return cli_usage_error("%s", "distribution: --load FA,FR,M is needed (N, N, N·m)");
+        return cli_usage_error("distribution", "%s", "distribution: --load FA,FR,M is needed (N, N, N·m)");
     if (!parse_load(a->load, load))
         return 2;
     if (a->output && strcmp(a->output, "-") == 0)
@@ -547,8 +547,8 @@ static void write_roller_json(FILE *f, const roller_dist_t *d)
     put_key(f, 2, "bearing");
     put_string(f, d->b->name);
     fputs(",\n", f);
-    fprintf(f, "  \"model\": \"rigid rings, roller slices (ISO/TS 16281 line contact, %d slices, %s profile), %s\",\n",
-            d->m->slices, profiles[d->m->g.profile],
+    fprintf(f, "  \"model\": \"rigid rings, roller slices (ISO/TS 16281 line contact, %d slice%s, %s profile), %s\",\n",
+            d->m->slices, d->m->slices == 1 ? "" : "s", profiles[d->m->g.profile],
             d->m->g.arrangement == SL_ROLLER_CROSSED ? "crossed rollers" : "three-row rollers");
     fputs("  \"load\": {\"fa\": ", f);
     put_quantity(f, d->load.fa, "N");

@@ -111,7 +111,7 @@ static int parse_args(int argc, char **argv, envelope_args_t *a)
         case 'P': a->payload = optarg; break;
         case 'F':
             if (!parse_positive("--fstat", optarg, &a->fstat) || a->fstat < 1.0 || a->fstat > 10.0)
-                return cli_usage_error("envelope: --fstat %s: 1 ... 10", optarg);
+                return cli_usage_error("envelope", "envelope: --fstat %s: 1 ... 10", optarg);
             break;
         case 'S':
             if (!parse_positive("--speed", optarg, &a->speed))
@@ -125,11 +125,11 @@ static int parse_args(int argc, char **argv, envelope_args_t *a)
         }
     }
     if (optind >= argc)
-        return cli_usage_error("%s", "envelope: CASE.xml is missing");
+        return cli_usage_error("envelope", "%s", "envelope: CASE.xml is missing");
     if (optind + 1 < argc)
-        return cli_usage_error("envelope: one CASE.xml only, got also '%s'", argv[optind + 1]);
+        return cli_usage_error("envelope", "envelope: one CASE.xml only, got also '%s'", argv[optind + 1]);
     if (a->base && (!a->base[0] || strcmp(a->base, "-") == 0))
-        return cli_usage_error("envelope: -o '%s': BASE names the outputs' path without extension", a->base);
+        return cli_usage_error("envelope", "envelope: -o '%s': BASE names the outputs' path without extension", a->base);
     a->input = argv[optind];
     return -1;
 }

@@ -41,7 +41,7 @@ int cli_state_option(cli_state_options_t *o, int c, const char *arg)
     switch (c) {
     case CLI_OPT_STATE:
         if (!arg[0]) /* it was exit 3, "cannot write output", naming no file */
-            return cli_usage_error("%s", "run: --state= needs a file name");
+            return cli_usage_error("run", "%s", "run: --state= needs a file name");
         o->path = arg;
         return 0;
     case CLI_OPT_PIECE: {
@@ -57,27 +57,27 @@ int cli_state_option(cli_state_options_t *o, int c, const char *arg)
         /* digits only on both sides (no sign, blank or 0x), and a count that fits a size_t */
         ok = ok && sl_numparse_count(first, SIZE_MAX, &i) && sl_numparse_count(slash + 1, SIZE_MAX, &n);
         if (!ok || i < 1 || n < 1 || i > n)
-            return cli_usage_error("run: --piece=%s: give I/N, piece I (1 to N) of N pieces", arg);
+            return cli_usage_error("run", "run: --piece=%s: give I/N, piece I (1 to N) of N pieces", arg);
         o->part = (size_t)(i - 1);
         o->parts = (size_t)n;
         return 0;
     }
     case CLI_OPT_CYCLE:
         if (o->n_cycles == CLI_STATE_MAX_CYCLES)
-            return cli_usage_error("%s", "run: too many --cycle options");
+            return cli_usage_error("run", "%s", "run: too many --cycle options");
         o->cycle[o->n_cycles++] = arg;
         return 0;
     case CLI_OPT_MACHINE:
         if (strlen(arg) >= sizeof ((sl_state_info_t *)0)->machine)
-            return cli_usage_error("run: --machine=%s: a name of at most 63 characters", arg);
+            return cli_usage_error("run", "run: --machine=%s: a name of at most 63 characters", arg);
         for (const char *q = arg; *q; q++) /* the name goes into messages, the JSON and the PDF */
             if ((unsigned char)*q < 0x20 || *q == 0x7f)
-                return cli_usage_error("%s", "run: --machine: a name without control characters (a newline, a tab)");
+                return cli_usage_error("run", "%s", "run: --machine: a name without control characters (a newline, a tab)");
         o->machine = arg;
         return 0;
     case CLI_OPT_HOURS:
         if (!sl_numparse_decimal(arg, &o->hours) || !(o->hours > 0.0) || o->hours > 1e6)
-            return cli_usage_error("run: --hours=%s: the machine's operating hours, a positive decimal number up to "
+            return cli_usage_error("run", "run: --hours=%s: the machine's operating hours, a positive decimal number up to "
                                    "1e6", arg);
         return 0;
     }
@@ -92,7 +92,7 @@ int cli_state_partial(const cli_state_options_t *o)
 int cli_state_check(const cli_state_options_t *o)
 {
     if (!o->path && (o->parts || o->n_cycles || o->machine || o->hours > 0.0))
-        return cli_usage_error("%s", "run: --piece, --cycle, --machine and --hours go with --state=FILE");
+        return cli_usage_error("run", "%s", "run: --piece, --cycle, --machine and --hours go with --state=FILE");
     return 0;
 }
 
@@ -279,8 +279,9 @@ static int merge_run(char *const *states, size_t n, const merge_options_t *o)
             rc = sl_run_publish(set, &names, &diag);
     }
     if (rc == SL_OK && o->common.verbose)
-        fprintf(stderr, "slewlife: note: %s: %zu states merged, %zu cycles, %zu candidates\n", case_path, n,
-                run.dc.n_cycles, run.dc.n_bearings);
+        fprintf(stderr, "slewlife: note: %s: %zu state%s merged, %zu cycle%s, %zu candidate%s\n", case_path, n,
+                n == 1 ? "" : "s", run.dc.n_cycles, run.dc.n_cycles == 1 ? "" : "s", run.dc.n_bearings,
+                run.dc.n_bearings == 1 ? "" : "s");
     if (rc == SL_OK)
         rc = cli_print_verdict(data_on_stdout(o) ? stderr : stdout, case_path, &run, pdf, json, o->common.quiet);
     else
@@ -321,9 +322,9 @@ int cli_merge(int argc, char **argv)
         }
     }
     if (optind >= argc)
-        return cli_usage_error("%s", "merge: name the analysis states (slewlife run --state=FILE writes one)");
+        return cli_usage_error("merge", "%s", "merge: name the analysis states (slewlife run --state=FILE writes one)");
     if (!o.pdf)
-        return cli_usage_error("%s", "merge: -o REPORT.pdf names the report (the JSON and CSVs go beside it; '-' or "
+        return cli_usage_error("merge", "%s", "merge: -o REPORT.pdf names the report (the JSON and CSVs go beside it; '-' or "
                                "a device takes the PDF alone)");
     return merge_run(argv + optind, (size_t)(argc - optind), &o);
 }

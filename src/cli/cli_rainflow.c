@@ -77,11 +77,11 @@ static int parse_args(int argc, char **argv, args_t *a)
         case 'n': if (!number_arg(name, optarg, &a->del_cycles)) return 2; break;
         case 'r':
             a->residue = sl_rainflow_residue_parse(optarg);
-            if (a->residue < 0) return cli_usage_error("--residue %s: use half, discard, full or repeat", optarg);
+            if (a->residue < 0) return cli_usage_error("rainflow", "--residue %s: use half, discard, full or repeat", optarg);
             break;
         case 'M':
             a->method = sl_rainflow_method_parse(optarg);
-            if (a->method < 0) return cli_usage_error("--method %s: use three-point or four-point", optarg);
+            if (a->method < 0) return cli_usage_error("rainflow", "--method %s: use three-point or four-point", optarg);
             break;
         case 'q': a->common.quiet = 1; break;
         case 'v': a->common.verbose = 1; break;
@@ -90,18 +90,18 @@ static int parse_args(int argc, char **argv, args_t *a)
         }
     }
     if (optind >= argc)
-        return cli_usage_error("%s", "rainflow: SERIES.csv is missing (- reads standard input)");
+        return cli_usage_error("rainflow", "%s", "rainflow: SERIES.csv is missing (- reads standard input)");
     if (optind + 1 < argc)
-        return cli_usage_error("rainflow: one SERIES.csv only, got also '%s'", argv[optind + 1]);
+        return cli_usage_error("rainflow", "rainflow: one SERIES.csv only, got also '%s'", argv[optind + 1]);
     a->input = argv[optind];
     if (a->output && strcmp(a->output, "-") == 0)
         a->output = NULL; /* - is standard output, the default */
     if (a->gate < 0.0)
-        return cli_usage_error("%s", "--gate: must be >= 0 (a range in the signal's unit)");
+        return cli_usage_error("rainflow", "%s", "--gate: must be >= 0 (a range in the signal's unit)");
     if (a->del_slope < 0.0 || a->del_cycles <= 0.0)
-        return cli_usage_error("%s", "--del-slope must be > 0 and --del-cycles > 0");
+        return cli_usage_error("rainflow", "%s", "--del-slope must be > 0 and --del-cycles > 0");
     if (a->sn && isnan(a->stress_factor))
-        return cli_usage_error("--sn %s needs --stress-factor (the stress in MPa per unit of the signal)", a->sn);
+        return cli_usage_error("rainflow", "--sn %s needs --stress-factor (the stress in MPa per unit of the signal)", a->sn);
     if (isnan(a->stress_factor))
         a->stress_factor = 1.0; /* used by the DEL only, which is in the signal's unit */
     return 0;
@@ -206,8 +206,9 @@ int cli_rainflow(int argc, char **argv)
             fprintf(stderr, "slewlife: note: damage %.6g (Palmgren-Miner, %s, stress factor %g%s)\n",
                     fatigue.damage, curve.name, a.stress_factor, a.ultimate > 0.0 ? ", Goodman" : "");
         if (with_damage)
-            fprintf(stderr, "slewlife: note: damage-equivalent load range %.6g (slope m = %g, %g cycles)\n",
-                    sl_fatigue_del(&fatigue, a.del_cycles), fatigue.del_slope, a.del_cycles);
+            fprintf(stderr, "slewlife: note: damage-equivalent load range %.6g (slope m = %g, %g cycle%s)\n",
+                    sl_fatigue_del(&fatigue, a.del_cycles), fatigue.del_slope, a.del_cycles,
+                    a.del_cycles == 1.0 ? "" : "s");
     }
     sl_rainflow_free(rf);
     sl_series_close(series);

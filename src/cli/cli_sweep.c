@@ -135,8 +135,8 @@ static void print_summary(const sl_sweep_t *s, const sweep_args_t *a, const char
         n++;
         failed += s->row[i].status != SL_OK;
     }
-    printf("%s: %zu variants (%zu in the study), %zu failed validation or analysis; results %s-sweep.csv%s%s%s\n",
-           a->input, n, s->n_variants, failed, base, a->slice_m == 1 ? ", report " : "", a->slice_m == 1 ? base : "",
+    printf("%s: %zu variant%s (%zu in the study), %zu failed validation or analysis; results %s-sweep.csv%s%s%s\n",
+           a->input, n, n == 1 ? "" : "s", s->n_variants, failed, base, a->slice_m == 1 ? ", report " : "", a->slice_m == 1 ? base : "",
            a->slice_m == 1 ? "-sweep.pdf" : "");
     if (s->kind == SL_SWEEP_MC && a->slice_m == 1) {
         sl_sweep_mc_t mc;
@@ -172,7 +172,7 @@ static int parse_args(int argc, char **argv, sweep_args_t *a, sl_sweep_t *s)
             break;
         case 'K':
             if (!parse_slice(optarg, a))
-                return cli_usage_error("sweep: --slice %s: K/M with whole numbers 0 <= K < M", optarg);
+                return cli_usage_error("sweep", "sweep: --slice %s: K/M with whole numbers 0 <= K < M", optarg);
             break;
         case 'N':
             if (!parse_count("--mc", optarg, &v))
@@ -192,12 +192,12 @@ static int parse_args(int argc, char **argv, sweep_args_t *a, sl_sweep_t *s)
         }
     }
     if (optind >= argc)
-        return cli_usage_error("%s", "sweep: CASE.xml is missing");
+        return cli_usage_error("sweep", "%s", "sweep: CASE.xml is missing");
     if (a->base && (!a->base[0] || strcmp(a->base, "-") == 0))
-        return cli_usage_error("sweep: -o '%s': BASE names the outputs' path without extension (BASE-sweep.csv, "
+        return cli_usage_error("sweep", "sweep: -o '%s': BASE names the outputs' path without extension (BASE-sweep.csv, "
                                "BASE-sweep.pdf), not standard output", a->base);
     if (optind + 1 < argc)
-        return cli_usage_error("sweep: one CASE.xml only, got also '%s'", argv[optind + 1]);
+        return cli_usage_error("sweep", "sweep: one CASE.xml only, got also '%s'", argv[optind + 1]);
     a->input = argv[optind];
     sl_diag_t diag;
     sl_diag_clear(&diag);
@@ -211,7 +211,7 @@ static int parse_args(int argc, char **argv, sweep_args_t *a, sl_sweep_t *s)
     }
     if (s->n_params && s->kind != SL_SWEEP_MC && (a->n_mc || a->has_seed)) {
         sl_sweep_free(s);
-        return cli_usage_error("%s", "sweep: --mc and --seed go with --dist");
+        return cli_usage_error("sweep", "%s", "sweep: --mc and --seed go with --dist");
     }
     if (sl_sweep_plan(s, a->n_mc, a->has_seed ? a->seed : 1, &diag) != SL_OK)
         return study_error(s, &diag);
@@ -240,8 +240,8 @@ int cli_sweep(int argc, char **argv)
                   : sl_diag_set(&diag, SL_ENOMEM, NULL, 0, "out of memory");
     clock_gettime(CLOCK_MONOTONIC, &t1);
     if (st == SL_OK && a.common.verbose)
-        fprintf(stderr, "slewlife: note: %s: %zu variants of slice %zu/%zu on %d workers in %.3g s\n", a.input,
-                s.n_variants, a.slice_k, a.slice_m, a.jobs,
+        fprintf(stderr, "slewlife: note: %s: %zu variant%s of slice %zu/%zu on %d worker%s in %.3g s\n", a.input,
+                s.n_variants, s.n_variants == 1 ? "" : "s", a.slice_k, a.slice_m, a.jobs, a.jobs == 1 ? "" : "s",
                 (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
     if (st == SL_OK)
         st = write_outputs(&s, &a, base, &diag);

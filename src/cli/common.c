@@ -45,11 +45,14 @@ int cli_help(const char *text)
     return 0;
 }
 
-int cli_usage_error(const char *fmt, const char *arg)
+int cli_usage_error(const char *cmd, const char *fmt, const char *arg)
 {
     fprintf(stderr, "slewlife: error: ");
     fprintf(stderr, fmt, arg);
-    fprintf(stderr, "\n(slewlife --help lists the commands)\n");
+    if (cmd)
+        fprintf(stderr, "\n(slewlife %s --help lists its options)\n", cmd);
+    else
+        fprintf(stderr, "\n(slewlife --help lists the commands)\n");
     return 2;
 }
 

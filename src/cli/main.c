@@ -154,9 +154,9 @@ static int cmd_loads(int argc, char **argv)
         }
     }
     if (optind >= argc)
-        return cli_usage_error("%s", "loads: CASE.xml is missing");
+        return cli_usage_error("loads", "%s", "loads: CASE.xml is missing");
     if (optind + 1 < argc)
-        return cli_usage_error("loads: one CASE.xml only, got also '%s'", argv[optind + 1]);
+        return cli_usage_error("loads", "loads: one CASE.xml only, got also '%s'", argv[optind + 1]);
     const char *input = argv[optind];
     if (output && strcmp(output, "-") == 0)
         output = NULL; /* - is standard output, the default */
@@ -224,7 +224,7 @@ static int cmd_validate(int argc, char **argv)
     if (rc >= 0)
         return rc;
     if (optind + 1 != argc)
-        return cli_usage_error("%s", "validate: exactly one CASE.xml is needed");
+        return cli_usage_error("validate", "%s", "validate: exactly one CASE.xml is needed");
     const char *input = argv[optind];
     sl_diag_t diag;
     sl_diag_clear(&diag);
@@ -239,7 +239,9 @@ static int cmd_validate(int argc, char **argv)
     for (size_t c = 0; c < dc.n_cycles; c++)
         samples += sl_cycle_sample_count(&dc.cycle[c]);
     if (!common.quiet)
-        printf("%s: valid: %zu bodies, %zu cycles, %zu samples\n", input, dc.machine.n_bodies, dc.n_cycles, samples);
+        printf("%s: valid: %zu bod%s, %zu cycle%s, %zu sample%s\n", input, dc.machine.n_bodies,
+               dc.machine.n_bodies == 1 ? "y" : "ies", dc.n_cycles, dc.n_cycles == 1 ? "" : "s", samples,
+               samples == 1 ? "" : "s");
     sl_dutycycle_clear(&dc);
     return 0;
 }
@@ -382,9 +384,9 @@ static int check_one(const char *path, int update, const cli_common_t *common, c
     if (st == SL_OK && update && !common->quiet)
         printf("%s: expected results written to %s\n", path, expected);
     else if (st == SL_OK && !common->quiet)
-        printf("%s: ok (%zu values within tolerance)\n", path, compared);
+        printf("%s: ok (%zu value%s within tolerance)\n", path, compared, compared == 1 ? "" : "s");
     else if (st == SL_ECHECK)
-        printf("%s: DRIFT: %zu of %zu values (see above)\n", path, drifted, compared);
+        printf("%s: DRIFT: %zu of %zu value%s (see above)\n", path, drifted, compared, compared == 1 ? "" : "s");
     else if (st != SL_OK)
         cli_error(&diag);
     if (st == SL_OK) tally->ok++;
@@ -427,10 +429,12 @@ static int cmd_check(int argc, char **argv)
     }
     case_list_free(&cases);
     if (update && !common.quiet)
-        printf("check: %zu cases, %zu expected files written, %zu failed\n", tally.cases, tally.ok, tally.failed);
+        printf("check: %zu case%s, %zu expected file%s written, %zu failed\n", tally.cases, tally.cases == 1 ? "" : "s",
+               tally.ok, tally.ok == 1 ? "" : "s", tally.failed);
     else if (!update)
-        printf("check: %zu cases, %zu ok, %zu drifted (%zu of %zu values), %zu failed\n", tally.cases, tally.ok,
-               tally.drifted, tally.drifts, tally.values, tally.failed);
+        printf("check: %zu case%s, %zu ok, %zu drifted (%zu of %zu value%s), %zu failed\n", tally.cases,
+               tally.cases == 1 ? "" : "s", tally.ok, tally.drifted, tally.drifts, tally.values,
+               tally.values == 1 ? "" : "s", tally.failed);
     return sl_status_exit_code(worst);
 }
 
@@ -530,9 +534,10 @@ static int run_one(const char *input, const run_options_t *o, const case_list_t 
     }
     progress(o, samples, input, NULL);
     if (st == SL_OK && o->common.verbose)
-        fprintf(stderr, "slewlife: note: %s: %zu cycles, %zu samples, %zu candidates; computed in %.3g s, "
-                "%zu outputs written in %.3g s\n", input, run.dc.n_cycles, samples, run.dc.n_bearings, t_compute,
-                sl_outset_count(set), seconds_since(&t0) - t_compute);
+        fprintf(stderr, "slewlife: note: %s: %zu cycle%s, %zu samples, %zu candidate%s; computed in %.3g s, "
+                "%zu outputs written in %.3g s\n", input, run.dc.n_cycles, run.dc.n_cycles == 1 ? "" : "s", samples,
+                run.dc.n_bearings, run.dc.n_bearings == 1 ? "" : "s", t_compute, sl_outset_count(set),
+                seconds_since(&t0) - t_compute);
     /* the summary goes to stdout unless stdout carries the PDF or the JSON */
     int data_on_stdout = (o->pdf && strcmp(o->pdf, "-") == 0) || (o->json && strcmp(o->json, "-") == 0);
     if (st == SL_OK)
@@ -600,7 +605,7 @@ static int cmd_run(int argc, char **argv)
         }
     }
     if (o.pdf && o.json && strcmp(o.pdf, "-") == 0 && strcmp(o.json, "-") == 0)
-        return cli_usage_error("%s", "run: -o - and --json - cannot both go to standard output");
+        return cli_usage_error("run", "%s", "run: -o - and --json - cannot both go to standard output");
     if ((rc = cli_state_check(&o.state)) != 0)
         return rc;
     case_list_t cases;
@@ -609,7 +614,7 @@ static int cmd_run(int argc, char **argv)
         return rc;
     if (cases.n > 1 && (o.pdf || o.json || o.state.path)) {
         case_list_free(&cases);
-        return cli_usage_error("%s", "run: -o and --json name the outputs of one case only");
+        return cli_usage_error("run", "%s", "run: -o and --json name the outputs of one case only");
     }
     if (same_outputs(&cases)) {
         case_list_free(&cases);
@@ -644,7 +649,7 @@ static void open_standard_fds(void)
 static int dispatch(int argc, char **argv)
 {
     if (argc < 2)
-        return cli_usage_error("%s", "a command is needed");
+        return cli_usage_error(NULL, "%s", "a command is needed");
     const char *cmd = argv[1];
     if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
         fputs(usage_text, stdout);
@@ -677,7 +682,7 @@ static int dispatch(int argc, char **argv)
     if (strcmp(cmd, "distribution") == 0) return cli_distribution(argc - 1, argv + 1);
     if (strcmp(cmd, "merge") == 0) return cli_merge(argc - 1, argv + 1);
     if (strcmp(cmd, "envelope") == 0) return cli_envelope(argc - 1, argv + 1);
-    return cli_usage_error("unknown command '%s'", cmd);
+    return cli_usage_error(NULL, "unknown command '%s'", cmd);
 }
 
 int main(int argc, char **argv)

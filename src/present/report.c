@@ -498,9 +498,10 @@ static double page_machine(doc_t *d)
         char line[700], name[96];
         rpt_escape(name, sizeof name, b->name);
         y = rpt_heading(d, y, "Input: bearing, lubricant, duty");
-        snprintf(line, sizeof line, "Bearing <b>%s</b> (%s of %zu candidates): %s, D<sub>pw</sub> %.0f mm%s; "
+        snprintf(line, sizeof line, "Bearing <b>%s</b> (%s of %zu candidate%s): %s, D<sub>pw</sub> %.0f mm%s; "
                  "C<sub>a</sub> %.1f kN, C<sub>0a</sub> %.1f kN, C<sub>u</sub> %.1f kN (%s)%s.", name,
-                 in->chosen >= 0 ? "chosen" : "closest to passing", in->n_sizing, sl_bearing_type_name(b->type),
+                 in->chosen >= 0 ? "chosen" : "closest to passing", in->n_sizing, in->n_sizing == 1 ? "" : "s",
+                 sl_bearing_type_name(b->type),
                  b->pitch_diameter * 1e3, b->has_geometry ? "" : ", maker's data only", sz->ratings.ca * 1e-3,
                  sz->ratings.c0a * 1e-3, sz->ratings.cu * 1e-3, sz->ratings.basis,
                  b->has_bolts ? "; bolted to the undercarriage" : "");
@@ -625,8 +626,8 @@ static double page_summary(doc_t *d)
         const sl_cycle_t *cy = &dc->cycle[c];
         char title[160], nm[96];
         rpt_escape(nm, sizeof nm, cy->name);
-        snprintf(title, sizeof title, "cycle <b>%s</b>: %zu phases, %zu samples", nm, cy->n_phases,
-                 sl_cycle_sample_count(cy));
+        snprintf(title, sizeof title, "cycle <b>%s</b>: %zu phase%s, %zu samples", nm, cy->n_phases,
+                 cy->n_phases == 1 ? "" : "s", sl_cycle_sample_count(cy));
         y += sl_text(cr, MARGIN, y, title, 8.5, SL_ALIGN_LEFT, 0.0) + 3.0;
         if (dc->measured && dc->measured[c].present)
             y = measured_note(d, y, &dc->measured[c], h_joints(d, c));

@@ -63,10 +63,11 @@ void rpt_page_spectrum(doc_t *d, size_t c)
     const sl_rainflow_matrix_t *mx = sl_rainflow_range_mean(rf);
     const sl_rainflow_stats_t *st = sl_rainflow_stats(rf);
     snprintf(line, sizeof line, "Tilting moment M of one <b>%s</b> cycle, rainflow-counted by %s, residue %s "
-             "(the cycle repeats in the duty), %s; %.0f cycles counted exactly, then binned on a "
+             "(the cycle repeats in the duty), %s; %.0f cycle%s counted exactly, then binned on a "
              "%d × %d grid: range 0 … %.4g kN·m (bin width %.4g), mean %.4g … %.4g kN·m (bin width %.4g).",
              cn, sl_rainflow_method_name(o->method), sl_rainflow_residue_name(o->residue),
              o->gate > 0.0 ? "with a hysteresis gate" : "no hysteresis gate", st->full_cycles,
+             st->full_cycles == 1.0 ? "" : "s",
              SPECTRUM_BINS, SPECTRUM_BINS, hi - lo, (hi - lo) / SPECTRUM_BINS, lo, hi, (hi - lo) / SPECTRUM_BINS);
     y += sl_text(d->cr, MARGIN, y, line, 8.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 6.0;
     int hs = sl_plot_heatmap(d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, 300.0,
@@ -225,7 +226,7 @@ static size_t who(const sl_report_t *in, fact_t f, const char *arg, char *buf, s
         }
         return k;
     }
-    int n = snprintf(buf, size, "%zu of %zu candidates (", k, in->n_sizing);
+    int n = snprintf(buf, size, "%zu of %zu candidate%s (", k, in->n_sizing, in->n_sizing == 1 ? "" : "s");
     size_t listed = 0;
     for (size_t i = 0; i < in->n_sizing && n > 0 && (size_t)n < size; i++) {
         if (!fact(&in->sizing[i], f, arg))
@@ -888,7 +889,7 @@ static void flow_spectrum(flow_t *f, size_t k)
     if (share > 0.0) snprintf(used, sizeof used, "%.4g %% of the duty's operating time", 100.0 * share);
     else snprintf(used, sizeof used, "not used by the duty");
     snprintf(title, sizeof title, "load spectrum <b>%s</b>: F<sub>a</sub>, F<sub>r</sub>, M, revolutions per hour "
-             "of the spectrum (%zu rows; %s)", name, sp->n_rows, used);
+             "of the spectrum (%zu row%s; %s)", name, sp->n_rows, sp->n_rows == 1 ? "" : "s", used);
     snprintf(short_title, sizeof short_title, "load spectrum <b>%s</b>", name);
     size_t rows = sp->n_rows + 1;
     double w[5] = {40.0, 80.0, 80.0, 80.0, 100.0};

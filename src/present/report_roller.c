@@ -266,7 +266,7 @@ void rpt_draw_roller(doc_t *d)
                  "geometry, information only): L<sub>10r</sub> = %.4g h against the closed form L<sub>10</sub> = %.4g h "
                  "(%+.1f %%); the verdict takes %s.", p->l10r_hours, p->l10_closed_hours, p->life_difference,
                  dc->duty.life_basis == SL_LIFE_SERVICE_CURVE ? "the maker's service-life curve" : "the closed form");
-    snprintf(line, sizeof line, "Bearing <b>%s</b>: %s, %s rollers cut into %d slices each, rigid rings, line contact "
+    snprintf(line, sizeof line, "Bearing <b>%s</b>: %s, %s rollers cut into %d slice%s each, rigid rings, line contact "
              "q = c<sub>l</sub> w δ<sup>10/9</sup> (ISO/TS 16281). Governing load: %s (F<sub>a</sub> %.1f kN, F<sub>r</sub> "
              "%.1f kN along and %.1f kN across the side M presses down, M %.1f kN·m, required safety %.2f). The <b>static "
              "verdict is the distribution's</b>, every sample solved at the required safety times its load: "
@@ -276,7 +276,8 @@ void rpt_draw_roller(doc_t *d)
              "0.75 F<sub>r</sub> + |F<sub>a</sub>| + 2M/D<sub>pw</sub> = %.1f kN; C<sub>0a</sub>/P<sub>0</sub> or the "
              "maker's curve is a cross-check only.%s",
              name, m->g.arrangement == SL_ROLLER_CROSSED ? "crossed rollers" : "three rows of rollers",
-             profiles[m->g.profile], m->slices, src, pt->fa * 1e-3, pt->fr * 1e-3, pt->fr_t * 1e-3, pt->m * 1e-3,
+             profiles[m->g.profile], m->slices, m->slices == 1 ? "" : "s", src, pt->fa * 1e-3, pt->fr * 1e-3,
+             pt->fr_t * 1e-3, pt->m * 1e-3,
              pt->factor, pt->result.p_max * 1e-6, m->p_limit * 1e-6, pt->factor * pt->result.safety_load, pt->factor,
              pc ? (pc->pass ? ", <span foreground='#1a7f37'><b>pass</b></span>"
                             : ", <span foreground='#c0392b'><b>FAIL</b></span>") : "",
