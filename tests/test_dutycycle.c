@@ -29,6 +29,20 @@ static const char *write_tmp(const char *name, const char *text)
     return path;
 }
 
+/* a default said once (issue 29): the soft-sector case's two rings of its <structure> give no
+ * youngs-modulus, and its defaults say "rings of steel, E = 207 GPa" once, not once a ring */
+static void test_default_said_once(void)
+{
+    sl_dutycycle_t dc;
+    sl_diag_t d;
+    CHECK(sl_dutycycle_load("cases/excavator-soft-sector.xml", &dc, &d) == SL_OK);
+    size_t steel = 0;
+    for (size_t k = 0; k < dc.n_defaults; k++)
+        steel += strstr(dc.defaults[k], "structure: rings of steel, E = 207 GPa") != NULL;
+    CHECK(steel == 1);
+    sl_dutycycle_clear(&dc);
+}
+
 static void test_paper_case(void)
 {
     sl_dutycycle_t dc;
@@ -480,6 +494,7 @@ static void test_machine_mass_kg_as_t(void)
 
 int main(void)
 {
+    test_default_said_once();
     test_paper_case();
     test_units();
     test_errors_name_line_and_field();

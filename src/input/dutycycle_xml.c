@@ -60,6 +60,9 @@ void dcx_note_default(loader_t *ld, const char *fmt, ...)
 void dcx_note_into(void *ctx, const char *text)
 {
     sl_dutycycle_t *dc = ctx;
+    for (size_t k = 0; k < dc->n_defaults; k++) /* said once: two rings of steel are one default */
+        if (strncmp(dc->defaults[k], text, sizeof dc->defaults[0] - 1) == 0)
+            return;
     if (dc->n_defaults >= SL_DUTYCYCLE_MAX_NOTES)
         return;
     snprintf(dc->defaults[dc->n_defaults++], sizeof dc->defaults[0], "%s", text);

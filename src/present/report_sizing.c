@@ -562,6 +562,34 @@ static double bullet(doc_t *d, double y, const char *text, int *pages)
     return y + sl_text(d->cr, MARGIN, y, line, 7.5, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 1.5;
 }
 
+/* why a bolt endurance check (VDI 2230 R9, either circle) of candidate s is 0, from the run's own
+ * figures: no working cycle in the duty (the spectra give no bolt load history), or, on Miner's
+ * original rule, every stress amplitude of the bolt load's rainflow spectrum at or below the
+ * endurance limit sigma_ASV (bolt.h SL_BOLT_MINER_ORIGINAL: no damage below it); "" otherwise */
+static void endurance_zero_note(const sl_sizing_t *s, const sl_check_t *k, char *buf, size_t size)
+{
+    buf[0] = '\0';
+    if (strncmp(k->id, SL_CHECK_BOLT_ENDURANCE, strlen(SL_CHECK_BOLT_ENDURANCE)) != 0 || k->not_verified ||
+        k->value != 0.0)
+        return;
+    int second = strcmp(k->id, SL_CHECK_BOLT_ENDURANCE) != 0;
+    const sl_bolt_joint_t *j = second ? &s->bearing->bolts2.vdi : &s->bearing->vdi;
+    const sl_bolt_result_t *r = second ? &s->bolt2 : &s->bolt;
+    size_t in_duty = 0;
+    for (size_t c = 0; c < s->n_cycles; c++)
+        in_duty += s->cycle[c].in_duty != 0;
+    if (in_duty == 0)
+        snprintf(buf, size, "%s 0: no working cycle in the duty, so no bolt load history to count (the spectra "
+                 "give none)", k->name);
+    else if (j->miner == SL_BOLT_MINER_ORIGINAL)
+        snprintf(buf, size, "%s 0: every stress amplitude of the bolt load's rainflow spectrum is at or below the "
+                 "endurance limit σ_ASV = %.1f MPa, below which VDI 2230 R9 with Palmgren-Miner's original rule "
+                 "counts no damage", k->name, r->sigma_as * 1e-6);
+    else /* Haibach's slope below the knee: every amplitude counts, so none was counted */
+        snprintf(buf, size, "%s 0: the bolt load's rainflow spectrum holds no stress cycle (the bolt load is "
+                 "constant over the cycles)", k->name);
+}
+
 /* the verdict and its notes; returns the pages they take */
 static int page_verdict(doc_t *d)
 {
@@ -633,6 +661,12 @@ static int page_verdict(doc_t *d)
     y = rpt_heading(d, y, "Notes and defaults used");
     for (size_t k = 0; s && k < s->n_notes; k++)
         y = bullet(d, y, s->note[k], &pages);
+    for (size_t k = 0; s && k < s->n_checks; k++) {
+        char why[300];
+        endurance_zero_note(s, &s->check[k], why, sizeof why);
+        if (why[0])
+            y = bullet(d, y, why, &pages);
+    }
     for (size_t k = 0; k < dc->n_defaults; k++) {
         char text[220];
         snprintf(text, sizeof text, "default: %s", dc->defaults[k]);
