@@ -111,9 +111,17 @@ if m:
     fail("the report says '%s'" % m.group(0))
 # sentences that contradicted the results before: never
 for s in ("1 when κ < 0.1", "Test and overload cases: only the working cycles given are checked",
-          "used in the life", "permissible force 0.0 kN", "Turning torque, seals, wear and fretting life: only flagged"):
+          "used in the life", "permissible force 0.0 kN", "Turning torque, seals, wear and fretting life: only flagged",
+          "no friction coefficient given, or a cycle without"):
     expect(whole, s, False, "the report")
 if N:
+    # a bolt endurance of 0 (JSON: bolt_endurance, verified, value 0) says why on the verdict page
+    def endurance_zero(c):
+        return any(k["id"] == "bolt_endurance" and not k.get("not_verified") and k["value"]["value"] == 0
+                   for k in c["checks"])
+    ez = n_with(lambda i, c: endurance_zero(c))
+    if ez in (0, N):
+        expect(whole, "bolt endurance (VDI 2230) 0:", ez == N, "the verdict's notes")
     # load cases
     lc = n_with(lambda i, c: "loadcase_static_safety" in ids[i])
     expect(assump, "Load cases (test, overload and extreme cases)", lc > 0, "assumptions")

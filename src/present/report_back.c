@@ -164,7 +164,8 @@ typedef enum {
     NO_BOLTS,
     TWO_CIRCLES,      /* both rings bolted: a second bolt circle */
     HAS_TORQUE,       /* the turning torque was computed */
-    NO_TORQUE,
+    NO_TORQUE_Q1,     /* not computed: a working cycle of the duty is measured without Q1 */
+    NO_TORQUE_FRICTION, /* not computed: Q1 known throughout, no friction coefficient given */
     NO_GEAR,
     FROM_GEOMETRY     /* ratings from geometry */
 } fact_t;
@@ -175,6 +176,16 @@ static int has_check(const sl_sizing_t *s, const char *id, int not_verified)
         if (strcmp(s->check[k].id, id) == 0 && !s->check[k].not_verified == !not_verified)
             return 1;
     return 0;
+}
+
+/* the first working cycle of the duty measured without the slew torque Q1 (sizing_gear.c: then no
+ * turning torque), or -1 */
+static long torque_unknown_cycle(const sl_sizing_t *s)
+{
+    for (size_t c = 0; c < s->n_cycles; c++)
+        if (s->cycle[c].in_duty && s->cycle[c].torque_unknown)
+            return (long)c;
+    return -1;
 }
 
 static int fact(const sl_sizing_t *s, fact_t f, const char *arg)
@@ -199,7 +210,8 @@ static int fact(const sl_sizing_t *s, fact_t f, const char *arg)
     case NO_BOLTS: return !b->has_bolts;
     case TWO_CIRCLES: return b->has_bolts && b->bolts2.present;
     case HAS_TORQUE: return s->has_turning_torque;
-    case NO_TORQUE: return !s->has_turning_torque;
+    case NO_TORQUE_Q1: return !s->has_turning_torque && torque_unknown_cycle(s) >= 0;
+    case NO_TORQUE_FRICTION: return !s->has_turning_torque && torque_unknown_cycle(s) < 0;
     case NO_GEAR: return !b->has_gear;
     case FROM_GEOMETRY: return s->ratings.from_geometry;
     }
@@ -445,7 +457,7 @@ void rpt_page_assumptions(doc_t *d)
 
     /* what this run checked, and what it did not, each from the facts above */
     y += sl_text(d->cr, MARGIN, y + 4.0, "<b>Checked in this run</b>", 8.5, SL_ALIGN_LEFT, 0.0) + 6.0;
-    char not_checked[12][1000];
+    char not_checked[16][1000]; /* at most one a kind below (13) */
     size_t n_not = 0;
     if (in->n_sizing == 0)
         snprintf(not_checked[n_not++], sizeof not_checked[0], "• The slewing bearing: not checked: no candidate "
@@ -556,11 +568,25 @@ void rpt_page_assumptions(doc_t *d)
                      s->has_turning_torque && s->has_gear_collective ? " (it drives the gear's tooth force)" : "");
             y = paragraph(d, y, line);
         }
-        if (who(in, NO_TORQUE, NULL, w1, sizeof w1))
+        if (who(in, NO_TORQUE_FRICTION, NULL, w1, sizeof w1))
             snprintf(not_checked[n_not++], sizeof not_checked[0], "• Turning (friction) torque: not computed (%s: "
-                     "no friction coefficient given, or a cycle without the slew torque Q<sub>1</sub>)%s.", w1,
+                     "no friction coefficient given)%s.", w1,
                      who(in, HAS_CHECK, SL_CHECK_GEAR_FORCE, w2, sizeof w2) ? "; a gear check there takes Q<sub>1</sub> "
                      "alone" : "");
+        if (who(in, NO_TORQUE_Q1, NULL, w1, sizeof w1)) {
+            char cycle[96];
+            long c = -1;
+            int geared = 0; /* sizing_gear.c: such a candidate's gear check is not made either */
+            for (size_t i = 0; i < in->n_sizing; i++)
+                if (fact(&in->sizing[i], NO_TORQUE_Q1, NULL)) {
+                    c = c < 0 ? torque_unknown_cycle(&in->sizing[i]) : c;
+                    geared |= in->sizing[i].bearing->has_gear;
+                }
+            rpt_escape(cycle, sizeof cycle, c >= 0 ? dc->cycle[c].name : "");
+            snprintf(not_checked[n_not++], sizeof not_checked[0], "• Turning (friction) torque%s: not computed (%s: "
+                     "the working cycle <b>%s</b> is measured without the slew torque Q<sub>1</sub>).",
+                     geared ? " and the gear check" : "", w1, cycle);
+        }
         /* the gear */
         if (who(in, HAS_CHECK, SL_CHECK_GEAR_FORCE, w1, sizeof w1)) {
             snprintf(line, sizeof line, "• Ring gear: the peak tangential force per pinion against the maker's maximum%s "
