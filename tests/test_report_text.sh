@@ -204,6 +204,13 @@ if N:
             fail("JSON: x = e_C Cu / (%.4g Pe): no ISO 281 form" % dv)
         else:
             expect(whole, want, True, "the lubrication page")
+    # the film's element load is named as DG03's closed form (not the distribution's Q_max), and is a
+    # roller's on a roller bearing (JSON: the shown candidate's type, lubrication.h_min)
+    if lu and lu["h_min"]["value"]:
+        roller = "roller" in shown[0]["type"]
+        expect(whole, "Film of the most loaded %s (Q = " % ("roller" if roller else "ball"), True, "the lubrication page")
+        expect(whole, "Film of the most loaded %s (Q = " % ("ball" if roller else "roller"), False, "the lubrication page")
+        expect(whole, "NREL DG03 App. B's closed form", True, "the lubrication page")
     expect(assump, "Lubrication: not checked", not lube, "assumptions")
     expect(annex, "Lubrication: log log", lube, "annex")
     for c in cands:

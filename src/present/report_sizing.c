@@ -876,11 +876,16 @@ static void page_lubrication(doc_t *d)
     rpt_escape(relub, sizeof relub, lu->relubrication_basis);
     rpt_escape(name, sizeof name, l->name);
     rpt_escape(bname, sizeof bname, s->bearing->name);
-    char film[240];
-    if (lu->has_film)
-        snprintf(film, sizeof film, "Film of the most loaded ball (Q = %.1f kN) at that speed: h<sub>min</sub> = %.3g µm, "
-                 "Λ = %.2f (%s).", lu->ball_load * 1e-3, lu->h_min * 1e6, lu->lambda_min,
-                 sl_bearing_is_ball(s->bearing->type) ? "Hamrock–Dowson" : "Dowson–Toyoda, central film");
+    char film[700];
+    int ball = sl_bearing_is_ball(s->bearing->type);
+    if (lu->has_film) /* the element load of sizing_life.c: DG03 App. B's closed form, the largest while turning */
+        snprintf(film, sizeof film, "Film of the most loaded %s (Q = %.1f kN: NREL DG03 App. B's closed form "
+                 "2F<sub>r</sub>/(Z cos α) + F<sub>a</sub>/(Z sin α) + 4M/(D<sub>pw</sub> Z sin α), its largest "
+                 "while the ring turns%s) at that speed: h<sub>min</sub> = %.3g µm, Λ = %.2f (%s).",
+                 ball ? "ball" : "roller", lu->ball_load * 1e-3,
+                 s->raceway || s->roller ? "; the load distribution's Q<sub>max</sub> on its page is another figure, "
+                 "at f<sub>s</sub> × its governing load" : "", lu->h_min * 1e6, lu->lambda_min,
+                 ball ? "Hamrock–Dowson" : "Dowson–Toyoda, central film");
     else
         snprintf(film, sizeof film, "Film h<sub>min</sub> and Λ: not computed (%s).", s->bearing->has_geometry
                  ? "the ring does not turn in the duty" : "the bearing's geometry is not given");
@@ -956,8 +961,8 @@ static void film_plots(doc_t *d, size_t c, double y)
     if (s->bearing->has_geometry && film->b) {
         char title[320], cn[96];
         rpt_escape(cn, sizeof cn, dc->cycle[c].name);
-        snprintf(title, sizeof title, "<b>%s</b> — minimum film of the most loaded ball, h<sub>min</sub>(t) "
-                 "(zero at rest)", cn);
+        snprintf(title, sizeof title, "<b>%s</b> — minimum film of the most loaded %s (DG03's closed-form element "
+                 "load), h<sub>min</sub>(t) (zero at rest)", cn, sl_bearing_is_ball(s->bearing->type) ? "ball" : "roller");
         rpt_trace_plot(d, c, y, title, "h<sub>min</sub>, µm", film, (const size_t[]){SL_FILM_H_MIN}, NULL, 1, 1e6);
         y += 246.0;
         snprintf(title, sizeof title, "<b>%s</b> — κ at the instantaneous speed and the film parameter Λ = "
