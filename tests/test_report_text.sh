@@ -105,6 +105,12 @@ for m in re.finditer(r"Not measured, not computed: ([^;]*);", layout.replace("\n
         expect(whole, "digging force FW (paper Fig. 5): not in the data", True, "the report")
     if "Q1" in miss:
         expect(whole, "slew drive torque Q1: not in the data", True, "the report")
+# the shipped measured case gives Fa, Fr and M (its CSV has no lambda columns): lambda2 is the loader's
+# 0, said so, never plotted as the paper's measured force (cases/excavator-measured.xml's <column>s)
+if name == "excavator-measured":
+    expect(whole, "(measured) — λ2 = 0 taken, not measured", True, "the cycle pages")
+    expect(whole, "(measured) — λ2, force R* along", False, "the cycle pages")
+    expect(whole, "(measured) — λ1 = Fr as measured, along O*ξ*", True, "the cycle pages")
 # a count of one in the plural ("1 phases", "chosen of 1 candidates"): never
 m = re.search(r"(?<![0-9.,])1 (phases|candidates|rows|slices|cycles|states|bodies|values|variants)\b", layout)
 if m:

@@ -761,12 +761,42 @@ void rpt_trace_plot(doc_t *d, size_t c, double y, const char *title, const char 
     free(v);
 }
 
+/* the ring forces of a measured cycle whose file gives F_a, F_r and M (no lambda columns): which
+ * lambdas are the loader's assumption (measured.c: F_r along O*xi*, lambda1 = F_r, lambda2 = 0; M at
+ * the measured angle psi, lambda4 = -M sin psi, lambda5 = M cos psi, else psi = 0: lambda4 = 0,
+ * lambda5 = M).  1 when lambda_(i+1) of cycle c is what the kernel computed or a column gave. */
+static int lambda_given(const sl_dutycycle_t *dc, size_t c, int i)
+{
+    const sl_measured_t *m = dc->measured && dc->measured[c].present ? &dc->measured[c] : NULL;
+    int lambda = 0, angle = 0;
+    for (size_t k = 0; m && k < m->n_columns; k++) {
+        lambda |= m->column[k].kind == SL_MQ_LAMBDA && m->column[k].index == (size_t)i;
+        angle |= m->column[k].kind == SL_MQ_M_ANGLE;
+    }
+    return !m || lambda || (i >= 3 && angle);
+}
+
+/* the title of cycle c's plot of lambda_(i+1) (what, its paper figure), or of the assumption that
+ * stands for it on a measured cycle without it (lambda_given) */
+static void lambda_title(const doc_t *d, size_t c, int i, const char *nm, const char *what, char *buf, size_t size)
+{
+    static const char *const assumed[5] = {
+        "= F<sub>r</sub> as measured, along O*ξ* (its direction is not in the file)",
+        "= 0 taken, not measured (F<sub>r</sub>'s direction is not in the file: F<sub>r</sub> along O*ξ*)", "",
+        "= 0 taken, not measured (no angle of M in the file: M about O*η*)",
+        "= M as measured, about O*η* (no angle of M in the file)"};
+    if (lambda_given(d->in->dutycycle, c, i) || !assumed[i][0])
+        snprintf(buf, size, "<b>%s</b> — λ<sub>%d</sub>, %s", nm, i + 1, what);
+    else
+        snprintf(buf, size, "<b>%s</b> — λ<sub>%d</sub> %s", nm, i + 1, assumed[i]);
+}
+
 static void pages_cycle(doc_t *d, size_t c, int outline_parent)
 {
     const sl_cycle_result_t *h = &d->in->cycle[c];
     const size_t nj_all = h->n_joints, fw = (size_t)sl_signals_find(nj_all, "FW"), lam = fw + 1;
     const sl_cycle_t *cy = &d->in->dutycycle->cycle[c];
-    char bm[128], title[256], nm[112];
+    char bm[128], title[512], nm[112];
     rpt_escape(nm, sizeof nm, cy->name);
     if (d->in->dutycycle->measured && d->in->dutycycle->measured[c].present)
         strcat(nm, " (measured)"); /* every page of a measured cycle says so */
@@ -776,18 +806,18 @@ static void pages_cycle(doc_t *d, size_t c, int outline_parent)
     rpt_new_page(d, bm, outline_parent);
     snprintf(title, sizeof title, "<b>%s</b> — digging force F<sub>W</sub> (paper Fig. 5)", nm);
     rpt_cycle_plot(d, c, y0, title, "F<sub>W</sub>, kN", (const size_t[]){fw}, NULL, 1, 1e-3);
-    snprintf(title, sizeof title, "<b>%s</b> — λ<sub>2</sub>, force R* along O*η* (paper Fig. 6)", nm);
+    lambda_title(d, c, 1, nm, "force R* along O*η* (paper Fig. 6)", title, sizeof title);
     rpt_cycle_plot(d, c, y0 + dy, title, "λ<sub>2</sub>, kN", (const size_t[]){lam + 1}, NULL, 1, 1e-3);
-    snprintf(title, sizeof title, "<b>%s</b> — λ<sub>3</sub>, force R* along O*ζ* (paper Fig. 7)", nm);
+    lambda_title(d, c, 2, nm, "force R* along O*ζ* (paper Fig. 7)", title, sizeof title);
     rpt_cycle_plot(d, c, y0 + 2 * dy, title, "λ<sub>3</sub>, kN", (const size_t[]){lam + 2}, NULL, 1, 1e-3);
 
     snprintf(bm, sizeof bm, "%s: ring moments and λ1", cy->name);
     rpt_new_page(d, bm, outline_parent);
-    snprintf(title, sizeof title, "<b>%s</b> — λ<sub>4</sub>, moment M* about O*ξ* (paper Fig. 8)", nm);
+    lambda_title(d, c, 3, nm, "moment M* about O*ξ* (paper Fig. 8)", title, sizeof title);
     rpt_cycle_plot(d, c, y0, title, "λ<sub>4</sub>, kN·m", (const size_t[]){lam + 3}, NULL, 1, 1e-3);
-    snprintf(title, sizeof title, "<b>%s</b> — λ<sub>1</sub>, force R* along O*ξ*", nm);
+    lambda_title(d, c, 0, nm, "force R* along O*ξ*", title, sizeof title);
     rpt_cycle_plot(d, c, y0 + dy, title, "λ<sub>1</sub>, kN", (const size_t[]){lam}, NULL, 1, 1e-3);
-    snprintf(title, sizeof title, "<b>%s</b> — λ<sub>5</sub>, moment M* about O*η*", nm);
+    lambda_title(d, c, 4, nm, "moment M* about O*η*", title, sizeof title);
     rpt_cycle_plot(d, c, y0 + 2 * dy, title, "λ<sub>5</sub>, kN·m", (const size_t[]){lam + 4}, NULL, 1, 1e-3);
 
     snprintf(bm, sizeof bm, "%s: bearing loads and motion", cy->name);
