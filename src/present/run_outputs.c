@@ -3,6 +3,13 @@
  *
  * Outputs are written in this order, all into one output set: per cycle the loads and drive
  * CSVs, the result tables, the PDF, and last the JSON, which lists every file of the set.
+ *
+ * The loads and drives CSVs (and report_hydraulics.c's cylinders CSV) hold every sample at full
+ * rate, so they replay the cycle through the kernel (or the measured file) here rather than read
+ * the analysis: the analysis keeps per cycle only trace.h's SL_TRACE_BUCKETS buckets a column, so
+ * that its memory does not grow with the cycle (a measured history of 10^7 rows of 22 columns kept
+ * whole would be 1.8 GB).  The replay is the same deterministic stream the analysis consumed;
+ * nothing is judged from it.
  */
 #define _XOPEN_SOURCE 700 /* realpath */
 #include "run_outputs.h"
