@@ -105,11 +105,29 @@ for m in re.finditer(r"Not measured, not computed: ([^;]*);", layout.replace("\n
         expect(whole, "digging force FW (paper Fig. 5): not in the data", True, "the report")
     if "Q1" in miss:
         expect(whole, "slew drive torque Q1: not in the data", True, "the report")
+# the shipped measured case gives Fa, Fr and M (its CSV has no lambda columns): lambda2 is the loader's
+# 0, said so, never plotted as the paper's measured force (cases/excavator-measured.xml's <column>s)
+if name == "excavator-measured":
+    expect(whole, "(measured) — λ2 = 0 taken, not measured", True, "the cycle pages")
+    expect(whole, "(measured) — λ2, force R* along", False, "the cycle pages")
+    expect(whole, "(measured) — λ1 = Fr as measured, along O*ξ*", True, "the cycle pages")
+# a count of one in the plural ("1 phases", "chosen of 1 candidates"): never
+m = re.search(r"(?<![0-9.,])1 (phases|candidates|rows|slices|cycles|states|bodies|values|variants)\b", layout)
+if m:
+    fail("the report says '%s'" % m.group(0))
 # sentences that contradicted the results before: never
 for s in ("1 when κ < 0.1", "Test and overload cases: only the working cycles given are checked",
-          "used in the life", "permissible force 0.0 kN", "Turning torque, seals, wear and fretting life: only flagged"):
+          "used in the life", "permissible force 0.0 kN", "Turning torque, seals, wear and fretting life: only flagged",
+          "no friction coefficient given, or a cycle without"):
     expect(whole, s, False, "the report")
 if N:
+    # a bolt endurance of 0 (JSON: bolt_endurance, verified, value 0) says why on the verdict page
+    def endurance_zero(c):
+        return any(k["id"] == "bolt_endurance" and not k.get("not_verified") and k["value"]["value"] == 0
+                   for k in c["checks"])
+    ez = n_with(lambda i, c: endurance_zero(c))
+    if ez in (0, N):
+        expect(whole, "bolt endurance (VDI 2230) 0:", ez == N, "the verdict's notes")
     # load cases
     lc = n_with(lambda i, c: "loadcase_static_safety" in ids[i])
     expect(assump, "Load cases (test, overload and extreme cases)", lc > 0, "assumptions")
@@ -192,6 +210,13 @@ if N:
             fail("JSON: x = e_C Cu / (%.4g Pe): no ISO 281 form" % dv)
         else:
             expect(whole, want, True, "the lubrication page")
+    # the film's element load is named as DG03's closed form (not the distribution's Q_max), and is a
+    # roller's on a roller bearing (JSON: the shown candidate's type, lubrication.h_min)
+    if lu and lu["h_min"]["value"]:
+        roller = "roller" in shown[0]["type"]
+        expect(whole, "Film of the most loaded %s (Q = " % ("roller" if roller else "ball"), True, "the lubrication page")
+        expect(whole, "Film of the most loaded %s (Q = " % ("ball" if roller else "roller"), False, "the lubrication page")
+        expect(whole, "NREL DG03 App. B's closed form", True, "the lubrication page")
     expect(assump, "Lubrication: not checked", not lube, "assumptions")
     expect(annex, "Lubrication: log log", lube, "annex")
     for c in cands:
