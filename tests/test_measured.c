@@ -561,6 +561,72 @@ static void test_hdf5_chunks(void)
     CHECK(c.n == 70002 && c.bad == 0);
 }
 
+/* the derivatives of q1 of an HDF5 history, which the reading process makes for the rows inside
+ * a block and the core for a block's first rows (measured_hdf5.c: lib_derive): q1 = 0.1 + 0.5 t
+ * + 0.001 t^2 rad (t float32 in ms, q1 in mrad, so both are scaled) over 150000 samples at 0.01 s
+ * (three blocks of 65536 rows and parts of 1024).  Reference: the quadratic's own derivatives,
+ * qd1 = 0.5 + 0.002 t rad/s and qdd1 = 0.002 rad/s^2 (the three-point formulas are exact on a
+ * quadratic: test_loads_mapping; float32 rounding of t is in the t the sample carries); and a
+ * piece from sample 65530 (its first rows' derivatives made by the core, not the reading
+ * process) hands every sample's qd1 and qdd1 bit for bit as the whole run does */
+typedef struct {
+    size_t n, first, bad_exact, bad_bits;
+    double *qd, *qdd;                 /* the whole run's, by sample */
+} derive_t;
+
+static int derive_sink(void *ctx, const sl_ringload_sample_t *x)
+{
+    derive_t *c = ctx;
+    size_t i = x->index;
+    double t = x->info.t;
+    if (!c->first) { /* the whole run: against the quadratic */
+        c->qd[i] = x->qd[0];
+        c->qdd[i] = x->qdd[0];
+        c->bad_exact += !(fabs(x->qd[0] - (0.5 + 0.002 * t)) <= 1e-7 && fabs(x->qdd[0] - 0.002) <= 1e-5);
+    } else
+        c->bad_bits += memcmp(&c->qd[i], &x->qd[0], sizeof(double)) != 0 || memcmp(&c->qdd[i], &x->qdd[0], sizeof(double)) != 0;
+    c->n++;
+    return SL_OK;
+}
+
+static void test_hdf5_derivatives(void)
+{
+    enum { N = 150000 };
+    static double t[N], q1[N], v[N], qd[N], qdd[N];
+    for (size_t i = 0; i < N; i++) {
+        t[i] = 10.0 * (double)i; /* ms */
+        double ts = (double)(float)t[i] / 1000.0;
+        q1[i] = 1000.0 * (0.1 + 0.5 * ts + 0.001 * ts * ts); /* mrad, of the float32 time */
+        v[i] = 100.0;
+    }
+    char path[256];
+    snprintf(path, sizeof path, "%s/derive.h5", dir);
+    hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    h5_column(f, "/t", H5T_IEEE_F32LE, t, N, "ms", 0);
+    h5_column(f, "/Fa", H5T_IEEE_F64LE, v, N, "kN", 0);
+    h5_column(f, "/Fr", H5T_IEEE_F64LE, v, N, "kN", 0);
+    h5_column(f, "/M", H5T_IEEE_F64LE, v, N, "kN·m", 0);
+    h5_column(f, "/q1", H5T_IEEE_F64LE, q1, N, "mrad", 0);
+    H5Fclose(f);
+    sl_measured_t m;
+    sl_diag_t d;
+    setup(&m, path);
+    m.format = SL_MEASURED_HDF5;
+    add_column(&m, "t", "/t", "");
+    add_column(&m, "Fa", "/Fa", "");
+    add_column(&m, "Fr", "/Fr", "");
+    add_column(&m, "M", "/M", "");
+    add_column(&m, "q1", "/q1", "");
+    CHECK(sl_measured_scan(&m, &d) == SL_OK && m.n_samples == N);
+    derive_t c = {0, 0, 0, 0, qd, qdd};
+    CHECK(sl_measured_run(&m, derive_sink, &c, &d) == SL_OK);
+    CHECK(c.n == N && c.bad_exact == 0);
+    c.n = 0;
+    c.first = 65530;
+    CHECK(sl_measured_run_range(&m, 65530, 131080, derive_sink, &c, &d) == SL_OK);
+    CHECK(c.n == 131080 - 65530 && c.bad_bits == 0);
+}
+
 /* the reading process killed or stopped mid-read: a refusal, and no process left behind; the
  * reader's process killed (SIGKILL): the reading process dies with it (PR_SET_PDEATHSIG).  A
  * history of 10^6 samples: 16 blocks of SL_MEASURED_CHUNK, more than the 3 read ahead */
@@ -742,6 +808,7 @@ int main(void)
     test_csv_light();
     test_hdf5();
     test_hdf5_chunks();
+    test_hdf5_derivatives();
     test_hdf5_child();
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
     if (system(cmd) != 0)

@@ -353,10 +353,16 @@ static int row_error(const source_t *src, size_t row, size_t c, sl_diag_t *diag,
  * comes in the file and the samples before it reach the sink as they did. */
 
 #define WIN 3                              /* rows before the block kept: the derivatives' neighbours */
-/* doubles of one column in core_t.si: WIN rows and a block, and a pad that puts the columns 9
+/* a block goes through the core SL_MEASURED_SUB rows at a time: each part's SI values, their
+ * derivatives and the samples made of them stay in the cache (L1, L2) between the passes, and
+ * the window that holds them is the same memory for every part (a window of a whole block,
+ * 2.6 MB for 5 columns, was written to the outer cache and read back from it) */
+#define SL_MEASURED_SUB 1024
+/* doubles of one column in core_t.si: WIN rows and a part, and a pad that puts the columns 9
  * cache lines apart modulo 4 KiB (a multiple of it would put the same row of every column in
- * one set of the L1 cache and make emit's reads of a row evict each other) */
-#define SI_STRIDE (SL_MEASURED_CHUNK + 72)
+ * one set of the L1 cache and make emit's reads of a row evict each other): 1096 doubles are
+ * 8768 bytes, 576 = 9 x 64 beyond 2 x 4096 */
+#define SI_STRIDE (SL_MEASURED_SUB + 72)
 
 /* where emit finds a sample's values: offsets in its row (c * SI_STRIDE), -1 when not mapped;
  * push_rows holds a copy in locals (registers), which the sink's calls leave alone */
@@ -376,9 +382,9 @@ typedef struct {
     size_t first;                     /* the first row pushed */
     size_t pushed;                    /* rows pushed: the next row is first + pushed */
     size_t e0, e1;                    /* the samples handed to the sink */
-    size_t emitted;
     size_t base;                      /* the row at offset WIN of si (rows base - WIN.. are kept) */
-    double *si;                       /* rows in SI, column c at si + c * SI_STRIDE */
+    double *si;                       /* rows in SI, column c at si + c * SI_STRIDE: the WIN rows
+                                       * before a part of a block, then the part */
     double *d1, *d2;                  /* the derivatives of q1 of a block's samples */
     double scale[SL_MEASURED_MAX_COLUMNS];
     long col_t, col_q1, col_qd1, col_angle, col_fa, col_fr, col_m, col_lambda[5];
@@ -456,6 +462,16 @@ static int scale_finite_f32(const float *raw, double scale, size_t n, double *ou
     return !bad;
 }
 
+int sl_measured_scale(const double *raw, int f32, double scale, size_t n, double *out)
+{
+    return f32 ? scale_finite_f32((const float *)raw, scale, n, out) : scale_finite(raw, scale, n, out);
+}
+
+void sl_measured_middle_derivatives(const double *t, const double *q, size_t n, double *d1, double *d2)
+{
+    middle_derivatives(t, q, n, d1, d2);
+}
+
 /* 1 when t[r + 1] > t[r] for r < n and, step > 0, |t[r + 1] - t[r] - step| <= tolerance */
 __attribute__((target_clones("avx2", "default")))
 static int times_increase(const double *t, size_t n, double step, double tolerance)
@@ -520,7 +536,6 @@ static inline __attribute__((always_inline)) int emit_at(core_t *k, const plan_t
             x->m = fabs(mm);             /* hypot(+-0, l5) = |l5| */
         }
     }
-    k->emitted++;
     int st = p->sink ? p->sink(p->ctx, x) : SL_OK;
     if (st != SL_OK && diag && diag->message[0] == '\0') /* a sink that says nothing */
         sl_diag_set(diag, st, k->m->path, 0, "t = %.6g s: the sample could not be taken (%s)", x->info.t, sl_strerror(st));
@@ -532,12 +547,82 @@ static int emit(core_t *k, size_t idx, double d1, double d2, sl_diag_t *diag)
     return emit_at(k, &k->plan, idx, d1, d2, diag);
 }
 
+/* the samples of the window's rows w0 to wb - 1 (row base + w, at offset WIN + w, completes
+ * sample base + w - 2, its derivatives of q1 at d1s[w - w0], d2s[w - w0]) to the sink, field for field as emit_at makes them, with
+ * what does not change from sample to sample in locals (registers: the stores into the sample
+ * and the sink's calls leave them alone) */
+static int emit_rows(core_t *k, size_t w0, size_t wb, const double *d1s, const double *d2s, sl_diag_t *diag)
+{
+    const plan_t p = k->plan;
+    sl_ringload_sample_t *x = &k->x;
+    double *q = k->q, *qd = k->qd, *qdd = k->qdd, *jf = k->jf;
+    const double *row0 = k->si + WIN - 2; /* sample base + w - 2 at row0 + w */
+    const size_t base = k->base, e0 = k->e0, e1 = k->e1, n_q = k->n_q, n_jf = k->n_jf;
+    size_t q_at[SL_MEASURED_MAX_COLUMNS], q_to[SL_MEASURED_MAX_COLUMNS];
+    size_t jf_at[SL_MEASURED_MAX_COLUMNS], jf_to[SL_MEASURED_MAX_COLUMNS];
+    long lambda_at[5];
+    for (size_t i = 0; i < n_q; i++)
+        q_at[i] = k->q_col[i] * SI_STRIDE, q_to[i] = k->q_index[i];
+    for (size_t i = 0; i < n_jf; i++)
+        jf_at[i] = k->jf_col[i] * SI_STRIDE, jf_to[i] = k->jf_index[i];
+    for (int i = 0; i < 5; i++)
+        lambda_at[i] = k->col_lambda[i] >= 0 ? k->col_lambda[i] * SI_STRIDE : -1;
+    for (size_t w = w0; w < wb; w++) {
+        size_t idx = base + w - 2;
+        if (idx < e0 || idx >= e1)
+            continue;
+        double d1 = d1s[w - w0], d2 = d2s[w - w0];
+        if (idx == 0) /* the first sample: the first three rows */
+            derivatives_at(k, 0, (size_t)-1, &d1, &d2);
+        const double *r = row0 + w; /* column c at r[c * SI_STRIDE] */
+        for (size_t i = 0; i < n_q; i++) /* not measured: NaN from core_begin, never changed */
+            q[q_to[i]] = r[q_at[i]];
+        for (size_t i = 0; i < n_jf; i++)
+            jf[jf_to[i]] = r[jf_at[i]];
+        qd[0] = p.qd1 >= 0 ? r[p.qd1] : d1;
+        qdd[0] = d2;
+        x->index = idx;
+        x->info.t = r[p.t];
+        if (p.by_lambda) {
+            for (int i = 0; i < 5; i++)
+                x->lambda[i] = lambda_at[i] >= 0 ? r[lambda_at[i]] : 0.0;
+            sl_ringload_bearing_loads(x->lambda, &x->fa, &x->fr, &x->m); /* Fa = -l3, Fr = hypot(l1, l2), M = hypot(l4, l5) */
+        } else {
+            double fa = p.fa >= 0 ? r[p.fa] : 0.0, fr = p.fr >= 0 ? r[p.fr] : 0.0, mm = p.m >= 0 ? r[p.m] : 0.0;
+            x->lambda[0] = fr;                 /* Fr along x: its direction is not measured */
+            x->lambda[1] = 0.0;
+            x->lambda[2] = -fa;                /* Fa = -lambda3 (ringload.h) */
+            if (p.angle >= 0) {
+                double psi = r[p.angle];
+                x->lambda[3] = -mm * sin(psi); /* analysis/loadcase.c: M at angle psi from Fr's direction */
+                x->lambda[4] = mm * cos(psi);
+                sl_ringload_bearing_loads(x->lambda, &x->fa, &x->fr, &x->m);
+            } else {
+                x->lambda[3] = -mm * 0.0;      /* psi = 0: -M sin 0, the zero's sign as the angle's formula gives it */
+                x->lambda[4] = mm;             /* M cos 0 */
+                x->fa = -x->lambda[2];         /* sl_ringload_bearing_loads: Fa = -l3, */
+                x->fr = fabs(fr);              /* hypot(l1, 0) = |l1| (C11 F.10.4.3), */
+                x->m = fabs(mm);               /* hypot(+-0, l5) = |l5| */
+            }
+        }
+        int st = p.sink ? p.sink(p.ctx, x) : SL_OK;
+        if (st != SL_OK) {
+            if (diag && diag->message[0] == '\0') /* a sink that says nothing */
+                sl_diag_set(diag, st, k->m->path, 0, "t = %.6g s: the sample could not be taken (%s)", x->info.t,
+                            sl_strerror(st));
+            return st;
+        }
+    }
+    return SL_OK;
+}
+
 /* check row r of the block (raw: the file's values, column c at raw[c * SL_MEASURED_CHUNK];
- * its SI values are in the window already) as it comes, and emit the sample it completes */
-static int push_row(core_t *k, const source_t *src, const double *raw, size_t r, sl_diag_t *diag)
+ * its SI values are in the window already, the part that starts at row ra of the block at its
+ * offset WIN) as it comes, and emit the sample it completes */
+static int push_row(core_t *k, const source_t *src, const double *raw, size_t ra, size_t r, sl_diag_t *diag)
 {
     const sl_measured_t *m = k->m;
-    size_t idx = k->base + r;
+    size_t idx = k->base + (r - ra);
     char what[256];
     for (size_t c = 0; c < m->n_columns; c++) {
         double v = sl_measured_raw(src, raw, c, r), w = value(k, idx, (long)c);
@@ -569,57 +654,58 @@ static int push_row(core_t *k, const source_t *src, const double *raw, size_t r,
     return SL_OK;
 }
 
-/* rows ra to rb - 1 of the block (raw, as push_row) through the core */
+/* rows ra to rb - 1 of the block (raw, as push_row; at most SL_MEASURED_SUB) through the core:
+ * their SI values at offset WIN of the window (row base + w at offset WIN + w) */
 static int push_rows(core_t *k, const source_t *src, const double *raw, size_t ra, size_t rb, sl_diag_t *diag)
 {
     const sl_measured_t *m = k->m;
+    size_t n = rb - ra;
     int clean = 1, st = SL_OK;
     for (size_t c = 0; c < m->n_columns; c++)
-        clean &= src->f32[c] ? scale_finite_f32((const float *)(raw + c * SL_MEASURED_CHUNK) + ra, k->scale[c], rb - ra,
-                                                k->si + c * SI_STRIDE + WIN + ra)
-                             : scale_finite(raw + c * SL_MEASURED_CHUNK + ra, k->scale[c], rb - ra,
-                                            k->si + c * SI_STRIDE + WIN + ra);
+        clean &= src->f32[c] ? scale_finite_f32((const float *)(raw + c * SL_MEASURED_CHUNK) + ra, k->scale[c], n,
+                                                k->si + c * SI_STRIDE + WIN)
+                             : scale_finite(raw + c * SL_MEASURED_CHUNK + ra, k->scale[c], n, k->si + c * SI_STRIDE + WIN);
     const double *t = k->si + (size_t)k->col_t * SI_STRIDE;
     if (clean) /* each row's time against the row before (the first row of all: none) */
-        clean = k->pushed > 0 ? times_increase(t + WIN + ra - 1, rb - ra, m->step, m->step_tolerance)
-                              : times_increase(t + WIN + ra, rb - ra - 1, m->step, m->step_tolerance);
+        clean = k->pushed > 0 ? times_increase(t + WIN - 1, n, m->step, m->step_tolerance)
+                              : times_increase(t + WIN, n - 1, m->step, m->step_tolerance);
     if (!clean) {
         for (size_t r = ra; r < rb && st == SL_OK; r++)
-            st = push_row(k, src, raw, r, diag);
+            st = push_row(k, src, raw, ra, r, diag);
         return st;
     }
-    /* row base + r completes sample base + r - 2, once three rows are in; its rows are at r..r+2 */
-    size_t need = k->first + 2 > k->base ? k->first + 2 - k->base : 0, r0 = ra > need ? ra : need;
-    if (r0 < rb)
-        middle_derivatives(t + r0, k->si + (size_t)k->col_q1 * SI_STRIDE + r0, rb - r0, k->d1 + r0, k->d2 + r0);
-    const plan_t plan = k->plan;
-    for (size_t r = r0; r < rb && st == SL_OK; r++) {
-        size_t idx = k->base + r - 2;
-        double d1 = k->d1[r], d2 = k->d2[r];
-        if (idx < k->e0 || idx >= k->e1)
-            continue;
-        if (idx == 0) /* the first sample: the first three rows */
-            derivatives_at(k, 0, (size_t)-1, &d1, &d2);
-        st = emit_at(k, &plan, idx, d1, d2, diag);
+    /* row base + w completes sample base + w - 2 (block row ra + w - 2), once three rows are in;
+     * its rows are at w..w+2.  The reading process gave the derivatives of block rows 1 to n - 2
+     * (src->d1): those from w1 on are its; before, the block's first rows, this core's */
+    size_t w0 = k->first + 2 > k->base ? k->first + 2 - k->base : 0, w1 = n;
+    if (src->d1)
+        w1 = ra >= 3 ? 0 : 3 - ra < n ? 3 - ra : n;
+    if (w1 < w0)
+        w1 = w0;
+    if (w0 < w1) {
+        middle_derivatives(t + w0, k->si + (size_t)k->col_q1 * SI_STRIDE + w0, w1 - w0, k->d1, k->d2);
+        st = emit_rows(k, w0, w1, k->d1, k->d2, diag);
     }
-    k->pushed += rb - ra;
+    if (st == SL_OK && w1 < n)
+        st = emit_rows(k, w1, n, src->d1 + ra + w1 - 2, src->d2 + ra + w1 - 2, diag);
+    k->pushed += n;
     return st;
 }
 
-/* the block of n rows read through the core, SL_MEASURED_SUB rows at a time (what one row's
- * columns and derivatives take stays in the cache between the passes) */
-#define SL_MEASURED_SUB 1024
+/* the block of n rows read through the core, SL_MEASURED_SUB rows at a time, each part's last
+ * WIN rows kept at the window's start for the next */
 static int push_block(core_t *k, const source_t *src, const double *raw, size_t n, sl_diag_t *diag)
 {
     int st = SL_OK;
-    for (size_t ra = 0; ra < n && st == SL_OK; ra += SL_MEASURED_SUB)
-        st = push_rows(k, src, raw, ra, ra + SL_MEASURED_SUB < n ? ra + SL_MEASURED_SUB : n, diag);
-    if (st != SL_OK)
-        return st;
-    for (size_t c = 0; c < k->m->n_columns; c++) /* the last WIN rows before the next block */
-        memmove(k->si + c * SI_STRIDE, k->si + c * SI_STRIDE + n, WIN * sizeof *k->si);
-    k->base += n;
-    return SL_OK;
+    for (size_t ra = 0; ra < n && st == SL_OK; ra += SL_MEASURED_SUB) {
+        size_t rb = ra + SL_MEASURED_SUB < n ? ra + SL_MEASURED_SUB : n;
+        if ((st = push_rows(k, src, raw, ra, rb, diag)) != SL_OK)
+            break;
+        for (size_t c = 0; c < k->m->n_columns; c++)
+            memmove(k->si + c * SI_STRIDE, k->si + c * SI_STRIDE + (rb - ra), WIN * sizeof *k->si);
+        k->base += rb - ra;
+    }
+    return st;
 }
 
 static int core_begin(core_t *k, const sl_measured_t *m, sl_ringload_sink_t sink, void *ctx, sl_diag_t *diag)
@@ -719,6 +805,7 @@ static int stream(const sl_measured_t *m, sl_measured_t *mw, sl_ringload_sink_t 
     source_t src;
     memset(k, 0, sizeof *k);
     int st = source_open(&src, mw, m, first, end == n ? (size_t)-1 : end, diag);
+    src.derive = 1; /* HDF5: the reading process makes the derivatives of q1 too */
     if (st == SL_OK)
         st = core_begin(k, m, sink, ctx, diag);
     k->first = k->base = first;

@@ -24,7 +24,11 @@
  * RANGE (read the rows start to end), FREE (a block given back), BLOCK (a block filled, or a
  * diagnostic), OPENED (the open's result: the samples, which columns come as floats, the
  * units read, or a diagnostic).  IEEE float32 datasets come as floats (half the bytes; made
- * doubles exactly where read, sl_measured_raw), every other type as the library's doubles.  A
+ * doubles exactly where read, sl_measured_raw), every other type as the library's doubles.  In a
+ * run (RANGE's derive) the child also makes the derivatives of q1 of the rows inside each block
+ * (lib_derive: the core's own conversion and formula, the same bits) into two more columns of
+ * the slot, so that this process, which checks every row and makes every sample, has that pass
+ * less (the bench's 10^7 samples: its CPU some 70 -> 56 ms, the child's 23 -> 45 ms).  A
  * child that dies, gives no answer within the timeout or sends what the protocol does not
  * allow makes the file "a damaged HDF5 file" (SL_EINVAL, exit 2); its diagnostics are the
  * library path's own, passed on word for word.  The child is killed and reaped by the close
@@ -70,6 +74,7 @@ typedef struct {
     uint64_t start, count;     /* RANGE: rows start to count - 1 (end); BLOCK: its rows; OPENED: the samples */
     int64_t status, line;      /* BLOCK, OPENED: SL_OK, or the diagnostic's status and line, its text after */
     uint64_t text;             /* bytes of text after the message (a diagnostic, or OPENED's units) */
+    uint64_t derive;           /* RANGE: make the derivatives of q1 too; BLOCK: they are in the slot */
 } msg_t;
 
 static int timeout_ms = 60000; /* a block of 65536 samples takes milliseconds: a minute is a hang */
@@ -87,6 +92,7 @@ typedef struct {
     size_t n;                  /* samples of every dataset */
     char unit[SL_MEASURED_MAX_COLUMNS][UNIT_LEN]; /* the "unit" attributes as read */
     unsigned char f32[SL_MEASURED_MAX_COLUMNS];   /* IEEE float32 in the file: handed over as floats */
+    double *si;                /* 2 x (DERIVE_PART + 2): t and q1 of rows of a block in SI units */
 } lib_t;
 
 static int fail(lib_t *src, const char *dataset, sl_diag_t *diag, const char *what)
@@ -364,6 +370,39 @@ static int lib_read(lib_t *src, hsize_t start, hsize_t count, double *out, sl_di
     return st;
 }
 
+#define DERIVE_PART 1024 /* rows a pass of lib_derive: their SI values stay in the cache */
+
+/* the derivatives of q1 at rows 1 to count - 2 of the block at out (its columns as lib_read
+ * put them) into its two columns after the file's, as the core makes them (sl_measured_scale,
+ * sl_measured_middle_derivatives: the same bits); 0, or -1 when t or q1 is not finite there
+ * (the core refuses the row; no derivatives are sent) */
+static int lib_derive(lib_t *src, uint64_t count, double *out)
+{
+    const sl_measured_t *m = src->m;
+    size_t nc = m->n_columns, col[2] = {nc, nc};
+    for (size_t c = 0; c < nc; c++) {
+        if (m->column[c].kind == SL_MQ_T)
+            col[0] = c;
+        if (m->column[c].kind == SL_MQ_Q && m->column[c].index == 0)
+            col[1] = c;
+    }
+    if (col[0] >= nc || col[1] >= nc || count < 3 || !src->si)
+        return -1;
+    double *d1 = out + nc * SL_MEASURED_CHUNK, *d2 = d1 + SL_MEASURED_CHUNK;
+    for (size_t r = 0; r + 2 < count; r += DERIVE_PART) { /* rows r to r + len + 1 give the middles r + 1.. */
+        size_t len = count - 2 - r < DERIVE_PART ? count - 2 - r : DERIVE_PART;
+        for (int i = 0; i < 2; i++) {
+            const double *raw = out + col[i] * SL_MEASURED_CHUNK;
+            raw = src->f32[col[i]] ? (const double *)((const float *)raw + r) : raw + r;
+            if (!sl_measured_scale(raw, src->f32[col[i]], m->column[col[i]].scale, len + 2,
+                                   src->si + (size_t)i * (DERIVE_PART + 2)))
+                return -1;
+        }
+        sl_measured_middle_derivatives(src->si, src->si + DERIVE_PART + 2, len, d1 + 1 + r, d2 + 1 + r);
+    }
+    return 0;
+}
+
 /* the whole of n bytes sent (0) or the peer gone (-1) */
 static int send_all(int fd, const void *p, size_t n)
 {
@@ -469,8 +508,9 @@ static void child_main(source_t *src, int units, int fd, double *slots, pid_t pa
     size_t nc = src->m->n_columns;
     if (send_all(fd, lib.f32, nc) != 0 || (units && send_all(fd, lib.unit, nc * UNIT_LEN) != 0))
         _exit(0);
-    uint64_t epoch = 0, pos = 0, end = 0;
+    uint64_t epoch = 0, pos = 0, end = 0, derive = 0;
     int is_free[SLOTS] = {1, 1, 1};
+    lib.si = malloc(2 * (DERIVE_PART + 2) * sizeof *lib.si); /* NULL: no derivatives sent, the core makes them */
     for (;;) {
         int slot = -1;
         for (int s = 0; s < SLOTS && slot < 0; s++)
@@ -488,13 +528,16 @@ static void child_main(source_t *src, int units, int fd, double *slots, pid_t pa
                 epoch = in.epoch;
                 pos = in.start;
                 end = in.count;
+                derive = in.derive;
             } else
                 _exit(0);
             continue;
         }
         uint64_t count = end - pos < SL_MEASURED_CHUNK ? end - pos : SL_MEASURED_CHUNK;
-        st = lib_read(&lib, pos, count, slots + (size_t)slot * nc * SL_MEASURED_CHUNK, &diag);
+        double *out = slots + (size_t)slot * (nc + 2) * SL_MEASURED_CHUNK;
+        st = lib_read(&lib, pos, count, out, &diag);
         msg = (msg_t){.kind = MSG_BLOCK, .epoch = epoch, .slot = (uint64_t)slot, .start = pos, .count = count};
+        msg.derive = st == SL_OK && derive && lib_derive(&lib, count, out) == 0;
         if (child_send(fd, &msg, st, &diag) != 0)
             _exit(0);
         if (st != SL_OK) {
@@ -511,7 +554,8 @@ static void child_main(source_t *src, int units, int fd, double *slots, pid_t pa
 struct sl_h5_child {
     pid_t pid;
     int fd;
-    double *slots;             /* SLOTS x n_columns x SL_MEASURED_CHUNK, shared */
+    double *slots;             /* SLOTS x (n_columns + 2) x SL_MEASURED_CHUNK, shared: the columns, then
+                                * the derivatives of q1 (d1, d2) when the child made them */
     size_t bytes;
     int held;                  /* the slot src->buf is in, -1: none */
     uint64_t epoch, next, end; /* the range asked for, its next row */
@@ -570,7 +614,8 @@ static int child_diag_copy(sl_diag_t *diag, const sl_diag_t *from)
 
 static int child_post(source_t *src, uint32_t kind, uint64_t epoch, uint64_t slot, uint64_t start, uint64_t count)
 {
-    msg_t msg = {.magic = MSG_MAGIC, .kind = kind, .epoch = epoch, .slot = slot, .start = start, .count = count};
+    msg_t msg = {.magic = MSG_MAGIC, .kind = kind, .epoch = epoch, .slot = slot, .start = start, .count = count,
+                 .derive = (uint64_t)(src->derive != 0)};
     return send_all(src->h5->fd, &msg, sizeof msg);
 }
 
@@ -617,7 +662,7 @@ int sl_measured_hdf5_open(source_t *src, int units, sl_diag_t *diag)
         free(h);
         return sl_diag_set(diag, SL_ENOMEM, m->path, 0, "no socket for the HDF5 reading process");
     }
-    h->bytes = SLOTS * m->n_columns * SL_MEASURED_CHUNK * sizeof(double);
+    h->bytes = SLOTS * (m->n_columns + 2) * SL_MEASURED_CHUNK * sizeof(double);
     h->slots = mmap(NULL, h->bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
     h->held = -1;
     h->fd = sv[0];
@@ -652,6 +697,7 @@ int sl_measured_hdf5_read(source_t *src, sl_diag_t *diag)
     if (count > SL_MEASURED_CHUNK)
         count = SL_MEASURED_CHUNK;
     src->n = 0;
+    src->d1 = src->d2 = NULL;
     char what[128];
     snprintf(what, sizeof what, "reading its samples %zu to %zu", pos, pos + (count ? count : 1) - 1);
     if (!h || h->pid == 0)
@@ -688,9 +734,15 @@ int sl_measured_hdf5_read(source_t *src, sl_diag_t *diag)
             h->end = 0; /* the child stopped this range */
             return child_diag(src, &msg, diag, what);
         }
+        if (msg.derive > 1 || (msg.derive && !src->derive))
+            return damaged(src, -3, what, diag);
         h->held = (int)msg.slot;
         h->next = pos + count;
-        src->buf = h->slots + msg.slot * src->m->n_columns * SL_MEASURED_CHUNK;
+        src->buf = h->slots + msg.slot * (src->m->n_columns + 2) * SL_MEASURED_CHUNK;
+        if (msg.derive) {
+            src->d1 = src->buf + src->m->n_columns * SL_MEASURED_CHUNK;
+            src->d2 = src->d1 + SL_MEASURED_CHUNK;
+        }
         src->n = count;
         src->h5_pos += count;
         return SL_OK;

@@ -21,6 +21,9 @@ typedef struct {
     size_t n;                   /* rows in buf after a read, 0 at the end */
     unsigned char f32[SL_MEASURED_MAX_COLUMNS]; /* HDF5: column c of buf holds floats (the file's IEEE
                                  * float32, converted to double exactly where read: sl_measured_raw) */
+    int derive;                 /* HDF5: ask the reading process for the derivatives of q1 (a run) */
+    const double *d1, *d2;      /* HDF5, derive: the derivatives of q1 at rows 1 to n - 2 of buf (row r at
+                                 * d1[r]: sl_measured_middle_derivatives of its neighbours), NULL when none */
 } source_t;
 
 /* the file's value of column c, row r of a block buf read from src (a double, or a float made one) */
@@ -28,6 +31,15 @@ static inline double sl_measured_raw(const source_t *src, const double *buf, siz
 {
     return src->f32[c] ? (double)((const float *)(buf + c * SL_MEASURED_CHUNK))[r] : buf[c * SL_MEASURED_CHUNK + r];
 }
+
+/* out = raw * scale for n values of a block's column (floats when f32, each made a double
+ * exactly first); 1 when every one is finite.  The core's conversion, which the HDF5 reading
+ * process makes too for the derivatives it hands over: the same bits */
+int sl_measured_scale(const double *raw, int f32, double scale, size_t n, double *out);
+
+/* d/dt and d2/dt2 at the middle node of t[r..r+2], q[r..r+2] into d1[r], d2[r], r < n: the
+ * core's derivatives of q1 (Lagrange's quadratic through three samples), bit for bit */
+void sl_measured_middle_derivatives(const double *t, const double *q, size_t n, double *d1, double *d2);
 
 /* the column's SI scale from its unit: the case's, else the file's (file_unit NULL or "");
  * suffix: the file's unit is a CSV header's NAME_UNIT suffix, ignored when the case gives a
