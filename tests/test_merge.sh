@@ -93,6 +93,15 @@ part_computed() {
   "$SL" merge -q whole.state -o out/r.pdf; [ $? -le 1 ] && ok || bad "merge of the whole case's state failed"
   diff -r ref out >&2 && ok || bad "the merge of the whole case's state differs from the one run"
   rm -rf out
+  # the state records the case's absolute path: merge names it relative to the working folder
+  # below which it lies (cases/...), and as recorded from elsewhere; the same file is read
+  "$SL" merge whole.state -o out/r.pdf > "$T/verdict" 2>&1; [ $? -le 1 ] && ok || bad "merge (verdict) failed"
+  head -1 "$T/verdict" | grep -q "^cases/excavator-working-cycle.xml: report out/r.pdf" && ok ||
+    { bad "merge does not name the case relative to the working folder"; head -1 "$T/verdict" >&2; }
+  (mkdir -p "$T/else" && cd "$T/else" && "$SL" merge "$T/w/whole.state" -o r.pdf) > "$T/verdict" 2>&1
+  head -1 "$T/verdict" | grep -q "^$CASE: report r.pdf" && ok ||
+    { bad "merge from another folder does not name the case as recorded"; head -1 "$T/verdict" >&2; }
+  rm -rf out "$T/else"
 
   # map with GNU parallel on 2 cores, merge, compare (the states given in reverse order)
   for N in $PIECES; do

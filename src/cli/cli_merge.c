@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "numparse.h"
@@ -184,9 +185,26 @@ static char *report_base(const char *pdf)
     return b;
 }
 
-/* the case all states name, checked against its fingerprint; first[i]: state i's first sample */
-static int merge_case(char *const *states, size_t n, const char *given, char *path, size_t size, size_t *first,
-                      sl_diag_t *diag)
+/* the case a state recorded (absolute, cli_state_run) as the user sees it: relative to the
+ * working folder when it lies below it, else as recorded.  The same file either way, so it is
+ * read, hashed and checked as before */
+static void case_shown(const char *recorded, char *path, size_t size)
+{
+    char cwd[SL_STATE_MAX_PATH];
+    size_t n = getcwd(cwd, sizeof cwd) ? strlen(cwd) : 0;
+    if (n > 0 && cwd[n - 1] == '/')
+        n--; /* the root folder */
+    if (n > 0 && recorded[0] == '/' && strncmp(recorded, cwd, n) == 0 && recorded[n] == '/' && recorded[n + 1])
+        snprintf(path, size, "%s", recorded + n + 1);
+    else
+        snprintf(path, size, "%s", recorded);
+}
+
+/* the case all states name, checked against its fingerprint (path: --case as given, else the
+ * recorded case as case_shown shows it; recorded: as the first state recorded it); first[i]:
+ * state i's first sample */
+static int merge_case(char *const *states, size_t n, const char *given, char *path, char *recorded, size_t size,
+                      size_t *first, sl_diag_t *diag)
 {
     sl_state_info_t *head = malloc(2 * sizeof *head), *info = head + 1;
     if (!head)
@@ -202,7 +220,11 @@ static int merge_case(char *const *states, size_t n, const char *given, char *pa
     }
     unsigned char sha[32];
     if (st == SL_OK) {
-        snprintf(path, size, "%s", given ? given : head->case_path);
+        snprintf(recorded, size, "%s", head->case_path);
+        if (given)
+            snprintf(path, size, "%s", given);
+        else
+            case_shown(head->case_path, path, size);
         /* a case is read whole, within a duty cycle's limit: so is the file a state names */
         st = sl_sha256_file_max(path, (unsigned long long)SL_DUTYCYCLE_MAX_BYTES, "the limit for a duty cycle",
                                 sha, diag);
@@ -240,7 +262,7 @@ static int merge_run(char *const *states, size_t n, const merge_options_t *o)
 {
     sl_diag_t diag;
     sl_diag_clear(&diag);
-    char case_path[SL_STATE_MAX_PATH];
+    char case_path[SL_STATE_MAX_PATH], recorded[SL_STATE_MAX_PATH] = "";
     sl_run_t run;
     memset(&run, 0, sizeof run);
     size_t *first = calloc(n, sizeof *first);
@@ -258,7 +280,7 @@ static int merge_run(char *const *states, size_t n, const merge_options_t *o)
     int rc = first && order && pdf && (json || (device && !o->json)) ? SL_OK
                                                          : sl_diag_set(&diag, SL_ENOMEM, states[0], 0, "out of memory");
     if (rc == SL_OK)
-        rc = merge_case(states, n, o->case_path, case_path, sizeof case_path, first, &diag);
+        rc = merge_case(states, n, o->case_path, case_path, recorded, sizeof case_path, first, &diag);
     if (rc == SL_OK)
         rc = sl_dutycycle_load(case_path, &run.dc, &diag);
     if (rc == SL_OK) { /* each state read, its inputs checked and folded in, one at a time */
@@ -272,7 +294,9 @@ static int merge_run(char *const *states, size_t n, const merge_options_t *o)
     for (size_t i = 0; rc == SL_OK && i < n; i++)
         rc = sl_outset_protect(set, states[i], &diag);
     if (rc == SL_OK) {
-        sl_run_names_t names = {.base = base, .pdf = pdf, .json = json, .input_name = case_path,
+        /* the outputs name the case as the pieces' runs recorded it (a merge's outputs are the one
+         * run's), or as --case gives it */
+        sl_run_names_t names = {.base = base, .pdf = pdf, .json = json, .input_name = o->case_path ? case_path : recorded,
                                 .version = SLEWLIFE_VERSION};
         rc = sl_run_write(&run, &names, set, &diag);
         if (rc == SL_OK)
