@@ -17,6 +17,10 @@
  *       virtual:PATH   a virtual dataset mapping the whole of PATH:/NAME (PATH written)
  *       unwritten      chunked by 512 samples, only the first half of them written
  *       empty          contiguous, never written (its storage never allocated)
+ *       be, int        big-endian float64, big-endian 32-bit integers (the values truncated)
+ *       fill           chunked by 512 samples with a fill value (-1), every chunk written
+ *       short          one sample fewer than the other columns
+ *       2d, scalar     two dimensions (n/2 x 2), none (one value)
  *   measured_h5gen OUT.h5 --bomb N                   a file of some 2 MB that makes the library
  *                                                    allocate 2 GiB: t (s, 0, 0.01, ...), Fa,
  *                                                    Fr (kN), q1 (deg) of N samples, and M
@@ -121,8 +125,13 @@ static int column_hole(hid_t file, const char *name, const char *unit, const cha
     if (strncmp(kind, "extlink:", 8) == 0)
         return (stat(path, &sb) != 0 && file_with_column(path, name, unit, v, n) != 0) ||
                H5Lcreate_external(path, name, file, name, H5P_DEFAULT, H5P_DEFAULT) < 0 ? -1 : 0;
-    hid_t space = H5Screate_simple(1, &n, NULL), plist = H5Pcreate(H5P_DATASET_CREATE);
+    hsize_t dims2[2] = {n / 2, 2}, short_n = n - 1;
+    hid_t space = strcmp(kind, "2d") == 0 ? H5Screate_simple(2, dims2, NULL)
+                  : strcmp(kind, "scalar") == 0 ? H5Screate(H5S_SCALAR)
+                  : H5Screate_simple(1, strcmp(kind, "short") == 0 ? &short_n : &n, NULL);
+    hid_t plist = H5Pcreate(H5P_DATASET_CREATE), type = H5T_IEEE_F64LE;
     hsize_t chunk = 512, half = n / 2, zero = 0;
+    double fill = -1.0;
     int write = 1, bad = 0;
     if (strncmp(kind, "external:", 9) == 0)
         bad = H5Pset_external(plist, path, 0, n * sizeof(double)) < 0;
@@ -135,9 +144,15 @@ static int column_hole(hid_t file, const char *name, const char *unit, const cha
         bad = H5Pset_chunk(plist, 1, &chunk) < 0;
     else if (strcmp(kind, "empty") == 0)
         write = 0;
-    else
-        bad = 1;
-    hid_t set = bad ? -1 : H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+    else if (strcmp(kind, "be") == 0) /* big-endian float64: read as its values */
+        type = H5T_IEEE_F64BE;
+    else if (strcmp(kind, "int") == 0) /* 32-bit big-endian integers (the values truncated): read as integers */
+        type = H5T_STD_I32BE;
+    else if (strcmp(kind, "fill") == 0) /* chunked with a fill value, every chunk written: read as written */
+        bad = H5Pset_chunk(plist, 1, &chunk) < 0 || H5Pset_fill_value(plist, H5T_NATIVE_DOUBLE, &fill) < 0;
+    else if (strcmp(kind, "short") != 0 && strcmp(kind, "2d") != 0 && strcmp(kind, "scalar") != 0)
+        bad = 1; /* short: one sample fewer than the others; 2d: n/2 x 2; scalar: one value, no dimension */
+    hid_t set = bad ? -1 : H5Dcreate2(file, name, type, space, H5P_DEFAULT, plist, H5P_DEFAULT);
     bad = set < 0 || unit_write(set, unit) != 0;
     if (!bad && write && strcmp(kind, "unwritten") == 0) {
         hid_t mem = H5Screate_simple(1, &half, NULL), fs = H5Dget_space(set);
@@ -146,7 +161,7 @@ static int column_hole(hid_t file, const char *name, const char *unit, const cha
         H5Sclose(fs);
         H5Sclose(mem);
     } else if (!bad && write)
-        bad = H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) < 0;
+        bad = H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) < 0; /* the first values */
     if (set >= 0)
         H5Dclose(set);
     H5Pclose(plist);

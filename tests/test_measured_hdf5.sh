@@ -52,6 +52,28 @@ gen "virtual:$T/source.h5"; refused "a virtual dataset" "virtual"
 rm -f "$T/source.h5"; refused "a virtual dataset whose source is missing" "virtual"
 gen unwritten; refused "unwritten chunks" "never written"
 gen empty; refused "a dataset never written" "never written"
+gen short; refused "a dataset one sample shorter" "samples, dataset 'time'"
+gen 2d; refused "a dataset of two dimensions" "must be one-dimensional"
+gen scalar; refused "a dataset of no dimension (a scalar)" "must be one-dimensional"
+# stored otherwise but every sample in the file: read as written.  Reference: the good file's
+# run (above, contiguous little-endian float64): big-endian float64 and a fill value with every
+# chunk written give its results exactly (the JSON without its input digests and outputs)
+"$GEN" "$T/m.h5" cases/excavator-measured.csv $COLS 2>"$T/err" && ok || bad "measured_h5gen failed"
+timeout 20 "$SL" run "$T/case.xml" -o "$T/good/m.pdf" >/dev/null 2>"$T/err"; [ $? -le 1 ] && ok || { bad "the good file's run failed"; cat "$T/err" >&2; }
+for kind in be fill; do
+  gen $kind
+  timeout 20 "$SL" run "$T/case.xml" -o "$T/$kind/m.pdf" >/dev/null 2>"$T/err"; [ $? -le 1 ] && ok || { bad "$kind: run failed"; cat "$T/err" >&2; }
+  python3 -c '
+import json, sys
+def strip(p):
+    j = json.load(open(p))
+    for k in ("input_sha256", "outputs", "inputs", "document"): j.pop(k, None)
+    for c in j.get("cycles", []): c.get("measured", {}).pop("sha256", None)
+    return j
+sys.exit(0 if strip(sys.argv[1]) == strip(sys.argv[2]) else 1)' "$T/good/m.json" "$T/$kind/m.json" && ok ||
+    bad "$kind: the results differ from the contiguous float64 file's"
+done
+gen int; timeout 20 "$SL" validate "$T/case.xml" >/dev/null 2>"$T/err" && ok || { bad "int: 32-bit big-endian integers refused"; cat "$T/err" >&2; }
 
 # a file that crashes libhdf5 1.10 itself (a SEGV in H5Lexists, found by fuzz_hdf5; kept as its
 # seed tests/fuzz/seeds/hdf5-libhdf5-segv.h5): the metadata are opened in a child process first,

@@ -47,8 +47,8 @@ export SLEWLIFE_FUZZ_CASE="$T/sc/cases/small.xml"
    "$B/fuzz_state" -runs=0 "$T/state" > "$T/state-seed.log" 2>&1) || { echo "fuzz_state: no seed" >&2; tail -20 "$T/state-seed.log" >&2; exit 1; }
 # the HDF5 reader's seeds, written by measured_h5gen: the bench's synthetic history (its units in
 # the datasets' attributes, t float64, the rest float32), the same columns from a CSV as float64
-# and float32, and the stored ways the reader refuses (chunks never written, storage never
-# allocated)
+# and float32, the stored ways the reader refuses (chunks never written, storage never
+# allocated) and the other stored forms below
 mkdir -p "$T/h5"
 "$B/measured_h5gen" "$T/h5/synthetic.h5" --synthetic 60 0.01 > /dev/null
 awk 'BEGIN { print "t,Fa,Fr,M,q1"; for (k = 0; k < 40; k++) printf "%.2f,%g,%g,%g,%g\n", k * 0.01, 100 + k, 20 - k / 4, 300 * sin(k / 5), 9 * k }' \
@@ -58,9 +58,14 @@ awk 'BEGIN { print "t,Fa,Fr,M,q1"; for (k = 0; k < 1100; k++) printf "%.2f,%g,%g
   > "$T/h5/long.csv" # chunks of 512: more than two
 "$B/measured_h5gen" "$T/h5/unwritten.h5" --hole M=unwritten "$T/h5/long.csv" t:s Fa:kN Fr:kN M:kN·m q1:deg > /dev/null
 "$B/measured_h5gen" "$T/h5/empty.h5" --hole Fa=empty "$T/h5/small.csv" t:s Fa:kN Fr:kN M:kN·m q1:deg > /dev/null
+# and the other stored forms of test_measured_hdf5.sh: big-endian float64, big-endian integers, a
+# fill value (all read), a column one sample short, of two dimensions, a scalar (all refused)
+for kind in be int fill short 2d scalar; do
+  "$B/measured_h5gen" "$T/h5/$kind.h5" --hole "M=$kind" "$T/h5/long.csv" t:s Fa:kN Fr:kN M:kN·m q1:deg > /dev/null
+done
 rm -f "$T/h5/small.csv" "$T/h5/long.csv"
 cp tests/fuzz/seeds/hdf5-libhdf5-segv.h5 "$T/h5/" # a file that crashed libhdf5 itself: refused since (measured_hdf5.c)
-[ "$(ls "$T/h5" | wc -l)" = 5 ] || { echo "fuzz_hdf5: the seeds were not written" >&2; exit 1; }
+[ "$(ls "$T/h5" | wc -l)" = 11 ] || { echo "fuzz_hdf5: the seeds were not written" >&2; exit 1; }
 status=0
 for target in dutycycle:xml series:csv run:xml state:state hdf5:h5; do
   name=${target%%:*}
