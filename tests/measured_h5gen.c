@@ -21,6 +21,9 @@
  *       fill           chunked by 512 samples with a fill value (-1), every chunk written
  *       short          one sample fewer than the other columns
  *       2d, scalar     two dimensions (n/2 x 2), none (one value)
+ *       nofilter       chunked by 512 samples through a filter of this program's own (id 32000)
+ *       compact        in the object header (under 64 KiB)
+ *       bigchunk       extendible, one chunk of 2^20 samples, larger than the data
  *   measured_h5gen OUT.h5 --bomb N                   a file of some 2 MB that makes the library
  *                                                    allocate 2 GiB: t (s, 0, 0.01, ...), Fa,
  *                                                    Fr (kN), q1 (deg) of N samples, and M
@@ -117,6 +120,23 @@ static int file_with_column(const char *path, const char *name, const char *unit
     return bad ? -1 : 0;
 }
 
+/* the filter of --hole NAME=nofilter: a filter of this program's own (the identity), id 32000 (of
+ * the range The HDF Group assigns to third parties), which no reader's library holds */
+#define OWN_FILTER 32000
+static size_t own_filter(unsigned flags, size_t cd_nelmts, const unsigned cd_values[], size_t nbytes, size_t *buf_size,
+                         void **buf)
+{
+    (void)flags, (void)cd_nelmts, (void)cd_values, (void)buf_size, (void)buf;
+    return nbytes;
+}
+
+static int own_filter_register(void)
+{
+    static const H5Z_class2_t cls = {H5Z_CLASS_T_VERS, (H5Z_filter_t)OWN_FILTER, 1, 1, "slewlife test filter", NULL,
+                                     NULL, own_filter};
+    return H5Zregister(&cls) < 0 ? -1 : 0;
+}
+
 /* column NAME stored as KIND says (see the usage above); 0 or -1 */
 static int column_hole(hid_t file, const char *name, const char *unit, const char *kind, const double *v, hsize_t n)
 {
@@ -126,7 +146,9 @@ static int column_hole(hid_t file, const char *name, const char *unit, const cha
         return (stat(path, &sb) != 0 && file_with_column(path, name, unit, v, n) != 0) ||
                H5Lcreate_external(path, name, file, name, H5P_DEFAULT, H5P_DEFAULT) < 0 ? -1 : 0;
     hsize_t dims2[2] = {n / 2, 2}, short_n = n - 1;
+    hsize_t unlimited = H5S_UNLIMITED, big = (hsize_t)1 << 20;
     hid_t space = strcmp(kind, "2d") == 0 ? H5Screate_simple(2, dims2, NULL)
+                  : strcmp(kind, "bigchunk") == 0 ? H5Screate_simple(1, &n, &unlimited)
                   : strcmp(kind, "scalar") == 0 ? H5Screate(H5S_SCALAR)
                   : H5Screate_simple(1, strcmp(kind, "short") == 0 ? &short_n : &n, NULL);
     hid_t plist = H5Pcreate(H5P_DATASET_CREATE), type = H5T_IEEE_F64LE;
@@ -148,6 +170,13 @@ static int column_hole(hid_t file, const char *name, const char *unit, const cha
         type = H5T_IEEE_F64BE;
     else if (strcmp(kind, "int") == 0) /* 32-bit big-endian integers (the values truncated): read as integers */
         type = H5T_STD_I32BE;
+    else if (strcmp(kind, "nofilter") == 0) /* chunked through a filter the reader cannot have */
+        bad = own_filter_register() != 0 || H5Pset_chunk(plist, 1, &chunk) < 0 ||
+              H5Pset_filter(plist, (H5Z_filter_t)OWN_FILTER, H5Z_FLAG_MANDATORY, 0, NULL) < 0;
+    else if (strcmp(kind, "compact") == 0) /* in the object header (a small dataset): read as written */
+        bad = H5Pset_layout(plist, H5D_COMPACT) < 0;
+    else if (strcmp(kind, "bigchunk") == 0) /* one chunk of 2^20 samples (8 MiB), larger than the data */
+        bad = H5Pset_chunk(plist, 1, &big) < 0;
     else if (strcmp(kind, "fill") == 0) /* chunked with a fill value, every chunk written: read as written */
         bad = H5Pset_chunk(plist, 1, &chunk) < 0 || H5Pset_fill_value(plist, H5T_NATIVE_DOUBLE, &fill) < 0;
     else if (strcmp(kind, "short") != 0 && strcmp(kind, "2d") != 0 && strcmp(kind, "scalar") != 0)

@@ -55,12 +55,25 @@ gen empty; refused "a dataset never written" "never written"
 gen short; refused "a dataset one sample shorter" "samples, dataset 'time'"
 gen 2d; refused "a dataset of two dimensions" "must be one-dimensional"
 gen scalar; refused "a dataset of no dimension (a scalar)" "must be one-dimensional"
+# a filter this library lacks (measured_h5gen's own, id 32000): refused at the open, naming it
+# (before, every read failed: exit 3, "samples 0 to 5400 cannot be read"); no plugin is loaded
+gen nofilter; refused "a filter the library cannot decode" "filter 32000 (slewlife test filter), which this HDF5 library cannot decode"
+# the case's file a symbolic link to a device or a FIFO: refused before any open (a FIFO without a
+# writer would block), exit 3 as for a CSV history (series.h: "a file cannot be read")
+rm -f "$T/m.h5" "$T/link.fifo"; mkfifo "$T/link.fifo"
+for target in /dev/zero "$T/link.fifo"; do
+  ln -sf "$target" "$T/m.h5"
+  timeout 20 "$SL" validate "$T/case.xml" >/dev/null 2>"$T/err"; got=$?
+  [ "$got" = 3 ] && grep -q "m.h5: error: not a regular file" "$T/err" && ok ||
+    { bad "a link to $target: exit $got, expected 3 and 'not a regular file'"; cat "$T/err" >&2; }
+  rm -f "$T/m.h5"
+done
 # stored otherwise but every sample in the file: read as written.  Reference: the good file's
-# run (above, contiguous little-endian float64): big-endian float64 and a fill value with every
-# chunk written give its results exactly (the JSON without its input digests and outputs)
+# run (above, contiguous little-endian float64): big-endian float64, a fill value with every
+# chunk written, the compact layout and one chunk larger than the data give its results exactly (the JSON without its input digests and outputs)
 "$GEN" "$T/m.h5" cases/excavator-measured.csv $COLS 2>"$T/err" && ok || bad "measured_h5gen failed"
 timeout 20 "$SL" run "$T/case.xml" -o "$T/good/m.pdf" >/dev/null 2>"$T/err"; [ $? -le 1 ] && ok || { bad "the good file's run failed"; cat "$T/err" >&2; }
-for kind in be fill; do
+for kind in be fill compact bigchunk; do
   gen $kind
   timeout 20 "$SL" run "$T/case.xml" -o "$T/$kind/m.pdf" >/dev/null 2>"$T/err"; [ $? -le 1 ] && ok || { bad "$kind: run failed"; cat "$T/err" >&2; }
   python3 -c '

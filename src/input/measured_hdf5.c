@@ -235,8 +235,34 @@ static int chunks_written(lib_t *src, hid_t set, const char *name, hsize_t n, hs
     return SL_OK;
 }
 
+/* every filter of the dataset's pipeline one this library decodes (a filter it lacks fails every
+ * read of a chunk; plugins are never loaded: child_main) */
+static int filters_check(lib_t *src, hid_t dcpl, const char *name, sl_diag_t *diag)
+{
+    int n = H5Pget_nfilters(dcpl);
+    if (n < 0)
+        return fail(src, name, diag, "its filters cannot be read");
+    for (int i = 0; i < n; i++) {
+        unsigned flags = 0, config = 0;
+        size_t cd = 0;
+        char filter[64] = "";
+        H5Z_filter_t id = H5Pget_filter2(dcpl, (unsigned)i, &flags, &cd, NULL, sizeof filter, filter, &config);
+        if (id < 0)
+            return fail(src, name, diag, "its filters cannot be read");
+        filter[sizeof filter - 1] = '\0';
+        for (char *c = filter; *c; c++) /* the file's text: printable ASCII only in a message */
+            if (*c < 0x20 || *c > 0x7e)
+                *c = '?';
+        if (H5Zfilter_avail(id) <= 0 || H5Zget_filter_info(id, &config) < 0 || !(config & H5Z_FILTER_CONFIG_DECODE_ENABLED))
+            return sl_diag_set(diag, SL_EINVAL, src->m->path, 0, "dataset '%s': its chunks go through HDF5 filter %d "
+                               "(%s), which this HDF5 library cannot decode: write it uncompressed or with deflate",
+                               name, (int)id, filter[0] ? filter : "unnamed");
+    }
+    return SL_OK;
+}
+
 /* every sample of the dataset stored in this file and written: no external raw storage, not
- * virtual, no storage never written */
+ * virtual, no storage never written, no filter this library lacks */
 static int storage_check(lib_t *src, hid_t set, const char *name, hsize_t n, sl_diag_t *diag)
 {
     hid_t dcpl = H5Dget_create_plist(set);
@@ -245,8 +271,11 @@ static int storage_check(lib_t *src, hid_t set, const char *name, hsize_t n, sl_
     hsize_t chunk = 0;
     if (layout == H5D_CHUNKED && H5Pget_chunk(dcpl, 1, &chunk) != 1)
         chunk = 0;
+    int filters = layout == H5D_CHUNKED ? filters_check(src, dcpl, name, diag) : SL_OK;
     if (dcpl >= 0)
         H5Pclose(dcpl);
+    if (filters != SL_OK)
+        return filters;
     if (layout == H5D_VIRTUAL)
         return fail(src, name, diag, "is a virtual dataset: its samples are in other files, which this file's "
                     "SHA-256 does not cover (and a missing one reads as zeros); write them into this file");
@@ -492,6 +521,7 @@ static void child_main(source_t *src, int units, int fd, double *slots, pid_t pa
 #endif
     child_limit();
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors become diagnostics, not library prints */
+    H5PLset_loading_state(0); /* a filter the file names never loads a plugin (a shared library) */
     lib_t lib;
     memset(&lib, 0, sizeof lib);
     lib.m = src->m;

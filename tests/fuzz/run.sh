@@ -58,14 +58,16 @@ awk 'BEGIN { print "t,Fa,Fr,M,q1"; for (k = 0; k < 1100; k++) printf "%.2f,%g,%g
   > "$T/h5/long.csv" # chunks of 512: more than two
 "$B/measured_h5gen" "$T/h5/unwritten.h5" --hole M=unwritten "$T/h5/long.csv" t:s Fa:kN Fr:kN M:kN·m q1:deg > /dev/null
 "$B/measured_h5gen" "$T/h5/empty.h5" --hole Fa=empty "$T/h5/small.csv" t:s Fa:kN Fr:kN M:kN·m q1:deg > /dev/null
-# and the other stored forms of test_measured_hdf5.sh: big-endian float64, big-endian integers, a
-# fill value (all read), a column one sample short, of two dimensions, a scalar (all refused)
-for kind in be int fill short 2d scalar; do
+# and the other stored forms of test_measured_hdf5.sh (its one chunk of 8 MiB aside: too long a
+# seed): big-endian float64, big-endian integers, the compact layout, a
+# fill value (all read), a column one sample short, of two dimensions, a scalar, through a filter
+# the library lacks (all refused)
+for kind in be int fill short 2d scalar nofilter compact; do
   "$B/measured_h5gen" "$T/h5/$kind.h5" --hole "M=$kind" "$T/h5/long.csv" t:s Fa:kN Fr:kN M:kN·m q1:deg > /dev/null
 done
 rm -f "$T/h5/small.csv" "$T/h5/long.csv"
 cp tests/fuzz/seeds/hdf5-libhdf5-segv.h5 "$T/h5/" # a file that crashed libhdf5 itself: refused since (measured_hdf5.c)
-[ "$(ls "$T/h5" | wc -l)" = 11 ] || { echo "fuzz_hdf5: the seeds were not written" >&2; exit 1; }
+[ "$(ls "$T/h5" | wc -l)" = 13 ] || { echo "fuzz_hdf5: the seeds were not written" >&2; exit 1; }
 status=0
 for target in dutycycle:xml series:csv run:xml state:state hdf5:h5; do
   name=${target%%:*}
