@@ -18,8 +18,11 @@
  * First: hdf5_read (MB/s of the file's data through our reader, every row checked and made a
  * kernel sample, no sink) beside hdf5_library_read (the library's own hyperslab read of the
  * same 10^7-sample file into doubles) and hdf5_read_ratio (our reader's libhdf5 calls run in a
- * child process that reads the next blocks while this one checks the last: the ratio counts on
- * a second core, and falls towards the ratio of CPU times, some 0.37, when every core is
+ * child process that reads the next blocks, and makes the derivatives of q1 inside them, while
+ * this one checks the last and makes its samples: the ratio counts on a second core, where it
+ * is about the library's CPU time over this process's, 0.66 to 0.73 measured at a load average
+ * of 18 on 2 cores (47 ms against 65 to 77 ms; 0.48 to 0.54 before the child made the
+ * derivatives), and falls towards the ratio of all CPU times, some 0.38, when every core is
  * busy); then, on a 10^8-sample history
  * (SLEWLIFE_BENCH_PIECE_E=7 for 10^7), the `slewlife run` processes: measured_1e8 and
  * measured_1e8_cpu (a whole run, and its CPU time a sample) and piece_64_of_64_1e8 and
