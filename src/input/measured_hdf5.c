@@ -10,7 +10,9 @@
  * Every sample must be stored in the file itself, so that the file's SHA-256 covers the data
  * and nothing but a regular file is ever opened: external links (never traversed), external
  * raw storage and virtual datasets are refused, and so is storage never written (unwritten
- * chunks, a dataset never written), which the library reads as the fill value, zeros.
+ * chunks, a dataset never written), which the library reads as the fill value, zeros; and so is
+ * a dataset through a filter this library cannot decode (named at the open; no filter plugin
+ * is ever loaded).
  * libhdf5's own error printing is switched off: every failure becomes one diagnostic naming
  * the file and the dataset.
  *
