@@ -805,6 +805,12 @@ static int newton(solver_t *s, double *x, double *w, double fscale, double *resi
                 accepted = 1;
                 break;
             }
+            if (ls == 0 && residual_of(gxt, gwt, z, fscale) < 0.5 * residual_of(gx, gw, z, fscale)) {
+                accepted = 1; /* near the minimum the potential's decrease (the residual squared) falls below its
+                                 rounding before the residual does: the full step that halves the residual is
+                                 taken (the gradient's norm as the merit, Nocedal and Wright 2006, 11.2) */
+                break;
+            }
         }
         if (!accepted) { /* the potential is flat to second order at its minimum: its rounding (the rings'
                             1/2 u' K u sums terms up to kw_magnitude |u|) can hide the Newton step's decrease;
