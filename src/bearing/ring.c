@@ -362,6 +362,100 @@ out:
     return st;
 }
 
+/* forward and back substitution with the leading n x n block of a Cholesky factor of row stride ld */
+static void lower_solve_ld(const double *l, int n, int ld, double *b)
+{
+    for (int i = 0; i < n; i++) {
+        double s = b[i];
+        for (int k = 0; k < i; k++) s -= l[(size_t)i * ld + k] * b[k];
+        b[i] = s / l[(size_t)i * ld + i];
+    }
+}
+
+static void upper_solve_ld(const double *l, int n, int ld, double *b)
+{
+    for (int i = n - 1; i >= 0; i--) {
+        double s = b[i];
+        for (int k = i + 1; k < n; k++) s -= l[(size_t)k * ld + i] * b[k];
+        b[i] = s / l[(size_t)i * ld + i];
+    }
+}
+
+#define SPLIT_RATIO 100.0 /* k_2 over the largest foundation stiffness above which a ring's rigid modes go apart */
+
+/* a level-1 ring stiff against its structure: its n = 2 stiffness above SPLIT_RATIO times the largest
+ * foundation stiffness (a table's largest point: linear between the points; bolts in series only soften) */
+static int split_wanted(const sl_ring_t *r, double radius)
+{
+    if (r->kind != SL_RING_BEAM) return 0;
+    double kmax = foundation_at(r, radius, 0.0);
+    for (int i = 0; i < r->foundation_table.n; i++) kmax = fmax(kmax, foundation_at(r, radius, r->foundation_table.angle[i]));
+    return ring_harmonic(r, radius, 2) > SPLIT_RATIO * kmax;
+}
+
+/* the Galerkin system (beam_system) reordered, the elastic harmonics (basis 3 .. nb - 1) first and the
+ * rigid ones (1, cos, sin) last, Cholesky-factored into lp (nb x nb): its leading block factors K_ee, its
+ * last rows hold L_re = K_re L_ee'^-1 and the factor of S = K_rr - K_re K_ee^-1 K_er */
+static int beam_split_factor(const sl_ring_t *r, double radius, int nh, double *lp)
+{
+    int nb = 2 * nh + 1, ne = nb - 3;
+    double *kk = malloc(sizeof(double) * (size_t)nb * nb);
+    if (!kk) return SL_ENOMEM;
+    int st = beam_system(r, radius, nh, kk, NULL);
+    for (int i = 0; i < nb && !st; i++) {
+        int pi = i < ne ? i + 3 : i - ne;
+        for (int j = 0; j < nb; j++) lp[(size_t)i * nb + j] = kk[(size_t)pi * nb + (j < ne ? j + 3 : j - ne)];
+    }
+    free(kk);
+    if (st) return st;
+    return cholesky(lp, nb) ? SL_OK : SL_EINVAL;
+}
+
+/* the split compliance at the z ball angles from beam_split_factor's lp (ring.h, x + w): the modes'
+ * shapes u (3 x z), U_mj = phi_r,m(psi_j) - phi_e(psi_j)' K_ee^-1 K_er e_m, their stiffness S (3 x 3),
+ * and the elastic compliance ce (z x z) = phi_e' K_ee^-1 phi_e */
+static int beam_split_at(const double *lp, int nh, int z, const double *psi, double *u, double *sm, double *ce)
+{
+    int nb = 2 * nh + 1, ne = nb - 3, st = SL_ENOMEM;
+    double *phi = malloc(sizeof(double) * (size_t)z * nb), *y = malloc(sizeof(double) * (size_t)z * ne);
+    double *t = malloc(sizeof(double) * (size_t)3 * ne);
+    if (!phi || !y || !t) goto out;
+    for (int j = 0; j < z; j++) {
+        basis_at(nh, psi[j], phi + (size_t)j * nb);
+        memcpy(y + (size_t)j * ne, phi + (size_t)j * nb + 3, sizeof(double) * (size_t)ne);
+        lower_solve_ld(lp, ne, nb, y + (size_t)j * ne); /* K_ee^-1 phi_e(psi_j) */
+        upper_solve_ld(lp, ne, nb, y + (size_t)j * ne);
+    }
+    for (int l = 0; l < z; l++)
+        for (int j = 0; j <= l; j++) {
+            double c = 0.0;
+            const double *pl = phi + (size_t)l * nb + 3, *yj = y + (size_t)j * ne;
+            for (int q = 0; q < ne; q++) c += pl[q] * yj[q];
+            ce[(size_t)l * z + j] = ce[(size_t)j * z + l] = c;
+        }
+    for (int m = 0; m < 3; m++) { /* K_ee^-1 K_er e_m = L_ee'^-1 (row m of L_re)' */
+        double *tm = t + (size_t)m * ne;
+        memcpy(tm, lp + (size_t)(ne + m) * nb, sizeof(double) * (size_t)ne);
+        upper_solve_ld(lp, ne, nb, tm);
+        for (int j = 0; j < z; j++) {
+            double v = phi[(size_t)j * nb + m];
+            const double *pe = phi + (size_t)j * nb + 3;
+            for (int q = 0; q < ne; q++) v -= pe[q] * tm[q];
+            u[(size_t)m * z + j] = v;
+        }
+    }
+    for (int a = 0; a < 3; a++) /* S = L_rr L_rr' */
+        for (int b = 0; b < 3; b++) {
+            double v = 0.0;
+            for (int k = 0; k <= (a < b ? a : b); k++) v += lp[(size_t)(ne + a) * nb + ne + k] * lp[(size_t)(ne + b) * nb + ne + k];
+            sm[a * 3 + b] = v;
+        }
+    st = SL_OK;
+out:
+    free(phi), free(y), free(t);
+    return st;
+}
+
 /* ---------------------------------------------------------------- level 2: a condensed matrix */
 
 /* the bracketing nodes of angle th and the weight of the upper one (periodic) */
@@ -444,6 +538,7 @@ void sl_ring_model_free(sl_ring_model_t *rm)
     free(rm->compliance);
     free(rm->w0);
     free(rm->stiffness);
+    free(rm->mode_shape), free(rm->mode_stiffness), free(rm->elastic_stiffness);
     for (int k = 0; k < 2; k++) {
         free(rm->ring_compliance[k]);
         free(rm->ring_w0[k]);
@@ -471,6 +566,7 @@ void sl_ring_prep_free(sl_ring_prep_t *p)
     for (int k = 0; k < 2; k++) {
         free(p->factor[k]), free(p->face[k]);
         free(p->compliance[k]), free(p->w0[k]);
+        free(p->split[k]), free(p->mode_shape[k]), free(p->mode_stiffness[k]), free(p->elastic[k]);
     }
     memset(p, 0, sizeof *p);
 }
@@ -502,6 +598,15 @@ int sl_ring_prep_init(sl_ring_prep_t *p, const sl_raceway_model_t *m, const sl_r
             p->face[k] = malloc(sizeof(double) * (size_t)nb);
             if (p->factor[k] && p->face[k] && p->compliance[k] && p->w0[k])
                 st = beam_factor(r, p->radius[k], nh, p->factor[k], p->face[k]);
+            if (st == SL_OK && split_wanted(r, p->radius[k])) { /* the rigid modes apart (ring.h, x + w) */
+                p->split[k] = malloc(sizeof(double) * (size_t)nb * nb);
+                p->mode_shape[k] = malloc(sizeof(double) * (size_t)3 * z);
+                p->mode_stiffness[k] = malloc(sizeof(double) * 9);
+                p->elastic[k] = malloc(sizeof(double) * (size_t)z * z);
+                st = p->split[k] && p->mode_shape[k] && p->mode_stiffness[k] && p->elastic[k]
+                         ? beam_split_factor(r, p->radius[k], nh, p->split[k])
+                         : SL_ENOMEM;
+            }
         } else {
             p->factor[k] = r->compliance ? NULL : malloc(sizeof(double) * (size_t)r->nodes * r->nodes);
             if ((p->factor[k] || r->compliance) && p->compliance[k] && p->w0[k]) st = condensed_factor(r, p->factor[k], diag);
@@ -529,6 +634,8 @@ static int prep_ring_at(sl_ring_prep_t *p, const sl_raceway_model_t *m, int k, d
         int st = p->ring[k]->kind == SL_RING_BEAM
                      ? beam_compliance(p->factor[k], p->face[k], p->nh[k], z, psi, p->compliance[k], p->w0[k])
                      : condensed_compliance(p->ring[k], p->factor[k], z, psi, p->compliance[k], p->w0[k]);
+        if (st == SL_OK && p->split[k])
+            st = beam_split_at(p->split[k], p->nh[k], z, psi, p->mode_shape[k], p->mode_stiffness[k], p->elastic[k]);
         free(psi);
         if (st) return st;
         p->have[k] = 1;
@@ -556,6 +663,45 @@ static int model_stiffness(sl_ring_model_t *rm, int z)
         return SL_ENOMEM;
     }
     return SL_OK;
+}
+
+/* the split model (ring.h, x + w) of the prepared rings at their last angles: the modes of each split
+ * ring, their stiffness, and the elastic compliance (a split ring's C_e, another ring's whole C) inverted */
+static int model_split(sl_ring_model_t *rm, const sl_ring_prep_t *p, int z)
+{
+    int modes = 0;
+    for (int k = 0; k < 2; k++) modes += p->ring[k] && p->split[k] ? 3 : 0;
+    if (!modes) return SL_OK;
+    double *ce = calloc((size_t)z * z, sizeof(double)), *work = malloc(sizeof(double) * (size_t)z * z);
+    rm->mode_shape = malloc(sizeof(double) * (size_t)modes * z);
+    rm->mode_stiffness = calloc((size_t)modes * modes, sizeof(double));
+    rm->elastic_stiffness = malloc(sizeof(double) * (size_t)z * z);
+    int inv = -1, at = 0;
+    if (ce && work && rm->mode_shape && rm->mode_stiffness && rm->elastic_stiffness) {
+        for (int k = 0; k < 2; k++) {
+            if (!p->ring[k]) continue;
+            const double *c = p->split[k] ? p->elastic[k] : rm->ring_compliance[k];
+            for (size_t i = 0; i < (size_t)z * z; i++) ce[i] += c[i];
+            if (!p->split[k]) continue;
+            memcpy(rm->mode_shape + (size_t)at * z, p->mode_shape[k], sizeof(double) * (size_t)3 * z);
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < 3; b++) rm->mode_stiffness[(size_t)(at + a) * modes + at + b] = p->mode_stiffness[k][a * 3 + b];
+            at += 3;
+        }
+        inv = spd_inverse(ce, z, rm->elastic_stiffness, work);
+    }
+    free(ce), free(work);
+    if (inv > 0) {
+        rm->modes = modes;
+        return SL_OK;
+    }
+    free(rm->mode_shape), free(rm->mode_stiffness), free(rm->elastic_stiffness);
+    rm->mode_shape = rm->mode_stiffness = rm->elastic_stiffness = NULL;
+    if (inv < 0) {
+        sl_ring_model_free(rm);
+        return SL_ENOMEM;
+    }
+    return SL_OK; /* not definite: the solve in w alone */
 }
 
 int sl_ring_model_init_prep(sl_ring_model_t *rm, const sl_raceway_model_t *m, sl_ring_prep_t *p,
@@ -587,7 +733,9 @@ int sl_ring_model_init_prep(sl_ring_model_t *rm, const sl_raceway_model_t *m, sl
         for (size_t i = 0; i < (size_t)z * z; i++) rm->compliance[i] += rm->ring_compliance[k][i];
         for (int j = 0; j < z; j++) rm->w0[j] += rm->ring_w0[k][j];
     }
-    return rm->rigid ? SL_OK : model_stiffness(rm, z);
+    if (rm->rigid) return SL_OK;
+    int st = model_stiffness(rm, z);
+    return st ? st : model_split(rm, p, z);
 }
 
 int sl_ring_model_init_at(sl_ring_model_t *rm, const sl_raceway_model_t *m, const sl_ring_t *inner,
@@ -844,6 +992,176 @@ out:
     return st;
 }
 
+/* ---- the solve in x + w (ring.h): y = (x, a) the five rigid displacements and the rings' mode
+ * amplitudes, v the elastic field; the rings' deflection at the balls w = w0 + U' a + v */
+#define NY_MAX (NDOF + 6)
+
+typedef struct {
+    solver_t *s;
+    int nm, ny;
+    const double *us, *sm, *ke; /* U (nm x z), S (nm x nm), C_e^-1 (z x z) */
+    double *wf;                 /* w at the last potential, z */
+    double *hyv;                /* ny x z: the Hessian's (y, v) block */
+} split_t;
+
+static void split_w(const split_t *p, const double *y, const double *v, double *w)
+{
+    int z = p->s->z;
+    for (int j = 0; j < z; j++) {
+        double t = p->s->w0[j] + v[j];
+        for (int m = 0; m < p->nm; m++) t += p->us[(size_t)m * z + j] * y[NDOF + m];
+        w[j] = t;
+    }
+}
+
+/* the potential U_c(x, w) + 1/2 a' S a + 1/2 v' C_e^-1 v - F.x and its gradient (gy, gv) */
+static double split_potential(split_t *p, const double *y, const double *v, double *gy, double *gv)
+{
+    solver_t *s = p->s;
+    int z = s->z;
+    static const double zero_w0[1] = {0.0};
+    (void)zero_w0;
+    split_w(p, y, v, p->wf);
+    evaluate(s->m, y, p->wf, &s->ev);
+    double e = s->ev.energy;
+    for (int j = 0; j < z; j++) s->u[j] = 0.0;
+    e += ring_energy(p->ke, z, v, s->u, s->y, s->kw, &s->kw_magnitude); /* 1/2 v' K_e v, K_e v into kw */
+    for (int i = 0; i < NDOF; i++) {
+        e -= s->f[i] * y[i];
+        gy[i] = s->ev.gx[i] - s->f[i];
+    }
+    for (int m = 0; m < p->nm; m++) {
+        double g = 0.0, sa = 0.0;
+        for (int j = 0; j < z; j++) g += p->us[(size_t)m * z + j] * s->ev.gw[j]; /* dw/da_m = U_m */
+        for (int n = 0; n < p->nm; n++) sa += p->sm[(size_t)m * p->nm + n] * y[NDOF + n];
+        gy[NDOF + m] = g + sa;
+        e += 0.5 * y[NDOF + m] * sa;
+    }
+    for (int j = 0; j < z; j++) gv[j] = s->ev.gw[j] + s->kw[j];
+    return e;
+}
+
+/* the Newton step (py, pv): A = C_e^-1 + diag(hww), the Schur complement on y */
+static int split_step(split_t *p, const double *gy, const double *gv, double *py, double *pv)
+{
+    solver_t *s = p->s;
+    int z = s->z, ny = p->ny, nm = p->nm;
+    for (int i = 0; i < z; i++) {
+        memcpy(s->a + (size_t)i * z, p->ke + (size_t)i * z, sizeof(double) * (size_t)z);
+        s->a[(size_t)i * z + i] += s->ev.hww[i];
+    }
+    if (!cholesky(s->a, z)) return 0;
+    double hyy[NY_MAX * NY_MAX];
+    for (int i = 0; i < NDOF; i++) { /* the (y, v) block: x's hxw, a_m's U_mj hww_j */
+        memcpy(p->hyv + (size_t)i * z, s->ev.hxw + (size_t)i * z, sizeof(double) * (size_t)z);
+        for (int k = 0; k < NDOF; k++) hyy[i * ny + k] = s->ev.hxx[i][k];
+    }
+    for (int m = 0; m < nm; m++) {
+        const double *um = p->us + (size_t)m * z;
+        for (int j = 0; j < z; j++) p->hyv[(size_t)(NDOF + m) * z + j] = um[j] * s->ev.hww[j];
+        for (int i = 0; i < NDOF; i++) { /* d2/dx_i da_m = sum_j hxw_ij U_mj */
+            double v = 0.0;
+            for (int j = 0; j < z; j++) v += s->ev.hxw[(size_t)i * z + j] * um[j];
+            hyy[i * ny + NDOF + m] = hyy[(NDOF + m) * ny + i] = v;
+        }
+        for (int n = 0; n < nm; n++) { /* U_m diag(hww) U_n' + S_mn */
+            double v = p->sm[(size_t)m * nm + n];
+            for (int j = 0; j < z; j++) v += um[j] * s->ev.hww[j] * p->us[(size_t)n * z + j];
+            hyy[(NDOF + m) * ny + NDOF + n] = v;
+        }
+    }
+    for (int i = 0; i < ny; i++) { /* Y = A^-1 B' */
+        memcpy(s->yy + (size_t)i * z, p->hyv + (size_t)i * z, sizeof(double) * (size_t)z);
+        cholesky_solve(s->a, z, s->yy + (size_t)i * z);
+    }
+    memcpy(s->y, gv, sizeof(double) * (size_t)z);
+    cholesky_solve(s->a, z, s->y);
+    double sc[NY_MAX * NY_MAX], rhs[NY_MAX], fac[NY_MAX * NY_MAX], trace = 0.0;
+    for (int i = 0; i < ny; i++) {
+        rhs[i] = -gy[i];
+        for (int j = 0; j < z; j++) rhs[i] += p->hyv[(size_t)i * z + j] * s->y[j];
+        for (int k = 0; k < ny; k++) {
+            double v = hyy[i * ny + k];
+            for (int j = 0; j < z; j++) v -= p->hyv[(size_t)i * z + j] * s->yy[(size_t)k * z + j];
+            sc[i * ny + k] = v;
+        }
+        trace += fabs(sc[i * ny + i]);
+    }
+    double mu = 0.0;
+    for (int tries = 0; tries < 12; tries++) { /* Levenberg, as newton_step */
+        memcpy(fac, sc, sizeof(double) * (size_t)ny * ny);
+        for (int i = 0; i < ny; i++) fac[i * ny + i] += mu;
+        if (cholesky(fac, ny)) break;
+        mu = mu > 0.0 ? mu * 100.0 : 1e-12 * (trace > 0.0 ? trace : 1.0);
+        if (tries == 11) return 0;
+    }
+    memcpy(py, rhs, sizeof(double) * (size_t)ny);
+    cholesky_solve(fac, ny, py);
+    for (int j = 0; j < z; j++) { /* pv = -A^-1 (gv + B' py) */
+        double v = -s->y[j];
+        for (int i = 0; i < ny; i++) v -= s->yy[(size_t)i * z + j] * py[i];
+        pv[j] = v;
+    }
+    return 1;
+}
+
+static double split_residual(const double *gy, int ny, const double *gv, int z, double fscale)
+{
+    double r = 0.0;
+    for (int i = 0; i < ny; i++) r = fmax(r, fabs(gy[i]));
+    for (int j = 0; j < z; j++) r = fmax(r, fabs(gv[j]));
+    return r / fscale;
+}
+
+/* Newton with backtracking (newton's rules) in (y, v); y and v in, the equilibrium out */
+static int newton_split(split_t *p, double *y, double *v, double fscale, double *residual, int *iterations)
+{
+    solver_t *s = p->s;
+    int z = s->z, ny = p->ny, st = SL_ECHECK;
+    double *gv = malloc(sizeof(double) * (size_t)z), *pv = malloc(sizeof(double) * (size_t)z);
+    double *vt = malloc(sizeof(double) * (size_t)z), *gvt = malloc(sizeof(double) * (size_t)z);
+    if (!gv || !pv || !vt || !gvt) {
+        st = SL_ENOMEM;
+        goto out;
+    }
+    double gy[NY_MAX], py[NY_MAX], yt[NY_MAX], gyt[NY_MAX];
+    size_t ys = sizeof(double) * (size_t)ny, vs = sizeof(double) * (size_t)z;
+    double e = split_potential(p, y, v, gy, gv);
+    for (*iterations = 0; *iterations < s->newton_max; (*iterations)++) {
+        *residual = split_residual(gy, ny, gv, z, fscale);
+        if (*residual < 1e-10) {
+            st = SL_OK;
+            break;
+        }
+        if (!split_step(p, gy, gv, py, pv)) break;
+        double slope = 0.0, t = 1.0, et = e;
+        for (int i = 0; i < ny; i++) slope += gy[i] * py[i];
+        for (int j = 0; j < z; j++) slope += gv[j] * pv[j];
+        int accepted = 0;
+        for (int ls = 0; ls < 40; ls++, t *= 0.5) { /* Armijo, or the full step halving the residual */
+            for (int i = 0; i < ny; i++) yt[i] = y[i] + t * py[i];
+            for (int j = 0; j < z; j++) vt[j] = v[j] + t * pv[j];
+            et = split_potential(p, yt, vt, gyt, gvt);
+            if (et <= e + 1e-4 * t * slope ||
+                (ls == 0 && split_residual(gyt, ny, gvt, z, fscale) < 0.5 * split_residual(gy, ny, gv, z, fscale))) {
+                accepted = 1;
+                break;
+            }
+        }
+        if (!accepted) {
+            split_potential(p, y, v, gy, gv);
+            break;
+        }
+        memcpy(y, yt, ys), memcpy(v, vt, vs), memcpy(gy, gyt, ys), memcpy(gv, gvt, vs);
+        e = et;
+    }
+    if (st == SL_ECHECK && *residual < 1e-7) st = SL_OK; /* the last iterations at the rounding */
+    if (st != SL_ENOMEM) split_w(p, y, v, p->wf);
+out:
+    free(gv), free(pv), free(vt), free(gvt);
+    return st;
+}
+
 static void disp_to_x(const sl_raceway_model_t *m, const sl_raceway_displacement_t *d, double *x)
 {
     double r = 0.5 * m->g.pitch_diameter;
@@ -968,7 +1286,19 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     double fscale = 0.0;
     for (int i = 0; i < NDOF; i++) fscale = fmax(fscale, fabs(f[i]));
     if (!(fscale > 0.0)) fscale = m->k_pair * pow(m->g.ball_diameter * 1e-3, 1.5) * z; /* no load: a small Hertz load */
-    st = newton(&s, x, wv, fscale, &r->residual, &r->iterations);
+    if (rm->modes > 0 && rm->modes <= 6 && rm->mode_shape && rm->mode_stiffness && rm->elastic_stiffness) {
+        split_t sp = {&s, rm->modes, NDOF + rm->modes, rm->mode_shape, rm->mode_stiffness, rm->elastic_stiffness,
+                      wv, malloc(sizeof(double) * (size_t)(NDOF + rm->modes) * z)};
+        double y[NY_MAX] = {0.0}, *v = calloc((size_t)z, sizeof(double));
+        double *yy = realloc(s.yy, sizeof(double) * (size_t)(NDOF + rm->modes) * z);
+        if (yy) s.yy = yy;
+        memcpy(y, x, sizeof x);
+        st = sp.hyv && v && yy ? newton_split(&sp, y, v, fscale, &r->residual, &r->iterations) : SL_ENOMEM;
+        memcpy(x, y, sizeof x);
+        free(sp.hyv), free(v);
+    } else {
+        st = newton(&s, x, wv, fscale, &r->residual, &r->iterations);
+    }
     if (st != SL_OK && st != SL_ECHECK) goto out;
     if (st == SL_ECHECK) /* the last iterate is filled in all the same, its residual said */
         sl_diag_set(diag, SL_ECHECK, NULL, 0, "the flexible rings' equilibrium did not converge (residual %.3g)",

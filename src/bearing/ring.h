@@ -38,6 +38,15 @@
  * rings, U_c(x, w) + 1/2 (w - w0)' C^-1 (w - w0) - F.x, C the two rings' compliances at the ball
  * positions summed, convex in (x, w): its minimum by Newton (Schur complement on the five rigid
  * displacements, backtracking line search) from the rigid-ring solution.
+ * x + w: a ring stiff against a soft structure moves on it as a body by far more than it bends (its lift
+ * and tilts, harmonics 0 and 1, rest on the foundation alone), and K = C^-1 applied to that motion
+ * cancels to rounding.  Such a ring's Galerkin system, its rigid harmonics r eliminated last (Schur
+ * complement S = K_rr - K_re K_ee^-1 K_er), splits the compliance exactly into the rigid body on its
+ * foundation and the elastic ring, C = U' S^-1 U + C_e, U = phi_r(psi)' - phi_e(psi)' K_ee^-1 K_er,
+ * C_e = phi_e' K_ee^-1 phi_e (block inversion of a symmetric matrix); the solve then takes the modes'
+ * amplitudes a and the elastic field v, w = w0 + U' a + v, as unknowns beside x: the potential
+ * U_c(x, w) + 1/2 a' S a + 1/2 v' C_e^-1 v - F.x has the same minimum (springs in series) and no large
+ * cancelling sums.
  * Units: N, m, rad, Pa; foundation stiffness N/m per m (N/m^2).  Allocates (sl_ring_model_free).
  */
 #ifndef SL_RING_H
@@ -112,6 +121,14 @@ typedef struct {
                                     not positive definite: sl_ring_solve then says so) */
     int newton_max;              /* the caller's cap on sl_ring_solve's Newton iterations (0: its own 200); a
                                     solve stalled at the rounding (residual 1e-10 .. 1e-7) ends there, SL_OK */
+    /* the rings' rigid-body modes apart (a level-1 ring stiff against a soft structure, k_2 > 100 k_max: its
+     * lift and two tilts on the foundation): C = sum_k U_k' S_k^-1 U_k + C_e, sl_ring_solve then solves in
+     * x + w (ring.h above); modes 0: in w alone (a caller may set it to 0 to have that solve) */
+    int modes;                   /* 3 per split ring, 0 ... 6 */
+    double *mode_shape;          /* modes x Z: each mode's axial displacement at the balls per m of amplitude
+                                    (~ 1, cos psi, sin psi) */
+    double *mode_stiffness;      /* modes x modes, N/m: S_k, block-diagonal */
+    double *elastic_stiffness;   /* Z x Z, N/m: C_e^-1, the rings' elastic compliance at the balls inverted */
 } sl_ring_model_t;
 
 /* Validate the rings and compute the model at the raceway's ball positions (m: its Z, Dpw,
@@ -153,6 +170,11 @@ typedef struct {
     int have[2];                 /* ring k's compliance at angle[k] kept */
     double angle[2];
     double *compliance[2], *w0[2];
+    /* level 1, a ring stiff against its structure (sl_ring_model_t modes): the Galerkin system factored with
+     * the rigid harmonics (n = 0, 1) last, and at angle[k] the modes' shapes (3 x Z), stiffness (3 x 3) and
+     * the elastic compliance (Z x Z); NULL when not split */
+    double *split[2];
+    double *mode_shape[2], *mode_stiffness[2], *elastic[2];
 } sl_ring_prep_t;
 
 /* Validate and prepare the rings (NULL or rigid: no elasticity) for raceway m's balls.  SL_EINVAL
