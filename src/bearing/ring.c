@@ -381,7 +381,7 @@ static void upper_solve_ld(const double *l, int n, int ld, double *b)
     }
 }
 
-#define SPLIT_RATIO 100.0 /* k_2 over the largest foundation stiffness above which a ring's rigid modes go apart */
+#define SPLIT_RATIO 1.0 /* k_2 over the largest foundation stiffness above which a ring's rigid modes go apart */
 
 /* a level-1 ring stiff against its structure: its n = 2 stiffness above SPLIT_RATIO times the largest
  * foundation stiffness (a table's largest point: linear between the points; bolts in series only soften) */
@@ -412,7 +412,7 @@ static int beam_split_factor(const sl_ring_t *r, double radius, int nh, double *
 }
 
 /* the split compliance at the z ball angles from beam_split_factor's lp (ring.h, x + w): the modes'
- * shapes u (3 x z), U_mj = phi_r,m(psi_j) - phi_e(psi_j)' K_ee^-1 K_er e_m, their stiffness S (3 x 3),
+ * elastic parts u (3 x z), U_mj - phi_r,m(psi_j) = -phi_e(psi_j)' K_ee^-1 K_er e_m, their stiffness S (3 x 3),
  * and the elastic compliance ce (z x z) = phi_e' K_ee^-1 phi_e */
 static int beam_split_at(const double *lp, int nh, int z, const double *psi, double *u, double *sm, double *ce)
 {
@@ -437,8 +437,8 @@ static int beam_split_at(const double *lp, int nh, int z, const double *psi, dou
         double *tm = t + (size_t)m * ne;
         memcpy(tm, lp + (size_t)(ne + m) * nb, sizeof(double) * (size_t)ne);
         upper_solve_ld(lp, ne, nb, tm);
-        for (int j = 0; j < z; j++) {
-            double v = phi[(size_t)j * nb + m];
+        for (int j = 0; j < z; j++) { /* the elastic part; the rigid phi_r(psi_j) is the body's motion */
+            double v = 0.0;
             const double *pe = phi + (size_t)j * nb + 3;
             for (int q = 0; q < ne; q++) v -= pe[q] * tm[q];
             u[(size_t)m * z + j] = v;
@@ -538,7 +538,7 @@ void sl_ring_model_free(sl_ring_model_t *rm)
     free(rm->compliance);
     free(rm->w0);
     free(rm->stiffness);
-    free(rm->mode_shape), free(rm->mode_stiffness), free(rm->elastic_stiffness);
+    free(rm->mode_rigid), free(rm->mode_shape), free(rm->mode_stiffness), free(rm->elastic_stiffness);
     for (int k = 0; k < 2; k++) {
         free(rm->ring_compliance[k]);
         free(rm->ring_w0[k]);
@@ -667,23 +667,30 @@ static int model_stiffness(sl_ring_model_t *rm, int z)
 
 /* the split model (ring.h, x + w) of the prepared rings at their last angles: the modes of each split
  * ring, their stiffness, and the elastic compliance (a split ring's C_e, another ring's whole C) inverted */
-static int model_split(sl_ring_model_t *rm, const sl_ring_prep_t *p, int z)
+static int model_split(sl_ring_model_t *rm, const sl_raceway_model_t *m, const sl_ring_prep_t *p, int z)
 {
     int modes = 0;
     for (int k = 0; k < 2; k++) modes += p->ring[k] && p->split[k] ? 3 : 0;
     if (!modes) return SL_OK;
     double *ce = calloc((size_t)z * z, sizeof(double)), *work = malloc(sizeof(double) * (size_t)z * z);
+    rm->mode_rigid = calloc((size_t)modes * NDOF, sizeof(double));
     rm->mode_shape = malloc(sizeof(double) * (size_t)modes * z);
     rm->mode_stiffness = calloc((size_t)modes * modes, sizeof(double));
     rm->elastic_stiffness = malloc(sizeof(double) * (size_t)z * z);
     int inv = -1, at = 0;
-    if (ce && work && rm->mode_shape && rm->mode_stiffness && rm->elastic_stiffness) {
+    if (ce && work && rm->mode_rigid && rm->mode_shape && rm->mode_stiffness && rm->elastic_stiffness) {
         for (int k = 0; k < 2; k++) {
             if (!p->ring[k]) continue;
             const double *c = p->split[k] ? p->elastic[k] : rm->ring_compliance[k];
             for (size_t i = 0; i < (size_t)z * z; i++) ce[i] += c[i];
             if (!p->split[k]) continue;
             memcpy(rm->mode_shape + (size_t)at * z, p->mode_shape[k], sizeof(double) * (size_t)3 * z);
+            /* the body's lift and tilts as x's (line_at: axial x0 + eta (x2 cos + x4 sin) at the balls):
+             * 1, cos(psi + angle) = cos psi cos angle - sin psi sin angle, sin(psi + angle) */
+            double ca = cos(p->angle[k]), sa = sin(p->angle[k]), *pr = rm->mode_rigid + (size_t)at * NDOF;
+            pr[0] = 1.0;
+            pr[NDOF + 2] = ca / m->eta, pr[NDOF + 4] = -sa / m->eta;
+            pr[2 * NDOF + 2] = sa / m->eta, pr[2 * NDOF + 4] = ca / m->eta;
             for (int a = 0; a < 3; a++)
                 for (int b = 0; b < 3; b++) rm->mode_stiffness[(size_t)(at + a) * modes + at + b] = p->mode_stiffness[k][a * 3 + b];
             at += 3;
@@ -695,8 +702,8 @@ static int model_split(sl_ring_model_t *rm, const sl_ring_prep_t *p, int z)
         rm->modes = modes;
         return SL_OK;
     }
-    free(rm->mode_shape), free(rm->mode_stiffness), free(rm->elastic_stiffness);
-    rm->mode_shape = rm->mode_stiffness = rm->elastic_stiffness = NULL;
+    free(rm->mode_rigid), free(rm->mode_shape), free(rm->mode_stiffness), free(rm->elastic_stiffness);
+    rm->mode_rigid = rm->mode_shape = rm->mode_stiffness = rm->elastic_stiffness = NULL;
     if (inv < 0) {
         sl_ring_model_free(rm);
         return SL_ENOMEM;
@@ -735,7 +742,7 @@ int sl_ring_model_init_prep(sl_ring_model_t *rm, const sl_raceway_model_t *m, sl
     }
     if (rm->rigid) return SL_OK;
     int st = model_stiffness(rm, z);
-    return st ? st : model_split(rm, p, z);
+    return st ? st : model_split(rm, m, p, z);
 }
 
 int sl_ring_model_init_at(sl_ring_model_t *rm, const sl_raceway_model_t *m, const sl_ring_t *inner,
@@ -992,37 +999,42 @@ out:
     return st;
 }
 
-/* ---- the solve in x + w (ring.h): y = (x, a) the five rigid displacements and the rings' mode
- * amplitudes, v the elastic field; the rings' deflection at the balls w = w0 + U' a + v */
+/* ---- the solve in x + w (ring.h): y = (x, a) the structures' five rigid displacements and the rings'
+ * mode amplitudes, v the elastic field; the contacts see the rings' bodies moved with x,
+ * xe = x + P' a (P the modes' body motions, mode_rigid), and the rings' elastic deflection at the
+ * balls we = w0 + U' a + v (U the modes' elastic parts, mode_shape) */
 #define NY_MAX (NDOF + 6)
 
 typedef struct {
     solver_t *s;
     int nm, ny;
-    const double *us, *sm, *ke; /* U (nm x z), S (nm x nm), C_e^-1 (z x z) */
-    double *wf;                 /* w at the last potential, z */
-    double *hyv;                /* ny x z: the Hessian's (y, v) block */
+    const double *pr, *us, *sm, *ke; /* P (nm x 5), U (nm x z), S (nm x nm), C_e^-1 (z x z) */
+    double xe[NDOF], *we;            /* what the contacts see at the last potential */
+    double *hyv;                     /* ny x z: the Hessian's (y, v) block */
 } split_t;
 
-static void split_w(const split_t *p, const double *y, const double *v, double *w)
+static void split_at(split_t *p, const double *y, const double *v)
 {
     int z = p->s->z;
+    for (int i = 0; i < NDOF; i++) {
+        double t = y[i];
+        for (int m = 0; m < p->nm; m++) t += p->pr[(size_t)m * NDOF + i] * y[NDOF + m];
+        p->xe[i] = t;
+    }
     for (int j = 0; j < z; j++) {
         double t = p->s->w0[j] + v[j];
         for (int m = 0; m < p->nm; m++) t += p->us[(size_t)m * z + j] * y[NDOF + m];
-        w[j] = t;
+        p->we[j] = t;
     }
 }
 
-/* the potential U_c(x, w) + 1/2 a' S a + 1/2 v' C_e^-1 v - F.x and its gradient (gy, gv) */
+/* the potential U_c(xe, we) + 1/2 a' S a + 1/2 v' C_e^-1 v - F.x and its gradient (gy, gv) */
 static double split_potential(split_t *p, const double *y, const double *v, double *gy, double *gv)
 {
     solver_t *s = p->s;
     int z = s->z;
-    static const double zero_w0[1] = {0.0};
-    (void)zero_w0;
-    split_w(p, y, v, p->wf);
-    evaluate(s->m, y, p->wf, &s->ev);
+    split_at(p, y, v);
+    evaluate(s->m, p->xe, p->we, &s->ev);
     double e = s->ev.energy;
     for (int j = 0; j < z; j++) s->u[j] = 0.0;
     e += ring_energy(p->ke, z, v, s->u, s->y, s->kw, &s->kw_magnitude); /* 1/2 v' K_e v, K_e v into kw */
@@ -1030,9 +1042,10 @@ static double split_potential(split_t *p, const double *y, const double *v, doub
         e -= s->f[i] * y[i];
         gy[i] = s->ev.gx[i] - s->f[i];
     }
-    for (int m = 0; m < p->nm; m++) {
+    for (int m = 0; m < p->nm; m++) { /* d/da_m: P_m . gx + U_m . gw + (S a)_m */
         double g = 0.0, sa = 0.0;
-        for (int j = 0; j < z; j++) g += p->us[(size_t)m * z + j] * s->ev.gw[j]; /* dw/da_m = U_m */
+        for (int i = 0; i < NDOF; i++) g += p->pr[(size_t)m * NDOF + i] * s->ev.gx[i];
+        for (int j = 0; j < z; j++) g += p->us[(size_t)m * z + j] * s->ev.gw[j];
         for (int n = 0; n < p->nm; n++) sa += p->sm[(size_t)m * p->nm + n] * y[NDOF + n];
         gy[NDOF + m] = g + sa;
         e += 0.5 * y[NDOF + m] * sa;
@@ -1041,7 +1054,8 @@ static double split_potential(split_t *p, const double *y, const double *v, doub
     return e;
 }
 
-/* the Newton step (py, pv): A = C_e^-1 + diag(hww), the Schur complement on y */
+/* the Newton step (py, pv): the contacts' Hessian in (xe, we) carried to (y, v) by the chain rule,
+ * A = C_e^-1 + diag(hww) on v, the Schur complement on y */
 static int split_step(split_t *p, const double *gy, const double *gv, double *py, double *pv)
 {
     solver_t *s = p->s;
@@ -1051,23 +1065,35 @@ static int split_step(split_t *p, const double *gy, const double *gv, double *py
         s->a[(size_t)i * z + i] += s->ev.hww[i];
     }
     if (!cholesky(s->a, z)) return 0;
-    double hyy[NY_MAX * NY_MAX];
-    for (int i = 0; i < NDOF; i++) { /* the (y, v) block: x's hxw, a_m's U_mj hww_j */
-        memcpy(p->hyv + (size_t)i * z, s->ev.hxw + (size_t)i * z, sizeof(double) * (size_t)z);
-        for (int k = 0; k < NDOF; k++) hyy[i * ny + k] = s->ev.hxx[i][k];
-    }
-    for (int m = 0; m < nm; m++) {
-        const double *um = p->us + (size_t)m * z;
-        for (int j = 0; j < z; j++) p->hyv[(size_t)(NDOF + m) * z + j] = um[j] * s->ev.hww[j];
-        for (int i = 0; i < NDOF; i++) { /* d2/dx_i da_m = sum_j hxw_ij U_mj */
-            double v = 0.0;
-            for (int j = 0; j < z; j++) v += s->ev.hxw[(size_t)i * z + j] * um[j];
-            hyy[i * ny + NDOF + m] = hyy[(NDOF + m) * ny + i] = v;
+    /* the map of y to (xe, we): column i < 5 is x_i itself, column 5 + m is (P_m, U_m) */
+    double jx[NY_MAX][NDOF], hyy[NY_MAX * NY_MAX];
+    memset(jx, 0, sizeof jx);
+    for (int i = 0; i < NDOF; i++) jx[i][i] = 1.0;
+    for (int m = 0; m < nm; m++) memcpy(jx[NDOF + m], p->pr + (size_t)m * NDOF, sizeof(double) * NDOF);
+    for (int a = 0; a < ny; a++) { /* hyv_aj = jx_a . hxw_.j + U_aj hww_j; hxw_a = sum_j hxw_.j U_aj (hxw U') */
+        const double *ua = a >= NDOF ? p->us + (size_t)(a - NDOF) * z : NULL;
+        double hxu[NDOF] = {0.0};
+        for (int j = 0; j < z; j++) {
+            double v = ua ? ua[j] * s->ev.hww[j] : 0.0;
+            for (int i = 0; i < NDOF; i++) v += jx[a][i] * s->ev.hxw[(size_t)i * z + j];
+            p->hyv[(size_t)a * z + j] = v;
+            if (ua)
+                for (int i = 0; i < NDOF; i++) hxu[i] += s->ev.hxw[(size_t)i * z + j] * ua[j];
         }
-        for (int n = 0; n < nm; n++) { /* U_m diag(hww) U_n' + S_mn */
-            double v = p->sm[(size_t)m * nm + n];
-            for (int j = 0; j < z; j++) v += um[j] * s->ev.hww[j] * p->us[(size_t)n * z + j];
-            hyy[(NDOF + m) * ny + NDOF + n] = v;
+        for (int b = 0; b <= a; b++) { /* jx_a' hxx jx_b + jx_b . hxu_a + jx_a . hxu_b + U_a diag(hww) U_b */
+            const double *ub = b >= NDOF ? p->us + (size_t)(b - NDOF) * z : NULL;
+            double v = 0.0;
+            for (int i = 0; i < NDOF; i++)
+                for (int k = 0; k < NDOF; k++) v += jx[a][i] * s->ev.hxx[i][k] * jx[b][k];
+            for (int i = 0; i < NDOF; i++) v += jx[b][i] * hxu[i];
+            if (ub)
+                for (int j = 0; j < z; j++) {
+                    double hb = 0.0;
+                    for (int i = 0; i < NDOF; i++) hb += jx[a][i] * s->ev.hxw[(size_t)i * z + j];
+                    v += hb * ub[j] + (ua ? ua[j] * s->ev.hww[j] * ub[j] : 0.0);
+                }
+            if (a >= NDOF && b >= NDOF) v += p->sm[(size_t)(a - NDOF) * nm + (b - NDOF)];
+            hyy[a * ny + b] = hyy[b * ny + a] = v;
         }
     }
     for (int i = 0; i < ny; i++) { /* Y = A^-1 B' */
@@ -1156,7 +1182,7 @@ static int newton_split(split_t *p, double *y, double *v, double fscale, double 
         e = et;
     }
     if (st == SL_ECHECK && *residual < 1e-7) st = SL_OK; /* the last iterations at the rounding */
-    if (st != SL_ENOMEM) split_w(p, y, v, p->wf);
+    if (st != SL_ENOMEM) split_at(p, y, v);
 out:
     free(gv), free(pv), free(vt), free(gvt);
     return st;
@@ -1241,6 +1267,8 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     if (rm->balls != z)
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "ring model of %d balls for a raceway of %d", rm->balls, z);
     double x[NDOF], rr = 0.5 * m->g.pitch_diameter;
+    double xs[NDOF] = {0.0}, *wbody = NULL; /* the split solve: the structures' x, the rings' bodies' axial motion */
+    int split = 0;
     disp_to_x(m, &r->rigid.disp, x);
     solver_t s;
     memset(&s, 0, sizeof s);
@@ -1286,15 +1314,24 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     double fscale = 0.0;
     for (int i = 0; i < NDOF; i++) fscale = fmax(fscale, fabs(f[i]));
     if (!(fscale > 0.0)) fscale = m->k_pair * pow(m->g.ball_diameter * 1e-3, 1.5) * z; /* no load: a small Hertz load */
-    if (rm->modes > 0 && rm->modes <= 6 && rm->mode_shape && rm->mode_stiffness && rm->elastic_stiffness) {
-        split_t sp = {&s, rm->modes, NDOF + rm->modes, rm->mode_shape, rm->mode_stiffness, rm->elastic_stiffness,
-                      wv, malloc(sizeof(double) * (size_t)(NDOF + rm->modes) * z)};
+    split = rm->modes > 0 && rm->modes <= 6 && rm->mode_rigid && rm->mode_shape && rm->mode_stiffness &&
+                rm->elastic_stiffness;
+    if (split) {
+        split_t sp = {&s, rm->modes, NDOF + rm->modes, rm->mode_rigid, rm->mode_shape, rm->mode_stiffness,
+                      rm->elastic_stiffness, {0.0}, wv, malloc(sizeof(double) * (size_t)(NDOF + rm->modes) * z)};
         double y[NY_MAX] = {0.0}, *v = calloc((size_t)z, sizeof(double));
         double *yy = realloc(s.yy, sizeof(double) * (size_t)(NDOF + rm->modes) * z);
+        wbody = calloc((size_t)z, sizeof(double));
         if (yy) s.yy = yy;
         memcpy(y, x, sizeof x);
-        st = sp.hyv && v && yy ? newton_split(&sp, y, v, fscale, &r->residual, &r->iterations) : SL_ENOMEM;
-        memcpy(x, y, sizeof x);
+        st = sp.hyv && v && yy && wbody ? newton_split(&sp, y, v, fscale, &r->residual, &r->iterations) : SL_ENOMEM;
+        memcpy(xs, y, sizeof xs);
+        memcpy(x, sp.xe, sizeof x); /* the contacts' view: result_fill's element loads */
+        for (int j = 0; j < z && wbody; j++) /* the bodies' axial motion at the balls (line_at's axial of P' a) */
+            for (int mo = 0; mo < rm->modes; mo++) {
+                const double *pm = rm->mode_rigid + (size_t)mo * NDOF;
+                wbody[j] += y[NDOF + mo] * (pm[0] + m->eta * (pm[2] * m->cos_psi[j] + pm[4] * m->sin_psi[j]));
+            }
         free(sp.hyv), free(v);
     } else {
         st = newton(&s, x, wv, fscale, &r->residual, &r->iterations);
@@ -1306,11 +1343,16 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     evaluate(m, x, wv, &s.ev);
     memcpy(gwc, s.ev.gw, sizeof(double) * (size_t)z);
     result_fill(m, rm, x, wv, gwc, r, q1, q2);
+    if (split) { /* the structures' displacement; the rings' whole deflection, body and elastic */
+        r->disp.axial = xs[0], r->disp.radial = xs[1], r->disp.tilt = xs[2] / rr;
+        r->disp.radial_t = xs[3], r->disp.tilt_t = xs[4] / rr;
+        for (int j = 0; j < z && wbody; j++) wv[j] += wbody[j];
+    }
     if (w) memcpy(w, wv, sizeof(double) * (size_t)z);
     if (f_axial) memcpy(f_axial, gwc, sizeof(double) * (size_t)z); /* dU/dw_j: the contacts' axial force */
 out:
     if (st == SL_OK && w && rm->rigid) memset(w, 0, sizeof(double) * (size_t)z);
-    free(wv), free(kmat), free(work), free(gwc);
+    free(wv), free(kmat), free(work), free(gwc), free(wbody);
     free(s.ev.gw), free(s.ev.hww), free(s.ev.hxw), free(s.u), free(s.kw), free(s.a), free(s.y), free(s.yy);
     return st;
 }

@@ -125,8 +125,9 @@ typedef struct {
      * lift and two tilts on the foundation): C = sum_k U_k' S_k^-1 U_k + C_e, sl_ring_solve then solves in
      * x + w (ring.h above); modes 0: in w alone (a caller may set it to 0 to have that solve) */
     int modes;                   /* 3 per split ring, 0 ... 6 */
-    double *mode_shape;          /* modes x Z: each mode's axial displacement at the balls per m of amplitude
-                                    (~ 1, cos psi, sin psi) */
+    double *mode_rigid;          /* modes x 5: each mode's body motion per m of amplitude (lift 1, tilts cos psi,
+                                    sin psi at the balls) in x's coordinates: the contacts see it as x's */
+    double *mode_shape;          /* modes x Z: each mode's elastic part at the balls per m of amplitude */
     double *mode_stiffness;      /* modes x modes, N/m: S_k, block-diagonal */
     double *elastic_stiffness;   /* Z x Z, N/m: C_e^-1, the rings' elastic compliance at the balls inverted */
 } sl_ring_model_t;

@@ -86,9 +86,9 @@ static int read_table(loader_t *ld, const xmlNode *ring, const char *field, cons
         if (!(a >= 0.0 && a < 2.0 * SL_PI) || (t->n > 0 && !(a > t->angle[t->n - 1])))
             return dcx_fail(ld, c, "%s<%s>@angle: %g deg; the angles must ascend in 0 ... 360 deg", field, element,
                             a * 180.0 / SL_PI);
-        if (positive ? !(v >= 1e6 && v <= 1e16) : !(fabs(v) <= 5e-3))
+        if (positive ? !(v >= 1e4 && v <= 1e18) : !(fabs(v) <= 5e-3))
             return dcx_fail(ld, c, "%s<%s>@%s: %g (SI) is out of range; allowed: %s", field, element, value, v,
-                            positive ? "1e6 ... 1e16 N/m per m" : "-5 ... 5 mm");
+                            positive ? "1e4 ... 1e18 N/m per m" : "-5 ... 5 mm");
         t->angle[t->n] = a;
         t->value[t->n++] = v;
     }
@@ -185,7 +185,7 @@ static int read_ring(loader_t *ld, const xmlNode *node, const char *bf, double l
     if (present && !s->matrix_kind[k]) return dcx_fail(ld, node, "%smatrix-unit: unknown unit '%s'", f, mu);
     if ((st = number_in(ld, node, f, "radius", ls, 0.05, 10.0, 0, &r->radius, &present)) ||
         (st = number_in(ld, node, f, "youngs-modulus", ss, 50e9, 500e9, 0, &r->youngs_modulus, &present)) ||
-        (st = number_in(ld, node, f, "stiffness", ss, 1e6, 1e16, 0, &r->foundation, &has_k)) ||
+        (st = number_in(ld, node, f, "stiffness", ss, 1e4, 1e18, 0, &r->foundation, &has_k)) ||
         (st = number_in(ld, node, f, "bolt-stiffness", 1.0, 1e6, 1e12, 0, &r->bolt_stiffness, &has_b)) ||
         (st = integer_in(ld, node, f, "bolts", 3, 1000, &r->bolts, &has_n)) ||
         (st = number_in(ld, node, f, "waviness-amplitude", ls, -5e-3, 5e-3, 0, &r->wave_amplitude, &has_wave)) ||
