@@ -1099,6 +1099,86 @@ static void test_open_face(void)
     CHECK_CLOSE(mo, mom, 1e-9, 0);
 }
 
+/* a ring stiff against a soft structure, the solve in x + w (ring.h; issue 27), swept over 0.01 ... 1e9
+ * N/mm per mm (1e4 ... 1e15 N/m^2).  References:
+ *   statics by hand: a rigid ring on a uniform Winkler foundation k resists a lift of its balls by
+ *   2 pi R k and a tilt of axial amplitude 1 at the balls (cos psi) by pi R k (R int k cos^2 dtheta):
+ *   the split's mode stiffness S = diag(2 pi R k, pi R k, pi R k) and no elastic part (a uniform
+ *   foundation decouples the harmonics, Hetenyi); the modes move the body as x's lift and tilts
+ *   (line_at's axial x0 + eta x2 cos psi: 1 and 1 / eta);
+ *   raceway.c's rigid solution: a ring of I = J = 1e6 m^4 (k_2 ~ 2e19 N/m^2) moves on any structure as a
+ *   body, its element loads the rigid rings' to 1e-9 (the solve in w alone took the body's tilt as an
+ *   axial field: 340 x the rigid Qmax at 0.01 N/mm per mm);
+ *   the solve in w alone (modes 0), an independent formulation: where the body's tilt on the structure
+ *   vanishes the two agree, their difference (the tilt's radial part, zeta x2) falling as 1 / k;
+ *   convergence: SL_OK at a residual below 1e-10 (no stall rule in the split solve) in a few steps. */
+static void test_soft_structure(void)
+{
+    sl_raceway_geometry_t g = slewing(60, 0.0002);
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    sl_raceway_load_t l = combined();
+    sl_ring_model_t rm;
+    sl_ring_result_t res;
+    /* the split at a uniform structure: the statics */
+    double k = 1e6, radius = 0.5;
+    sl_ring_t big = beam_ring(k);
+    big.i_bending = big.torsion = 1e6, big.area = 0.0; /* k_2 ~ 2e19 N/m^2 */
+    CHECK(sl_ring_model_init(&rm, &m, &big, &big, NULL) == SL_OK);
+    CHECK(rm.modes == 6);
+    if (rm.modes == 6) {
+        double expect[3] = {2.0 * PI * radius * k, PI * radius * k, PI * radius * k}, worst = 0.0;
+        for (int a = 0; a < 6; a++)
+            for (int b = 0; b < 6; b++)
+                CHECK_CLOSE(rm.mode_stiffness[a * 6 + b], a == b ? expect[a % 3] : 0.0, 1e-9, 1e-9 * expect[0]);
+        for (int i = 0; i < 6 * 60; i++) worst = fmax(worst, fabs(rm.mode_shape[i]));
+        CHECK(worst < 1e-9);
+        CHECK(rm.mode_rigid[0] == 1.0 && rm.mode_rigid[3 * 5] == 1.0);
+        CHECK_CLOSE(rm.mode_rigid[5 + 2], 1.0 / m.eta, 1e-15, 0);
+        CHECK_CLOSE(rm.mode_rigid[10 + 4], 1.0 / m.eta, 1e-15, 0);
+    }
+    sl_ring_model_free(&rm);
+    /* the sweep: a stiff body on any structure is the rigid solution; 1 m and 80 mm rings converge */
+    for (int kind = 0; kind < 3; kind++) {
+        double worst_res = 0.0;
+        int worst_it = 0;
+        for (double kf = 1e4; kf < 2e15; kf *= 10.0) {
+            sl_ring_t r = beam_ring(kf);
+            if (kind == 0) r.i_bending = r.torsion = 1e6, r.area = 0.0;
+            if (kind == 1) sl_ring_rectangle(1.0, 1.0, &r.area, &r.i_bending, &r.torsion, NULL);
+            CHECK(sl_ring_model_init(&rm, &m, &r, &r, NULL) == SL_OK);
+            CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+            worst_res = fmax(worst_res, res.residual);
+            worst_it = res.iterations > worst_it ? res.iterations : worst_it;
+            if (kind == 0) CHECK_CLOSE(res.q_max, res.rigid.q_max, 1e-9, 0);
+            sl_ring_model_free(&rm);
+        }
+        printf("soft structure sweep (ring %s): 1e4 ... 1e15 N/m^2, largest residual %.2g, at most %d iterations\n",
+               kind == 0 ? "I = J = 1e6 m^4" : kind == 1 ? "1 x 1 m" : "80 x 60 mm", worst_res, worst_it);
+        CHECK(worst_res < 1e-10);
+        CHECK(worst_it <= 12);
+    }
+    /* the solve in w alone, where the body's tilt vanishes: the same to its radial part, falling as 1 / k */
+    double diff[2];
+    for (int i = 0; i < 2; i++) {
+        big.foundation = i == 0 ? 1e12 : 1e13;
+        CHECK(sl_ring_model_init(&rm, &m, &big, &big, NULL) == SL_OK && rm.modes == 6);
+        sl_ring_result_t split, alone;
+        CHECK(sl_ring_solve(&m, &rm, &l, &split, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+        rm.modes = 0;
+        CHECK(sl_ring_solve(&m, &rm, &l, &alone, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+        rm.modes = 6;
+        diff[i] = split.q_max / alone.q_max - 1.0;
+        CHECK(fabs(diff[i]) < 1e-6);
+        sl_ring_model_free(&rm);
+    }
+    CHECK_CLOSE(diff[0] / diff[1], 10.0, 0.1, 0);
+    /* a ring soft against its structure (the soft-sector case's 80 x 70 mm on 1e9): not split */
+    sl_ring_t soft = beam_ring(1e9);
+    CHECK(sl_ring_model_init(&rm, &m, &soft, NULL, NULL) == SL_OK && rm.modes == 0);
+    sl_ring_model_free(&rm);
+}
+
 int main(void)
 {
     test_lift_off();
@@ -1120,5 +1200,6 @@ int main(void)
     test_prepared_rings();
     test_open_face();
     test_bolt_map();
+    test_soft_structure();
     return check_report("test_ring");
 }

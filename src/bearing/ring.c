@@ -1297,7 +1297,11 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
         goto out;
     }
     int inv = 1;
-    if (rm->stiffness) /* the model's own (sl_ring_model_init_prep), the same bits */
+    split = rm->modes > 0 && rm->modes <= 6 && rm->mode_rigid && rm->mode_shape && rm->mode_stiffness &&
+            rm->elastic_stiffness;
+    if (split) /* the split solve needs no C^-1 (a soft structure's is not definite to rounding) */
+        memset(kmat, 0, sizeof(double) * (size_t)z * z);
+    else if (rm->stiffness) /* the model's own (sl_ring_model_init_prep), the same bits */
         memcpy(kmat, rm->stiffness, sizeof(double) * (size_t)z * z);
     else
         inv = spd_inverse(rm->compliance, z, kmat, work);
@@ -1314,8 +1318,6 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     double fscale = 0.0;
     for (int i = 0; i < NDOF; i++) fscale = fmax(fscale, fabs(f[i]));
     if (!(fscale > 0.0)) fscale = m->k_pair * pow(m->g.ball_diameter * 1e-3, 1.5) * z; /* no load: a small Hertz load */
-    split = rm->modes > 0 && rm->modes <= 6 && rm->mode_rigid && rm->mode_shape && rm->mode_stiffness &&
-                rm->elastic_stiffness;
     if (split) {
         split_t sp = {&s, rm->modes, NDOF + rm->modes, rm->mode_rigid, rm->mode_shape, rm->mode_stiffness,
                       rm->elastic_stiffness, {0.0}, wv, malloc(sizeof(double) * (size_t)(NDOF + rm->modes) * z)};
