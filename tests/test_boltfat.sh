@@ -5,15 +5,19 @@
 # rings.  Cases: cases/excavator-soft-sector.xml without VDI 2230 data (so that EN 1993-1-9's
 # category 50 check bolt_fatigue_damage is reported) and with load-factor 1 (so that the rigid
 # ring's stress ranges reach the S-N line: a damage of 0 on both sides could not fail).
-#   bad input first: a structure whose inner ring is stiffer than the schema allows is refused;
+#   bad input first: a structure whose inner ring is wider than the schema allows is refused, and one
+#     softer than its 0.01 N/mm per mm;
 #   the rigid limit: the same case with no <structure> (today's rigid 4 M / (n Db) - Fa / n) against
 #     rings of 1000 x 1000 mm and 500 x 500 mm on uniform structures: the bolt force and the bolt
 #     fatigue damage approach the rigid ones as the thin ring's k / (k + k_2) falls (Hetenyi, Beams on
 #     Elastic Foundation, 1946: a ring's n-th harmonic passes the foundation by k / (k + k_n), k_n
 #     ring.h's closed form with Timoshenko's shear in series): |F / F_rigid - 1| <= k / (k + k_2) and
 #     |D / D_rigid - 1| <= (1 + k / (k + k_2))^5 - 1 (category 50's S-N slope m <= 5), and the
-#     deviations order as the ratios do; the input ranges (width <= 1 m, stiffness >= 1 N/mm per mm,
-#     and ring.h's solver stall on softer structures) do not reach a rigid limit to 1e-9;
+#     deviations order as the ratios do; the limit itself to 1e-9: 1000 mm rings on 0.01 and 0.1 N/mm
+#     per mm (the schema's softest, ring.h's solve in x + w) deviate by k / (k + k_2) times a factor
+#     (the balls' harmonics n >= 2 over the statics), linear in k: the two runs' deviations stand as
+#     their stiffnesses (10 to 1e-3), each below 1e-8 of force and 3e-8 of damage, and their
+#     extrapolation to k = 0 (Richardson, first order) is the rigid force and damage to 1e-9;
 #   the soft sector: the shipped structure (200 against 8000 N/mm per mm under the boom foot) raises
 #     the most loaded bolt 2.6 x (the static check) and so its stress ranges: the damage rises above
 #     the rigid ring's; the check's basis says "flexible rings on this structure" (the rigid case's
@@ -46,12 +50,18 @@ structure wide 2000 4000
 "$SL" validate "$T/wide.xml" >"$T/out" 2>"$T/err"; st=$?
 [ "$st" = 2 ] && ok || bad "a 2 m ring: exit $st, expected 2"
 expect_message "a 2 m ring" "@width"
+structure limp 1000 0.001
+"$SL" validate "$T/limp.xml" >"$T/out" 2>"$T/err"; st=$?
+[ "$st" = 2 ] && ok || bad "a structure of 0.001 N/mm per mm: exit $st, expected 2"
+expect_message "0.001 N/mm per mm" "@stiffness"
 # ---- the runs
 structure rigid none 0
 structure w1000k4000 1000 4000
 structure w1000k1000 1000 1000
 structure w500k4000 500 4000
-for c in soft rigid w1000k4000 w1000k1000 w500k4000; do
+structure w1000k001 1000 0.01
+structure w1000k01 1000 0.1
+for c in soft rigid w1000k4000 w1000k1000 w500k4000 w1000k001 w1000k01; do
   "$SL" run -q "$T/$c.xml" -o "$T/$c.pdf" >"$T/out" 2>"$T/err"
   [ -s "$T/$c.json" ] && ok || { bad "$c: no results"; cat "$T/err" >&2; }
 done
@@ -89,6 +99,19 @@ for name, w, k in (("w1000k1000", 1000, 1000), ("w1000k4000", 1000, 4000), ("w50
     dev.append((eps, abs(ef), abs(ed)))
 assert dev[0][0] < dev[1][0] < dev[2][0]
 assert dev[0][1] < dev[1][1] < dev[2][1] and dev[0][2] < dev[1][2] < dev[2][2], dev
+# the rigid limit to 1e-9: deviations linear in k, extrapolated to k = 0
+(f1, d1), (f2, d2) = fd("w1000k001"), fd("w1000k01")
+k1, k2 = 0.01, 0.1
+e1, e2 = f1 / fr - 1, f2 / fr - 1
+g1, g2 = d1 / dr - 1, d2 / dr - 1
+print("k 0.01, 0.1 N/mm per mm: force %+.3e, %+.3e (k/(k+k2) %.2e), damage %+.3e, %+.3e" % (e1, e2, ratio(1000, k1), g1, g2))
+assert abs(e1) <= ratio(1000, k1) and abs(e2) <= ratio(1000, k2), (e1, e2)
+assert abs(e1) < 1e-8 and abs(g1) < 3e-8 and e1 != 0.0 and g1 != 0.0, (e1, g1)
+assert abs(e2 / e1 / 10 - 1) < 1e-3 and abs(g2 / g1 / 10 - 1) < 1e-3, (e2 / e1, g2 / g1)
+f0 = f1 - (f2 - f1) * k1 / (k2 - k1)  # Richardson: F(k) = F0 + c k
+d0 = d1 - (d2 - d1) * k1 / (k2 - k1)
+print("extrapolated to k = 0: force %+.2e, damage %+.2e of the rigid" % (f0 / fr - 1, d0 / dr - 1))
+assert abs(f0 / fr - 1) < 1e-9 and abs(d0 / dr - 1) < 1e-9, (f0 / fr - 1, d0 / dr - 1)
 fs, ds = fd("soft")
 print("soft sector: force %.4g kN (rigid %.4g), damage %.4g (rigid %.4g)" % (fs * 1e-3, fr * 1e-3, ds, dr))
 assert fs > fr and ds > dr
