@@ -44,9 +44,13 @@
  * complement S = K_rr - K_re K_ee^-1 K_er), splits the compliance exactly into the rigid body on its
  * foundation and the elastic ring, C = U' S^-1 U + C_e, U = phi_r(psi)' - phi_e(psi)' K_ee^-1 K_er,
  * C_e = phi_e' K_ee^-1 phi_e (block inversion of a symmetric matrix); the solve then takes the modes'
- * amplitudes a and the elastic field v, w = w0 + U' a + v, as unknowns beside x: the potential
- * U_c(x, w) + 1/2 a' S a + 1/2 v' C_e^-1 v - F.x has the same minimum (springs in series) and no large
- * cancelling sums.
+ * amplitudes a and the elastic field v as unknowns beside the structures' x: U_c(x + P' a, w0 + U_e' a + v)
+ * + 1/2 a' S a + 1/2 v' C_e^-1 v - F.x (springs in series: the same compliance C), U_e the modes' elastic
+ * part, P their body motion (lift 1, tilts cos psi and sin psi at the balls as x's lift and tilts: the
+ * contacts see the ring's body tilt as a tilt, its raceway turning with it, not as an axial field; the
+ * solve in w alone misses that turn's radial part, zeta x2 at the curvature centres, an error of the
+ * order of the body's tilt: 3e-3 of Qmax for an 80 x 60 mm ring on 1e8 N/m^2, 3e-6 for 1 x 1 m on
+ * 1e11).  Split: a level-1 ring whose k_2 exceeds its structure's largest k (sl_ring_model_t modes).
  * Units: N, m, rad, Pa; foundation stiffness N/m per m (N/m^2).  Allocates (sl_ring_model_free).
  */
 #ifndef SL_RING_H
@@ -121,7 +125,7 @@ typedef struct {
                                     not positive definite: sl_ring_solve then says so) */
     int newton_max;              /* the caller's cap on sl_ring_solve's Newton iterations (0: its own 200); a
                                     solve stalled at the rounding (residual 1e-10 .. 1e-7) ends there, SL_OK */
-    /* the rings' rigid-body modes apart (a level-1 ring stiff against a soft structure, k_2 > 100 k_max: its
+    /* the rings' rigid-body modes apart (a level-1 ring stiff against its structure, k_2 > k_max: its
      * lift and two tilts on the foundation): C = sum_k U_k' S_k^-1 U_k + C_e, sl_ring_solve then solves in
      * x + w (ring.h above); modes 0: in w alone (a caller may set it to 0 to have that solve) */
     int modes;                   /* 3 per split ring, 0 ... 6 */
@@ -307,11 +311,10 @@ typedef struct {
  * SL_EINVAL for a non-finite load, SL_ECHECK when Newton fails (r and the arrays then hold its last
  * iterate, r->residual its residual: a caller may take it where that residual is small enough for
  * its purpose), SL_ENOMEM.  Newton stops at a residual of 1e-10 or, above it, at the gradient's own
- * rounding (64 eps max_i sum_j |K_ij (w - w0)_j| / load scale); known stall: a soft structure
- * under a stiff ring (k / k_2 below ~1e-3) leaves the Schur complement on the rigid displacements
- * the small difference of the contacts' stiffness (~1e11 N/m) and the rings' rigid-body modes on
- * their foundation (~1e6 N/m): its step is lost to rounding and the residual stalls at 1e-7..1e-5
- * (a formulation in x + w would remove the near-degeneracy; not done). */
+ * rounding (64 eps max_i sum_j |K_ij (w - w0)_j| / load scale), in w alone; a ring stiff against its
+ * structure (modes > 0) is solved in x + w (above), to 1e-10 without that rule: 0.01 ... 1e9 N/mm per
+ * mm in 2 .. 5 steps (tests/test_ring.c); below 0.01 N/mm per mm the body's travel (x0 ~ Fa / (2 pi R
+ * k), 13 m at 1e4 N/m^2) leaves x0 + w to rounding at ~1e-9 (ended at 1e-7 as above). */
 int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const sl_raceway_load_t *load,
                   sl_ring_result_t *r, double *q1, double *q2, double *w, double *f, sl_diag_t *diag);
 
