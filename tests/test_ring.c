@@ -1105,7 +1105,8 @@ static void test_open_face(void)
  *   2 pi R k and a tilt of axial amplitude 1 at the balls (cos psi) by pi R k (R int k cos^2 dtheta):
  *   the split's mode stiffness S = diag(2 pi R k, pi R k, pi R k) and no elastic part (a uniform
  *   foundation decouples the harmonics, Hetenyi); the modes move the body as x's lift and tilts
- *   (line_at's axial x0 + eta x2 cos psi: 1 and 1 / eta);
+ *   (R = Dpw/2: x0 = a0, x2 = a1); the structures then move by both rings' sinking Fa / (2 pi R k)
+ *   and turn M / (pi k R^3), at any turn of the rings;
  *   raceway.c's rigid solution: a ring of I = J = 1e6 m^4 (k_2 ~ 2e19 N/m^2) moves on any structure as a
  *   body, its element loads the rigid rings' to 1e-9 (the solve in w alone took the body's tilt as an
  *   axial field: 340 x the rigid Qmax at 0.01 N/mm per mm);
@@ -1134,10 +1135,24 @@ static void test_soft_structure(void)
         for (int i = 0; i < 6 * 60; i++) worst = fmax(worst, fabs(rm.mode_shape[i]));
         CHECK(worst < 1e-9);
         CHECK(rm.mode_rigid[0] == 1.0 && rm.mode_rigid[3 * 5] == 1.0);
-        CHECK_CLOSE(rm.mode_rigid[5 + 2], 1.0 / m.eta, 1e-15, 0);
-        CHECK_CLOSE(rm.mode_rigid[10 + 4], 1.0 / m.eta, 1e-15, 0);
+        CHECK(rm.mode_rigid[5 + 2] == 1.0 && rm.mode_rigid[10 + 4] == 1.0); /* R = Dpw/2: x2 = a */
     }
     sl_ring_model_free(&rm);
+    /* the structures' displacement: both rigid rings sink by Fa / (2 pi R k) and turn by M / (pi k R^3) on
+     * their foundations (statics above), the contacts the rigid rings'; the same with the rings turned */
+    for (int t = 0; t < 2; t++) {
+        double turned[2] = {t ? 0.9 : 0.0, t ? -2.3 : 0.0};
+        CHECK(sl_ring_model_init_at(&rm, &m, &big, &big, turned, NULL) == SL_OK && rm.modes == 6);
+        sl_raceway_load_t lt = l;
+        lt.m_t = 50e3, lt.fr_t = 5e3;
+        CHECK(sl_ring_solve(&m, &rm, &lt, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+        CHECK_CLOSE(res.disp.axial - res.rigid.disp.axial, 2.0 * lt.fa / (2.0 * PI * radius * k), 1e-9, 0);
+        CHECK_CLOSE(res.disp.tilt - res.rigid.disp.tilt, 2.0 * lt.m / (PI * k * pow(radius, 3.0)), 1e-9, 0);
+        CHECK_CLOSE(res.disp.tilt_t - res.rigid.disp.tilt_t, 2.0 * lt.m_t / (PI * k * pow(radius, 3.0)), 1e-9, 0);
+        CHECK_CLOSE(res.disp.radial, res.rigid.disp.radial, 1e-9, 0);
+        CHECK_CLOSE(res.q_max, res.rigid.q_max, 1e-9, 0);
+        sl_ring_model_free(&rm);
+    }
     /* the sweep: a stiff body on any structure is the rigid solution; 1 m and 80 mm rings converge */
     for (int kind = 0; kind < 3; kind++) {
         double worst_res = 0.0;
@@ -1173,6 +1188,16 @@ static void test_soft_structure(void)
         sl_ring_model_free(&rm);
     }
     CHECK_CLOSE(diff[0] / diff[1], 10.0, 0.1, 0);
+    /* a stiff body on a varying soft structure turned to the load (its modes' tilts turn with it): rigid */
+    sl_ring_t tab = big;
+    tab.foundation = 0.0;
+    tab.foundation_table.n = 4;
+    for (int i = 0; i < 4; i++) tab.foundation_table.angle[i] = i * PI / 2.0, tab.foundation_table.value[i] = i == 1 ? 1e5 : 1e7;
+    double turn[2] = {0.7, 2.1};
+    CHECK(sl_ring_model_init_at(&rm, &m, &tab, &tab, turn, NULL) == SL_OK && rm.modes == 6);
+    CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK && res.residual < 1e-10);
+    CHECK_CLOSE(res.q_max, res.rigid.q_max, 1e-9, 0);
+    sl_ring_model_free(&rm);
     /* a ring soft against its structure (the soft-sector case's 80 x 70 mm on 1e9): not split */
     sl_ring_t soft = beam_ring(1e9);
     CHECK(sl_ring_model_init(&rm, &m, &soft, NULL, NULL) == SL_OK && rm.modes == 0);

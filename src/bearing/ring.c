@@ -685,12 +685,15 @@ static int model_split(sl_ring_model_t *rm, const sl_raceway_model_t *m, const s
             for (size_t i = 0; i < (size_t)z * z; i++) ce[i] += c[i];
             if (!p->split[k]) continue;
             memcpy(rm->mode_shape + (size_t)at * z, p->mode_shape[k], sizeof(double) * (size_t)3 * z);
-            /* the body's lift and tilts as x's (line_at: axial x0 + eta (x2 cos + x4 sin) at the balls):
-             * 1, cos(psi + angle) = cos psi cos angle - sin psi sin angle, sin(psi + angle) */
+            /* the body's lift and tilts as x's (x0, and x2, x4 = the tilt times Dpw/2): the amplitude a of
+             * cos(psi + angle) = cos psi cos angle - sin psi sin angle (and sin) on the ring's circle R is
+             * the ring's rotation a / R about its centre (statics of a rigid ring: a moment M against
+             * pi k R^3 turns it by M / (pi k R^3)) */
             double ca = cos(p->angle[k]), sa = sin(p->angle[k]), *pr = rm->mode_rigid + (size_t)at * NDOF;
+            double arm = 0.5 * m->g.pitch_diameter / p->radius[k];
             pr[0] = 1.0;
-            pr[NDOF + 2] = ca / m->eta, pr[NDOF + 4] = -sa / m->eta;
-            pr[2 * NDOF + 2] = sa / m->eta, pr[2 * NDOF + 4] = ca / m->eta;
+            pr[NDOF + 2] = ca * arm, pr[NDOF + 4] = -sa * arm;
+            pr[2 * NDOF + 2] = sa * arm, pr[2 * NDOF + 4] = ca * arm;
             for (int a = 0; a < 3; a++)
                 for (int b = 0; b < 3; b++) rm->mode_stiffness[(size_t)(at + a) * modes + at + b] = p->mode_stiffness[k][a * 3 + b];
             at += 3;

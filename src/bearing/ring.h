@@ -46,8 +46,9 @@
  * C_e = phi_e' K_ee^-1 phi_e (block inversion of a symmetric matrix); the solve then takes the modes'
  * amplitudes a and the elastic field v as unknowns beside the structures' x: U_c(x + P' a, w0 + U_e' a + v)
  * + 1/2 a' S a + 1/2 v' C_e^-1 v - F.x (springs in series: the same compliance C), U_e the modes' elastic
- * part, P their body motion (lift 1, tilts cos psi and sin psi at the balls as x's lift and tilts: the
- * contacts see the ring's body tilt as a tilt, its raceway turning with it, not as an axial field; the
+ * part, P their body motion (lift 1; the tilt of amplitude a cos psi on the ring's circle R a rotation
+ * a / R, x2 = a Dpw / (2 R)): the contacts see the ring's body tilt as a tilt, its raceway turning with
+ * it (at the inner curvature centres eta a Dpw / (2 R) axially), not as an axial field a; the
  * solve in w alone misses that turn's radial part, zeta x2 at the curvature centres, an error of the
  * order of the body's tilt: 3e-3 of Qmax for an 80 x 60 mm ring on 1e8 N/m^2, 3e-6 for 1 x 1 m on
  * 1e11).  Split: a level-1 ring whose k_2 exceeds its structure's largest k (sl_ring_model_t modes).
@@ -130,7 +131,7 @@ typedef struct {
      * x + w (ring.h above); modes 0: in w alone (a caller may set it to 0 to have that solve) */
     int modes;                   /* 3 per split ring, 0 ... 6 */
     double *mode_rigid;          /* modes x 5: each mode's body motion per m of amplitude (lift 1, tilts cos psi,
-                                    sin psi at the balls) in x's coordinates: the contacts see it as x's */
+                                    sin psi on the ring's circle R) in x's coordinates: the contacts see it as x's */
     double *mode_shape;          /* modes x Z: each mode's elastic part at the balls per m of amplitude */
     double *mode_stiffness;      /* modes x modes, N/m: S_k, block-diagonal */
     double *elastic_stiffness;   /* Z x Z, N/m: C_e^-1, the rings' elastic compliance at the balls inverted */
