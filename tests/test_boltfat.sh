@@ -18,6 +18,11 @@
 #     (the balls' harmonics n >= 2 over the statics), linear in k: the two runs' deviations stand as
 #     their stiffnesses (10 to 1e-3), each below 1e-8 of force and 3e-8 of damage, and their
 #     extrapolation to k = 0 (Richardson, first order) is the rigid force and damage to 1e-9;
+#   the other limit, a rigid structure (1e11 and 1e12 N/mm per mm, the schema's stiffest): the raceway's
+#     flexible Qmax deviates from the rigid rings' as the structure's compliance, 1 / k (the two runs' by
+#     10 to 3 %), below 1e-8 at 1e12, extrapolated to 1 / k = 0 the rigid Qmax to 1e-9; the bolts there
+#     carry the balls' load zone through a ring that no longer spreads it (k_n << k), not the rigid
+#     flange's cosine: above 4 M / (n Db) - Fa / n;
 #   the soft sector: the shipped structure (200 against 8000 N/mm per mm under the boom foot) raises
 #     the most loaded bolt 2.6 x (the static check) and so its stress ranges: the damage rises above
 #     the rigid ring's; the check's basis says "flexible rings on this structure" (the rigid case's
@@ -61,7 +66,9 @@ structure w1000k1000 1000 1000
 structure w500k4000 500 4000
 structure w1000k001 1000 0.01
 structure w1000k01 1000 0.1
-for c in soft rigid w1000k4000 w1000k1000 w500k4000 w1000k001 w1000k01; do
+structure w1000k1e11 1000 1e11
+structure w1000k1e12 1000 1e12
+for c in soft rigid w1000k4000 w1000k1000 w500k4000 w1000k001 w1000k01 w1000k1e11 w1000k1e12; do
   "$SL" run -q "$T/$c.xml" -o "$T/$c.pdf" >"$T/out" 2>"$T/err"
   [ -s "$T/$c.json" ] && ok || { bad "$c: no results"; cat "$T/err" >&2; }
 done
@@ -112,6 +119,18 @@ f0 = f1 - (f2 - f1) * k1 / (k2 - k1)  # Richardson: F(k) = F0 + c k
 d0 = d1 - (d2 - d1) * k1 / (k2 - k1)
 print("extrapolated to k = 0: force %+.2e, damage %+.2e of the rigid" % (f0 / fr - 1, d0 / dr - 1))
 assert abs(f0 / fr - 1) < 1e-9 and abs(d0 / dr - 1) < 1e-9, (f0 / fr - 1, d0 / dr - 1)
+# the rigid structure: Qmax to the rigid rings' as 1 / k
+def qmax(name):
+    f = json.load(open("%s/%s.json" % (T, name)))["candidates"][0]["raceway"]["flexible"]
+    return f["q_max"]["value"], f["q_max_rigid"]["value"]
+(q1, qr1), (q2, qr2) = qmax("w1000k1e11"), qmax("w1000k1e12")
+assert qr1 == qr2
+u1, u2 = q1 / qr1 - 1, q2 / qr2 - 1
+qinf = q2 + (q2 - q1) * (1 / 1e12) / (1 / 1e11 - 1 / 1e12)  # Richardson in 1 / k
+print("k 1e11, 1e12 N/mm per mm: Qmax %+.3e, %+.3e of the rigid (ratio %.3f), extrapolated %+.2e" % (u1, u2, u1 / u2, qinf / qr2 - 1))
+assert abs(u2) < 1e-8 and u2 != 0.0 and abs(u1 / u2 / 10 - 1) < 0.03, (u1, u2)
+assert abs(qinf / qr2 - 1) < 1e-9, qinf / qr2 - 1
+assert fd("w1000k1e12")[0] > 1.2 * fr
 fs, ds = fd("soft")
 print("soft sector: force %.4g kN (rigid %.4g), damage %.4g (rigid %.4g)" % (fs * 1e-3, fr * 1e-3, ds, dr))
 assert fs > fr and ds > dr
