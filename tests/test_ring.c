@@ -1099,6 +1099,111 @@ static void test_open_face(void)
     CHECK_CLOSE(mo, mom, 1e-9, 0);
 }
 
+/* a ring stiff against a soft structure, the solve in x + w (ring.h; issue 27), swept over 0.01 ... 1e9
+ * N/mm per mm (1e4 ... 1e15 N/m^2).  References:
+ *   statics by hand: a rigid ring on a uniform Winkler foundation k resists a lift of its balls by
+ *   2 pi R k and a tilt of axial amplitude 1 at the balls (cos psi) by pi R k (R int k cos^2 dtheta):
+ *   the split's mode stiffness S = diag(2 pi R k, pi R k, pi R k) and no elastic part (a uniform
+ *   foundation decouples the harmonics, Hetenyi); the modes move the body as x's lift and tilts
+ *   (R = Dpw/2: x0 = a0, x2 = a1); the structures then move by both rings' sinking Fa / (2 pi R k)
+ *   and turn M / (pi k R^3), at any turn of the rings;
+ *   raceway.c's rigid solution: a ring of I = J = 1e6 m^4 (k_2 ~ 2e19 N/m^2) moves on any structure as a
+ *   body, its element loads the rigid rings' to 1e-9 (the solve in w alone took the body's tilt as an
+ *   axial field: 340 x the rigid Qmax at 0.01 N/mm per mm);
+ *   the solve in w alone (modes 0), an independent formulation: where the body's tilt on the structure
+ *   vanishes the two agree, their difference (the tilt's radial part, zeta x2) falling as 1 / k;
+ *   convergence: SL_OK at a residual below 1e-10 (no stall rule in the split solve) in a few steps. */
+static void test_soft_structure(void)
+{
+    sl_raceway_geometry_t g = slewing(60, 0.0002);
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    sl_raceway_load_t l = combined();
+    sl_ring_model_t rm;
+    sl_ring_result_t res;
+    /* the split at a uniform structure: the statics */
+    double k = 1e6, radius = 0.5;
+    sl_ring_t big = beam_ring(k);
+    big.i_bending = big.torsion = 1e6, big.area = 0.0; /* k_2 ~ 2e19 N/m^2 */
+    CHECK(sl_ring_model_init(&rm, &m, &big, &big, NULL) == SL_OK);
+    CHECK(rm.modes == 6);
+    if (rm.modes == 6) {
+        double expect[3] = {2.0 * PI * radius * k, PI * radius * k, PI * radius * k}, worst = 0.0;
+        for (int a = 0; a < 6; a++)
+            for (int b = 0; b < 6; b++)
+                CHECK_CLOSE(rm.mode_stiffness[a * 6 + b], a == b ? expect[a % 3] : 0.0, 1e-9, 1e-9 * expect[0]);
+        for (int i = 0; i < 6 * 60; i++) worst = fmax(worst, fabs(rm.mode_shape[i]));
+        CHECK(worst < 1e-9);
+        CHECK(rm.mode_rigid[0] == 1.0 && rm.mode_rigid[3 * 5] == 1.0);
+        CHECK(rm.mode_rigid[5 + 2] == 1.0 && rm.mode_rigid[10 + 4] == 1.0); /* R = Dpw/2: x2 = a */
+    }
+    sl_ring_model_free(&rm);
+    /* the structures' displacement: both rigid rings sink by Fa / (2 pi R k) and turn by M / (pi k R^3) on
+     * their foundations (statics above), the contacts the rigid rings'; the same with the rings turned */
+    for (int t = 0; t < 2; t++) {
+        double turned[2] = {t ? 0.9 : 0.0, t ? -2.3 : 0.0};
+        CHECK(sl_ring_model_init_at(&rm, &m, &big, &big, turned, NULL) == SL_OK && rm.modes == 6);
+        sl_raceway_load_t lt = l;
+        lt.m_t = 50e3, lt.fr_t = 5e3;
+        CHECK(sl_ring_solve(&m, &rm, &lt, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+        CHECK_CLOSE(res.disp.axial - res.rigid.disp.axial, 2.0 * lt.fa / (2.0 * PI * radius * k), 1e-9, 0);
+        CHECK_CLOSE(res.disp.tilt - res.rigid.disp.tilt, 2.0 * lt.m / (PI * k * pow(radius, 3.0)), 1e-9, 0);
+        CHECK_CLOSE(res.disp.tilt_t - res.rigid.disp.tilt_t, 2.0 * lt.m_t / (PI * k * pow(radius, 3.0)), 1e-9, 0);
+        CHECK_CLOSE(res.disp.radial, res.rigid.disp.radial, 1e-9, 0);
+        CHECK_CLOSE(res.q_max, res.rigid.q_max, 1e-9, 0);
+        sl_ring_model_free(&rm);
+    }
+    /* the sweep: a stiff body on any structure is the rigid solution; 1 m and 80 mm rings converge */
+    for (int kind = 0; kind < 3; kind++) {
+        double worst_res = 0.0;
+        int worst_it = 0;
+        for (double kf = 1e4; kf < 2e15; kf *= 10.0) {
+            sl_ring_t r = beam_ring(kf);
+            if (kind == 0) r.i_bending = r.torsion = 1e6, r.area = 0.0;
+            if (kind == 1) sl_ring_rectangle(1.0, 1.0, &r.area, &r.i_bending, &r.torsion, NULL);
+            CHECK(sl_ring_model_init(&rm, &m, &r, &r, NULL) == SL_OK);
+            CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+            worst_res = fmax(worst_res, res.residual);
+            worst_it = res.iterations > worst_it ? res.iterations : worst_it;
+            if (kind == 0) CHECK_CLOSE(res.q_max, res.rigid.q_max, 1e-9, 0);
+            sl_ring_model_free(&rm);
+        }
+        printf("soft structure sweep (ring %s): 1e4 ... 1e15 N/m^2, largest residual %.2g, at most %d iterations\n",
+               kind == 0 ? "I = J = 1e6 m^4" : kind == 1 ? "1 x 1 m" : "80 x 60 mm", worst_res, worst_it);
+        CHECK(worst_res < 1e-10);
+        CHECK(worst_it <= 12);
+    }
+    /* the solve in w alone, where the body's tilt vanishes: the same to its radial part, falling as 1 / k */
+    double diff[2];
+    for (int i = 0; i < 2; i++) {
+        big.foundation = i == 0 ? 1e12 : 1e13;
+        CHECK(sl_ring_model_init(&rm, &m, &big, &big, NULL) == SL_OK && rm.modes == 6);
+        sl_ring_result_t split, alone;
+        CHECK(sl_ring_solve(&m, &rm, &l, &split, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+        rm.modes = 0;
+        CHECK(sl_ring_solve(&m, &rm, &l, &alone, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+        rm.modes = 6;
+        diff[i] = split.q_max / alone.q_max - 1.0;
+        CHECK(fabs(diff[i]) < 1e-6);
+        sl_ring_model_free(&rm);
+    }
+    CHECK_CLOSE(diff[0] / diff[1], 10.0, 0.1, 0);
+    /* a stiff body on a varying soft structure turned to the load (its modes' tilts turn with it): rigid */
+    sl_ring_t tab = big;
+    tab.foundation = 0.0;
+    tab.foundation_table.n = 4;
+    for (int i = 0; i < 4; i++) tab.foundation_table.angle[i] = i * PI / 2.0, tab.foundation_table.value[i] = i == 1 ? 1e5 : 1e7;
+    double turn[2] = {0.7, 2.1};
+    CHECK(sl_ring_model_init_at(&rm, &m, &tab, &tab, turn, NULL) == SL_OK && rm.modes == 6);
+    CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK && res.residual < 1e-10);
+    CHECK_CLOSE(res.q_max, res.rigid.q_max, 1e-9, 0);
+    sl_ring_model_free(&rm);
+    /* a ring soft against its structure (the soft-sector case's 80 x 70 mm on 1e9): not split */
+    sl_ring_t soft = beam_ring(1e9);
+    CHECK(sl_ring_model_init(&rm, &m, &soft, NULL, NULL) == SL_OK && rm.modes == 0);
+    sl_ring_model_free(&rm);
+}
+
 int main(void)
 {
     test_lift_off();
@@ -1120,5 +1225,6 @@ int main(void)
     test_prepared_rings();
     test_open_face();
     test_bolt_map();
+    test_soft_structure();
     return check_report("test_ring");
 }
