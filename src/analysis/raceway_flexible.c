@@ -35,35 +35,31 @@ static void flexible_result(const sl_raceway_model_t *m, const sl_ring_result_t 
 }
 
 /* the flexible rings' model at the load frames seen so far: each ring's structure turned to the
- * load's (ring.h sl_ring_frame_angle), remade only when a structure's angle changes, from the rings
- * prepared once (ring.h sl_ring_prep_t: the systems factored, a ring the same all round solved once) */
+ * load's (ring.h sl_ring_frame_angle), remade only when a structure's angle changes, from the
+ * candidate's rings prepared once (sl_flexible_rings_t; ring.h sl_ring_prep_t: the systems factored,
+ * a ring the same all round solved once) */
 typedef struct {
-    sl_ring_t *ring;                 /* the structure's two rings, their matrices read */
-    sl_ring_prep_t prep;
-    int prepared;
+    sl_flexible_rings_t *fr;         /* the candidate's rings (sl_flexible_rings_get) */
     sl_ring_model_t model;
     int have;
     double angle[2];
-} flexible_rings_t;
+} point_rings_t;
 
-static int rings_at(sl_raceway_pass_t *p, flexible_rings_t *fr, const sl_raceway_point_t *pt, sl_diag_t *diag)
+static int rings_at(sl_raceway_pass_t *p, point_rings_t *pr, const sl_raceway_point_t *pt, sl_diag_t *diag)
 {
     double angle[2];
-    for (int k = 0; k < 2; k++) angle[k] = sl_ring_frame_angle(&fr->ring[k], pt->direction, pt->slew);
-    if (fr->have && angle[0] == fr->angle[0] && angle[1] == fr->angle[1]) return SL_OK;
-    if (fr->have) sl_ring_model_free(&fr->model);
-    fr->have = 0;
-    int st = fr->prepared ? SL_OK : sl_ring_prep_init(&fr->prep, &p->model, &fr->ring[0], &fr->ring[1], diag);
+    for (int k = 0; k < 2; k++) angle[k] = sl_ring_frame_angle(&pr->fr->rings[k], pt->direction, pt->slew);
+    if (pr->have && angle[0] == pr->angle[0] && angle[1] == pr->angle[1]) return SL_OK;
+    if (pr->have) sl_ring_model_free(&pr->model);
+    pr->have = 0;
+    int st = sl_ring_model_init_prep(&pr->model, &p->model, &pr->fr->prep, angle, diag);
     if (st != SL_OK) return st;
-    fr->prepared = 1;
-    st = sl_ring_model_init_prep(&fr->model, &p->model, &fr->prep, angle, diag);
-    if (st != SL_OK) return st;
-    fr->have = 1;
-    fr->angle[0] = angle[0], fr->angle[1] = angle[1];
+    pr->have = 1;
+    pr->angle[0] = angle[0], pr->angle[1] = angle[1];
     return SL_OK;
 }
 
-static int solve_at(sl_raceway_pass_t *p, flexible_rings_t *fr, sl_raceway_point_t *pt, double *q1, double *q2,
+static int solve_at(sl_raceway_pass_t *p, point_rings_t *fr, sl_raceway_point_t *pt, double *q1, double *q2,
                     sl_diag_t *diag)
 {
     if (!pt->valid) return SL_OK;
@@ -109,8 +105,8 @@ int sl_raceway_pass_flexible(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t
     p->flexible = 0;
     p->flexible_deflection = 0.0;
     if (!s->bearing->has_structure) return SL_OK;
-    flexible_rings_t rm = {0};
-    int st = sl_ring_structure_open(&s->bearing->structure, &rm.ring, diag);
+    point_rings_t rm = {0};
+    int st = sl_flexible_rings_get(s, &rm.fr, diag);
     if (st != SL_OK) {
         sl_diag_default_file(diag, dc->path);
         return st;
@@ -140,11 +136,7 @@ int sl_raceway_pass_flexible(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t
         if (p->model.g.edge_angle_inner > 0.0 || p->model.g.edge_angle_outer > 0.0)
             if (!p->truncation.valid || p->candidate[i].result.reach > p->truncation.result.reach)
                 p->truncation = p->candidate[i];
-    sl_raceway_point_t zero = {0};
-    if (st == SL_OK && !rm.have) st = rings_at(p, &rm, &zero, diag); /* no point solved: the rings validated */
-    if (rm.have) sl_ring_model_free(&rm.model);
-    if (rm.prepared) sl_ring_prep_free(&rm.prep);
-    sl_ring_structure_close(&s->bearing->structure, rm.ring);
+    if (rm.have) sl_ring_model_free(&rm.model); /* the rings were validated by their preparation */
     if (st == SL_ECHECK) st = SL_EINTERNAL; /* no equilibrium found: not a verdict on the bearing */
     if (st != SL_OK) {
         sl_diag_default_file(diag, dc->path);
@@ -183,54 +175,123 @@ int sl_raceway_pass_flexible(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t
 /* ring k varies around (a table or a wavy face): its orientation to the load counts */
 static int ring_varies(const sl_ring_t *r) { return sl_ring_frame_angle(r, 1.0, 0.0) != 0.0; }
 
+int sl_flexible_rings_get(const sl_sizing_t *s, sl_flexible_rings_t **rings, sl_diag_t *diag)
+{
+    sl_raceway_pass_t *p = s->raceway;
+    *rings = NULL;
+    if (!p || !s->bearing->has_structure)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "the flexible rings need a <raceway> with a <structure>");
+    if (p->rings) {
+        *rings = p->rings;
+        return SL_OK;
+    }
+    const sl_ring_structure_t *str = &s->bearing->structure;
+    sl_flexible_rings_t *fr = calloc(1, sizeof *fr);
+    if (!fr) return sl_diag_set(diag, SL_ENOMEM, NULL, 0, "out of memory for the flexible rings");
+    int st = sl_ring_structure_open(str, &fr->rings, diag);
+    for (int k = 0; k < 2; k++) fr->condensed[k] = str->condensed[k][0] != 0;
+    if (st == SL_OK) st = sl_ring_prep_init(&fr->prep, &p->model, &fr->rings[0], &fr->rings[1], diag);
+    fr->prepared = st == SL_OK;
+    if (st != SL_OK) {
+        sl_flexible_rings_free(fr);
+        return st;
+    }
+    p->rings = fr;
+    *rings = fr;
+    return SL_OK;
+}
+
+void sl_flexible_rings_free(sl_flexible_rings_t *fr)
+{
+    if (!fr) return;
+    for (int k = 0; k < 2; k++)
+        for (int t = 0; fr->mapped[k] && t < fr->turns; t++) sl_ring_bolt_map_free(&fr->map[k][t]);
+    for (int t = 0; fr->bolts_made && t < fr->turns; t++) sl_ring_model_free(&fr->model[t]);
+    if (fr->prepared) sl_ring_prep_free(&fr->prep);
+    for (int k = 0; fr->rings && k < 2; k++) /* as sl_ring_structure_close: the matrices it read */
+        if (fr->condensed[k]) free(fr->rings[k].node_angle), free(fr->rings[k].stiffness);
+    free(fr->rings);
+    free(fr);
+}
+
+/* circle k's bolts (*c) on its ring *ring (inner 0, outer 1) when that ring is level 1 (a beam on its
+ * structure, not a condensed matrix whose bolts are inside it) */
+static int circle_on(const sl_bearing_t *b, int k, sl_bearing_bolts_t *c, int *ring)
+{
+    const sl_ring_structure_t *str = &b->structure;
+    sl_bearing_bolts_of(b, k, c);
+    *ring = c->present && strcmp(c->ring, "inner") == 0 ? 0 : 1;
+    return c->present && str->ring[*ring].kind == SL_RING_BEAM && !str->condensed[*ring][0] && c->count > 0 &&
+           c->circle > 0.0;
+}
+
+/* the bolts' part of the candidate's rings: the circles on a level-1 ring and the models at the
+ * orientations, made once (none when no circle is on them) */
+static int rings_bolts(const sl_sizing_t *s, sl_flexible_rings_t *fr, sl_diag_t *diag)
+{
+    if (fr->bolts_made) return SL_OK;
+    int on[2] = {0, 0}, st = SL_OK;
+    for (int k = 0; k < 2; k++) {
+        sl_bearing_bolts_t c;
+        on[k] = circle_on(s->bearing, k, &c, &fr->ring[k]);
+        fr->count[k] = c.present ? c.count : 0;
+        fr->circle[k] = c.present ? c.circle : 0.0;
+    }
+    int turns = 0;
+    if (on[0] || on[1]) turns = ring_varies(&fr->rings[0]) || ring_varies(&fr->rings[1]) ? SL_FLEXIBLE_BOLT_TURNS : 1;
+    for (int t = 0; t < turns && st == SL_OK; t++) {
+        double a = 2.0 * SL_PI * t / turns; /* the load's pressed side at a in both structures' frames */
+        fr->angle[t][0] = fr->angle[t][1] = a;
+        st = sl_ring_model_init_prep(&fr->model[t], &s->raceway->model, &fr->prep, fr->angle[t], diag);
+        if (st != SL_OK) { /* none kept: the next caller makes them again */
+            for (int u = 0; u < t; u++) sl_ring_model_free(&fr->model[u]);
+            return st;
+        }
+    }
+    fr->on[0] = on[0], fr->on[1] = on[1];
+    fr->turns = turns;
+    fr->bolts_made = 1;
+    return SL_OK;
+}
+
 int sl_flexible_bolts_open(const sl_sizing_t *s, sl_flexible_bolts_t *fb, sl_diag_t *diag)
 {
     memset(fb, 0, sizeof *fb);
     const sl_bearing_t *b = s->bearing;
     if (!b->has_structure || !s->raceway || !b->has_bolts) return SL_OK;
-    const sl_ring_structure_t *str = &b->structure;
-    for (int k = 0; k < 2; k++) {
+    int any = 0, ring;
+    for (int k = 0; k < 2; k++) { /* no ring read unless a circle is on a level-1 ring */
         sl_bearing_bolts_t c;
-        sl_bearing_bolts_of(b, k, &c);
-        if (!c.present) continue;
-        int ring = strcmp(c.ring, "inner") == 0 ? 0 : 1;
-        fb->ring[k] = ring;
-        fb->count[k] = c.count;
-        fb->circle[k] = c.circle;
-        fb->on[k] = str->ring[ring].kind == SL_RING_BEAM && !str->condensed[ring][0] && c.count > 0 && c.circle > 0.0;
+        any |= circle_on(b, k, &c, &ring);
     }
-    if (!fb->on[0] && !fb->on[1]) return SL_OK;
-    int st = sl_ring_structure_open(str, &fb->rings, diag);
+    if (!any) return SL_OK;
+    sl_flexible_rings_t *fr;
+    int st = sl_flexible_rings_get(s, &fr, diag);
+    if (st == SL_OK) st = rings_bolts(s, fr, diag);
     if (st != SL_OK) return st;
-    fb->turns = ring_varies(&fb->rings[0]) || ring_varies(&fb->rings[1]) ? SL_FLEXIBLE_BOLT_TURNS : 1;
-    st = sl_ring_prep_init(&fb->prep, &s->raceway->model, &fb->rings[0], &fb->rings[1], diag);
-    fb->prepared = st == SL_OK;
-    if (st != SL_OK) fb->turns = 0;
-    for (int t = 0; t < fb->turns && st == SL_OK; t++) {
-        double a = 2.0 * SL_PI * t / fb->turns; /* the load's pressed side at a in both structures' frames */
-        fb->angle[t][0] = fb->angle[t][1] = a;
-        st = sl_ring_model_init_prep(&fb->model[t], &s->raceway->model, &fb->prep, fb->angle[t], diag);
-        if (st != SL_OK) fb->turns = t;
-    }
-    if (st != SL_OK) sl_flexible_bolts_close(s, fb);
-    return st;
+    fb->fr = fr;
+    fb->on[0] = fr->on[0], fb->on[1] = fr->on[1];
+    fb->turns = fr->turns;
+    return SL_OK;
 }
 
 int sl_flexible_bolts_force(sl_flexible_bolts_t *fb, const sl_sizing_t *s, int k, double fa, double fr, double m,
                             double factor, double *force, sl_diag_t *diag)
 {
+    const sl_flexible_rings_t *rs = fb->fr;
     const sl_raceway_model_t *mod = &s->raceway->model;
     double g[SL_RACEWAY_MAX_BALLS];
     sl_raceway_load_t load = {fa, fr, fabs(m), 0.0, 0.0}; /* psi = 0 the side M presses down */
+    int ring = rs->ring[k];
     *force = -INFINITY;
     for (int t = 0; t < fb->turns; t++) {
         sl_ring_result_t r;
-        int st = sl_ring_solve(mod, &fb->model[t], &load, &r, NULL, NULL, NULL, g, diag);
+        int st = sl_ring_solve(mod, &rs->model[t], &load, &r, NULL, NULL, NULL, g, diag);
         if (st == SL_ECHECK) st = SL_EINTERNAL; /* no equilibrium found: not a verdict on the bearing */
         if (st != SL_OK) return st;
         double f, psi;
-        st = sl_ring_prep_bolt_forces(&fb->prep, fb->ring[k], mod, fb->angle[t][fb->ring[k]], &load, g, fb->count[k],
-                                      fb->circle[k], 1440, NULL, &f, &psi, diag);
+        st = sl_ring_prep_bolt_forces(&rs->prep, ring, mod, rs->angle[t][ring], &load, g, rs->count[k], rs->circle[k],
+                                      1440, NULL, &f, &psi, diag);
         if (st != SL_OK) return st;
         *force = fmax(*force, f);
         if (f * factor > fb->top[k] || !(fb->top_factor[k] > 0.0)) {
@@ -243,11 +304,9 @@ int sl_flexible_bolts_force(sl_flexible_bolts_t *fb, const sl_sizing_t *s, int k
 
 void sl_flexible_bolts_close(const sl_sizing_t *s, sl_flexible_bolts_t *fb)
 {
-    for (int t = 0; t < fb->turns; t++) sl_ring_model_free(&fb->model[t]);
-    if (fb->prepared) sl_ring_prep_free(&fb->prep);
-    fb->prepared = 0;
-    if (fb->rings) sl_ring_structure_close(&s->bearing->structure, fb->rings);
-    fb->rings = NULL;
+    (void)s; /* the rings are the candidate's (sl_flexible_rings_t), freed with its raceway pass */
+    fb->fr = NULL;
+    fb->on[0] = fb->on[1] = 0;
     fb->turns = 0;
 }
 
@@ -257,15 +316,16 @@ int sl_flexible_bolts_lift_off(const sl_flexible_bolts_t *fb, const sl_sizing_t 
     memset(lift, 0, sizeof *lift);
     if (!fb->on[k] || !(fb->top_factor[k] > 0.0))
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "lift-off: no governing bolt load");
+    const sl_flexible_rings_t *rs = fb->fr;
     const sl_raceway_model_t *mod = &s->raceway->model;
     enum { POINTS = 1440 };
     double g[SL_RACEWAY_MAX_BALLS], f[POINTS], psi;
-    int t = fb->top_turn[k];
+    int t = fb->top_turn[k], ring = rs->ring[k];
     sl_ring_result_t r;
-    int st = sl_ring_solve(mod, &fb->model[t], &fb->top_load[k], &r, NULL, NULL, NULL, g, diag);
+    int st = sl_ring_solve(mod, &rs->model[t], &fb->top_load[k], &r, NULL, NULL, NULL, g, diag);
     if (st == SL_OK)
-        st = sl_ring_prep_bolt_forces(&fb->prep, fb->ring[k], mod, fb->angle[t][fb->ring[k]], &fb->top_load[k], g,
-                                      fb->count[k], fb->circle[k], POINTS, f, &lift->force_linear, &psi, diag);
+        st = sl_ring_prep_bolt_forces(&rs->prep, ring, mod, rs->angle[t][ring], &fb->top_load[k], g, rs->count[k],
+                                      rs->circle[k], POINTS, f, &lift->force_linear, &psi, diag);
     if (st != SL_OK) return st == SL_ECHECK ? SL_EINTERNAL : st;
     double fac = fb->top_factor[k];
     for (int i = 0; i < POINTS; i++) f[i] *= fac; /* the rigid path's scaling: the check's load */
@@ -279,9 +339,8 @@ int sl_flexible_bolts_lift_off(const sl_flexible_bolts_t *fb, const sl_sizing_t 
     load.fa *= fac, load.fr *= fac, load.m *= fac, load.fr_t *= fac, load.m_t *= fac;
     for (int j = 0; j < mod->g.balls; j++) g[j] *= fac;
     double open_arc;
-    st = sl_ring_bolt_forces_open(&fb->rings[fb->ring[k]], mod, fb->angle[t][fb->ring[k]], &load, g, fb->count[k],
-                                  fb->circle[k], f_open, phi, POINTS, f, &lift->force, &psi, &open_arc,
-                                  &lift->iterations, diag);
+    st = sl_ring_bolt_forces_open(&rs->rings[ring], mod, rs->angle[t][ring], &load, g, rs->count[k], rs->circle[k],
+                                  f_open, phi, POINTS, f, &lift->force, &psi, &open_arc, &lift->iterations, diag);
     if (st == SL_ECHECK) st = SL_EINTERNAL; /* no equilibrium found: not a verdict on the bearing */
     if (st != SL_OK) return st;
     lift->iterated = 1;
@@ -290,13 +349,27 @@ int sl_flexible_bolts_lift_off(const sl_flexible_bolts_t *fb, const sl_sizing_t 
 
 /* ---------------------------------------------------------------- the bolts' fatigue on the flexible rings */
 
+/* circle k's bolt maps at the turns (the candidate's, made once) */
+static int rings_maps(const sl_sizing_t *s, sl_flexible_rings_t *rs, int k, sl_diag_t *diag)
+{
+    if (rs->mapped[k]) return SL_OK;
+    int ring = rs->ring[k], st = SL_OK, t;
+    for (t = 0; t < rs->turns && st == SL_OK; t++)
+        st = sl_ring_prep_bolt_map(&rs->prep, ring, &s->raceway->model, rs->angle[t][ring], rs->count[k],
+                                   rs->circle[k], SL_FLEXIBLE_FATIGUE_POINTS, &rs->map[k][t], diag);
+    if (st != SL_OK) { /* none kept: the next caller makes them again */
+        for (int u = 0; u < t; u++) sl_ring_bolt_map_free(&rs->map[k][u]);
+        return st;
+    }
+    rs->mapped[k] = 1;
+    return SL_OK;
+}
+
 int sl_flexible_fatigue_open(const sl_sizing_t *s, sl_flexible_fatigue_t *fa, sl_diag_t *diag)
 {
     memset(fa, 0, sizeof *fa);
     int st = sl_flexible_bolts_open(s, &fa->fb, diag);
     if (st != SL_OK) return st;
-    for (int t = 0; t < fa->fb.turns; t++) /* a solve stalled at the rounding ends there (raceway_pass.h) */
-        fa->fb.model[t].newton_max = SL_FLEXIBLE_FATIGUE_NEWTON;
     for (int k = 0; k < 2 && st == SL_OK; k++) {
         if (!fa->fb.on[k]) continue;
         sl_bearing_bolts_t c;
@@ -304,8 +377,10 @@ int sl_flexible_fatigue_open(const sl_sizing_t *s, sl_flexible_fatigue_t *fa, sl
         double c0 = s->ratings.c0a, dpw = s->bearing->pitch_diameter;
         fa->step[k][0] = fa->step[k][1] = c0 / SL_FLEXIBLE_FATIGUE_LEVELS;          /* Fa, Fr: C0a / levels */
         fa->step[k][2] = c0 * dpw / (4.0 * SL_FLEXIBLE_FATIGUE_LEVELS);             /* M: C0a Dpw / (4 levels) */
-        if (!(fa->step[k][0] > 0.0) || !(fa->step[k][2] > 0.0))
-            return sl_diag_set(diag, SL_EINVAL, NULL, 0, "the bolts' fatigue grid needs the static rating C0a");
+        if (!(fa->step[k][0] > 0.0) || !(fa->step[k][2] > 0.0)) {
+            st = sl_diag_set(diag, SL_EINVAL, NULL, 0, "the bolts' fatigue grid needs the static rating C0a");
+            break;
+        }
         fa->f_open[k] = INFINITY;
         fa->phi[k] = 1.0;
         if (c.has_vdi) { /* the opening force (FM,min - FZ) / (1 - Phi), F_KR = 0 (VDI 2230 R5), as the static check's */
@@ -316,11 +391,7 @@ int sl_flexible_fatigue_open(const sl_sizing_t *s, sl_flexible_fatigue_t *fa, sl
                 fa->phi[k] = r.phi_clamp;
             }
         }
-        for (int t = 0; t < fa->fb.turns && st == SL_OK; t++) {
-            int r = fa->fb.ring[k];
-            st = sl_ring_prep_bolt_map(&fa->fb.prep, r, &s->raceway->model, fa->fb.angle[t][r], fa->fb.count[k],
-                                       fa->fb.circle[k], SL_FLEXIBLE_FATIGUE_POINTS, &fa->map[k][t], diag);
-        }
+        if (st == SL_OK) st = rings_maps(s, fa->fb.fr, k, diag);
         if (st != SL_OK) break;
         fa->cap[k] = 64;
         fa->node[k] = calloc(fa->cap[k], sizeof *fa->node[k]);
@@ -334,7 +405,6 @@ int sl_flexible_fatigue_open(const sl_sizing_t *s, sl_flexible_fatigue_t *fa, sl
 void sl_flexible_fatigue_close(const sl_sizing_t *s, sl_flexible_fatigue_t *fa)
 {
     for (int k = 0; k < 2; k++) {
-        for (int t = 0; t < SL_FLEXIBLE_BOLT_TURNS; t++) sl_ring_bolt_map_free(&fa->map[k][t]);
         free(fa->node[k]);
         fa->node[k] = NULL;
         fa->on[k] = 0;
@@ -346,18 +416,20 @@ int sl_flexible_fatigue_solve(sl_flexible_fatigue_t *fa, const sl_sizing_t *s, i
                               double m, double *force, int *lifted, sl_diag_t *diag)
 {
     enum { POINTS = SL_FLEXIBLE_FATIGUE_POINTS }; /* the static check's resolution (sl_flexible_bolts_force) */
-    sl_flexible_bolts_t *fb = &fa->fb;
+    const sl_flexible_rings_t *rs = fa->fb.fr;
     const sl_raceway_model_t *mod = &s->raceway->model;
     sl_raceway_load_t load = {fa_, fr, fabs(m), 0.0, 0.0}; /* psi = 0 the side M presses down */
     double g[SL_RACEWAY_MAX_BALLS], f[POINTS];
-    int r_ = fb->ring[k];
+    int r_ = rs->ring[k];
     *force = -INFINITY;
     *lifted = 0;
-    for (int t = 0; t < fb->turns; t++) { /* the envelope over the orientations, as the static check's */
+    for (int t = 0; t < fa->fb.turns; t++) { /* the envelope over the orientations, as the static check's */
         sl_ring_result_t r;
         double fmax_, psi, arc, span, centre, open_arc;
         int it;
-        int st = sl_ring_solve(mod, &fb->model[t], &load, &r, NULL, NULL, NULL, g, diag);
+        sl_ring_model_t capped = rs->model[t]; /* the shared model's arrays, the grid's cap (raceway_pass.h) */
+        capped.newton_max = SL_FLEXIBLE_FATIGUE_NEWTON;
+        int st = sl_ring_solve(mod, &capped, &load, &r, NULL, NULL, NULL, g, diag);
         if (st == SL_ECHECK && r.residual < SL_FLEXIBLE_FATIGUE_RESIDUAL) { /* ring.h's stall: the bolt forces
                                                                                err by about residual x the load */
             st = SL_OK;
@@ -365,15 +437,15 @@ int sl_flexible_fatigue_solve(sl_flexible_fatigue_t *fa, const sl_sizing_t *s, i
             fa->residual[k] = fmax(fa->residual[k], r.residual);
         }
         if (st == SL_OK) /* the map (ring.h); where the face may open, the forces all round as the static check's */
-            sl_ring_bolt_map_force(&fa->map[k][t], &load, g, &fmax_, &psi);
+            sl_ring_bolt_map_force(&rs->map[k][t], &load, g, &fmax_, &psi);
         if (st == SL_OK && isfinite(fa->f_open[k]) && fmax_ > fa->f_open[k])
-            st = sl_ring_prep_bolt_forces(&fb->prep, r_, mod, fb->angle[t][r_], &load, g, fb->count[k], fb->circle[k],
+            st = sl_ring_prep_bolt_forces(&rs->prep, r_, mod, rs->angle[t][r_], &load, g, rs->count[k], rs->circle[k],
                                           POINTS, f, &fmax_, &psi, diag);
         if (st == SL_OK && isfinite(fa->f_open[k]) && fmax_ > fa->f_open[k])
             st = sl_ring_lift_off(f, POINTS, fa->f_open[k], &arc, &span, &centre, diag);
         if (st == SL_OK && isfinite(fa->f_open[k]) && fmax_ > fa->f_open[k] && arc > 0.0) {
             /* the face opens at this level: the compression-only support's solution (ring.h) */
-            st = sl_ring_bolt_forces_open(&fb->rings[r_], mod, fb->angle[t][r_], &load, g, fb->count[k], fb->circle[k],
+            st = sl_ring_bolt_forces_open(&rs->rings[r_], mod, rs->angle[t][r_], &load, g, rs->count[k], rs->circle[k],
                                           fa->f_open[k], fa->phi[k], POINTS, f, &fmax_, &psi, &open_arc, &it, diag);
             *lifted = 1;
         }

@@ -26,6 +26,7 @@ void sl_raceway_pass_free(sl_raceway_pass_t *p)
     free(p->q2);
     free(p->alpha1);
     free(p->alpha2);
+    sl_flexible_rings_free(p->rings); /* the candidate's flexible rings (raceway_flexible.c) */
     free(p);
 }
 

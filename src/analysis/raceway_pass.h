@@ -125,6 +125,8 @@ typedef struct sl_raceway_pass {
     int flexible;
     double flexible_rigid_q_max;    /* the rigid q_max at `pressure`, N */
     double flexible_deflection;     /* the largest elastic deflection of a ring's seat at those points, m */
+    struct sl_flexible_rings *rings; /* the candidate's flexible rings, made when first needed, owned (not in a
+                                        state): sl_flexible_rings_get */
 } sl_raceway_pass_t;
 
 /* A chain of warm-started solves along a cycle's samples: the last three displacements and
@@ -360,17 +362,48 @@ int sl_raceway_pass_flexible(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t
  * direction: the bound).  A circle on a rigid or condensed ring (the FE model's bolts are inside
  * its matrix) keeps the rigid ring's 4 M / (n Db) - Fa / n. */
 #define SL_FLEXIBLE_BOLT_TURNS 12
-typedef struct {
+
+/* A candidate's flexible rings, made once and kept with its raceway pass (sl_raceway_pass_t.rings)
+ * until the sizing is freed, never written to a state (a state's reader makes them again when it
+ * needs them): the structure's rings with their matrices read and prepared once (ring.h
+ * sl_ring_prep_t), and, where a bolt circle is on a level-1 ring, the models at the bolts'
+ * SL_FLEXIBLE_BOLT_TURNS orientations and each circle's bolt maps.  The raceway's flexible points
+ * (sl_raceway_pass_flexible), the static bolt check (sl_flexible_bolts_*) and the bolts' fatigue
+ * grid of every cycle and piece (sl_flexible_fatigue_*) read the same ones.  A model is a function
+ * of the structure and its turn alone (ring.h: the prepared models are fresh ones bit for bit, in
+ * any order; the prepared rings' last compliance, their one mutable part, changes no bit), so the
+ * sharing changes no figure.  Each part is made when first asked for; a part that fails is not
+ * kept (the next caller makes it again and meets the same failure). */
+typedef struct sl_flexible_rings {
+    sl_ring_t *rings;                /* the structure's rings, their matrices read */
+    int condensed[2];                /* ring k's matrix was read (sl_ring_structure_open): freed with them */
+    sl_ring_prep_t prep;             /* prepared once for every turn (ring.h) */
+    int prepared;
+    int bolts_made;                  /* 1: the bolts' part below is made */
     int on[2];                       /* circle k (0: the first <bolts>, 1: bolts2) from the flexible rings */
     int ring[2];                     /* its ring (inner 0, outer 1) */
     int count[2];
     double circle[2];                /* Db, m */
     int turns;                       /* orientations of the structure (1: the same all round) */
-    sl_ring_t *rings;                /* the structure's rings, their matrices read */
-    sl_ring_prep_t prep;             /* prepared once for all the orientations (ring.h) */
-    int prepared;
-    sl_ring_model_t model[SL_FLEXIBLE_BOLT_TURNS];
+    sl_ring_model_t model[SL_FLEXIBLE_BOLT_TURNS]; /* the models at the turns (newton_max 0: ring.h's own) */
     double angle[SL_FLEXIBLE_BOLT_TURNS][2];
+    int mapped[2];                   /* circle k's maps made */
+    sl_ring_bolt_map_t map[2][SL_FLEXIBLE_BOLT_TURNS]; /* circle k's bolt forces at each turn as a map of the
+                                                         balls' forces (ring.h), SL_FLEXIBLE_FATIGUE_POINTS */
+} sl_flexible_rings_t;
+
+/* s's flexible rings (s->raceway with a <structure>), the rings read and prepared on the first call.
+ * SL_EINVAL (a bad structure), SL_ENOMEM. */
+int sl_flexible_rings_get(const sl_sizing_t *s, sl_flexible_rings_t **rings, sl_diag_t *diag);
+/* Freed with the raceway pass (sl_raceway_pass_free); NULL: nothing. */
+void sl_flexible_rings_free(sl_flexible_rings_t *fr);
+
+/* The static check's use of the candidate's flexible rings (sl_flexible_rings_t: the orientation models
+ * are the candidate's, shared) and its governing loads. */
+typedef struct {
+    sl_flexible_rings_t *fr;         /* the candidate's rings (not owned); NULL when no circle is on them */
+    int on[2];                       /* circle k from the flexible rings (fr's) */
+    int turns;                       /* fr's */
     int rows;                        /* the caller's: 1 while the spectra's rows are taken */
     /* circle k's governing load: the largest factor x force so far (sl_flexible_bolts_force) */
     double top[2], top_factor[2];
@@ -422,7 +455,9 @@ void sl_flexible_bolts_close(const sl_sizing_t *s, sl_flexible_bolts_t *fb);
  * non-linear solution (ring.h sl_ring_bolt_forces_open) at that load.  Interpolation error: zero
  * where the force is linear in the loads (the rigid ring's limit is reproduced to rounding); else
  * bounded by the second differences over a cell (tests/test_boltfat.c measures it at the cells'
- * centres).  The grid is the stream's own (no state shared between pieces).  A node's bolt force at each
+ * centres).  The grid's nodes are the stream's own (no state shared between pieces); its rings, models
+ * and bolt maps are the candidate's (sl_flexible_rings_t: made once for every stream and the static
+ * check), each solve on a copy of the turn's model capped as below.  A node's bolt force at each
  * turn comes from the turn's bolt map (ring.h sl_ring_bolt_map_t: the same forces as the static
  * check's sl_ring_prep_bolt_forces to rounding, 1e-12 in tests/test_ring.c), the full forces all
  * round only where the face may open; its Newton stops after SL_FLEXIBLE_FATIGUE_NEWTON steps (a
@@ -441,7 +476,8 @@ typedef struct {
     double force;                    /* N, the most loaded bolt's working force there */
 } sl_flexible_node_t;
 typedef struct sl_flexible_fatigue {
-    sl_flexible_bolts_t fb;          /* the flexible rings of both circles (sl_flexible_bolts_open) */
+    sl_flexible_bolts_t fb;          /* the candidate's flexible rings of both circles (sl_flexible_bolts_open) and
+                                        their maps (sl_flexible_rings_t) */
     int on[2];                       /* circle k's fatigue from the grid */
     double step[2][3];               /* circle k's spacings dFa, dFr (N), dM (N m) */
     double f_open[2], phi[2];        /* the opening force (INFINITY: not known) and Phi */
@@ -450,8 +486,6 @@ typedef struct sl_flexible_fatigue {
     int lifted[2];                   /* nodes where the face opened */
     int stalled[2];                  /* node solves taken at a stalled residual, and its largest */
     double residual[2];
-    sl_ring_bolt_map_t map[2][SL_FLEXIBLE_BOLT_TURNS]; /* circle k's bolt forces at each turn as a map of
-                                                         the balls' forces (ring.h) */
 } sl_flexible_fatigue_t;
 
 /* Open the grids of s's bolt circles (fa->on[] 0 for both, SL_OK, when no circle's bolts are on
