@@ -95,4 +95,25 @@ assert fs > fr and ds > dr
 assert "flexible rings on this structure" in check("soft", "bolt_fatigue_damage")["basis"]
 assert "flexible rings" not in check("rigid", "bolt_fatigue_damage")["basis"]
 PY
+# ---- the candidate's flexible rings (raceway_pass.h sl_flexible_rings_t) are made once a process and
+# shared by the bolts' fatigue grid and the static bolt check: the soft sector's cycle in 3 pieces, each
+# its own process with its own grid, merged (the static check made from the states, its rings made
+# there) gives the one run's checks, every value bit for bit (reference: the one run, whose grid and
+# static check share one set of rings; merge.h: a merge is the one run's results)
+for i in 1 2 3; do
+  "$SL" run -q --piece=$i/3 --state="$T/p$i.state" "$T/soft.xml" >"$T/out" 2>"$T/err"
+  [ -s "$T/p$i.state" ] && ok || { bad "piece $i: no state"; cat "$T/err" >&2; }
+done
+"$SL" merge -q "$T/p1.state" "$T/p2.state" "$T/p3.state" -o "$T/merged.pdf" >"$T/out" 2>"$T/err"
+st=$? # 1: the verdict (the damage fails)
+[ "$st" = 1 ] && [ -s "$T/merged.json" ] && ok || { bad "merge: exit $st, expected 1 (the damage fails)"; cat "$T/err" >&2; }
+"$PY" - "$T/soft.json" "$T/merged.json" <<'PY' && ok || bad "the merged pieces against the one run"
+import json, sys
+one, merged = (json.load(open(f))["candidates"][0]["checks"] for f in sys.argv[1:3])
+pairs = [(a["id"], a["value"], b["value"]) for a, b in zip(one, merged)]
+assert len(one) == len(merged) and all(a["id"] == b["id"] for a, b in zip(one, merged))
+assert any(i == "bolt_fatigue_damage" and a["value"] > 0.01 for i, a, b in pairs), "no bolt damage to compare"
+bad = [(i, a, b) for i, a, b in pairs if a != b]
+assert not bad, bad
+PY
 check_report test_boltfat
