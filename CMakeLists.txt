@@ -29,8 +29,10 @@ endif()
 if(SLEWLIFE_FUZZ)
   # the whole library carries libFuzzer's coverage (and ASan/UBSan), not only the harnesses;
   # -O1 as fuzzing builds usually are (the Debug build keeps the invariants, NDEBUG unset): at -O0
-  # one whole run with its report took 4 s, near the per-input timeout on a loaded machine
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -O1)
+  # one whole run with its report took 4 s, near the per-input timeout on a loaded machine; the
+  # flexible rings' dense linear algebra without the coverage callbacks (tests/fuzz/coverage-ignore.txt)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -O1
+                      -fsanitize-coverage-ignorelist=${CMAKE_SOURCE_DIR}/tests/fuzz/coverage-ignore.txt)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -16,10 +16,6 @@ SUPP=$(pwd)/tests/lsan.supp   # the font caches of fontconfig and pango (the rep
 trap 'rm -rf "$T"' EXIT
 mkdir -p "$T/xml" "$T/csv"
 cp cases/*.xml tests/bad-input/*.xml tests/fuzz/seeds/*.xml "$T/xml/"
-# not the soft-sector case: its flexible rings (each orientation's ring model for the static check
-# and the bolts' fatigue grid) took 36 s of CPU in this instrumented build, beyond the per-input
-# timeout below, and its mutations as long (CI at 18fe23a; 1.0-1.3 s in the release build)
-rm -f "$T/xml/excavator-soft-sector.xml"
 cp tests/bad-input/*.csv "$T/csv/"
 printf 't,M\n0,1\n1,-2\n2,3\n3,-1\n' > "$T/csv/loads.csv"
 printf '%s\n' -2 1 -3 5 -1 3 -4 4 -2 > "$T/csv/astm.csv"
