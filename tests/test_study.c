@@ -16,12 +16,21 @@
  * A candidate the study solves for its verdict alone (it may still precede the chosen one) stops
  * its distribution where its truncation fails: the full run must fail it too, by its truncation.
  * The study's own bearing (sl_run_options_t.study_bearing) gets its static safety and life as
- * the full run gives them, whether the choice can fall on it or not. */
+ * the full run gives them, whether the choice can fall on it or not.
+ * A study screens its held cycles (raceway_pass.h SL_RACEWAY_PASS_SCREEN_STRIDE): the samples that
+ * can govern are solved from a neighbour's start, not along the every-sample chain, so a figure of
+ * the distribution (p_max, the reach, the case depth, the static safety) may differ from the full
+ * run's by the solver's rounding, within SL_RACEWAY_PASS_SCREEN_BOUND (1e-9) relative; every other
+ * figure, every verdict and the choice exactly.  Besides the situations above, payload variants:
+ * 450 and 1350 kg (other bearings chosen) and 531.6 kg, where SL4P-1000 is chosen with its
+ * truncation at 0.9999985 of the edge (a sweep's CSV found it: 531.7 kg fails it, SL4P-1120 is
+ * chosen, also run), the variant whose choice is the closest a screen could turn. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "check.h"
+#include "raceway_pass.h"
 #include "run.h"
 
 #define CASE "cases/excavator-working-cycle.xml"
@@ -31,6 +40,7 @@ typedef struct {
     double limit_first;      /* pressure limit of candidate limit_index, Pa (0: as given) */
     size_t limit_index;      /* the candidate whose limit is lowered (the first that passes every other check) */
     double limit_all;        /* of every candidate, Pa (0: as given) */
+    double payload;          /* the payload's mass, kg (0: as given) */
 } situation_t;
 
 static int compute_own(const situation_t *sit, int study, const char *own, sl_run_t *run)
@@ -44,6 +54,8 @@ static int compute_own(const situation_t *sit, int study, const char *own, sl_ru
     }
     if (sit->target_hours > 0.0)
         dc.duty.target_hours = sit->target_hours;
+    for (size_t p = 0; sit->payload > 0.0 && p < dc.machine.n_payloads; p++)
+        dc.machine.payload[p].mass = sit->payload;
     for (size_t b = 0; b < dc.n_bearings; b++)
         if (sit->limit_all > 0.0 || (b == sit->limit_index && sit->limit_first > 0.0))
             dc.bearing[b].raceway.pressure_limit = sit->limit_all > 0.0 ? sit->limit_all : sit->limit_first;
@@ -64,6 +76,20 @@ static int same_number(double a, double b)
     return a == b || (isnan(a) && isnan(b));
 }
 
+/* the largest relative difference of a figure of the distribution seen so far (printed at the end) */
+static double largest_difference;
+
+/* a figure of the distribution: the full run's within the screen's bound (raceway_pass.h) */
+static int close_number(double a, double b)
+{
+    if (same_number(a, b))
+        return 1;
+    double d = fabs(a - b) / fmax(fabs(a), fabs(b));
+    if (d > largest_difference)
+        largest_difference = d;
+    return d <= SL_RACEWAY_PASS_SCREEN_BOUND;
+}
+
 /* candidate b of the study against the full run's */
 static void check_same(const sl_run_t *full, const sl_run_t *study, int b)
 {
@@ -76,13 +102,13 @@ static void check_same(const sl_run_t *full, const sl_run_t *study, int b)
     for (size_t k = 0; k < f->n_checks && k < s->n_checks; k++) {
         const sl_check_t *cf = &f->check[k], *cs = &s->check[k];
         CHECK(strcmp(cf->id, cs->id) == 0 && strcmp(cf->name, cs->name) == 0);
-        CHECK(same_number(cf->value, cs->value));
-        CHECK(same_number(cf->utilisation, cs->utilisation));
+        CHECK(close_number(cf->value, cs->value));
+        CHECK(close_number(cf->utilisation, cs->utilisation));
         CHECK(cf->pass == cs->pass && cf->cross_check == cs->cross_check);
     }
     CHECK(f->pass == s->pass);
     CHECK(same_number(f->lnm_hours, s->lnm_hours) && same_number(f->l10_hours, s->l10_hours));
-    CHECK(same_number(f->static_safety, s->static_safety));
+    CHECK(close_number(f->static_safety, s->static_safety));
 }
 
 /* the closed-form checks of candidate b all pass and one of its raceway checks fails */
@@ -164,7 +190,7 @@ static void test_own(size_t b)
     fprintf(stderr, "own %s: static safety %.17g (study %.17g), partial %d\n", own,
             sl_sizing_verdict_static_safety(f), sl_sizing_verdict_static_safety(s), s->raceway_partial);
     CHECK(!s->raceway_deferred);
-    CHECK(same_number(sl_sizing_verdict_static_safety(f), sl_sizing_verdict_static_safety(s)));
+    CHECK(close_number(sl_sizing_verdict_static_safety(f), sl_sizing_verdict_static_safety(s)));
     CHECK(same_number(f->lnm_hours, s->lnm_hours));
     CHECK(full.chosen == study.chosen && full.shown == study.shown);
     if (f->pass != s->pass) /* only a partial one the choice cannot fall on */
@@ -183,5 +209,18 @@ int main(void)
     test_situation("the smallest fails on its raceway", &(situation_t){.target_hours = 500.0, .limit_first = 1.2e9,
                                                                        .limit_index = 4}, 1);
     test_situation("none passes", &(situation_t){.limit_all = 0.6e9}, 0);
+    test_situation("450 kg", &(situation_t){.payload = 450.0}, 1);
+    test_situation("1350 kg", &(situation_t){.payload = 1350.0}, 1);
+    test_situation("531.6 kg, the truncation at 0.9999985", &(situation_t){.payload = 531.6}, 1);
+    test_situation("531.7 kg, the truncation just failed", &(situation_t){.payload = 531.7}, 1);
+    /* the screen without its bound (every sample solved): the same bits as the full run */
+    sl_raceway_pass_set_study_screen(0);
+    double screened = largest_difference;
+    largest_difference = 0.0;
+    test_situation("450 kg, every sample solved", &(situation_t){.payload = 450.0}, 1);
+    CHECK(largest_difference == 0.0);
+    sl_raceway_pass_set_study_screen(1);
+    fprintf(stderr, "the largest relative difference of a screened figure from the full run's: %.3g\n", screened);
+    CHECK(screened > 0.0); /* the screen did solve from other starts (a bound 0 would be no test) */
     return check_report("study");
 }

@@ -3,7 +3,8 @@
  * sl_raceway_pass_set_study_cache): a variant whose loads, raceway model, application factor and
  * wants are those of a cycle solved before on this thread takes that cycle's figures, and they are
  * the ones its own solve gives, bit for bit.  The reference is the same variant computed with the
- * cache off (every cycle solved along its chain, as `slewlife sweep` did before); the variants
+ * cache off (every cycle solved anew, held and screened as the study solves it: raceway_pass.h
+ * SL_RACEWAY_PASS_SCREEN_STRIDE); the variants
  * are the working-cycle case with the sample catalogue (raceways given), the case's own bearing
  * SL4P-1120 followed, as the sweep runs them.  Bad input first: variants that look alike but are
  * not must not take the figures of the one before (one kilogram more payload: every load moves;

@@ -139,8 +139,9 @@ row = [r for r in rows if all(float(r[k]) == float(v) for k, v in want.items())]
 assert len(row) == 1, "%d rows with %s" % (len(row), want)
 row = row[0]
 run = json.load(open(sys.argv[2]))
-def close(a, b, what):  # the JSON and the CSV both SI (lives in seconds): the same figure
-    assert math.isclose(a, b, rel_tol=1e-13, abs_tol=0.0), "%s: %r against %r" % (what, a, b)
+def close(a, b, what):  # the JSON and the CSV both SI (lives in seconds): the same figure, a distribution's
+    # within the study's screen's bound (raceway_pass.h SL_RACEWAY_PASS_SCREEN_BOUND, 1e-9 relative)
+    assert math.isclose(a, b, rel_tol=1e-9, abs_tol=0.0), "%s: %r against %r" % (what, a, b)
 chosen = run["chosen_bearing"]
 assert row["chosen"] == (chosen if chosen else "none"), (row["chosen"], chosen)
 cand = [c for c in run["candidates"] if c["name"] == row["shown"]]

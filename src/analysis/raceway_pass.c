@@ -60,6 +60,7 @@ int sl_raceway_pass_begin(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *d
 
 static int every_sample; /* sl_raceway_pass_set_every_sample */
 static int study_cache = 1; /* sl_raceway_pass_set_study_cache */
+static int study_screen = 1; /* sl_raceway_pass_set_study_screen */
 
 static struct sl_raceway_held *held_new(size_t cap, int frames);
 static void held_free(struct sl_raceway_held *h);
@@ -116,7 +117,7 @@ int sl_raceway_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *
     r->want = !p->collect_candidates && !r->bucketed ? a->s->raceway_want : SL_SIZING_RACEWAY_ALL;
     a->raceway = r;
     /* a study's whole cycle, every sample solved, rigid rings, no life: held to its end (hold_end) */
-    if (study_cache && a->s->study && !r->with_life && !r->bucketed && !p->collect_candidates && a->k0 == 0 &&
+    if (a->s->study && !r->with_life && !r->bucketed && !p->collect_candidates && a->k0 == 0 &&
         !(r->hold = hold_new(n_samples)))
         return sl_diag_set(diag, SL_ENOMEM, a->dc->path, 0, "sizing of bearing '%s' in cycle '%s': out of memory "
                            "for the raceway's held samples", a->s->bearing->name, a->cy->name);
@@ -975,6 +976,12 @@ static int truncation_fails(const sl_raceway_cycle_t *cy)
     return cy->truncation.valid && cy->truncation.result.reach > 1.0 + 1e-12;
 }
 
+/* a candidate wanted for its verdict alone stops its stream once the truncation fails it */
+static int verdict_stops(const sl_raceway_stream_t *r)
+{
+    return r->want == SL_SIZING_RACEWAY_VERDICT && truncation_fails(r->cy);
+}
+
 /* sample k (at t, in phase, its working load) solved along the chain at fs x load and accumulated, or
  * (replay) solved and its damage step added only; x: the ring-load sample, for the life (NULL: a
  * study's held sample, which has none) */
@@ -1015,7 +1022,7 @@ static void chain_sample(sl_raceway_stream_t *r, const sl_ringload_sample_t *x, 
     if (has_edge(&p->model)) {
         if (!cy->truncation.valid || res.reach > cy->truncation.result.reach)
             point_at(&cy->truncation, r, phase, t, load, k, &res);
-        r->stopped = r->want == SL_SIZING_RACEWAY_VERDICT && truncation_fails(cy);
+        r->stopped = verdict_stops(r);
     }
     if (x)
         add_life(r, x, k, load, &res, had_prev ? &before : NULL);
@@ -1036,6 +1043,7 @@ typedef struct {
     sl_raceway_model_t model;
     double factor;
     int want;
+    int screened;                        /* solved with the screen (sl_raceway_pass_set_study_screen) */
     size_t c;
     struct sl_raceway_hold samples;
     sl_raceway_cycle_t cy;               /* its p_max trace's buckets in trace (cy.p_max.b not kept) */
@@ -1110,7 +1118,7 @@ static const hold_entry_t *hold_find(const sl_raceway_stream_t *r)
 {
     for (int i = 0; i < SL_RACEWAY_PASS_CACHED; i++) {
         const hold_entry_t *e = &hold_cache[i];
-        if (e->used && e->c == r->c && e->want == r->want && memcmp(&e->factor, &r->factor, sizeof r->factor) == 0 &&
+        if (e->used && e->c == r->c && e->want == r->want && e->screened == study_screen && memcmp(&e->factor, &r->factor, sizeof r->factor) == 0 &&
             e->cy.p_max.n_buckets == r->cy->p_max.n_buckets && e->cy.p_max.per_bucket == r->cy->p_max.per_bucket &&
             e->cy.p_max.n_cols == r->cy->p_max.n_cols && memcmp(&e->model, &r->p->model, sizeof e->model) == 0 &&
             same_samples(&e->samples, r->hold))
@@ -1164,6 +1172,7 @@ static void hold_keep(const sl_raceway_stream_t *r)
     e->model = r->p->model;
     e->factor = r->factor;
     e->want = r->want;
+    e->screened = study_screen;
     e->c = r->c;
     e->cy = *r->cy;
     e->cy.p_max.b = NULL;
@@ -1184,11 +1193,210 @@ size_t sl_raceway_pass_cache_hits(void)
 }
 
 /* the held samples solved along the chain in their order, as stream_sample solves them as they come */
-static void hold_solve(sl_raceway_stream_t *r)
+static void hold_solve_every(sl_raceway_stream_t *r)
 {
     const struct sl_raceway_hold *z = r->hold;
     for (size_t i = 0; i < z->n && r->status == SL_OK && !r->stopped; i++)
         chain_sample(r, NULL, r->k_first + i, z->t[i], z->phase[i], &z->load[i], 0);
+}
+
+/* ---- a study's held cycle screened (raceway_pass.h SL_RACEWAY_PASS_SCREEN_STRIDE) ---------- */
+
+void sl_raceway_pass_set_study_screen(int on)
+{
+    study_screen = on != 0;
+}
+
+/* what the screen reads of a held cycle: each sample's closed-form bounds (sl_raceway_bound at fs x
+ * load), and at the solved samples the solve's figures over them and the displacement */
+typedef struct {
+    double *bound_p, *bound_reach;      /* every sample's */
+    double *ratio_p, *ratio_reach;      /* solved samples: p_max / bound_p, reach / bound_reach (NAN: none) */
+    sl_raceway_displacement_t *disp;    /* solved samples' */
+    unsigned char *coarse;              /* 1: a coarse sample (solved first) */
+} hold_screen_t;
+
+static void screen_free(hold_screen_t *w)
+{
+    free(w->bound_p);
+    free(w->bound_reach);
+    free(w->ratio_p);
+    free(w->ratio_reach);
+    free(w->disp);
+    free(w->coarse);
+}
+
+static int screen_alloc(hold_screen_t *w, size_t n)
+{
+    w->bound_p = malloc(n * sizeof *w->bound_p);
+    w->bound_reach = malloc(n * sizeof *w->bound_reach);
+    w->ratio_p = malloc(n * sizeof *w->ratio_p);
+    w->ratio_reach = malloc(n * sizeof *w->ratio_reach);
+    w->disp = malloc(n * sizeof *w->disp);
+    w->coarse = calloc(n, 1);
+    return w->bound_p && w->bound_reach && w->ratio_p && w->ratio_reach && w->disp && w->coarse;
+}
+
+/* a figure over its closed-form bound (NAN where the bound is not positive: no estimate there) */
+static double screen_ratio(double figure, double bound)
+{
+    return bound > 0.0 && isfinite(bound) && isfinite(figure) ? figure / bound : NAN;
+}
+
+/* held sample i solved along the chain at fs x load (floors: the edge scan left out below the maxima
+ * so far, else made) and taken into the cycle's maxima (of equal values the earlier sample) */
+static void screen_sample(sl_raceway_stream_t *r, hold_screen_t *w, size_t i, int floors)
+{
+    const struct sl_raceway_hold *z = r->hold;
+    sl_raceway_pass_t *p = r->p;
+    sl_raceway_cycle_t *cy = r->cy;
+    size_t k = r->k_first + i;
+    sl_raceway_load_t factored = sl_raceway_pass_factored(&z->load[i], r->factor); /* every static check at fs x load */
+    double p_floor = floors && cy->governing.valid ? cy->governing.result.p_max : -HUGE_VAL;
+    double reach_floor = floors && cy->truncation.valid ? cy->truncation.result.reach : -HUGE_VAL;
+    if (r->want != SL_SIZING_RACEWAY_ALL && truncation_fails(cy)) /* failed: the reach is wanted no more */
+        reach_floor = HUGE_VAL;
+    sl_raceway_result_t res;
+    sl_diag_t d;
+    if (chain_solve(&p->model, &r->chain, &factored, k, z->t[i], p_floor, reach_floor, &res, &d) != SL_OK) {
+        r->status = SL_ECHECK;
+        snprintf(r->message, sizeof r->message, "the raceway distribution at %.3g x the load at t = %.3f s (phase "
+                 "'%.63s'): %.200s", r->factor, z->t[i], r->dc->cycle[r->c].phase[z->phase[i]].name, d.message);
+        return;
+    }
+    w->ratio_p[i] = screen_ratio(res.p_max, w->bound_p[i]);
+    w->ratio_reach[i] = res.reach_is_bound ? NAN : screen_ratio(res.reach, w->bound_reach[i]);
+    w->disp[i] = res.disp;
+    cy->solved++;
+    if (res.iterations > cy->max_iterations)
+        cy->max_iterations = res.iterations;
+    sl_trace_put(&cy->p_max, 0, k, z->t[i], res.p_max, i == 0); /* one bucket (a study draws nothing) */
+    const sl_raceway_point_t *g = &cy->governing, *t = &cy->truncation;
+    if (!g->valid || res.p_max > g->result.p_max || (res.p_max == g->result.p_max && k < g->sample))
+        point_at(&cy->governing, r, z->phase[i], z->t[i], &z->load[i], k, &res);
+    if (has_edge(&p->model)) {
+        if (!t->valid || res.reach > t->result.reach || (res.reach == t->result.reach && k < t->sample))
+            point_at(&cy->truncation, r, z->phase[i], z->t[i], &z->load[i], k, &res);
+        r->stopped = verdict_stops(r);
+    }
+}
+
+/* 1 when the samples strictly between coarse samples a < b may hold a maximum: where the figure over
+ * its closed-form bound differs between a and b by more than half its margin (the ratio is not
+ * smooth there: a phase's load changing its kind), or where the larger ratio of the two times the
+ * interval's largest bound, widened by the margin, reaches the maximum so far; each of p_max and,
+ * with an edge while the reach is wanted, the reach (raceway_pass.h SL_RACEWAY_PASS_SCREEN_*) */
+static int screen_interval_open(const sl_raceway_stream_t *r, const hold_screen_t *w, size_t a, size_t b)
+{
+    const sl_raceway_cycle_t *cy = r->cy;
+    const double margin = SL_RACEWAY_PASS_SCREEN_MARGIN;
+    double bp = 0.0, br = 0.0;
+    for (size_t i = a + 1; i < b; i++) {
+        bp = max2(bp, w->bound_p[i]);
+        br = max2(br, w->bound_reach[i]);
+    }
+    double pa = w->ratio_p[a], pb = w->ratio_p[b];
+    if (!(isfinite(pa) && isfinite(pb)) || fabs(pa - pb) > 0.5 * margin * max2(pa, pb))
+        return 1;
+    if (!cy->governing.valid || max2(pa, pb) * bp * (1.0 + margin) >= cy->governing.result.p_max)
+        return 1;
+    int reach_wanted = has_edge(&r->p->model) && r->want != SL_SIZING_RACEWAY_SAFETY_ONLY &&
+                       !(r->want != SL_SIZING_RACEWAY_ALL && truncation_fails(cy));
+    if (!reach_wanted)
+        return 0;
+    const double margin_reach = SL_RACEWAY_PASS_SCREEN_REACH_MARGIN;
+    double ra = w->ratio_reach[a], rb = w->ratio_reach[b];
+    if (!(isfinite(ra) && isfinite(rb)) || fabs(ra - rb) > 0.5 * margin_reach * max2(ra, rb))
+        return 1;
+    return !cy->truncation.valid || max2(ra, rb) * br * (1.0 + margin_reach) >= cy->truncation.result.reach;
+}
+
+/* an interval between coarse samples and its estimate of p_max (the order they are refined in) */
+typedef struct {
+    size_t a, b;
+    double estimate;
+} screen_interval_t;
+
+static int by_estimate(const void *x, const void *y)
+{
+    const screen_interval_t *u = x, *v = y;
+    return u->estimate > v->estimate ? -1 : u->estimate < v->estimate ? 1 : (u->a > v->a) - (u->a < v->a);
+}
+
+/* the samples between coarse a and b solved in their order, the chain started from a's solve */
+static void screen_refine(sl_raceway_stream_t *r, hold_screen_t *w, size_t a, size_t b)
+{
+    r->chain.have = 1;
+    r->chain.warm = w->disp[a];
+    r->chain.t_warm = r->hold->t[a];
+    r->chain.k_warm = r->k_first + a;
+    for (size_t i = a + 1; i < b && r->status == SL_OK && !r->stopped; i++)
+        screen_sample(r, w, i, 1);
+}
+
+/* the coarse samples: the first and last of the cycle and of each phase, and every stride-th */
+static void screen_mark_coarse(const struct sl_raceway_hold *z, unsigned char *coarse)
+{
+    for (size_t i = 0; i < z->n; i++)
+        if (i % SL_RACEWAY_PASS_SCREEN_STRIDE == 0 || i + 1 == z->n || (i > 0 && z->phase[i] != z->phase[i - 1]) ||
+            (i + 1 < z->n && z->phase[i + 1] != z->phase[i]))
+            coarse[i] = 1;
+}
+
+/* the held cycle screened: the coarse samples solved along their chain (the edge scan made), then the
+ * intervals between them that may hold a maximum (screen_interval_open), in decreasing estimate, each
+ * tested again against the maxima as they rise; 0 when memory is short (every sample solved) */
+static int hold_solve_screened(sl_raceway_stream_t *r)
+{
+    const struct sl_raceway_hold *z = r->hold;
+    size_t n = z->n, n_int = 0;
+    hold_screen_t w = {0};
+    screen_interval_t *iv = malloc((n ? n : 1) * sizeof *iv);
+    if (!iv || !screen_alloc(&w, n ? n : 1)) {
+        free(iv);
+        screen_free(&w);
+        return 0;
+    }
+    for (size_t i = 0; i < n; i++) {
+        sl_raceway_load_t f = sl_raceway_pass_factored(&z->load[i], r->factor);
+        sl_raceway_bound_t b;
+        sl_raceway_bound(&r->p->model, &f, &b);
+        w.bound_p[i] = b.p_max;
+        w.bound_reach[i] = b.reach;
+    }
+    screen_mark_coarse(z, w.coarse);
+    for (size_t i = 0; i < n && r->status == SL_OK && !r->stopped; i++)
+        if (w.coarse[i])
+            screen_sample(r, &w, i, 0);
+    for (size_t a = 0, b = 1; b < n; b++) {
+        if (!w.coarse[b])
+            continue;
+        if (b > a + 1) {
+            double bp = 0.0;
+            for (size_t i = a + 1; i < b; i++)
+                bp = max2(bp, w.bound_p[i]);
+            double e = fmax(w.ratio_p[a], w.ratio_p[b]) * bp;
+            iv[n_int++] = (screen_interval_t){a, b, isnan(e) ? HUGE_VAL : e}; /* no estimate: refined first */
+        }
+        a = b;
+    }
+    qsort(iv, n_int, sizeof *iv, by_estimate);
+    for (size_t j = 0; j < n_int && r->status == SL_OK && !r->stopped; j++)
+        if (screen_interval_open(r, &w, iv[j].a, iv[j].b))
+            screen_refine(r, &w, iv[j].a, iv[j].b);
+    r->cy->samples += n; /* seen: solved or screened out */
+    free(iv);
+    screen_free(&w);
+    return 1;
+}
+
+/* the held samples solved: screened (a study's figures within SL_RACEWAY_PASS_SCREEN_BOUND of every
+ * sample's), or every one along the chain */
+static void hold_solve(sl_raceway_stream_t *r)
+{
+    if (study_screen && r->hold->n >= 3 * SL_RACEWAY_PASS_SCREEN_STRIDE && hold_solve_screened(r))
+        return;
+    hold_solve_every(r);
 }
 
 /* sample k: solved and accumulated, or (replay) solved and its damage step added only */
@@ -1314,7 +1522,7 @@ int sl_raceway_stream_end(sl_raceway_stream_t *r, const char *bearing, sl_diag_t
 {
     if (r->bucketed && r->status == SL_OK)
         held_finish(r);
-    const hold_entry_t *before = r->hold && r->status == SL_OK ? hold_find(r) : NULL;
+    const hold_entry_t *before = study_cache && r->hold && r->status == SL_OK ? hold_find(r) : NULL;
     if (r->hold && r->status == SL_OK && !before)
         hold_solve(r);
     if (r->status != SL_OK)
@@ -1333,7 +1541,7 @@ int sl_raceway_stream_end(sl_raceway_stream_t *r, const char *bearing, sl_diag_t
             sl_diag_t d;
             cy->has_case = sl_raceway_case_check(&r->p->model, &cy->governing.result, &cy->case_check, &d) == SL_OK;
         }
-        if (r->hold)
+        if (study_cache && r->hold)
             hold_keep(r);
     }
     for (int i = 0; i < 8; i++)

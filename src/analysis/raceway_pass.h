@@ -224,15 +224,38 @@ void sl_raceway_pass_set_every_sample(int every_sample);
  * holds its samples to the cycle's end, then solves them along the chain in their order, as they
  * would have been solved as they came (the same bits), unless the same cycle was solved before on
  * this thread: the same raceway model (byte for byte), application factor, what the study wants
- * of it (sl_sizing_t.raceway_want), cycle, and every sample's time, phase and ring load, bit for bit.
+ * of it (sl_sizing_t.raceway_want), the screen on or off (below), cycle, and every sample's time, phase
+ * and ring load, bit for bit.
  * Then its figures are that solve's (the pass is a function of those alone: no solve differs),
  * their points named again from this case.  A study's variants that move no load (the duty's
  * years, cycles an hour, the lubricant, a check's limit) solve each candidate's distribution once.
  * The last SL_RACEWAY_PASS_CACHED cycles are kept (about 100 kB each at 2000 samples).
- * sl_raceway_pass_set_study_cache(0): every cycle solved (the reference; tests and measurements);
- * 1 the default.  Process-wide. */
+ * sl_raceway_pass_set_study_cache(0): every cycle solved (held and screened as below: the reference;
+ * tests and measurements); 1 the default.  Process-wide. */
 #define SL_RACEWAY_PASS_CACHED 16
 void sl_raceway_pass_set_study_cache(int on);
+
+/* A study's held cycle (above) is screened: its coarse samples (every SL_RACEWAY_PASS_SCREEN_STRIDE-th,
+ * the first and last of the cycle and of each phase) are solved first along their own chain, then the
+ * samples between two coarse ones only where they may hold the largest p_max or (while the reach is
+ * wanted, with an edge) the largest reach: each solved sample's figure over its closed-form bound
+ * (sl_raceway_bound at fs x load, which follows the load sample by sample) is smooth along a phase, so
+ * an interval is left out when that ratio at both its ends agrees within half of its margin and the
+ * larger ratio times the interval's largest bound, widened by the margin, stays below the maximum
+ * solved so far (the intervals refined in decreasing estimate, the maxima rising as they go).  On the
+ * working cycle, every candidate, an interior sample's ratio exceeds the larger of its ends' by at most
+ * 0.09 % for p_max and 0.5 % for the reach over a stride (3.7 % and 1.5 % at twice it, across a change
+ * of the load's kind): a fiftieth and a quarter of the margins.  The governing
+ * samples are then solved as every sample is, from a neighbour's start: the figures differ from
+ * every sample's by the chain's rounding alone, at most SL_RACEWAY_PASS_SCREEN_BOUND relative
+ * (test_study_screen: variants against their full runs), the verdicts and the choice the same.  The
+ * study's one-bucket p_max trace holds the solved samples.  sl_raceway_pass_set_study_screen(0): every
+ * held sample solved along the chain (bit for bit the unheld pass); 1 the default.  Process-wide. */
+#define SL_RACEWAY_PASS_SCREEN_STRIDE 8
+#define SL_RACEWAY_PASS_SCREEN_MARGIN 0.05       /* of p_max */
+#define SL_RACEWAY_PASS_SCREEN_REACH_MARGIN 0.02 /* of the reach (its range over a cycle is narrower) */
+#define SL_RACEWAY_PASS_SCREEN_BOUND 1e-9
+void sl_raceway_pass_set_study_screen(int on);
 
 /* The cycles kept for studies on this thread (sl_raceway_pass_set_study_cache) released. */
 void sl_raceway_pass_cache_clear(void);
