@@ -31,6 +31,155 @@ static int duty_collective(sl_run_t *run, sl_diag_t *diag)
     return st;
 }
 
+/* ---- a study's cycles held as the kernel gave them ----------------------------------------- */
+
+/* A study's computed cycle of at most this many samples is held, every sample's fields, while its pass
+ * runs; a candidate whose distribution the study wants later (study_candidate) is given those very
+ * samples instead of a second kernel pass (the same bits: the kernel's samples are a function of the
+ * case alone).  A measured cycle, a longer one, or memory short: the kernel runs again. */
+#define SL_RUN_HELD_SAMPLES 200000
+
+typedef struct {
+    size_t n, cap, nj;
+    sl_ringload_sample_t *x;         /* its pointers into values */
+    double *values;                  /* 4 nj a sample: q, qd, qdd, joint_force */
+} held_cycle_t;
+
+struct sl_run_held {
+    size_t n_cycles;
+    held_cycle_t *cycle;             /* cycle[c].x NULL: not held */
+};
+
+static void held_free(struct sl_run_held *h)
+{
+    for (size_t c = 0; h && c < h->n_cycles; c++) {
+        free(h->cycle[c].x);
+        free(h->cycle[c].values);
+    }
+    if (h)
+        free(h->cycle);
+    free(h);
+}
+
+/* the cycles a study holds: computed ones (not measured) of at most SL_RUN_HELD_SAMPLES samples,
+ * when a candidate's distribution was left for later; NULL when none */
+static struct sl_run_held *held_new(const sl_run_t *run)
+{
+    const sl_dutycycle_t *d = &run->dc;
+    int deferred = 0;
+    for (size_t b = 0; run->study && run->sizing && b < d->n_bearings; b++)
+        deferred |= run->sizing[b].raceway_deferred;
+    struct sl_run_held *h = deferred ? calloc(1, sizeof *h) : NULL;
+    if (!h || !(h->cycle = calloc(d->n_cycles ? d->n_cycles : 1, sizeof *h->cycle))) {
+        free(h);
+        return NULL;
+    }
+    h->n_cycles = d->n_cycles;
+    size_t nj = d->machine.n_bodies;
+    for (size_t c = 0; c < d->n_cycles; c++) {
+        size_t n = sl_cycle_sample_count(&d->cycle[c]);
+        held_cycle_t *y = &h->cycle[c];
+        if ((d->measured && d->measured[c].present) || n == 0 || n > SL_RUN_HELD_SAMPLES ||
+            d->cycle[c].n_joints != nj)
+            continue;
+        y->x = malloc(n * sizeof *y->x);
+        y->values = malloc(n * 4 * (nj ? nj : 1) * sizeof *y->values);
+        if (!y->x || !y->values) {
+            free(y->x);
+            free(y->values);
+            y->x = NULL;
+            y->values = NULL;
+            continue;
+        }
+        y->cap = n;
+        y->nj = nj;
+    }
+    return h;
+}
+
+/* sample x copied into cycle y (its arrays of nj values) */
+static void held_put(held_cycle_t *y, const sl_ringload_sample_t *x)
+{
+    if (y->n == y->cap) /* more samples than the cycle counts: never; the copy is then not used */
+        return;
+    sl_ringload_sample_t *to = &y->x[y->n];
+    double *v = y->values + 4 * y->nj * y->n++;
+    *to = *x;
+    const double *from[4] = {x->q, x->qd, x->qdd, x->joint_force};
+    const double **into[4] = {&to->q, &to->qd, &to->qdd, &to->joint_force};
+    for (int a = 0; a < 4; a++) {
+        if (from[a])
+            memcpy(v + a * y->nj, from[a], y->nj * sizeof *v);
+        *into[a] = from[a] ? v + a * y->nj : NULL;
+    }
+}
+
+typedef struct {
+    sl_analysis_piece_t *piece;
+    held_cycle_t *held;
+} held_sink_t;
+
+static int held_sample(void *ctx, const sl_ringload_sample_t *x)
+{
+    held_sink_t *k = ctx;
+    held_put(k->held, x);
+    return sl_analysis_piece_sample(k->piece, x);
+}
+
+/* cycle c's pass (sl_analysis_cycle's, as its pieces API makes it) with its samples held in y */
+static int held_cycle_pass(const sl_dutycycle_t *d, size_t c, const sl_analysis_pass_t *pass, held_cycle_t *y,
+                           sl_cycle_result_t *r, sl_diag_t *diag)
+{
+    sl_analysis_piece_t p;
+    memset(r, 0, sizeof *r);
+    y->n = 0;
+    int st = sl_analysis_piece_begin(&p, d, c, 0, sl_cycle_sample_count(&d->cycle[c]), pass, diag);
+    if (st == SL_OK) {
+        held_sink_t k = {&p, y};
+        st = sl_analysis_stream(d, c, held_sample, &k, diag);
+        if (st != SL_OK && p.message[0])
+            st = sl_diag_set(diag, st, d->path, 0, "%s", p.message);
+        else if (st == SL_ENOMEM && !(diag && diag->status == SL_ENOMEM))
+            sl_diag_set(diag, SL_ENOMEM, d->path, 0, "cycle '%s': out of memory for the turning points of M",
+                        d->cycle[c].name);
+        if (st == SL_OK)
+            st = sl_analysis_piece_pause(&p, diag);
+    }
+    if (st != SL_OK) {
+        sl_analysis_piece_free(&p);
+        y->n = 0;
+        return st;
+    }
+    return sl_analysis_piece_end(&p, pass, r, diag);
+}
+
+/* cycle c's pass over the held samples (the kernel's, bit for bit) */
+static int held_cycle_replay(const sl_dutycycle_t *d, size_t c, const sl_analysis_pass_t *pass,
+                             const held_cycle_t *y, sl_cycle_result_t *r, sl_diag_t *diag)
+{
+    sl_analysis_piece_t p;
+    memset(r, 0, sizeof *r);
+    int st = sl_analysis_piece_begin(&p, d, c, 0, y->n, pass, diag);
+    for (size_t i = 0; st == SL_OK && i < y->n; i++)
+        st = sl_analysis_piece_sample(&p, &y->x[i]);
+    if (st != SL_OK && p.message[0])
+        st = sl_diag_set(diag, st, d->path, 0, "%s", p.message);
+    if (st == SL_OK)
+        st = sl_analysis_piece_pause(&p, diag);
+    if (st != SL_OK) {
+        sl_analysis_piece_free(&p);
+        return st;
+    }
+    return sl_analysis_piece_end(&p, pass, r, diag);
+}
+
+/* 1 when cycle c was held whole */
+static int held_whole(const struct sl_run_held *h, const sl_dutycycle_t *d, size_t c)
+{
+    return h && c < h->n_cycles && h->cycle[c].x && h->cycle[c].n == sl_cycle_sample_count(&d->cycle[c]) &&
+           h->cycle[c].n == h->cycle[c].cap;
+}
+
 int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_options_t *options,
                         sl_diag_t *diag)
 {
@@ -56,6 +205,8 @@ int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_op
     size_t buckets = run->study ? SL_STUDY_TRACE_BUCKETS : 0; /* a study draws nothing */
     if (st == SL_OK && (st = sl_hydraulics_begin(d, buckets, &run->hydraulics, diag)) == SL_OK)
         run->cylinders_in_pass = 1; /* the cylinders ride the same pass (hydraulics.h) */
+    if (st == SL_OK && run->study)
+        run->held = held_new(run); /* NULL: the kernel runs again for a candidate solved later */
     for (size_t c = 0; st == SL_OK && c < d->n_cycles; c++) {
         sl_analysis_pass_t pass = {.sizing = run->sizing, .n_sizing = run->sizing ? d->n_bearings : 0,
                                    .detail_damage = d->n_details > 0 ? damage : NULL,
@@ -64,17 +215,22 @@ int sl_run_compute_with(sl_run_t *run, const sl_dutycycle_t *dc, const sl_run_op
             pass.probes = options->probes[c];
             pass.n_probes = options->n_probes[c];
         }
-        st = sl_analysis_cycle(d, c, &pass, &run->cycle[c], diag);
+        if (run->held && run->held->cycle[c].x)
+            st = held_cycle_pass(d, c, &pass, &run->held->cycle[c], &run->cycle[c], diag);
+        else
+            st = sl_analysis_cycle(d, c, &pass, &run->cycle[c], diag);
     }
     if (st == SL_OK)
         st = sl_run_finish(run, damage, diag);
+    held_free(run->held); /* the candidates solved later are solved in sl_run_finish */
+    run->held = NULL;
     free(damage);
     return st;
 }
 
-/* a study's candidate b begun again with its load distribution, the kernel run once more per
- * cycle for it alone (the cycles' own results are kept); want: what of it the study gives
- * (SL_SIZING_RACEWAY_*) */
+/* a study's candidate b begun again with its load distribution, over each cycle's held samples (the
+ * kernel run once more for a cycle not held), for it alone (the cycles' own results are kept); want:
+ * what of it the study gives (SL_SIZING_RACEWAY_*) */
 static int study_candidate(sl_run_t *run, size_t b, int want, sl_diag_t *diag)
 {
     const sl_dutycycle_t *d = &run->dc;
@@ -85,7 +241,10 @@ static int study_candidate(sl_run_t *run, size_t b, int want, sl_diag_t *diag)
     for (size_t c = 0; st == SL_OK && c < d->n_cycles; c++) {
         sl_analysis_pass_t pass = {.sizing = s, .n_sizing = 1, .trace_buckets = SL_STUDY_TRACE_BUCKETS};
         sl_cycle_result_t scratch;
-        st = sl_analysis_cycle(d, c, &pass, &scratch, diag);
+        if (held_whole(run->held, d, c))
+            st = held_cycle_replay(d, c, &pass, &run->held->cycle[c], &scratch, diag);
+        else
+            st = sl_analysis_cycle(d, c, &pass, &scratch, diag);
         sl_cycle_result_clear(&scratch);
     }
     return st == SL_OK ? sl_sizing_finish(d, s, diag) : st;
@@ -198,6 +357,7 @@ int sl_run_verdict(const sl_run_t *run)
 
 void sl_run_clear(sl_run_t *run)
 {
+    held_free(run->held);
     for (size_t b = 0; run->sizing && b < run->dc.n_bearings; b++)
         sl_sizing_clear(&run->sizing[b]);
     free(run->sizing);

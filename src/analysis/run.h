@@ -31,6 +31,8 @@ typedef struct {
     int cylinders_in_pass;           /* they rode the cycles' analysis pass (else sl_run_finish computes them) */
     int study;                       /* a design study's variant (sl_run_options_t.study) */
     const char *study_bearing;       /* and the candidate it always solves in full, or NULL */
+    struct sl_run_held *held;        /* a study's computed cycles as the kernel gave them, for the candidates it
+                                        solves later (run.c: no second kernel pass), or NULL */
 } sl_run_t;
 
 /* What a run may be asked for besides the default. */
