@@ -1207,17 +1207,19 @@ void sl_raceway_pass_set_study_screen(int on)
     study_screen = on != 0;
 }
 
-/* what the screen reads of a held cycle: each sample's closed-form bounds (sl_raceway_bound at fs x
- * load), and at the solved samples the solve's figures over them and the displacement */
+/* what the screen reads of a held cycle: the closed-form bounds (sl_raceway_bound at fs x load) of the
+ * coarse samples, and there the solve's figures over them, and each solved sample's displacement */
 typedef struct {
-    double *bound_p, *bound_reach;      /* every sample's */
-    double *ratio_p, *ratio_reach;      /* solved samples: p_max / bound_p, reach / bound_reach (NAN: none) */
+    double *key;                        /* every sample's: the closed form's DG03 Qmax, N (the bounds grow with it) */
+    double *bound_p, *bound_reach;      /* coarse samples' */
+    double *ratio_p, *ratio_reach;      /* coarse samples: p_max / bound_p, reach / bound_reach (NAN: none) */
     sl_raceway_displacement_t *disp;    /* solved samples' */
     unsigned char *coarse;              /* 1: a coarse sample (solved first) */
 } hold_screen_t;
 
 static void screen_free(hold_screen_t *w)
 {
+    free(w->key);
     free(w->bound_p);
     free(w->bound_reach);
     free(w->ratio_p);
@@ -1228,13 +1230,14 @@ static void screen_free(hold_screen_t *w)
 
 static int screen_alloc(hold_screen_t *w, size_t n)
 {
+    w->key = malloc(n * sizeof *w->key);
     w->bound_p = malloc(n * sizeof *w->bound_p);
     w->bound_reach = malloc(n * sizeof *w->bound_reach);
     w->ratio_p = malloc(n * sizeof *w->ratio_p);
     w->ratio_reach = malloc(n * sizeof *w->ratio_reach);
     w->disp = malloc(n * sizeof *w->disp);
     w->coarse = calloc(n, 1);
-    return w->bound_p && w->bound_reach && w->ratio_p && w->ratio_reach && w->disp && w->coarse;
+    return w->key && w->bound_p && w->bound_reach && w->ratio_p && w->ratio_reach && w->disp && w->coarse;
 }
 
 /* a figure over its closed-form bound (NAN where the bound is not positive: no estimate there) */
@@ -1264,8 +1267,10 @@ static void screen_sample(sl_raceway_stream_t *r, hold_screen_t *w, size_t i, in
                  "'%.63s'): %.200s", r->factor, z->t[i], r->dc->cycle[r->c].phase[z->phase[i]].name, d.message);
         return;
     }
-    w->ratio_p[i] = screen_ratio(res.p_max, w->bound_p[i]);
-    w->ratio_reach[i] = res.reach_is_bound ? NAN : screen_ratio(res.reach, w->bound_reach[i]);
+    if (w->coarse[i]) {
+        w->ratio_p[i] = screen_ratio(res.p_max, w->bound_p[i]);
+        w->ratio_reach[i] = res.reach_is_bound ? NAN : screen_ratio(res.reach, w->bound_reach[i]);
+    }
     w->disp[i] = res.disp;
     cy->solved++;
     if (res.iterations > cy->max_iterations)
@@ -1286,15 +1291,21 @@ static void screen_sample(sl_raceway_stream_t *r, hold_screen_t *w, size_t i, in
  * smooth there: a phase's load changing its kind), or where the larger ratio of the two times the
  * interval's largest bound, widened by the margin, reaches the maximum so far; each of p_max and,
  * with an edge while the reach is wanted, the reach (raceway_pass.h SL_RACEWAY_PASS_SCREEN_*) */
-static int screen_interval_open(const sl_raceway_stream_t *r, const hold_screen_t *w, size_t a, size_t b)
+/* an interval between coarse samples: the closed-form bounds of its sample of the largest DG03 Qmax
+ * (the largest of its samples': they grow with it) and its estimate of p_max (the order they are
+ * refined in) */
+typedef struct {
+    size_t a, b;
+    double bound_p, bound_reach;
+    double estimate;
+} screen_interval_t;
+
+static int screen_interval_open(const sl_raceway_stream_t *r, const hold_screen_t *w, const screen_interval_t *v)
 {
     const sl_raceway_cycle_t *cy = r->cy;
     const double margin = SL_RACEWAY_PASS_SCREEN_MARGIN;
-    double bp = 0.0, br = 0.0;
-    for (size_t i = a + 1; i < b; i++) {
-        bp = max2(bp, w->bound_p[i]);
-        br = max2(br, w->bound_reach[i]);
-    }
+    size_t a = v->a, b = v->b;
+    double bp = v->bound_p, br = v->bound_reach;
     double pa = w->ratio_p[a], pb = w->ratio_p[b];
     if (!(isfinite(pa) && isfinite(pb)) || fabs(pa - pb) > 0.5 * margin * max2(pa, pb))
         return 1;
@@ -1311,11 +1322,6 @@ static int screen_interval_open(const sl_raceway_stream_t *r, const hold_screen_
     return !cy->truncation.valid || max2(ra, rb) * br * (1.0 + margin_reach) >= cy->truncation.result.reach;
 }
 
-/* an interval between coarse samples and its estimate of p_max (the order they are refined in) */
-typedef struct {
-    size_t a, b;
-    double estimate;
-} screen_interval_t;
 
 static int by_estimate(const void *x, const void *y)
 {
@@ -1332,6 +1338,16 @@ static void screen_refine(sl_raceway_stream_t *r, hold_screen_t *w, size_t a, si
     r->chain.k_warm = r->k_first + a;
     for (size_t i = a + 1; i < b && r->status == SL_OK && !r->stopped; i++)
         screen_sample(r, w, i, 1);
+}
+
+/* the closed-form bounds of p_max and reach at fs x the working load */
+static void screen_bound(const sl_raceway_stream_t *r, const sl_raceway_load_t *load, double *p, double *reach)
+{
+    sl_raceway_load_t f = sl_raceway_pass_factored(load, r->factor);
+    sl_raceway_bound_t b;
+    sl_raceway_bound(&r->p->model, &f, &b);
+    *p = b.p_max;
+    *reach = b.reach;
 }
 
 /* the coarse samples: the first and last of the cycle and of each phase, and every stride-th */
@@ -1357,14 +1373,18 @@ static int hold_solve_screened(sl_raceway_stream_t *r)
         screen_free(&w);
         return 0;
     }
-    for (size_t i = 0; i < n; i++) {
-        sl_raceway_load_t f = sl_raceway_pass_factored(&z->load[i], r->factor);
-        sl_raceway_bound_t b;
-        sl_raceway_bound(&r->p->model, &f, &b);
-        w.bound_p[i] = b.p_max;
-        w.bound_reach[i] = b.reach;
-    }
     screen_mark_coarse(z, w.coarse);
+    const sl_raceway_geometry_t *g = &r->p->model.g;
+    double k_fa = sl_raceway_dg03_qmax(g, &(sl_raceway_load_t){1.0, 0.0, 0.0, 0.0, 0.0}); /* DG03's Qmax per N */
+    double k_fr = sl_raceway_dg03_qmax(g, &(sl_raceway_load_t){0.0, 1.0, 0.0, 0.0, 0.0});
+    double k_m = sl_raceway_dg03_qmax(g, &(sl_raceway_load_t){0.0, 0.0, 1.0, 0.0, 0.0}); /* per N m */
+    for (size_t i = 0; i < n; i++) {
+        const sl_raceway_load_t *f = &z->load[i]; /* |Fr| and |M| as vectors, as sl_raceway_bound takes them */
+        double fr = f->fr_t == 0.0 ? fabs(f->fr) : hypot(f->fr, f->fr_t), m = f->m_t == 0.0 ? fabs(f->m) : hypot(f->m, f->m_t);
+        w.key[i] = k_fa * fabs(f->fa) + k_fr * fr + k_m * m;
+        if (w.coarse[i])
+            screen_bound(r, &z->load[i], &w.bound_p[i], &w.bound_reach[i]);
+    }
     for (size_t i = 0; i < n && r->status == SL_OK && !r->stopped; i++)
         if (w.coarse[i])
             screen_sample(r, &w, i, 0);
@@ -1372,17 +1392,21 @@ static int hold_solve_screened(sl_raceway_stream_t *r)
         if (!w.coarse[b])
             continue;
         if (b > a + 1) {
-            double bp = 0.0;
-            for (size_t i = a + 1; i < b; i++)
-                bp = max2(bp, w.bound_p[i]);
-            double e = fmax(w.ratio_p[a], w.ratio_p[b]) * bp;
-            iv[n_int++] = (screen_interval_t){a, b, isnan(e) ? HUGE_VAL : e}; /* no estimate: refined first */
+            size_t top = a + 1;
+            for (size_t i = a + 2; i < b; i++)
+                if (w.key[i] > w.key[top])
+                    top = i;
+            screen_interval_t *v = &iv[n_int++];
+            *v = (screen_interval_t){.a = a, .b = b};
+            screen_bound(r, &z->load[top], &v->bound_p, &v->bound_reach);
+            double e = fmax(w.ratio_p[a], w.ratio_p[b]) * v->bound_p;
+            v->estimate = isnan(e) ? HUGE_VAL : e; /* no estimate: refined first */
         }
         a = b;
     }
     qsort(iv, n_int, sizeof *iv, by_estimate);
     for (size_t j = 0; j < n_int && r->status == SL_OK && !r->stopped; j++)
-        if (screen_interval_open(r, &w, iv[j].a, iv[j].b))
+        if (screen_interval_open(r, &w, &iv[j]))
             screen_refine(r, &w, iv[j].a, iv[j].b);
     r->cy->samples += n; /* seen: solved or screened out */
     free(iv);

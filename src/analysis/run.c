@@ -317,9 +317,9 @@ int sl_run_finish(sl_run_t *run, const double *damage, sl_diag_t *diag)
         run->chosen = sl_sizing_choose(run->sizing, d->n_bearings);
         run->shown = sl_sizing_shown(run->sizing, d->n_bearings);
     }
-    if (st == SL_OK && d->duty.present)
+    if (st == SL_OK && d->duty.present && !run->study) /* for the report: a study's variant writes none */
         st = duty_collective(run, diag);
-    if (st == SL_OK)
+    if (st == SL_OK && !run->study)
         sl_pose_governing(d, run->cycle, run->shown >= 0 ? &run->sizing[run->shown] : NULL, &run->pose);
     if (st == SL_OK && d->n_details > 0) {
         sl_sizing_structure_from(d, damage, &run->structure);

@@ -45,7 +45,9 @@ typedef struct {
                                         candidate with <raceway> gets its load distribution only when
                                         the choice can fall on it (in the choice's order, until the
                                         choice is certain; every one when none passes), so only the
-                                        chosen, the shown and the undecided candidates carry it */
+                                        chosen, the shown and the undecided candidates carry it; no load
+                                        collective and no governing pose (the report's: collective and pose
+                                        stay zeroed) */
     const char *study_bearing;       /* a candidate the study always solves in full (the case's own
                                         bearing, which a tornado and a Monte Carlo follow); may be NULL */
     int study_every_candidate;       /* with study: every candidate's distribution at once (the study's
