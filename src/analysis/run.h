@@ -33,6 +33,8 @@ typedef struct {
     int cylinders_in_pass;           /* they rode the cycles' analysis pass (else sl_run_finish computes them) */
     int study;                       /* a design study's variant (sl_run_options_t.study) */
     const char *study_bearing;       /* and the candidate it always solves in full, or NULL */
+    struct sl_run_held *held;        /* a study's computed cycles as the kernel gave them, for the candidates it
+                                        solves later (run.c: no second kernel pass), or NULL */
 } sl_run_t;
 
 /* What a run may be asked for besides the default. */
@@ -45,7 +47,9 @@ typedef struct {
                                         candidate with <raceway> gets its load distribution only when
                                         the choice can fall on it (in the choice's order, until the
                                         choice is certain; every one when none passes), so only the
-                                        chosen, the shown and the undecided candidates carry it */
+                                        chosen, the shown and the undecided candidates carry it; no load
+                                        collective and no governing pose (the report's: collective and pose
+                                        stay zeroed) */
     const char *study_bearing;       /* a candidate the study always solves in full (the case's own
                                         bearing, which a tornado and a Monte Carlo follow); may be NULL */
     int study_every_candidate;       /* with study: every candidate's distribution at once (the study's
