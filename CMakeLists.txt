@@ -25,6 +25,10 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L SLEWLIFE_VERSION="${PROJECT_VERS
 if(SLEWLIFE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # -O1 in the Debug build (make sanitize), as clang's AddressSanitizer manual advises ("to get a
+  # reasonable performance add -O1 or higher"): the same checks on every access that is left, the
+  # asserts kept (NDEBUG unset); at -O0 the sanitizer pass of make test took 789 s of its 15 minutes
+  add_compile_options($<$<CONFIG:Debug>:-O1>)
 endif()
 if(SLEWLIFE_FUZZ)
   # the whole library carries libFuzzer's coverage (and ASan/UBSan), not only the harnesses;
@@ -367,7 +371,13 @@ if(SLEWLIFE_SANITIZE)
   # same code runs at ten times the cost, and make test must stay within 15 minutes)
 endif()
 
-# benchmarks: built with the project, run on demand (make bench)
+# benchmarks: built with the project, run on demand (make bench, from the release build); not in
+# the sanitizer build, which make test would otherwise compile a second time for nothing
+option(SLEWLIFE_BENCH "Build the benchmarks (tests/bench)" ON)
+if(SLEWLIFE_SANITIZE OR SLEWLIFE_FUZZ)
+  set(SLEWLIFE_BENCH OFF)
+endif()
+if(SLEWLIFE_BENCH) # (its body not indented)
 foreach(b ringload rainflow report numfmt raceway csv sweep run measured)
   add_executable(bench_${b} tests/bench/bench_${b}.c)
   target_link_libraries(bench_${b} PRIVATE slewlife_core)
@@ -402,6 +412,7 @@ if(SLEWLIFE_RAINFLOW_PEER_DIR)
   target_link_libraries(bench_rainflow_peer PRIVATE slewlife_core m)
   set_source_files_properties(${peer}/rainflow.c PROPERTIES COMPILE_OPTIONS -w) # the peer's code as it is
 endif()
+endif() # SLEWLIFE_BENCH
 
 if(SLEWLIFE_FUZZ)
   set(SLEWLIFE_FUZZ_SECONDS 60 CACHE STRING "seconds of each bounded fuzzing run (a number of inputs)")
