@@ -349,9 +349,10 @@ if(NOT SLEWLIFE_SANITIZE)
 endif()
 # the slowest tests first: ctest -j starts the tests of the highest COST first, and a fresh build
 # has no timings of its own yet (Testing/Temporary/CTestCostData.txt), so a long test started
-# last would run alone at the end; the figures are rough seconds under ASan + UBSan, in order
-foreach(t_cost merge_bucketed:300 merge_raceways:250 merge_measured:200 merge_roller:150
-               merge_computed:150 sweep:150 state:100 outputs:80 raceway_bucket:70 sizing:70 outputs_long:60
+# last would run alone at the end; the figures are rough seconds under ASan + UBSan (the five
+# slowest as the fresh-clone CI at 59fc08e measured them, at -O0), in order
+foreach(t_cost state:170 sweep:165 merge_bucketed:140 distribution_flexible:125 merge_roller:110
+               merge_raceways:100 merge_measured:95 merge_computed:90 outputs:80 raceway_bucket:70 sizing:70 outputs_long:60
                matrix:50 report_text:40 distribution_fe_full:30 numfmt:30 series:30
                rainflow_ringdown_100k:130 rainflow_ringdown_1m:50 rainflow_textbook:35 rainflow_ringdown:20)
   string(REPLACE ":" ";" t_cost ${t_cost})
