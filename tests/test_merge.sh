@@ -458,7 +458,8 @@ part_roller() {
   "$SL" run "$LR" -o out/r.pdf -q; [ $? -le 1 ] && ok || bad "the long roller case: the one run failed"
   grep -q '"roller_raceway"' out/r.json && ok || bad "the long roller case: the one run has no roller raceway figures"
   rm -rf rw/ref-long-roller; mv out rw/ref-long-roller
-  for N in 1 2 7; do
+  # (1, 2 and 7 pieces; the sanitizer build's SLEWLIFE_TEST_PIECES less 64: 1 and 7)
+  for N in $(echo ${SLEWLIFE_TEST_PIECES:-1 2 7} | tr ' ' '\n' | grep -vx 64); do
     run_pieces "$LR" "rw/long-roller-$N" "$N" && ok || bad "the long roller case, $N pieces: a piece failed under parallel"
     "$SL" merge -q $(ls "rw/long-roller-$N"/*.state | sort -r) -o out/r.pdf; [ $? -le 1 ] && ok ||
       bad "the long roller case, $N pieces: merge failed"
