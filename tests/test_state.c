@@ -718,10 +718,8 @@ static void test_roller_split(const char *xml)
     CHECK(ref.cycle && ref.cycle[0].per_bucket == 3); /* 10001 samples: the split pass, not the replaying one */
     CHECK(write_outputs(&ref, "ref") == 0);
     sl_run_clear(&ref);
-    size_t ways[3]; /* 1, 2 and 7 (piece_counts; the sanitizer build's 1 and 7: the same code, 2 proved in release) */
-    size_t n_ways = piece_counts(ways, 3);
-    CHECK(n_ways > 0);
-    for (size_t w = 0; w < n_ways; w++) {
+    static const size_t ways[] = {1, 2, 7};
+    for (size_t w = 0; w < sizeof ways / sizeof ways[0]; w++) {
         sl_run_t m;
         replayed = 0;
         int rc = merged_run(xml, ways[w], &m);
