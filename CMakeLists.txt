@@ -25,6 +25,10 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L SLEWLIFE_VERSION="${PROJECT_VERS
 if(SLEWLIFE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # -O1 in the Debug build (make sanitize), as clang's AddressSanitizer manual advises ("to get a
+  # reasonable performance add -O1 or higher"): the same checks on every access that is left, the
+  # asserts kept (NDEBUG unset); at -O0 the sanitizer pass of make test took 789 s of its 15 minutes
+  add_compile_options($<$<CONFIG:Debug>:-O1>)
 endif()
 if(SLEWLIFE_FUZZ)
   # the whole library carries libFuzzer's coverage (and ASan/UBSan), not only the harnesses;
@@ -348,9 +352,10 @@ if(NOT SLEWLIFE_SANITIZE)
 endif()
 # the slowest tests first: ctest -j starts the tests of the highest COST first, and a fresh build
 # has no timings of its own yet (Testing/Temporary/CTestCostData.txt), so a long test started
-# last would run alone at the end; the figures are rough seconds under ASan + UBSan, in order
-foreach(t_cost merge_bucketed:300 merge_raceways:250 merge_measured:200 merge_roller:150
-               merge_computed:150 sweep:150 state:100 outputs:80 raceway_bucket:70 sizing:70 outputs_long:60
+# last would run alone at the end; the figures are rough seconds under ASan + UBSan (the five
+# slowest as the fresh-clone CI at 59fc08e measured them, at -O0), in order
+foreach(t_cost state:170 sweep:165 merge_bucketed:140 distribution_flexible:125 merge_roller:110
+               merge_raceways:100 merge_measured:95 merge_computed:90 outputs:80 raceway_bucket:70 sizing:70 outputs_long:60
                matrix:50 report_text:40 distribution_fe_full:30 numfmt:30 series:30
                rainflow_ringdown_100k:130 rainflow_ringdown_1m:50 rainflow_textbook:35 rainflow_ringdown:20)
   string(REPLACE ":" ";" t_cost ${t_cost})
@@ -370,7 +375,13 @@ if(SLEWLIFE_SANITIZE)
   # same code runs at ten times the cost, and make test must stay within 15 minutes)
 endif()
 
-# benchmarks: built with the project, run on demand (make bench)
+# benchmarks: built with the project, run on demand (make bench, from the release build); not in
+# the sanitizer build, which make test would otherwise compile a second time for nothing
+option(SLEWLIFE_BENCH "Build the benchmarks (tests/bench)" ON)
+if(SLEWLIFE_SANITIZE OR SLEWLIFE_FUZZ)
+  set(SLEWLIFE_BENCH OFF)
+endif()
+if(SLEWLIFE_BENCH) # (its body not indented)
 foreach(b ringload rainflow report numfmt raceway csv sweep run measured)
   add_executable(bench_${b} tests/bench/bench_${b}.c)
   target_link_libraries(bench_${b} PRIVATE slewlife_core)
@@ -405,6 +416,7 @@ if(SLEWLIFE_RAINFLOW_PEER_DIR)
   target_link_libraries(bench_rainflow_peer PRIVATE slewlife_core m)
   set_source_files_properties(${peer}/rainflow.c PROPERTIES COMPILE_OPTIONS -w) # the peer's code as it is
 endif()
+endif() # SLEWLIFE_BENCH
 
 if(SLEWLIFE_FUZZ)
   set(SLEWLIFE_FUZZ_SECONDS 60 CACHE STRING "seconds of each bounded fuzzing run (a number of inputs)")

@@ -466,7 +466,10 @@ part_roller() {
   grep -q 'step="0.002"' rw/cases/long-roller.xml && ok || bad "the long roller case was not made"
   LR=$(pwd -P)/rw/cases/long-roller.xml
   one_run "$LR" rw/ref-long-roller "the long roller case" roller_raceway
-  reverse_pieces "$LR" rw/ref-long-roller rw/long-roller "the long roller case" 1 2 7
+  # (1, 2 and 7 pieces; the sanitizer build's SLEWLIFE_TEST_PIECES less 64: 1 and 7)
+  reverse_pieces "$LR" rw/ref-long-roller rw/long-roller "the long roller case" \
+    $(echo ${SLEWLIFE_TEST_PIECES:-1 2 7} | tr ' ' '
+' | grep -vx 64)
 }
 
 part_bucketed() {
