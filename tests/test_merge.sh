@@ -468,8 +468,7 @@ part_roller() {
   one_run "$LR" rw/ref-long-roller "the long roller case" roller_raceway
   # (1, 2 and 7 pieces; the sanitizer build's SLEWLIFE_TEST_PIECES less 64: 1 and 7)
   reverse_pieces "$LR" rw/ref-long-roller rw/long-roller "the long roller case" \
-    $(echo ${SLEWLIFE_TEST_PIECES:-1 2 7} | tr ' ' '
-' | grep -vx 64)
+    $(echo ${SLEWLIFE_TEST_PIECES:-1 2 7} | tr ' ' '\n' | grep -vx 64)
 }
 
 part_bucketed() {
