@@ -498,6 +498,28 @@ static void derivatives_at(const core_t *k, size_t idx, size_t n, double *d1, do
     quadratic_derivatives(t3, q3, (int)(idx - r0), d1, d2);
 }
 
+/* a row's Fa, Fr, M (and the lambdas they stand for) where the file gives loads, not lambdas */
+static inline __attribute__((always_inline)) void loads_of_row(const plan_t *p, const double *r, sl_ringload_sample_t *x)
+{
+    double fa = p->fa >= 0 ? r[p->fa] : 0.0, fr = p->fr >= 0 ? r[p->fr] : 0.0;
+    double mm = p->m >= 0 ? r[p->m] : 0.0;
+    x->lambda[0] = fr;               /* Fr along x: its direction is not measured */
+    x->lambda[1] = 0.0;
+    x->lambda[2] = -fa;              /* Fa = -lambda3 (ringload.h) */
+    if (p->angle >= 0) {
+        double psi = r[p->angle];
+        x->lambda[3] = -mm * sin(psi); /* analysis/loadcase.c: M at angle psi from Fr's direction */
+        x->lambda[4] = mm * cos(psi);
+        sl_ringload_bearing_loads(x->lambda, &x->fa, &x->fr, &x->m);
+    } else {
+        x->lambda[3] = -mm * 0.0;    /* psi = 0: -M sin 0, the zero's sign as the angle's formula gives it */
+        x->lambda[4] = mm;           /* M cos 0 */
+        x->fa = -x->lambda[2];        /* sl_ringload_bearing_loads: Fa = -l3, */
+        x->fr = fabs(fr);            /* hypot(l1, 0) = |l1| (C11 F.10.4.3), */
+        x->m = fabs(mm);             /* hypot(+-0, l5) = |l5| */
+    }
+}
+
 /* the kernel's sample idx (its row in the window) with the derivatives of q1 d1, d2 */
 static inline __attribute__((always_inline)) int emit_at(core_t *k, const plan_t *p, size_t idx, double d1, double d2,
                                                          sl_diag_t *diag)
@@ -518,23 +540,7 @@ static inline __attribute__((always_inline)) int emit_at(core_t *k, const plan_t
             x->lambda[i] = k->col_lambda[i] >= 0 ? r[k->col_lambda[i] * SI_STRIDE] : 0.0;
         sl_ringload_bearing_loads(x->lambda, &x->fa, &x->fr, &x->m); /* Fa = -l3, Fr = hypot(l1, l2), M = hypot(l4, l5) */
     } else {
-        double fa = p->fa >= 0 ? r[p->fa] : 0.0, fr = p->fr >= 0 ? r[p->fr] : 0.0;
-        double mm = p->m >= 0 ? r[p->m] : 0.0;
-        x->lambda[0] = fr;               /* Fr along x: its direction is not measured */
-        x->lambda[1] = 0.0;
-        x->lambda[2] = -fa;              /* Fa = -lambda3 (ringload.h) */
-        if (p->angle >= 0) {
-            double psi = r[p->angle];
-            x->lambda[3] = -mm * sin(psi); /* analysis/loadcase.c: M at angle psi from Fr's direction */
-            x->lambda[4] = mm * cos(psi);
-            sl_ringload_bearing_loads(x->lambda, &x->fa, &x->fr, &x->m);
-        } else {
-            x->lambda[3] = -mm * 0.0;    /* psi = 0: -M sin 0, the zero's sign as the angle's formula gives it */
-            x->lambda[4] = mm;           /* M cos 0 */
-            x->fa = -x->lambda[2];        /* sl_ringload_bearing_loads: Fa = -l3, */
-            x->fr = fabs(fr);            /* hypot(l1, 0) = |l1| (C11 F.10.4.3), */
-            x->m = fabs(mm);             /* hypot(+-0, l5) = |l5| */
-        }
+        loads_of_row(p, r, x);
     }
     int st = p->sink ? p->sink(p->ctx, x) : SL_OK;
     if (st != SL_OK && diag && diag->message[0] == '\0') /* a sink that says nothing */
@@ -588,22 +594,7 @@ static int emit_rows(core_t *k, size_t w0, size_t wb, const double *d1s, const d
                 x->lambda[i] = lambda_at[i] >= 0 ? r[lambda_at[i]] : 0.0;
             sl_ringload_bearing_loads(x->lambda, &x->fa, &x->fr, &x->m); /* Fa = -l3, Fr = hypot(l1, l2), M = hypot(l4, l5) */
         } else {
-            double fa = p.fa >= 0 ? r[p.fa] : 0.0, fr = p.fr >= 0 ? r[p.fr] : 0.0, mm = p.m >= 0 ? r[p.m] : 0.0;
-            x->lambda[0] = fr;                 /* Fr along x: its direction is not measured */
-            x->lambda[1] = 0.0;
-            x->lambda[2] = -fa;                /* Fa = -lambda3 (ringload.h) */
-            if (p.angle >= 0) {
-                double psi = r[p.angle];
-                x->lambda[3] = -mm * sin(psi); /* analysis/loadcase.c: M at angle psi from Fr's direction */
-                x->lambda[4] = mm * cos(psi);
-                sl_ringload_bearing_loads(x->lambda, &x->fa, &x->fr, &x->m);
-            } else {
-                x->lambda[3] = -mm * 0.0;      /* psi = 0: -M sin 0, the zero's sign as the angle's formula gives it */
-                x->lambda[4] = mm;             /* M cos 0 */
-                x->fa = -x->lambda[2];         /* sl_ringload_bearing_loads: Fa = -l3, */
-                x->fr = fabs(fr);              /* hypot(l1, 0) = |l1| (C11 F.10.4.3), */
-                x->m = fabs(mm);               /* hypot(+-0, l5) = |l5| */
-            }
+            loads_of_row(&p, r, x);
         }
         int st = p.sink ? p.sink(p.ctx, x) : SL_OK;
         if (st != SL_OK) {
