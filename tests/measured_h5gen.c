@@ -8,6 +8,9 @@
  *   measured_h5gen OUT.h5 --synthetic N STEP         N samples of a synthetic working cycle for
  *                                                    the bench: t (s, float64), Fa, Fr (kN),
  *                                                    M (kN m), q1 (deg) as float32
+ *   measured_h5gen OUT.h5 --synthetic-nonrep N STEP  the same with slow drifts of the loads'
+ *                                                    amplitudes and a measuring ring's
+ *                                                    band-limited noise: no load repeats
  *   measured_h5gen OUT.h5 --hole NAME=KIND[:PATH] CSV NAME...
  *                                                    as the first form, but column NAME is
  *                                                    stored the way the reader refuses (the
@@ -216,10 +219,44 @@ static int from_csv(hid_t file, const char *csv, int argc, char **argv, const ch
     return 0;
 }
 
-/* a synthetic working cycle of 18 s repeated: slew 90 deg out and back (quintic-like cosine
- * ramps), Fa, Fr, M varying with the dig, lift and swing; only its volume matters (bench) */
-static int synthetic(hid_t file, double n, double step)
+/* one value of a deterministic uniform random number in (-0.5, 0.5): Knuth's MMIX linear
+ * congruential generator (TAOCP vol. 2, 3.3.4), its top 53 bits */
+static double noise_next(unsigned long long *state)
 {
+    *state = *state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return ((double)(*state >> 11) + 0.5) / 9007199254740992.0 - 0.5;
+}
+
+/* the non-repeating part of sample ti (--synthetic-nonrep): the cycle's amplitudes drifting
+ * slowly (periods 997 s, 1409 s and 613 s, no common multiple within 10^9 samples) and a
+ * measuring ring's noise, band-limited by a first-order low-pass (a = 0.5 a step) to the step
+ * standard deviations of cases/excavator-measured.csv (Fa 0.65 kN, Fr 0.30 kN, M 2.5 kN m a
+ * 0.01 s step, measured on that file); scale[3] the amplitude factors of Fa, Fr, M */
+typedef struct {
+    unsigned long long state;
+    double lp[3];
+} drift_t;
+
+static void drift_sample(drift_t *dr, double ti, double scale[3], double offset[3])
+{
+    static const double sd[3] = {0.65, 0.30, 2.5}; /* kN, kN, kN m: the record's step sd */
+    scale[0] = 1.0 + 0.10 * sin(2.0 * SL_PI * ti / 997.0);
+    scale[1] = 1.0 + 0.15 * sin(2.0 * SL_PI * ti / 1409.0);
+    scale[2] = 1.0 + 0.12 * sin(2.0 * SL_PI * ti / 613.0);
+    for (int k = 0; k < 3; k++) { /* y += 0.5 (w - y): var(y) = var(y - y_prev) = var(w) / 3, so w of sd sqrt(3) sd */
+        double w = sqrt(3.0) * sd[k] * sqrt(12.0) * noise_next(&dr->state); /* uniform: sd = width / sqrt(12) */
+        dr->lp[k] += 0.5 * (w - dr->lp[k]);
+        offset[k] = dr->lp[k];
+    }
+}
+
+/* a synthetic working cycle of 18 s repeated: slew 90 deg out and back (quintic-like cosine
+ * ramps), Fa, Fr, M varying with the dig, lift and swing; only its volume matters (bench).
+ * nonrep: the cycle with slow drifts and band-limited noise (drift_sample), so that no load
+ * repeats (the bucketed raceway pass's table of known loads does not hit) */
+static int synthetic(hid_t file, double n, double step, int nonrep)
+{
+    drift_t dr = {.state = 20261224ULL, .lp = {0.0, 0.0, 0.0}};
     column_t c[5];
     const char *names[5] = {"t", "Fa", "Fr", "M", "q1"}, *units[5] = {"s", "kN", "kN", "kN·m", "deg"};
     for (int k = 0; k < 5; k++)
@@ -233,10 +270,13 @@ static int synthetic(hid_t file, double n, double step)
         size_t m = n - done < PIECE ? (size_t)(n - done) : PIECE;
         for (size_t i = 0; i < m; i++) {
             double ti = (done + (double)i) * step, ph = fmod(ti, 18.0) / 18.0 * 2.0 * SL_PI;
+            double sc[3] = {1.0, 1.0, 1.0}, off[3] = {0.0, 0.0, 0.0};
+            if (nonrep)
+                drift_sample(&dr, ti, sc, off);
             t[i] = ti;
-            v[0][i] = (float)(90.0 + 15.0 * sin(ph) + 3.0 * sin(7.0 * ph));
-            v[1][i] = (float)(8.0 + 6.0 * sin(2.0 * ph + 0.3));
-            v[2][i] = (float)(110.0 + 80.0 * sin(ph + 1.0) + 10.0 * sin(11.0 * ph));
+            v[0][i] = (float)(90.0 + sc[0] * (15.0 * sin(ph) + 3.0 * sin(7.0 * ph)) + off[0]);
+            v[1][i] = (float)(8.0 + sc[1] * 6.0 * sin(2.0 * ph + 0.3) + off[1]);
+            v[2][i] = (float)(110.0 + sc[2] * (80.0 * sin(ph + 1.0) + 10.0 * sin(11.0 * ph)) + off[2]);
             v[3][i] = (float)(45.0 * (1.0 - cos(ph)));
         }
         if (column_append(&c[0], t, m) != 0)
@@ -333,7 +373,7 @@ int main(int argc, char **argv)
 {
     if (argc < 4) {
         fprintf(stderr, "usage: measured_h5gen OUT.h5 [--hole NAME=KIND[:PATH]] CSV NAME[:UNIT[:f32]]... | "
-                        "OUT.h5 --synthetic N STEP | OUT.h5 --bomb N\n");
+                        "OUT.h5 --synthetic[-nonrep] N STEP | OUT.h5 --bomb N\n");
         return 2;
     }
     hid_t file = H5Fcreate(argv[1], H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
@@ -343,7 +383,9 @@ int main(int argc, char **argv)
     }
     int st;
     if (strcmp(argv[2], "--synthetic") == 0 && argc == 5)
-        st = synthetic(file, atof(argv[3]), atof(argv[4]));
+        st = synthetic(file, atof(argv[3]), atof(argv[4]), 0);
+    else if (strcmp(argv[2], "--synthetic-nonrep") == 0 && argc == 5)
+        st = synthetic(file, atof(argv[3]), atof(argv[4]), 1);
     else if (strcmp(argv[2], "--bomb") == 0 && argc == 4)
         st = bomb(file, (hsize_t)atof(argv[3]));
     else if (strcmp(argv[2], "--hole") == 0 && argc >= 6)

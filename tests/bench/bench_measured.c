@@ -10,8 +10,11 @@
  * holding /tmp has less than twice that free plus 8 GB, the largest power of ten that fits is
  * run instead and named so (measured_1e8, ...).  SLEWLIFE_BENCH_SKIP_1E9=1 in the environment
  * leaves it out.  These long lines run with SLEWLIFE_BENCH_FULL=1 only: by default (make bench
- * within 10 minutes) the pieces and the whole run go on 10^7 samples (measured_raceways_1e7,
- * and measured_1e9 as its linear extrapolation, said so in the line).  10^7 is above
+ * within 10 minutes) the pieces and the whole run go on 10^7 samples (measured_raceways_1e7 on
+ * the repeating cycle; measured_nonrep_1e7 on measured_h5gen --synthetic-nonrep, the cycle with
+ * slow drifts and a measuring ring's noise so that no load repeats and the bucketed raceway
+ * pass's table of known loads does not hit, as on a real record; and measured_1e9 as the
+ * latter's linear extrapolation, said so in the line; the 10^9 run is non-repeating too).  10^7 is above
  * SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no full-rate loads CSV is written; a 10^6-sample run
  * writes it, and with the fixed costs over fewer samples took 2.7 us CPU a sample against
  * 1.2 us at 10^7, measured side by side.
@@ -116,12 +119,12 @@ static int write_case(const char *xml, const char *h5, double n, const char *cat
 
 /* one whole run on n samples: prints its lines under name, its CPU time in *cpu_out (or NULL); 0 on
  * success */
-static int run_case(const char *gen, double n, const char *name, double *cpu_out)
+static int run_case(const char *gen, const char *mode, double n, const char *name, double *cpu_out)
 {
     char h5[256], xml[256], cmd[1024];
     snprintf(h5, sizeof h5, "/tmp/slewlife_bench_measured_%ld.h5", (long)getpid());
     snprintf(xml, sizeof xml, "/tmp/slewlife_bench_measured_%ld.xml", (long)getpid());
-    snprintf(cmd, sizeof cmd, "%s %s --synthetic %.0f 0.01", gen, h5, n);
+    snprintf(cmd, sizeof cmd, "%s %s %s %.0f 0.01", gen, h5, mode, n);
     double t0 = bench_now();
     if (system(cmd) != 0 || write_case(xml, h5, n, NULL) != 0) {
         fprintf(stderr, "bench_measured: cannot write %s (%s)\n", h5, cmd);
@@ -163,7 +166,7 @@ static int run_case(const char *gen, double n, const char *name, double *cpu_out
     getrusage(RUSAGE_SELF, &ru);
     printf("%s: %.1f s\n", name, t_all);
     printf("%s_load: %.1f s\n", name, t_load);
-    printf("%s_cpu: %.1f s\n", name, cpu);
+    printf("%s_cpu: %.1f s (%.0f ns a sample)\n", name, cpu, cpu / n * 1e9);
     printf("%s_rss: %.0f MB\n", name, (double)ru.ru_maxrss / 1024.0); /* ru_maxrss: KiB on Linux */
     printf("%s_file: %.0f MB\n", name, n * BYTES_PER_SAMPLE / 1e6);
     fprintf(stderr, "bench_measured: %s: %.0f samples, file written in %.1f s (not in the time)\n", name, n, t_write);
@@ -365,11 +368,15 @@ int main(int argc, char **argv)
     /* the raceway catalogue's whole run on 10^7 samples: above SL_RUN_CSV_MAX_SAMPLES, so, like
      * the 10^9 run, it writes no full-rate loads CSV (a 10^6-sample run does, and timed that) */
     double cpu = 0.0; /* named apart from piece_lines' measured_1e7 (the CLI's run, no raceways) */
-    if (run_case(gen, 1e7, "measured_raceways_1e7", &cpu) != 0)
+    if (run_case(gen, "--synthetic", 1e7, "measured_raceways_1e7", NULL) != 0)
+        return 4;
+    /* the same on a history that never repeats a load (--synthetic-nonrep: drifts and noise), so
+     * that the bucketed raceway pass's table of known loads does not hit, as on a real record */
+    if (run_case(gen, "--synthetic-nonrep", 1e7, "measured_nonrep_1e7", &cpu) != 0)
         return 4;
     if (!is_full) { /* make bench within its 10 minutes: 10^9 extrapolated from 10^7 */
-        printf("measured_1e9: scaled to 1e7, CPU extrapolated linearly %.0f s (%.0f ns a sample; "
-               "SLEWLIFE_BENCH_FULL=1 runs 1e9)\n", cpu * 1e2, cpu / 1e7 * 1e9);
+        printf("measured_1e9: scaled to measured_nonrep_1e7 (non-repeating history), CPU extrapolated linearly "
+               "%.0f s (%.0f ns a sample; SLEWLIFE_BENCH_FULL=1 runs 1e9)\n", cpu * 1e2, cpu / 1e7 * 1e9);
         return 0;
     }
     const char *skip = getenv("SLEWLIFE_BENCH_SKIP_1E9");
@@ -386,5 +393,5 @@ int main(int argc, char **argv)
     snprintf(name, sizeof name, "measured_1e%d", e);
     if (e < 9)
         printf("measured_1e9: scaled to 1e%d (%.0f GB free on /tmp, 48 GB + 8 GB wanted)\n", e, free_bytes / 1e9);
-    return run_case(gen, pow10_of(e), name, NULL) == 0 ? 0 : 4;
+    return run_case(gen, "--synthetic-nonrep", pow10_of(e), name, NULL) == 0 ? 0 : 4;
 }
