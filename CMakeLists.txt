@@ -238,6 +238,8 @@ add_test(NAME measured_case COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_measured_c
 add_test(NAME measured_hdf5 COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_measured_hdf5.sh $<TARGET_FILE:slewlife>
          $<TARGET_FILE:measured_h5gen> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(measured_hdf5 PROPERTIES LABELS bad-input TIMEOUT 600)
+add_test(NAME measured_nonrep COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_measured_nonrep.sh $<TARGET_FILE:slewlife>
+         $<TARGET_FILE:measured_h5gen> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME schema COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_schema.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME report COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report.sh $<TARGET_FILE:slewlife>
@@ -334,7 +336,7 @@ set_tests_properties(motion soil ringload collective dutycycle fatigue series pl
                      lubrication numfmt raceway numparse measured measured_child state hydraulics envelope raceway_pass raceway_bucket study study_cache roller roller_pass roller_case
                      ring units api
                      PROPERTIES LABELS unit)
-set_tests_properties(reference_cases readme_tutorial measured_case PROPERTIES LABELS cases)
+set_tests_properties(reference_cases readme_tutorial measured_case measured_nonrep PROPERTIES LABELS cases)
 set_tests_properties(bad_input outputs outputs_long PROPERTIES LABELS bad-input)
 set_tests_properties(report report_text report_pages schema PROPERTIES LABELS report)
 set_tests_properties(cli PROPERTIES LABELS cli)
