@@ -14,7 +14,12 @@
  * the repeating cycle; measured_nonrep_1e7 on measured_h5gen --synthetic-nonrep, the cycle with
  * slow drifts and a measuring ring's noise so that no load repeats and the bucketed raceway
  * pass's table of known loads does not hit, as on a real record; and measured_1e9 as the
- * latter's linear extrapolation, said so in the line; the 10^9 run is non-repeating too).  10^7 is above
+ * latter's linear extrapolation, said so in the line; the 10^9 run is non-repeating too;
+ * SLEWLIFE_BENCH_NONREP_E=6 runs measured_nonrep_1e6 instead).  On the non-repeating history
+ * the raceway pass's bucket bounds dismiss few samples: measured side by side at load average
+ * 14 on the 2 cores, 10^7 repeating samples took 17.0 s CPU, 5 10^5 non-repeating ones 98 s
+ * (196 us a sample) and 10^7 of them more than 669 s (the run not finished then): make bench
+ * takes that much longer.  10^7 is above
  * SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no full-rate loads CSV is written; a 10^6-sample run
  * writes it, and with the fixed costs over fewer samples took 2.7 us CPU a sample against
  * 1.2 us at 10^7, measured side by side.
@@ -372,11 +377,16 @@ int main(int argc, char **argv)
         return 4;
     /* the same on a history that never repeats a load (--synthetic-nonrep: drifts and noise), so
      * that the bucketed raceway pass's table of known loads does not hit, as on a real record */
-    if (run_case(gen, "--synthetic-nonrep", 1e7, "measured_nonrep_1e7", &cpu) != 0)
+    const char *ne = getenv("SLEWLIFE_BENCH_NONREP_E"); /* 10^7 samples unless told (5 to 8) */
+    int e_nonrep = ne ? atoi(ne) : 7;
+    char nonrep[32];
+    snprintf(nonrep, sizeof nonrep, "measured_nonrep_1e%d", e_nonrep);
+    if (e_nonrep < 5 || e_nonrep > 8 || run_case(gen, "--synthetic-nonrep", pow10_of(e_nonrep), nonrep, &cpu) != 0)
         return 4;
-    if (!is_full) { /* make bench within its 10 minutes: 10^9 extrapolated from 10^7 */
-        printf("measured_1e9: scaled to measured_nonrep_1e7 (non-repeating history), CPU extrapolated linearly "
-               "%.0f s (%.0f ns a sample; SLEWLIFE_BENCH_FULL=1 runs 1e9)\n", cpu * 1e2, cpu / 1e7 * 1e9);
+    if (!is_full) { /* make bench: 10^9 extrapolated from the non-repeating run */
+        printf("measured_1e9: scaled to %s (non-repeating history), CPU extrapolated linearly "
+               "%.0f s (%.0f ns a sample; SLEWLIFE_BENCH_FULL=1 runs 1e9)\n", nonrep, cpu * pow10_of(9 - e_nonrep),
+               cpu / pow10_of(e_nonrep) * 1e9);
         return 0;
     }
     const char *skip = getenv("SLEWLIFE_BENCH_SKIP_1E9");
