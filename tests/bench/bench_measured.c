@@ -18,7 +18,7 @@
  * SLEWLIFE_BENCH_NONREP_E=6 runs measured_nonrep_1e6 instead).  On the non-repeating history
  * the raceway pass's bucket bounds dismiss few samples: measured side by side at load average
  * 14 on the 2 cores, 10^7 repeating samples took 17.0 s CPU, 5 10^5 non-repeating ones 98 s
- * (196 us a sample) and 10^7 of them more than 669 s (the run not finished then): make bench
+ * (196 us a sample) and 10^7 of them more than 1244 s (stopped unfinished): make bench
  * takes that much longer.  10^7 is above
  * SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no full-rate loads CSV is written; a 10^6-sample run
  * writes it, and with the fixed costs over fewer samples took 2.7 us CPU a sample against
