@@ -1198,10 +1198,74 @@ static void test_soft_structure(void)
     CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK && res.residual < 1e-10);
     CHECK_CLOSE(res.q_max, res.rigid.q_max, 1e-9, 0);
     sl_ring_model_free(&rm);
-    /* a ring soft against its structure (the soft-sector case's 80 x 70 mm on 1e9): not split */
+    /* a ring soft against its structure (the soft-sector case's 80 x 70 mm on 1e9): split as well */
     sl_ring_t soft = beam_ring(1e9);
-    CHECK(sl_ring_model_init(&rm, &m, &soft, NULL, NULL) == SL_OK && rm.modes == 0);
+    CHECK(sl_ring_model_init(&rm, &m, &soft, NULL, NULL) == SL_OK && rm.modes == 3);
     sl_ring_model_free(&rm);
+}
+
+/* one physics for every level-1 ring (issue 27): the split used to switch on where the ring's k_2 passed
+ * its structure's k, the solve in w alone below, and Qmax jumped there by the body tilt's radial part.
+ * References: k_2 by hand from ring.h's formula (k_n = n^2 (n^2 - 1)^2 EI GJ / (R^4 (EI + n^2 GJ)), shear
+ * R^2 / (n^2 kappa G A) in series; E 207 GPa, G = E / 2.6); Qmax is smooth in k (an independent statement:
+ * the contacts' and the foundation's energies are smooth in k), so each side's linear extrapolation to k_2
+ * from two points at k_2 (1 -+ d), (1 -+ 2 d) meets the other's to second order, d^2 = 1e-6 times Qmax's
+ * curvature (measured 3e-11), against the old switch's jump (the two solves at k_2, measured here: above 1e-4 of Qmax). */
+static void test_split_continuity(void)
+{
+    sl_raceway_geometry_t g = slewing(60, 0.0002);
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    sl_raceway_load_t l = combined();
+    sl_ring_t r = beam_ring(1.0);
+    double e = 207e9, gm = e / 2.6, radius = 0.5, ei = e * r.i_bending, gj = gm * r.torsion;
+    double k2 = 4.0 * 9.0 * ei * gj / (pow(radius, 4.0) * (ei + 4.0 * gj)); /* ring.h, n = 2 */
+    k2 = 1.0 / (1.0 / k2 + radius * radius / (4.0 * (5.0 / 6.0) * gm * r.area)); /* Timoshenko in series */
+    double d = 1e-3, q[5], jump = 0.0;
+    for (int i = 0; i < 5; i++) {
+        sl_ring_model_t rm;
+        sl_ring_result_t res, alone;
+        r.foundation = k2 * (1.0 + (i - 2) * d);
+        CHECK(sl_ring_model_init(&rm, &m, &r, NULL, NULL) == SL_OK && rm.modes == 3);
+        CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK && res.residual < 1e-10);
+        q[i] = res.q_max;
+        if (i == 2) { /* the old switch's two sides at k_2: the split and the solve in w alone */
+            rm.modes = 0;
+            CHECK(sl_ring_solve(&m, &rm, &l, &alone, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+            jump = fabs(alone.q_max / res.q_max - 1.0);
+        }
+        sl_ring_model_free(&rm);
+    }
+    double left = 2.0 * q[1] - q[0], right = 2.0 * q[3] - q[4]; /* each side extrapolated to k_2 */
+    printf("split continuity at k_2 = %.4g N/m^2: Qmax %.6f N, sides' extrapolations %.3g and %.3g of it apart from "
+           "it, the old switch's jump %.3g\n", k2, q[2], left / q[2] - 1.0, right / q[2] - 1.0, jump);
+    CHECK(fabs(left / right - 1.0) < 1e-9);
+    CHECK(fabs(left / q[2] - 1.0) < 1e-9);
+    CHECK(jump > 1e-4);
+}
+
+/* the modes cannot be split where the elastic harmonics (2 nh - 2 = 510 at the cap nh = 256) are fewer than
+ * the balls: C_e = phi_e' K_ee^-1 phi_e (Z x Z) has rank 510 < Z = 512, not definite (linear algebra), and
+ * the model keeps the solve in w alone (modes 0); at Z = 256 (two elastic harmonics a ball, the cap's
+ * last 2 Z) the split holds on soft, middling and stiff structures */
+static void test_split_too_many_balls(void)
+{
+    sl_raceway_geometry_t g = slewing(512, 0.0002);
+    g.pitch_diameter = 8.0;
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    sl_ring_t r = beam_ring(1e9);
+    sl_ring_model_t rm;
+    CHECK(sl_ring_model_init(&rm, &m, &r, NULL, NULL) == SL_OK);
+    CHECK(rm.modes == 0 && rm.mode_shape == NULL && rm.elastic_stiffness == NULL);
+    sl_ring_model_free(&rm);
+    g.balls = 256, g.pitch_diameter = 4.0;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    for (double k = 1e4; k < 2e15; k *= 1e5) {
+        r.foundation = k;
+        CHECK(sl_ring_model_init(&rm, &m, &r, NULL, NULL) == SL_OK && rm.modes == 3);
+        sl_ring_model_free(&rm);
+    }
 }
 
 int main(void)
@@ -1226,5 +1290,7 @@ int main(void)
     test_open_face();
     test_bolt_map();
     test_soft_structure();
+    test_split_continuity();
+    test_split_too_many_balls();
     return check_report("test_ring");
 }

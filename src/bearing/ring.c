@@ -381,18 +381,6 @@ static void upper_solve_ld(const double *l, int n, int ld, double *b)
     }
 }
 
-#define SPLIT_RATIO 1.0 /* k_2 over the largest foundation stiffness above which a ring's rigid modes go apart */
-
-/* a level-1 ring stiff against its structure: its n = 2 stiffness above SPLIT_RATIO times the largest
- * foundation stiffness (a table's largest point: linear between the points; bolts in series only soften) */
-static int split_wanted(const sl_ring_t *r, double radius)
-{
-    if (r->kind != SL_RING_BEAM) return 0;
-    double kmax = foundation_at(r, radius, 0.0);
-    for (int i = 0; i < r->foundation_table.n; i++) kmax = fmax(kmax, foundation_at(r, radius, r->foundation_table.angle[i]));
-    return ring_harmonic(r, radius, 2) > SPLIT_RATIO * kmax;
-}
-
 /* the Galerkin system (beam_system) reordered, the elastic harmonics (basis 3 .. nb - 1) first and the
  * rigid ones (1, cos, sin) last, Cholesky-factored into lp (nb x nb): its leading block factors K_ee, its
  * last rows hold L_re = K_re L_ee'^-1 and the factor of S = K_rr - K_re K_ee^-1 K_er */
@@ -598,7 +586,7 @@ int sl_ring_prep_init(sl_ring_prep_t *p, const sl_raceway_model_t *m, const sl_r
             p->face[k] = malloc(sizeof(double) * (size_t)nb);
             if (p->factor[k] && p->face[k] && p->compliance[k] && p->w0[k])
                 st = beam_factor(r, p->radius[k], nh, p->factor[k], p->face[k]);
-            if (st == SL_OK && split_wanted(r, p->radius[k])) { /* the rigid modes apart (ring.h, x + w) */
+            if (st == SL_OK) { /* every level-1 ring's rigid modes apart (ring.h, x + w) */
                 p->split[k] = malloc(sizeof(double) * (size_t)nb * nb);
                 p->mode_shape[k] = malloc(sizeof(double) * (size_t)3 * z);
                 p->mode_stiffness[k] = malloc(sizeof(double) * 9);

@@ -51,7 +51,10 @@
  * it (at the inner curvature centres eta a Dpw / (2 R) axially), not as an axial field a; the
  * solve in w alone misses that turn's radial part, zeta x2 at the curvature centres, an error of the
  * order of the body's tilt: 3e-3 of Qmax for an 80 x 60 mm ring on 1e8 N/m^2, 3e-6 for 1 x 1 m on
- * 1e11).  Split: a level-1 ring whose k_2 exceeds its structure's largest k (sl_ring_model_t modes).
+ * 1e11).  Split: every level-1 ring (one physics at any structure), unless its elastic compliance at
+ * the balls C_e is not positive definite: more balls than its 2 nh - 2 = 510 elastic harmonics (Z > 510),
+ * or to rounding where fewer than two harmonics a ball are left (nh capped at 256: Z > 256, seen at
+ * Z = 300); such a model solves in w alone (sl_ring_model_t modes 0).
  * Units: N, m, rad, Pa; foundation stiffness N/m per m (N/m^2).  Allocates (sl_ring_model_free).
  */
 #ifndef SL_RING_H
@@ -126,8 +129,8 @@ typedef struct {
                                     not positive definite: sl_ring_solve then says so) */
     int newton_max;              /* the caller's cap on sl_ring_solve's Newton iterations (0: its own 200); a
                                     solve stalled at the rounding (residual 1e-10 .. 1e-7) ends there, SL_OK */
-    /* the rings' rigid-body modes apart (a level-1 ring stiff against its structure, k_2 > k_max: its
-     * lift and two tilts on the foundation): C = sum_k U_k' S_k^-1 U_k + C_e, sl_ring_solve then solves in
+    /* the rings' rigid-body modes apart (every level-1 ring, C_e definite: its lift and two tilts on
+     * the foundation): C = sum_k U_k' S_k^-1 U_k + C_e, sl_ring_solve then solves in
      * x + w (ring.h above); modes 0: in w alone (a caller may set it to 0 to have that solve) */
     int modes;                   /* 3 per split ring, 0 ... 6 */
     double *mode_rigid;          /* modes x 5: each mode's body motion per m of amplitude (lift 1, tilts cos psi,
@@ -176,7 +179,7 @@ typedef struct {
     int have[2];                 /* ring k's compliance at angle[k] kept */
     double angle[2];
     double *compliance[2], *w0[2];
-    /* level 1, a ring stiff against its structure (sl_ring_model_t modes): the Galerkin system factored with
+    /* level 1 (sl_ring_model_t modes): the Galerkin system factored with
      * the rigid harmonics (n = 0, 1) last, and at angle[k] the modes' shapes (3 x Z), stiffness (3 x 3) and
      * the elastic compliance (Z x Z); NULL when not split */
     double *split[2];
