@@ -732,8 +732,8 @@ int sl_ring_model_init_prep(sl_ring_model_t *rm, const sl_raceway_model_t *m, sl
         for (int j = 0; j < z; j++) rm->w0[j] += rm->ring_w0[k][j];
     }
     if (rm->rigid) return SL_OK;
-    int st = model_stiffness(rm, z);
-    return st ? st : model_split(rm, m, p, z);
+    int st = model_split(rm, m, p, z);
+    return st || rm->modes ? st : model_stiffness(rm, z); /* C^-1 for the solve in w alone only */
 }
 
 int sl_ring_model_init_at(sl_ring_model_t *rm, const sl_raceway_model_t *m, const sl_ring_t *inner,
@@ -995,6 +995,7 @@ out:
  * xe = x + P' a (P the modes' body motions, mode_rigid), and the rings' elastic deflection at the
  * balls we = w0 + U' a + v (U the modes' elastic parts, mode_shape) */
 #define NY_MAX (NDOF + 6)
+#define CHORD_BELOW 1e-4 /* the residual (of the load) below which newton_split tries the chord step first */
 
 typedef struct {
     solver_t *s;
@@ -1002,6 +1003,8 @@ typedef struct {
     const double *pr, *us, *sm, *ke; /* P (nm x 5), U (nm x z), S (nm x nm), C_e^-1 (z x z) */
     double xe[NDOF], *we;            /* what the contacts see at the last potential */
     double *hyv;                     /* ny x z: the Hessian's (y, v) block */
+    double fac[NY_MAX * NY_MAX];     /* the last split_step's Schur complement factored (s->a: its A's factor) */
+    int have_factor;                 /* fac, s->a, s->yy and hyv hold the last split_step's Hessian */
 } split_t;
 
 static void split_at(split_t *p, const double *y, const double *v)
@@ -1119,7 +1122,31 @@ static int split_step(split_t *p, const double *gy, const double *gv, double *py
         for (int i = 0; i < ny; i++) v -= s->yy[(size_t)i * z + j] * py[i];
         pv[j] = v;
     }
+    memcpy(p->fac, fac, sizeof(double) * (size_t)ny * ny);
+    p->have_factor = 1;
     return 1;
+}
+
+/* the chord step (py, pv) at a new gradient with the last split_step's Hessian, its factors kept: two
+ * triangular solves in A and one in the Schur complement instead of A's factorisation (the simplified
+ * Newton method, Deuflhard, Newton Methods for Nonlinear Problems, 2004, 2.1.4: its contraction the
+ * Hessian's change over the last step, small once Newton's steps are) */
+static void split_chord(split_t *p, const double *gy, const double *gv, double *py, double *pv)
+{
+    solver_t *s = p->s;
+    int z = s->z, ny = p->ny;
+    memcpy(s->y, gv, sizeof(double) * (size_t)z);
+    cholesky_solve(s->a, z, s->y);
+    for (int i = 0; i < ny; i++) {
+        py[i] = -gy[i];
+        for (int j = 0; j < z; j++) py[i] += p->hyv[(size_t)i * z + j] * s->y[j];
+    }
+    cholesky_solve(p->fac, ny, py);
+    for (int j = 0; j < z; j++) {
+        double v = -s->y[j];
+        for (int i = 0; i < ny; i++) v -= s->yy[(size_t)i * z + j] * py[i];
+        pv[j] = v;
+    }
 }
 
 static double split_residual(const double *gy, int ny, const double *gv, int z, double fscale)
@@ -1141,17 +1168,31 @@ static int newton_split(split_t *p, double *y, double *v, double fscale, double 
         st = SL_ENOMEM;
         goto out;
     }
-    double gy[NY_MAX], py[NY_MAX], yt[NY_MAX], gyt[NY_MAX];
+    double gy[NY_MAX], py[NY_MAX], yt[NY_MAX], gyt[NY_MAX], et;
     size_t ys = sizeof(double) * (size_t)ny, vs = sizeof(double) * (size_t)z;
     double e = split_potential(p, y, v, gy, gv);
+    p->have_factor = 0;
     for (*iterations = 0; *iterations < s->newton_max; (*iterations)++) {
         *residual = split_residual(gy, ny, gv, z, fscale);
         if (*residual < 1e-10) {
             st = SL_OK;
             break;
         }
+        if (p->have_factor && *residual < CHORD_BELOW) { /* the chord step, taken while it quarters the residual */
+            split_chord(p, gy, gv, py, pv);
+            for (int i = 0; i < ny; i++) yt[i] = y[i] + py[i];
+            for (int j = 0; j < z; j++) vt[j] = v[j] + pv[j];
+            et = split_potential(p, yt, vt, gyt, gvt);
+            if (split_residual(gyt, ny, gvt, z, fscale) < 0.25 * *residual) {
+                memcpy(y, yt, ys), memcpy(v, vt, vs), memcpy(gy, gyt, ys), memcpy(gv, gvt, vs);
+                e = et;
+                continue;
+            }
+            split_potential(p, y, v, gy, gv); /* the Hessian back at y for Newton's step */
+        }
         if (!split_step(p, gy, gv, py, pv)) break;
-        double slope = 0.0, t = 1.0, et = e;
+        double slope = 0.0, t = 1.0;
+        et = e;
         for (int i = 0; i < ny; i++) slope += gy[i] * py[i];
         for (int j = 0; j < z; j++) slope += gv[j] * pv[j];
         int accepted = 0;
@@ -1311,7 +1352,8 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     if (!(fscale > 0.0)) fscale = m->k_pair * pow(m->g.ball_diameter * 1e-3, 1.5) * z; /* no load: a small Hertz load */
     if (split) {
         split_t sp = {&s, rm->modes, NDOF + rm->modes, rm->mode_rigid, rm->mode_shape, rm->mode_stiffness,
-                      rm->elastic_stiffness, {0.0}, wv, malloc(sizeof(double) * (size_t)(NDOF + rm->modes) * z)};
+                      rm->elastic_stiffness, {0.0}, wv, malloc(sizeof(double) * (size_t)(NDOF + rm->modes) * z),
+                      {0.0}, 0};
         double y[NY_MAX] = {0.0}, *v = calloc((size_t)z, sizeof(double));
         double *yy = realloc(s.yy, sizeof(double) * (size_t)(NDOF + rm->modes) * z);
         wbody = calloc((size_t)z, sizeof(double));

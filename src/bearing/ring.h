@@ -125,8 +125,9 @@ typedef struct {
     double *ring_compliance[2];  /* each ring's own (inner 0, outer 1), Z x Z, m/N, or NULL if rigid */
     double *w0;                  /* Z: the initial gap from the faces' flatness, m (closes pair 1) */
     double *ring_w0[2];          /* each ring's, Z (NULL if rigid) */
-    double *stiffness;           /* Z x Z, N/m: the compliance's inverse, made once for every solve (NULL: rigid, or
-                                    not positive definite: sl_ring_solve then says so) */
+    double *stiffness;           /* Z x Z, N/m: the compliance's inverse, made once for every solve (NULL: rigid,
+                                    split (modes > 0: sl_ring_solve inverts C itself if modes is set to 0), or not
+                                    positive definite: sl_ring_solve then says so) */
     int newton_max;              /* the caller's cap on sl_ring_solve's Newton iterations (0: its own 200); a
                                     solve stalled at the rounding (residual 1e-10 .. 1e-7) ends there, SL_OK */
     /* the rings' rigid-body modes apart (every level-1 ring, C_e definite: its lift and two tilts on
