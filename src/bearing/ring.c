@@ -58,31 +58,34 @@ static void cholesky_solve(const double *l, int n, double *b)
     }
 }
 
-/* cholesky_solve for m right-hand sides at once: b is n x m, row i the i-th entries of all m;
- * each column sees cholesky_solve's operations in its order (the same bits), the rows contiguous */
-static void cholesky_solve_many(const double *l, int n, double *b, int m)
+/* cholesky_solve for m right-hand sides at once with the leading n x n block of a factor of row stride
+ * ld: b is n x m, row i the i-th entries of all m; each column sees cholesky_solve's operations in its
+ * order (the same bits), the rows contiguous */
+static void cholesky_solve_many_ld(const double *l, int n, int ld, double *b, int m)
 {
     for (int i = 0; i < n; i++) {
         double *bi = b + (size_t)i * m;
         for (int k = 0; k < i; k++) {
-            double lik = l[(size_t)i * n + k];
+            double lik = l[(size_t)i * ld + k];
             const double *bk = b + (size_t)k * m;
             for (int j = 0; j < m; j++) bi[j] -= lik * bk[j];
         }
-        double d = l[(size_t)i * n + i];
+        double d = l[(size_t)i * ld + i];
         for (int j = 0; j < m; j++) bi[j] /= d;
     }
     for (int i = n - 1; i >= 0; i--) {
         double *bi = b + (size_t)i * m;
         for (int k = i + 1; k < n; k++) {
-            double lki = l[(size_t)k * n + i];
+            double lki = l[(size_t)k * ld + i];
             const double *bk = b + (size_t)k * m;
             for (int j = 0; j < m; j++) bi[j] -= lki * bk[j];
         }
-        double d = l[(size_t)i * n + i];
+        double d = l[(size_t)i * ld + i];
         for (int j = 0; j < m; j++) bi[j] /= d;
     }
 }
+
+static void cholesky_solve_many(const double *l, int n, double *b, int m) { cholesky_solve_many_ld(l, n, n, b, m); }
 
 /* the inverse of the symmetric positive definite a (n x n) into inv; 0 if not definite */
 static int spd_inverse(const double *a, int n, double *inv, double *work)
@@ -362,16 +365,7 @@ out:
     return st;
 }
 
-/* forward and back substitution with the leading n x n block of a Cholesky factor of row stride ld */
-static void lower_solve_ld(const double *l, int n, int ld, double *b)
-{
-    for (int i = 0; i < n; i++) {
-        double s = b[i];
-        for (int k = 0; k < i; k++) s -= l[(size_t)i * ld + k] * b[k];
-        b[i] = s / l[(size_t)i * ld + i];
-    }
-}
-
+/* back substitution (L' x = b) with the leading n x n block of a Cholesky factor of row stride ld */
 static void upper_solve_ld(const double *l, int n, int ld, double *b)
 {
     for (int i = n - 1; i >= 0; i--) {
@@ -405,22 +399,23 @@ static int beam_split_factor(const sl_ring_t *r, double radius, int nh, double *
 static int beam_split_at(const double *lp, int nh, int z, const double *psi, double *u, double *sm, double *ce)
 {
     int nb = 2 * nh + 1, ne = nb - 3, st = SL_ENOMEM;
-    double *phi = malloc(sizeof(double) * (size_t)z * nb), *y = malloc(sizeof(double) * (size_t)z * ne);
+    double *phi = malloc(sizeof(double) * (size_t)z * nb), *y = malloc(sizeof(double) * (size_t)ne * z);
     double *t = malloc(sizeof(double) * (size_t)3 * ne);
     if (!phi || !y || !t) goto out;
-    for (int j = 0; j < z; j++) {
-        basis_at(nh, psi[j], phi + (size_t)j * nb);
-        memcpy(y + (size_t)j * ne, phi + (size_t)j * nb + 3, sizeof(double) * (size_t)ne);
-        lower_solve_ld(lp, ne, nb, y + (size_t)j * ne); /* K_ee^-1 phi_e(psi_j) */
-        upper_solve_ld(lp, ne, nb, y + (size_t)j * ne);
-    }
-    for (int l = 0; l < z; l++)
-        for (int j = 0; j <= l; j++) {
-            double c = 0.0;
-            const double *pl = phi + (size_t)l * nb + 3, *yj = y + (size_t)j * ne;
-            for (int q = 0; q < ne; q++) c += pl[q] * yj[q];
-            ce[(size_t)l * z + j] = ce[(size_t)j * z + l] = c;
+    for (int j = 0; j < z; j++) basis_at(nh, psi[j], phi + (size_t)j * nb);
+    for (int j = 0; j < z; j++) /* column j = phi_e(psi_j), then K_ee^-1 phi_e(psi_j) */
+        for (int q = 0; q < ne; q++) y[(size_t)q * z + j] = phi[(size_t)j * nb + 3 + q];
+    cholesky_solve_many_ld(lp, ne, nb, y, z);
+    for (int l = 0; l < z; l++) { /* ce_lj = phi_e(psi_l)' K_ee^-1 phi_e(psi_j), summed over q in order */
+        double *cl = ce + (size_t)l * z;
+        memset(cl, 0, sizeof(double) * (size_t)z);
+        for (int q = 0; q < ne; q++) {
+            double pq = phi[(size_t)l * nb + 3 + q];
+            const double *yq = y + (size_t)q * z;
+            for (int j = 0; j <= l; j++) cl[j] += pq * yq[j];
         }
+        for (int j = 0; j < l; j++) ce[(size_t)j * z + l] = cl[j]; /* exactly symmetric */
+    }
     for (int m = 0; m < 3; m++) { /* K_ee^-1 K_er e_m = L_ee'^-1 (row m of L_re)' */
         double *tm = t + (size_t)m * ne;
         memcpy(tm, lp + (size_t)(ne + m) * nb, sizeof(double) * (size_t)ne);
