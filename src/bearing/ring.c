@@ -58,31 +58,34 @@ static void cholesky_solve(const double *l, int n, double *b)
     }
 }
 
-/* cholesky_solve for m right-hand sides at once: b is n x m, row i the i-th entries of all m;
- * each column sees cholesky_solve's operations in its order (the same bits), the rows contiguous */
-static void cholesky_solve_many(const double *l, int n, double *b, int m)
+/* cholesky_solve for m right-hand sides at once with the leading n x n block of a factor of row stride
+ * ld: b is n x m, row i the i-th entries of all m; each column sees cholesky_solve's operations in its
+ * order (the same bits), the rows contiguous */
+static void cholesky_solve_many_ld(const double *l, int n, int ld, double *b, int m)
 {
     for (int i = 0; i < n; i++) {
         double *bi = b + (size_t)i * m;
         for (int k = 0; k < i; k++) {
-            double lik = l[(size_t)i * n + k];
+            double lik = l[(size_t)i * ld + k];
             const double *bk = b + (size_t)k * m;
             for (int j = 0; j < m; j++) bi[j] -= lik * bk[j];
         }
-        double d = l[(size_t)i * n + i];
+        double d = l[(size_t)i * ld + i];
         for (int j = 0; j < m; j++) bi[j] /= d;
     }
     for (int i = n - 1; i >= 0; i--) {
         double *bi = b + (size_t)i * m;
         for (int k = i + 1; k < n; k++) {
-            double lki = l[(size_t)k * n + i];
+            double lki = l[(size_t)k * ld + i];
             const double *bk = b + (size_t)k * m;
             for (int j = 0; j < m; j++) bi[j] -= lki * bk[j];
         }
-        double d = l[(size_t)i * n + i];
+        double d = l[(size_t)i * ld + i];
         for (int j = 0; j < m; j++) bi[j] /= d;
     }
 }
+
+static void cholesky_solve_many(const double *l, int n, double *b, int m) { cholesky_solve_many_ld(l, n, n, b, m); }
 
 /* the inverse of the symmetric positive definite a (n x n) into inv; 0 if not definite */
 static int spd_inverse(const double *a, int n, double *inv, double *work)
@@ -362,16 +365,7 @@ out:
     return st;
 }
 
-/* forward and back substitution with the leading n x n block of a Cholesky factor of row stride ld */
-static void lower_solve_ld(const double *l, int n, int ld, double *b)
-{
-    for (int i = 0; i < n; i++) {
-        double s = b[i];
-        for (int k = 0; k < i; k++) s -= l[(size_t)i * ld + k] * b[k];
-        b[i] = s / l[(size_t)i * ld + i];
-    }
-}
-
+/* back substitution (L' x = b) with the leading n x n block of a Cholesky factor of row stride ld */
 static void upper_solve_ld(const double *l, int n, int ld, double *b)
 {
     for (int i = n - 1; i >= 0; i--) {
@@ -379,18 +373,6 @@ static void upper_solve_ld(const double *l, int n, int ld, double *b)
         for (int k = i + 1; k < n; k++) s -= l[(size_t)k * ld + i] * b[k];
         b[i] = s / l[(size_t)i * ld + i];
     }
-}
-
-#define SPLIT_RATIO 1.0 /* k_2 over the largest foundation stiffness above which a ring's rigid modes go apart */
-
-/* a level-1 ring stiff against its structure: its n = 2 stiffness above SPLIT_RATIO times the largest
- * foundation stiffness (a table's largest point: linear between the points; bolts in series only soften) */
-static int split_wanted(const sl_ring_t *r, double radius)
-{
-    if (r->kind != SL_RING_BEAM) return 0;
-    double kmax = foundation_at(r, radius, 0.0);
-    for (int i = 0; i < r->foundation_table.n; i++) kmax = fmax(kmax, foundation_at(r, radius, r->foundation_table.angle[i]));
-    return ring_harmonic(r, radius, 2) > SPLIT_RATIO * kmax;
 }
 
 /* the Galerkin system (beam_system) reordered, the elastic harmonics (basis 3 .. nb - 1) first and the
@@ -417,22 +399,23 @@ static int beam_split_factor(const sl_ring_t *r, double radius, int nh, double *
 static int beam_split_at(const double *lp, int nh, int z, const double *psi, double *u, double *sm, double *ce)
 {
     int nb = 2 * nh + 1, ne = nb - 3, st = SL_ENOMEM;
-    double *phi = malloc(sizeof(double) * (size_t)z * nb), *y = malloc(sizeof(double) * (size_t)z * ne);
+    double *phi = malloc(sizeof(double) * (size_t)z * nb), *y = malloc(sizeof(double) * (size_t)ne * z);
     double *t = malloc(sizeof(double) * (size_t)3 * ne);
     if (!phi || !y || !t) goto out;
-    for (int j = 0; j < z; j++) {
-        basis_at(nh, psi[j], phi + (size_t)j * nb);
-        memcpy(y + (size_t)j * ne, phi + (size_t)j * nb + 3, sizeof(double) * (size_t)ne);
-        lower_solve_ld(lp, ne, nb, y + (size_t)j * ne); /* K_ee^-1 phi_e(psi_j) */
-        upper_solve_ld(lp, ne, nb, y + (size_t)j * ne);
-    }
-    for (int l = 0; l < z; l++)
-        for (int j = 0; j <= l; j++) {
-            double c = 0.0;
-            const double *pl = phi + (size_t)l * nb + 3, *yj = y + (size_t)j * ne;
-            for (int q = 0; q < ne; q++) c += pl[q] * yj[q];
-            ce[(size_t)l * z + j] = ce[(size_t)j * z + l] = c;
+    for (int j = 0; j < z; j++) basis_at(nh, psi[j], phi + (size_t)j * nb);
+    for (int j = 0; j < z; j++) /* column j = phi_e(psi_j), then K_ee^-1 phi_e(psi_j) */
+        for (int q = 0; q < ne; q++) y[(size_t)q * z + j] = phi[(size_t)j * nb + 3 + q];
+    cholesky_solve_many_ld(lp, ne, nb, y, z);
+    for (int l = 0; l < z; l++) { /* ce_lj = phi_e(psi_l)' K_ee^-1 phi_e(psi_j), summed over q in order */
+        double *cl = ce + (size_t)l * z;
+        memset(cl, 0, sizeof(double) * (size_t)z);
+        for (int q = 0; q < ne; q++) {
+            double pq = phi[(size_t)l * nb + 3 + q];
+            const double *yq = y + (size_t)q * z;
+            for (int j = 0; j <= l; j++) cl[j] += pq * yq[j];
         }
+        for (int j = 0; j < l; j++) ce[(size_t)j * z + l] = cl[j]; /* exactly symmetric */
+    }
     for (int m = 0; m < 3; m++) { /* K_ee^-1 K_er e_m = L_ee'^-1 (row m of L_re)' */
         double *tm = t + (size_t)m * ne;
         memcpy(tm, lp + (size_t)(ne + m) * nb, sizeof(double) * (size_t)ne);
@@ -598,7 +581,7 @@ int sl_ring_prep_init(sl_ring_prep_t *p, const sl_raceway_model_t *m, const sl_r
             p->face[k] = malloc(sizeof(double) * (size_t)nb);
             if (p->factor[k] && p->face[k] && p->compliance[k] && p->w0[k])
                 st = beam_factor(r, p->radius[k], nh, p->factor[k], p->face[k]);
-            if (st == SL_OK && split_wanted(r, p->radius[k])) { /* the rigid modes apart (ring.h, x + w) */
+            if (st == SL_OK) { /* every level-1 ring's rigid modes apart (ring.h, x + w) */
                 p->split[k] = malloc(sizeof(double) * (size_t)nb * nb);
                 p->mode_shape[k] = malloc(sizeof(double) * (size_t)3 * z);
                 p->mode_stiffness[k] = malloc(sizeof(double) * 9);
@@ -744,8 +727,8 @@ int sl_ring_model_init_prep(sl_ring_model_t *rm, const sl_raceway_model_t *m, sl
         for (int j = 0; j < z; j++) rm->w0[j] += rm->ring_w0[k][j];
     }
     if (rm->rigid) return SL_OK;
-    int st = model_stiffness(rm, z);
-    return st ? st : model_split(rm, m, p, z);
+    int st = model_split(rm, m, p, z);
+    return st || rm->modes ? st : model_stiffness(rm, z); /* C^-1 for the solve in w alone only */
 }
 
 int sl_ring_model_init_at(sl_ring_model_t *rm, const sl_raceway_model_t *m, const sl_ring_t *inner,
@@ -1007,6 +990,7 @@ out:
  * xe = x + P' a (P the modes' body motions, mode_rigid), and the rings' elastic deflection at the
  * balls we = w0 + U' a + v (U the modes' elastic parts, mode_shape) */
 #define NY_MAX (NDOF + 6)
+#define CHORD_BELOW 1e-4 /* the residual (of the load) below which newton_split tries the chord step first */
 
 typedef struct {
     solver_t *s;
@@ -1014,6 +998,8 @@ typedef struct {
     const double *pr, *us, *sm, *ke; /* P (nm x 5), U (nm x z), S (nm x nm), C_e^-1 (z x z) */
     double xe[NDOF], *we;            /* what the contacts see at the last potential */
     double *hyv;                     /* ny x z: the Hessian's (y, v) block */
+    double fac[NY_MAX * NY_MAX];     /* the last split_step's Schur complement factored (s->a: its A's factor) */
+    int have_factor;                 /* fac, s->a, s->yy and hyv hold the last split_step's Hessian */
 } split_t;
 
 static void split_at(split_t *p, const double *y, const double *v)
@@ -1131,7 +1117,31 @@ static int split_step(split_t *p, const double *gy, const double *gv, double *py
         for (int i = 0; i < ny; i++) v -= s->yy[(size_t)i * z + j] * py[i];
         pv[j] = v;
     }
+    memcpy(p->fac, fac, sizeof(double) * (size_t)ny * ny);
+    p->have_factor = 1;
     return 1;
+}
+
+/* the chord step (py, pv) at a new gradient with the last split_step's Hessian, its factors kept: two
+ * triangular solves in A and one in the Schur complement instead of A's factorisation (the simplified
+ * Newton method, Deuflhard, Newton Methods for Nonlinear Problems, 2004, 2.1.4: its contraction the
+ * Hessian's change over the last step, small once Newton's steps are) */
+static void split_chord(split_t *p, const double *gy, const double *gv, double *py, double *pv)
+{
+    solver_t *s = p->s;
+    int z = s->z, ny = p->ny;
+    memcpy(s->y, gv, sizeof(double) * (size_t)z);
+    cholesky_solve(s->a, z, s->y);
+    for (int i = 0; i < ny; i++) {
+        py[i] = -gy[i];
+        for (int j = 0; j < z; j++) py[i] += p->hyv[(size_t)i * z + j] * s->y[j];
+    }
+    cholesky_solve(p->fac, ny, py);
+    for (int j = 0; j < z; j++) {
+        double v = -s->y[j];
+        for (int i = 0; i < ny; i++) v -= s->yy[(size_t)i * z + j] * py[i];
+        pv[j] = v;
+    }
 }
 
 static double split_residual(const double *gy, int ny, const double *gv, int z, double fscale)
@@ -1153,17 +1163,31 @@ static int newton_split(split_t *p, double *y, double *v, double fscale, double 
         st = SL_ENOMEM;
         goto out;
     }
-    double gy[NY_MAX], py[NY_MAX], yt[NY_MAX], gyt[NY_MAX];
+    double gy[NY_MAX], py[NY_MAX], yt[NY_MAX], gyt[NY_MAX], et;
     size_t ys = sizeof(double) * (size_t)ny, vs = sizeof(double) * (size_t)z;
     double e = split_potential(p, y, v, gy, gv);
+    p->have_factor = 0;
     for (*iterations = 0; *iterations < s->newton_max; (*iterations)++) {
         *residual = split_residual(gy, ny, gv, z, fscale);
         if (*residual < 1e-10) {
             st = SL_OK;
             break;
         }
+        if (p->have_factor && *residual < CHORD_BELOW) { /* the chord step, taken while it quarters the residual */
+            split_chord(p, gy, gv, py, pv);
+            for (int i = 0; i < ny; i++) yt[i] = y[i] + py[i];
+            for (int j = 0; j < z; j++) vt[j] = v[j] + pv[j];
+            et = split_potential(p, yt, vt, gyt, gvt);
+            if (split_residual(gyt, ny, gvt, z, fscale) < 0.25 * *residual) {
+                memcpy(y, yt, ys), memcpy(v, vt, vs), memcpy(gy, gyt, ys), memcpy(gv, gvt, vs);
+                e = et;
+                continue;
+            }
+            split_potential(p, y, v, gy, gv); /* the Hessian back at y for Newton's step */
+        }
         if (!split_step(p, gy, gv, py, pv)) break;
-        double slope = 0.0, t = 1.0, et = e;
+        double slope = 0.0, t = 1.0;
+        et = e;
         for (int i = 0; i < ny; i++) slope += gy[i] * py[i];
         for (int j = 0; j < z; j++) slope += gv[j] * pv[j];
         int accepted = 0;
@@ -1323,7 +1347,8 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     if (!(fscale > 0.0)) fscale = m->k_pair * pow(m->g.ball_diameter * 1e-3, 1.5) * z; /* no load: a small Hertz load */
     if (split) {
         split_t sp = {&s, rm->modes, NDOF + rm->modes, rm->mode_rigid, rm->mode_shape, rm->mode_stiffness,
-                      rm->elastic_stiffness, {0.0}, wv, malloc(sizeof(double) * (size_t)(NDOF + rm->modes) * z)};
+                      rm->elastic_stiffness, {0.0}, wv, malloc(sizeof(double) * (size_t)(NDOF + rm->modes) * z),
+                      {0.0}, 0};
         double y[NY_MAX] = {0.0}, *v = calloc((size_t)z, sizeof(double));
         double *yy = realloc(s.yy, sizeof(double) * (size_t)(NDOF + rm->modes) * z);
         wbody = calloc((size_t)z, sizeof(double));
