@@ -111,6 +111,14 @@ if name == "excavator-measured":
     expect(whole, "(measured) — λ2 = 0 taken, not measured", True, "the cycle pages")
     expect(whole, "(measured) — λ2, force R* along", False, "the cycle pages")
     expect(whole, "(measured) — λ1 = Fr as measured, along O*ξ*", True, "the cycle pages")
+    # and in the table of peak values, its rows marked and the legend saying why (its file has M's angle)
+    expect(whole, "λ2 kN (0 taken)", True, "the peak values")
+    expect(whole, "λ1 kN (= Fr)", True, "the peak values")
+    expect(whole, "the file gives Fr without its direction, taken along O*ξ*.", True, "the peak values")
+    expect(whole, "λ4 kN·m (0 taken)", False, "the peak values")
+# a computed cycle's lambdas are the kernel's: none marked as taken
+if nm == 0:
+    expect(whole, "(0 taken)", False, "the peak values")
 # a count of one in the plural ("1 phases", "chosen of 1 candidates"): never
 m = re.search(r"(?<![0-9.,])1 (phases|candidates|rows|slices|cycles|states|bodies|values|variants)\b", layout)
 if m:

@@ -616,6 +616,8 @@ static double measured_note(doc_t *d, double y, const sl_measured_t *ms, size_t 
     return y + sl_text(d->cr, MARGIN, y, text, 7.5, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 3.0;
 }
 
+static int lambda_given(const sl_dutycycle_t *dc, size_t c, int i);
+
 static double page_summary(doc_t *d)
 {
     cairo_t *cr = d->cr;
@@ -655,6 +657,9 @@ static double page_summary(doc_t *d)
     }
 
     y = rpt_heading(d, y + 4.0, "Peak values");
+    /* a measured cycle's lambdas that the loader took (lambda_given): marked in their row */
+    static const char *const taken[5] = {" (= F<sub>r</sub>)", " (0 taken)", "", " (0 taken)", " (= M)"};
+    int fr_taken = 0, m_taken = 0; /* lambda1-2 (F_r's direction), lambda4-5 (M's angle) */
     for (size_t c = 0; c < dc->n_cycles; c++) {
         const sl_cycle_result_t *h = &d->in->cycle[c];
         size_t first = sl_signals_first_load(h->n_joints);
@@ -671,7 +676,10 @@ static double page_summary(doc_t *d)
             char (*row)[48] = &text[(s + 1) * 5];
             char vals[4][32];
             if (s < 9) {
-                snprintf(row[0], 48, "%s", names[s]);
+                int took = s >= 1 && s <= 5 && taken[s - 1][0] && !lambda_given(dc, c, (int)s - 1);
+                snprintf(row[0], 48, "%s%s", names[s], took ? taken[s - 1] : "");
+                fr_taken |= took && s <= 2;
+                m_taken |= took && s >= 4;
                 extremes(&h->peak[first + s], 1e-3, vals);
             } else {
                 snprintf(row[0], 48, "Q<sub>%zu</sub> kN·m", s - 8);
@@ -690,12 +698,19 @@ static double page_summary(doc_t *d)
         free(cells);
         free(text);
     }
-    y += sl_text(cr, MARGIN, y, "Q<sub>i</sub>: generalised joint force the drive of joint i must "
-                 "supply for the prescribed motion (Q<sub>1</sub> the slew torque). λ<sub>1..3</sub>: "
-                 "components of R*, λ<sub>4,5</sub>: ξ*, η* components of M* at O*, frame parallel to "
-                 "Oxyz (paper eqs. 9–10); F<sub>a</sub> = −λ<sub>3</sub>, F<sub>r</sub> = "
-                 "hypot(λ<sub>1</sub>, λ<sub>2</sub>), M = hypot(λ<sub>4</sub>, λ<sub>5</sub>).",
-                 7.5, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 8.0;
+    char legend[1024];
+    snprintf(legend, sizeof legend, "Q<sub>i</sub>: generalised joint force the drive of joint i must "
+             "supply for the prescribed motion (Q<sub>1</sub> the slew torque). λ<sub>1..3</sub>: "
+             "components of R*, λ<sub>4,5</sub>: ξ*, η* components of M* at O*, frame parallel to "
+             "Oxyz (paper eqs. 9–10); F<sub>a</sub> = −λ<sub>3</sub>, F<sub>r</sub> = "
+             "hypot(λ<sub>1</sub>, λ<sub>2</sub>), M = hypot(λ<sub>4</sub>, λ<sub>5</sub>).%s%s%s%s",
+             fr_taken || m_taken ? " A λ marked “0 taken”, “= F<sub>r</sub>” or “= M” is not measured: " : "",
+             fr_taken ? "the file gives F<sub>r</sub> without its direction, taken along O*ξ*" : "",
+             fr_taken && m_taken ? "; " : "",
+             m_taken ? "the file gives M without its angle, taken about O*η*" : "");
+    if (fr_taken || m_taken)
+        strncat(legend, ".", sizeof legend - strlen(legend) - 1);
+    y += sl_text(cr, MARGIN, y, legend, 7.5, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 8.0;
 
     y = rpt_heading(d, y, "Warnings");
     if (dc->n_warnings == 0)
