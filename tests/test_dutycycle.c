@@ -4,6 +4,7 @@
  * file, line and field.  The corpus of hostile files is tests/bad-input (run by ctest). */
 #include "check.h"
 #include "dutycycle.h"
+#include "dutycycle_internal.h"
 #include "plausibility.h"
 
 #include <errno.h>
@@ -41,6 +42,35 @@ static void test_default_said_once(void)
         steel += strstr(dc.defaults[k], "structure: rings of steel, E = 207 GPa") != NULL;
     CHECK(steel == 1);
     sl_dutycycle_clear(&dc);
+}
+
+/* the defaults' cap (dutycycle.h SL_DUTYCYCLE_MAX_NOTES = 32) like the checks' and the notes':
+ * a default beyond it fails the load with SL_EINTERNAL naming the cap, never a silent drop.
+ * Bad input first: 33 distinct defaults; then 32, and a 33rd that repeats one (said once), fit. */
+static void test_defaults_cap(void)
+{
+    sl_dutycycle_t *dc = calloc(1, sizeof *dc);
+    sl_diag_t d;
+    char text[64];
+    CHECK(dc != NULL);
+    if (!dc)
+        return;
+    for (int k = 0; k < SL_DUTYCYCLE_MAX_NOTES + 1; k++) {
+        snprintf(text, sizeof text, "default number %d", k);
+        dcx_note_into(dc, text);
+    }
+    CHECK(dc->n_defaults == SL_DUTYCYCLE_MAX_NOTES && dc->n_unsaid == 1);
+    CHECK(dcx_check_said(dc, &d) == SL_EINTERNAL);
+    CHECK_CONTAINS(d.message, "SL_DUTYCYCLE_MAX_NOTES");
+    memset(dc, 0, sizeof *dc);
+    for (int k = 0; k < SL_DUTYCYCLE_MAX_NOTES; k++) {
+        snprintf(text, sizeof text, "default number %d", k);
+        dcx_note_into(dc, text);
+    }
+    dcx_note_into(dc, "default number 0");
+    CHECK(dc->n_defaults == SL_DUTYCYCLE_MAX_NOTES && dc->n_unsaid == 0);
+    CHECK(dcx_check_said(dc, &d) == SL_OK);
+    free(dc);
 }
 
 static void test_paper_case(void)
@@ -495,6 +525,7 @@ static void test_machine_mass_kg_as_t(void)
 int main(void)
 {
     test_default_said_once();
+    test_defaults_cap();
     test_paper_case();
     test_units();
     test_errors_name_line_and_field();

@@ -971,6 +971,8 @@ static int load_buffer(const char *buf, size_t len, const char *name, int light,
         st = dcx_check_catalogue_conformity(&ld, own);
     if (st == SL_OK)
         st = check_bearings_for_duty(dc, diag);
+    if (st == SL_OK)
+        st = dcx_check_said(dc, diag);
     if (st != SL_OK) {
         sl_dutycycle_clear(dc);
         memcpy(dc->path, name, strlen(name) + 1);

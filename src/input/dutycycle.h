@@ -198,6 +198,7 @@ typedef struct {
     char warning[SL_DUTYCYCLE_MAX_WARNINGS][SL_DUTYCYCLE_WARNING_TEXT]; /* what was accepted but deserves a note (three names of 63 fit) */
     size_t n_defaults;
     char defaults[SL_DUTYCYCLE_MAX_NOTES][160];   /* every default that was used */
+    size_t n_unsaid;                              /* warnings and defaults beyond their caps: the load fails */
     size_t n_details;
     sl_detail_t detail[SL_DUTYCYCLE_MAX_DETAILS];
     size_t n_bearings;

@@ -49,6 +49,10 @@ void dcx_note_default(loader_t *ld, const char *fmt, ...)
 void dcx_note(void *ctx, const char *text);
 void dcx_note_into(void *ctx, const char *text);
 
+/* SL_EINTERNAL when a warning or a default did not fit its cap (n_unsaid): a case whose
+ * report could not say what it assumed is not computed */
+int dcx_check_said(const sl_dutycycle_t *dc, sl_diag_t *diag);
+
 /* libxml2's structured error callback: records the first error into ld's diagnostic. */
 #if LIBXML_VERSION >= 21200
 void dcx_xml_error(void *ctx, const xmlError *err);

@@ -39,8 +39,10 @@ int dcx_fail(loader_t *ld, const xmlNode *node, const char *fmt, ...)
 void dcx_warn(loader_t *ld, const char *fmt, ...)
 {
     sl_dutycycle_t *dc = ld->dc;
-    if (dc->n_warnings >= SL_DUTYCYCLE_MAX_WARNINGS)
+    if (dc->n_warnings >= SL_DUTYCYCLE_MAX_WARNINGS) {
+        dc->n_unsaid++; /* never a silent drop: dcx_check_said fails the load */
         return;
+    }
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(dc->warning[dc->n_warnings++], sizeof dc->warning[0], fmt, ap);
@@ -63,9 +65,20 @@ void dcx_note_into(void *ctx, const char *text)
     for (size_t k = 0; k < dc->n_defaults; k++) /* said once: two rings of steel are one default */
         if (strncmp(dc->defaults[k], text, sizeof dc->defaults[0] - 1) == 0)
             return;
-    if (dc->n_defaults >= SL_DUTYCYCLE_MAX_NOTES)
+    if (dc->n_defaults >= SL_DUTYCYCLE_MAX_NOTES) {
+        dc->n_unsaid++; /* never a silent drop: dcx_check_said fails the load */
         return;
+    }
     snprintf(dc->defaults[dc->n_defaults++], sizeof dc->defaults[0], "%s", text);
+}
+
+int dcx_check_said(const sl_dutycycle_t *dc, sl_diag_t *diag)
+{
+    if (dc->n_unsaid == 0)
+        return SL_OK;
+    return sl_diag_set(diag, SL_EINTERNAL, dc->path, 0, "%zu warnings or defaults beyond what a case can hold "
+                       "(%d warnings, SL_DUTYCYCLE_MAX_WARNINGS; %d defaults, SL_DUTYCYCLE_MAX_NOTES): the report "
+                       "could not say them", dc->n_unsaid, SL_DUTYCYCLE_MAX_WARNINGS, SL_DUTYCYCLE_MAX_NOTES);
 }
 
 /* the domains' notes of their defaults (sl_note_fn): ctx is the loader */
