@@ -46,14 +46,6 @@ static int ranged(loader_t *ld, const xmlNode *node, const char *field, const ch
                     sp, unit, closed_lo ? "" : "above ", lo / unit_scale, hi / unit_scale, sp, unit);
 }
 
-/* a note of a default, once per duty cycle (eight candidates need not say it eight times) */
-static void note_once(loader_t *ld, const char *text)
-{
-    for (size_t k = 0; k < ld->dc->n_defaults; k++)
-        if (strcmp(ld->dc->defaults[k], text) == 0)
-            return;
-    dcx_note_default(ld, "%s", text);
-}
 
 /* a field table of ranged attributes, read in its order: each optional, scaled to SI, in range */
 typedef struct {
@@ -86,7 +78,7 @@ static void note_defaults(loader_t *ld, const default_note_t *t, size_t n)
 {
     for (size_t k = 0; k < n; k++)
         if (!t[k].given)
-            note_once(ld, t[k].note);
+            dcx_note_default(ld, "%s", t[k].note); /* said once (dcx_note_into): eight candidates, one note */
 }
 
 /* a keyword attribute: the index of its value in names (def when absent) */

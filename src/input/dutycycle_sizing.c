@@ -144,12 +144,10 @@ static int read_gear(loader_t *ld, const xmlNode *g, sl_bearing_t *b)
 
 static int flag(loader_t *ld, const xmlNode *node, const char *field, const char *name, int *out);
 
-/* a default of the bolts' VDI 2230 data, noted once per duty cycle (the candidates share it) */
+/* a default of the bolts' VDI 2230 data (said once per duty cycle by dcx_note_into: the
+ * candidates share it) */
 static void bolt_note(loader_t *ld, const char *text)
 {
-    for (size_t k = 0; k < ld->dc->n_defaults; k++)
-        if (strcmp(ld->dc->defaults[k], text) == 0)
-            return;
     dcx_note_default(ld, "%s", text);
 }
 
