@@ -105,11 +105,12 @@ static void probe_sample(sl_cycle_result_t *r, const sl_ringload_sample_t *x, co
     }
 }
 
-int sl_analysis_piece_sample(sl_analysis_piece_t *p, const sl_ringload_sample_t *x)
+/* the cycle's own figures of sample x: the signals' peaks and traces, the static points, the collective,
+ * the turning points of M and the slewing angle's oscillations */
+static int cycle_sample(sl_analysis_piece_t *p, const sl_ringload_sample_t *x, int first)
 {
     sl_cycle_result_t *r = &p->r;
     size_t k = x->index;
-    int first = p->n_seen++ == 0;
     for (size_t s = 0; s < r->n_signals; s++) {
         double v = sl_signal_value(p->sig[s], x);
         p->row[s] = v;
@@ -123,7 +124,8 @@ int sl_analysis_piece_sample(sl_analysis_piece_t *p, const sl_ringload_sample_t 
         sl_trace_put(&r->trace, s, k, x->info.t, v, first || k % r->trace.per_bucket == 0);
     }
     static_point(r, x, first || k % r->per_bucket == 0);
-    sl_collective_sample(r->collective, x->info.t, x->q[0], x->fa, x->fr, x->m);
+    if (!p->no_collective)
+        sl_collective_sample(r->collective, x->info.t, x->q[0], x->fa, x->fr, x->m);
     if (r->n_probes)
         probe_sample(r, x, p->row, p->k0);
     if (add_reversal(p, x->m) != SL_OK)
@@ -131,6 +133,14 @@ int sl_analysis_piece_sample(sl_analysis_piece_t *p, const sl_ringload_sample_t 
     p->q1_buf[p->q1_n++] = x->q[0];
     if (p->q1_n == sizeof p->q1_buf / sizeof p->q1_buf[0])
         feed_q1(p);
+    return SL_OK;
+}
+
+int sl_analysis_piece_sample(sl_analysis_piece_t *p, const sl_ringload_sample_t *x)
+{
+    int first = p->n_seen++ == 0;
+    if (!p->candidates_only && cycle_sample(p, x, first) != SL_OK)
+        return SL_ENOMEM;
     for (size_t b = 0; b < p->n_sizing; b++)
         sl_sizing_stream_sample(&p->cand[b], x);
     for (size_t d = 0; p->det && d < p->n_details; d++)
@@ -211,7 +221,7 @@ void sl_analysis_piece_free(sl_analysis_piece_t *p)
 static int details_begin(sl_analysis_piece_t *p, const sl_analysis_pass_t *pass, sl_diag_t *diag)
 {
     const sl_dutycycle_t *dc = p->dc;
-    if (!pass->detail_damage || dc->n_details == 0)
+    if (!pass->detail_damage || dc->n_details == 0 || p->candidates_only) /* a detail reads the cycle's signals */
         return SL_OK;
     p->n_details = dc->n_details;
     p->det = calloc(dc->n_details, sizeof *p->det);
@@ -269,6 +279,8 @@ int sl_analysis_piece_begin(sl_analysis_piece_t *p, const sl_dutycycle_t *dc, si
         return sl_diag_set(diag, SL_EINVAL, dc->path, 0, "cycle '%s': samples %zu to %zu are not a piece of its %zu "
                            "samples", dc->cycle[c].name, k0, k1, r->n);
     p->n_sizing = pass->sizing ? pass->n_sizing : 0;
+    p->no_collective = pass->no_collective || pass->candidates_only;
+    p->candidates_only = pass->candidates_only;
     p->sig = calloc(r->n_signals, sizeof *p->sig);
     p->row = calloc(r->n_signals, sizeof *p->row);
     p->cand = calloc(p->n_sizing + 1, sizeof *p->cand);
@@ -500,6 +512,14 @@ int sl_analysis_piece_end(sl_analysis_piece_t *p, const sl_analysis_pass_t *pass
     }
     if (st == SL_OK)
         st = details_end(p, pass, diag);
+    if (st == SL_OK && p->candidates_only) { /* no figure of the cycle's own: its result is left empty */
+        *r = p->r;
+        memset(&p->r, 0, sizeof p->r);
+    }
+    if (p->candidates_only) {
+        sl_analysis_piece_free(p);
+        return st;
+    }
     feed_q1(p);
     if (st == SL_OK && (p->status != SL_OK || sl_rainflow_finish(p->q1) != SL_RAINFLOW_OK))
         st = sl_diag_set(diag, SL_EINVAL, dc->path, 0, "cycle '%s': the rainflow count of the slewing angle "

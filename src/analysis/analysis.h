@@ -78,6 +78,11 @@ typedef struct {
     size_t trace_buckets;           /* the most buckets of the traces and static points (0: SL_TRACE_BUCKETS);
                                        a design study's variant: SL_STUDY_TRACE_BUCKETS */
     sl_hydraulics_t *hydraulics;    /* the cylinders (begun), fed the samples of whole cycles they take; or NULL */
+    int no_collective;              /* 1: the cycle's collective left empty (a design study's variant: only the
+                                       report reads it, run.h) */
+    int candidates_only;            /* 1: the samples feed the candidates alone, the cycle's own figures (peaks,
+                                       traces, static points, spectrum, oscillations, collective) left empty
+                                       (a study's candidate solved again over samples seen before, run.c) */
 } sl_analysis_pass_t;
 
 /* A piece of one cycle's pass: the samples [k0, k1) of cycle c, streamed with their global
@@ -108,6 +113,7 @@ typedef struct {
     sl_damage_count_t *det;         /* per detail (rf NULL: outside the duty) */
     long *det_signal;
     sl_hydraulics_t *hydraulics;    /* the pass's cylinders, when they take this cycle (whole cycles only) */
+    int no_collective, candidates_only; /* the pass's (sl_analysis_pass_t) */
     char message[320];              /* a cylinder's dead centre: what the piece failed on */
     int status;
 } sl_analysis_piece_t;

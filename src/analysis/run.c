@@ -225,7 +225,8 @@ static int run_compute(sl_run_t *run, const sl_run_options_t *options, sl_diag_t
     for (size_t c = 0; st == SL_OK && c < d->n_cycles; c++) {
         sl_analysis_pass_t pass = {.sizing = run->sizing, .n_sizing = run->sizing ? d->n_bearings : 0,
                                    .detail_damage = d->n_details > 0 ? damage : NULL,
-                                   .trace_buckets = buckets, .hydraulics = &run->hydraulics};
+                                   .trace_buckets = buckets, .hydraulics = &run->hydraulics,
+                                   .no_collective = run->study}; /* a study's variant writes no collective */
         if (options && options->probes) {
             pass.probes = options->probes[c];
             pass.n_probes = options->n_probes[c];
@@ -269,7 +270,8 @@ static int study_candidate(sl_run_t *run, size_t b, int want, sl_diag_t *diag)
     int st = sl_sizing_begin_study(d, &d->bearing[b], 0, s, diag);
     s->raceway_want = want;
     for (size_t c = 0; st == SL_OK && c < d->n_cycles; c++) {
-        sl_analysis_pass_t pass = {.sizing = s, .n_sizing = 1, .trace_buckets = SL_STUDY_TRACE_BUCKETS};
+        sl_analysis_pass_t pass = {.sizing = s, .n_sizing = 1, .trace_buckets = SL_STUDY_TRACE_BUCKETS,
+                                   .candidates_only = 1}; /* the cycle's own figures are the first pass's */
         sl_cycle_result_t scratch;
         if (held_whole(run->held, d, c))
             st = held_cycle_replay(d, c, &pass, &run->held->cycle[c], &scratch, diag);

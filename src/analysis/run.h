@@ -49,7 +49,7 @@ typedef struct {
                                         choice is certain; every one when none passes), so only the
                                         chosen, the shown and the undecided candidates carry it; no load
                                         collective and no governing pose (the report's: collective and pose
-                                        stay zeroed) */
+                                        stay zeroed, the cycles' collectives empty) */
     const char *study_bearing;       /* a candidate the study always solves in full (the case's own
                                         bearing, which a tornado and a Monte Carlo follow); may be NULL */
     int study_every_candidate;       /* with study: every candidate's distribution at once (the study's
