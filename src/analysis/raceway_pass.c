@@ -1216,6 +1216,10 @@ typedef struct {
     double *ratio_p, *ratio_reach;      /* coarse samples: p_max / bound_p, reach / bound_reach (NAN: none) */
     sl_raceway_displacement_t *disp;    /* solved samples' */
     unsigned char *coarse;              /* 1: a coarse sample (solved first) */
+    size_t last[3];                     /* the last three coarse samples solved, the latest last */
+    int n_last;                         /* of them (0..3), of the phase of the latest */
+    size_t next;                        /* refining: the coarse sample that closes the interval (solved) */
+    int refining;
 } hold_screen_t;
 
 static void screen_free(hold_screen_t *w)
@@ -1247,6 +1251,77 @@ static double screen_ratio(double figure, double bound)
     return bound > 0.0 && isfinite(bound) && isfinite(figure) ? figure / bound : NAN;
 }
 
+/* d = the displacement at t of the parabola (Lagrange) through three solved samples' (tk increasing) */
+static void screen_parabola(const sl_raceway_displacement_t *const v[3], const double tk[3], double t,
+                            sl_raceway_displacement_t *d)
+{
+    d->axial = extrapolate((double[3]){v[0]->axial, v[1]->axial, v[2]->axial}, tk, t);
+    d->radial = extrapolate((double[3]){v[0]->radial, v[1]->radial, v[2]->radial}, tk, t);
+    d->tilt = extrapolate((double[3]){v[0]->tilt, v[1]->tilt, v[2]->tilt}, tk, t);
+    d->radial_t = extrapolate((double[3]){v[0]->radial_t, v[1]->radial_t, v[2]->radial_t}, tk, t);
+    d->tilt_t = extrapolate((double[3]){v[0]->tilt_t, v[1]->tilt_t, v[2]->tilt_t}, tk, t);
+}
+
+/* the start of held sample i's solve in the screen (any start converges to the same equilibrium, to the
+ * solver's tolerance: the start changes the evaluations, not a figure beyond its rounding).  A refined
+ * sample whose chain has fewer than three solves just before it: the parabola through the chain's two
+ * last solves (its one and the coarse sample before the interval's start) and the coarse sample closing
+ * the interval (an interpolation).  Else the chain's parabola where the three samples before were solved;
+ * a coarse sample from the parabola through the last three coarse ones of its phase (the displacement
+ * moves smoothly along a phase, the coarse samples a stride apart); else the last solve alone
+ * (chain_start).  On the working cycle the mean evaluations a solve fall from 4.34 to 3.66 (coarse) and
+ * 3.18 to 2.99 (refined), the same samples solved.  0: no start */
+static int screen_start(const sl_raceway_stream_t *r, const hold_screen_t *w, size_t i,
+                        sl_raceway_displacement_t *start)
+{
+    const struct sl_raceway_hold *z = r->hold;
+    const sl_raceway_chain_t *c = &r->chain;
+    size_t k = r->k_first + i;
+    double t = z->t[i];
+    int chain_parabola = c->have == 3 && c->k_warm + 1 == k;
+    if (w->refining && !chain_parabola && c->have >= 1 && c->k_warm < k && w->next > i) {
+        const sl_raceway_displacement_t *v0 = c->have >= 2 ? &c->before : NULL; /* have >= 2: consecutive */
+        double t0 = c->have >= 2 ? c->t_before : 0.0;
+        size_t a = c->k_warm - r->k_first, j = a;
+        while (!v0 && j > 0 && !w->coarse[j - 1])
+            j--;
+        if (!v0 && j > 0 && z->phase[j - 1] == z->phase[a]) { /* the coarse sample before a, of its phase */
+            v0 = &w->disp[j - 1];
+            t0 = z->t[j - 1];
+        }
+        const double tk[3] = {t0, c->t_warm, z->t[w->next]};
+        if (v0 && tk[0] < tk[1] && tk[1] < t && t < tk[2]) {
+            const sl_raceway_displacement_t *const v[3] = {v0, &c->warm, &w->disp[w->next]};
+            screen_parabola(v, tk, t, start);
+            return 1;
+        }
+    }
+    if (chain_parabola || w->refining)
+        return chain_start(c, k, t, start);
+    if (w->coarse[i] && w->n_last == 3 && z->phase[w->last[2]] == z->phase[i]) {
+        const double tk[3] = {z->t[w->last[0]], z->t[w->last[1]], z->t[w->last[2]]};
+        const sl_raceway_displacement_t *const v[3] = {&w->disp[w->last[0]], &w->disp[w->last[1]],
+                                                       &w->disp[w->last[2]]};
+        if (tk[0] < tk[1] && tk[1] < tk[2] && tk[2] < t) {
+            screen_parabola(v, tk, t, start);
+            return 1;
+        }
+    }
+    return chain_start(c, k, t, start);
+}
+
+/* coarse sample i solved: the last three of its phase */
+static void screen_keep_coarse(hold_screen_t *w, const struct sl_raceway_hold *z, size_t i)
+{
+    if (w->n_last > 0 && z->phase[w->last[2]] != z->phase[i])
+        w->n_last = 0;
+    w->last[0] = w->last[1];
+    w->last[1] = w->last[2];
+    w->last[2] = i;
+    if (w->n_last < 3)
+        w->n_last++;
+}
+
 /* held sample i solved along the chain at fs x load (floors: the edge scan left out below the maxima
  * so far, else made) and taken into the cycle's maxima (of equal values the earlier sample) */
 static void screen_sample(sl_raceway_stream_t *r, hold_screen_t *w, size_t i, int floors)
@@ -1262,7 +1337,14 @@ static void screen_sample(sl_raceway_stream_t *r, hold_screen_t *w, size_t i, in
         reach_floor = HUGE_VAL;
     sl_raceway_result_t res;
     sl_diag_t d;
-    if (chain_solve(&p->model, &r->chain, &factored, k, z->t[i], p_floor, reach_floor, &res, &d) != SL_OK) {
+    sl_raceway_displacement_t start;
+    int st = sl_raceway_solve_screened(&p->model, &factored, screen_start(r, w, i, &start) ? &start : NULL, p_floor,
+                                       reach_floor, &res, &d);
+    if (st == SL_OK)
+        chain_push(&r->chain, k, z->t[i], &res.disp);
+    if (st == SL_OK && w->coarse[i] && !w->refining)
+        screen_keep_coarse(w, z, i);
+    if (st != SL_OK) {
         r->status = SL_ECHECK;
         snprintf(r->message, sizeof r->message, "the raceway distribution at %.3g x the load at t = %.3f s (phase "
                  "'%.63s'): %.200s", r->factor, z->t[i], r->dc->cycle[r->c].phase[z->phase[i]].name, d.message);
@@ -1337,6 +1419,8 @@ static void screen_refine(sl_raceway_stream_t *r, hold_screen_t *w, size_t a, si
     r->chain.warm = w->disp[a];
     r->chain.t_warm = r->hold->t[a];
     r->chain.k_warm = r->k_first + a;
+    w->refining = 1;
+    w->next = b;
     for (size_t i = a + 1; i < b && r->status == SL_OK && !r->stopped; i++)
         screen_sample(r, w, i, 1);
 }

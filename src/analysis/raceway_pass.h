@@ -248,7 +248,8 @@ void sl_raceway_pass_set_study_cache(int on);
  * working cycle, every candidate, an interior sample's ratio exceeds the larger of its ends' by at most
  * 0.09 % for p_max and 0.5 % for the reach over a stride (3.7 % and 1.5 % at twice it, across a change
  * of the load's kind): a fiftieth and a quarter of the margins.  The governing
- * samples are then solved as every sample is, from a neighbour's start: the figures differ from
+ * samples are then solved as every sample is, from a start its solved neighbours give (raceway_pass.c
+ * screen_start: a parabola through them): the figures differ from
  * every sample's by the chain's rounding alone, at most SL_RACEWAY_PASS_SCREEN_BOUND relative
  * (test_study_screen: variants against their full runs), the verdicts and the choice the same.  The
  * study's one-bucket p_max trace holds the solved samples.  sl_raceway_pass_set_study_screen(0): every
