@@ -442,6 +442,58 @@ static void test_catalogue_defaults(void)
     free(b);
 }
 
+/* a catalogue loaded again (a study's every variant) is taken from the last one read well only when its
+ * path and bytes are the same (sl_catalogue_load's memo): the reference is the first, fresh parse of
+ * standards/catalogue-sample.xml; a file changed under the same path, or refused once, is parsed again
+ * and refused with the parse's own message */
+static void test_catalogue_memo(void)
+{
+    static char good[1 << 16], bad[1 << 16];
+    FILE *in = fopen("standards/catalogue-sample.xml", "rb");
+    CHECK(in != NULL);
+    if (!in)
+        return;
+    size_t len = fread(good, 1, sizeof good - 1, in);
+    fclose(in);
+    good[len] = '\0';
+    memcpy(bad, good, len + 1);
+    char *pd = strstr(bad, "pitch-diameter=\"700\"");
+    CHECK(pd != NULL);
+    if (!pd)
+        return;
+    memcpy(pd, "pitch-diameter=\"-70\"", strlen("pitch-diameter=\"-70\"")); /* a bad SL4P-700, same length */
+    const char *path = "/tmp/slewlife_test_dc_memo.xml";
+    sl_bearing_t *b = NULL, *again = NULL;
+    size_t nb = 0, n_again = 0;
+    sl_diag_t d, d2;
+    sl_dutycycle_t notes, notes2;
+    memset(&notes, 0, sizeof notes);
+    write_tmp("memo", bad); /* bad input first: refused, and again (a refusal is never kept) */
+    CHECK(sl_catalogue_load(path, &b, &nb, NULL, 0, dcx_test_note, &notes, &d) == SL_EINVAL && b == NULL && nb == 0);
+    CHECK(sl_catalogue_load(path, &b, &nb, NULL, 0, dcx_test_note, &notes, &d2) == SL_EINVAL);
+    CHECK(strcmp(d.message, d2.message) == 0 && d.line == d2.line && d.line > 0);
+    sl_diag_t first_bad = d;
+    write_tmp("memo", good);
+    char source[SL_PATH_MAX] = "", source2[SL_PATH_MAX] = "";
+    memset(&notes, 0, sizeof notes);
+    CHECK(sl_catalogue_load(path, &b, &nb, source, sizeof source, dcx_test_note, &notes, &d) == SL_OK && nb == 8);
+    memset(&notes2, 0, sizeof notes2);
+    CHECK(sl_catalogue_load(path, &again, &n_again, source2, sizeof source2, dcx_test_note, &notes2, &d) == SL_OK);
+    CHECK(n_again == nb && again != b && b && again && memcmp(again, b, nb * sizeof *b) == 0);
+    CHECK(strcmp(source, "slewlife sample data (not a maker's)") == 0 && strcmp(source2, source) == 0);
+    CHECK(notes.n_defaults > 0 && notes2.n_defaults == notes.n_defaults);
+    for (size_t k = 0; k < notes.n_defaults && k < notes2.n_defaults; k++)
+        CHECK(strcmp(notes.defaults[k], notes2.defaults[k]) == 0);
+    free(again);
+    again = NULL;
+    /* the same path, other bytes: parsed, and refused as the fresh parse above refused them */
+    write_tmp("memo", bad);
+    CHECK(sl_catalogue_load(path, &again, &n_again, source2, sizeof source2, dcx_test_note, &notes2, &d2) == SL_EINVAL);
+    CHECK(again == NULL && n_again == 0);
+    CHECK(strcmp(first_bad.message, d2.message) == 0 && first_bad.line == d2.line);
+    free(b);
+}
+
 /* standards/plausibility.csv (issue 23's unit traps): the table compiles in and says, for
  * each quantity, refuse or warn and the unit likely meant */
 static void test_plausibility_table(void)
@@ -535,6 +587,7 @@ int main(void)
     test_size_limit();
     test_sample_limit();
     test_catalogue_defaults();
+    test_catalogue_memo();
     test_plausibility_table();
     test_digging_force_kn_as_n();
     test_machine_mass_kg_as_t();
