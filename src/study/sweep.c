@@ -4,7 +4,8 @@
  * the CSVs.
  *
  * Workers are processes (fork), not threads: the loader sets libxml2's structured error
- * handler (process-wide state of the parser), the catalogue is read per load and nothing in
+ * handler (process-wide state of the parser), the catalogue's parse is kept for the next load
+ * (sl_catalogue_load: each worker takes the one its parent read opening the study) and nothing in
  * the loader or the run was written to be re-entrant; a process per worker needs none of
  * that.  The rows live in an anonymous shared mapping made before the fork: each worker
  * writes only the rows of its variants, the parent reads them after waitpid, so the order of
