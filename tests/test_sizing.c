@@ -1043,7 +1043,7 @@ static void test_soft_raceway_static(void)
  * the sizing with SL_EINTERNAL naming the limit, never a silent drop.  Bad input first: a
  * candidate whose own n0 notes (the maker's bearing without <lubricant>: at least the a_ISO = 1
  * note) come after 16 - n0 + 1 notes given by hand; then 16 - n0, which fill it exactly. */
-static int notes_run(size_t prefill, sl_sizing_t *s, sl_diag_t *d)
+static int notes_run_with(size_t prefill, size_t prefill_checks, sl_sizing_t *s, sl_diag_t *d)
 {
     sl_dutycycle_t dc;
     sl_cycle_t cycle;
@@ -1055,6 +1055,8 @@ static int notes_run(size_t prefill, sl_sizing_t *s, sl_diag_t *d)
     int st = sl_sizing_begin(&dc, &b, s, d);
     for (size_t k = 0; st == SL_OK && k < prefill; k++)
         sl_sizing_note(s, "a note given by hand");
+    for (size_t k = 0; st == SL_OK && k < prefill_checks; k++)
+        sl_sizing_push_check(s, SL_CHECK_SERIES_RULE, "a check given by hand", 0.5, 1.0, "-", 0.5, "by hand");
     double buf[8];
     sl_sizing_stream_t a;
     if (st == SL_OK)
@@ -1070,6 +1072,37 @@ static int notes_run(size_t prefill, sl_sizing_t *s, sl_diag_t *d)
         st = sl_sizing_finish(&dc, s, d);
     sl_ringload_history_free(h);
     return st;
+}
+
+static int notes_run(size_t prefill, sl_sizing_t *s, sl_diag_t *d)
+{
+    return notes_run_with(prefill, 0, s, d);
+}
+
+/* The checks' cap of a candidate, sized to its case (sizing.h): SL_SIZING_FIXED_CHECKS = 48 for the
+ * duty's kinds and three per load case: 48 for a case without load cases, 48 + 3 x 64 = 240 at the
+ * XSD's maxOccurs of 64 load cases (SL_SIZING_MAX_CHECKS).  One more check than the cap fails the
+ * sizing with SL_EINTERNAL naming it, never a silent drop; the cap itself fits. */
+static void test_checks_limit(void)
+{
+    sl_dutycycle_t big;
+    memset(&big, 0, sizeof big);
+    big.n_loadcases = 64;
+    CHECK(sl_sizing_check_cap(&big) == 240 && SL_SIZING_MAX_CHECKS == 240);
+    sl_sizing_t s;
+    sl_diag_t d;
+    CHECK(notes_run_with(0, 0, &s, &d) == SL_OK);
+    size_t n0 = s.n_checks;
+    CHECK(s.check_cap == 48 && n0 >= 1 && n0 < 48 && !s.checks_full);
+    sl_sizing_clear(&s);
+    CHECK(notes_run_with(0, 48 - n0 + 1, &s, &d) == SL_EINTERNAL);
+    CHECK_CONTAINS(d.message, "more than 48 checks");
+    CHECK(s.checks_full && !s.pass && s.n_checks == 48);
+    sl_sizing_clear(&s);
+    CHECK(notes_run_with(0, 48 - n0, &s, &d) == SL_OK);
+    CHECK(!s.checks_full && s.n_checks == 48 && strcmp(s.check[0].name, "a check given by hand") == 0);
+    sl_sizing_clear(&s);
+    CHECK(s.check == NULL && s.check_cap == 0); /* cleared: the array is freed */
 }
 
 static void test_notes_limit(void)
@@ -1092,6 +1125,7 @@ static void test_notes_limit(void)
 
 int main(void)
 {
+    test_checks_limit();
     test_notes_limit();
     test_small_oscillations();
     test_dg03_cap();

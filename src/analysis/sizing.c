@@ -37,9 +37,14 @@ void sizing_note(sl_sizing_t *s, const char *fmt, const char *arg)
     sl_sizing_note(s, text);
 }
 
+size_t sl_sizing_check_cap(const sl_dutycycle_t *dc)
+{
+    return SL_SIZING_FIXED_CHECKS + 3 * dc->n_loadcases; /* sizing.h: the duty's kinds, three per load case */
+}
+
 sl_check_t *sl_sizing_new_check(sl_sizing_t *s)
 {
-    if (s->n_checks >= SL_SIZING_MAX_CHECKS) {
+    if (s->n_checks >= s->check_cap) {
         s->checks_full = 1;
         s->pass = 0;
         return NULL;
@@ -263,7 +268,9 @@ static int sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, int stu
         return st;
     s->n_cycles = dc->n_cycles;
     s->cycle = calloc(dc->n_cycles ? dc->n_cycles : 1, sizeof *s->cycle);
-    if (!s->cycle)
+    s->check_cap = sl_sizing_check_cap(dc);
+    s->check = calloc(s->check_cap, sizeof *s->check);
+    if (!s->cycle || !s->check)
         return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing: out of memory");
     s->static_on_curve = b->n_curve >= 2;
     if (b->has_gear) { /* the levels of the tooth force collective, in forces and in the drive's torque */
@@ -785,8 +792,8 @@ int sl_sizing_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag)
     static_min(s);
     static_ray(dc, s);
     if (s->checks_full)
-        return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "bearing '%s': more than %d checks (SL_SIZING_MAX_CHECKS)",
-                           b->name, SL_SIZING_MAX_CHECKS);
+        return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "bearing '%s': more than %zu checks (SL_SIZING_FIXED_CHECKS "
+                           "and three per load case)", b->name, s->check_cap);
     if (s->notes_full)
         return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "bearing '%s': more than %d notes (SL_SIZING_MAX_NOTES)",
                            b->name, SL_SIZING_MAX_NOTES);
@@ -937,6 +944,10 @@ void sl_sizing_clear(sl_sizing_t *s)
     free(s->cycle);
     s->cycle = NULL;
     s->n_cycles = 0;
+    free(s->check);
+    s->check = NULL;
+    s->n_checks = 0;
+    s->check_cap = 0;
     sl_raceway_pass_free(s->raceway);
     s->raceway = NULL;
     sl_roller_pass_free(s->roller);

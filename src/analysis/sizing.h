@@ -40,7 +40,8 @@
 
 /* The checks of one candidate: at most SL_SIZING_FIXED_CHECKS of the duty (every kind once, the
  * bolt kinds once per bolt circle) and three per load case (static safety, and the bolt force of
- * each circle).  Should it ever be full, the sizing fails (sl_sizing_finish), never a silent drop. */
+ * each circle): sl_sizing_begin sizes the candidate's array so (sl_sizing_check_cap), at most
+ * SL_SIZING_MAX_CHECKS.  Should it ever be full, the sizing fails (sl_sizing_finish), never a silent drop. */
 #define SL_SIZING_FIXED_CHECKS 48
 #define SL_SIZING_MAX_CHECKS (SL_SIZING_FIXED_CHECKS + 3 * SL_DUTYCYCLE_MAX_LOADCASES)
 #define SL_SIZING_MAX_NOTES 16
@@ -186,8 +187,7 @@ typedef struct {
  * critical angle, gear levels, the cycle records zeroed), which the streams read and do not
  * write (sl_sizing_stream_t.s is const); the streams, which add only to the cycle records
  * cycle[c] and the raceway's pass; sl_sizing_finish (the duty's figures, the checks, the notes,
- * pass), after which the outputs read it, const.  (Issue 29: the product is not yet a type of
- * its own; check[] is 221 kB of it.) */
+ * pass), after which the outputs read it, const. */
 typedef struct {
     const sl_bearing_t *bearing;
     sl_bearing_ratings_t ratings;
@@ -276,7 +276,9 @@ typedef struct {
     double bolt_lift_force_linear[2]; /* N, x the factor: the same on the linear support */
     int bolt_lift_iterated[2];   /* 1: the face opened and was iterated in compression only */
     size_t n_checks;
-    sl_check_t check[SL_SIZING_MAX_CHECKS];
+    sl_check_t *check;           /* check_cap of them, owned (sl_sizing_begin: never moved, so a check's
+                                    address holds while others are added) */
+    size_t check_cap;            /* sl_sizing_check_cap of the case */
     int checks_full;             /* a check found the array full (sl_sizing_new_check): the sizing fails */
     int pass;
     size_t n_notes;
@@ -476,7 +478,10 @@ void sl_sizing_structure_from(const sl_dutycycle_t *dc, const double *damage, sl
 /* Weight of cycle c in the duty: cycles per operating hour of the machine. */
 double sl_sizing_cycles_per_hour(const sl_dutycycle_t *dc, size_t c);
 
-/* The next free check of s, cleared; NULL when SL_SIZING_MAX_CHECKS are taken (then s fails:
+/* The checks a candidate of dc can have: SL_SIZING_FIXED_CHECKS and three per load case. */
+size_t sl_sizing_check_cap(const sl_dutycycle_t *dc);
+
+/* The next free check of s, cleared; NULL when its check_cap are taken (then s fails:
  * checks_full, pass 0, and sl_sizing_finish returns SL_EINTERNAL naming it). */
 sl_check_t *sl_sizing_new_check(sl_sizing_t *s);
 

@@ -452,15 +452,18 @@ static void page_life(doc_t *d)
     y = life_table(d, y, s);
     y = life_bars(d, y + 4.0);
     /* bolts and structural details */
-    sl_check_t rest[SL_SIZING_MAX_CHECKS];
+    sl_check_t *rest = malloc((s->n_checks ? s->n_checks : 1) * sizeof *rest);
     size_t n = 0;
-    for (size_t k = 0; k < s->n_checks; k++)
+    if (!rest)
+        rpt_fail(d, "the table of the fixing bolts");
+    for (size_t k = 0; rest && k < s->n_checks; k++)
         if (strncmp(s->check[k].id, SL_CHECK_BOLT_PREFIX, strlen(SL_CHECK_BOLT_PREFIX)) == 0) /* the kinds of bolt check (sizing.h SL_CHECK_BOLT_*) */
             rest[n++] = s->check[k];
     if (n) {
         y += sl_text(d->cr, MARGIN, y, "<b>Fixing bolts</b>", 9.0, SL_ALIGN_LEFT, 0.0) + 3.0;
         y = checks_table(d, y, rest, n);
     }
+    free(rest);
     if (in->structure && in->structure->n_checks) {
         y += sl_text(d->cr, MARGIN, y, "<b>Structural damage of the ring</b>", 9.0, SL_ALIGN_LEFT, 0.0) + 3.0;
         y = checks_table(d, y, in->structure->check, in->structure->n_checks);
