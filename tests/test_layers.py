@@ -5,6 +5,8 @@
 # stage whole with --no-undefined, which catches an upward call but not an upward use of a
 # header alone (a type, a macro, an inline): this test catches those.
 # Reference: the DEPENDS lists of CMakeLists.txt, the stages' declared interface.
+# And no stage but the analysis reads a candidate's workspace (sizing.h sl_sizing_t.work): the
+# presenters get the product only.
 # Bad input first: the parser is checked on a made-up CMake text and a made-up include.
 import os
 import re
@@ -14,6 +16,8 @@ import tempfile
 
 STAGE = re.compile(r"slewlife_stage\((\w+)(.*?)\)\s*$", re.S | re.M)
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
+# a candidate's workspace (sizing.h sl_sizing_t.work, sl_sizing_work_t): the analysis' own, never a presenter's
+WORK = re.compile(r"(?:\.|->)work\.\w+")
 
 
 def stages_of(cmake):
@@ -60,6 +64,21 @@ def violations(src, deps):
     return bad
 
 
+def work_readers(src):
+    """(file, use) of every read of a candidate's workspace (sl_sizing_work_t) outside src/analysis: the
+    presenters, the study and the cli read the product only (sizing.h)"""
+    bad = []
+    for stage in sorted(os.listdir(src)):
+        folder = os.path.join(src, stage)
+        if not os.path.isdir(folder) or stage == "analysis":
+            continue
+        for f in sorted(os.listdir(folder)):
+            if f.endswith(".c") or f.endswith(".h"):
+                with open(os.path.join(folder, f), encoding="utf-8") as fp:
+                    bad += [(os.path.join(stage, f), use) for use in WORK.findall(fp.read())]
+    return bad
+
+
 def self_test(tmp):
     """the checker on made-up input: a missing DEPENDS is refused, an upward include is found"""
     try:
@@ -78,6 +97,15 @@ def self_test(tmp):
     bad = violations(tmp, deps)
     if bad != [(os.path.join("low", "low.h"), "high.h", "high")]:
         return "the upward include of the made-up tree: found %r" % bad
+    os.makedirs(os.path.join(tmp, "analysis"), exist_ok=True)
+    with open(os.path.join(tmp, "analysis", "a.c"), "w", encoding="utf-8") as fp:
+        fp.write("s->work.study = 1;\n")
+    with open(os.path.join(tmp, "high", "p.c"), "w", encoding="utf-8") as fp:
+        fp.write("if (s->work.raceway_deferred || r.work.may_pass || s->worker.x) {}\n")
+    found = work_readers(tmp)
+    want = [(os.path.join("high", "p.c"), "->work.raceway_deferred"), (os.path.join("high", "p.c"), ".work.may_pass")]
+    if found != want:
+        return "the workspace reads of the made-up tree: found %r" % found
     return None
 
 
@@ -99,7 +127,12 @@ def main():
         print("not ok - src/%s includes %s of stage %s, not among its DEPENDS" % (f, h, owner))
     if not bad:
         print("ok - every include of src/ within its stage's DEPENDS (%d stages)" % len(deps))
-    return 1 if bad else 0
+    readers = work_readers(os.path.join(root, "src"))
+    for f, use in readers:
+        print("not ok - src/%s reads a candidate's workspace (%s): outside src/analysis only the product" % (f, use))
+    if not readers:
+        print("ok - no stage but the analysis reads a candidate's workspace (sizing.h sl_sizing_work_t)")
+    return 1 if bad or readers else 0
 
 
 if __name__ == "__main__":

@@ -1093,16 +1093,16 @@ static void test_checks_limit(void)
     sl_diag_t d;
     CHECK(notes_run_with(0, 0, &s, &d) == SL_OK);
     size_t n0 = s.n_checks;
-    CHECK(s.check_cap == 48 && n0 >= 1 && n0 < 48 && !s.checks_full);
+    CHECK(s.work.check_cap == 48 && n0 >= 1 && n0 < 48 && !s.work.checks_full);
     sl_sizing_clear(&s);
     CHECK(notes_run_with(0, 48 - n0 + 1, &s, &d) == SL_EINTERNAL);
     CHECK_CONTAINS(d.message, "more than 48 checks");
-    CHECK(s.checks_full && !s.pass && s.n_checks == 48);
+    CHECK(s.work.checks_full && !s.pass && s.n_checks == 48);
     sl_sizing_clear(&s);
     CHECK(notes_run_with(0, 48 - n0, &s, &d) == SL_OK);
-    CHECK(!s.checks_full && s.n_checks == 48 && strcmp(s.check[0].name, "a check given by hand") == 0);
+    CHECK(!s.work.checks_full && s.n_checks == 48 && strcmp(s.check[0].name, "a check given by hand") == 0);
     sl_sizing_clear(&s);
-    CHECK(s.check == NULL && s.check_cap == 0); /* cleared: the array is freed */
+    CHECK(s.check == NULL && s.work.check_cap == 0); /* cleared: the array is freed */
 }
 
 static void test_notes_limit(void)
@@ -1111,14 +1111,14 @@ static void test_notes_limit(void)
     sl_diag_t d;
     CHECK(notes_run(0, &s, &d) == SL_OK);
     size_t n0 = s.n_notes;
-    CHECK(n0 >= 1 && n0 < SL_SIZING_MAX_NOTES && !s.notes_full);
+    CHECK(n0 >= 1 && n0 < SL_SIZING_MAX_NOTES && !s.work.notes_full);
     sl_sizing_clear(&s);
     CHECK(notes_run(SL_SIZING_MAX_NOTES - n0 + 1, &s, &d) == SL_EINTERNAL);
     CHECK_CONTAINS(d.message, "more than 16 notes (SL_SIZING_MAX_NOTES)");
-    CHECK(s.notes_full && !s.pass && s.n_notes == SL_SIZING_MAX_NOTES);
+    CHECK(s.work.notes_full && !s.pass && s.n_notes == SL_SIZING_MAX_NOTES);
     sl_sizing_clear(&s);
     CHECK(notes_run(SL_SIZING_MAX_NOTES - n0, &s, &d) == SL_OK);
-    CHECK(!s.notes_full && s.n_notes == SL_SIZING_MAX_NOTES);
+    CHECK(!s.work.notes_full && s.n_notes == SL_SIZING_MAX_NOTES);
     CHECK(strcmp(s.note[SL_SIZING_MAX_NOTES - n0 - 1], "a note given by hand") == 0);
     sl_sizing_clear(&s);
 }

@@ -76,7 +76,7 @@ typedef struct {
     size_t solved;                  /* the samples solved at fs x load (all of them unless bucketed) */
     size_t bucket_samples;          /* > 0: bucketed: the p_max trace holds one solved sample of each time
                                        bucket of this many samples (the checks' maxima are every sample's) */
-    int partial;                    /* less than every figure, as sl_sizing_t.raceway_want allows (the verdict
+    int partial;                    /* less than every figure, as sl_sizing_work_t.raceway_want allows (the verdict
                                        is the cycle's, its pressure too unless stopped) */
 } sl_raceway_cycle_t;
 
@@ -190,7 +190,7 @@ typedef struct sl_raceway_stream {
     int n_spare;
     struct sl_raceway_known *known;  /* bucketed: the loads solved or bounded so far in this stream (NULL: none yet) */
     size_t k;
-    int want;                        /* sl_sizing_t.raceway_want (SL_SIZING_RACEWAY_ALL when it cannot apply) */
+    int want;                        /* sl_sizing_work_t.raceway_want (SL_SIZING_RACEWAY_ALL when it cannot apply) */
     struct sl_raceway_hold *hold;    /* a study's cycle: its samples held, solved at its end unless cached */
     int stopped;                     /* SL_SIZING_RACEWAY_VERDICT and the truncation failed: later samples left out */
     int status;
@@ -226,7 +226,7 @@ void sl_raceway_pass_set_every_sample(int every_sample);
  * holds its samples to the cycle's end, then solves them along the chain in their order, as they
  * would have been solved as they came (the same bits), unless the same cycle was solved before on
  * this thread: the same raceway model (byte for byte), application factor, what the study wants
- * of it (sl_sizing_t.raceway_want), the screen on or off (below), cycle, and every sample's time, phase
+ * of it (sl_sizing_work_t.raceway_want), the screen on or off (below), cycle, and every sample's time, phase
  * and ring load, bit for bit.
  * Then its figures are that solve's (the pass is a function of those alone: no solve differs),
  * their points named again from this case.  A study's variants that move no load (the duty's

@@ -23,7 +23,7 @@
 void sl_sizing_note(sl_sizing_t *s, const char *text)
 {
     if (s->n_notes >= SL_SIZING_MAX_NOTES) {
-        s->notes_full = 1;
+        s->work.notes_full = 1;
         s->pass = 0;
         return;
     }
@@ -44,8 +44,8 @@ size_t sl_sizing_check_cap(const sl_dutycycle_t *dc)
 
 sl_check_t *sl_sizing_new_check(sl_sizing_t *s)
 {
-    if (s->n_checks >= s->check_cap) {
-        s->checks_full = 1;
+    if (s->n_checks >= s->work.check_cap) {
+        s->work.checks_full = 1;
         s->pass = 0;
         return NULL;
     }
@@ -259,8 +259,8 @@ static int sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, int stu
     memset(s, 0, sizeof *s);
     s->bearing = b;
     s->pass = 1;
-    s->study = study;
-    s->raceway_deferred = defer_raceway && b->has_raceway;
+    s->work.study = study;
+    s->work.raceway_deferred = defer_raceway && b->has_raceway;
     if (!dc->duty.present)
         return sl_diag_set(diag, SL_EINVAL, dc->path, 0, "sizing needs a <duty> profile");
     int st = sl_bearing_ratings(b, &s->ratings, diag);
@@ -268,8 +268,8 @@ static int sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, int stu
         return st;
     s->n_cycles = dc->n_cycles;
     s->cycle = calloc(dc->n_cycles ? dc->n_cycles : 1, sizeof *s->cycle);
-    s->check_cap = sl_sizing_check_cap(dc);
-    s->check = calloc(s->check_cap, sizeof *s->check);
+    s->work.check_cap = sl_sizing_check_cap(dc);
+    s->check = calloc(s->work.check_cap, sizeof *s->check);
     if (!s->cycle || !s->check)
         return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing: out of memory");
     s->static_on_curve = b->n_curve >= 2;
@@ -284,7 +284,7 @@ static int sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, int stu
     st = sl_bearing_check_life_method(b, dc->duty.dg03_oscillations, dc->duty.life_basis == SL_LIFE_SERVICE_CURVE, diag);
     if (st != SL_OK)
         sl_diag_default_file(diag, dc->path);
-    if (st == SL_OK && b->has_raceway && !s->raceway_deferred) /* the load distribution (raceway_pass.h) */
+    if (st == SL_OK && b->has_raceway && !s->work.raceway_deferred) /* the load distribution (raceway_pass.h) */
         st = sl_raceway_pass_begin(dc, s, diag);
     if (st == SL_OK && b->has_roller_raceway) /* the roller slices (roller_pass.h), a study's variant too */
         st = sl_roller_pass_begin(dc, s, diag);
@@ -312,7 +312,7 @@ double sl_sizing_verdict_static_safety(const sl_sizing_t *s)
     for (size_t k = 0; k < s->n_checks; k++)
         if (strcmp(s->check[k].id, SL_CHECK_RACEWAY_PRESSURE) == 0)
             return s->check[k].value;
-    return s->raceway_deferred ? NAN : s->static_safety;
+    return s->work.raceway_deferred ? NAN : s->static_safety;
 }
 
 int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *b, size_t index_b)
@@ -328,10 +328,10 @@ int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *
 /* a deferred candidate: whether it can pass once its distribution is known; undecided till then */
 static void defer_verdict(sl_sizing_t *s)
 {
-    s->may_pass = 1;
+    s->work.may_pass = 1;
     for (size_t k = 0; k < s->n_checks; k++)
         if (!s->check[k].pass && !s->check[k].not_verified && !sl_sizing_check_replaced_by_raceway(&s->check[k]))
-            s->may_pass = 0;
+            s->work.may_pass = 0;
     s->pass = 0;
 }
 
@@ -627,7 +627,7 @@ static void static_min(sl_sizing_t *s)
                         strcmp(c->id, SL_CHECK_RACEWAY_PRESSURE) == 0;
         if (!is_static || c->cross_check || c->not_verified || isnan(c->value))
             continue;
-        if (s->raceway_deferred && sl_sizing_check_replaced_by_raceway(c))
+        if (s->work.raceway_deferred && sl_sizing_check_replaced_by_raceway(c))
             continue; /* the distribution decides: left out here */
         if (s->static_min_id[0] && !(c->value < s->static_min))
             continue;
@@ -787,14 +787,14 @@ int sl_sizing_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag)
     if (s->roller && (st = sl_roller_pass_finish(dc, s, diag)) != SL_OK) /* as the ball raceway's */
         return st;
     hardness_static(s); /* last: it too takes the verdict again */
-    if (s->raceway_deferred)
+    if (s->work.raceway_deferred)
         defer_verdict(s);
     static_min(s);
     static_ray(dc, s);
-    if (s->checks_full)
+    if (s->work.checks_full)
         return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "bearing '%s': more than %zu checks (SL_SIZING_FIXED_CHECKS "
-                           "and three per load case)", b->name, s->check_cap);
-    if (s->notes_full)
+                           "and three per load case)", b->name, s->work.check_cap);
+    if (s->work.notes_full)
         return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "bearing '%s': more than %d notes (SL_SIZING_MAX_NOTES)",
                            b->name, SL_SIZING_MAX_NOTES);
     return SL_OK;
@@ -947,7 +947,7 @@ void sl_sizing_clear(sl_sizing_t *s)
     free(s->check);
     s->check = NULL;
     s->n_checks = 0;
-    s->check_cap = 0;
+    s->work.check_cap = 0;
     sl_raceway_pass_free(s->raceway);
     s->raceway = NULL;
     sl_roller_pass_free(s->roller);

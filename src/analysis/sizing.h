@@ -45,7 +45,7 @@
 #define SL_SIZING_FIXED_CHECKS 48
 #define SL_SIZING_MAX_CHECKS (SL_SIZING_FIXED_CHECKS + 3 * SL_DUTYCYCLE_MAX_LOADCASES)
 #define SL_SIZING_MAX_NOTES 16
-/* What a design study's variant wants of a candidate's load distribution (sl_sizing_t.raceway_want;
+/* What a design study's variant wants of a candidate's load distribution (sl_sizing_work_t.raceway_want;
  * rigid rings with every sample solved, else every figure): */
 #define SL_SIZING_RACEWAY_ALL 0         /* every figure */
 #define SL_SIZING_RACEWAY_VERDICT 1     /* whether it passes: a cycle's stream stops at the first sample whose
@@ -183,6 +183,21 @@ typedef struct {
     double curve_a_iso[SL_LUBE_CURVE_X][SL_LUBE_CURVE_KAPPA];
 } sl_lube_sizing_t;
 
+/* What the analysis keeps of a candidate while it sizes it, apart from the product that the
+ * presenters read (sl_sizing_t without its member work: the checks, notes and figures): how the
+ * candidate is to be computed and the state of its caps.  Only src/analysis and the tests read it
+ * (tests/test_layers.py fails on a presenter that does). */
+typedef struct {
+    int study;                   /* a design study's variant (sl_sizing_begin_study): nothing is drawn */
+    int raceway_deferred;        /* its <raceway> left out for now: pass is 0 (undecided), may_pass says more */
+    int may_pass;                /* deferred: every check the load distribution leaves in the verdict passes */
+    int raceway_want;            /* what a study wants of its load distribution (SL_SIZING_RACEWAY_*, run.c) */
+    int raceway_partial;         /* the distribution gave less than every figure (raceway_want) */
+    size_t check_cap;            /* the checks the array holds: sl_sizing_check_cap of the case */
+    int checks_full;             /* a check found the array full (sl_sizing_new_check): the sizing fails */
+    int notes_full;              /* a note found the array full (sl_sizing_note): the sizing fails */
+} sl_sizing_work_t;
+
 /* One candidate's sizing, filled in three steps: sl_sizing_begin (the bearing, its ratings, rule,
  * critical angle, gear levels, the cycle records zeroed), which the streams read and do not
  * write (sl_sizing_stream_t.s is const); the streams, which add only to the cycle records
@@ -276,24 +291,17 @@ typedef struct {
     double bolt_lift_force_linear[2]; /* N, x the factor: the same on the linear support */
     int bolt_lift_iterated[2];   /* 1: the face opened and was iterated in compression only */
     size_t n_checks;
-    sl_check_t *check;           /* check_cap of them, owned (sl_sizing_begin: never moved, so a check's
-                                    address holds while others are added) */
-    size_t check_cap;            /* sl_sizing_check_cap of the case */
-    int checks_full;             /* a check found the array full (sl_sizing_new_check): the sizing fails */
+    sl_check_t *check;           /* work.check_cap of them, owned (sl_sizing_begin: never moved, so a
+                                    check's address holds while others are added) */
     int pass;
     size_t n_notes;
     char note[SL_SIZING_MAX_NOTES][256];
-    int notes_full;              /* a note found the array full (sl_sizing_note): the sizing fails */
     struct sl_raceway_pass *raceway; /* the load distribution (raceway_pass.h), owned; NULL without <raceway> */
     struct sl_roller_pass *roller;   /* a roller <raceway>'s distribution (roller_pass.h), owned; or NULL */
-    int study;                   /* a design study's variant (sl_sizing_begin_study): nothing is drawn */
     size_t n_not_verified;       /* checks that could not be made for lack of data (sl_check_t.not_verified):
                                     pass says every check that was made passes; the choice takes such a
                                     candidate only when no fully verified one passes */
-    int raceway_deferred;        /* its <raceway> left out for now: pass is 0 (undecided), may_pass says more */
-    int may_pass;                /* deferred: every check the load distribution leaves in the verdict passes */
-    int raceway_want;            /* what a study wants of its load distribution (SL_SIZING_RACEWAY_*, run.c) */
-    int raceway_partial;         /* the distribution gave less than every figure (raceway_want) */
+    sl_sizing_work_t work;       /* the analysis' own state of the candidate: no presenter reads it */
     int outside_rule;            /* a load outside the series' static rule: not verified (needs the maker's
                                     calculation), pass 0 whatever the other checks say */
     double rule_share;           /* the largest Fr / |Fa| of the spectra's rows and the load cases (the cycles':
@@ -481,12 +489,12 @@ double sl_sizing_cycles_per_hour(const sl_dutycycle_t *dc, size_t c);
 /* The checks a candidate of dc can have: SL_SIZING_FIXED_CHECKS and three per load case. */
 size_t sl_sizing_check_cap(const sl_dutycycle_t *dc);
 
-/* The next free check of s, cleared; NULL when its check_cap are taken (then s fails:
- * checks_full, pass 0, and sl_sizing_finish returns SL_EINTERNAL naming it). */
+/* The next free check of s, cleared; NULL when its work.check_cap are taken (then s fails:
+ * work.checks_full, pass 0, and sl_sizing_finish returns SL_EINTERNAL naming it). */
 sl_check_t *sl_sizing_new_check(sl_sizing_t *s);
 
 /* A note of the candidate (s->note; text cut at 255 characters); beyond SL_SIZING_MAX_NOTES s
- * fails as with the checks: notes_full, pass 0, and sl_sizing_finish returns SL_EINTERNAL naming it. */
+ * fails as with the checks: work.notes_full, pass 0, and sl_sizing_finish returns SL_EINTERNAL naming it. */
 void sl_sizing_note(sl_sizing_t *s, const char *text);
 
 /* A new check filled in (id, name, value, limit, unit, utilisation, basis; pass when the
