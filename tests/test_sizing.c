@@ -554,7 +554,7 @@ static void test_load_case_own_fstat(void)
         CHECK_CLOSE(bf[1]->value, 43272.727, 1e-7, 0);
         CHECK_CLOSE(bf[1]->utilisation, 0.2523191, 1e-6, 0);
     }
-    CHECK_CLOSE(s.loadcase_bolt_max, 43272.727, 1e-7, 0);
+    CHECK_CLOSE(s.work.loadcase_bolt_max, 43272.727, 1e-7, 0);
     CHECK(!s.pass);
     sl_sizing_clear(&s);
     sl_ringload_history_free(h);

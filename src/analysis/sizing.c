@@ -367,15 +367,15 @@ static int state_outside_rule(sl_sizing_t *s, double fa, double fr, double m, co
     if (!sizing_rule_has_fr_limit(s))
         return 0;
     double share = sl_bearing_rule_fr_share(fa, fr);
-    if (share > s->rule_share) {
-        s->rule_share = share;
-        s->rule_fa = fa;
-        s->rule_fr = fr;
-        s->rule_m = m;
-        snprintf(s->rule_source, sizeof s->rule_source, "%s", source);
+    if (share > s->work.rule_share) {
+        s->work.rule_share = share;
+        s->work.rule_fa = fa;
+        s->work.rule_fr = fr;
+        s->work.rule_m = m;
+        snprintf(s->work.rule_source, sizeof s->work.rule_source, "%s", source);
     }
     int outside = !sl_bearing_rule_covers(&s->rule, fa, fr);
-    s->outside_rule_states += (size_t)outside;
+    s->work.outside_rule_states += (size_t)outside;
     return outside;
 }
 
@@ -403,8 +403,8 @@ static int spectra_static(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_flexible_
                 s->static_safety = out.safety;
                 *gov = sp;
                 *gov_row = r;
-                s->static_ref_fa = out.fa_ref;
-                s->static_ref_m = out.m_ref;
+                s->work.static_ref_fa = out.fa_ref;
+                s->work.static_ref_m = out.m_ref;
             }
             double f = -INFINITY, f2 = -INFINITY;
             double fs = dc->duty.application_factor;
@@ -483,12 +483,12 @@ static int loadcase_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_flexible
             return sl_diag_set(diag, st, dc->path, 0, "sizing of bearing '%s': load case '%s': the bolts on the "
                                "flexible rings: %.200s", b->name, lc->name, sizing_inner_message(diag, why, sizeof why));
         f *= lc->fstat, f2 *= lc->fstat;
-        if (k == 0 || f > s->loadcase_bolt_max)
-            s->loadcase_bolt_max = f;
-        if (k == 0 || f / lc->fstat > s->loadcase_bolt_work)
-            s->loadcase_bolt_work = f / lc->fstat;
-        if (fabs(l.fr) > s->loadcase_fr_max)
-            s->loadcase_fr_max = fabs(l.fr);
+        if (k == 0 || f > s->work.loadcase_bolt_max)
+            s->work.loadcase_bolt_max = f;
+        if (k == 0 || f / lc->fstat > s->work.loadcase_bolt_work)
+            s->work.loadcase_bolt_work = f / lc->fstat;
+        if (fabs(l.fr) > s->work.loadcase_fr_max)
+            s->work.loadcase_fr_max = fabs(l.fr);
         if (b->has_bolts && b->bolt_limit > 0.0) { /* the bolt's permissible force, as for the cycles */
             snprintf(name, sizeof name, "bolt force, load case '%.63s'", lc->name);
             c = sizing_add_check(s, SL_CHECK_LOADCASE_BOLT_FORCE, name, f, b->bolt_limit, "N", f / b->bolt_limit,
@@ -504,10 +504,10 @@ static int loadcase_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_flexible
         if (b->bolts2.present) { /* the other ring's circle */
             circle_t cc;
             sizing_circle_init(b, 1, &cc);
-            if (k == 0 || f2 > s->loadcase_bolt2_max)
-                s->loadcase_bolt2_max = f2;
-            if (k == 0 || f2 / lc->fstat > s->loadcase_bolt2_work)
-                s->loadcase_bolt2_work = f2 / lc->fstat;
+            if (k == 0 || f2 > s->work.loadcase_bolt2_max)
+                s->work.loadcase_bolt2_max = f2;
+            if (k == 0 || f2 / lc->fstat > s->work.loadcase_bolt2_work)
+                s->work.loadcase_bolt2_work = f2 / lc->fstat;
             if (cc.c.limit > 0.0) {
                 snprintf(name, sizeof name, "bolt force, load case '%.63s'", lc->name);
                 c = sizing_circle_check(s, &cc, SL_CHECK_LOADCASE_BOLT_FORCE, name, f2, cc.c.limit, "N", f2 / cc.c.limit,
@@ -538,7 +538,7 @@ static void series_rule_check(const sl_dutycycle_t *dc, sl_sizing_t *s)
     if (!sizing_rule_has_fr_limit(s))
         return;
     size_t worst = (size_t)-1, samples = 0;
-    double share = s->rule_share;
+    double share = s->work.rule_share;
     for (size_t c = 0; c < s->n_cycles; c++) {
         samples += s->cycle[c].in_duty ? s->cycle[c].outside_rule_samples : 0;
         if (s->cycle[c].in_duty && s->cycle[c].rule_share > share) {
@@ -557,18 +557,18 @@ static void series_rule_check(const sl_dutycycle_t *dc, sl_sizing_t *s)
         sizing_where(c, dc, worst, cs->rule_phase, cs->rule_sample, cs->rule_time);
         sizing_loads(c, cs->rule_fa, cs->rule_fr, cs->rule_m, 1.0);
     } else if (c && share > 0.0) {
-        snprintf(c->where, sizeof c->where, "%.159s", s->rule_source);
-        snprintf(c->source, sizeof c->source, "%s", s->rule_source);
-        sizing_loads(c, s->rule_fa, s->rule_fr, s->rule_m, 1.0);
+        snprintf(c->where, sizeof c->where, "%.159s", s->work.rule_source);
+        snprintf(c->source, sizeof c->source, "%s", s->work.rule_source);
+        sizing_loads(c, s->work.rule_fa, s->work.rule_fr, s->work.rule_m, 1.0);
     }
-    if (samples == 0 && s->outside_rule_states == 0)
+    if (samples == 0 && s->work.outside_rule_states == 0)
         return;
     s->outside_rule = 1;
     s->pass = 0; /* not verified is never a pass */
     char text[256];
     snprintf(text, sizeof text, "outside the rule of series %s: needs the maker's calculation (Fr above %.0f %% of "
              "|Fa| in %zu samples and %zu spectrum rows or load cases; no safety is read on the curve for them): not "
-             "verified", s->rule.series, 100.0 * s->rule.fr_neglect, samples, s->outside_rule_states);
+             "verified", s->rule.series, 100.0 * s->rule.fr_neglect, samples, s->work.outside_rule_states);
     sizing_note(s, "%s", text);
 }
 
@@ -724,8 +724,8 @@ int sl_sizing_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag)
         snprintf(c->where, sizeof c->where, "spectrum '%s', row %zu", gov_sp->name, gov_row + 1);
         snprintf(c->source, sizeof c->source, "spectrum '%s', row %zu", gov_sp->name, gov_row + 1);
         sizing_loads(c, r->fa, r->fr, r->m, fs);
-        c->ref_fa = s->static_ref_fa;
-        c->ref_m = s->static_ref_m;
+        c->ref_fa = s->work.static_ref_fa;
+        c->ref_m = s->work.static_ref_m;
     } else if (c && isfinite(s->static_safety)) {
         const sl_cycle_sizing_t *cs = &s->cycle[s->static_cycle];
         sizing_where(c, dc, s->static_cycle, cs->static_phase, cs->static_sample, cs->static_time);

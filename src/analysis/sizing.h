@@ -185,7 +185,8 @@ typedef struct {
 
 /* What the analysis keeps of a candidate while it sizes it, apart from the product that the
  * presenters read (sl_sizing_t without its member work: the checks, notes and figures): how the
- * candidate is to be computed and the state of its caps.  Only src/analysis and the tests read it
+ * candidate is to be computed, the state of its caps, and the running figures of sl_sizing_finish
+ * that its checks take (the product keeps the checks made of them).  Only src/analysis and the tests read it
  * (tests/test_layers.py fails on a presenter that does). */
 typedef struct {
     int study;                   /* a design study's variant (sl_sizing_begin_study): nothing is drawn */
@@ -196,6 +197,19 @@ typedef struct {
     size_t check_cap;            /* the checks the array holds: sl_sizing_check_cap of the case */
     int checks_full;             /* a check found the array full (sl_sizing_new_check): the sizing fails */
     int notes_full;              /* a note found the array full (sl_sizing_note): the sizing fails */
+    /* the finish's running figures over the spectra's rows and the load cases, which its checks take */
+    double loadcase_bolt_max;    /* N, the largest bolt force of a load case times its fstat */
+    double loadcase_fr_max;      /* N, the largest |Fr| of a load case (a working load: the slip check R12) */
+    double loadcase_bolt_work;   /* N, the largest bolt force of a load case without its fstat (R12's FA,max) */
+    double loadcase_bolt2_max, loadcase_bolt2_work; /* the same for the second bolt circle */
+    double static_ref_fa, static_ref_m; /* a spectrum row's reference load when it governs the static check */
+    size_t bolt_flexible_cycle[2]; /* the cycle whose governing sample gives circle k's largest flexible bolt
+                                      force (no spectrum row; sl_sizing_t.bolt_flexible) */
+    double rule_share;           /* the largest Fr / |Fa| of the spectra's rows and the load cases (the cycles':
+                                    in their records), with its load and source */
+    double rule_fa, rule_fr, rule_m;
+    char rule_source[192];
+    size_t outside_rule_states;  /* spectrum rows and load cases outside the rule */
 } sl_sizing_work_t;
 
 /* One candidate's sizing, filled in three steps: sl_sizing_begin (the bearing, its ratings, rule,
@@ -258,17 +272,13 @@ typedef struct {
     double gear_cycles_above_normal;             /* load cycles over the target life above the normal force */
     double gear_hours_above_normal;              /* h over the target life above the normal force */
     double gear_force_working;                   /* N per pinion, the largest of the working duty (cycles, spectra) */
-    double loadcase_bolt_max;    /* N, the largest bolt force of a load case times its fstat */
-    double loadcase_fr_max;      /* N, the largest |Fr| of a load case (a working load: the slip check R12) */
-    double loadcase_bolt_work;   /* N, the largest bolt force of a load case without its fstat (R12's FA,max) */
     int has_bolt_result;         /* the VDI 2230 figures below were computed (the bolts of a bearing with has_vdi) */
     sl_bolt_result_t bolt;       /* at the largest external load per bolt (R5, R8, R10-R12) */
     double bolt_fa_max;          /* N, that load: the largest bolt load times its required safety */
     double bolt_fr;              /* N, the Fr of the slip check (the working load: S_G is its safety) */
     double bolt_torque;          /* N m, the turning torque of the slip check (the working load) */
-    double static_ref_fa, static_ref_m; /* a spectrum row's reference load when it governs the static check */
     /* the second bolt circle (bearing bolts2): its checks' ids end in "_" and its ring */
-    double bolt2_force_max, bolt2_damage_life, loadcase_bolt2_max, loadcase_bolt2_work;
+    double bolt2_force_max, bolt2_damage_life;
     int has_bolt2_result;
     sl_bolt_result_t bolt2;
     double bolt2_fa_max, bolt2_fr, bolt2_torque;
@@ -278,7 +288,6 @@ typedef struct {
      * ring's history */
     int bolt_flexible[2];
     double bolt_rigid_max[2];    /* N, the rigid ring's largest force at the same loads (the ratio) */
-    size_t bolt_flexible_cycle[2]; /* the cycle whose governing sample gives the largest (no spectrum row) */
     /* the mounting face's lift-off at circle k's governing bolt load x its factor (ring.h sl_ring_lift_off;
      * known with the flexible bolts and VDI 2230 data) */
     int bolt_lift_known[2];
@@ -304,11 +313,6 @@ typedef struct {
     sl_sizing_work_t work;       /* the analysis' own state of the candidate: no presenter reads it */
     int outside_rule;            /* a load outside the series' static rule: not verified (needs the maker's
                                     calculation), pass 0 whatever the other checks say */
-    double rule_share;           /* the largest Fr / |Fa| of the spectra's rows and the load cases (the cycles':
-                                    in their records), with its load and source */
-    double rule_fa, rule_fr, rule_m;
-    char rule_source[192];
-    size_t outside_rule_states;  /* spectrum rows and load cases outside the rule */
 } sl_sizing_t;
 
 /* a sample kept for the film of a decimated trace */

@@ -134,7 +134,7 @@ static int vdi_slip(const sl_dutycycle_t *dc, sl_sizing_t *s, const circle_t *cc
         for (size_t k = 0; k < sp->n_rows; k++)
             fr = fmax(fr, fabs(sp->row[k].fr));
     }
-    fr = fmax(fr, s->loadcase_fr_max);
+    fr = fmax(fr, s->work.loadcase_fr_max);
     *(cc->k ? &s->bolt2_fr : &s->bolt_fr) = fr;
     *(cc->k ? &s->bolt2_torque : &s->bolt_torque) = t; /* the turning torque passes through both joints */
     if (unknown) {
@@ -145,7 +145,7 @@ static int vdi_slip(const sl_dutycycle_t *dc, sl_sizing_t *s, const circle_t *cc
     double fq = (fr + 2.0 * t / j->circle) / j->count;     /* per bolt, the bound |Fr/n| + 2 T/(n Db) */
     double fa_work = fmax(cc->k ? s->bolt2_force_max : s->bolt_force_max, 0.0);
     if (dc->n_loadcases)
-        fa_work = fmax(fa_work, cc->k ? s->loadcase_bolt2_work : s->loadcase_bolt_work);
+        fa_work = fmax(fa_work, cc->k ? s->work.loadcase_bolt2_work : s->work.loadcase_bolt_work);
     sl_bolt_result_t w; /* F_KR,min at the working F_A,max (VDI 2230 R12) */
     int st = sl_bolt_check(j, 0.0, fa_work, &w, diag);
     if (st == SL_OK)
@@ -180,7 +180,7 @@ static int vdi_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, const circle_t *
         if (s->cycle[c].in_duty && f < fmin)
             fmin = f;
     }
-    double lc_max = cc->k ? s->loadcase_bolt2_max : s->loadcase_bolt_max;
+    double lc_max = cc->k ? s->work.loadcase_bolt2_max : s->work.loadcase_bolt_max;
     if (dc->n_loadcases && lc_max > fmax_) /* loadcase_checks ran before */
         fmax_ = lc_max;
     if (!isfinite(fmin) || fmin > fmax_)
@@ -231,7 +231,7 @@ int sizing_circle_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, int k, const 
     circle_t cc;
     sizing_circle_init(s->bearing, k, &cc);
     double fmax_ = k ? s->bolt2_force_max : s->bolt_force_max;
-    size_t worst = s->bolt_flexible[k] ? s->bolt_flexible_cycle[k] : 0;
+    size_t worst = s->bolt_flexible[k] ? s->work.bolt_flexible_cycle[k] : 0;
     for (size_t i = 0; !s->bolt_flexible[k] && i < s->n_cycles; i++)
         if ((k ? s->cycle[i].bolt2_force_max : s->cycle[i].bolt_force_max) == fmax_)
             worst = i;
@@ -292,7 +292,7 @@ int sizing_cycles_flexible_bolts(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_fl
                                    sizing_inner_message(diag, why, sizeof why));
             if (f > best) {
                 best = f;
-                s->bolt_flexible_cycle[k] = c;
+                s->work.bolt_flexible_cycle[k] = c;
             }
         }
         *(k ? &s->bolt2_force_max : &s->bolt_force_max) = best;
