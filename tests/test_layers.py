@@ -6,7 +6,8 @@
 # header alone (a type, a macro, an inline): this test catches those.
 # Reference: the DEPENDS lists of CMakeLists.txt, the stages' declared interface.
 # And no stage but the analysis reads a candidate's workspace (sizing.h sl_sizing_t.work): the
-# presenters get the product only.
+# presenters get the product only; and no function takes the case (sl_dutycycle_t, 45 kB), a
+# candidate's sizing or a run by value.
 # Bad input first: the parser is checked on a made-up CMake text and a made-up include.
 import os
 import re
@@ -18,6 +19,8 @@ STAGE = re.compile(r"slewlife_stage\((\w+)(.*?)\)\s*$", re.S | re.M)
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 # a candidate's workspace (sizing.h sl_sizing_t.work, sl_sizing_work_t): the analysis' own, never a presenter's
 WORK = re.compile(r"(?:\.|->)work\.\w+")
+# a parameter of one of the large records by value (the case is 45 kB): they are passed by pointer
+BY_VALUE = re.compile(r"(?:[(,]|^)[ \t]*(?:const[ \t]+)?(sl_dutycycle_t|sl_sizing_t|sl_run_t)[ \t]+\w+[ \t]*(?:\[[^]]*\])?[ \t]*[,)]", re.M)
 
 
 def stages_of(cmake):
@@ -79,6 +82,20 @@ def work_readers(src):
     return bad
 
 
+def by_value(src):
+    """(file, type) of every parameter that passes the case, a candidate's sizing or a run by value"""
+    bad = []
+    for stage in sorted(os.listdir(src)):
+        folder = os.path.join(src, stage)
+        if not os.path.isdir(folder):
+            continue
+        for f in sorted(os.listdir(folder)):
+            if f.endswith(".c") or f.endswith(".h"):
+                with open(os.path.join(folder, f), encoding="utf-8") as fp:
+                    bad += [(os.path.join(stage, f), ty) for ty in BY_VALUE.findall(fp.read())]
+    return bad
+
+
 def self_test(tmp):
     """the checker on made-up input: a missing DEPENDS is refused, an upward include is found"""
     try:
@@ -106,6 +123,12 @@ def self_test(tmp):
     want = [(os.path.join("high", "p.c"), "->work.raceway_deferred"), (os.path.join("high", "p.c"), ".work.may_pass")]
     if found != want:
         return "the workspace reads of the made-up tree: found %r" % found
+    with open(os.path.join(tmp, "high", "v.c"), "w", encoding="utf-8") as fp:
+        fp.write("int f(const sl_dutycycle_t *dc, int k);\nint g(int k,\n           const sl_sizing_t s);\n"
+                 "void h(sl_run_t run) { sl_dutycycle_t copy = *dc; sl_sizing_t s[2]; }\n")
+    found = [x for x in by_value(tmp) if x[0].endswith("v.c")]
+    if found != [(os.path.join("high", "v.c"), "sl_sizing_t"), (os.path.join("high", "v.c"), "sl_run_t")]:
+        return "the parameters by value of the made-up tree: found %r" % found
     return None
 
 
@@ -132,7 +155,12 @@ def main():
         print("not ok - src/%s reads a candidate's workspace (%s): outside src/analysis only the product" % (f, use))
     if not readers:
         print("ok - no stage but the analysis reads a candidate's workspace (sizing.h sl_sizing_work_t)")
-    return 1 if bad or readers else 0
+    copies = by_value(os.path.join(root, "src"))
+    for f, ty in copies:
+        print("not ok - src/%s takes a %s by value: pass a pointer (const unless the callee changes it)" % (f, ty))
+    if not copies:
+        print("ok - no function of src/ takes the case, a sizing or a run by value")
+    return 1 if bad or readers or copies else 0
 
 
 if __name__ == "__main__":
