@@ -23,7 +23,7 @@
 void sl_sizing_note(sl_sizing_t *s, const char *text)
 {
     if (s->n_notes >= SL_SIZING_MAX_NOTES) {
-        s->notes_full = 1;
+        s->work.notes_full = 1;
         s->pass = 0;
         return;
     }
@@ -37,10 +37,15 @@ void sizing_note(sl_sizing_t *s, const char *fmt, const char *arg)
     sl_sizing_note(s, text);
 }
 
+size_t sl_sizing_check_cap(const sl_dutycycle_t *dc)
+{
+    return SL_SIZING_FIXED_CHECKS + 3 * dc->n_loadcases; /* sizing.h: the duty's kinds, three per load case */
+}
+
 sl_check_t *sl_sizing_new_check(sl_sizing_t *s)
 {
-    if (s->n_checks >= SL_SIZING_MAX_CHECKS) {
-        s->checks_full = 1;
+    if (s->n_checks >= s->work.check_cap) {
+        s->work.checks_full = 1;
         s->pass = 0;
         return NULL;
     }
@@ -254,8 +259,8 @@ static int sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, int stu
     memset(s, 0, sizeof *s);
     s->bearing = b;
     s->pass = 1;
-    s->study = study;
-    s->raceway_deferred = defer_raceway && b->has_raceway;
+    s->work.study = study;
+    s->work.raceway_deferred = defer_raceway && b->has_raceway;
     if (!dc->duty.present)
         return sl_diag_set(diag, SL_EINVAL, dc->path, 0, "sizing needs a <duty> profile");
     int st = sl_bearing_ratings(b, &s->ratings, diag);
@@ -263,7 +268,9 @@ static int sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, int stu
         return st;
     s->n_cycles = dc->n_cycles;
     s->cycle = calloc(dc->n_cycles ? dc->n_cycles : 1, sizeof *s->cycle);
-    if (!s->cycle)
+    s->work.check_cap = sl_sizing_check_cap(dc);
+    s->check = calloc(s->work.check_cap, sizeof *s->check);
+    if (!s->cycle || !s->check)
         return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing: out of memory");
     s->static_on_curve = b->n_curve >= 2;
     if (b->has_gear) { /* the levels of the tooth force collective, in forces and in the drive's torque */
@@ -277,7 +284,7 @@ static int sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, int stu
     st = sl_bearing_check_life_method(b, dc->duty.dg03_oscillations, dc->duty.life_basis == SL_LIFE_SERVICE_CURVE, diag);
     if (st != SL_OK)
         sl_diag_default_file(diag, dc->path);
-    if (st == SL_OK && b->has_raceway && !s->raceway_deferred) /* the load distribution (raceway_pass.h) */
+    if (st == SL_OK && b->has_raceway && !s->work.raceway_deferred) /* the load distribution (raceway_pass.h) */
         st = sl_raceway_pass_begin(dc, s, diag);
     if (st == SL_OK && b->has_roller_raceway) /* the roller slices (roller_pass.h), a study's variant too */
         st = sl_roller_pass_begin(dc, s, diag);
@@ -305,7 +312,7 @@ double sl_sizing_verdict_static_safety(const sl_sizing_t *s)
     for (size_t k = 0; k < s->n_checks; k++)
         if (strcmp(s->check[k].id, SL_CHECK_RACEWAY_PRESSURE) == 0)
             return s->check[k].value;
-    return s->raceway_deferred ? NAN : s->static_safety;
+    return s->work.raceway_deferred ? NAN : s->static_safety;
 }
 
 int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *b, size_t index_b)
@@ -321,10 +328,10 @@ int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *
 /* a deferred candidate: whether it can pass once its distribution is known; undecided till then */
 static void defer_verdict(sl_sizing_t *s)
 {
-    s->may_pass = 1;
+    s->work.may_pass = 1;
     for (size_t k = 0; k < s->n_checks; k++)
         if (!s->check[k].pass && !s->check[k].not_verified && !sl_sizing_check_replaced_by_raceway(&s->check[k]))
-            s->may_pass = 0;
+            s->work.may_pass = 0;
     s->pass = 0;
 }
 
@@ -360,15 +367,15 @@ static int state_outside_rule(sl_sizing_t *s, double fa, double fr, double m, co
     if (!sizing_rule_has_fr_limit(s))
         return 0;
     double share = sl_bearing_rule_fr_share(fa, fr);
-    if (share > s->rule_share) {
-        s->rule_share = share;
-        s->rule_fa = fa;
-        s->rule_fr = fr;
-        s->rule_m = m;
-        snprintf(s->rule_source, sizeof s->rule_source, "%s", source);
+    if (share > s->work.rule_share) {
+        s->work.rule_share = share;
+        s->work.rule_fa = fa;
+        s->work.rule_fr = fr;
+        s->work.rule_m = m;
+        snprintf(s->work.rule_source, sizeof s->work.rule_source, "%s", source);
     }
     int outside = !sl_bearing_rule_covers(&s->rule, fa, fr);
-    s->outside_rule_states += (size_t)outside;
+    s->work.outside_rule_states += (size_t)outside;
     return outside;
 }
 
@@ -396,8 +403,8 @@ static int spectra_static(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_flexible_
                 s->static_safety = out.safety;
                 *gov = sp;
                 *gov_row = r;
-                s->static_ref_fa = out.fa_ref;
-                s->static_ref_m = out.m_ref;
+                s->work.static_ref_fa = out.fa_ref;
+                s->work.static_ref_m = out.m_ref;
             }
             double f = -INFINITY, f2 = -INFINITY;
             double fs = dc->duty.application_factor;
@@ -476,12 +483,12 @@ static int loadcase_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_flexible
             return sl_diag_set(diag, st, dc->path, 0, "sizing of bearing '%s': load case '%s': the bolts on the "
                                "flexible rings: %.200s", b->name, lc->name, sizing_inner_message(diag, why, sizeof why));
         f *= lc->fstat, f2 *= lc->fstat;
-        if (k == 0 || f > s->loadcase_bolt_max)
-            s->loadcase_bolt_max = f;
-        if (k == 0 || f / lc->fstat > s->loadcase_bolt_work)
-            s->loadcase_bolt_work = f / lc->fstat;
-        if (fabs(l.fr) > s->loadcase_fr_max)
-            s->loadcase_fr_max = fabs(l.fr);
+        if (k == 0 || f > s->work.loadcase_bolt_max)
+            s->work.loadcase_bolt_max = f;
+        if (k == 0 || f / lc->fstat > s->work.loadcase_bolt_work)
+            s->work.loadcase_bolt_work = f / lc->fstat;
+        if (fabs(l.fr) > s->work.loadcase_fr_max)
+            s->work.loadcase_fr_max = fabs(l.fr);
         if (b->has_bolts && b->bolt_limit > 0.0) { /* the bolt's permissible force, as for the cycles */
             snprintf(name, sizeof name, "bolt force, load case '%.63s'", lc->name);
             c = sizing_add_check(s, SL_CHECK_LOADCASE_BOLT_FORCE, name, f, b->bolt_limit, "N", f / b->bolt_limit,
@@ -497,10 +504,10 @@ static int loadcase_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_flexible
         if (b->bolts2.present) { /* the other ring's circle */
             circle_t cc;
             sizing_circle_init(b, 1, &cc);
-            if (k == 0 || f2 > s->loadcase_bolt2_max)
-                s->loadcase_bolt2_max = f2;
-            if (k == 0 || f2 / lc->fstat > s->loadcase_bolt2_work)
-                s->loadcase_bolt2_work = f2 / lc->fstat;
+            if (k == 0 || f2 > s->work.loadcase_bolt2_max)
+                s->work.loadcase_bolt2_max = f2;
+            if (k == 0 || f2 / lc->fstat > s->work.loadcase_bolt2_work)
+                s->work.loadcase_bolt2_work = f2 / lc->fstat;
             if (cc.c.limit > 0.0) {
                 snprintf(name, sizeof name, "bolt force, load case '%.63s'", lc->name);
                 c = sizing_circle_check(s, &cc, SL_CHECK_LOADCASE_BOLT_FORCE, name, f2, cc.c.limit, "N", f2 / cc.c.limit,
@@ -531,7 +538,7 @@ static void series_rule_check(const sl_dutycycle_t *dc, sl_sizing_t *s)
     if (!sizing_rule_has_fr_limit(s))
         return;
     size_t worst = (size_t)-1, samples = 0;
-    double share = s->rule_share;
+    double share = s->work.rule_share;
     for (size_t c = 0; c < s->n_cycles; c++) {
         samples += s->cycle[c].in_duty ? s->cycle[c].outside_rule_samples : 0;
         if (s->cycle[c].in_duty && s->cycle[c].rule_share > share) {
@@ -550,18 +557,18 @@ static void series_rule_check(const sl_dutycycle_t *dc, sl_sizing_t *s)
         sizing_where(c, dc, worst, cs->rule_phase, cs->rule_sample, cs->rule_time);
         sizing_loads(c, cs->rule_fa, cs->rule_fr, cs->rule_m, 1.0);
     } else if (c && share > 0.0) {
-        snprintf(c->where, sizeof c->where, "%.159s", s->rule_source);
-        snprintf(c->source, sizeof c->source, "%s", s->rule_source);
-        sizing_loads(c, s->rule_fa, s->rule_fr, s->rule_m, 1.0);
+        snprintf(c->where, sizeof c->where, "%.159s", s->work.rule_source);
+        snprintf(c->source, sizeof c->source, "%s", s->work.rule_source);
+        sizing_loads(c, s->work.rule_fa, s->work.rule_fr, s->work.rule_m, 1.0);
     }
-    if (samples == 0 && s->outside_rule_states == 0)
+    if (samples == 0 && s->work.outside_rule_states == 0)
         return;
     s->outside_rule = 1;
     s->pass = 0; /* not verified is never a pass */
     char text[256];
     snprintf(text, sizeof text, "outside the rule of series %s: needs the maker's calculation (Fr above %.0f %% of "
              "|Fa| in %zu samples and %zu spectrum rows or load cases; no safety is read on the curve for them): not "
-             "verified", s->rule.series, 100.0 * s->rule.fr_neglect, samples, s->outside_rule_states);
+             "verified", s->rule.series, 100.0 * s->rule.fr_neglect, samples, s->work.outside_rule_states);
     sizing_note(s, "%s", text);
 }
 
@@ -620,7 +627,7 @@ static void static_min(sl_sizing_t *s)
                         strcmp(c->id, SL_CHECK_RACEWAY_PRESSURE) == 0;
         if (!is_static || c->cross_check || c->not_verified || isnan(c->value))
             continue;
-        if (s->raceway_deferred && sl_sizing_check_replaced_by_raceway(c))
+        if (s->work.raceway_deferred && sl_sizing_check_replaced_by_raceway(c))
             continue; /* the distribution decides: left out here */
         if (s->static_min_id[0] && !(c->value < s->static_min))
             continue;
@@ -717,8 +724,8 @@ int sl_sizing_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag)
         snprintf(c->where, sizeof c->where, "spectrum '%s', row %zu", gov_sp->name, gov_row + 1);
         snprintf(c->source, sizeof c->source, "spectrum '%s', row %zu", gov_sp->name, gov_row + 1);
         sizing_loads(c, r->fa, r->fr, r->m, fs);
-        c->ref_fa = s->static_ref_fa;
-        c->ref_m = s->static_ref_m;
+        c->ref_fa = s->work.static_ref_fa;
+        c->ref_m = s->work.static_ref_m;
     } else if (c && isfinite(s->static_safety)) {
         const sl_cycle_sizing_t *cs = &s->cycle[s->static_cycle];
         sizing_where(c, dc, s->static_cycle, cs->static_phase, cs->static_sample, cs->static_time);
@@ -780,14 +787,14 @@ int sl_sizing_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag)
     if (s->roller && (st = sl_roller_pass_finish(dc, s, diag)) != SL_OK) /* as the ball raceway's */
         return st;
     hardness_static(s); /* last: it too takes the verdict again */
-    if (s->raceway_deferred)
+    if (s->work.raceway_deferred)
         defer_verdict(s);
     static_min(s);
     static_ray(dc, s);
-    if (s->checks_full)
-        return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "bearing '%s': more than %d checks (SL_SIZING_MAX_CHECKS)",
-                           b->name, SL_SIZING_MAX_CHECKS);
-    if (s->notes_full)
+    if (s->work.checks_full)
+        return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "bearing '%s': more than %zu checks (SL_SIZING_FIXED_CHECKS "
+                           "and three per load case)", b->name, s->work.check_cap);
+    if (s->work.notes_full)
         return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "bearing '%s': more than %d notes (SL_SIZING_MAX_NOTES)",
                            b->name, SL_SIZING_MAX_NOTES);
     return SL_OK;
@@ -937,6 +944,10 @@ void sl_sizing_clear(sl_sizing_t *s)
     free(s->cycle);
     s->cycle = NULL;
     s->n_cycles = 0;
+    free(s->check);
+    s->check = NULL;
+    s->n_checks = 0;
+    s->work.check_cap = 0;
     sl_raceway_pass_free(s->raceway);
     s->raceway = NULL;
     sl_roller_pass_free(s->roller);

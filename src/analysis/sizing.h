@@ -40,11 +40,12 @@
 
 /* The checks of one candidate: at most SL_SIZING_FIXED_CHECKS of the duty (every kind once, the
  * bolt kinds once per bolt circle) and three per load case (static safety, and the bolt force of
- * each circle).  Should it ever be full, the sizing fails (sl_sizing_finish), never a silent drop. */
+ * each circle): sl_sizing_begin sizes the candidate's array so (sl_sizing_check_cap), at most
+ * SL_SIZING_MAX_CHECKS.  Should it ever be full, the sizing fails (sl_sizing_finish), never a silent drop. */
 #define SL_SIZING_FIXED_CHECKS 48
 #define SL_SIZING_MAX_CHECKS (SL_SIZING_FIXED_CHECKS + 3 * SL_DUTYCYCLE_MAX_LOADCASES)
 #define SL_SIZING_MAX_NOTES 16
-/* What a design study's variant wants of a candidate's load distribution (sl_sizing_t.raceway_want;
+/* What a design study's variant wants of a candidate's load distribution (sl_sizing_work_t.raceway_want;
  * rigid rings with every sample solved, else every figure): */
 #define SL_SIZING_RACEWAY_ALL 0         /* every figure */
 #define SL_SIZING_RACEWAY_VERDICT 1     /* whether it passes: a cycle's stream stops at the first sample whose
@@ -182,12 +183,40 @@ typedef struct {
     double curve_a_iso[SL_LUBE_CURVE_X][SL_LUBE_CURVE_KAPPA];
 } sl_lube_sizing_t;
 
+/* What the analysis keeps of a candidate while it sizes it, apart from the product that the
+ * presenters read (sl_sizing_t without its member work: the checks, notes and figures): how the
+ * candidate is to be computed, the state of its caps, and the running figures of sl_sizing_finish
+ * that its checks take (the product keeps the checks made of them).  Only src/analysis and the tests read it
+ * (tests/test_layers.py fails on a presenter that does). */
+typedef struct {
+    int study;                   /* a design study's variant (sl_sizing_begin_study): nothing is drawn */
+    int raceway_deferred;        /* its <raceway> left out for now: pass is 0 (undecided), may_pass says more */
+    int may_pass;                /* deferred: every check the load distribution leaves in the verdict passes */
+    int raceway_want;            /* what a study wants of its load distribution (SL_SIZING_RACEWAY_*, run.c) */
+    int raceway_partial;         /* the distribution gave less than every figure (raceway_want) */
+    size_t check_cap;            /* the checks the array holds: sl_sizing_check_cap of the case */
+    int checks_full;             /* a check found the array full (sl_sizing_new_check): the sizing fails */
+    int notes_full;              /* a note found the array full (sl_sizing_note): the sizing fails */
+    /* the finish's running figures over the spectra's rows and the load cases, which its checks take */
+    double loadcase_bolt_max;    /* N, the largest bolt force of a load case times its fstat */
+    double loadcase_fr_max;      /* N, the largest |Fr| of a load case (a working load: the slip check R12) */
+    double loadcase_bolt_work;   /* N, the largest bolt force of a load case without its fstat (R12's FA,max) */
+    double loadcase_bolt2_max, loadcase_bolt2_work; /* the same for the second bolt circle */
+    double static_ref_fa, static_ref_m; /* a spectrum row's reference load when it governs the static check */
+    size_t bolt_flexible_cycle[2]; /* the cycle whose governing sample gives circle k's largest flexible bolt
+                                      force (no spectrum row; sl_sizing_t.bolt_flexible) */
+    double rule_share;           /* the largest Fr / |Fa| of the spectra's rows and the load cases (the cycles':
+                                    in their records), with its load and source */
+    double rule_fa, rule_fr, rule_m;
+    char rule_source[192];
+    size_t outside_rule_states;  /* spectrum rows and load cases outside the rule */
+} sl_sizing_work_t;
+
 /* One candidate's sizing, filled in three steps: sl_sizing_begin (the bearing, its ratings, rule,
  * critical angle, gear levels, the cycle records zeroed), which the streams read and do not
  * write (sl_sizing_stream_t.s is const); the streams, which add only to the cycle records
  * cycle[c] and the raceway's pass; sl_sizing_finish (the duty's figures, the checks, the notes,
- * pass), after which the outputs read it, const.  (Issue 29: the product is not yet a type of
- * its own; check[] is 221 kB of it.) */
+ * pass), after which the outputs read it, const. */
 typedef struct {
     const sl_bearing_t *bearing;
     sl_bearing_ratings_t ratings;
@@ -243,17 +272,13 @@ typedef struct {
     double gear_cycles_above_normal;             /* load cycles over the target life above the normal force */
     double gear_hours_above_normal;              /* h over the target life above the normal force */
     double gear_force_working;                   /* N per pinion, the largest of the working duty (cycles, spectra) */
-    double loadcase_bolt_max;    /* N, the largest bolt force of a load case times its fstat */
-    double loadcase_fr_max;      /* N, the largest |Fr| of a load case (a working load: the slip check R12) */
-    double loadcase_bolt_work;   /* N, the largest bolt force of a load case without its fstat (R12's FA,max) */
     int has_bolt_result;         /* the VDI 2230 figures below were computed (the bolts of a bearing with has_vdi) */
     sl_bolt_result_t bolt;       /* at the largest external load per bolt (R5, R8, R10-R12) */
     double bolt_fa_max;          /* N, that load: the largest bolt load times its required safety */
     double bolt_fr;              /* N, the Fr of the slip check (the working load: S_G is its safety) */
     double bolt_torque;          /* N m, the turning torque of the slip check (the working load) */
-    double static_ref_fa, static_ref_m; /* a spectrum row's reference load when it governs the static check */
     /* the second bolt circle (bearing bolts2): its checks' ids end in "_" and its ring */
-    double bolt2_force_max, bolt2_damage_life, loadcase_bolt2_max, loadcase_bolt2_work;
+    double bolt2_force_max, bolt2_damage_life;
     int has_bolt2_result;
     sl_bolt_result_t bolt2;
     double bolt2_fa_max, bolt2_fr, bolt2_torque;
@@ -263,7 +288,6 @@ typedef struct {
      * ring's history */
     int bolt_flexible[2];
     double bolt_rigid_max[2];    /* N, the rigid ring's largest force at the same loads (the ratio) */
-    size_t bolt_flexible_cycle[2]; /* the cycle whose governing sample gives the largest (no spectrum row) */
     /* the mounting face's lift-off at circle k's governing bolt load x its factor (ring.h sl_ring_lift_off;
      * known with the flexible bolts and VDI 2230 data) */
     int bolt_lift_known[2];
@@ -276,29 +300,19 @@ typedef struct {
     double bolt_lift_force_linear[2]; /* N, x the factor: the same on the linear support */
     int bolt_lift_iterated[2];   /* 1: the face opened and was iterated in compression only */
     size_t n_checks;
-    sl_check_t check[SL_SIZING_MAX_CHECKS];
-    int checks_full;             /* a check found the array full (sl_sizing_new_check): the sizing fails */
+    sl_check_t *check;           /* work.check_cap of them, owned (sl_sizing_begin: never moved, so a
+                                    check's address holds while others are added) */
     int pass;
     size_t n_notes;
     char note[SL_SIZING_MAX_NOTES][256];
-    int notes_full;              /* a note found the array full (sl_sizing_note): the sizing fails */
     struct sl_raceway_pass *raceway; /* the load distribution (raceway_pass.h), owned; NULL without <raceway> */
     struct sl_roller_pass *roller;   /* a roller <raceway>'s distribution (roller_pass.h), owned; or NULL */
-    int study;                   /* a design study's variant (sl_sizing_begin_study): nothing is drawn */
     size_t n_not_verified;       /* checks that could not be made for lack of data (sl_check_t.not_verified):
                                     pass says every check that was made passes; the choice takes such a
                                     candidate only when no fully verified one passes */
-    int raceway_deferred;        /* its <raceway> left out for now: pass is 0 (undecided), may_pass says more */
-    int may_pass;                /* deferred: every check the load distribution leaves in the verdict passes */
-    int raceway_want;            /* what a study wants of its load distribution (SL_SIZING_RACEWAY_*, run.c) */
-    int raceway_partial;         /* the distribution gave less than every figure (raceway_want) */
+    sl_sizing_work_t work;       /* the analysis' own state of the candidate: no presenter reads it */
     int outside_rule;            /* a load outside the series' static rule: not verified (needs the maker's
                                     calculation), pass 0 whatever the other checks say */
-    double rule_share;           /* the largest Fr / |Fa| of the spectra's rows and the load cases (the cycles':
-                                    in their records), with its load and source */
-    double rule_fa, rule_fr, rule_m;
-    char rule_source[192];
-    size_t outside_rule_states;  /* spectrum rows and load cases outside the rule */
 } sl_sizing_t;
 
 /* a sample kept for the film of a decimated trace */
@@ -476,12 +490,15 @@ void sl_sizing_structure_from(const sl_dutycycle_t *dc, const double *damage, sl
 /* Weight of cycle c in the duty: cycles per operating hour of the machine. */
 double sl_sizing_cycles_per_hour(const sl_dutycycle_t *dc, size_t c);
 
-/* The next free check of s, cleared; NULL when SL_SIZING_MAX_CHECKS are taken (then s fails:
- * checks_full, pass 0, and sl_sizing_finish returns SL_EINTERNAL naming it). */
+/* The checks a candidate of dc can have: SL_SIZING_FIXED_CHECKS and three per load case. */
+size_t sl_sizing_check_cap(const sl_dutycycle_t *dc);
+
+/* The next free check of s, cleared; NULL when its work.check_cap are taken (then s fails:
+ * work.checks_full, pass 0, and sl_sizing_finish returns SL_EINTERNAL naming it). */
 sl_check_t *sl_sizing_new_check(sl_sizing_t *s);
 
 /* A note of the candidate (s->note; text cut at 255 characters); beyond SL_SIZING_MAX_NOTES s
- * fails as with the checks: notes_full, pass 0, and sl_sizing_finish returns SL_EINTERNAL naming it. */
+ * fails as with the checks: work.notes_full, pass 0, and sl_sizing_finish returns SL_EINTERNAL naming it. */
 void sl_sizing_note(sl_sizing_t *s, const char *text);
 
 /* A new check filled in (id, name, value, limit, unit, utilisation, basis; pass when the
