@@ -730,6 +730,53 @@ static void test_inplane_pinch(void)
     CHECK_CLOSE(sl_ring_inplane_pinch(2.0 * r, e, iz, 0.0, 4000), 8.0 * loaded / 2.0, 1e-12, 0); /* R^3 */
 }
 
+/* the in-plane ring's harmonics (ring.h sl_ring_inplane_stiffness) against Castigliano's closed
+ * form of the thin ring pinched by two opposite inward loads P, written out here: cut at the
+ * diameter across the loads, normal force P/2, no shear (symmetry), M0 from the cut's rotation 0,
+ * M0 = -(P R / 2)(1 - 2/pi); at phi from the cut M = (P R / 2)(2/pi - cos phi), N = (P/2) cos phi,
+ * V = (P/2) sin phi; the loaded diameter shortens by dU/dP (four quadrants) =
+ *   P R^3 / (E I) (pi/4 - 2/pi) + (pi/4) P R / (E A) + (pi/4) P R / (kappa G A)
+ * (bending: Roark's 0.1488 P R^3 / (E I), the circular rings' table case 1 with alpha = beta = 0;
+ * hoop and shear: the thin ring's terms, Roark's alpha and beta corrections of the same case);
+ * and the straight-beam limit on a radial bed k: u(0) = P beta / (2 k), beta = (k / (4 E I_z))^(1/4)
+ * (Hetenyi, Beams on Elastic Foundation, 1946) for a ring of large radius */
+static void test_inplane_stiffness(void)
+{
+    double r = 0.6, e = 207e9, g = e / 2.6, kappa = 5.0 / 6.0, p = 1.0;
+    sl_ring_t ring = beam_ring(1e9), bend = beam_ring(1e9);
+    ring.i_inplane = 0.06 * 0.08 * 0.08 * 0.08 / 12.0; /* h b^3 / 12 about the axis-parallel axis */
+    bend.i_inplane = ring.i_inplane;
+    bend.area = 0.0; /* bending alone: the inextensional ring */
+    double iz = ring.i_inplane, a = ring.area;
+    CHECK_CLOSE(sl_ring_inplane_stiffness(&ring, r, 1), 0.0, 0.0, 0); /* the translation is free */
+    CHECK_CLOSE(sl_ring_inplane_stiffness(&ring, r, 0), e * a / (r * r), 1e-12, 0); /* the hoop */
+    CHECK(sl_ring_inplane_stiffness(&ring, r, 0) < sl_ring_inplane_stiffness(&bend, r, 0));
+    /* the two loads' series: q_0 = -2 P / (2 pi R), q_n = -2 P / (pi R) for n = 2, 4, ... */
+    double sums[2];
+    const sl_ring_t *rings[2] = {&bend, &ring};
+    for (int k = 0; k < 2; k++) {
+        double k0 = sl_ring_inplane_stiffness(rings[k], r, 0), u = -2.0 * p / (2.0 * PI * r * k0);
+        for (int n = 2; n <= 2000000; n += 2) u -= 2.0 * p / (PI * r * sl_ring_inplane_stiffness(rings[k], r, n));
+        sums[k] = -2.0 * u; /* the loaded diameter's shortening */
+    }
+    double bending = p * r * r * r / (e * iz) * (PI / 4.0 - 2.0 / PI);
+    double full = bending + PI / 4.0 * p * r / (e * a) + PI / 4.0 * p * r / (kappa * g * a);
+    CHECK_CLOSE(sums[0], bending, 1e-9, 0);
+    CHECK_CLOSE(sums[1], full, 1e-7, 0);
+    CHECK(full / bending - 1.0 > 1e-2); /* hoop and shear are seen: 3 % here */
+    CHECK_CLOSE(sums[0], 2.0 * -sl_ring_inplane_pinch(r, e, iz, 0.0, 4000), 1e-9, 0); /* the older inextensional one */
+    /* the straight-beam limit on a radial bed (area 0: bending alone) */
+    bend.radial_foundation = 1e9;
+    double radius = 50.0, beta = pow(bend.radial_foundation / (4.0 * e * iz), 0.25);
+    CHECK(beta * radius > 200.0); /* the inextensional hoop lacks the beam's n = 0 share, 1 / (pi beta R) of it */
+    CHECK_CLOSE(sl_ring_radial_deflection(&bend, radius, 0.0, 4000), beta / (2.0 * bend.radial_foundation), 5e-3, 0);
+    /* a ring stiff against its bed: a rigid ring's translation P / (pi R k) and hoop (statics) */
+    bend.radial_foundation = 1e4;
+    double u0 = sl_ring_radial_deflection(&bend, r, 0.0, 400), upi = sl_ring_radial_deflection(&bend, r, PI, 400);
+    CHECK_CLOSE(0.5 * (u0 - upi), p / (PI * r * bend.radial_foundation), 1e-4, 0); /* + n = 3, 5 ...: k_r / k_3 */
+    printf("in-plane: pinched %.6g m (closed form %.6g), bending alone %.6g\n", sums[1], full, sums[0]);
+}
+
 /* the bolts' working forces from the flexible solution (ring.h sl_ring_bolt_forces) */
 static void bolts_of(const sl_raceway_model_t *m, const sl_ring_t *r, const sl_raceway_load_t *l, int nb, double db,
                      double *force, double *fmx, sl_ring_result_t *res)
@@ -1272,6 +1319,7 @@ int main(void)
 {
     test_lift_off();
     test_inplane_pinch();
+    test_inplane_stiffness();
     test_bolt_forces();
     test_stiff_structure();
     test_read_condensed();

@@ -216,6 +216,27 @@ static double ring_harmonic(const sl_ring_t *r, double radius, int n)
     return k;
 }
 
+double sl_ring_inplane_stiffness(const sl_ring_t *r, double radius, int n)
+{
+    double e = r->youngs_modulus > 0.0 ? r->youngs_modulus : SL_STEEL_YOUNGS_MODULUS;
+    double g = r->shear_modulus > 0.0 ? r->shear_modulus : e / (2.0 * (1.0 + STEEL_NU));
+    double iz = r->i_inplane > 0.0 ? r->i_inplane : r->i_bending, r2 = radius * radius;
+    if (n == 0) return r->area > 0.0 ? e * r->area / r2 : HUGE_VAL; /* the hoop: k_0 = E A / R^2 (ring.h) */
+    if (n == 1) return 0.0;                                         /* the translation */
+    double nn = (double)n * n, flex = r2 * r2 / (e * iz);           /* bending R^4 / (E I_z) */
+    if (r->area > 0.0) flex += r2 / (e * r->area) + nn * r2 / (SHEAR_KAPPA * g * r->area); /* hoop, shear in series */
+    return (nn - 1.0) * (nn - 1.0) / flex; /* 1/k_n = flex / (n^2 - 1)^2, Castigliano (ring.h) */
+}
+
+double sl_ring_radial_deflection(const sl_ring_t *r, double radius, double theta, int nmax)
+{
+    double k = r->radial_foundation;
+    double u = 1.0 / (2.0 * SL_PI * radius * (k + sl_ring_inplane_stiffness(r, radius, 0))); /* n = 0 */
+    for (int n = 1; n <= nmax; n++)
+        u += cos(n * theta) / (SL_PI * radius * (k + sl_ring_inplane_stiffness(r, radius, n))); /* ring on its bed */
+    return u;
+}
+
 /* the foundation stiffness per unit length at theta: structure in series with the smeared bolts */
 static double foundation_at(const sl_ring_t *r, double radius, double theta)
 {

@@ -93,6 +93,10 @@ typedef struct {
     double area;                 /* section area m^2 (transverse shear); 0 = no shear deformation */
     double i_bending;            /* second moment about the ring's radial axis (out of plane), m^4 */
     double torsion;              /* St Venant torsion constant J, m^4 */
+    double i_inplane;            /* second moment about the ring's axis-parallel axis (bending in its plane), m^4;
+                                    0 = i_bending */
+    double radial_foundation;    /* structure's radial stiffness per unit length, N/m^2 (uniform); 0 = the
+                                    radial support rigid (the ring's in-plane deflection not in the equilibrium) */
     double foundation;           /* structure's axial stiffness per unit length, N/m^2 (uniform) */
     sl_ring_table_t foundation_table; /* or this table (N/m^2), when n > 0 */
     double bolt_stiffness;       /* one bolt's axial stiffness N/m, 0 = bolts rigid */
@@ -288,6 +292,24 @@ int sl_ring_lift_off(const double *force, int points, double f_open, double *arc
  * here]): the loaded diameter shortens by 0.1488 P R^3 / (E I) (Castigliano: pi/4 - 2/pi), the
  * other lengthens by 0.1366 P R^3 / (E I) (2/pi - 1/2). */
 double sl_ring_inplane_pinch(double radius, double youngs_modulus, double i_inplane, double theta, int nmax);
+
+/* The free ring's stiffness in its plane against a radial line load q cos(n theta) (or sin) per
+ * unit length, N/m^2: the radial displacement's amplitude is q / k_n.  A thin curved beam, its
+ * bending (E I_z), hoop extension (E A) and Timoshenko shear (kappa G A, kappa = 5/6) in series:
+ *   1 / k_n = (R^4 / (E I_z) + R^2 / (E A) + n^2 R^2 / (kappa G A)) / (n^2 - 1)^2,  n >= 2
+ * (the harmonic's section forces by statics alone, n >= 2: N = -q R / (n^2 - 1) cos, Q = -q R n /
+ * (n^2 - 1) sin, M = q R^2 / (n^2 - 1) cos; the complementary energy of the three, Castigliano;
+ * Timoshenko, Strength of Materials I, the thin ring), k_0 = E A / R^2 (the hoop under uniform
+ * pressure, u = p R^2 / (E A)), k_1 = 0 (the ring's translation).  Area 0: bending alone (the
+ * inextensional ring, sl_ring_inplane_pinch). */
+double sl_ring_inplane_stiffness(const sl_ring_t *ring, double radius, int n);
+
+/* The radial displacement (m, outward > 0) at theta of a level-1 ring on its radial foundation
+ * k_r (radial_foundation, > 0) under a unit outward radial point load at 0, summed to harmonic nmax:
+ *   u(theta) = 1 / (2 pi R (k_r + k_0)) + sum_n cos(n theta) / (pi R (k_r + k_n))
+ * (the point load's Fourier series, each harmonic on ring and foundation in parallel; Hetenyi's
+ * ring on an elastic foundation, as sl_ring_point_deflection). */
+double sl_ring_radial_deflection(const sl_ring_t *ring, double radius, double theta, int nmax);
 
 /* The flexible solution. */
 typedef struct {
