@@ -193,6 +193,82 @@ static void test_rigid_limit(void)
     }
 }
 
+/* the rings in their plane (ring.h radial): stiff beds and sections give the rigid solution to 1e-9
+ * (the rigid limit, as test_rigid_limit), in the solve in x + w and in w alone */
+static void test_inplane_rigid_limit(void)
+{
+    for (int pass = 0; pass < 4; pass++) {
+        int rows = 1 + pass % 2;
+        sl_raceway_geometry_t g = slewing(60, 0.0002);
+        g.rows = rows;
+        g.row_distance = rows == 2 ? 0.05 : 0.0;
+        sl_raceway_model_t m;
+        CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+        sl_ring_t r = beam_ring(1e20);
+        r.i_bending = r.torsion = r.i_inplane = 1.0;
+        r.radial_foundation = 1e20;
+        sl_ring_model_t rm;
+        CHECK(sl_ring_model_init(&rm, &m, &r, &r, NULL) == SL_OK);
+        CHECK(rm.radial == 1 && rm.radial_stiffness != NULL);
+        if (pass >= 2) rm.modes = 0; /* the solve in w alone */
+        sl_raceway_load_t l = combined();
+        sl_ring_result_t res;
+        CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+        CHECK_CLOSE(res.q_max, res.rigid.q_max, 1e-9, 0);
+        CHECK(res.q_max_ball == res.rigid.q_max_ball && res.q_max_pair == res.rigid.q_max_pair);
+        CHECK(res.residual < 1e-9);
+        CHECK_CLOSE(res.contact_angle, res.rigid.contact_angle, 1e-9, 0);
+        sl_ring_model_free(&rm);
+    }
+}
+
+/* a pure radial load on rings soft in their plane: the balls' compression is the rigid rings'
+ * delta_r cos psi - e less the rings' radial give (through cos alpha), so the same Fr needs a larger
+ * delta_r and the load zone cos psi_l = e / delta_r (Harris and Kotzalas, Essential Concepts of
+ * Bearing Technology, 5th ed. 2007, ch. 7, the radial load zone of a bearing with play) widens, and the
+ * most loaded ball carries less; rings soft only axially (the radial support rigid, today's model) keep
+ * the rigid rings' zone under a radial load that has no axial part */
+static void test_inplane_radial_zone(void)
+{
+    sl_raceway_geometry_t g = slewing(60, 0.0002);
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    int z = g.balls;
+    sl_raceway_load_t l = {0};
+    l.fr = 100e3;
+    double *q1 = malloc(sizeof(double) * z), *q2 = malloc(sizeof(double) * z), rq[2] = {0.0}, zone[2] = {0.0};
+    for (int soft = 0; soft < 2; soft++) {
+        sl_ring_t r = beam_ring(1e20);
+        r.i_bending = r.torsion = 1.0;
+        r.i_inplane = 0.06 * 0.04 * 0.04 * 0.04 / 12.0; /* a slender ring in its plane */
+        r.radial_foundation = soft ? 2e8 : 0.0;
+        sl_ring_model_t rm;
+        CHECK(sl_ring_model_init(&rm, &m, &r, &r, NULL) == SL_OK);
+        CHECK(rm.radial == soft);
+        sl_ring_result_t res;
+        CHECK(sl_ring_solve(&m, &rm, &l, &res, q1, q2, NULL, NULL, NULL) == SL_OK);
+        CHECK(res.residual < 1e-9);
+        int loaded = 0, rigid_loaded = 0;
+        for (int j = 0; j < z; j++) loaded += q1[j] > 0.0 || q2[j] > 0.0;
+        rq[soft] = res.ratio;
+        zone[soft] = loaded;
+        /* the rigid rings' zone from raceway.c's own element loads */
+        double rq1[1024], rq2[1024];
+        sl_raceway_result_t rr;
+        CHECK(sl_raceway_solve(&m, &l, NULL, &rr, NULL) == SL_OK);
+        sl_raceway_elements(&m, &rr.disp, rq1, rq2, NULL, NULL);
+        for (int j = 0; j < z; j++) rigid_loaded += rq1[j] > 0.0 || rq2[j] > 0.0;
+        if (!soft) CHECK(loaded == rigid_loaded && fabs(res.ratio - 1.0) < 1e-9);
+        else CHECK(loaded > rigid_loaded);
+        printf("radial zone: %s: %d of %d balls loaded (rigid %d), Qmax / rigid %.4f\n", soft ? "soft in plane" : "rigid radially",
+               loaded, z, rigid_loaded, res.ratio);
+        sl_ring_model_free(&rm);
+    }
+    CHECK(rq[1] < 0.97); /* the most loaded ball relieved */
+    CHECK(zone[1] > zone[0]);
+    free(q1), free(q2);
+}
+
 /* the balls' axial bed stiffness per unit length at the rigid solution of an axial load: dF/du of
  * one contact pair-1 (Hertz 1.5 Q / delta along the line, sin^2 a; the line's turn Q/|d| cos^2 a), Z per 2 pi R */
 static double ball_bed(const sl_raceway_model_t *m, double q0, double alpha, double radius)
@@ -1320,6 +1396,8 @@ int main(void)
     test_lift_off();
     test_inplane_pinch();
     test_inplane_stiffness();
+    test_inplane_rigid_limit();
+    test_inplane_radial_zone();
     test_bolt_forces();
     test_stiff_structure();
     test_read_condensed();

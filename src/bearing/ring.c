@@ -543,6 +543,7 @@ void sl_ring_model_free(sl_ring_model_t *rm)
     free(rm->w0);
     free(rm->stiffness);
     free(rm->mode_rigid), free(rm->mode_shape), free(rm->mode_stiffness), free(rm->elastic_stiffness);
+    free(rm->radial_compliance), free(rm->radial_stiffness);
     for (int k = 0; k < 2; k++) {
         free(rm->ring_compliance[k]);
         free(rm->ring_w0[k]);
@@ -718,6 +719,49 @@ static int model_split(sl_ring_model_t *rm, const sl_raceway_model_t *m, const s
     return SL_OK; /* not definite: the solve in w alone */
 }
 
+/* the rings' radial compliance at the balls (ring.h radial): each level-1 ring on a radial bed, its
+ * harmonics 0 .. nh on the uniform bed (sl_ring_radial_deflection), c_lj = c(psi_l - psi_j) summed
+ * over the rings (the ball presses the inner ring in and the outer out: their relative approach adds),
+ * and its inverse; a function of the balls' spacing alone (the same at every turn of the structure) */
+static int model_radial(sl_ring_model_t *rm, const sl_raceway_model_t *m, const sl_ring_prep_t *p, int z,
+                        sl_diag_t *diag)
+{
+    int any = 0;
+    for (int k = 0; k < 2; k++) any |= p->ring[k] && p->ring[k]->kind == SL_RING_BEAM && p->ring[k]->radial_foundation > 0.0;
+    if (!any) return SL_OK;
+    double *c = calloc((size_t)z * z, sizeof(double)), *cd = malloc(sizeof(double) * (size_t)z);
+    double *work = malloc(sizeof(double) * (size_t)z * z);
+    rm->radial_compliance = c;
+    rm->radial_stiffness = malloc(sizeof(double) * (size_t)z * z);
+    int inv = -1;
+    if (c && cd && work && rm->radial_stiffness) {
+        for (int k = 0; k < 2; k++) {
+            const sl_ring_t *r = p->ring[k];
+            if (!r || r->kind != SL_RING_BEAM || !(r->radial_foundation > 0.0)) continue;
+            for (int d = 0; d < z; d++) /* at the even spacing's differences 2 pi d / z: a circulant */
+                cd[d] = sl_ring_radial_deflection(r, p->radius[k], 2.0 * SL_PI * d / z, p->nh[k]);
+            for (int l = 0; l < z; l++)
+                for (int j = 0; j < z; j++) {
+                    double dpsi = atan2(m->sin_psi[l], m->cos_psi[l]) - atan2(m->sin_psi[j], m->cos_psi[j]);
+                    int d = ((l - j) % z + z) % z;
+                    double even = fabs(remainder(dpsi - 2.0 * SL_PI * d / z, 2.0 * SL_PI)) < 1e-12;
+                    c[(size_t)l * z + j] += even ? cd[d] : sl_ring_radial_deflection(r, p->radius[k], dpsi, p->nh[k]);
+                }
+        }
+        inv = spd_inverse(c, z, rm->radial_stiffness, work);
+    }
+    free(cd), free(work);
+    if (inv > 0) {
+        rm->radial = 1;
+        return SL_OK;
+    }
+    sl_ring_model_free(rm);
+    return inv < 0 ? SL_ENOMEM
+                   : sl_diag_set(diag, SL_EINVAL, NULL, 0,
+                                 "the rings' radial compliance at the balls is not positive definite (too many balls for "
+                                 "the harmonics)");
+}
+
 int sl_ring_model_init_prep(sl_ring_model_t *rm, const sl_raceway_model_t *m, sl_ring_prep_t *p,
                             const double angle[2], sl_diag_t *diag)
 {
@@ -748,7 +792,9 @@ int sl_ring_model_init_prep(sl_ring_model_t *rm, const sl_raceway_model_t *m, sl
         for (int j = 0; j < z; j++) rm->w0[j] += rm->ring_w0[k][j];
     }
     if (rm->rigid) return SL_OK;
-    int st = model_split(rm, m, p, z);
+    int st = model_radial(rm, m, p, z, diag);
+    if (st) return st;
+    st = model_split(rm, m, p, z);
     return st || rm->modes ? st : model_stiffness(rm, z); /* C^-1 for the solve in w alone only */
 }
 
@@ -768,19 +814,26 @@ int sl_ring_model_init_at(sl_ring_model_t *rm, const sl_raceway_model_t *m, cons
 /* the contacts at (x, w): energy, gradient (gx 5, gw z), Hessian (hxx 5 x 5, hxw 5 x z, the
  * diagonal hww z); x scaled as raceway.c: (axial, radial, R tilt, radial_t, R tilt_t) */
 typedef struct {
+    int nw;                      /* the rings' unknowns: z axial, then (sl_ring_model_t radial) z radial */
     double energy;
     double gx[NDOF], hxx[NDOF][NDOF];
-    double *gw, *hxw, *hww;
+    double *gw, *hxw, *hww;      /* nw, NDOF x nw, nw (the diagonal) */
+    double *hwu;                 /* z: ball j's (axial, radial) cross term, when nw = 2 z */
 } eval_t;
 
 /* the centre line of row's ball j, pair sigma, with the rings' relative deflection w added to
- * the axial approach (raceway.c centre_line); its derivatives by x (dr_x, dz_x) and by w (dz_w = sigma) */
-static void line_at(const sl_raceway_model_t *m, int row, int j, double sigma, const double *x, double w, double *dr,
-                    double *dz, double *drx, double *dzx)
+ * the axial approach and their relative radial displacement u (the inner ring's raceway outward
+ * against the outer's, as x's radial at psi_j) to the radial one (raceway.c centre_line): the
+ * compression's change nr du + nz dw, the contact angle's sine and cosine (nz = sin alpha, nr =
+ * cos alpha of the line's slope, alpha from the radial plane); its derivatives by x (dr_x, dz_x),
+ * by w (dz_w = sigma) and by u (dr_u = 1) */
+static void line_at(const sl_raceway_model_t *m, int row, int j, double sigma, const double *x, double w, double u,
+                    double *dr, double *dz, double *drx, double *dzx)
 {
     double c = m->cos_psi[j], s = m->sin_psi[j], zc = m->row_zeta[row] + sigma * m->zeta;
     double tilt = x[2] * c + x[4] * s, radial = x[1] * c + x[3] * s;
     *dr = m->line_r0 + radial - zc * tilt;
+    if (u != 0.0) *dr += u; /* the rings' in-plane deflection (0: the bits of the rigid radial support) */
     *dz = m->line_z0 + sigma * (x[0] + m->eta * tilt + w);
     double r[NDOF] = {0.0, c, -zc * c, s, -zc * s};
     double a[NDOF] = {sigma, 0.0, sigma * m->eta * c, 0.0, sigma * m->eta * s};
@@ -796,18 +849,19 @@ static double contact_q(const sl_raceway_model_t *m, double dr, double dz)
 
 static void evaluate(const sl_raceway_model_t *m, const double *x, const double *w, eval_t *ev)
 {
-    int z = m->g.balls;
+    int z = m->g.balls, nw = ev->nw, radial = nw > z;
     ev->energy = 0.0;
     memset(ev->gx, 0, sizeof ev->gx);
     memset(ev->hxx, 0, sizeof ev->hxx);
-    memset(ev->gw, 0, sizeof(double) * (size_t)z);
-    memset(ev->hww, 0, sizeof(double) * (size_t)z);
-    memset(ev->hxw, 0, sizeof(double) * (size_t)z * NDOF);
+    memset(ev->gw, 0, sizeof(double) * (size_t)nw);
+    memset(ev->hww, 0, sizeof(double) * (size_t)nw);
+    memset(ev->hxw, 0, sizeof(double) * (size_t)nw * NDOF);
+    if (radial) memset(ev->hwu, 0, sizeof(double) * (size_t)z);
     for (int row = 0; row < m->rows; row++)
         for (int j = 0; j < z; j++)
             for (int p = 0; p < 2; p++) {
                 double sigma = p == 0 ? 1.0 : -1.0, dr, dz, drx[NDOF], dzx[NDOF];
-                line_at(m, row, j, sigma, x, w[j], &dr, &dz, drx, dzx);
+                line_at(m, row, j, sigma, x, w[j], radial ? w[z + j] : 0.0, &dr, &dz, drx, dzx);
                 double len = sqrt(dr * dr + dz * dz), delta = len - m->a_contact;
                 if (!(delta > 0.0)) continue;
                 double sq = sqrt(delta), q = m->k_pair * delta * sq;
@@ -820,14 +874,21 @@ static void evaluate(const sl_raceway_model_t *m, const double *x, const double 
                 }
                 gd[NDOF] = nz * sigma;
                 vd[NDOF] = nr * sigma;
+                double gu = nr, vu = -nz; /* by u: d delta = cos alpha du (dr_u = 1) */
                 ev->energy += 0.4 * q * delta; /* U = 2/5 K delta^2.5 */
                 for (int i = 0; i < NDOF; i++) {
                     ev->gx[i] += q * gd[i];
                     for (int k = 0; k < NDOF; k++) ev->hxx[i][k] += kn * gd[i] * gd[k] + kt * vd[i] * vd[k];
-                    ev->hxw[(size_t)i * z + j] += kn * gd[i] * gd[NDOF] + kt * vd[i] * vd[NDOF];
+                    ev->hxw[(size_t)i * nw + j] += kn * gd[i] * gd[NDOF] + kt * vd[i] * vd[NDOF];
+                    if (radial) ev->hxw[(size_t)i * nw + z + j] += kn * gd[i] * gu + kt * vd[i] * vu;
                 }
                 ev->gw[j] += q * gd[NDOF];
                 ev->hww[j] += kn * gd[NDOF] * gd[NDOF] + kt * vd[NDOF] * vd[NDOF];
+                if (radial) { /* the radial force q cos alpha on the rings and its stiffness */
+                    ev->gw[z + j] += q * gu;
+                    ev->hww[z + j] += kn * gu * gu + kt * vu * vu;
+                    ev->hwu[j] += kn * gd[NDOF] * gu + kt * vd[NDOF] * vu;
+                }
             }
 }
 
@@ -857,7 +918,7 @@ typedef struct {
     const sl_raceway_model_t *m;
     const double *kmat, *w0;
     double f[NDOF];
-    int z;
+    int z, nw;                   /* balls; the rings' unknowns (z, or 2 z with the radial ones) */
     eval_t ev;
     double *u, *kw, *a, *y, *yy; /* work */
     double kw_magnitude;         /* the last potential()'s largest sum_j |K_ij u_j|, N */
@@ -868,23 +929,35 @@ typedef struct {
 static double potential(solver_t *s, const double *x, const double *w, double *gx, double *gw)
 {
     evaluate(s->m, x, w, &s->ev);
-    double e = s->ev.energy + ring_energy(s->kmat, s->z, w, s->w0, s->u, s->kw, &s->kw_magnitude);
+    double e = s->ev.energy + ring_energy(s->kmat, s->nw, w, s->w0, s->u, s->kw, &s->kw_magnitude);
     for (int i = 0; i < NDOF; i++) {
         e -= s->f[i] * x[i];
         gx[i] = s->ev.gx[i] - s->f[i];
     }
-    for (int j = 0; j < s->z; j++) gw[j] = s->ev.gw[j] + s->kw[j];
+    for (int j = 0; j < s->nw; j++) gw[j] = s->ev.gw[j] + s->kw[j];
     return e;
+}
+
+/* the rings' block of the Hessian, A = K + the contacts' (nw x nw: their diagonal and, with the
+ * radial unknowns, ball j's axial-radial cross term at (j, z + j)) */
+static void ring_hessian(const double *kmat, const eval_t *ev, int z, double *a)
+{
+    int nw = ev->nw;
+    for (int i = 0; i < nw; i++) {
+        memcpy(a + (size_t)i * nw, kmat + (size_t)i * nw, sizeof(double) * (size_t)nw);
+        a[(size_t)i * nw + i] += ev->hww[i];
+    }
+    for (int j = 0; nw > z && j < z; j++) {
+        a[(size_t)j * nw + z + j] += ev->hwu[j];
+        a[(size_t)(z + j) * nw + j] += ev->hwu[j];
+    }
 }
 
 /* the Newton step (px, pw) from the Hessian at the last potential(): Schur complement on x */
 static int newton_step(solver_t *s, const double *gx, const double *gw, double *px, double *pw)
 {
-    int z = s->z;
-    for (int i = 0; i < z; i++) {
-        memcpy(s->a + (size_t)i * z, s->kmat + (size_t)i * z, sizeof(double) * (size_t)z);
-        s->a[(size_t)i * z + i] += s->ev.hww[i];
-    }
+    int z = s->nw;
+    ring_hessian(s->kmat, &s->ev, s->z, s->a);
     if (!cholesky(s->a, z)) return 0;
     for (int i = 0; i < NDOF; i++) { /* Y = A^-1 B' */
         for (int j = 0; j < z; j++) s->yy[(size_t)i * z + j] = s->ev.hxw[(size_t)i * z + j];
@@ -932,7 +1005,7 @@ static double residual_of(const double *gx, const double *gw, int z, double fsca
 /* Newton with backtracking on the convex potential; x and w in, the equilibrium out */
 static int newton(solver_t *s, double *x, double *w, double fscale, double *residual, int *iterations)
 {
-    int z = s->z, st = SL_ECHECK;
+    int z = s->nw, st = SL_ECHECK; /* the rings' unknowns */
     double *gw = malloc(sizeof(double) * (size_t)z), *pw = malloc(sizeof(double) * (size_t)z);
     double *wt = malloc(sizeof(double) * (size_t)z), *gwt = malloc(sizeof(double) * (size_t)z);
     if (!gw || !pw || !wt || !gwt) {
@@ -1036,18 +1109,19 @@ static void split_at(split_t *p, const double *y, const double *v)
         for (int m = 0; m < p->nm; m++) t += p->us[(size_t)m * z + j] * y[NDOF + m];
         p->we[j] = t;
     }
+    for (int j = z; j < p->s->nw; j++) p->we[j] = v[j]; /* the radial field (no rigid modes apart) */
 }
 
 /* the potential U_c(xe, we) + 1/2 a' S a + 1/2 v' C_e^-1 v - F.x and its gradient (gy, gv) */
 static double split_potential(split_t *p, const double *y, const double *v, double *gy, double *gv)
 {
     solver_t *s = p->s;
-    int z = s->z;
+    int z = s->z, nw = s->nw;
     split_at(p, y, v);
     evaluate(s->m, p->xe, p->we, &s->ev);
     double e = s->ev.energy;
-    for (int j = 0; j < z; j++) s->u[j] = 0.0;
-    e += ring_energy(p->ke, z, v, s->u, s->y, s->kw, &s->kw_magnitude); /* 1/2 v' K_e v, K_e v into kw */
+    for (int j = 0; j < nw; j++) s->u[j] = 0.0;
+    e += ring_energy(p->ke, nw, v, s->u, s->y, s->kw, &s->kw_magnitude); /* 1/2 v' K_e v, K_e v into kw */
     for (int i = 0; i < NDOF; i++) {
         e -= s->f[i] * y[i];
         gy[i] = s->ev.gx[i] - s->f[i];
@@ -1060,7 +1134,7 @@ static double split_potential(split_t *p, const double *y, const double *v, doub
         gy[NDOF + m] = g + sa;
         e += 0.5 * y[NDOF + m] * sa;
     }
-    for (int j = 0; j < z; j++) gv[j] = s->ev.gw[j] + s->kw[j];
+    for (int j = 0; j < nw; j++) gv[j] = s->ev.gw[j] + s->kw[j];
     return e;
 }
 
@@ -1069,12 +1143,9 @@ static double split_potential(split_t *p, const double *y, const double *v, doub
 static int split_step(split_t *p, const double *gy, const double *gv, double *py, double *pv)
 {
     solver_t *s = p->s;
-    int z = s->z, ny = p->ny, nm = p->nm;
-    for (int i = 0; i < z; i++) {
-        memcpy(s->a + (size_t)i * z, p->ke + (size_t)i * z, sizeof(double) * (size_t)z);
-        s->a[(size_t)i * z + i] += s->ev.hww[i];
-    }
-    if (!cholesky(s->a, z)) return 0;
+    int z = s->z, nw = s->nw, ny = p->ny, nm = p->nm;
+    ring_hessian(p->ke, &s->ev, z, s->a);
+    if (!cholesky(s->a, nw)) return 0;
     /* the map of y to (xe, we): column i < 5 is x_i itself, column 5 + m is (P_m, U_m) */
     double jx[NY_MAX][NDOF], hyy[NY_MAX * NY_MAX];
     memset(jx, 0, sizeof jx);
@@ -1085,10 +1156,15 @@ static int split_step(split_t *p, const double *gy, const double *gv, double *py
         double hxu[NDOF] = {0.0};
         for (int j = 0; j < z; j++) {
             double v = ua ? ua[j] * s->ev.hww[j] : 0.0;
-            for (int i = 0; i < NDOF; i++) v += jx[a][i] * s->ev.hxw[(size_t)i * z + j];
-            p->hyv[(size_t)a * z + j] = v;
+            for (int i = 0; i < NDOF; i++) v += jx[a][i] * s->ev.hxw[(size_t)i * nw + j];
+            p->hyv[(size_t)a * nw + j] = v;
             if (ua)
-                for (int i = 0; i < NDOF; i++) hxu[i] += s->ev.hxw[(size_t)i * z + j] * ua[j];
+                for (int i = 0; i < NDOF; i++) hxu[i] += s->ev.hxw[(size_t)i * nw + j] * ua[j];
+        }
+        for (int j = z; j < nw; j++) { /* the radial field: the contacts' cross term with the axial U_a */
+            double v = ua ? ua[j - z] * s->ev.hwu[j - z] : 0.0;
+            for (int i = 0; i < NDOF; i++) v += jx[a][i] * s->ev.hxw[(size_t)i * nw + j];
+            p->hyv[(size_t)a * nw + j] = v;
         }
         for (int b = 0; b <= a; b++) { /* jx_a' hxx jx_b + jx_b . hxu_a + jx_a . hxu_b + U_a diag(hww) U_b */
             const double *ub = b >= NDOF ? p->us + (size_t)(b - NDOF) * z : NULL;
@@ -1099,7 +1175,7 @@ static int split_step(split_t *p, const double *gy, const double *gv, double *py
             if (ub)
                 for (int j = 0; j < z; j++) {
                     double hb = 0.0;
-                    for (int i = 0; i < NDOF; i++) hb += jx[a][i] * s->ev.hxw[(size_t)i * z + j];
+                    for (int i = 0; i < NDOF; i++) hb += jx[a][i] * s->ev.hxw[(size_t)i * nw + j];
                     v += hb * ub[j] + (ua ? ua[j] * s->ev.hww[j] * ub[j] : 0.0);
                 }
             if (a >= NDOF && b >= NDOF) v += p->sm[(size_t)(a - NDOF) * nm + (b - NDOF)];
@@ -1107,18 +1183,18 @@ static int split_step(split_t *p, const double *gy, const double *gv, double *py
         }
     }
     for (int i = 0; i < ny; i++) { /* Y = A^-1 B' */
-        memcpy(s->yy + (size_t)i * z, p->hyv + (size_t)i * z, sizeof(double) * (size_t)z);
-        cholesky_solve(s->a, z, s->yy + (size_t)i * z);
+        memcpy(s->yy + (size_t)i * nw, p->hyv + (size_t)i * nw, sizeof(double) * (size_t)nw);
+        cholesky_solve(s->a, nw, s->yy + (size_t)i * nw);
     }
-    memcpy(s->y, gv, sizeof(double) * (size_t)z);
-    cholesky_solve(s->a, z, s->y);
+    memcpy(s->y, gv, sizeof(double) * (size_t)nw);
+    cholesky_solve(s->a, nw, s->y);
     double sc[NY_MAX * NY_MAX], rhs[NY_MAX], fac[NY_MAX * NY_MAX], trace = 0.0;
     for (int i = 0; i < ny; i++) {
         rhs[i] = -gy[i];
-        for (int j = 0; j < z; j++) rhs[i] += p->hyv[(size_t)i * z + j] * s->y[j];
+        for (int j = 0; j < nw; j++) rhs[i] += p->hyv[(size_t)i * nw + j] * s->y[j];
         for (int k = 0; k < ny; k++) {
             double v = hyy[i * ny + k];
-            for (int j = 0; j < z; j++) v -= p->hyv[(size_t)i * z + j] * s->yy[(size_t)k * z + j];
+            for (int j = 0; j < nw; j++) v -= p->hyv[(size_t)i * nw + j] * s->yy[(size_t)k * nw + j];
             sc[i * ny + k] = v;
         }
         trace += fabs(sc[i * ny + i]);
@@ -1133,9 +1209,9 @@ static int split_step(split_t *p, const double *gy, const double *gv, double *py
     }
     memcpy(py, rhs, sizeof(double) * (size_t)ny);
     cholesky_solve(fac, ny, py);
-    for (int j = 0; j < z; j++) { /* pv = -A^-1 (gv + B' py) */
+    for (int j = 0; j < nw; j++) { /* pv = -A^-1 (gv + B' py) */
         double v = -s->y[j];
-        for (int i = 0; i < ny; i++) v -= s->yy[(size_t)i * z + j] * py[i];
+        for (int i = 0; i < ny; i++) v -= s->yy[(size_t)i * nw + j] * py[i];
         pv[j] = v;
     }
     memcpy(p->fac, fac, sizeof(double) * (size_t)ny * ny);
@@ -1150,26 +1226,26 @@ static int split_step(split_t *p, const double *gy, const double *gv, double *py
 static void split_chord(split_t *p, const double *gy, const double *gv, double *py, double *pv)
 {
     solver_t *s = p->s;
-    int z = s->z, ny = p->ny;
-    memcpy(s->y, gv, sizeof(double) * (size_t)z);
-    cholesky_solve(s->a, z, s->y);
+    int nw = s->nw, ny = p->ny;
+    memcpy(s->y, gv, sizeof(double) * (size_t)nw);
+    cholesky_solve(s->a, nw, s->y);
     for (int i = 0; i < ny; i++) {
         py[i] = -gy[i];
-        for (int j = 0; j < z; j++) py[i] += p->hyv[(size_t)i * z + j] * s->y[j];
+        for (int j = 0; j < nw; j++) py[i] += p->hyv[(size_t)i * nw + j] * s->y[j];
     }
     cholesky_solve(p->fac, ny, py);
-    for (int j = 0; j < z; j++) {
+    for (int j = 0; j < nw; j++) {
         double v = -s->y[j];
-        for (int i = 0; i < ny; i++) v -= s->yy[(size_t)i * z + j] * py[i];
+        for (int i = 0; i < ny; i++) v -= s->yy[(size_t)i * nw + j] * py[i];
         pv[j] = v;
     }
 }
 
-static double split_residual(const double *gy, int ny, const double *gv, int z, double fscale)
+static double split_residual(const double *gy, int ny, const double *gv, int nw, double fscale)
 {
     double r = 0.0;
     for (int i = 0; i < ny; i++) r = fmax(r, fabs(gy[i]));
-    for (int j = 0; j < z; j++) r = fmax(r, fabs(gv[j]));
+    for (int j = 0; j < nw; j++) r = fmax(r, fabs(gv[j]));
     return r / fscale;
 }
 
@@ -1177,19 +1253,19 @@ static double split_residual(const double *gy, int ny, const double *gv, int z, 
 static int newton_split(split_t *p, double *y, double *v, double fscale, double *residual, int *iterations)
 {
     solver_t *s = p->s;
-    int z = s->z, ny = p->ny, st = SL_ECHECK;
-    double *gv = malloc(sizeof(double) * (size_t)z), *pv = malloc(sizeof(double) * (size_t)z);
-    double *vt = malloc(sizeof(double) * (size_t)z), *gvt = malloc(sizeof(double) * (size_t)z);
+    int nw = s->nw, ny = p->ny, st = SL_ECHECK;
+    double *gv = malloc(sizeof(double) * (size_t)nw), *pv = malloc(sizeof(double) * (size_t)nw);
+    double *vt = malloc(sizeof(double) * (size_t)nw), *gvt = malloc(sizeof(double) * (size_t)nw);
     if (!gv || !pv || !vt || !gvt) {
         st = SL_ENOMEM;
         goto out;
     }
     double gy[NY_MAX], py[NY_MAX], yt[NY_MAX], gyt[NY_MAX], et;
-    size_t ys = sizeof(double) * (size_t)ny, vs = sizeof(double) * (size_t)z;
+    size_t ys = sizeof(double) * (size_t)ny, vs = sizeof(double) * (size_t)nw;
     double e = split_potential(p, y, v, gy, gv);
     p->have_factor = 0;
     for (*iterations = 0; *iterations < s->newton_max; (*iterations)++) {
-        *residual = split_residual(gy, ny, gv, z, fscale);
+        *residual = split_residual(gy, ny, gv, nw, fscale);
         if (*residual < 1e-10) {
             st = SL_OK;
             break;
@@ -1197,9 +1273,9 @@ static int newton_split(split_t *p, double *y, double *v, double fscale, double 
         if (p->have_factor && *residual < CHORD_BELOW) { /* the chord step, taken while it quarters the residual */
             split_chord(p, gy, gv, py, pv);
             for (int i = 0; i < ny; i++) yt[i] = y[i] + py[i];
-            for (int j = 0; j < z; j++) vt[j] = v[j] + pv[j];
+            for (int j = 0; j < nw; j++) vt[j] = v[j] + pv[j];
             et = split_potential(p, yt, vt, gyt, gvt);
-            if (split_residual(gyt, ny, gvt, z, fscale) < 0.25 * *residual) {
+            if (split_residual(gyt, ny, gvt, nw, fscale) < 0.25 * *residual) {
                 memcpy(y, yt, ys), memcpy(v, vt, vs), memcpy(gy, gyt, ys), memcpy(gv, gvt, vs);
                 e = et;
                 continue;
@@ -1210,14 +1286,14 @@ static int newton_split(split_t *p, double *y, double *v, double fscale, double 
         double slope = 0.0, t = 1.0;
         et = e;
         for (int i = 0; i < ny; i++) slope += gy[i] * py[i];
-        for (int j = 0; j < z; j++) slope += gv[j] * pv[j];
+        for (int j = 0; j < nw; j++) slope += gv[j] * pv[j];
         int accepted = 0;
         for (int ls = 0; ls < 40; ls++, t *= 0.5) { /* Armijo, or the full step halving the residual */
             for (int i = 0; i < ny; i++) yt[i] = y[i] + t * py[i];
-            for (int j = 0; j < z; j++) vt[j] = v[j] + t * pv[j];
+            for (int j = 0; j < nw; j++) vt[j] = v[j] + t * pv[j];
             et = split_potential(p, yt, vt, gyt, gvt);
             if (et <= e + 1e-4 * t * slope ||
-                (ls == 0 && split_residual(gyt, ny, gvt, z, fscale) < 0.5 * split_residual(gy, ny, gv, z, fscale))) {
+                (ls == 0 && split_residual(gyt, ny, gvt, nw, fscale) < 0.5 * split_residual(gy, ny, gv, nw, fscale))) {
                 accepted = 1;
                 break;
             }
@@ -1277,7 +1353,7 @@ static void result_fill(const sl_raceway_model_t *m, const sl_ring_model_t *rm, 
         for (int j = 0; j < z; j++)
             for (int p = 0; p < 2; p++) {
                 double dr, dz, drx[NDOF], dzx[NDOF];
-                line_at(m, row, j, p == 0 ? 1.0 : -1.0, x, w[j], &dr, &dz, drx, dzx);
+                line_at(m, row, j, p == 0 ? 1.0 : -1.0, x, w[j], rm->radial ? w[z + j] : 0.0, &dr, &dz, drx, dzx);
                 double q = contact_q(m, dr, dz), alpha = atan2(dz, dr); /* the centre line's slope */
                 if (p == 0 && q1) q1[row * z + j] = q;
                 if (p == 1 && q2) q2[row * z + j] = q;
@@ -1320,18 +1396,23 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     disp_to_x(m, &r->rigid.disp, x);
     solver_t s;
     memset(&s, 0, sizeof s);
-    double *wv = calloc((size_t)z, sizeof(double)), *kmat = malloc(sizeof(double) * (size_t)z * z);
-    double *work = malloc(sizeof(double) * (size_t)z * z), *gwc = calloc((size_t)z, sizeof(double));
-    s.ev.gw = malloc(sizeof(double) * (size_t)z);
-    s.ev.hww = malloc(sizeof(double) * (size_t)z);
-    s.ev.hxw = malloc(sizeof(double) * (size_t)z * NDOF);
-    s.u = malloc(sizeof(double) * (size_t)z);
-    s.kw = malloc(sizeof(double) * (size_t)z);
-    s.a = malloc(sizeof(double) * (size_t)z * z);
-    s.y = malloc(sizeof(double) * (size_t)z);
-    s.yy = malloc(sizeof(double) * (size_t)z * NDOF);
+    int nw = rm->radial && rm->radial_stiffness ? 2 * z : z; /* the rings' unknowns: axial, then radial */
+    double *wv = calloc((size_t)nw, sizeof(double)), *kmat = calloc((size_t)nw * nw, sizeof(double));
+    double *work = malloc(sizeof(double) * (size_t)z * z), *gwc = calloc((size_t)nw, sizeof(double));
+    double *w0 = calloc((size_t)nw, sizeof(double)), *ke = NULL;
+    s.ev.nw = nw;
+    s.ev.gw = malloc(sizeof(double) * (size_t)nw);
+    s.ev.hww = malloc(sizeof(double) * (size_t)nw);
+    s.ev.hxw = malloc(sizeof(double) * (size_t)nw * NDOF);
+    s.ev.hwu = malloc(sizeof(double) * (size_t)z);
+    s.u = malloc(sizeof(double) * (size_t)nw);
+    s.kw = malloc(sizeof(double) * (size_t)nw);
+    s.a = malloc(sizeof(double) * (size_t)nw * nw);
+    s.y = malloc(sizeof(double) * (size_t)nw);
+    s.yy = malloc(sizeof(double) * (size_t)nw * NDOF);
     st = SL_ENOMEM;
-    if (!wv || !kmat || !work || !gwc || !s.ev.gw || !s.ev.hww || !s.ev.hxw || !s.u || !s.kw || !s.a || !s.y || !s.yy)
+    if (!wv || !kmat || !work || !gwc || !w0 || !s.ev.gw || !s.ev.hww || !s.ev.hxw || !s.ev.hwu || !s.u || !s.kw ||
+        !s.a || !s.y || !s.yy)
         goto out;
     if (rm->rigid) { /* the rigid rings: raceway.c's solution itself */
         result_fill(m, rm, x, wv, NULL, r, q1, q2);
@@ -1358,8 +1439,20 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
                      : sl_diag_set(diag, SL_EINVAL, NULL, 0, "the rings' compliance at the balls is not positive definite");
         goto out;
     }
+    if (nw > z) { /* the axial block spread to rows of nw, the radial block beside it: K = diag(C^-1, C_u^-1) */
+        if (!(ke = calloc((size_t)nw * nw, sizeof(double)))) goto out;
+        for (int i = z - 1; i >= 0; i--) /* the last row first: a row's new place is at or after its old */
+            memmove(kmat + (size_t)i * nw, kmat + (size_t)i * z, sizeof(double) * (size_t)z);
+        for (int i = 0; i < z; i++) {
+            memset(kmat + (size_t)i * nw + z, 0, sizeof(double) * (size_t)z);
+            memcpy(kmat + (size_t)(z + i) * nw + z, rm->radial_stiffness + (size_t)i * z, sizeof(double) * (size_t)z);
+            if (rm->elastic_stiffness) memcpy(ke + (size_t)i * nw, rm->elastic_stiffness + (size_t)i * z, sizeof(double) * (size_t)z);
+            memcpy(ke + (size_t)(z + i) * nw + z, rm->radial_stiffness + (size_t)i * z, sizeof(double) * (size_t)z);
+        }
+    }
+    memcpy(w0, rm->w0, sizeof(double) * (size_t)z); /* radial: no initial gap */
     memcpy(wv, rm->w0, sizeof(double) * (size_t)z); /* the rigid rings seated on their faces */
-    s.m = m, s.kmat = kmat, s.w0 = rm->w0, s.z = z;
+    s.m = m, s.kmat = kmat, s.w0 = w0, s.z = z, s.nw = nw;
     s.newton_max = rm->newton_max > 0 ? rm->newton_max : NEWTON_MAX;
     double f[NDOF] = {load->fa, load->fr, load->m / rr, load->fr_t, load->m_t / rr};
     memcpy(s.f, f, sizeof f);
@@ -1368,10 +1461,10 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     if (!(fscale > 0.0)) fscale = m->k_pair * pow(m->g.ball_diameter * 1e-3, 1.5) * z; /* no load: a small Hertz load */
     if (split) {
         split_t sp = {&s, rm->modes, NDOF + rm->modes, rm->mode_rigid, rm->mode_shape, rm->mode_stiffness,
-                      rm->elastic_stiffness, {0.0}, wv, malloc(sizeof(double) * (size_t)(NDOF + rm->modes) * z),
-                      {0.0}, 0};
-        double y[NY_MAX] = {0.0}, *v = calloc((size_t)z, sizeof(double));
-        double *yy = realloc(s.yy, sizeof(double) * (size_t)(NDOF + rm->modes) * z);
+                      nw > z ? ke : rm->elastic_stiffness, {0.0}, wv,
+                      malloc(sizeof(double) * (size_t)(NDOF + rm->modes) * nw), {0.0}, 0};
+        double y[NY_MAX] = {0.0}, *v = calloc((size_t)nw, sizeof(double));
+        double *yy = realloc(s.yy, sizeof(double) * (size_t)(NDOF + rm->modes) * nw);
         wbody = calloc((size_t)z, sizeof(double));
         if (yy) s.yy = yy;
         memcpy(y, x, sizeof x);
@@ -1392,7 +1485,7 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
         sl_diag_set(diag, SL_ECHECK, NULL, 0, "the flexible rings' equilibrium did not converge (residual %.3g)",
                     r->residual);
     evaluate(m, x, wv, &s.ev);
-    memcpy(gwc, s.ev.gw, sizeof(double) * (size_t)z);
+    memcpy(gwc, s.ev.gw, sizeof(double) * (size_t)nw);
     result_fill(m, rm, x, wv, gwc, r, q1, q2);
     if (split) { /* the structures' displacement; the rings' whole deflection, body and elastic */
         r->disp.axial = xs[0], r->disp.radial = xs[1], r->disp.tilt = xs[2] / rr;
@@ -1403,8 +1496,8 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
     if (f_axial) memcpy(f_axial, gwc, sizeof(double) * (size_t)z); /* dU/dw_j: the contacts' axial force */
 out:
     if (st == SL_OK && w && rm->rigid) memset(w, 0, sizeof(double) * (size_t)z);
-    free(wv), free(kmat), free(work), free(gwc), free(wbody);
-    free(s.ev.gw), free(s.ev.hww), free(s.ev.hxw), free(s.u), free(s.kw), free(s.a), free(s.y), free(s.yy);
+    free(wv), free(kmat), free(work), free(gwc), free(wbody), free(w0), free(ke);
+    free(s.ev.gw), free(s.ev.hww), free(s.ev.hxw), free(s.ev.hwu), free(s.u), free(s.kw), free(s.a), free(s.y), free(s.yy);
     return st;
 }
 

@@ -143,6 +143,10 @@ typedef struct {
     double *mode_shape;          /* modes x Z: each mode's elastic part at the balls per m of amplitude */
     double *mode_stiffness;      /* modes x modes, N/m: S_k, block-diagonal */
     double *elastic_stiffness;   /* Z x Z, N/m: C_e^-1, the rings' elastic compliance at the balls inverted */
+    /* the rings in their plane (a level-1 ring with radial_foundation > 0): the radial unknowns u beside w */
+    int radial;                  /* 1: C_u given, the solve in x, w and u */
+    double *radial_compliance;   /* Z x Z, m/N: both rings' in-plane compliance on their radial beds, summed */
+    double *radial_stiffness;    /* Z x Z, N/m: its inverse */
 } sl_ring_model_t;
 
 /* Validate the rings and compute the model at the raceway's ball positions (m: its Z, Dpw,
