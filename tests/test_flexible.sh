@@ -13,6 +13,8 @@
 # takes the check structure_deflection into its verdict, the raceway checks on the flexible rings;
 # a structure on the undercarriage (frame="lower") in a slewing measured history reads its table
 # turned by q1: the run's Qmax equals `distribution` of the table turned by hand, whole or split.
+# A radial bed (radial-stiffness) lowers a radial load's Qmax below the radially rigid support's (the
+# load zone widens, Harris' cos psi_l = e / delta_r at a larger delta_r); bad radial beds are refused.
 # usage: test_flexible.sh path/to/slewlife   (run from the source folder)
 set -u
 SL=$1
@@ -62,8 +64,34 @@ make_case "$T/b6.xml" '<structure unit="mm"><ring side="inner" condensed="missin
 make_case "$T/b7.xml" '<structure unit="mm" stress-unit="MPa"><ring side="inner" frame="side" width="80" height="70" stiffness="2000"/></structure>'
 expect_status 2 "an unknown frame" "$SL" distribution "$T/b7.xml" --load $LOAD
 grep -q "frame" "$T/err" && ok || bad "frame: $(cat "$T/err")"
+# the radial bed (ring.h radial): out of range, on a condensed matrix, i-inplane beside width and height
+make_case "$T/b8.xml" '<structure unit="mm" stress-unit="MPa"><ring side="inner" width="80" height="70" stiffness="2000" radial-stiffness="1e-9"/></structure>'
+expect_status 2 "radial stiffness out of range" "$SL" distribution "$T/b8.xml" --load $LOAD
+grep -q "radial-stiffness: .* out of range" "$T/err" && ok || bad "radial range: $(cat "$T/err")"
+make_case "$T/b9.xml" '<structure unit="mm" stress-unit="MPa"><ring side="inner" condensed="missing.txt" radial-stiffness="2000"/></structure>'
+expect_status 2 "a radial bed on a condensed matrix" "$SL" distribution "$T/b9.xml" --load $LOAD
+grep -q "radial-stiffness, <stiffness> points" "$T/err" && ok || bad "radial condensed: $(cat "$T/err")"
+make_case "$T/b10.xml" '<structure unit="mm" stress-unit="MPa"><ring side="inner" width="80" height="70" i-inplane="3e6" stiffness="2000" radial-stiffness="2000"/></structure>'
+expect_status 2 "i-inplane with width and height" "$SL" distribution "$T/b10.xml" --load $LOAD
+grep -q "i-inplane: give the section" "$T/err" && ok || bad "i-inplane: $(cat "$T/err")"
 expect_status 3 "a missing matrix file" "$SL" distribution "$T/b6.xml" --load $LOAD
 grep -q "missing.txt" "$T/err" && ok || bad "missing file: $(cat "$T/err")"
+
+# ---- a radial bed: the ring bends in its plane too, the balls' radial forces spread (ring.h radial):
+# under a radial load the flexible Qmax falls below the radially rigid support's; a ring given by its
+# properties takes i-bending for i-inplane, said once
+make_case "$T/rad0.xml" '<structure unit="mm" stress-unit="MPa"><ring side="inner" width="80" height="70" stiffness="1e5"/></structure>'
+make_case "$T/rad1.xml" '<structure unit="mm" stress-unit="MPa"><ring side="inner" width="80" height="70" stiffness="1e5" radial-stiffness="500"/></structure>'
+expect_status 0 "radially rigid" "$SL" distribution "$T/rad0.xml" --load 50e3,300e3,0 -o "$T/rad0.json"
+expect_status 0 "a radial bed" "$SL" distribution "$T/rad1.xml" --load 50e3,300e3,0 -o "$T/rad1.json"
+"$PY" - "$T/rad0.json" "$T/rad1.json" <<'PY' && ok || bad "a radial bed does not lower the radial load's Qmax"
+import json, sys
+a, b = (json.load(open(p))["flexible"]["q_max"]["value"] for p in sys.argv[1:3])
+assert b < 0.99 * a, (a, b)
+PY
+make_case "$T/rad2.xml" '<structure unit="mm" stress-unit="MPa"><ring side="inner" i-bending="3e6" torsion="3e6" stiffness="1e5" radial-stiffness="500"/></structure>'
+expect_status 0 "a radial bed, the section's properties" "$SL" distribution -v "$T/rad2.xml" --load 50e3,300e3,0
+grep -c "in-plane I taken as its i-bending" "$T/err" | grep -qx 1 && ok || bad "the i-inplane default not said once: $(cat "$T/err")"
 
 # ---- no structure: no "flexible" key --------------------------------------------------------
 make_case "$T/rigid.xml" ''

@@ -83,6 +83,14 @@ static void test_bad_input(void)
     CHECK(sl_ring_model_init(&rm, &m, &r, NULL, &d) == SL_EINVAL);
     CHECK_CONTAINS(d.message, "ascend");
     r = beam_ring(1e9);
+    r.radial_foundation = -1e9;
+    CHECK(sl_ring_model_init(&rm, &m, &r, NULL, &d) == SL_EINVAL);
+    CHECK_CONTAINS(d.message, "inner ring: the radial stiffness");
+    r = beam_ring(1e9);
+    r.i_inplane = NAN;
+    CHECK(sl_ring_model_init(&rm, &m, NULL, &r, &d) == SL_EINVAL);
+    CHECK_CONTAINS(d.message, "outer ring: the radial stiffness and the in-plane I");
+    r = beam_ring(1e9);
     r.bolt_stiffness = 1e9; /* without their number */
     CHECK(sl_ring_model_init(&rm, &m, &r, NULL, &d) == SL_EINVAL);
     CHECK_CONTAINS(d.message, "number of bolts");

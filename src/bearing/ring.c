@@ -189,6 +189,10 @@ static int validate(const sl_ring_t *r, const char *name, sl_diag_t *diag)
         } else if (!(r->foundation > 0.0) || !isfinite(r->foundation)) {
             return sl_diag_set(diag, SL_EINVAL, NULL, 0, "%s ring: the structure's stiffness must be above 0", name);
         }
+        if (!(r->radial_foundation >= 0.0) || !isfinite(r->radial_foundation) || !(r->i_inplane >= 0.0) ||
+            !isfinite(r->i_inplane))
+            return sl_diag_set(diag, SL_EINVAL, NULL, 0, "%s ring: the radial stiffness and the in-plane I must not be "
+                               "negative", name);
         if (r->bolt_stiffness < 0.0 || (r->bolt_stiffness > 0.0 && r->bolts < 1))
             return sl_diag_set(diag, SL_EINVAL, NULL, 0, "%s ring: bolt stiffness needs the number of bolts", name);
     }

@@ -19,9 +19,19 @@
  * (Hetenyi, Beams on Elastic Foundation, 1946, the ring on an elastic foundation; Fourier
  * series of the point load).  A varying foundation couples them: Galerkin on the harmonics
  * 0..N (cos and sin), the foundation's matrix R int k phi_a phi_b dtheta by the trapezoidal rule
- * on a fine grid, one solve per ball position.  In-plane (radial) bending is not in the
- * equilibrium: the ball's radial force component is taken by the rings as rigid; the in-plane
- * ring itself is sl_ring_inplane_pinch (its harmonics, tested against Roark).
+ * on a fine grid, one solve per ball position.
+ * In plane: a ring given a radial bed k_r (radial_foundation, uniform) also bends in its plane, its
+ * harmonics sl_ring_inplane_stiffness (bending E I_z, hoop E A, shear in series) on the bed in
+ * parallel, the rings' relative radial displacement at the balls u = -C_u g_u (C_u both rings'
+ * sl_ring_radial_deflection at the balls' spacing, summed; g_u the contacts' radial forces, q cos
+ * alpha): u enters the contact's radial approach as w its axial one, so the compression changes by
+ * cos alpha du + sin alpha dw (alpha from the radial plane); the solve carries u beside w.  Without
+ * a bed (radial_foundation 0, the default) the radial support is rigid: the ring bolted to a flange
+ * plate is held in the plate's own plane, whose membrane stiffness (the hole in a plate under
+ * pressure: E t / ((1 + nu) R), Lame; Timoshenko and Goodier, Theory of Elasticity, 1951, the thick
+ * cylinder, b -> infinity) is ~1e10 N/m^2 for t = 40 mm at R = 0.6 m, hundreds of times the ring's
+ * own in-plane k_2 ~ 9 E I_z / R^4; the rigid support is the bound that gives the higher Qmax (the
+ * radial give only widens the load zone), and the plate's thickness is not in the case.
  * Level 2: the condensed (reduced) stiffness matrix of ring and structure at the raceway's
  * nodes (axial degrees of freedom, from a finite-element model: Guyan's K_rr - K_ri K_ii^-1 K_ir),
  * inverted to the compliance at the nodes, or that compliance itself (the axial deflections of

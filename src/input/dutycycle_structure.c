@@ -98,13 +98,16 @@ static int read_table(loader_t *ld, const xmlNode *ring, const char *field, cons
 static int read_section(loader_t *ld, const xmlNode *node, const char *f, double ls, sl_ring_t *r)
 {
     double w = 0.0, h = 0.0;
-    int has_w, has_h, has_a, has_i, has_j, st;
+    int has_w, has_h, has_a, has_i, has_j, has_z, st;
     if ((st = number_in(ld, node, f, "width", ls, 1e-3, 1.0, 0, &w, &has_w)) ||
         (st = number_in(ld, node, f, "height", ls, 1e-3, 1.0, 0, &h, &has_h)) ||
         (st = number_in(ld, node, f, "area", ls * ls, 0.0, 1.0, 0, &r->area, &has_a)) ||
         (st = number_in(ld, node, f, "i-bending", pow(ls, 4.0), 0.0, 0.1, 1, &r->i_bending, &has_i)) ||
-        (st = number_in(ld, node, f, "torsion", pow(ls, 4.0), 0.0, 0.1, 1, &r->torsion, &has_j)))
+        (st = number_in(ld, node, f, "torsion", pow(ls, 4.0), 0.0, 0.1, 1, &r->torsion, &has_j)) ||
+        (st = number_in(ld, node, f, "i-inplane", pow(ls, 4.0), 0.0, 0.1, 1, &r->i_inplane, &has_z)))
         return st;
+    if (has_w && has_z)
+        return dcx_fail(ld, node, "%si-inplane: give the section as width and height or as properties, not both", f);
     if (has_w != has_h) return dcx_fail(ld, node, "%swidth and height: a rectangular section needs both", f);
     if (has_w && (has_i || has_j))
         return dcx_fail(ld, node, "%si-bending, torsion: give the section as width and height or as properties, "
@@ -115,6 +118,7 @@ static int read_section(loader_t *ld, const xmlNode *node, const char *f, double
     if (has_w) {
         double a;
         sl_ring_rectangle(w, h, &a, &r->i_bending, &r->torsion, NULL);
+        r->i_inplane = h * w * w * w / 12.0; /* about the axis-parallel axis: h b^3 / 12, b radial (bending in plane) */
         if (!has_a) r->area = a;
     }
     return SL_OK;
@@ -167,7 +171,7 @@ static int read_ring(loader_t *ld, const xmlNode *node, const char *bf, double l
     memset(r, 0, sizeof *r);
     r->kind = SL_RING_BEAM;
     double as;
-    int has_c, has_k, has_b, has_n, has_wave, has_order;
+    int has_c, has_k, has_b, has_n, has_wave, has_order, has_r;
     if ((st = dcx_attr_unit(ld, node, f, "angle-unit", SL_UNIT_ANGLE, &as)) ||
         (st = file_attr(ld, node, f, "condensed", s->condensed[k], sizeof s->condensed[k], &has_c)) ||
         (st = file_attr(ld, node, f, "condensed-angles", s->condensed_angles[k], sizeof s->condensed_angles[k],
@@ -186,6 +190,7 @@ static int read_ring(loader_t *ld, const xmlNode *node, const char *bf, double l
     if ((st = number_in(ld, node, f, "radius", ls, 0.05, 10.0, 0, &r->radius, &present)) ||
         (st = number_in(ld, node, f, "youngs-modulus", ss, 50e9, 500e9, 0, &r->youngs_modulus, &present)) ||
         (st = number_in(ld, node, f, "stiffness", ss, 1e4, 1e18, 0, &r->foundation, &has_k)) ||
+        (st = number_in(ld, node, f, "radial-stiffness", ss, 1e4, 1e18, 0, &r->radial_foundation, &has_r)) ||
         (st = number_in(ld, node, f, "bolt-stiffness", 1.0, 1e6, 1e12, 0, &r->bolt_stiffness, &has_b)) ||
         (st = integer_in(ld, node, f, "bolts", 3, 1000, &r->bolts, &has_n)) ||
         (st = number_in(ld, node, f, "waviness-amplitude", ls, -5e-3, 5e-3, 0, &r->wave_amplitude, &has_wave)) ||
@@ -208,13 +213,15 @@ static int read_ring(loader_t *ld, const xmlNode *node, const char *bf, double l
                          (int)rotating == k, r)))
         return st;
     if (has_c) { /* level 2: the matrix stands for ring and structure */
-        if (has_k || r->foundation_table.n > 0 || has_b)
-            return dcx_fail(ld, node, "%scondensed: the matrix is ring and structure; stiffness, <stiffness> points "
-                            "and bolts belong to the beam model", f);
+        if (has_k || r->foundation_table.n > 0 || has_b || has_r)
+            return dcx_fail(ld, node, "%scondensed: the matrix is ring and structure; stiffness, radial-stiffness, "
+                            "<stiffness> points and bolts belong to the beam model", f);
         r->kind = SL_RING_CONDENSED;
         return SL_OK;
     }
     if ((st = read_section(ld, node, f, ls, r))) return st;
+    if (has_r && !(r->i_inplane > 0.0))
+        dcx_note_default(ld, "structure: a ring's in-plane I taken as its i-bending where i-inplane is not given");
     if (has_k == (r->foundation_table.n > 0))
         return dcx_fail(ld, node, "%sstiffness: give the structure's stiffness per unit length either uniform "
                         "(stiffness) or as <stiffness> points", f);
