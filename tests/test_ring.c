@@ -230,6 +230,72 @@ static void test_inplane_rigid_limit(void)
     }
 }
 
+/* pure Fa on rings stiff axially and soft in their plane, written out by hand: every ball carries
+ * the same Q at the contact angle alpha of its centre line, so (statics, springs in series)
+ *   z Q sin alpha = Fa,   u = -c Q cos alpha   (the rings' radial give, the same at every ball),
+ *   dr = A0 cos a0 + u, dz = A0 sin a0 + x0, Q = K (|(dr, dz)| - A)^1.5, alpha = atan2(dz, dr),
+ * c the sum of a row of C_u: the uniform ball load's harmonics are those of z, 2 z, ... (the balls'
+ * Fourier aliasing, sum_j cos(n 2 pi j / z) = z where z divides n, else 0), so per ring
+ *   c = z / (2 pi R (k_r + E A / R^2)) + sum_{n = z, 2 z ..<= nh} z / (pi R (k_r + k_n)),
+ * the hoop's n = 0 on the bed and the ring's harmonics by sl_ring_inplane_stiffness (tested above);
+ * the two equations solved here by bisection, nested */
+static double hoop_axial(const sl_raceway_model_t *m, double u, double fa, double *q, double *alpha)
+{
+    double lo = -m->a_contact, hi = m->a_contact; /* x0 such that z Q sin alpha = Fa */
+    for (int it = 0; it < 200; it++) {
+        double x0 = 0.5 * (lo + hi), dr = m->line_r0 + u, dz = m->line_z0 + x0, len = sqrt(dr * dr + dz * dz);
+        double d = len - m->a_contact, qq = d > 0.0 ? m->k_pair * d * sqrt(d) : 0.0;
+        *q = qq, *alpha = atan2(dz, dr);
+        if (m->g.balls * qq * dz / len > fa) hi = x0;
+        else lo = x0;
+    }
+    return 0.5 * (lo + hi);
+}
+
+static void test_inplane_hoop(void)
+{
+    sl_raceway_geometry_t g = slewing(60, 0.0);
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    int z = g.balls;
+    sl_ring_t r = beam_ring(1e20);
+    r.i_bending = r.torsion = 1.0;
+    r.i_inplane = 0.06 * 0.08 * 0.08 * 0.08 / 12.0;
+    r.radial_foundation = 2e9;
+    sl_ring_model_t rm;
+    CHECK(sl_ring_model_init(&rm, &m, &r, &r, NULL) == SL_OK);
+    double radius = 0.5, c = 2.0 * z / (2.0 * PI * radius * (r.radial_foundation + sl_ring_inplane_stiffness(&r, radius, 0)));
+    for (int n = z; n <= 120; n += z) /* nh = 2 z = 120 harmonics (ring.c) */
+        c += 2.0 * z / (PI * radius * (r.radial_foundation + sl_ring_inplane_stiffness(&r, radius, n)));
+    double sum = 0.0;
+    for (int j = 0; j < z; j++) sum += rm.radial_compliance[j];
+    CHECK_CLOSE(sum, c, 1e-9, 0); /* the model's row sum against the aliasing by hand */
+    sl_raceway_load_t l = {0};
+    l.fa = 300e3;
+    double q = 0.0, alpha = 0.0, u = 0.0, ulast = 1.0;
+    for (int it = 0; it < 500 && fabs(u - ulast) > 1e-18; it++) { /* u = -c Q cos alpha, damped */
+        hoop_axial(&m, u, l.fa, &q, &alpha);
+        ulast = u;
+        u = 0.5 * u + 0.5 * (-c * q * cos(alpha));
+    }
+    CHECK(fabs(u - ulast) <= 1e-18);
+    double *q1 = malloc(sizeof(double) * z), *q2 = malloc(sizeof(double) * z);
+    sl_ring_result_t res;
+    CHECK(sl_ring_solve(&m, &rm, &l, &res, q1, q2, NULL, NULL, NULL) == SL_OK);
+    double q2max = 0.0;
+    for (int j = 0; j < z; j++) q2max = fmax(q2max, q2[j]);
+    CHECK(q2max == 0.0); /* the other pair stays open */
+    CHECK_CLOSE(q1[0], q, 1e-8, 0);
+    CHECK_CLOSE(q1[z / 3], q, 1e-8, 0);
+    CHECK_CLOSE(res.contact_angle, alpha, 1e-8, 0);
+    CHECK(u < 0.0 && q < 0.99 * res.rigid.q_max && alpha > res.rigid.contact_angle); /* the rings give apart
+                                       radially: the centre line steepens, sin alpha grows, less Q carries Fa */
+    printf("in-plane hoop: Q %.6f N (by hand %.6f), alpha %.5f deg (rigid rings' Q %.3f), u %.4g um\n", q1[0], q,
+           alpha * 180.0 / PI, res.rigid.q_max, u * 1e6);
+    free(q1), free(q2);
+    sl_ring_model_free(&rm);
+}
+
 /* a pure radial load on rings soft in their plane: the balls' compression is the rigid rings'
  * delta_r cos psi - e less the rings' radial give (through cos alpha), so the same Fr needs a larger
  * delta_r and the load zone cos psi_l = e / delta_r (Harris and Kotzalas, Essential Concepts of
@@ -1406,6 +1472,7 @@ int main(void)
     test_inplane_stiffness();
     test_inplane_rigid_limit();
     test_inplane_radial_zone();
+    test_inplane_hoop();
     test_bolt_forces();
     test_stiff_structure();
     test_read_condensed();
