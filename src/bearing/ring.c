@@ -1343,7 +1343,7 @@ static void truncation_of(const sl_raceway_model_t *m, double q, double alpha, s
 static void result_fill(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const double *x, const double *w,
                         const double *gw, sl_ring_result_t *r, double *q1, double *q2)
 {
-    int z = m->g.balls;
+    int z = m->g.balls, radial = rm->radial && rm->radial_stiffness; /* w holds u beside it (sl_ring_solve's nw) */
     double rr = 0.5 * m->g.pitch_diameter;
     r->disp.axial = x[0], r->disp.radial = x[1], r->disp.tilt = x[2] / rr;
     r->disp.radial_t = x[3], r->disp.tilt_t = x[4] / rr;
@@ -1357,7 +1357,7 @@ static void result_fill(const sl_raceway_model_t *m, const sl_ring_model_t *rm, 
         for (int j = 0; j < z; j++)
             for (int p = 0; p < 2; p++) {
                 double dr, dz, drx[NDOF], dzx[NDOF];
-                line_at(m, row, j, p == 0 ? 1.0 : -1.0, x, w[j], rm->radial ? w[z + j] : 0.0, &dr, &dz, drx, dzx);
+                line_at(m, row, j, p == 0 ? 1.0 : -1.0, x, w[j], radial ? w[z + j] : 0.0, &dr, &dz, drx, dzx);
                 double q = contact_q(m, dr, dz), alpha = atan2(dz, dr); /* the centre line's slope */
                 if (p == 0 && q1) q1[row * z + j] = q;
                 if (p == 1 && q2) q2[row * z + j] = q;
