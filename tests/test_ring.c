@@ -83,6 +83,14 @@ static void test_bad_input(void)
     CHECK(sl_ring_model_init(&rm, &m, &r, NULL, &d) == SL_EINVAL);
     CHECK_CONTAINS(d.message, "ascend");
     r = beam_ring(1e9);
+    r.radial_foundation = -1e9;
+    CHECK(sl_ring_model_init(&rm, &m, &r, NULL, &d) == SL_EINVAL);
+    CHECK_CONTAINS(d.message, "inner ring: the radial stiffness");
+    r = beam_ring(1e9);
+    r.i_inplane = NAN;
+    CHECK(sl_ring_model_init(&rm, &m, NULL, &r, &d) == SL_EINVAL);
+    CHECK_CONTAINS(d.message, "outer ring: the radial stiffness and the in-plane I");
+    r = beam_ring(1e9);
     r.bolt_stiffness = 1e9; /* without their number */
     CHECK(sl_ring_model_init(&rm, &m, &r, NULL, &d) == SL_EINVAL);
     CHECK_CONTAINS(d.message, "number of bolts");
@@ -191,6 +199,148 @@ static void test_rigid_limit(void)
         CHECK(res.q_max == res.rigid.q_max && res.ratio == 1.0);
         sl_ring_model_free(&rm);
     }
+}
+
+/* the rings in their plane (ring.h radial): stiff beds and sections give the rigid solution to 1e-9
+ * (the rigid limit, as test_rigid_limit), in the solve in x + w and in w alone */
+static void test_inplane_rigid_limit(void)
+{
+    for (int pass = 0; pass < 4; pass++) {
+        int rows = 1 + pass % 2;
+        sl_raceway_geometry_t g = slewing(60, 0.0002);
+        g.rows = rows;
+        g.row_distance = rows == 2 ? 0.05 : 0.0;
+        sl_raceway_model_t m;
+        CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+        sl_ring_t r = beam_ring(1e20);
+        r.i_bending = r.torsion = r.i_inplane = 1.0;
+        r.radial_foundation = 1e20;
+        sl_ring_model_t rm;
+        CHECK(sl_ring_model_init(&rm, &m, &r, &r, NULL) == SL_OK);
+        CHECK(rm.radial == 1 && rm.radial_stiffness != NULL);
+        if (pass >= 2) rm.modes = 0; /* the solve in w alone */
+        sl_raceway_load_t l = combined();
+        sl_ring_result_t res;
+        CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+        CHECK_CLOSE(res.q_max, res.rigid.q_max, 1e-9, 0);
+        CHECK(res.q_max_ball == res.rigid.q_max_ball && res.q_max_pair == res.rigid.q_max_pair);
+        CHECK(res.residual < 1e-9);
+        CHECK_CLOSE(res.contact_angle, res.rigid.contact_angle, 1e-9, 0);
+        sl_ring_model_free(&rm);
+    }
+}
+
+/* pure Fa on rings stiff axially and soft in their plane, written out by hand: every ball carries
+ * the same Q at the contact angle alpha of its centre line, so (statics, springs in series)
+ *   z Q sin alpha = Fa,   u = -c Q cos alpha   (the rings' radial give, the same at every ball),
+ *   dr = A0 cos a0 + u, dz = A0 sin a0 + x0, Q = K (|(dr, dz)| - A)^1.5, alpha = atan2(dz, dr),
+ * c the sum of a row of C_u: the uniform ball load's harmonics are those of z, 2 z, ... (the balls'
+ * Fourier aliasing, sum_j cos(n 2 pi j / z) = z where z divides n, else 0), so per ring
+ *   c = z / (2 pi R (k_r + E A / R^2)) + sum_{n = z, 2 z ..<= nh} z / (pi R (k_r + k_n)),
+ * the hoop's n = 0 on the bed and the ring's harmonics by sl_ring_inplane_stiffness (tested above);
+ * the two equations solved here by bisection, nested */
+static double hoop_axial(const sl_raceway_model_t *m, double u, double fa, double *q, double *alpha)
+{
+    double lo = -m->a_contact, hi = m->a_contact; /* x0 such that z Q sin alpha = Fa */
+    for (int it = 0; it < 200; it++) {
+        double x0 = 0.5 * (lo + hi), dr = m->line_r0 + u, dz = m->line_z0 + x0, len = sqrt(dr * dr + dz * dz);
+        double d = len - m->a_contact, qq = d > 0.0 ? m->k_pair * d * sqrt(d) : 0.0;
+        *q = qq, *alpha = atan2(dz, dr);
+        if (m->g.balls * qq * dz / len > fa) hi = x0;
+        else lo = x0;
+    }
+    return 0.5 * (lo + hi);
+}
+
+static void test_inplane_hoop(void)
+{
+    sl_raceway_geometry_t g = slewing(60, 0.0);
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    int z = g.balls;
+    sl_ring_t r = beam_ring(1e20);
+    r.i_bending = r.torsion = 1.0;
+    r.i_inplane = 0.06 * 0.08 * 0.08 * 0.08 / 12.0;
+    r.radial_foundation = 2e9;
+    sl_ring_model_t rm;
+    CHECK(sl_ring_model_init(&rm, &m, &r, &r, NULL) == SL_OK);
+    double radius = 0.5, c = 2.0 * z / (2.0 * PI * radius * (r.radial_foundation + sl_ring_inplane_stiffness(&r, radius, 0)));
+    for (int n = z; n <= 120; n += z) /* nh = 2 z = 120 harmonics (ring.c) */
+        c += 2.0 * z / (PI * radius * (r.radial_foundation + sl_ring_inplane_stiffness(&r, radius, n)));
+    double sum = 0.0;
+    for (int j = 0; j < z; j++) sum += rm.radial_compliance[j];
+    CHECK_CLOSE(sum, c, 1e-9, 0); /* the model's row sum against the aliasing by hand */
+    sl_raceway_load_t l = {0};
+    l.fa = 300e3;
+    double q = 0.0, alpha = 0.0, u = 0.0, ulast = 1.0;
+    for (int it = 0; it < 500 && fabs(u - ulast) > 1e-18; it++) { /* u = -c Q cos alpha, damped */
+        hoop_axial(&m, u, l.fa, &q, &alpha);
+        ulast = u;
+        u = 0.5 * u + 0.5 * (-c * q * cos(alpha));
+    }
+    CHECK(fabs(u - ulast) <= 1e-18);
+    double *q1 = malloc(sizeof(double) * z), *q2 = malloc(sizeof(double) * z);
+    sl_ring_result_t res;
+    CHECK(sl_ring_solve(&m, &rm, &l, &res, q1, q2, NULL, NULL, NULL) == SL_OK);
+    double q2max = 0.0;
+    for (int j = 0; j < z; j++) q2max = fmax(q2max, q2[j]);
+    CHECK(q2max == 0.0); /* the other pair stays open */
+    CHECK_CLOSE(q1[0], q, 1e-8, 0);
+    CHECK_CLOSE(q1[z / 3], q, 1e-8, 0);
+    CHECK_CLOSE(res.contact_angle, alpha, 1e-8, 0);
+    CHECK(u < 0.0 && q < 0.99 * res.rigid.q_max && alpha > res.rigid.contact_angle); /* the rings give apart
+                                       radially: the centre line steepens, sin alpha grows, less Q carries Fa */
+    printf("in-plane hoop: Q %.6f N (by hand %.6f), alpha %.5f deg (rigid rings' Q %.3f), u %.4g um\n", q1[0], q,
+           alpha * 180.0 / PI, res.rigid.q_max, u * 1e6);
+    free(q1), free(q2);
+    sl_ring_model_free(&rm);
+}
+
+/* a pure radial load on rings soft in their plane: the balls' compression is the rigid rings'
+ * delta_r cos psi - e less the rings' radial give (through cos alpha), so the same Fr needs a larger
+ * delta_r and the load zone cos psi_l = e / delta_r (Harris and Kotzalas, Essential Concepts of
+ * Bearing Technology, 5th ed. 2007, ch. 7, the radial load zone of a bearing with play) widens, and the
+ * most loaded ball carries less; rings soft only axially (the radial support rigid, today's model) keep
+ * the rigid rings' zone under a radial load that has no axial part */
+static void test_inplane_radial_zone(void)
+{
+    sl_raceway_geometry_t g = slewing(60, 0.0002);
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    int z = g.balls;
+    sl_raceway_load_t l = {0};
+    l.fr = 100e3;
+    double *q1 = malloc(sizeof(double) * z), *q2 = malloc(sizeof(double) * z), rq[2] = {0.0}, zone[2] = {0.0};
+    for (int soft = 0; soft < 2; soft++) {
+        sl_ring_t r = beam_ring(1e20);
+        r.i_bending = r.torsion = 1.0;
+        r.i_inplane = 0.06 * 0.04 * 0.04 * 0.04 / 12.0; /* a slender ring in its plane */
+        r.radial_foundation = soft ? 2e8 : 0.0;
+        sl_ring_model_t rm;
+        CHECK(sl_ring_model_init(&rm, &m, &r, &r, NULL) == SL_OK);
+        CHECK(rm.radial == soft);
+        sl_ring_result_t res;
+        CHECK(sl_ring_solve(&m, &rm, &l, &res, q1, q2, NULL, NULL, NULL) == SL_OK);
+        CHECK(res.residual < 1e-9);
+        int loaded = 0, rigid_loaded = 0;
+        for (int j = 0; j < z; j++) loaded += q1[j] > 0.0 || q2[j] > 0.0;
+        rq[soft] = res.ratio;
+        zone[soft] = loaded;
+        /* the rigid rings' zone from raceway.c's own element loads */
+        double rq1[1024], rq2[1024];
+        sl_raceway_result_t rr;
+        CHECK(sl_raceway_solve(&m, &l, NULL, &rr, NULL) == SL_OK);
+        sl_raceway_elements(&m, &rr.disp, rq1, rq2, NULL, NULL);
+        for (int j = 0; j < z; j++) rigid_loaded += rq1[j] > 0.0 || rq2[j] > 0.0;
+        if (!soft) CHECK(loaded == rigid_loaded && fabs(res.ratio - 1.0) < 1e-9);
+        else CHECK(loaded > rigid_loaded);
+        printf("radial zone: %s: %d of %d balls loaded (rigid %d), Qmax / rigid %.4f\n", soft ? "soft in plane" : "rigid radially",
+               loaded, z, rigid_loaded, res.ratio);
+        sl_ring_model_free(&rm);
+    }
+    CHECK(rq[1] < 0.97); /* the most loaded ball relieved */
+    CHECK(zone[1] > zone[0]);
+    free(q1), free(q2);
 }
 
 /* the balls' axial bed stiffness per unit length at the rigid solution of an axial load: dF/du of
@@ -728,6 +878,53 @@ static void test_inplane_pinch(void)
     CHECK_CLOSE(loaded / unit, -0.1488, 5e-4, 0); /* Roark's four figures */
     CHECK_CLOSE(other / unit, 0.1366, 5e-4, 0);
     CHECK_CLOSE(sl_ring_inplane_pinch(2.0 * r, e, iz, 0.0, 4000), 8.0 * loaded / 2.0, 1e-12, 0); /* R^3 */
+}
+
+/* the in-plane ring's harmonics (ring.h sl_ring_inplane_stiffness) against Castigliano's closed
+ * form of the thin ring pinched by two opposite inward loads P, written out here: cut at the
+ * diameter across the loads, normal force P/2, no shear (symmetry), M0 from the cut's rotation 0,
+ * M0 = -(P R / 2)(1 - 2/pi); at phi from the cut M = (P R / 2)(2/pi - cos phi), N = (P/2) cos phi,
+ * V = (P/2) sin phi; the loaded diameter shortens by dU/dP (four quadrants) =
+ *   P R^3 / (E I) (pi/4 - 2/pi) + (pi/4) P R / (E A) + (pi/4) P R / (kappa G A)
+ * (bending: Roark's 0.1488 P R^3 / (E I), the circular rings' table case 1 with alpha = beta = 0;
+ * hoop and shear: the thin ring's terms, Roark's alpha and beta corrections of the same case);
+ * and the straight-beam limit on a radial bed k: u(0) = P beta / (2 k), beta = (k / (4 E I_z))^(1/4)
+ * (Hetenyi, Beams on Elastic Foundation, 1946) for a ring of large radius */
+static void test_inplane_stiffness(void)
+{
+    double r = 0.6, e = 207e9, g = e / 2.6, kappa = 5.0 / 6.0, p = 1.0;
+    sl_ring_t ring = beam_ring(1e9), bend = beam_ring(1e9);
+    ring.i_inplane = 0.06 * 0.08 * 0.08 * 0.08 / 12.0; /* h b^3 / 12 about the axis-parallel axis */
+    bend.i_inplane = ring.i_inplane;
+    bend.area = 0.0; /* bending alone: the inextensional ring */
+    double iz = ring.i_inplane, a = ring.area;
+    CHECK_CLOSE(sl_ring_inplane_stiffness(&ring, r, 1), 0.0, 0.0, 0); /* the translation is free */
+    CHECK_CLOSE(sl_ring_inplane_stiffness(&ring, r, 0), e * a / (r * r), 1e-12, 0); /* the hoop */
+    CHECK(sl_ring_inplane_stiffness(&ring, r, 0) < sl_ring_inplane_stiffness(&bend, r, 0));
+    /* the two loads' series: q_0 = -2 P / (2 pi R), q_n = -2 P / (pi R) for n = 2, 4, ... */
+    double sums[2];
+    const sl_ring_t *rings[2] = {&bend, &ring};
+    for (int k = 0; k < 2; k++) {
+        double k0 = sl_ring_inplane_stiffness(rings[k], r, 0), u = -2.0 * p / (2.0 * PI * r * k0);
+        for (int n = 2; n <= 2000000; n += 2) u -= 2.0 * p / (PI * r * sl_ring_inplane_stiffness(rings[k], r, n));
+        sums[k] = -2.0 * u; /* the loaded diameter's shortening */
+    }
+    double bending = p * r * r * r / (e * iz) * (PI / 4.0 - 2.0 / PI);
+    double full = bending + PI / 4.0 * p * r / (e * a) + PI / 4.0 * p * r / (kappa * g * a);
+    CHECK_CLOSE(sums[0], bending, 1e-9, 0);
+    CHECK_CLOSE(sums[1], full, 1e-7, 0);
+    CHECK(full / bending - 1.0 > 1e-2); /* hoop and shear are seen: 3 % here */
+    CHECK_CLOSE(sums[0], 2.0 * -sl_ring_inplane_pinch(r, e, iz, 0.0, 4000), 1e-9, 0); /* the older inextensional one */
+    /* the straight-beam limit on a radial bed (area 0: bending alone) */
+    bend.radial_foundation = 1e9;
+    double radius = 50.0, beta = pow(bend.radial_foundation / (4.0 * e * iz), 0.25);
+    CHECK(beta * radius > 200.0); /* the inextensional hoop lacks the beam's n = 0 share, 1 / (pi beta R) of it */
+    CHECK_CLOSE(sl_ring_radial_deflection(&bend, radius, 0.0, 4000), beta / (2.0 * bend.radial_foundation), 5e-3, 0);
+    /* a ring stiff against its bed: a rigid ring's translation P / (pi R k) and hoop (statics) */
+    bend.radial_foundation = 1e4;
+    double u0 = sl_ring_radial_deflection(&bend, r, 0.0, 400), upi = sl_ring_radial_deflection(&bend, r, PI, 400);
+    CHECK_CLOSE(0.5 * (u0 - upi), p / (PI * r * bend.radial_foundation), 1e-4, 0); /* + n = 3, 5 ...: k_r / k_3 */
+    printf("in-plane: pinched %.6g m (closed form %.6g), bending alone %.6g\n", sums[1], full, sums[0]);
 }
 
 /* the bolts' working forces from the flexible solution (ring.h sl_ring_bolt_forces) */
@@ -1272,6 +1469,10 @@ int main(void)
 {
     test_lift_off();
     test_inplane_pinch();
+    test_inplane_stiffness();
+    test_inplane_rigid_limit();
+    test_inplane_radial_zone();
+    test_inplane_hoop();
     test_bolt_forces();
     test_stiff_structure();
     test_read_condensed();

@@ -19,9 +19,19 @@
  * (Hetenyi, Beams on Elastic Foundation, 1946, the ring on an elastic foundation; Fourier
  * series of the point load).  A varying foundation couples them: Galerkin on the harmonics
  * 0..N (cos and sin), the foundation's matrix R int k phi_a phi_b dtheta by the trapezoidal rule
- * on a fine grid, one solve per ball position.  In-plane (radial) bending is not in the
- * equilibrium: the ball's radial force component is taken by the rings as rigid; the in-plane
- * ring itself is sl_ring_inplane_pinch (its harmonics, tested against Roark).
+ * on a fine grid, one solve per ball position.
+ * In plane: a ring given a radial bed k_r (radial_foundation, uniform) also bends in its plane, its
+ * harmonics sl_ring_inplane_stiffness (bending E I_z, hoop E A, shear in series) on the bed in
+ * parallel, the rings' relative radial displacement at the balls u = -C_u g_u (C_u both rings'
+ * sl_ring_radial_deflection at the balls' spacing, summed; g_u the contacts' radial forces, q cos
+ * alpha): u enters the contact's radial approach as w its axial one, so the compression changes by
+ * cos alpha du + sin alpha dw (alpha from the radial plane); the solve carries u beside w.  Without
+ * a bed (radial_foundation 0, the default) the radial support is rigid: the ring bolted to a flange
+ * plate is held in the plate's own plane, whose membrane stiffness (the hole in a plate under
+ * pressure: E t / ((1 + nu) R), Lame; Timoshenko and Goodier, Theory of Elasticity, 1951, the thick
+ * cylinder, b -> infinity) is ~1e10 N/m^2 for t = 40 mm at R = 0.6 m, hundreds of times the ring's
+ * own in-plane k_2 ~ 9 E I_z / R^4; the rigid support is the bound that gives the higher Qmax (the
+ * radial give only widens the load zone), and the plate's thickness is not in the case.
  * Level 2: the condensed (reduced) stiffness matrix of ring and structure at the raceway's
  * nodes (axial degrees of freedom, from a finite-element model: Guyan's K_rr - K_ri K_ii^-1 K_ir),
  * inverted to the compliance at the nodes, or that compliance itself (the axial deflections of
@@ -93,6 +103,10 @@ typedef struct {
     double area;                 /* section area m^2 (transverse shear); 0 = no shear deformation */
     double i_bending;            /* second moment about the ring's radial axis (out of plane), m^4 */
     double torsion;              /* St Venant torsion constant J, m^4 */
+    double i_inplane;            /* second moment about the ring's axis-parallel axis (bending in its plane), m^4;
+                                    0 = i_bending */
+    double radial_foundation;    /* structure's radial stiffness per unit length, N/m^2 (uniform); 0 = the
+                                    radial support rigid (the ring's in-plane deflection not in the equilibrium) */
     double foundation;           /* structure's axial stiffness per unit length, N/m^2 (uniform) */
     sl_ring_table_t foundation_table; /* or this table (N/m^2), when n > 0 */
     double bolt_stiffness;       /* one bolt's axial stiffness N/m, 0 = bolts rigid */
@@ -139,6 +153,10 @@ typedef struct {
     double *mode_shape;          /* modes x Z: each mode's elastic part at the balls per m of amplitude */
     double *mode_stiffness;      /* modes x modes, N/m: S_k, block-diagonal */
     double *elastic_stiffness;   /* Z x Z, N/m: C_e^-1, the rings' elastic compliance at the balls inverted */
+    /* the rings in their plane (a level-1 ring with radial_foundation > 0): the radial unknowns u beside w */
+    int radial;                  /* 1: C_u given, the solve in x, w and u */
+    double *radial_compliance;   /* Z x Z, m/N: both rings' in-plane compliance on their radial beds, summed */
+    double *radial_stiffness;    /* Z x Z, N/m: its inverse */
 } sl_ring_model_t;
 
 /* Validate the rings and compute the model at the raceway's ball positions (m: its Z, Dpw,
@@ -288,6 +306,24 @@ int sl_ring_lift_off(const double *force, int points, double f_open, double *arc
  * here]): the loaded diameter shortens by 0.1488 P R^3 / (E I) (Castigliano: pi/4 - 2/pi), the
  * other lengthens by 0.1366 P R^3 / (E I) (2/pi - 1/2). */
 double sl_ring_inplane_pinch(double radius, double youngs_modulus, double i_inplane, double theta, int nmax);
+
+/* The free ring's stiffness in its plane against a radial line load q cos(n theta) (or sin) per
+ * unit length, N/m^2: the radial displacement's amplitude is q / k_n.  A thin curved beam, its
+ * bending (E I_z), hoop extension (E A) and Timoshenko shear (kappa G A, kappa = 5/6) in series:
+ *   1 / k_n = (R^4 / (E I_z) + R^2 / (E A) + n^2 R^2 / (kappa G A)) / (n^2 - 1)^2,  n >= 2
+ * (the harmonic's section forces by statics alone, n >= 2: N = -q R / (n^2 - 1) cos, Q = -q R n /
+ * (n^2 - 1) sin, M = q R^2 / (n^2 - 1) cos; the complementary energy of the three, Castigliano;
+ * Timoshenko, Strength of Materials I, the thin ring), k_0 = E A / R^2 (the hoop under uniform
+ * pressure, u = p R^2 / (E A)), k_1 = 0 (the ring's translation).  Area 0: bending alone (the
+ * inextensional ring, sl_ring_inplane_pinch). */
+double sl_ring_inplane_stiffness(const sl_ring_t *ring, double radius, int n);
+
+/* The radial displacement (m, outward > 0) at theta of a level-1 ring on its radial foundation
+ * k_r (radial_foundation, > 0) under a unit outward radial point load at 0, summed to harmonic nmax:
+ *   u(theta) = 1 / (2 pi R (k_r + k_0)) + sum_n cos(n theta) / (pi R (k_r + k_n))
+ * (the point load's Fourier series, each harmonic on ring and foundation in parallel; Hetenyi's
+ * ring on an elastic foundation, as sl_ring_point_deflection). */
+double sl_ring_radial_deflection(const sl_ring_t *ring, double radius, double theta, int nmax);
 
 /* The flexible solution. */
 typedef struct {
