@@ -72,4 +72,23 @@ big = max(abs(x) for x in w)
 err = max(abs(uz[by_index[j]] - w[j]) for j in range(96))
 assert big > 1e-6 and err < 1e-4 * big, (err, big)
 PY
+# a matrix without a bolt block (this one: the ring one body with its plate, its bolts inside the
+# matrix): a bolt circle on that ring keeps the rigid ring's force and the JSON says so (reference:
+# 4 M / (n Db) - Fa / n by hand)
+bolts='<bolts count="24" circle-diameter="1170" ring="inner" stress-area="353" property-class="10.9" load-factor="0.3" unit="mm" area-unit="mm²"/>'
+sed "s|    </raceway>|    </raceway>$bolts|" "$T/fe.xml" > "$T/fe-bolts.xml"
+"$SL" distribution "$T/fe-bolts.xml" --load 600e3,0,0.6e6 -o "$T/bolts.json" 2>"$T/err"; [ $? -le 1 ] && ok ||
+  { bad "distribution with bolts, Fa and M"; cat "$T/err" >&2; }
+"$PY" - "$T/bolts.json" <<'PY' && ok || bad "a matrix without a bolt block: the bolts from the rigid formula, said so"
+import json, sys
+b = json.load(open(sys.argv[1]))["flexible"]["bolts"]
+rigid = 4 * 0.6e6 / (24 * 1.17) - 600e3 / 24
+assert len(b) == 1 and b[0]["ring"] == "inner" and "no bolt block" in b[0]["source"], b
+assert b[0]["force"]["value"] == b[0]["force_rigid"]["value"] and abs(b[0]["force"]["value"] - rigid) < 1e-9 * rigid, b
+assert b[0]["psi"] is None, b
+PY
+# the run keeps the rigid ring's bolt force on a condensed ring and its notes say so
+"$SL" run "$T/fe-bolts.xml" -o "$T/fe-bolts.pdf" >/dev/null 2>"$T/err"; [ $? -le 1 ] && ok || { bad "run with bolts"; cat "$T/err" >&2; }
+grep -q "the inner ring's bolts from the rigid ring's 4 M / (n Db) - Fa / n: its condensed matrix's bolt block" \
+  "$T/fe-bolts.json" && ok || bad "the run's note on a condensed ring's bolts"
 check_report test_fe

@@ -7,10 +7,15 @@
 # Hertz law Q = K delta^1.5 as a force-elongation table, K from Harris & Kotzalas computed in the
 # script) under Fa 600 kN and M 600 kNm, solved by CalculiX's nonlinear static procedure; and
 # slewlife's solution of the same bearing on the condensed compliance of the same structure
-# (its *GREEN matrix, ring.txt).  Reference: the full model's element loads; slewlife's must be
-# within 2 % of the largest (the issue's limit), the loaded ones within 2 % of their own, and the
-# rigid rings' must not be (the structure's effect is what is tested).  Skipped (77) without
-# gmsh or ccx (Debian's gmsh, calculix-ccx).  About 10 s of CPU.
+# (its *GREEN matrix, ring.txt).  The outer ring rests on 24 bolts alone (ball_pair.py 24: axial
+# springs to the plate on the circle of 1290 mm), and ring.txt carries their bolt block (ring.h).
+# Reference: the full model's element loads; slewlife's must be within 2 % of the largest (the
+# issue's limit), the loaded ones within 2 % of their own, and the rigid rings' must not be (the
+# structure's effect is what is tested); the full model's bolt springs' forces (from its own
+# displacements): they sum to Fa (its statics), and slewlife's most loaded bolt (the bolt block with
+# the condensed solve's ball forces) is within 2 % of the full model's and at its angle, where the
+# rigid ring's 4 M / (n Db) - Fa / n is not.  Skipped (77) without gmsh or ccx (Debian's gmsh,
+# calculix-ccx).  About 15 s of CPU.
 # usage: test_fe_full.sh path/to/slewlife   (run from the source folder)
 set -u
 SL=$1
@@ -19,7 +24,7 @@ command -v gmsh >/dev/null 2>&1 || { echo "test_fe_full: skipped: gmsh missing";
 . "$(dirname "$0")/check.sh"
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
-(cd tests/fe && "$PY" ball_pair.py "$T/full" 600e3 0.6e6) >"$T/full.log" 2>&1 && ok ||
+(cd tests/fe && "$PY" ball_pair.py "$T/full" 600e3 0.6e6 24) >"$T/full.log" 2>&1 && ok ||
   { bad "ball_pair.py failed"; cat "$T/full.log" >&2; }
 cp "$T/full/ring.txt" "$T/ring.txt"
 race='<bearing name="RACE" type="four-point-ball" pitch-diameter="1250" unit="mm">\
@@ -27,9 +32,11 @@ race='<bearing name="RACE" type="four-point-ball" pitch-diameter="1250" unit="mm
     <raceway conformity-inner="0.53" conformity-outer="0.53" unit="mm">\
       <structure><ring side="outer" condensed="ring.txt" matrix-unit="mm/N"/></structure>\
     </raceway>\
+    <bolts count="24" circle-diameter="1290" ring="outer" stress-area="353" property-class="10.9" load-factor="0.3" unit="mm" area-unit="mm²"/>\
   </bearing>'
 sed "s|  <candidates catalogue=\"../standards/catalogue-sample.xml\"/>|  $race|" cases/excavator-working-cycle.xml > "$T/full.xml"
-"$SL" distribution "$T/full.xml" --load 600e3,0,0.6e6 -o "$T/full.json" 2>"$T/err" && ok ||
+# exit 1: the verdict (the bolted ring's safety under 1 at this load), not an error
+"$SL" distribution "$T/full.xml" --load 600e3,0,0.6e6 -o "$T/full.json" 2>"$T/err"; [ $? -le 1 ] && ok ||
   { bad "distribution, Fa and M"; cat "$T/err" >&2; }
 "$PY" - "$T/full.json" "$T/full/loads.txt" <<'PY' && ok || bad "the full CalculiX model's element loads against slewlife's condensed-matrix solution"
 import json, sys
@@ -49,5 +56,20 @@ print("test_fe_full: Qmax full model %.1f N, slewlife %.1f N (rigid %.1f N); lar
       max(max(q) for q in rigid), err, own, off))
 assert err < 0.02 and own < 0.02, (err, own)
 assert off > 0.2, off
+PY
+"$PY" - "$T/full.json" "$T/full/bolts.txt" <<'PY' && ok || bad "the full CalculiX model's bolt forces against slewlife's bolt block"
+import json, math, sys
+b = json.load(open(sys.argv[1]))["flexible"]["bolts"]
+fe = [[float(v) for v in l.split()[1:]] for l in open(sys.argv[2]) if not l.startswith("#")]
+assert len(fe) == 24 and abs(sum(f for _, f in fe) - 600e3) < 1e-4 * 600e3, sum(f for _, f in fe)  # the springs carry Fa
+top = max(fe, key=lambda x: x[1])
+assert len(b) == 1 and b[0]["ring"] == "outer" and "bolt block (24 bolts)" in b[0]["source"], b
+sl, rigid = b[0]["force"]["value"], b[0]["force_rigid"]["value"]
+assert abs(rigid - (4 * 0.6e6 / (24 * 1.29) - 600e3 / 24)) < 1e-9 * rigid, rigid  # 4 M / (n Db) - Fa / n by hand
+print("test_fe_full: most loaded bolt: full model %.1f N at %.1f deg, slewlife %.1f N at %.1f deg (rigid ring %.1f N); "
+      "difference %.2g of it" % (top[1], top[0], sl, math.degrees(b[0]["psi"]["value"]), rigid, abs(sl - top[1]) / top[1]))
+assert abs(sl - top[1]) < 0.02 * top[1], (sl, top)
+assert abs(math.remainder(math.radians(top[0]) - b[0]["psi"]["value"], 2 * math.pi)) < 1e-6, (top, b)
+assert abs(rigid - top[1]) > 0.2 * top[1], (rigid, top)
 PY
 check_report test_fe_full

@@ -353,6 +353,74 @@ static void test_read_condensed(void)
     CHECK(sl_ring_read_condensed(&r, "tests/fe/none.mtx", NULL, &d) == SL_EIO);
 }
 
+/* the bolt block of the text format (ring.h): read, and refused when malformed.  The hand example: three
+ * nodes (0, 120, 240 deg) on three bolts between them (60, 180, 300 deg), each node's unit load shared
+ * by its two neighbouring bolts (statics of a ring resting on the bolts: a column sums to 1); six balls
+ * g = 1 .. 6 N at 0, 60, ... 300 deg go to the nodes by the interpolation's weights (a ball midway: half
+ * each), nodes 1 + (2 + 6)/2 = 5, 3 + (2 + 4)/2 = 6, 5 + (4 + 6)/2 = 10 N, bolts (5 + 6)/2 = 5.5,
+ * (6 + 10)/2 = 8, (10 + 5)/2 = 7.5 N: the most loaded at 180 deg; turned by 120 deg the balls meet the
+ * nodes one further: nodes 10, 5, 6, bolts 7.5, 5.5, 8, the most loaded at 300 - 120 = 180 deg. */
+static void test_read_bolt_block(void)
+{
+    static const char head[] = "nodes 3\n0 120 240\n2 1 1\n1 2 1\n1 1 2\n";
+    char path[] = "/tmp/test_ring_XXXXXX", text[512];
+    int fd = mkstemp(path);
+    CHECK(fd >= 0);
+    if (fd < 0) return;
+    close(fd);
+    sl_ring_t r;
+    memset(&r, 0, sizeof r);
+    sl_diag_t d;
+    /* bad input first */
+    snprintf(text, sizeof text, "%sbolts 3\n60 180 300\n0.5 0.5 0\n0 0.5 0.5\n0.5 0\n", head);
+    write_text(path, text);
+    CHECK(sl_ring_read_condensed(&r, path, NULL, &d) == SL_EINVAL);
+    CHECK_CONTAINS(d.message, "B angles and B x 3 influences");
+    CHECK(r.node_angle == NULL && r.bolt_angle == NULL && r.bolt_influence == NULL && r.bolt_nodes == 0);
+    snprintf(text, sizeof text, "%sscrews 3\n60 180 300\n0.5 0.5 0\n0 0.5 0.5\n0.5 0 0.5\n", head);
+    write_text(path, text);
+    CHECK(sl_ring_read_condensed(&r, path, NULL, &d) == SL_EINVAL);
+    CHECK_CONTAINS(d.message, "'screws' after the 3 x 3 matrix");
+    snprintf(text, sizeof text, "%sbolts 3\n60 300 180\n0.5 0.5 0\n0 0.5 0.5\n0.5 0 0.5\n", head);
+    write_text(path, text);
+    CHECK(sl_ring_read_condensed(&r, path, NULL, &d) == SL_EINVAL);
+    CHECK_CONTAINS(d.message, "bolt 3's angle 180 deg");
+    snprintf(text, sizeof text, "%sbolts 3\n60 180 300\n0.5 0.5 0\n0 0.5 0.5\n0.5 0 0.4\n", head);
+    write_text(path, text);
+    CHECK(sl_ring_read_condensed(&r, path, NULL, &d) == SL_EINVAL);
+    CHECK_CONTAINS(d.message, "node 3 sum to 0.9, not 1");
+    snprintf(text, sizeof text, "%sbolts 3\n60 180 300\n0.5 0.5 0\n0 0.5 -0.5\n0.5 0 -0.5\n", head);
+    write_text(path, text);
+    CHECK(sl_ring_read_condensed(&r, path, NULL, &d) == SL_EINVAL);
+    CHECK_CONTAINS(d.message, "node 3 sum to -1, not 1"); /* node 1: 1 */
+    /* without a bolt block: none; then the hand example */
+    write_text(path, head);
+    CHECK(sl_ring_read_condensed(&r, path, NULL, &d) == SL_OK && r.bolt_nodes == 0 && r.bolt_influence == NULL);
+    sl_raceway_geometry_t g = slewing(6, 0.0002);
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    double gb[6] = {1, 2, 3, 4, 5, 6}, force[3], fmax = 0.0, psi = 0.0;
+    CHECK(sl_ring_condensed_bolt_forces(&r, &m, 0.0, gb, force, &fmax, &psi, &d) == SL_EINVAL);
+    CHECK_CONTAINS(d.message, "no bolt block");
+    free(r.node_angle), free(r.stiffness);
+    snprintf(text, sizeof text, "%sbolts 3\n60 180 300\n0.5 0.5 0\n0 0.5 0.5\n0.5 0 0.5\n", head);
+    write_text(path, text);
+    CHECK(sl_ring_read_condensed(&r, path, NULL, &d) == SL_OK && r.bolt_nodes == 3);
+    CHECK(sl_ring_condensed_bolt_forces(&r, &m, 0.0, gb, force, &fmax, &psi, &d) == SL_OK);
+    CHECK_CLOSE(force[0], 5.5, 1e-12, 0);
+    CHECK_CLOSE(force[1], 8.0, 1e-12, 0);
+    CHECK_CLOSE(force[2], 7.5, 1e-12, 0);
+    CHECK_CLOSE(fmax, 8.0, 1e-12, 0);
+    CHECK_CLOSE(psi, PI, 1e-12, 0);
+    CHECK(sl_ring_condensed_bolt_forces(&r, &m, 2.0 * PI / 3.0, gb, force, &fmax, &psi, &d) == SL_OK);
+    CHECK_CLOSE(force[0], 7.5, 1e-12, 0);
+    CHECK_CLOSE(force[1], 5.5, 1e-12, 0);
+    CHECK_CLOSE(force[2], 8.0, 1e-12, 0);
+    CHECK_CLOSE(psi, PI, 1e-12, 0);
+    free(r.node_angle), free(r.stiffness), free(r.bolt_angle), free(r.bolt_influence);
+    unlink(path);
+}
+
 /* the inverse of the n x n a by Gauss-Jordan with partial pivoting (the test's own, not ring.c's
  * Cholesky): 0 if singular */
 static int gauss_jordan_inverse(const double *a, int n, double *inv)
@@ -1099,6 +1167,78 @@ static void test_open_face(void)
     CHECK_CLOSE(mo, mom, 1e-9, 0);
 }
 
+/* a condensed stiffness (level 2) of a ring on a soft structure, the solve in x + w (ring.h; issue 27):
+ * 96 nodes, the ring's discrete stiffness circulant with eigenvalues h (k + k_n) per harmonic n (h =
+ * 2 pi R / 96 a node's length; k_n a b x 0.75 b ring's out-of-plane harmonic stiffness, ring.h's
+ * formula, k_0 = k_1 = 0: a ring on a Winkler foundation, Hetenyi), the 60 balls between the nodes.
+ * References: the solve in w alone (modes 0) is the same physics for a condensed ring (its modes are
+ * axial fields at the nodes, none in x): where it converges (k = 1e9 N/m^2) the two agree to 1e-9; the
+ * structure's axial statics: the balls' axial forces on the rings sum to Fa; convergence: SL_OK at a
+ * residual below 1e-10 in a few steps, where the solve in w alone stalls: a 1 x 0.75 m ring on 0.01 N/mm
+ * per mm (1e4 N/m^2), its C^-1 cancelling the body's travel to rounding, ends at a residual of 1.4e-4 of
+ * the load (its rounding rule, said SL_OK). */
+static void condensed_circulant(double k, double side, double *kmat, double *angle, int n)
+{
+    double area, ib, tor, e = 207e9, gm = 207e9 / 2.6, rr = 0.5, h = 2.0 * PI * rr / n;
+    sl_ring_rectangle(side, 0.75 * side, &area, &ib, &tor, NULL);
+    for (int i = 0; i < n; i++) angle[i] = 2.0 * PI * i / n;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            double v = 0.0;
+            for (int q = 0; q < n; q++) {
+                int hn = q <= n / 2 ? q : n - q;
+                double n2 = (double)hn * hn;
+                double kn = n2 * (n2 - 1.0) * (n2 - 1.0) * e * ib * gm * tor / (pow(rr, 4.0) * (e * ib + n2 * gm * tor));
+                v += h * (k + kn) * cos(2.0 * PI * q * (i - j) / n) / n;
+            }
+            kmat[(size_t)i * n + j] = v;
+        }
+}
+
+static void test_soft_condensed(void)
+{
+    enum { N = 96 };
+    sl_raceway_geometry_t g = slewing(60, 0.0002);
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    sl_raceway_load_t l = combined();
+    static double kmat[N * N], angle[N];
+    sl_ring_t r, rigid;
+    memset(&r, 0, sizeof r), memset(&rigid, 0, sizeof rigid);
+    r.kind = SL_RING_CONDENSED, r.nodes = N, r.node_angle = angle, r.stiffness = kmat;
+    sl_ring_model_t rm;
+    sl_ring_result_t split, alone;
+    double f[60];
+    /* k = 1e9: both solves converge, the same */
+    condensed_circulant(1e9, 0.08, kmat, angle, N);
+    CHECK(sl_ring_model_init(&rm, &m, &r, &rigid, NULL) == SL_OK && rm.modes == 3);
+    CHECK(sl_ring_solve(&m, &rm, &l, &split, NULL, NULL, NULL, f, NULL) == SL_OK && split.residual < 1e-10);
+    rm.modes = 0;
+    CHECK(sl_ring_solve(&m, &rm, &l, &alone, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+    rm.modes = 3;
+    CHECK_CLOSE(split.q_max, alone.q_max, 1e-9, 0);
+    CHECK(fabs(split.ratio - 1.0) > 0.01); /* the structure matters (0.94 x the rigid Qmax) */
+    double sum = 0.0;
+    for (int j = 0; j < 60; j++) sum += f[j];
+    CHECK_CLOSE(sum, l.fa, 1e-9, 0);
+    sl_ring_model_free(&rm);
+    /* k = 1e4: the solve in w alone stalls, the split converges */
+    condensed_circulant(1e4, 1.0, kmat, angle, N);
+    CHECK(sl_ring_model_init(&rm, &m, &r, &rigid, NULL) == SL_OK && rm.modes == 3);
+    int st = sl_ring_solve(&m, &rm, &l, &split, NULL, NULL, NULL, f, NULL);
+    CHECK(st == SL_OK && split.residual < 1e-10 && split.iterations <= 12);
+    rm.modes = 0;
+    int st0 = sl_ring_solve(&m, &rm, &l, &alone, NULL, NULL, NULL, NULL, NULL);
+    rm.modes = 3;
+    CHECK(st0 != SL_OK || alone.residual > 1e-6); /* its rounding rule ends it at 1.4e-4 of the load, SL_OK */
+    sum = 0.0;
+    for (int j = 0; j < 60; j++) sum += f[j];
+    CHECK_CLOSE(sum, l.fa, 1e-9, 0);
+    printf("soft condensed structure (1 x 0.75 m ring on 1e4 N/m^2): split %d iterations, residual %.2g; in w alone status %d, %d "
+           "iterations, residual %.2g\n", split.iterations, split.residual, st0, alone.iterations, alone.residual);
+    sl_ring_model_free(&rm);
+}
+
 /* a ring stiff against a soft structure, the solve in x + w (ring.h; issue 27), swept over 0.01 ... 1e9
  * N/mm per mm (1e4 ... 1e15 N/m^2).  References:
  *   statics by hand: a rigid ring on a uniform Winkler foundation k resists a lift of its balls by
@@ -1290,6 +1430,8 @@ int main(void)
     test_open_face();
     test_bolt_map();
     test_soft_structure();
+    test_soft_condensed();
+    test_read_bolt_block();
     test_split_continuity();
     test_split_too_many_balls();
     return check_report("test_ring");

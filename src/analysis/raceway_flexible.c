@@ -211,7 +211,9 @@ void sl_flexible_rings_free(sl_flexible_rings_t *fr)
     for (int t = 0; fr->bolts_made && t < fr->turns; t++) sl_ring_model_free(&fr->model[t]);
     if (fr->prepared) sl_ring_prep_free(&fr->prep);
     for (int k = 0; fr->rings && k < 2; k++) /* as sl_ring_structure_close: the matrices it read */
-        if (fr->condensed[k]) free(fr->rings[k].node_angle), free(fr->rings[k].stiffness);
+        if (fr->condensed[k])
+            free(fr->rings[k].node_angle), free(fr->rings[k].stiffness), free(fr->rings[k].bolt_angle),
+                free(fr->rings[k].bolt_influence);
     free(fr->rings);
     free(fr);
 }

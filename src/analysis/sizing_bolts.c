@@ -355,6 +355,15 @@ static int flexible_lift_off(sl_sizing_t *s, const sl_flexible_bolts_t *fb, int 
 /* the note of the flexible bolts: the largest force against the rigid ring's, and the face's lift-off */
 int sizing_flexible_bolts_note(sl_sizing_t *s, const sl_flexible_bolts_t *fb, sl_diag_t *diag)
 {
+    for (int k = 0; k < 2 && s->bearing->has_structure && s->bearing->has_bolts; k++) {
+        sl_bearing_bolts_t c; /* a circle on a condensed ring: the run keeps the rigid ring's force, said here */
+        sl_bearing_bolts_of(s->bearing, k, &c);
+        int ring = c.present && strcmp(c.ring, "inner") == 0 ? 0 : 1;
+        if (c.present && s->bearing->structure.condensed[ring][0])
+            sizing_note(s, "with this structure: the %s ring's bolts from the rigid ring's 4 M / (n Db) - Fa / n: its "
+                        "condensed matrix's bolt block (if any) is not taken by the run; slewlife distribution gives its "
+                        "most loaded bolt at a load", c.ring);
+    }
     for (int k = 0; k < 2; k++) {
         if (!fb->on[k])
             continue;

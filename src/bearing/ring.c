@@ -513,6 +513,131 @@ out:
     return st;
 }
 
+/* the split of a condensed stiffness K (n nodes, ring.h x + w) into out: the rigid modes R (1, cos, sin of the
+ * node angles) against the other nodes' motion, three master nodes (near 0, 120, 240 deg) carrying them:
+ * u = R a + E e, E the unit columns of the n - 3 others, so K_ee is K's principal block.  Block
+ * inversion of a symmetric matrix: C = U S^-1 U' + E K_ee^-1 E', U = R - E K_ee^-1 K_er, S = U' K U (K U
+ * vanishes off the masters).  That elastic part is singular on the span of U; a share eps of the modes'
+ * compliance is moved to it, C = U (S / (1 - eps))^-1 U' + C_v, C_v = E K_ee^-1 E' + eps U S^-1 U' (exact
+ * for any 0 < eps < 1; eps = the elastic part's largest diagonal over the modes', at most 1/2: C_v keeps
+ * the elastic scale).  out: U (3 x n), S / (1 - eps) (3 x 3), C_v (n x n).  0: not split (K_ee or S not
+ * definite: the solve in w alone) */
+#define CONDENSED_SPLIT_MAX 1024 /* nodes: the split's n^3 work beyond it is left to the solve in w alone */
+static int condensed_split_factor(const sl_ring_t *r, double *out)
+{
+    int n = r->nodes, ne = n - 3, mst[3], ok = 0;
+    double *u = out, *sm = out + (size_t)3 * n, *cv = sm + 9;
+    for (int m = 0; m < 3; m++) { /* the master nodes: nearest to 0, 120, 240 deg */
+        double best = HUGE_VAL;
+        for (int i = 0; i < n; i++) {
+            double d = fabs(remainder(r->node_angle[i] - 2.0 * SL_PI * m / 3.0, 2.0 * SL_PI));
+            if (d < best) best = d, mst[m] = i;
+        }
+    }
+    if (mst[0] == mst[1] || mst[1] == mst[2] || mst[0] == mst[2]) return 0;
+    int *idx = malloc(sizeof(int) * (size_t)ne);
+    double *kee = malloc(sizeof(double) * (size_t)ne * ne), *y = malloc(sizeof(double) * (size_t)3 * ne);
+    double *ku = malloc(sizeof(double) * (size_t)3 * n), *inv = malloc(sizeof(double) * (size_t)ne * ne);
+    if (!idx || !kee || !y || !ku || !inv) goto out;
+    for (int i = 0, q = 0; i < n; i++)
+        if (i != mst[0] && i != mst[1] && i != mst[2]) idx[q++] = i;
+    for (int a = 0; a < ne; a++)
+        for (int b = 0; b < ne; b++) kee[(size_t)a * ne + b] = r->stiffness[(size_t)idx[a] * n + idx[b]];
+    if (!cholesky(kee, ne)) goto out;
+    for (int m = 0; m < 3; m++) { /* y_m = K_ee^-1 K_er e_m, K_er e_m = K[others, :] R e_m */
+        for (int a = 0; a < ne; a++) {
+            double v = 0.0;
+            for (int i = 0; i < n; i++) {
+                double th = r->node_angle[i], rm = m == 0 ? 1.0 : (m == 1 ? cos(th) : sin(th));
+                v += r->stiffness[(size_t)idx[a] * n + i] * rm;
+            }
+            y[(size_t)m * ne + a] = v;
+        }
+        cholesky_solve(kee, ne, y + (size_t)m * ne);
+        for (int i = 0; i < n; i++) { /* U = R - E y */
+            double th = r->node_angle[i];
+            u[(size_t)m * n + i] = m == 0 ? 1.0 : (m == 1 ? cos(th) : sin(th));
+        }
+        for (int a = 0; a < ne; a++) u[(size_t)m * n + idx[a]] -= y[(size_t)m * ne + a];
+        for (int i = 0; i < n; i++) { /* K U e_m */
+            double v = 0.0;
+            for (int l = 0; l < n; l++) v += r->stiffness[(size_t)i * n + l] * u[(size_t)m * n + l];
+            ku[(size_t)m * n + i] = v;
+        }
+    }
+    double sfac[9], sinv[9];
+    for (int a = 0; a < 3; a++) /* S = U' K U */
+        for (int b = 0; b < 3; b++) {
+            double v = 0.0;
+            for (int i = 0; i < n; i++) v += u[(size_t)a * n + i] * ku[(size_t)b * n + i];
+            sm[a * 3 + b] = v;
+        }
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < a; b++) sm[a * 3 + b] = sm[b * 3 + a] = 0.5 * (sm[a * 3 + b] + sm[b * 3 + a]);
+    memcpy(sfac, sm, sizeof sfac);
+    if (!cholesky(sfac, 3)) goto out;
+    for (int a = 0; a < 3; a++) { /* S^-1 */
+        double e[3] = {a == 0, a == 1, a == 2};
+        cholesky_solve(sfac, 3, e);
+        for (int b = 0; b < 3; b++) sinv[b * 3 + a] = e[b];
+    }
+    for (int a = 0; a < ne; a++) { /* K_ee^-1, column by column */
+        double *col = inv + (size_t)a * ne;
+        memset(col, 0, sizeof(double) * (size_t)ne);
+        col[a] = 1.0;
+        cholesky_solve(kee, ne, col);
+    }
+    memset(cv, 0, sizeof(double) * (size_t)n * n);
+    double emax = 0.0, mmax = 0.0;
+    for (int a = 0; a < ne; a++)
+        for (int b = 0; b < ne; b++) cv[(size_t)idx[a] * n + idx[b]] = 0.5 * (inv[(size_t)a * ne + b] + inv[(size_t)b * ne + a]);
+    for (int i = 0; i < n; i++) {
+        double d = 0.0;
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++) d += u[(size_t)a * n + i] * sinv[a * 3 + b] * u[(size_t)b * n + i];
+        emax = fmax(emax, cv[(size_t)i * n + i]), mmax = fmax(mmax, d);
+    }
+    double eps = mmax > 0.0 ? fmin(0.5, emax / mmax) : 0.5;
+    for (int i = 0; i < n; i++) /* C_v = E K_ee^-1 E' + eps U S^-1 U' */
+        for (int l = 0; l < n; l++) {
+            double d = 0.0;
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < 3; b++) d += u[(size_t)a * n + i] * sinv[a * 3 + b] * u[(size_t)b * n + l];
+            cv[(size_t)i * n + l] += eps * d;
+        }
+    for (int a = 0; a < 9; a++) sm[a] /= 1.0 - eps;
+    ok = 1;
+out:
+    free(idx), free(kee), free(y), free(ku), free(inv);
+    return ok;
+}
+
+/* the split condensed ring at the ball angles (psi): the modes' shapes at the balls P' U (3 x z; the whole
+ * shape, body and elastic: the contacts see it as w, the FE route's axial nodes), S, and P' C_v P (z x z) */
+static int condensed_split_at(const sl_ring_t *r, const double *sp, int z, const double *psi, double *us, double *sm,
+                              double *ce)
+{
+    int n = r->nodes;
+    int *lo = malloc(sizeof(int) * (size_t)z), *hi = malloc(sizeof(int) * (size_t)z);
+    double *t = malloc(sizeof(double) * (size_t)z);
+    if (!lo || !hi || !t) {
+        free(lo), free(hi), free(t);
+        return SL_ENOMEM;
+    }
+    const double *u = sp, *cv = sp + (size_t)3 * n + 9;
+    for (int j = 0; j < z; j++) node_bracket(r, psi[j], &lo[j], &hi[j], &t[j]);
+    for (int m = 0; m < 3; m++)
+        for (int j = 0; j < z; j++) us[(size_t)m * z + j] = (1 - t[j]) * u[(size_t)m * n + lo[j]] + t[j] * u[(size_t)m * n + hi[j]];
+    memcpy(sm, sp + (size_t)3 * n, sizeof(double) * 9);
+    for (int j = 0; j < z; j++) /* bilinear in both angles, as condensed_compliance */
+        for (int l = 0; l < z; l++)
+            ce[(size_t)j * z + l] =
+                (1 - t[j]) * ((1 - t[l]) * cv[(size_t)lo[j] * n + lo[l]] + t[l] * cv[(size_t)lo[j] * n + hi[l]]) +
+                t[j] * ((1 - t[l]) * cv[(size_t)hi[j] * n + lo[l]] + t[l] * cv[(size_t)hi[j] * n + hi[l]]);
+    free(lo), free(hi), free(t);
+    return SL_OK;
+}
+
 /* ---------------------------------------------------------------- the model */
 
 void sl_ring_model_free(sl_ring_model_t *rm)
@@ -593,6 +718,15 @@ int sl_ring_prep_init(sl_ring_prep_t *p, const sl_raceway_model_t *m, const sl_r
         } else {
             p->factor[k] = r->compliance ? NULL : malloc(sizeof(double) * (size_t)r->nodes * r->nodes);
             if ((p->factor[k] || r->compliance) && p->compliance[k] && p->w0[k]) st = condensed_factor(r, p->factor[k], diag);
+            if (st == SL_OK && !r->compliance && r->nodes <= CONDENSED_SPLIT_MAX) { /* its rigid modes apart (x + w) */
+                size_t nn = (size_t)r->nodes;
+                p->split[k] = malloc(sizeof(double) * (3 * nn + 9 + nn * nn));
+                p->mode_shape[k] = malloc(sizeof(double) * (size_t)3 * z);
+                p->mode_stiffness[k] = malloc(sizeof(double) * 9);
+                p->elastic[k] = malloc(sizeof(double) * (size_t)z * z);
+                if (!p->split[k] || !p->mode_shape[k] || !p->mode_stiffness[k] || !p->elastic[k]) st = SL_ENOMEM;
+                else if (!condensed_split_factor(r, p->split[k])) free(p->split[k]), p->split[k] = NULL;
+            }
         }
         if (st == SL_EINVAL && diag && !diag->message[0])
             sl_diag_set(diag, SL_EINVAL, NULL, 0, "%s ring: its stiffness matrix is not positive definite", names[k]);
@@ -617,8 +751,10 @@ static int prep_ring_at(sl_ring_prep_t *p, const sl_raceway_model_t *m, int k, d
         int st = p->ring[k]->kind == SL_RING_BEAM
                      ? beam_compliance(p->factor[k], p->face[k], p->nh[k], z, psi, p->compliance[k], p->w0[k])
                      : condensed_compliance(p->ring[k], p->factor[k], z, psi, p->compliance[k], p->w0[k]);
-        if (st == SL_OK && p->split[k])
+        if (st == SL_OK && p->split[k] && p->ring[k]->kind == SL_RING_BEAM)
             st = beam_split_at(p->split[k], p->nh[k], z, psi, p->mode_shape[k], p->mode_stiffness[k], p->elastic[k]);
+        else if (st == SL_OK && p->split[k])
+            st = condensed_split_at(p->ring[k], p->split[k], z, psi, p->mode_shape[k], p->mode_stiffness[k], p->elastic[k]);
         free(psi);
         if (st) return st;
         p->have[k] = 1;
@@ -673,10 +809,12 @@ static int model_split(sl_ring_model_t *rm, const sl_raceway_model_t *m, const s
              * the ring's rotation a / R about its centre (statics of a rigid ring: a moment M against
              * pi k R^3 turns it by M / (pi k R^3)) */
             double ca = cos(p->angle[k]), sa = sin(p->angle[k]), *pr = rm->mode_rigid + (size_t)at * NDOF;
-            double arm = 0.5 * m->g.pitch_diameter / p->radius[k];
-            pr[0] = 1.0;
-            pr[NDOF + 2] = ca * arm, pr[NDOF + 4] = -sa * arm;
-            pr[2 * NDOF + 2] = sa * arm, pr[2 * NDOF + 4] = ca * arm;
+            if (p->ring[k]->kind == SL_RING_BEAM) { /* a condensed ring's modes: axial at its nodes alone, in w (none in x) */
+                double arm = 0.5 * m->g.pitch_diameter / p->radius[k];
+                pr[0] = 1.0;
+                pr[NDOF + 2] = ca * arm, pr[NDOF + 4] = -sa * arm;
+                pr[2 * NDOF + 2] = sa * arm, pr[2 * NDOF + 4] = ca * arm;
+            }
             for (int a = 0; a < 3; a++)
                 for (int b = 0; b < 3; b++) rm->mode_stiffness[(size_t)(at + a) * modes + at + b] = p->mode_stiffness[k][a * 3 + b];
             at += 3;
@@ -1396,6 +1534,8 @@ typedef struct {
     size_t n, cap;
     int words;
     char first[16];            /* the first word */
+    char second[16];           /* the second word (the text format's "bolts") */
+    size_t second_at;          /* the numbers before it */
 } numbers_t;
 
 static int numbers_push(numbers_t *nb, double x)
@@ -1435,7 +1575,9 @@ static int read_numbers(const char *path, const char *after_keyword, numbers_t *
             if (end == p) { /* a word: the first is kept */
                 char *w = p;
                 while (*p && *p != ' ' && *p != '\t' && *p != ',' && *p != '\n') p++;
-                if (nb->words++ == 0) snprintf(nb->first, sizeof nb->first, "%.*s", (int)(p - w), w);
+                if (nb->words == 0) snprintf(nb->first, sizeof nb->first, "%.*s", (int)(p - w), w);
+                if (nb->words == 1) snprintf(nb->second, sizeof nb->second, "%.*s", (int)(p - w), w), nb->second_at = nb->n;
+                nb->words++;
                 continue;
             }
             if (!isfinite(x) || errno == ERANGE)
@@ -1470,10 +1612,52 @@ static int set_nodes(sl_ring_t *ring, int n, const double *angle_deg, const char
     return SL_OK;
 }
 
+/* the text format's bolt block after the matrix (ring.h): "bolts B", B angles (deg, ascending), B x n
+ * influences (N per N); its equilibrium: a ring held on its bolts alone carries each unit load on them,
+ * sum_b T_bj = +1 or -1, the same for every node (the axial statics of the free ring, to the file's 1e-4) */
+static int read_bolt_block(sl_ring_t *ring, const numbers_t *nb, int n, const char *path, sl_diag_t *diag)
+{
+    size_t at = nb->second_at, left = nb->n - at;
+    if (strcmp(nb->second, "bolts") != 0 || nb->words > 2)
+        return sl_diag_set(diag, SL_EINVAL, path, 0, "condensed matrix: '%s' after the %d x %d matrix; only a bolt "
+                           "block 'bolts B' (B angles, B x %d influences) may follow", nb->second, n, n, n);
+    int b = left > 0 && nb->v[at] == floor(nb->v[at]) && nb->v[at] >= 3 && nb->v[at] <= SL_RING_MAX_BOLTS ? (int)nb->v[at] : 0;
+    if (!b || left != 1 + (size_t)b + (size_t)b * n)
+        return sl_diag_set(diag, SL_EINVAL, path, 0, "condensed matrix: the bolt block 'bolts B' needs B of 3 ... %d, "
+                           "B angles and B x %d influences (%zu numbers after 'bolts')", SL_RING_MAX_BOLTS, n,
+                           left ? left - 1 : 0);
+    const double *ang = nb->v + at + 1, *inf = nb->v + at + 1 + b;
+    ring->bolt_angle = malloc(sizeof(double) * (size_t)b);
+    ring->bolt_influence = malloc(sizeof(double) * (size_t)b * n);
+    if (!ring->bolt_angle || !ring->bolt_influence) return SL_ENOMEM;
+    for (int i = 0; i < b; i++) {
+        if (!(ang[i] >= 0.0 && ang[i] < 360.0) || (i > 0 && !(ang[i] > ang[i - 1])))
+            return sl_diag_set(diag, SL_EINVAL, path, 0,
+                               "condensed matrix: bolt %d's angle %g deg; the angles must ascend in 0 ... 360 deg", i + 1,
+                               ang[i]);
+        ring->bolt_angle[i] = ang[i] * SL_PI / 180.0;
+    }
+    double sense = 0.0;
+    for (int j = 0; j < n; j++) {
+        double sum = 0.0;
+        for (int i = 0; i < b; i++) sum += inf[(size_t)i * n + j];
+        if (j == 0) sense = sum < 0.0 ? -1.0 : 1.0;
+        if (fabs(sum - sense) > 1e-4)
+            return sl_diag_set(diag, SL_EINVAL, path, 0,
+                               "condensed matrix: the bolts' forces under the unit load at node %d sum to %.6g, not %g as "
+                               "at node 1: the ring must rest on its bolts alone (springs to the structure) and the block "
+                               "be the bolts' tension per N of the balls' force", j + 1, sum, sense);
+    }
+    memcpy(ring->bolt_influence, inf, sizeof(double) * (size_t)b * n);
+    ring->bolt_nodes = b;
+    return SL_OK;
+}
+
 int sl_ring_read_condensed(sl_ring_t *ring, const char *path, const char *angles_path, sl_diag_t *diag)
 {
     numbers_t nb = {0}, an = {0};
     ring->node_angle = NULL, ring->stiffness = NULL, ring->nodes = 0, ring->compliance = 0;
+    ring->bolt_angle = NULL, ring->bolt_influence = NULL, ring->bolt_nodes = 0;
     int st;
     if (!angles_path) { /* the text format: "nodes N", N angles, N x N */
         st = read_numbers(path, NULL, &nb, diag);
@@ -1481,10 +1665,12 @@ int sl_ring_read_condensed(sl_ring_t *ring, const char *path, const char *angles
             st = sl_diag_set(diag, SL_EINVAL, path, 0,
                              "condensed matrix: expected 'nodes N' (or 'compliance N'), N angles (deg), N x N");
         int n = st == SL_OK ? (int)nb.v[0] : 0;
-        if (st == SL_OK && (n < 3 || n > SL_RING_MAX_NODES || nb.n != 1 + (size_t)n + (size_t)n * n))
+        size_t matrix_end = nb.words > 1 ? nb.second_at : nb.n; /* the bolt block after the matrix (ring.h) */
+        if (st == SL_OK && (n < 3 || n > SL_RING_MAX_NODES || matrix_end != 1 + (size_t)n + (size_t)n * n))
             st = sl_diag_set(diag, SL_EINVAL, path, 0,
                              "condensed matrix: %zu numbers after 'nodes %d'; expected %d angles and %d x %d entries",
-                             nb.n ? nb.n - 1 : 0, n, n, n, n);
+                             matrix_end ? matrix_end - 1 : 0, n, n, n, n);
+        if (st == SL_OK && nb.words > 1) st = read_bolt_block(ring, &nb, n, path, diag);
         if (st == SL_OK && strcmp(nb.first, "nodes") != 0 && strcmp(nb.first, "compliance") != 0)
             st = sl_diag_set(diag, SL_EINVAL, path, 0, "condensed matrix: '%s': the file starts with 'nodes N' "
                              "(a stiffness matrix, N/m) or 'compliance N' (m/N)", nb.first);
@@ -1529,8 +1715,9 @@ int sl_ring_read_condensed(sl_ring_t *ring, const char *path, const char *angles
     }
     free(nb.v), free(an.v);
     if (st) {
-        free(ring->node_angle), free(ring->stiffness);
+        free(ring->node_angle), free(ring->stiffness), free(ring->bolt_angle), free(ring->bolt_influence);
         ring->node_angle = NULL, ring->stiffness = NULL, ring->nodes = 0;
+        ring->bolt_angle = NULL, ring->bolt_influence = NULL, ring->bolt_nodes = 0;
         return st;
     }
     ring->kind = SL_RING_CONDENSED;
@@ -1544,7 +1731,7 @@ int sl_ring_structure_open(const sl_ring_structure_t *s, sl_ring_t **rings, sl_d
     if (!r) return SL_ENOMEM;
     memcpy(r, s->ring, 2 * sizeof *r);
     for (int k = 0; k < 2; k++)
-        if (s->condensed[k][0]) r[k].node_angle = NULL, r[k].stiffness = NULL;
+        if (s->condensed[k][0]) r[k].node_angle = NULL, r[k].stiffness = NULL, r[k].bolt_angle = NULL, r[k].bolt_influence = NULL;
     int st = SL_OK;
     for (int k = 0; k < 2 && st == SL_OK; k++) {
         if (!s->condensed[k][0]) continue;
@@ -1568,7 +1755,8 @@ void sl_ring_structure_close(const sl_ring_structure_t *s, sl_ring_t *rings)
 {
     if (!rings) return;
     for (int k = 0; k < 2; k++)
-        if (s->condensed[k][0]) free(rings[k].node_angle), free(rings[k].stiffness);
+        if (s->condensed[k][0])
+            free(rings[k].node_angle), free(rings[k].stiffness), free(rings[k].bolt_angle), free(rings[k].bolt_influence);
     free(rings);
 }
 
@@ -1580,6 +1768,35 @@ int sl_ring_structure_model(sl_ring_model_t *rm, const sl_raceway_model_t *m, co
     if (st == SL_OK) st = sl_ring_model_init(rm, m, &r[0], &r[1], diag);
     sl_ring_structure_close(s, r);
     return st;
+}
+
+/* ---------------------------------------------------------------- level 2's bolt block */
+
+int sl_ring_condensed_bolt_forces(const sl_ring_t *ring, const sl_raceway_model_t *m, double angle, const double *g,
+                                  double *force, double *force_max, double *psi_max, sl_diag_t *diag)
+{
+    if (!ring || ring->kind != SL_RING_CONDENSED || ring->bolt_nodes < 1 || !ring->bolt_influence || !g)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "the condensed matrix has no bolt block (ring.h)");
+    int n = ring->nodes, z = m->g.balls, b = ring->bolt_nodes;
+    double *gn = calloc((size_t)n, sizeof(double));
+    if (!gn) return SL_ENOMEM;
+    for (int j = 0; j < z; j++) { /* the ball's force onto its nodes: P g (condensed_compliance's weights) */
+        int lo, hi;
+        double t;
+        node_bracket(ring, atan2(m->sin_psi[j], m->cos_psi[j]) + angle, &lo, &hi, &t);
+        gn[lo] += (1.0 - t) * g[j];
+        gn[hi] += t * g[j];
+    }
+    *force_max = -HUGE_VAL, *psi_max = 0.0;
+    for (int i = 0; i < b; i++) {
+        double f = 0.0; /* F_b = sum_n T_bn g_n: the FE model's linear statics (ring.h) */
+        for (int k = 0; k < n; k++) f += ring->bolt_influence[(size_t)i * n + k] * gn[k];
+        if (force) force[i] = f;
+        double psi = fmod(ring->bolt_angle[i] - angle, 2.0 * SL_PI);
+        if (f > *force_max) *force_max = f, *psi_max = psi < 0.0 ? psi + 2.0 * SL_PI : psi;
+    }
+    free(gn);
+    return SL_OK;
 }
 
 /* ---------------------------------------------------------------- in-plane bending, bolt forces */

@@ -65,6 +65,7 @@
 
 #define SL_RING_MAX_POINTS 360 /* a table's points (stiffness or flatness) */
 #define SL_RING_MAX_NODES 4096 /* nodes of a condensed matrix */
+#define SL_RING_MAX_BOLTS 1000 /* bolts of a condensed matrix's bolt block */
 
 typedef enum { SL_RING_RIGID = 0, SL_RING_BEAM = 1, SL_RING_CONDENSED = 2 } sl_ring_kind_t;
 
@@ -108,6 +109,10 @@ typedef struct {
     double *stiffness;           /* nodes x nodes, symmetric, N/m (owned by the caller) */
     int compliance;              /* 1: the matrix is the compliance at the nodes, m/N (unit loads' deflections,
                                     e.g. CalculiX's *GREEN), used as it is */
+    int bolt_nodes;              /* the bolt block's bolts B (0: none, the bolts inside the matrix) */
+    double *bolt_angle;          /* rad, B entries, ascending (owned by the caller) */
+    double *bolt_influence;      /* B x nodes, N per N: bolt b's tension under a unit ball force at node j, in the
+                                    sense pair 1's contacts press the ring (sl_ring_solve's f) */
 } sl_ring_t;
 
 /* A rectangle's section properties: area b h, I = h b^3/12 about the radial axis (b the radial
@@ -329,8 +334,24 @@ int sl_ring_solve(const sl_raceway_model_t *m, const sl_ring_model_t *rm, const 
  *   or "compliance N", the angles, the N x N compliance (m/N; ring->compliance = 1).
  * CalculiX's .mtx of *SUBSTRUCTURE MATRIX OUTPUT (lines "row col value", 1-based, one triangle)
  * with the node angles from a second file of N angles in degrees in the .mtx's node order
- * (angles_path; NULL for the text format); the nodes are sorted by angle, the matrix with them.  Allocates ring->node_angle and ring->stiffness (free them with free()). */
+ * (angles_path; NULL for the text format); the nodes are sorted by angle, the matrix with them.
+ * The text format's matrix may be followed by a bolt block (the bolts as the FE model's springs
+ * between ring and structure, the ring resting on them alone): "bolts B", B bolt angles in degrees
+ * (ascending), then B rows of N: bolt b's tension (N) under a unit ball force at node j, in the
+ * sense pair 1's contacts press the ring (SL_EINVAL: a block of wrong size, a word other than
+ * "bolts", or columns that do not sum to +1 or -1 alike within 1e-4: the free ring's axial statics).
+ * Allocates ring->node_angle, ring->stiffness and the bolt block's arrays (free them with free()). */
 int sl_ring_read_condensed(sl_ring_t *ring, const char *path, const char *angles_path, sl_diag_t *diag);
+
+/* The bolts' working forces (N, tension > 0, VDI 2230's FA) of a level-2 ring with a bolt block from
+ * the flexible solution's ball forces g (Z, sl_ring_solve's f), the ring's structure turned by
+ * `angle` (sl_ring_frame_angle): ball j's force goes to its two nodes by the interpolation's
+ * weights (the transpose of the compliance's, condensed_compliance: the work of the same load), each
+ * bolt sums its influences, F_b = sum_n T_bn g_n (the FE model's linear statics).  force (B) or NULL;
+ * *force_max the most loaded bolt's, *psi_max its angle in the load frame (theta_b - angle).
+ * SL_EINVAL for a ring without a bolt block or a bad count, SL_ENOMEM. */
+int sl_ring_condensed_bolt_forces(const sl_ring_t *ring, const sl_raceway_model_t *m, double angle, const double *g,
+                                  double *force, double *force_max, double *psi_max, sl_diag_t *diag);
 
 /* A bearing's structure as the duty cycle gives it (<raceway><structure>): both rings, the files
  * of condensed matrices (read at sl_ring_structure_model) and the maker's deflection limit. */

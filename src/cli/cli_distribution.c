@@ -212,6 +212,10 @@ typedef struct {
     sl_raceway_case_t fcs;          /* the case-core check at the flexible q_max */
     double *fq1, *fq2, *fw, *ff;    /* the flexible element loads, the rings' relative deflection, the
                                        balls' axial force on the rings */
+    int fe_bolts[2];                /* ring k (inner 0, outer 1) is condensed: 1 its bolt block gave fe_force, 0 it has
+                                       none (the bolts inside its matrix: the rigid formula) */
+    int fe_count[2];                /* the bolt block's bolts */
+    double fe_force[2], fe_psi[2];  /* its most loaded bolt's force (N) and angle (rad) */
 } dist_t;
 
 static const double DEG = 180.0 / SL_PI;
@@ -286,6 +290,32 @@ static int deflection_verdict(const dist_t *d)
     return fmax(d->fr.deflection_max[0], d->fr.deflection_max[1]) <= lim;
 }
 
+/* a bolt circle on a condensed ring (level 2): its bolt block's most loaded bolt (compute_flexible) with
+ * "source": the matrix's bolt block, or the rigid ring's formula where the matrix has none (its bolts inside
+ * the matrix) or its block has another count than the circle */
+static void write_condensed_bolts(FILE *f, const dist_t *d, const sl_bearing_bolts_t *c, int ring, int first)
+{
+    double rigid = sl_bearing_circle_bolt_force(c, d->load.fa, hypot(d->load.m, d->load.m_t));
+    int fe = d->fe_bolts[ring] && d->fe_count[ring] == c->count;
+    char source[200];
+    if (fe)
+        snprintf(source, sizeof source, "the condensed matrix's bolt block (%d bolts)", c->count);
+    else if (d->fe_bolts[ring])
+        snprintf(source, sizeof source, "rigid ring: 4 M / (n Db) - Fa / n (the matrix's bolt block has %d bolts, the "
+                 "circle %d)", d->fe_count[ring], c->count);
+    else
+        snprintf(source, sizeof source, "rigid ring: 4 M / (n Db) - Fa / n (the condensed matrix has no bolt block: "
+                 "its bolts are inside it)");
+    fprintf(f, "%s\n      {\"ring\": \"%s\"", first ? "" : ",", c->ring);
+    inline_quantity(f, "force", fe ? d->fe_force[ring] : rigid, "N");
+    inline_quantity(f, "force_rigid", rigid, "N");
+    if (fe) inline_quantity(f, "psi", d->fe_psi[ring], "rad");
+    else fputs(", \"psi\": null", f);
+    fputs(", \"source\": ", f);
+    put_string(f, source);
+    fputs("}", f);
+}
+
 /* the bolt circles on a level-1 ring: the most loaded bolt on the flexible ring at this load (ring.h
  * sl_ring_bolt_forces, the structure at psi = 0 of the load frame) beside the rigid ring's */
 static void write_flexible_bolts(FILE *f, const dist_t *d)
@@ -298,6 +328,11 @@ static void write_flexible_bolts(FILE *f, const dist_t *d)
         sl_bearing_bolts_of(d->b, k, &c);
         int ring = strcmp(c.ring, "inner") == 0 ? 0 : 1;
         double force, psi;
+        if (c.present && s->condensed[ring][0]) {
+            write_condensed_bolts(f, d, &c, ring, first);
+            first = 0;
+            continue;
+        }
         if (!c.present || s->ring[ring].kind != SL_RING_BEAM || s->condensed[ring][0] ||
             sl_ring_bolt_forces(&s->ring[ring], d->m, 0.0, &d->load, d->ff, c.count, c.circle, 1440, NULL, &force,
                                 &psi, NULL) != SL_OK)
@@ -696,11 +731,18 @@ static int compute_flexible(dist_t *d, const sl_raceway_model_t *m, sl_diag_t *d
     d->fw = d->fq2 + n;
     d->ff = d->fw + n;
     sl_ring_model_t rm;
-    int st = sl_ring_structure_model(&rm, m, &d->b->structure, diag);
+    sl_ring_t *rings;
+    int st = sl_ring_structure_open(&d->b->structure, &rings, diag);
+    if (st == SL_OK) st = sl_ring_model_init(&rm, m, &rings[0], &rings[1], diag);
     if (st == SL_OK) {
         st = sl_ring_solve(m, &rm, &d->load, &d->fr, d->fq1, d->fq2, d->fw, d->ff, diag);
         sl_ring_model_free(&rm);
     }
+    for (int k = 0; k < 2 && st == SL_OK; k++) /* a condensed ring's bolts from its bolt block (ring.h) */
+        if (rings[k].kind == SL_RING_CONDENSED && (d->fe_count[k] = rings[k].bolt_nodes) > 0)
+            st = sl_ring_condensed_bolt_forces(&rings[k], m, 0.0, d->ff, NULL, &d->fe_force[k], &d->fe_psi[k], diag),
+            d->fe_bolts[k] = st == SL_OK;
+    if (rings) sl_ring_structure_close(&d->b->structure, rings);
     if (st == SL_ECHECK) /* no equilibrium found: not a verdict on the bearing */
         st = SL_EINTERNAL;
     if (st == SL_OK && d->has_case) { /* the most loaded contact of the flexible rings, as result_from */

@@ -26,7 +26,13 @@ The model (units mm, N, MPa):
   solution (a 15 000-degree-of-freedom nonlinear FE equilibrium against slewlife's Newton on the
   condensed compliance), the table's linear pieces (< 1e-3) and the FE's exact kinematics.
 
-usage: ball_pair.py OUTDIR FA_N M_NM   writes OUTDIR/loads.txt: "j q1 q2" (N) per ball
+With BOLTS (ring_on_plate.py --bolts) the outer ring rests on that many bolts (axial springs to the
+plate, tied in x and y) and not on the plate's face, and the script also writes OUTDIR/bolts.txt:
+"b angle force" (deg, N, tension > 0), each bolt's spring force KBOLT (uz_ring - uz_plate) from the
+full model's own displacements (the bolts' reference beside slewlife's, which reads ring.txt's bolt
+block with the balls' forces of the condensed solve).
+
+usage: ball_pair.py OUTDIR FA_N M_NM [BOLTS]   writes OUTDIR/loads.txt: "j q1 q2" (N) per ball
 """
 import math
 import os
@@ -80,8 +86,9 @@ def pair_k():
     return (ki ** (-2.0 / 3.0) + ko ** (-2.0 / 3.0)) ** -1.5  # two contacts in series
 
 
-def main(out, fa, m):
-    ring_on_plate.main(out)  # mesh.inp, green.inp (its head: material, webs), ring.txt
+def main(out, fa, m, bolts=0):
+    ring_on_plate.main(out, bolts, 1.0)  # mesh.inp, green.inp (its head: material, webs, bolts), ring.txt
+    # (sense +1: pair 1's balls press the outer ring along +z, away from its plate: see the springs below)
     nodes = ring_on_plate.read_nodes(os.path.join(out, "mesh.inp"))
     deck = open(os.path.join(out, "green.inp")).read()
     head = deck.split("*STEP")[0]
@@ -158,16 +165,17 @@ def main(out, fa, m):
     lines.append("*CLOAD")
     lines.append("%d, 3, %.9e" % (ref, fa))
     lines.append("%d, 2, %.9e" % (rot, -m * 1e3))  # N m to N mm; slewlife's tilt is about -y
-    lines.append("*NODE PRINT, NSET=CENTRES\nU\n*END STEP")
+    lines.append("*NODE PRINT, NSET=CENTRES\nU")
+    if bolts:
+        lines.append("*NODE PRINT, NSET=BOLTN\nU")
+    lines.append("*END STEP")
     with open(os.path.join(out, "full.inp"), "w") as f:
         f.write(head + "\n".join(lines) + "\n")
     subprocess.run(["ccx", "full"], cwd=out, check=True, stdout=subprocess.DEVNULL)
-    u, last = {}, None  # the last increment's displacements
+    u = {}  # the last increment's displacements (a later block overwrites a node's)
     for line in open(os.path.join(out, "full.dat")):
         v = line.split()
-        if line.strip().startswith("displacements"):
-            u = {}
-        elif len(v) == 4 and v[0].isdigit():
+        if len(v) == 4 and v[0].isdigit():
             u[int(v[0])] = [float(x) for x in v[1:]]
     coords = {}
     for l in lines[1 : lines.index("*ELEMENT, TYPE=SPRINGA, ELSET=BALLS")]:
@@ -182,7 +190,12 @@ def main(out, fa, m):
         f.write("# j q1 q2 (N): the full CalculiX model's ball loads, K = %.9e N/mm^1.5\n" % k)
         for j in range(Z):
             f.write("%d %.9e %.9e\n" % (j, q[j][0], q[j][1]))
+    if bolts:  # each bolt's spring force from the full model's displacements (tension > 0)
+        with open(os.path.join(out, "bolts.txt"), "w") as f:
+            f.write("# b angle (deg) force (N): the full CalculiX model's bolt springs, %g N/mm\n" % ring_on_plate.KBOLT)
+            for b, (a, rn, pn) in enumerate(ring_on_plate.bolt_pairs(nodes, bolts)):
+                f.write("%d %.9f %.9e\n" % (b, a, ring_on_plate.KBOLT * (u[rn][2] - u[pn][2])))
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], float(sys.argv[2]), float(sys.argv[3]))
+    main(sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4]) if len(sys.argv) > 4 else 0)

@@ -9,11 +9,26 @@ Point(5) = {p2, 0, 0}; Point(6) = {r2, 0, 0}; Point(7) = {r1, 0, 0}; Point(8) = 
 Point(9) = {r2, 0, h}; Point(10) = {r1, 0, h};
 Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 5}; Line(5) = {5, 6};
 Line(6) = {6, 7}; Line(7) = {7, 8}; Line(8) = {8, 1}; Line(9) = {2, 7}; Line(10) = {3, 6};
-Line(11) = {6, 9}; Line(12) = {9, 10}; Line(13) = {10, 7};
+Line(12) = {9, 10};
+// gap > 0 (-setnumber gap 0.5): the ring apart from the plate, its underside at z = gap, to be joined
+// at the bolts only (ring_on_plate.py --bolts); gap = 0: ring and plate one body
+DefineConstant[gap = 0];
+If (gap > 0)
+  Point(11) = {r2, 0, gap}; Point(12) = {r1, 0, gap};
+  Line(14) = {12, 11}; Line(11) = {11, 9}; Line(13) = {10, 12};
+  Transfinite Curve {14} = 5;
+Else
+  Line(11) = {6, 9}; Line(13) = {10, 7};
+EndIf
 Curve Loop(1) = {1, 9, 7, 8}; Plane Surface(1) = {1};     // plate, inner part
 Curve Loop(2) = {2, 10, 6, -9}; Plane Surface(2) = {2};   // plate under the ring
 Curve Loop(3) = {3, 4, 5, -10}; Plane Surface(3) = {3};   // plate, outer part
-Curve Loop(4) = {-6, 11, 12, 13}; Plane Surface(4) = {4}; // ring
+If (gap > 0)
+  Curve Loop(4) = {14, 11, 12, 13};
+Else
+  Curve Loop(4) = {-6, 11, 12, 13};
+EndIf
+Plane Surface(4) = {4}; // ring
 Transfinite Curve {1, 7, 3, 5} = 4;
 Transfinite Curve {2, 6, 12} = 5;
 Transfinite Curve {8, 9, 10, 4} = 3;
