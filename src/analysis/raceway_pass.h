@@ -382,8 +382,8 @@ int sl_raceway_pass_flexible(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t
  * most loaded bolt's force from the flexible solution at a load (fa, fr along the pressed side, m);
  * a structure that varies around is turned through SL_FLEXIBLE_BOLT_TURNS orientations to the load,
  * both rings' together, and the largest force is taken (the bolts' governing samples keep no
- * direction: the bound).  A circle on a rigid or condensed ring (the FE model's bolts are inside
- * its matrix) keeps the rigid ring's 4 M / (n Db) - Fa / n. */
+ * direction: the bound).  A circle on a rigid or condensed ring keeps the rigid ring's 4 M / (n Db) -
+ * Fa / n (a condensed matrix's bolt block, ring.h, is slewlife distribution's; the run's notes say so). */
 #define SL_FLEXIBLE_BOLT_TURNS 12
 
 /* A candidate's flexible rings, made once and kept with its raceway pass (sl_raceway_pass_t.rings)

@@ -54,7 +54,15 @@
  * 1e11).  Split: every level-1 ring (one physics at any structure), unless its elastic compliance at
  * the balls C_e is not positive definite: more balls than its 2 nh - 2 = 510 elastic harmonics (Z > 510),
  * or to rounding where fewer than two harmonics a ball are left (nh capped at 256: Z > 256, seen at
- * Z = 300); such a model solves in w alone (sl_ring_model_t modes 0).
+ * Z = 300); such a model solves in w alone (sl_ring_model_t modes 0).  A condensed stiffness (level 2,
+ * nodes <= 1024) is split too: its rigid modes (1, cos, sin of the node angles) carried by three master
+ * nodes (near 0, 120, 240 deg), the other nodes' motion E e (unit columns: K_ee is K's principal block),
+ * C = U S^-1 U' + E K_ee^-1 E', U = R - E K_ee^-1 K_er, S = U' K U; a share eps of the modes' compliance
+ * moved to the elastic part keeps it definite at as many balls as nodes (C_v = E K_ee^-1 E' + eps U S^-1 U',
+ * S / (1 - eps): the same C).  Its modes are axial fields at the nodes, the FE route's degrees of
+ * freedom: the contacts see them in w (mode_rigid 0), the same physics as the solve in w alone, which
+ * stalls at its rounding rule on a soft structure (a 1 x 0.75 m ring on 1e4 N/m^2: 1.4e-4 of the load;
+ * split: 1e-10 in 6 steps, tests/test_ring.c).  A condensed compliance (*GREEN) solves in w alone.
  * Units: N, m, rad, Pa; foundation stiffness N/m per m (N/m^2).  Allocates (sl_ring_model_free).
  */
 #ifndef SL_RING_H
