@@ -1174,9 +1174,10 @@ static void test_open_face(void)
  * References: the solve in w alone (modes 0) is the same physics for a condensed ring (its modes are
  * axial fields at the nodes, none in x): where it converges (k = 1e9 N/m^2) the two agree to 1e-9; the
  * structure's axial statics: the balls' axial forces on the rings sum to Fa; convergence: SL_OK at a
- * residual below 1e-10 in a few steps, where the solve in w alone stalls: a 1 x 0.75 m ring on 0.01 N/mm
- * per mm (1e4 N/m^2), its C^-1 cancelling the body's travel to rounding, ends at a residual of 1.4e-4 of
- * the load (its rounding rule, said SL_OK). */
+ * residual below 1e-10 in a few steps, where the solve in w alone stalls: a 1 x 0.75 m ring on 1 N/mm per
+ * mm (1e6 N/m^2), its C^-1 cancelling the body's travel to rounding, ends at a residual of 6.8e-6 of the
+ * load (its rounding rule, said SL_OK); the same structure given as its compliance (split from the
+ * compliance's inverse at the nodes) gives the same Qmax to 1e-5. */
 static void condensed_circulant(double k, double side, double *kmat, double *angle, int n)
 {
     double area, ib, tor, e = 207e9, gm = 207e9 / 2.6, rr = 0.5, h = 2.0 * PI * rr / n;
@@ -1222,20 +1223,38 @@ static void test_soft_condensed(void)
     for (int j = 0; j < 60; j++) sum += f[j];
     CHECK_CLOSE(sum, l.fa, 1e-9, 0);
     sl_ring_model_free(&rm);
-    /* k = 1e4: the solve in w alone stalls, the split converges */
-    condensed_circulant(1e4, 1.0, kmat, angle, N);
+    /* a 1 x 0.75 m ring on 1e6 N/m^2: the solve in w alone stalls, the split converges */
+    condensed_circulant(1e6, 1.0, kmat, angle, N);
     CHECK(sl_ring_model_init(&rm, &m, &r, &rigid, NULL) == SL_OK && rm.modes == 3);
     int st = sl_ring_solve(&m, &rm, &l, &split, NULL, NULL, NULL, f, NULL);
     CHECK(st == SL_OK && split.residual < 1e-10 && split.iterations <= 12);
     rm.modes = 0;
     int st0 = sl_ring_solve(&m, &rm, &l, &alone, NULL, NULL, NULL, NULL, NULL);
     rm.modes = 3;
-    CHECK(st0 != SL_OK || alone.residual > 1e-6); /* its rounding rule ends it at 1.4e-4 of the load, SL_OK */
+    CHECK(st0 != SL_OK || alone.residual > 1e-6); /* its rounding rule ends it at 6.8e-6 of the load, SL_OK */
     sum = 0.0;
     for (int j = 0; j < 60; j++) sum += f[j];
     CHECK_CLOSE(sum, l.fa, 1e-9, 0);
-    printf("soft condensed structure (1 x 0.75 m ring on 1e4 N/m^2): split %d iterations, residual %.2g; in w alone status %d, %d "
-           "iterations, residual %.2g\n", split.iterations, split.residual, st0, alone.iterations, alone.residual);
+    printf("soft condensed structure (1 x 0.75 m ring on 1e6 N/m^2): split %d iterations, residual %.2g; in w alone "
+           "status %d, %d iterations, residual %.2g\n", split.iterations, split.residual, st0, alone.iterations,
+           alone.residual);
+    sl_ring_model_free(&rm);
+    /* a 0.3 x 0.225 m ring on 1e6 N/m^2 as a stiffness and as its compliance (the test's own Gauss-Jordan
+     * inverse): the compliance split from its inverse, the same solution to the inversions' rounding */
+    condensed_circulant(1e6, 0.3, kmat, angle, N);
+    static double cmat[N * N];
+    CHECK(gauss_jordan_inverse(kmat, N, cmat));
+    sl_ring_t rc = r;
+    rc.stiffness = cmat, rc.compliance = 1;
+    sl_ring_result_t fromc;
+    CHECK(sl_ring_model_init(&rm, &m, &r, &rigid, NULL) == SL_OK && rm.modes == 3);
+    CHECK(sl_ring_solve(&m, &rm, &l, &split, NULL, NULL, NULL, NULL, NULL) == SL_OK && split.residual < 1e-10);
+    sl_ring_model_free(&rm);
+    CHECK(sl_ring_model_init(&rm, &m, &rc, &rigid, NULL) == SL_OK && rm.modes == 3);
+    CHECK(sl_ring_solve(&m, &rm, &l, &fromc, NULL, NULL, NULL, NULL, NULL) == SL_OK && fromc.residual < 1e-10);
+    CHECK_CLOSE(fromc.q_max, split.q_max, 1e-5, 0);
+    printf("soft condensed structure as its compliance: Qmax %.9g N, from the stiffness %.9g N\n", fromc.q_max,
+           split.q_max);
     sl_ring_model_free(&rm);
 }
 

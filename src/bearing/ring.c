@@ -718,14 +718,20 @@ int sl_ring_prep_init(sl_ring_prep_t *p, const sl_raceway_model_t *m, const sl_r
         } else {
             p->factor[k] = r->compliance ? NULL : malloc(sizeof(double) * (size_t)r->nodes * r->nodes);
             if ((p->factor[k] || r->compliance) && p->compliance[k] && p->w0[k]) st = condensed_factor(r, p->factor[k], diag);
-            if (st == SL_OK && !r->compliance && r->nodes <= CONDENSED_SPLIT_MAX) { /* its rigid modes apart (x + w) */
+            if (st == SL_OK && r->nodes <= CONDENSED_SPLIT_MAX) { /* its rigid modes apart (x + w) */
                 size_t nn = (size_t)r->nodes;
                 p->split[k] = malloc(sizeof(double) * (3 * nn + 9 + nn * nn));
                 p->mode_shape[k] = malloc(sizeof(double) * (size_t)3 * z);
                 p->mode_stiffness[k] = malloc(sizeof(double) * 9);
                 p->elastic[k] = malloc(sizeof(double) * (size_t)z * z);
-                if (!p->split[k] || !p->mode_shape[k] || !p->mode_stiffness[k] || !p->elastic[k]) st = SL_ENOMEM;
-                else if (!condensed_split_factor(r, p->split[k])) free(p->split[k]), p->split[k] = NULL;
+                sl_ring_t kr = *r; /* a compliance's stiffness: its inverse at the nodes (the file's data to rounding) */
+                double *kinv = r->compliance ? malloc(sizeof(double) * nn * nn) : NULL;
+                double *work = r->compliance ? malloc(sizeof(double) * nn * nn) : NULL;
+                int inv = r->compliance ? (kinv && work ? spd_inverse(r->stiffness, r->nodes, kinv, work) : -1) : 1;
+                kr.stiffness = r->compliance ? kinv : r->stiffness;
+                if (!p->split[k] || !p->mode_shape[k] || !p->mode_stiffness[k] || !p->elastic[k] || inv < 0) st = SL_ENOMEM;
+                else if (inv == 0 || !condensed_split_factor(&kr, p->split[k])) free(p->split[k]), p->split[k] = NULL;
+                free(kinv), free(work);
             }
         }
         if (st == SL_EINVAL && diag && !diag->message[0])

@@ -61,8 +61,9 @@
  * moved to the elastic part keeps it definite at as many balls as nodes (C_v = E K_ee^-1 E' + eps U S^-1 U',
  * S / (1 - eps): the same C).  Its modes are axial fields at the nodes, the FE route's degrees of
  * freedom: the contacts see them in w (mode_rigid 0), the same physics as the solve in w alone, which
- * stalls at its rounding rule on a soft structure (a 1 x 0.75 m ring on 1e4 N/m^2: 1.4e-4 of the load;
- * split: 1e-10 in 6 steps, tests/test_ring.c).  A condensed compliance (*GREEN) solves in w alone.
+ * stalls at its rounding rule on a soft structure (a 1 x 0.75 m ring on 1e6 N/m^2: 6.8e-6 of the load;
+ * split: 1e-10 in 7 steps, tests/test_ring.c).  A condensed compliance (*GREEN) is split from its inverse
+ * at the nodes (Cholesky: the inverse of the file's matrix perturbed at its rounding, far below its digits).
  * Units: N, m, rad, Pa; foundation stiffness N/m per m (N/m^2).  Allocates (sl_ring_model_free).
  */
 #ifndef SL_RING_H
