@@ -112,7 +112,7 @@ static void test_section(void)
     CHECK_CLOSE(i, 1e-4 / 12.0, 1e-12, 0);
     CHECK(sl_ring_rectangle(0.2, 0.02, &a, &i, &j, NULL) == SL_OK);
     CHECK_CLOSE(j, 0.2 * 8e-6 * (1.0 / 3.0 - 0.21 * 0.1 * (1.0 - 1e-4 / 12.0)), 1e-12, 0); /* thin: ~ a b^3 / 3 */
-    CHECK_CLOSE(i, 0.02 * 0.008 / 12.0, 1e-12, 0);
+    CHECK_CLOSE(i, 0.2 * 8e-6 / 12.0, 1e-12, 0); /* b h^3/12: a flat 200 x 20 mm ring bends easily out of plane */
 }
 
 /* the ring of large radius against Hetenyi's infinite beam; a very stiff ring against statics */

@@ -119,7 +119,7 @@ int sl_ring_rectangle(double width, double height, double *area, double *i_bendi
                            width, height);
     double a = fmax(width, height), b = fmin(width, height);
     *area = width * height;
-    *i_bending = height * width * width * width / 12.0; /* about the radial axis: bending out of plane */
+    *i_bending = width * height * height * height / 12.0; /* b h^3/12 about the radial axis: bending out of plane */
     *torsion = a * b * b * b * (1.0 / 3.0 - 0.21 * (b / a) * (1.0 - pow(b / a, 4.0) / 12.0)); /* Roark 10.7 case 4 */
     return SL_OK;
 }

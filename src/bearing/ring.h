@@ -138,8 +138,9 @@ typedef struct {
                                     sense pair 1's contacts press the ring (sl_ring_solve's f) */
 } sl_ring_t;
 
-/* A rectangle's section properties: area b h, I = h b^3/12 about the radial axis (b the radial
- * width, h the axial height), J = beta a b^3 of the long side a and the short side b
+/* A rectangle's section properties: area b h, I = b h^3/12 about the radial axis (b the radial
+ * width, h the axial height: the axial deflection of out-of-plane bending bends the section across
+ * its height; h b^3/12 is the in-plane I, about the axis-parallel axis), J = beta a b^3 of the long side a and the short side b
  * (Roark's Formulas for Stress and Strain, 7th ed., table 10.7 case 4 in full side lengths:
  * J = a b^3 [1/3 - 0.21 (b/a)(1 - b^4/(12 a^4))]).  SL_EINVAL for a non-positive side. */
 int sl_ring_rectangle(double width, double height, double *area, double *i_bending, double *torsion,
