@@ -802,6 +802,82 @@ typedef struct {
 
 static int held_range_known(sl_raceway_stream_t *r, const struct sl_raceway_held *h, held_half_t *x);
 
+/* a held sample left to solve after the per-sample screen: its bound (found 0: none) */
+typedef struct {
+    size_t i;
+    int found;
+    sl_raceway_near_t b;
+} held_pending_t;
+
+/* the larger bound first (none found: first of all), of equal ones the earlier sample */
+static int by_bound(const void *x, const void *y)
+{
+    const held_pending_t *u = x, *v = y;
+    double pu = u->found ? u->b.p_max : HUGE_VAL, pv = v->found ? v->b.p_max : HUGE_VAL;
+    return pu > pv ? -1 : pu < pv ? 1 : (u->i > v->i) - (u->i < v->i);
+}
+
+/* a range of at most SL_RACEWAY_PASS_PER_SAMPLE held samples, sample s of them solved (its metric
+ * nr): each other sample bounded alone from s (range_bound over that sample: its own direction, the
+ * tightest of the metric's bounds) and dismissed below the maxima so far; those bounded above them
+ * solved in decreasing bound, each bound tested again against the maxima as they rise; those s
+ * bounds not (too far from it for the metric's radius) taken in time order, each bounded from the
+ * last of them solved (a step or a few away) or else solved from the solver's own start and its
+ * metric made for the next.  No solve of a middle, no bisection: on a noisy load a range's spread
+ * bounds nothing (raceway_pass.h) */
+static int held_samples(sl_raceway_stream_t *r, const struct sl_raceway_held *h, const held_half_t *x)
+{
+    held_pending_t pend[SL_RACEWAY_PASS_PER_SAMPLE];
+    size_t n = 0, n_far = 0, far[SL_RACEWAY_PASS_PER_SAMPLE];
+    for (size_t i = x->lo; i < x->hi; i++) {
+        if (i == x->s || known_below(r, h, i))
+            continue;
+        held_pending_t *q = &pend[n];
+        q->i = i;
+        q->found = range_bound(r, h, i, i + 1, x->s, x->nr, x->error, &q->b);
+        if (q->found && below_maxima(r, &q->b))
+            known_bounded(r, h, i, i + 1, &q->b);
+        else if (q->found)
+            n++;
+        else
+            far[n_far++] = i;
+    }
+    qsort(pend, n, sizeof *pend, by_bound);
+    sl_raceway_result_t res;
+    double error;
+    for (size_t j = 0; j < n; j++) {
+        const held_pending_t *q = &pend[j];
+        if (q->found && below_maxima(r, &q->b)) { /* the maxima rose past its bound */
+            known_bounded(r, h, q->i, q->i + 1, &q->b);
+            continue;
+        }
+        if (!known_below(r, h, q->i) && held_solve(r, h, q->i, 1, &res, &error) != SL_OK)
+            return r->status;
+    }
+    held_near_t near = {NULL};
+    size_t s_near = 0;
+    double e_near = 0.0;
+    int st = SL_OK;
+    for (size_t j = 0; j < n_far && st == SL_OK; j++) {
+        size_t i = far[j];
+        sl_raceway_near_t b;
+        if (known_below(r, h, i))
+            continue;
+        if (near.k && range_bound(r, h, i, i + 1, s_near, &near, e_near, &b) && below_maxima(r, &b)) {
+            known_bounded(r, h, i, i + 1, &b);
+            continue;
+        }
+        if ((st = held_solve(r, h, i, 1, &res, &error)) != SL_OK)
+            break;
+        sl_raceway_metric_free(near.k);
+        near.k = j + 1 < n_far ? sl_raceway_metric_new(&r->p->model, &res.disp) : NULL; /* NULL: none, solve on */
+        s_near = i;
+        e_near = error;
+    }
+    sl_raceway_metric_free(near.k);
+    return st;
+}
+
 /* held samples [lo, hi), sample s of them solved (its bound nr): bounded from s, or bisected (each
  * half bounded from s or from its own middle, solved from the solver's own start) down to single
  * samples */
@@ -828,6 +904,8 @@ static int held_range_known(sl_raceway_stream_t *r, const struct sl_raceway_held
     }
     if (known_range(r, h, x->lo, x->hi)) /* every load seen before, below the maxima */
         return SL_OK;
+    if (x->hi - x->lo <= SL_RACEWAY_PASS_PER_SAMPLE && x->nr && x->nr->k && x->s >= x->lo && x->s < x->hi)
+        return held_samples(r, h, x);
     size_t mid = x->lo + (x->hi - x->lo) / 2;
     held_half_t half[2] = {{.lo = x->lo, .hi = mid}, {.lo = mid, .hi = x->hi}};
     int st = SL_OK;

@@ -146,6 +146,12 @@ struct sl_raceway_hold;
 /* The loads of a bucketed cycle seen before and their figures (raceway_pass.c: SL_RACEWAY_PASS_KNOWN). */
 struct sl_raceway_known;
 #define SL_RACEWAY_PASS_DEFERRED 4       /* buckets held back until the cycle's end, per candidate */
+/* A range of at most this many held samples whose bound reaches the maxima is screened sample by
+ * sample from its solved sample's metric (raceway_pass.c held_samples) instead of bisected: on a
+ * noisy history (a measured ring's) the spread of a range's loads finds no radius, while one
+ * sample's own load, a step or a few from the solved one, mostly does, its bound within some 0.3 %
+ * of its solve (measured on measured_h5gen --synthetic-nonrep). */
+#define SL_RACEWAY_PASS_PER_SAMPLE 64
 
 /* The streaming state of one cycle for one candidate. */
 typedef struct sl_raceway_stream {

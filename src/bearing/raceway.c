@@ -1531,6 +1531,8 @@ struct sl_raceway_metric {
     double *u, *t;                 /* per contact, NDOF each */
     double *angle;                 /* per contact: asin(nz), the contact angle of an outward line (dr > 0) */
     double *high, *e, *turn;       /* per contact, sl_raceway_metric_bound's room: the approach's bound, |d2 - d1|'s, the turn's */
+    double *fixed;                 /* sl_raceway_metric_bound's last fixed point: its df (0: none), rho, eps_lo(rho),
+                                      eps_hi(rho); and the smallest df that found none (INFINITY: none) */
 };
 
 /* y = L^-1 v (forward substitution) */
@@ -1638,7 +1640,7 @@ sl_raceway_metric_t *sl_raceway_metric_new(const sl_raceway_model_t *m, const sl
 {
     sl_raceway_metric_t *k = calloc(1, sizeof *k);
     size_t nc = (size_t)(2 * m->rows * m->g.balls);
-    if (!k || !(k->delta = malloc((13 + 2 * NDOF) * nc * sizeof *k->delta))) {
+    if (!k || !(k->delta = malloc(((13 + 2 * NDOF) * nc + 5) * sizeof *k->delta))) {
         free(k);
         return NULL;
     }
@@ -1649,6 +1651,9 @@ sl_raceway_metric_t *sl_raceway_metric_new(const sl_raceway_model_t *m, const sl
     for (size_t i = 0; i < sizeof arrays / sizeof *arrays; i++, next += nc) *arrays[i] = next;
     k->u = next;
     k->t = next + NDOF * nc;
+    k->fixed = k->t + NDOF * nc;
+    k->fixed[0] = 0.0; /* no fixed point yet, none failed */
+    k->fixed[4] = INFINITY;
     double x[NDOF], h[NDOF][NDOF];
     disp_to_x(m, d, x);
     if (!metric_lines(k, x, h) || !cholesky(h, 0.0, k->l)) { /* a line past the radial direction, or H singular: no bound */
@@ -1732,6 +1737,12 @@ static double max2(double a, double b)
     return a > b || b != b ? a : b;
 }
 
+/* the smaller of a and b, NaN only when both are (fmin's, inline: sl_raceway_metric_bound's loops) */
+static double min2(double a, double b)
+{
+    return a < b || b != b ? a : b;
+}
+
 /* the generalized forces of f - f1 (sl_raceway_bound_near's) */
 static void force_difference(const sl_raceway_load_t *f, const sl_raceway_load_t *f1, double rr, double *g)
 {
@@ -1810,7 +1821,7 @@ void sl_raceway_load_spread(const sl_raceway_metric_t *k, const sl_raceway_load_
 static double spread_dot(const sl_raceway_spread_t *sp, const double *w, double w_norm)
 {
     double wv = dot5(w, sp->v);
-    return fmax(sp->lo * wv, sp->hi * wv) + w_norm * (sp->across + 1e-12 * sp->dk); /* the dot product's rounding */
+    return max2(sp->lo * wv, sp->hi * wv) + w_norm * (sp->across + 1e-12 * sp->dk); /* the dot product's rounding */
 }
 
 /* the approach's rise over the ellipsoid |x - x1|_M <= rho (Cauchy-Schwarz): e = b_i rho the line's
@@ -1821,36 +1832,58 @@ static double rise_within(const sl_raceway_metric_t *k, int i, double rho)
     return e < k->len[i] ? fmin(e, p + e * e / (2.0 * (k->len[i] - e))) : e;
 }
 
-/* eps(rho): |L^-1 H(x) L^-T - I|_2 <= eps over the ellipsoid |x - x1|_M <= rho (see raceway.h).  Per
- * contact the normal stiffness kn(x) in [kn^-, kn^+], kn^-+ = 1.5 K sqrt(delta_i -+ ...) (the approach
- * falls by at most a_i rho, rises by at most rise_within; Hertz), so |sum (kn(x) - kn_i) u_i u_i'| <=
- * |sum dkn_i u_i u_i'|_F, dkn_i the larger change; the tangential kt(x) = Q/|d| in [K low^1.5 / (|d1| +
- * e), K high^1.5 / (|d1| - e)], at most dkt_i c_i^2; the turning of u_i and t_i, |u u' - u1 u1'| <=
- * beta (2 a_i + beta), beta = 2 b_i^2 rho / |d_i| >= |L^-1 J'(n - n1)| (|n - n1| <= 2 |d - d1| / |d1|,
- * and the same of t), weighted by the largest kn, kt; plus the rounding eps0.  INFINITY when a line
- * that can be loaded may reach the ball centre (e >= |d1|). */
-static double metric_eps(const sl_raceway_metric_t *k, double rho)
+/* The change of the Hessian over the ellipsoid |x - x1|_M <= rho (see raceway.h), each side apart:
+ * L^-1 H(x) L^-T - I lies between -eps_lo I and eps_hi I.  Per contact the normal stiffness kn(x) in
+ * [kn^-, kn^+], kn^-+ = 1.5 K sqrt(delta_i -+ ...) (the approach falls by at most a_i rho, rises by at
+ * most rise_within; Hertz): the falls sum to sum (kn_i - kn^-) u_i u_i', the rises to sum (kn^+ - kn_i)
+ * u_i u_i', each positive semi-definite, at most its Frobenius norm (>= its largest eigenvalue); the
+ * tangential kt(x) = Q/|d| in [K low^1.5 / (|d1| + e), K high^1.5 / (|d1| - e)], its fall at most
+ * (kt_i - kt^-) c_i^2 and its rise (kt^+ - kt_i) c_i^2; the turning of u_i and t_i, |u(x) - u_i| <= beta
+ * = b_i |n - n1| (the same of t), summed by Cauchy-Schwarz (below), on both sides; plus the rounding eps0.
+ * A contact that may come into load only raises H: it enters eps_hi alone (the containment reads
+ * eps_lo alone, raceway.h).  INFINITY (both) when a line that can be loaded may reach the ball
+ * centre (e >= |d1|). */
+static void metric_eps2(const sl_raceway_metric_t *k, double rho, double *eps_lo, double *eps_hi)
 {
     const double kp = k->m->k_pair;
-    double s[NDOF][NDOF] = {{0}}, turn = 0.0;
+    double s_lo[NDOF][NDOF] = {{0}}, s_hi[NDOF][NDOF] = {{0}}, turn_n = 0.0, turn_t = 0.0, kt_fall = 0.0, kt_rise = 0.0;
     for (int i = 0; i < k->n; i++) {
         double e = k->b[i] * rho, low = k->delta[i] - k->a[i] * rho, high = k->delta[i] + rise_within(k, i, rho);
         if (!(high > 0.0)) continue; /* unloaded over the whole ellipsoid */
-        if (!(e < k->len[i])) return INFINITY;
+        if (!(e < k->len[i])) {
+            *eps_lo = *eps_hi = INFINITY;
+            return;
+        }
         double kn_hi = 1.5 * kp * sqrt(high), kn_lo = low > 0.0 ? 1.5 * kp * sqrt(low) : 0.0; /* dQ/d delta, Hertz */
         double kt_hi = kp * high * sqrt(high) / (k->len[i] - e), kt_lo = low > 0.0 ? kp * low * sqrt(low) / (k->len[i] + e) : 0.0;
-        double dkn = fmax(kn_hi - k->kn[i], k->kn[i] - kn_lo), dkt = fmax(kt_hi - k->kt[i], k->kt[i] - kt_lo);
-        double beta = 2.0 * k->b[i] * k->b[i] * rho / k->len[i];
+        double fall = fmax(0.0, k->kn[i] - kn_lo), rise = fmax(0.0, kn_hi - k->kn[i]);
+        kt_fall += fmax(0.0, k->kt[i] - kt_lo) * k->c[i] * k->c[i];
+        kt_rise += fmax(0.0, kt_hi - k->kt[i]) * k->c[i] * k->c[i];
+        /* d = d1 + e, |e| <= e < |d1|: d's angle to d1 at most asin(s), s = e / |d1| (the tangent to the ball
+         * of radius e about d1), so |n - n1| = 2 sin(angle / 2) <= s / sqrt((1 + sqrt(1 - s^2)) / 2) */
+        double sn = e / k->len[i], beta = k->b[i] * sn / sqrt(0.5 * (1.0 + sqrt(1.0 - sn * sn)));
         const double *u = k->u + NDOF * i;
-        turn += kn_hi * beta * (2.0 * k->a[i] + beta) + kt_hi * beta * (2.0 * k->c[i] + beta) + dkt * k->c[i] * k->c[i];
-        if (dkn > 0.0)
-            for (int r = 0; r < NDOF; r++)
-                for (int c = 0; c <= r; c++) s[r][c] += dkn * u[r] * u[c];
+        turn_n += kn_hi * beta * beta;
+        turn_t += kt_hi * beta * beta;
+        for (int r = 0; r < NDOF; r++)
+            for (int c = 0; c <= r; c++) {
+                s_lo[r][c] += fall * u[r] * u[c];
+                s_hi[r][c] += rise * u[r] * u[c];
+            }
     }
-    double f = 0.0;
+    double f_lo = 0.0, f_hi = 0.0;
     for (int r = 0; r < NDOF; r++)
-        for (int c = 0; c <= r; c++) f += (r == c ? 1.0 : 2.0) * s[r][c] * s[r][c];
-    return k->eps0 + sqrt(f) + turn;
+        for (int c = 0; c <= r; c++) {
+            f_lo += (r == c ? 1.0 : 2.0) * s_lo[r][c] * s_lo[r][c];
+            f_hi += (r == c ? 1.0 : 2.0) * s_hi[r][c] * s_hi[r][c];
+        }
+    /* the turning, |y'(sum kn(x) (u(x) u(x)' - u u')) y| <= 2 sqrt(sum kn (du.y)^2) sqrt(sum kn (u.y)^2) + sum kn
+     * (du.y)^2 (Cauchy-Schwarz), |du| <= beta, kn(x) <= kn^+, sum kn^+ (u.y)^2 <= 1 + eps0 + |s_hi|_F (sum kn_i u u'
+     * <= L^-1 H(x1) L^-T); the same of kt and t_i */
+    double turn = 2.0 * sqrt((1.0 + k->eps0 + sqrt(f_hi)) * turn_n) + turn_n + 2.0 * sqrt((1.0 + k->eps0 + kt_rise) * turn_t) +
+                  turn_t;
+    *eps_lo = k->eps0 + sqrt(f_lo) + turn + kt_fall;
+    *eps_hi = k->eps0 + sqrt(f_hi) + turn + kt_rise;
 }
 
 static int has_edges(const sl_raceway_model_t *m)
@@ -1887,30 +1920,46 @@ int sl_raceway_metric_bound_spread(const sl_raceway_metric_t *k, const sl_racewa
     double dk = sp->dk;
     if (!(dk >= 0.0) || !(error >= 0.0) || !isfinite(dk + error) || !isfinite(sp->lo + sp->hi + sp->across)) return 0;
     double err = error * k->linv_f * (1.0 + 1e-9); /* |L^-1 (r2 - r1)|: the solves' residual forces */
-    double df = (dk + err) * (1.0 + 1e-9), rho = 0.0, eps = k->eps0; /* |dF|_M^-1, the rounding of L^-1 dF */
-    if (df > 0.0) { /* the fixed point df < (1 - eps(rho)) rho: then |x2 - x1|_M <= df / (1 - eps(rho)) */
+    double df = (dk + err) * (1.0 + 1e-9), rho = 0.0, eps = k->eps0, eps_hi = k->eps0; /* |dF|_M^-1, the rounding of L^-1 dF */
+    double *fx = k->fixed;
+    if (df >= fx[4]) return 0; /* a smaller df found no fixed point: none sought again (no bound: solve) */
+    if (df > 0.0 && df <= fx[0]) { /* the last fixed point holds: df <= its df < (1 - eps) rho */
+        eps = fx[2];
+        eps_hi = fx[3];
+        rho = df / (1.0 - eps);
+    } else if (df > 0.0) { /* the fixed point df < (1 - eps_lo(rho)) rho: then |x2 - x1|_M <= df / (1 - eps_lo(rho)) */
         int found = 0;
         for (int it = 0; it < 30 && !found && eps < 1.0; it++) {
             rho = 1.25 * df / (1.0 - eps);
-            eps = metric_eps(k, rho);
+            metric_eps2(k, rho, &eps, &eps_hi);
             found = eps < 1.0 && df < (1.0 - eps) * rho;
         }
-        if (!found) return 0;
-        rho = df / (1.0 - eps);
+        if (!found) {
+            fx[4] = df;
+            return 0;
+        }
+        fx[0] = df, fx[1] = rho, fx[2] = eps, fx[3] = eps_hi;
+        rho = df / (1.0 - eps); /* eps_lo and eps_hi hold over the smaller ellipsoid too (they grow with rho) */
     }
     b->radius = rho;
-    /* y2 = L'(x2 - x1) = S^-1 g, g = L^-1 (F2 - F1 + r2 - r1), |S - I| <= eps: |y2 - g| <= eps / (1 - eps) |g| */
-    double extra = err + eps / (1.0 - eps) * df;
+    /* y2 = L'(x2 - x1) = S^-1 g, g = L^-1 (F2 - F1 + r2 - r1), S's eigenvalues in [1 - eps_lo, 1 + eps_hi]
+     * (S the mean of L^-1 H L^-T along the segment, inside the ellipsoid): |y2 - g| <= max(eps_lo / (1 -
+     * eps_lo), eps_hi / (1 + eps_hi)) |g| (the eigenvalues of S^-1 - I) */
+    double extra = err + fmax(eps / (1.0 - eps), isfinite(eps_hi) ? eps_hi / (1.0 + eps_hi) : 1.0) * df;
     double edges[2] = {m->g.edge_angle_inner, m->g.edge_angle_outer};
     double a_coef[2] = {m->inner.a_coef, m->outer.a_coef};
     double high_max = -HUGE_VAL;
     int top = -1;
     for (int i = 0; i < k->n; i++) { /* every approach's rise, and the largest */
         double e = k->b[i] * rho; /* |d2 - d1| <= e */
-        double along = fmin(k->a[i] * rho, spread_dot(sp, k->u + NDOF * i, k->a[i]) + k->a[i] * extra); /* n1.e = u_i.y2 */
-        double up = e < k->len[i] ? fmin(e, along + e * e / (2.0 * (k->len[i] - e))) : e; /* |d1 + e| <= |d1| + n1.e + e^2 / 2 (|d1| - |e|) */
-        k->high[i] = k->delta[i] + up;
         k->e[i] = e;
+        if (!(k->delta[i] + e > 0.0)) { /* the rise is at most e: unloaded within the ellipsoid */
+            k->high[i] = k->delta[i] + e;
+            continue;
+        }
+        double along = min2(k->a[i] * rho, spread_dot(sp, k->u + NDOF * i, k->a[i]) + k->a[i] * extra); /* n1.e = u_i.y2 */
+        double up = e < k->len[i] ? min2(e, along + e * e / (2.0 * (k->len[i] - e))) : e; /* |d1 + e| <= |d1| + n1.e + e^2 / 2 (|d1| - |e|) */
+        k->high[i] = k->delta[i] + up;
         if (k->high[i] > high_max) {
             high_max = k->high[i];
             top = i;
@@ -1918,8 +1967,9 @@ int sl_raceway_metric_bound_spread(const sl_raceway_metric_t *k, const sl_racewa
     }
     if (top >= 0 && high_max > 0.0 && has_edges(m)) {
         for (int i = 0; i < k->n; i++) { /* the angle turns by atan(t1.e / (|d1| + n1.e)) <= (t1.e)+ / (|d1| - e), t1.e = t_i.y2 */
-            double e = k->e[i], across = fmin(k->c[i] * rho, spread_dot(sp, k->t + NDOF * i, k->c[i]) + k->c[i] * extra);
-            k->turn[i] = e < k->len[i] ? fmax(0.0, across) / (k->len[i] - e) : SL_PI;
+            if (!(k->high[i] > 0.0)) continue; /* unloaded: no reach (contact_reach reads loaded ones alone) */
+            double e = k->e[i], across = min2(k->c[i] * rho, spread_dot(sp, k->t + NDOF * i, k->c[i]) + k->c[i] * extra);
+            k->turn[i] = e < k->len[i] ? max2(0.0, across) / (k->len[i] - e) : SL_PI;
         }
         double end_top[2] = {0.0, 0.0}; /* the ellipse's half-width at the largest load, each ring */
         contact_reach(k, top, a_coef, edges, b);
@@ -1930,11 +1980,11 @@ int sl_raceway_metric_bound_spread(const sl_raceway_metric_t *k, const sl_racewa
             if (i == top || !(k->high[i] > 0.0)) continue; /* no load within df loads it */
             /* a contact that cannot pass the reach so far is left out: its half-width is at most the
              * largest load's (a ~ Q^(1/3), monotone) and its turn asin(x) <= x / sqrt(1 - x^2) (tan t >= t) */
-            double x = k->e[i] / k->len[i], turn_up = x < 1.0 ? fmin(x / sqrt(1.0 - x * x), k->turn[i]) : SL_PI;
+            double x = k->e[i] / k->len[i], turn_up = x < 1.0 ? min2(x / sqrt(1.0 - x * x), k->turn[i]) : SL_PI;
             double up = 0.0;
             for (int ring = 0; ring < 2; ring++)
                 if (edges[ring] > 0.0)
-                    up = fmax(up, (k->angle[i] + turn_up + end_top[ring]) / edges[ring]);
+                    up = max2(up, (k->angle[i] + turn_up + end_top[ring]) / edges[ring]);
             if (up * (1.0 + 1e-12) < b->reach) continue;
             contact_reach(k, i, a_coef, edges, b);
         }
