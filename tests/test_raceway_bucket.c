@@ -27,6 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #define LIFE_BOUND SL_RACEWAY_PASS_LIFE_BOUND /* relative, as raceway_pass.h states it */
 
@@ -356,6 +357,142 @@ static void test_bound_near_random(void)
     expect(below == 0, "sl_raceway_bound_near never below the solve of the nearby load");
 }
 
+
+/* The per-sample bound (raceway_pass.c held_samples: one load's own image, the metric's fixed point
+ * kept between calls, raceway.c): random rings (random_ring.h: one and two rows, play and preload,
+ * unequal edges) and loads F1 solved cold, each with 50 loads F2 = F1 + a measuring ring's noise (every
+ * component moved by 10^-4 .. 10^-1.5 of the load, either sign), taken in random order so that the
+ * kept fixed point serves the smaller distances, each F2 solved cold too (the reference: a separate
+ * solve): q_max, p_max and the reach of every bound found are never below F2's; at least 10^5 such
+ * pairs, and a bound found for a fifth of them or more (else the test would prove nothing). */
+static void test_bound_per_sample_random(void)
+{
+    unsigned long long st = 2512;
+    long pairs = 0, bounded = 0, below = 0;
+    double worst = 1.0;
+    for (int it = 0; pairs < 100000 && it < 20000; it++) {
+        sl_raceway_geometry_t g;
+        random_ball_ring(&st, &g);
+        sl_raceway_model_t m;
+        sl_diag_t d;
+        if (sl_raceway_model_init(&m, &g, &d) != SL_OK)
+            continue;
+        double rr = 0.5 * g.pitch_diameter, p_coef = fmax(m.inner.p_coef, m.outer.p_coef);
+        double scale = pow(4200e6 / p_coef, 3.0) * (double)g.balls * 0.45 * pow(10.0, -1.5 * lcg(&st));
+        sl_raceway_load_t f1 = {(2.0 * lcg(&st) - 1.0) * scale, (2.0 * lcg(&st) - 1.0) * 0.3 * scale,
+                                (2.0 * lcg(&st) - 1.0) * scale * rr / 1.5, 0.0, 0.0};
+        sl_raceway_result_t r1;
+        if (sl_raceway_solve(&m, &f1, NULL, &r1, &d) != SL_OK)
+            continue;
+        sl_raceway_metric_t *km = sl_raceway_metric_new(&m, &r1.disp);
+        if (!km)
+            continue;
+        double fs1 = fmax(fmax(fabs(f1.fa), fabs(f1.fr)), fabs(f1.m / rr));
+        for (int j = 0; j < 50; j++) {
+            double size = pow(10.0, -4.0 + 2.5 * lcg(&st));
+            sl_raceway_load_t f2 = {f1.fa + (2.0 * lcg(&st) - 1.0) * size * scale,
+                                    f1.fr + (2.0 * lcg(&st) - 1.0) * size * 0.3 * scale,
+                                    f1.m + (2.0 * lcg(&st) - 1.0) * size * scale * rr / 1.5, 0.0, 0.0};
+            sl_raceway_result_t r2;
+            if (sl_raceway_solve(&m, &f2, NULL, &r2, &d) != SL_OK)
+                continue;
+            pairs++;
+            double fs2 = fmax(fmax(fabs(f2.fa), fabs(f2.fr)), fabs(f2.m / rr));
+            double err = sqrt(5.0) * (r1.residual * fs1 + r2.residual * fs2) * 2.0, z[5];
+            sl_raceway_metric_image(km, &f2, &f1, z);
+            sl_raceway_spread_t sp;
+            sl_raceway_spread(z, 1, &sp);
+            sl_raceway_near_t b;
+            if (!sl_raceway_metric_bound_spread(km, &sp, err, &b))
+                continue;
+            bounded++;
+            if (r2.p_max > 0.0)
+                worst = fmax(worst, b.p_max / r2.p_max);
+            if (!(b.q_max >= r2.q_max && b.p_max >= r2.p_max && b.reach >= r2.reach)) {
+                below++;
+                printf("per-sample bound below the solve: q %.9g < %.9g or p %.9g < %.9g or reach %.9g < %.9g\n",
+                       b.q_max, r2.q_max, b.p_max, r2.p_max, b.reach, r2.reach);
+            }
+        }
+        sl_raceway_metric_free(km);
+    }
+    printf("per-sample bound: %ld pairs, %ld bounded, %ld below the solve; largest bound / p_max %.4f\n", pairs,
+           bounded, below, worst);
+    expect(pairs >= 100000, "at least 1e5 random pairs");
+    expect(bounded * 5 >= pairs, "a per-sample bound found for a fifth of the pairs or more");
+    expect(below == 0, "the per-sample bound never below the solve");
+}
+
+/* The pass on a noisy history (the per-sample screen's case): cases/excavator-measured.csv, a
+ * measured record with a load-measuring ring's noise, written 6 times over (32401 samples, 8 a
+ * time bucket: bucketed), each copy's loads scaled by 1 - 0.003 k so that no load repeats; the
+ * bucketed pass against every sample solved (compare: the same governing samples and figures, the
+ * case-core check) and fewer than half its solves for the largest candidate. */
+static void test_noisy_history(void)
+{
+    const char *csv = "/tmp/slewlife_test_raceway_bucket_noisy.csv", *xml = "/tmp/slewlife_test_raceway_bucket_noisy.xml";
+    FILE *in = fopen("cases/excavator-measured.csv", "r"), *out = fopen(csv, "w");
+    char line[1024], cwd[2048];
+    double t_end = 0.0, q_end = 0.0;
+    size_t rows = 0;
+    for (int k = 0; in && out && k < 6; k++) {
+        rewind(in);
+        double t0 = t_end, q0 = q_end, f = 1.0 - 0.003 * k;
+        while (fgets(line, sizeof line, in)) {
+            double t, fa, fr, mm, psi, slew;
+            if (sscanf(line, "%lf,%lf,%lf,%lf,%lf,%lf", &t, &fa, &fr, &mm, &psi, &slew) != 6) {
+                if (k == 0)
+                    fputs(line, out); /* the comments and the header once */
+                continue;
+            }
+            if (k > 0 && t == 0.0)
+                continue; /* the join: the last row of the copy before stands */
+            t_end = t0 + t;
+            q_end = q0 + slew;
+            fprintf(out, "%.2f,%.4f,%.4f,%.4f,%.3f,%.6f\n", t_end, f * fa, f * fr, f * mm, psi, q_end);
+            rows++;
+        }
+    }
+    int ok = in && out && getcwd(cwd, sizeof cwd);
+    if (in)
+        fclose(in);
+    if (out && fclose(out) != 0)
+        ok = 0;
+    in = fopen("cases/excavator-measured.xml", "r");
+    out = fopen(xml, "w");
+    while (ok && in && out && fgets(line, sizeof line, in)) {
+        char *at = strstr(line, "\"excavator-measured.csv\""), *cat = strstr(line, "\"../standards/");
+        if (strstr(line, "<use cycle=")) { /* the record as long as it now lasts: 3600 / its duration an hour */
+            fprintf(out, "    <use cycle=\"site-record\" share=\"1\" cycles-per-hour=\"%.17g\"/>\n", 3600.0 / t_end);
+        } else if (at) {
+            *at = '\0';
+            fprintf(out, "%s\"%s\"%s", line, csv, at + strlen("\"excavator-measured.csv\""));
+        } else if (cat) {
+            *cat = '\0';
+            fprintf(out, "%s\"%s/%s", line, cwd, cat + 4);
+        } else {
+            fputs(line, out);
+        }
+    }
+    if (in)
+        fclose(in);
+    if (!out || fclose(out) != 0)
+        ok = 0;
+    expect(ok, "the noisy history written");
+    if (ok)
+        compare(xml, 0.0, 1); /* its expects: the static figures bucketed as every sample solved */
+    sl_run_t run;
+    double cpu;
+    if (ok && compute(xml, 0.0, 0, &run, &cpu) == SL_OK) {
+        const sl_raceway_cycle_t *cy = run.sizing[0].raceway ? &run.sizing[0].raceway->cycle[0] : NULL;
+        expect(cy && cy->bucket_samples > 0 && cy->samples == rows && rows > 30000, "the noisy history bucketed, every row a sample");
+        expect(cy && 2 * cy->solved < cy->samples, "the per-sample screen solves fewer than half the samples");
+        sl_run_clear(&run);
+    }
+    remove(csv);
+    remove(xml);
+}
+
 int main(int argc, char **argv)
 {
     if (argc > 3) { /* CASE N bucketed: the bucketed run alone, its solves */
@@ -377,6 +514,8 @@ int main(int argc, char **argv)
     }
     test_metric_edges();
     test_bound_near_random();
+    test_bound_per_sample_random();
+    test_noisy_history();
     double e = compare("cases/excavator-working-cycle.xml", 1e5, 1);
     expect(e <= LIFE_BOUND, "the bucketed life within LIFE_BOUND of the per-sample life (working cycle, 1e5)");
     printf("%s\n", failures ? "FAILED" : "ok");

@@ -835,7 +835,7 @@ static int held_samples(sl_raceway_stream_t *r, const struct sl_raceway_held *h,
         held_pending_t *q = &pend[n];
         q->i = i;
         q->found = range_bound(r, h, i, i + 1, x->s, x->nr, x->error, &q->b);
-        if (q->found && below_maxima(r, &q->b))
+        if (q->found && below_maxima(r, &q->b)) /* dismissed: below the maxima so far */
             known_bounded(r, h, i, i + 1, &q->b);
         else if (q->found)
             n++;
