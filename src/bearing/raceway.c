@@ -1926,7 +1926,7 @@ int sl_raceway_metric_bound_spread(const sl_raceway_metric_t *k, const sl_racewa
     if (df > 0.0 && df <= fx[0]) { /* the last fixed point holds: df <= its df < (1 - eps) rho */
         eps = fx[2];
         eps_hi = fx[3];
-        rho = df / (1.0 - eps);
+        rho = df / (1.0 - eps); /* inside the kept fixed point's ellipsoid */
     } else if (df > 0.0) { /* the fixed point df < (1 - eps_lo(rho)) rho: then |x2 - x1|_M <= df / (1 - eps_lo(rho)) */
         int found = 0;
         for (int it = 0; it < 30 && !found && eps < 1.0; it++) {

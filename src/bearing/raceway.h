@@ -324,13 +324,15 @@ double sl_raceway_load_distance(const sl_raceway_model_t *m, const sl_raceway_lo
  * each approach falls by at most a_i rho (|d1 + e| >= |d1| + n1.e, n1.e = u_i.L'(x - x1), u_i =
  * L^-1 w_i, a_i = |u_i|) and rises by at most that and e^2 / 2 (|d1| - e), the line moves by |e| <=
  * b_i rho (b_i = |L^-1 J_i'|_F), so kn and kt stay in known intervals (Hertz) and w_i, v_i turn by
- * known amounts: |L^-1 H(x) L^-T - I| <= eps(rho) (Weyl; raceway.c metric_eps).  If x2 left E(rho), at
- * the exit y (|y - x1|_M = rho) monotonicity of grad U gives (F2 - F1).(y - x1) >= (grad U(y) - grad
- * U(x1)).(y - x1) >= (1 - eps) rho^2 while Cauchy-Schwarz gives (F2 - F1).(y - x1) <= |F2 - F1|_M^-1
- * rho: so |F2 - F1|_M^-1 < (1 - eps) rho keeps x2 in E(rho) and |x2 - x1|_M <= |F2 - F1|_M^-1 / (1 -
- * eps) = radius.  Better, F2 - F1 = Hbar (x2 - x1) (Hbar the mean of H along the segment, inside
- * E(rho)), so y2 = L'(x2 - x1) = S^-1 g with g = L^-1 (F2 - F1), |S - I| <= eps: |y2 - g| <= eps / (1
- * - eps) |g|, and the approach's first-order rise n1.e = u_i.y2 <= u_i.g + a_i eps / (1 - eps) |g|
+ * known amounts: -eps_lo(rho) I <= L^-1 H(x) L^-T - I <= eps_hi(rho) I (Weyl; raceway.c metric_eps2: each
+ * side apart, a contact coming into load in eps_hi alone, the turning summed by Cauchy-Schwarz against
+ * the metric).  If x2 left E(rho), at the exit y (|y - x1|_M = rho) monotonicity of grad U gives (F2 -
+ * F1).(y - x1) >= (grad U(y) - grad U(x1)).(y - x1) >= (1 - eps_lo) rho^2 while Cauchy-Schwarz gives
+ * (F2 - F1).(y - x1) <= |F2 - F1|_M^-1 rho: so |F2 - F1|_M^-1 < (1 - eps_lo) rho keeps x2 in E(rho) and
+ * |x2 - x1|_M <= |F2 - F1|_M^-1 / (1 - eps_lo) = radius (the metric keeps that fixed point for the next,
+ * smaller, distances).  Better, F2 - F1 = Hbar (x2 - x1) (Hbar the mean of H along the segment, inside
+ * E(rho)), so y2 = L'(x2 - x1) = S^-1 g with g = L^-1 (F2 - F1), S's eigenvalues in [1 - eps_lo, 1 +
+ * eps_hi]: |y2 - g| <= max(eps_lo / (1 - eps_lo), eps_hi / (1 + eps_hi)) |g|, and the approach's first-order rise n1.e = u_i.y2 <= u_i.g + a_i eps / (1 - eps) |g|
  * follows the load's direction (a rise first-order exact, not Lipschitz: near a maximum a range's
  * bound falls with its width squared).  The contact angle turns by atan(t1.e / (|d1| + n1.e)) <=
  * (t_i.y2)+ / (|d1| - e), t_i = L^-1 J_i' t1, and by at most asin(e / |d1|).  Then Q = K delta^1.5,
