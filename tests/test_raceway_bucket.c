@@ -480,7 +480,8 @@ static void test_noisy_history(void)
         ok = 0;
     expect(ok, "the noisy history written");
     if (ok)
-        compare(xml, 0.0, 1); /* its expects: the static figures bucketed as every sample solved */
+        expect(compare(xml, 0.0, 1) <= LIFE_BOUND, /* and the static figures bucketed as every sample solved */
+               "the bucketed life within LIFE_BOUND of the per-sample life (the noisy history)");
     sl_run_t run;
     double cpu;
     if (ok && compute(xml, 0.0, 0, &run, &cpu) == SL_OK) {

@@ -2164,7 +2164,7 @@ int sl_raceway_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *
         if (per > 0) {
             snprintf(text, sizeof text, "element-load life on a long cycle (%zu samples a time bucket): integrated per bucket from solves "
                      "at its ends, within %.0e of every sample solved (measured: working cycle 1e5, 1e6 samples; "
-                     "measured case at 20 x its rate)", per, SL_RACEWAY_PASS_LIFE_BOUND);
+                     "measured case at 20 x its rate, a noisy record)", per, SL_RACEWAY_PASS_LIFE_BOUND);
             sl_sizing_note(s, text);
         }
     }

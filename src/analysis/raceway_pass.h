@@ -221,8 +221,11 @@ typedef struct sl_raceway_stream {
 
 /* The bucketed life's largest relative difference from every sample's, as measured
  * (test_raceway_bucket: the working cycle at 1e5 and 1e6 samples 5.1e-7, the measured case
- * interpolated to 20 x its rate, 108001 samples, 1.4e-4: its noise between the nodes) and tested. */
-#define SL_RACEWAY_PASS_LIFE_BOUND 2e-4
+ * interpolated to 20 x its rate, 108001 samples, 1.4e-4: its noise between the nodes; the measured
+ * record six times over at scaled loads, 32401 samples, 4.2e-4: noise at every sample) and tested on
+ * each.  Measured, not proved: the buckets integrate from solves at their ends, and noise between them
+ * is seen only through the load spread. */
+#define SL_RACEWAY_PASS_LIFE_BOUND 1e-3
 
 /* every_sample = 1: every sample is solved whatever the length of the cycle (the reference the
  * bucketed forms are measured against, tests and measurements only); 0: the default.  Process-wide. */
