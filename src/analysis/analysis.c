@@ -160,7 +160,8 @@ static int on_sample(void *ctx, const sl_ringload_sample_t *x)
     sl_progress_samples(1); /* the progress line of a long run (progress.h; off unless the CLI enables it) */
     if (x->index < p->k0 || x->index >= p->k1)
         return SL_OK;
-    return sl_analysis_piece_sample(p, x);
+    int st = p->tap ? p->tap(p->tap_ctx, x) : SL_OK;
+    return st == SL_OK ? sl_analysis_piece_sample(p, x) : st;
 }
 
 static int result_init(sl_cycle_result_t *r, const sl_dutycycle_t *dc, size_t c, const sl_analysis_pass_t *pass)
@@ -296,6 +297,8 @@ int sl_analysis_piece_begin(sl_analysis_piece_t *p, const sl_dutycycle_t *dc, si
     for (size_t s = 0; s < r->n_signals; s++)
         p->sig[s] = sl_signals_at(r->n_joints, s);
     p->m_index = sl_signals_find(r->n_joints, "M");
+    p->tap = pass->tap;
+    p->tap_ctx = pass->tap_ctx;
     if (pass->hydraulics && k0 == 0 && k1 == r->n && sl_hydraulics_takes(dc, c))
         p->hydraulics = pass->hydraulics;
     for (size_t b = 0; b < p->n_sizing; b++) {

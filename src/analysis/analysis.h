@@ -83,6 +83,9 @@ typedef struct {
     int candidates_only;            /* 1: the samples feed the candidates alone, the cycle's own figures (peaks,
                                        traces, static points, spectrum, oscillations, collective) left empty
                                        (a study's candidate solved again over samples seen before, run.c) */
+    sl_ringload_sink_t tap;         /* shown every streamed sample of the piece before it counts (a study holds
+                                       them, run.c); its status other than SL_OK stops the pass; or NULL */
+    void *tap_ctx;
 } sl_analysis_pass_t;
 
 /* A piece of one cycle's pass: the samples [k0, k1) of cycle c, streamed with their global
@@ -114,6 +117,8 @@ typedef struct {
     long *det_signal;
     sl_hydraulics_t *hydraulics;    /* the pass's cylinders, when they take this cycle (whole cycles only) */
     int no_collective, candidates_only; /* the pass's (sl_analysis_pass_t) */
+    sl_ringload_sink_t tap;         /* the pass's tap and its context (sl_analysis_pass_t) */
+    void *tap_ctx;
     char message[320];              /* a cylinder's dead centre: what the piece failed on */
     int status;
 } sl_analysis_piece_t;

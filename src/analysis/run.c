@@ -114,43 +114,11 @@ static void held_put(held_cycle_t *y, const sl_ringload_sample_t *x)
     }
 }
 
-typedef struct {
-    sl_analysis_piece_t *piece;
-    held_cycle_t *held;
-} held_sink_t;
-
-static int held_sample(void *ctx, const sl_ringload_sample_t *x)
+/* the pass's tap (sl_analysis_pass_t.tap): the sample held in cycle ctx */
+static int held_tap(void *ctx, const sl_ringload_sample_t *x)
 {
-    held_sink_t *k = ctx;
-    held_put(k->held, x);
-    return sl_analysis_piece_sample(k->piece, x);
-}
-
-/* cycle c's pass (sl_analysis_cycle's, as its pieces API makes it) with its samples held in y */
-static int held_cycle_pass(const sl_dutycycle_t *d, size_t c, const sl_analysis_pass_t *pass, held_cycle_t *y,
-                           sl_cycle_result_t *r, sl_diag_t *diag)
-{
-    sl_analysis_piece_t p;
-    memset(r, 0, sizeof *r);
-    y->n = 0;
-    int st = sl_analysis_piece_begin(&p, d, c, 0, sl_cycle_sample_count(&d->cycle[c]), pass, diag);
-    if (st == SL_OK) {
-        held_sink_t k = {&p, y};
-        st = sl_analysis_stream(d, c, held_sample, &k, diag);
-        if (st != SL_OK && p.message[0])
-            st = sl_diag_set(diag, st, d->path, 0, "%s", p.message);
-        else if (st == SL_ENOMEM && !(diag && diag->status == SL_ENOMEM))
-            sl_diag_set(diag, SL_ENOMEM, d->path, 0, "cycle '%s': out of memory for the turning points of M",
-                        d->cycle[c].name);
-        if (st == SL_OK)
-            st = sl_analysis_piece_pause(&p, diag);
-    }
-    if (st != SL_OK) {
-        sl_analysis_piece_free(&p);
-        y->n = 0;
-        return st;
-    }
-    return sl_analysis_piece_end(&p, pass, r, diag);
+    held_put(ctx, x);
+    return SL_OK;
 }
 
 /* cycle c's pass over the held samples (the kernel's, bit for bit) */
@@ -231,10 +199,11 @@ static int run_compute(sl_run_t *run, const sl_run_options_t *options, sl_diag_t
             pass.probes = options->probes[c];
             pass.n_probes = options->n_probes[c];
         }
-        if (run->held && run->held->cycle[c].x)
-            st = held_cycle_pass(d, c, &pass, &run->held->cycle[c], &run->cycle[c], diag);
-        else
-            st = sl_analysis_cycle(d, c, &pass, &run->cycle[c], diag);
+        if (run->held && run->held->cycle[c].x) { /* its samples held as they stream */
+            pass.tap = held_tap;
+            pass.tap_ctx = &run->held->cycle[c];
+        }
+        st = sl_analysis_cycle(d, c, &pass, &run->cycle[c], diag);
     }
     if (st == SL_OK)
         st = sl_run_finish(run, damage, diag);
