@@ -145,14 +145,8 @@ static int read_gear(loader_t *ld, const xmlNode *g, sl_bearing_t *b)
 
 static int flag(loader_t *ld, const xmlNode *node, const char *field, const char *name, int *out);
 
-/* a default of the bolts' VDI 2230 data (said once per duty cycle by dcx_note_into: the
- * candidates share it) */
-static void bolt_note(loader_t *ld, const char *text)
-{
-    dcx_note_default(ld, "%s", text);
-}
-
-/* the documented defaults of the VDI 2230 data left out (bolt.h), each noted: the ISO nut of the
+/* the documented defaults of the VDI 2230 data left out (bolt.h), each noted (said once per duty
+ * cycle by dcx_note_into: the candidates share them): the ISO nut of the
  * thread (ISO 4032 s, m_min), the limiting surface pressure of S355J0 under head and nut (VDI 2230
  * Table A9: 760 MPa, the machine's structure; the bearing ring's 42CrMo4 QT takes 850), the joint's
  * friction mu_T = 0.1 (the lower end of VDI 2230 Table A6, steel on steel, dry), one interface,
@@ -163,22 +157,22 @@ static void vdi_defaults(loader_t *ld, sl_bolt_joint_t *j, int has_fz, int has_m
     if (sl_bolt_iso_diameter(j->d, &iso) && !(j->nut_width > 0.0) && !j->tapped) {
         j->nut_width = iso.nut_width;
         j->nut_height = iso.nut_height;
-        bolt_note(ld, "bolts: R11 with an ISO 4032 nut of the thread (s, m_min) and of the bolt's class (ISO 898-2)");
+        dcx_note_default(ld, "bolts: R11 with an ISO 4032 nut of the thread (s, m_min) and of the bolt's class (ISO 898-2)");
     }
     if (!(j->pressure_limit_head > 0.0)) {
         j->pressure_limit_head = j->pressure_limit_nut = 760e6;
-        bolt_note(ld, "bolts: R10 limiting surface pressure pG 760 MPa under head and nut (S355J0, VDI 2230 Table A9)");
+        dcx_note_default(ld, "bolts: R10 limiting surface pressure pG 760 MPa under head and nut (S355J0, VDI 2230 Table A9)");
     }
     if (!(j->mu_interface > 0.0)) {
         j->mu_interface = 0.1;
-        bolt_note(ld, "bolts: R12 mu_T 0.1 (VDI 2230 Table A6 steel/steel dry, lower end), one interface, S_G 1.8");
+        dcx_note_default(ld, "bolts: R12 mu_T 0.1 (VDI 2230 Table A6 steel/steel dry, lower end), one interface, S_G 1.8");
     }
     if (!has_fz) {
         j->embedding_from_compliance = 1;
-        bolt_note(ld, j->clamp_length > 0.0 && j->clamped_diameter > 0.0
-                          ? "bolts: embedding loss FZ from fZ 11 um (VDI 2230 Table 5) and the compliances"
-                          : "bolts: FZ from fZ (VDI 2230 Table 5) at delta_P = 0, lK = 0, its upper bound (no clamp length and "
-                            "clamped diameter)");
+        dcx_note_default(ld, "%s", j->clamp_length > 0.0 && j->clamped_diameter > 0.0
+                         ? "bolts: embedding loss FZ from fZ 11 um (VDI 2230 Table 5) and the compliances"
+                         : "bolts: FZ from fZ (VDI 2230 Table 5) at delta_P = 0, lK = 0, its upper bound (no clamp "
+                           "length and clamped diameter)");
     }
     if (!has_method && !j->method[0] && j->tightening_factor > 0.0)
         return;
@@ -187,7 +181,7 @@ static void vdi_defaults(loader_t *ld, sl_bolt_joint_t *j, int has_fz, int has_m
             snprintf(j->method, sizeof j->method, "%s", "torque-wrench");
         j->tightening_factor = sl_bolt_method_alpha(j->method);
         if (!has_method)
-            bolt_note(ld, "bolts: tightened by torque wrench with the friction estimated, alphaA 1.8 (VDI 2230 Table A8)");
+            dcx_note_default(ld, "bolts: tightened by torque wrench with the friction estimated, alphaA 1.8 (VDI 2230 Table A8)");
     }
 }
 
@@ -216,9 +210,9 @@ static int vdi_from_catalogue(loader_t *ld, const xmlNode *bo, sl_bearing_t *b, 
     j->count = b->bolt_count;
     j->circle = b->bolt_circle;
     j->load_factor = isnan(b->bolt_load_factor) ? 0.0 : b->bolt_load_factor;
-    bolt_note(ld, "bolts: the ISO coarse thread of the stress area (ISO 261, 898-1), ISO 4032 dw, ISO 273 medium hole, "
-                  "muG = muK 0.12 (VDI 2230 Table A5 class B)");
-    bolt_note(ld, "bolts: hardened ISO 7089 washers under head and nut (the usual mounting of slewing-ring bolts) [U]");
+    dcx_note_default(ld, "bolts: the ISO coarse thread of the stress area (ISO 261, 898-1), ISO 4032 dw, ISO 273 "
+                         "medium hole, muG = muK 0.12 (VDI 2230 Table A5 class B)");
+    dcx_note_default(ld, "bolts: hardened ISO 7089 washers under head and nut (the usual mounting of slewing-ring bolts) [U]");
     vdi_defaults(ld, j, 0, 0);
     sl_bolt_result_t r;
     sl_diag_t inner;
