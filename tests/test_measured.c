@@ -342,6 +342,19 @@ static void h5_setup(sl_measured_t *m, const char *path)
     add_column(m, "q1", "/slew", "");
 }
 
+/* a history of the file at path whose columns are the root's datasets time, /Fa, /Fr, /M and
+ * /q1, their units the file's */
+static void h5_setup_root(sl_measured_t *m, const char *path, const char *time)
+{
+    setup(m, path);
+    m->format = SL_MEASURED_HDF5;
+    add_column(m, "t", time, "");
+    add_column(m, "Fa", "/Fa", "");
+    add_column(m, "Fr", "/Fr", "");
+    add_column(m, "M", "/M", "");
+    add_column(m, "q1", "/q1", "");
+}
+
 /* t, Fa, Fr, M, q1 (5 samples); bad: 0 good, 1 NaN in Fa at sample 2, 2 time back at sample 3,
  * 3 M one sample short, 4 no q1 dataset, 5 an unknown unit on M */
 static const char *h5_file(const char *name, int bad)
@@ -545,13 +558,7 @@ static void test_hdf5_chunks(void)
     H5Fclose(f);
     sl_measured_t m;
     sl_diag_t d;
-    setup(&m, path);
-    m.format = SL_MEASURED_HDF5;
-    add_column(&m, "t", "/time", "");
-    add_column(&m, "Fa", "/Fa", "");
-    add_column(&m, "Fr", "/Fr", "");
-    add_column(&m, "M", "/M", "");
-    add_column(&m, "q1", "/q1", "");
+    h5_setup_root(&m, path, "/time");
     CHECK(sl_measured_scan(&m, &d) == SL_OK && m.n_samples == N);
     chunks_t c = {0, 0, 0};
     CHECK(sl_measured_run(&m, chunks_sink, &c, &d) == SL_OK);
@@ -610,13 +617,7 @@ static void test_hdf5_derivatives(void)
     H5Fclose(f);
     sl_measured_t m;
     sl_diag_t d;
-    setup(&m, path);
-    m.format = SL_MEASURED_HDF5;
-    add_column(&m, "t", "/t", "");
-    add_column(&m, "Fa", "/Fa", "");
-    add_column(&m, "Fr", "/Fr", "");
-    add_column(&m, "M", "/M", "");
-    add_column(&m, "q1", "/q1", "");
+    h5_setup_root(&m, path, "/t");
     CHECK(sl_measured_scan(&m, &d) == SL_OK && m.n_samples == N);
     derive_t c = {0, 0, 0, 0, qd, qdd};
     CHECK(sl_measured_run(&m, derive_sink, &c, &d) == SL_OK);
