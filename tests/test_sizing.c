@@ -80,6 +80,20 @@ static void duty_of_one_cycle(sl_dutycycle_t *dc, sl_cycle_t *cycle, sl_phase_t 
     dc->duty.use[0] = (sl_use_t){.cycle = 0, .share = 1.0, .cycles_per_hour = 120};
 }
 
+/* the duty of one cycle (duty_of_one_cycle) and the maker's bearing (maker_bearing), bolted or not */
+typedef struct {
+    sl_dutycycle_t dc;
+    sl_cycle_t cycle;
+    sl_phase_t phase;
+    sl_bearing_t b;
+} duty_case_t;
+
+static void duty_case(duty_case_t *u, int bolted)
+{
+    duty_of_one_cycle(&u->dc, &u->cycle, &u->phase);
+    maker_bearing(&u->b, bolted);
+}
+
 /* Bolt fatigue damage by hand, EN 1993-1-9:2005.  Table 8.1 detail 14 (bolts in tension,
  * stress on the tensile stress area As): category dsC = 50 MPa at NC = 2e6; Fig. 7.1 / eq. 7.2:
  * m = 3 down to dsD = (2/5)^(1/3) dsC = 36.840 MPa at 5e6, m = 5 down to the cut-off
@@ -96,12 +110,8 @@ static void duty_of_one_cycle(sl_dutycycle_t *dc, sl_cycle_t *cycle, sl_phase_t 
  *  dM = 134.75 kN m: dsigma = 15.0 MPa < dsL = 20.24 MPa: D = 0. */
 static void test_bolt_fatigue_en1993(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cycle;
-    sl_phase_t phase;
-    duty_of_one_cycle(&dc, &cycle, &phase);
-    sl_bearing_t b;
-    maker_bearing(&b, 1);
+    duty_case_t one;
+    duty_case(&one, 1);
     const double dm[3] = {539e3, 269.5e3, 134.75e3};
     const double per_cycle[3] = {1.0 / 1157407.4074074074, 1.0 / 1.3963053583e7, 0.0};
     const double life[3] = {2.0736, 0.17188217, 0.0};
@@ -110,7 +120,7 @@ static void test_bolt_fatigue_en1993(void)
         const sl_ringload_history_t *hist[1] = {h};
         sl_sizing_t s;
         sl_diag_t d;
-        CHECK(h && sl_sizing_evaluate(&dc, hist, &b, &s, &d) == SL_OK);
+        CHECK(h && sl_sizing_evaluate(&one.dc, hist, &one.b, &s, &d) == SL_OK);
         CHECK_CLOSE(s.cycle[0].bolt_damage, per_cycle[i], 1e-9, 1e-20);
         CHECK_CLOSE(s.bolt_damage_life, life[i], 1e-7, 1e-15);
         const sl_check_t *c = NULL;
@@ -389,25 +399,21 @@ static void test_run_against_history(void)
  * 3.44 * 15) = 1.273020 (its largest M, 500 kN m): row 2 governs. */
 static void test_spectrum_in_the_duty(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cycle;
-    sl_phase_t phase;
-    duty_of_one_cycle(&dc, &cycle, &phase);
-    sl_bearing_t b;
-    maker_bearing(&b, 0);
+    duty_case_t one;
+    duty_case(&one, 0);
     sl_ringload_history_t *h = moment_swing(400e3, 200e3);
     const sl_ringload_history_t *hist[1] = {h};
     sl_sizing_t a, bb;
     sl_diag_t d;
-    CHECK(h && sl_sizing_evaluate(&dc, hist, &b, &a, &d) == SL_OK);
+    CHECK(h && sl_sizing_evaluate(&one.dc, hist, &one.b, &a, &d) == SL_OK);
     sl_spectrum_row_t rows[2] = {{150e3, 10e3, 300e3, 2.0 * 60.0 * 0.75, 0.75}, {200e3, 20e3, 520e3, 30.0, 0.0}};
     sl_spectrum_t sp = {.name = "sheet", .n_rows = 2, .row = rows};
-    dc.n_spectra = 1;
-    dc.spectrum = &sp;
-    dc.duty.n_uses = 2;
-    dc.duty.use[0].share = 0.5; /* half the hours at 120/h: 60 an operating hour */
-    dc.duty.use[1] = (sl_use_t){.cycle = (size_t)-1, .spectrum = 0, .share = 0.5};
-    CHECK(sl_sizing_evaluate(&dc, hist, &b, &bb, &d) == SL_OK);
+    one.dc.n_spectra = 1;
+    one.dc.spectrum = &sp;
+    one.dc.duty.n_uses = 2;
+    one.dc.duty.use[0].share = 0.5; /* half the hours at 120/h: 60 an operating hour */
+    one.dc.duty.use[1] = (sl_use_t){.cycle = (size_t)-1, .spectrum = 0, .share = 0.5};
+    CHECK(sl_sizing_evaluate(&one.dc, hist, &one.b, &bb, &d) == SL_OK);
     double p1 = 757.5e3, p2 = 1255e3, ca3 = pow(450e3, 3.0);
     CHECK_CLOSE(a.static_safety, 1.273020, 1e-6, 0);
     double inv = 0.5 / a.l10_hours + 0.5 * (90.0 * pow(p1, 3.0) + 30.0 * pow(p2, 3.0)) / (1e6 * ca3);
@@ -421,9 +427,9 @@ static void test_spectrum_in_the_duty(void)
      * on 1.1 m) carries 4 * 600e3 / 44 - 200e3 / 40 = 49 545.45 N, above the cycle's
      * 4 * 500e3 / 44 - 120e3 / 40 = 42 454.55 N: the row governs, and the check says so */
     sl_sizing_t bolted;
-    maker_bearing(&b, 1);
+    maker_bearing(&one.b, 1);
     rows[1].m = 600e3;
-    CHECK(sl_sizing_evaluate(&dc, hist, &b, &bolted, &d) == SL_OK);
+    CHECK(sl_sizing_evaluate(&one.dc, hist, &one.b, &bolted, &d) == SL_OK);
     const sl_check_t *bf = NULL;
     for (size_t k = 0; k < bolted.n_checks; k++)
         if (strcmp(bolted.check[k].id, SL_CHECK_BOLT_FORCE) == 0)
@@ -451,24 +457,20 @@ static void test_spectrum_in_the_duty(void)
  * Without a curve the generic C0a / P0: "test" 3000 / (300 + 2185 + 137.6) = 1.143901. */
 static void test_load_cases(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cycle;
-    sl_phase_t phase;
-    duty_of_one_cycle(&dc, &cycle, &phase);
-    sl_bearing_t b;
-    maker_bearing(&b, 0);
-    b.n_curve = 2;
-    b.curve[0] = (sl_curve_point_t){0.0, 2000e3};
-    b.curve[1] = (sl_curve_point_t){6000e3, 0.0};
+    duty_case_t one;
+    duty_case(&one, 0);
+    one.b.n_curve = 2;
+    one.b.curve[0] = (sl_curve_point_t){0.0, 2000e3};
+    one.b.curve[1] = (sl_curve_point_t){6000e3, 0.0};
     sl_loadcase_t lc[2] = {{.name = "test", .fstat = 1.25, .kind = SL_LOADCASE_LOADS, .fa = 300e3, .fr = 40e3, .m = 500e3},
                            {.name = "uplift", .fstat = 1.45, .kind = SL_LOADCASE_LOADS, .fa = -100e3, .m = 1900e3}};
-    dc.n_loadcases = 2;
-    dc.loadcase = lc;
+    one.dc.n_loadcases = 2;
+    one.dc.loadcase = lc;
     sl_ringload_history_t *h = moment_swing(100e3, 50e3);
     const sl_ringload_history_t *hist[1] = {h};
     sl_sizing_t s;
     sl_diag_t d;
-    CHECK(h && sl_sizing_evaluate(&dc, hist, &b, &s, &d) == SL_OK);
+    CHECK(h && sl_sizing_evaluate(&one.dc, hist, &one.b, &s, &d) == SL_OK);
     const sl_check_t *t = NULL, *u = NULL;
     for (size_t k = 0; k < s.n_checks; k++) {
         if (strcmp(s.check[k].id, SL_CHECK_LOADCASE_STATIC) == 0 && strstr(s.check[k].name, "'test'")) t = &s.check[k];
@@ -488,8 +490,8 @@ static void test_load_cases(void)
         lift |= strstr(s.note[k], "'uplift'") && strstr(s.note[k], "lifts off");
     CHECK(lift);
     sl_sizing_clear(&s);
-    b.n_curve = 0; /* no curve: C0a / generic P0 */
-    CHECK(sl_sizing_evaluate(&dc, hist, &b, &s, &d) == SL_OK);
+    one.b.n_curve = 0; /* no curve: C0a / generic P0 */
+    CHECK(sl_sizing_evaluate(&one.dc, hist, &one.b, &s, &d) == SL_OK);
     for (size_t k = 0; k < s.n_checks; k++)
         if (strcmp(s.check[k].id, SL_CHECK_LOADCASE_STATIC) == 0 && strstr(s.check[k].name, "'test'"))
             CHECK_CLOSE(s.check[k].value, 3.0e6 / (300e3 + 4.37 * 500e3 + 3.44 * 40e3), 1e-12, 0);
@@ -512,22 +514,18 @@ static void test_load_cases(void)
  *   against the permissible 171.5 kN: 0.2434402 and 0.2523191. */
 static void test_load_case_own_fstat(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cycle;
-    sl_phase_t phase;
-    duty_of_one_cycle(&dc, &cycle, &phase);
-    sl_bearing_t b;
-    maker_bearing(&b, 1);
+    duty_case_t one;
+    duty_case(&one, 1);
     sl_loadcase_t lc[2] = {{.name = "mild", .fstat = 1.10, .kind = SL_LOADCASE_LOADS, .fa = 300e3, .m = 500e3},
                            {.name = "strict", .fstat = 1.60, .kind = SL_LOADCASE_LOADS, .fa = 300e3, .m = 380e3}};
-    dc.n_loadcases = 2;
-    dc.loadcase = lc;
-    CHECK(dc.duty.application_factor == 1.45);
+    one.dc.n_loadcases = 2;
+    one.dc.loadcase = lc;
+    CHECK(one.dc.duty.application_factor == 1.45);
     sl_ringload_history_t *h = moment_swing(100e3, 50e3);
     const sl_ringload_history_t *hist[1] = {h};
     sl_sizing_t s;
     sl_diag_t d;
-    CHECK(h && sl_sizing_evaluate(&dc, hist, &b, &s, &d) == SL_OK);
+    CHECK(h && sl_sizing_evaluate(&one.dc, hist, &one.b, &s, &d) == SL_OK);
     const sl_check_t *st[2] = {NULL, NULL}, *bf[2] = {NULL, NULL};
     for (size_t k = 0; k < s.n_checks; k++)
         for (int i = 0; i < 2; i++) {
@@ -709,20 +707,16 @@ static void test_dg03_cap(void)
 
 static void test_life_bases(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cycle;
-    sl_phase_t phase;
-    duty_of_one_cycle(&dc, &cycle, &phase);
-    sl_bearing_t b;
-    maker_bearing(&b, 0);
-    b.has_geometry = 1;
-    b.element_diameter = 0.03;
-    b.elements_per_row = 90;
-    b.rows = 1;
-    b.contact_angle = PI / 4.0;
-    b.cu = 40e3;
-    dc.has_lubricant = 1;
-    dc.lubricant = (sl_lubricant_t){.name = "g", .grease = 1, .nu40 = 220, .nu100 = 19, .density = 900,
+    duty_case_t one;
+    duty_case(&one, 0);
+    one.b.has_geometry = 1;
+    one.b.element_diameter = 0.03;
+    one.b.elements_per_row = 90;
+    one.b.rows = 1;
+    one.b.contact_angle = PI / 4.0;
+    one.b.cu = 40e3;
+    one.dc.has_lubricant = 1;
+    one.dc.lubricant = (sl_lubricant_t){.name = "g", .grease = 1, .nu40 = 220, .nu100 = 19, .density = 900,
                                     .nlgi = 2, .temperature = 45, .cleanliness = 4, .roughness_raceway = 0.3e-6,
                                     .roughness_element = 0.05e-6, .conformity = 0.53, .thrust_a_iso = 1,
                                     .a_iso_cap = 50, .refill_fraction = 0.1};
@@ -730,16 +724,16 @@ static void test_life_bases(void)
     const sl_ringload_history_t *hist[1] = {h};
     sl_sizing_t s;
     sl_diag_t d;
-    CHECK(h && sl_sizing_evaluate(&dc, hist, &b, &s, &d) == SL_OK);
+    CHECK(h && sl_sizing_evaluate(&one.dc, hist, &one.b, &s, &d) == SL_OK);
     CHECK_CLOSE(s.lnm_hours, s.a1 * s.l10_hours, 1e-15, 0); /* rating: no a_ISO */
     CHECK(s.a_iso != 1.0);                                  /* although one was computed */
     sl_sizing_clear(&s);
-    dc.duty.life_basis = SL_LIFE_ISO281;
+    one.dc.duty.life_basis = SL_LIFE_ISO281;
     double prev = INFINITY;
     int crossed = 0;
     for (double t = 20.0; t <= 90.0; t += 0.5) {
-        dc.lubricant.temperature = t;
-        CHECK(sl_sizing_evaluate(&dc, hist, &b, &s, &d) == SL_OK);
+        one.dc.lubricant.temperature = t;
+        CHECK(sl_sizing_evaluate(&one.dc, hist, &one.b, &s, &d) == SL_OK);
         CHECK_CLOSE(s.lnm_hours, s.a1 * s.a_iso * s.l10_hours, 1e-15, 0);
         CHECK(s.lnm_hours <= prev * (1.0 + 1e-12)); /* warmer never lasts longer */
         if (s.lube.kappa < 0.1) {
@@ -771,28 +765,24 @@ static void test_life_bases(void)
  *   time, 20 s * 2.4e6 / 3600 = 13 333.3 h (the rest of the hours the machine idles). */
 static void test_gear_normal_limit(void)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cycle;
-    sl_phase_t phase;
-    duty_of_one_cycle(&dc, &cycle, &phase);
-    sl_bearing_t b;
-    maker_bearing(&b, 0);
-    b.has_gear = 1;
-    b.gear_diameter = 1.0;
-    b.gear_pinions = 1;
-    b.gear_ft_normal = 100e3;
-    b.gear_ft_maximum = 200e3;
+    duty_case_t one;
+    duty_case(&one, 0);
+    one.b.has_gear = 1;
+    one.b.gear_diameter = 1.0;
+    one.b.gear_pinions = 1;
+    one.b.gear_ft_normal = 100e3;
+    one.b.gear_ft_maximum = 200e3;
     sl_ringload_history_t *h = moment_swing(400e3, 0.0);
     for (size_t k = 0; h && k < h->n; k++)
         h->joint_force[k] = 60e3 * sin(2.0 * PI * h->t[k] / 20.0);
     const sl_ringload_history_t *hist[1] = {h};
     const double permitted[3] = {-1.0, 5e6, 4e6}, util[3] = {1.2, 0.96, 1.2};
     for (int i = 0; i < 3; i++) {
-        b.has_gear_cycles = permitted[i] >= 0.0;
-        b.gear_cycles_above_normal = permitted[i] >= 0.0 ? permitted[i] : 0.0;
+        one.b.has_gear_cycles = permitted[i] >= 0.0;
+        one.b.gear_cycles_above_normal = permitted[i] >= 0.0 ? permitted[i] : 0.0;
         sl_sizing_t s;
         sl_diag_t d;
-        CHECK(h && sl_sizing_evaluate(&dc, hist, &b, &s, &d) == SL_OK);
+        CHECK(h && sl_sizing_evaluate(&one.dc, hist, &one.b, &s, &d) == SL_OK);
         CHECK(s.has_gear_collective);
         CHECK_CLOSE(s.cycle[0].gear_excursions, 2.0, 0, 0);
         CHECK_CLOSE(s.gear_cycles_above_normal, 4.8e6, 1e-12, 0);
@@ -1045,14 +1035,10 @@ static void test_soft_raceway_static(void)
  * note) come after 16 - n0 + 1 notes given by hand; then 16 - n0, which fill it exactly. */
 static int notes_run_with(size_t prefill, size_t prefill_checks, sl_sizing_t *s, sl_diag_t *d)
 {
-    sl_dutycycle_t dc;
-    sl_cycle_t cycle;
-    sl_phase_t phase;
-    duty_of_one_cycle(&dc, &cycle, &phase);
-    sl_bearing_t b;
-    maker_bearing(&b, 1);
+    duty_case_t one;
+    duty_case(&one, 1);
     sl_ringload_history_t *h = moment_swing(400e3, 100e3);
-    int st = sl_sizing_begin(&dc, &b, s, d);
+    int st = sl_sizing_begin(&one.dc, &one.b, s, d);
     for (size_t k = 0; st == SL_OK && k < prefill; k++)
         sl_sizing_note(s, "a note given by hand");
     for (size_t k = 0; st == SL_OK && k < prefill_checks; k++)
@@ -1060,7 +1046,7 @@ static int notes_run_with(size_t prefill, size_t prefill_checks, sl_sizing_t *s,
     double buf[8];
     sl_sizing_stream_t a;
     if (st == SL_OK)
-        st = sl_sizing_stream_begin(&a, &dc, 0, s, h->n, d);
+        st = sl_sizing_stream_begin(&a, &one.dc, 0, s, h->n, d);
     for (size_t k = 0; st == SL_OK && k < h->n; k++) {
         sl_ringload_sample_t x;
         sl_sizing_history_sample(h, k, buf, buf + 2, buf + 4, buf + 6, &x);
@@ -1069,7 +1055,7 @@ static int notes_run_with(size_t prefill, size_t prefill_checks, sl_sizing_t *s,
     if (st == SL_OK)
         st = sl_sizing_stream_end(&a, d);
     if (st == SL_OK)
-        st = sl_sizing_finish(&dc, s, d);
+        st = sl_sizing_finish(&one.dc, s, d);
     sl_ringload_history_free(h);
     return st;
 }
