@@ -224,6 +224,30 @@ static const double exact_pow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6, 
 
 static inline int is_digit(char c) { return (unsigned char)(c - '0') < 10; }
 
+/* the exponent at *at (none: nothing), added to *q, *at moved past it; 0: "1e", "1e+" (strtod reads
+ * "1" and stops, a syntax error here) */
+static inline int exponent_add(const char **at, const char *e, int64_t *q)
+{
+    const char *p = *at;
+    if (p == e || (*p != 'e' && *p != 'E'))
+        return 1;
+    p++;
+    int eneg = 0;
+    if (p < e && (*p == '-' || *p == '+')) {
+        eneg = *p == '-';
+        p++;
+    }
+    if (p == e || !is_digit(*p))
+        return 0;
+    int64_t x = 0;
+    for (; p < e && is_digit(*p); p++)
+        if (x < 1000000000) /* saturated: far beyond any exponent that matters */
+            x = 10 * x + (*p - '0');
+    *q += eneg ? -x : x;
+    *at = p;
+    return 1;
+}
+
 /* the bits (no sign) of the double nearest to w 10^q; 0 when undecided */
 static int decimal_to_bits(uint64_t w, int64_t q, int truncated, uint64_t *bits)
 {
@@ -294,21 +318,8 @@ static int decimal_long(const char *b, const char *e, double *v)
     }
     if (!any)
         return 0;
-    if (p < e && (*p == 'e' || *p == 'E')) {
-        p++;
-        int eneg = 0;
-        if (p < e && (*p == '-' || *p == '+')) {
-            eneg = *p == '-';
-            p++;
-        }
-        if (p == e || !is_digit(*p))
-            return 0; /* "1e", "1e+": strtod reads "1" and stops, a syntax error here */
-        int64_t x = 0;
-        for (; p < e && is_digit(*p); p++)
-            if (x < 1000000000) /* saturated: far beyond any exponent that matters */
-                x = 10 * x + (*p - '0');
-        q += eneg ? -x : x;
-    }
+    if (!exponent_add(&p, e, &q))
+        return 0;
     if (p != e)
         return 0;
     uint64_t bits;
@@ -373,21 +384,8 @@ int sl_numparse_fast(const char *b, const char *e, double *v)
     if (nd == 0)
         return 0;
     int64_t q = -(int64_t)(p - frac);
-    if (p < e && (*p == 'e' || *p == 'E')) {
-        p++;
-        int eneg = 0;
-        if (p < e && (*p == '-' || *p == '+')) {
-            eneg = *p == '-';
-            p++;
-        }
-        if (p == e || !is_digit(*p))
-            return 0; /* "1e", "1e+": strtod reads "1" and stops, a syntax error here */
-        int64_t x = 0;
-        for (; p < e && is_digit(*p); p++)
-            if (x < 1000000000) /* saturated: far beyond any exponent that matters */
-                x = 10 * x + (*p - '0');
-        q += eneg ? -x : x;
-    }
+    if (!exponent_add(&p, e, &q))
+        return 0;
     if (p != e)
         return 0;
     if (nd > 19) { /* leading zeros do not count; more than 19 others: the long way */
