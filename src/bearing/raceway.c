@@ -1742,6 +1742,23 @@ static void force_difference(const sl_raceway_load_t *f, const sl_raceway_load_t
     g[4] = (f->m_t - f1->m_t) / rr;
 }
 
+/* the generalized forces of f - f1 taken as dir when their norm is over *far_d (then *far_d);
+ * 0: a non-finite load (then no spread: no bound, it is solved, and refused) */
+static int farther_load(const sl_raceway_load_t *f, const sl_raceway_load_t *f1, double rr, double *far_d,
+                        double *dir)
+{
+    double g[NDOF];
+    force_difference(f, f1, rr, g);
+    double d = norm5(g);
+    if (!(d < HUGE_VAL))
+        return 0;
+    if (d > *far_d) {
+        *far_d = d;
+        memcpy(dir, g, sizeof g);
+    }
+    return 1;
+}
+
 void sl_raceway_load_spread(const sl_raceway_metric_t *k, const sl_raceway_load_t *f, size_t n,
                             const sl_raceway_load_t *f1, sl_raceway_spread_t *sp)
 {
@@ -1749,27 +1766,15 @@ void sl_raceway_load_spread(const sl_raceway_metric_t *k, const sl_raceway_load_
     if (n == 0) return;
     double rr = 0.5 * k->m->g.pitch_diameter, far_d = 0.0, dir[NDOF] = {0}, g[NDOF];
     for (size_t j = 0; j < n; j = j == 0 && n > 1 ? n - 1 : n) { /* the direction: the farther end of the range */
-        force_difference(&f[j], f1, rr, g);
-        double d = norm5(g);
-        if (!(d < HUGE_VAL)) { /* a non-finite load: no spread (no bound: it is solved, and refused) */
+        if (!farther_load(&f[j], f1, rr, &far_d, dir)) {
             sp->dk = INFINITY;
             return;
-        }
-        if (d > far_d) {
-            far_d = d;
-            memcpy(dir, g, sizeof g);
         }
     }
     for (size_t j = 0; j < n && !(far_d > 0.0); j++) { /* both ends at f1: the farthest load */
-        force_difference(&f[j], f1, rr, g);
-        double d = norm5(g);
-        if (!(d < HUGE_VAL)) { /* a non-finite load: no spread (no bound: it is solved, and refused) */
+        if (!farther_load(&f[j], f1, rr, &far_d, dir)) {
             sp->dk = INFINITY;
             return;
-        }
-        if (d > far_d) {
-            far_d = d;
-            memcpy(dir, g, sizeof g);
         }
     }
     if (!(far_d > 0.0) || !isfinite(far_d)) {
