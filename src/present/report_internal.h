@@ -101,6 +101,10 @@ int rpt_roller_pages(const sl_report_t *in);
 void rpt_draw_roller(doc_t *d);
 void rpt_draw_raceway(doc_t *d);
 void rpt_raceway_static_lines(sl_plot_t *plot, const sl_sizing_t *s, double buf[4][SL_RACEWAY_PASS_LIMIT_POINTS]);
+/* report_raceway.c: cycle cy's largest contact pressure p_max(t) (Pa, its phases as bands) against
+ * the limit p_limit (the line limit_label), the page's width at y, h high; ball and roller */
+void rpt_pmax_plot(doc_t *d, const char *title, const sl_cycle_t *cy, const sl_trace_t *p_max, double p_limit,
+                   const char *limit_label, double y, double h);
 
 /* report_back.c: contents with links, load spectrum, assumptions and limits, annex */
 void rpt_contents(doc_t *d, double y, const rpt_section_t *sections, size_t n);

@@ -245,6 +245,32 @@ static void limit_plot(doc_t *d, const sl_sizing_t *s, double x, double y, doubl
 }
 
 /* p_max(t) of cycle c at fs x load (the check's load) with the limit p_lim */
+void rpt_pmax_plot(doc_t *d, const char *title, const sl_cycle_t *cy, const sl_trace_t *p_max, double p_limit,
+                   const char *limit_label, double y, double h)
+{
+    sl_plot_t *pl = sl_plot_new(title, "time t, s", "p<sub>max</sub>, MPa");
+    size_t cap = SL_TRACE_POINTS(p_max);
+    double *x = malloc(cap * sizeof *x), *v = malloc(cap * sizeof *v);
+    if (!pl || !x || !v) {
+        sl_plot_free(pl);
+        free(x);
+        free(v);
+        rpt_fail(d, title);
+        return;
+    }
+    for (size_t k = 0; k < cy->n_phases; k++)
+        sl_plot_add_band(pl, cy->phase[k].start, cy->phase[k].start + cy->phase[k].duration, cy->phase[k].name);
+    size_t n = sl_trace_points(p_max, 0, x, v);
+    sl_plot_add_series(pl, x, v, n, 1e-6, "p<sub>max</sub>");
+    double tx[2] = {n ? x[0] : 0.0, n ? x[n - 1] : 1.0}, lim[2] = {p_limit, p_limit};
+    sl_plot_add_series(pl, tx, lim, 2, 1e-6, limit_label);
+    sl_plot_include_y(pl, 0.0);
+    rpt_plot_status(d, sl_plot_draw(pl, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, h), title);
+    sl_plot_free(pl);
+    free(x);
+    free(v);
+}
+
 static void pmax_plot(doc_t *d, const sl_sizing_t *s, size_t c, double y)
 {
     const sl_raceway_pass_t *p = s->raceway;
@@ -257,30 +283,9 @@ static void pmax_plot(doc_t *d, const sl_sizing_t *s, size_t c, double y)
     if (rc->bucket_samples > 0 && n_title > 0 && (size_t)n_title < sizeof title) /* raceway_pass.h: bucketed */
         snprintf(title + n_title, sizeof title - (size_t)n_title, " (one solved sample of each %zu; the checks take the "
                  "largest of every sample)", rc->bucket_samples);
-    sl_plot_t *pl = sl_plot_new(title, "time t, s", "p<sub>max</sub>, MPa");
-    size_t cap = SL_TRACE_POINTS(&rc->p_max);
-    double *x = malloc(cap * sizeof *x), *v = malloc(cap * sizeof *v);
-    if (!pl || !x || !v) {
-        sl_plot_free(pl);
-        free(x);
-        free(v);
-        rpt_fail(d, title);
-        return;
-    }
-    for (size_t k = 0; k < cy->n_phases; k++)
-        sl_plot_add_band(pl, cy->phase[k].start, cy->phase[k].start + cy->phase[k].duration, cy->phase[k].name);
-    size_t n = sl_trace_points(&rc->p_max, 0, x, v);
-    sl_plot_add_series(pl, x, v, n, 1e-6, "p<sub>max</sub>");
-    double tx[2] = {n ? x[0] : 0.0, n ? x[n - 1] : 1.0};
-    double lim[2] = {p->model.p_limit, p->model.p_limit};
     char lab[96];
-    snprintf(lab, sizeof lab, "p<sub>lim</sub> %.0f MPa", lim[0] * 1e-6);
-    sl_plot_add_series(pl, tx, lim, 2, 1e-6, lab);
-    sl_plot_include_y(pl, 0.0);
-    rpt_plot_status(d, sl_plot_draw(pl, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, 236.0), title);
-    sl_plot_free(pl);
-    free(x);
-    free(v);
+    snprintf(lab, sizeof lab, "p<sub>lim</sub> %.0f MPa", p->model.p_limit * 1e-6);
+    rpt_pmax_plot(d, title, cy, &rc->p_max, p->model.p_limit, lab, y, 236.0);
 }
 
 static void page_distribution(doc_t *d, const sl_sizing_t *s)

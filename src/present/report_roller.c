@@ -217,27 +217,7 @@ static void pmax_plot(doc_t *d, const sl_roller_pass_t *p, size_t c, double y, d
     rpt_escape(nm, sizeof nm, cy->name);
     snprintf(title, sizeof title, "<b>%s</b> — largest slice pressure p<sub>max</sub>(t) at %.3g × the load (every "
              "sample solved)", nm, d->in->dutycycle->duty.application_factor);
-    sl_plot_t *pl = sl_plot_new(title, "time t, s", "p<sub>max</sub>, MPa");
-    size_t cap = SL_TRACE_POINTS(&rc->p_max);
-    double *x = malloc(cap * sizeof *x), *v = malloc(cap * sizeof *v);
-    if (!pl || !x || !v) {
-        sl_plot_free(pl);
-        free(x);
-        free(v);
-        rpt_fail(d, title);
-        return;
-    }
-    for (size_t k = 0; k < cy->n_phases; k++)
-        sl_plot_add_band(pl, cy->phase[k].start, cy->phase[k].start + cy->phase[k].duration, cy->phase[k].name);
-    size_t n = sl_trace_points(&rc->p_max, 0, x, v);
-    sl_plot_add_series(pl, x, v, n, 1e-6, "p<sub>max</sub>");
-    double tx[2] = {n ? x[0] : 0.0, n ? x[n - 1] : 1.0}, lim[2] = {p->model.p_limit, p->model.p_limit};
-    sl_plot_add_series(pl, tx, lim, 2, 1e-6, "p<sub>lim</sub>");
-    sl_plot_include_y(pl, 0.0);
-    rpt_plot_status(d, sl_plot_draw(pl, d->cr, MARGIN - 10.0, y, PAGE_W - 2 * MARGIN + 10.0, h), title);
-    sl_plot_free(pl);
-    free(x);
-    free(v);
+    rpt_pmax_plot(d, title, cy, &rc->p_max, p->model.p_limit, "p<sub>lim</sub>", y, h);
 }
 
 static void draw_second_page(doc_t *d, const sl_sizing_t *s);
