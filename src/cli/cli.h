@@ -66,6 +66,10 @@ int cli_distribution(int argc, char **argv);
 /* Print a loaded case's warnings on stderr ("slewlife: CASE: warning: ..."). */
 void cli_print_warnings(const sl_dutycycle_t *dc);
 
+/* Load the case at input (sl_dutycycle_load) and print its warnings: 0; or the exit status of
+ * its failure, the error printed (dc then holds nothing). */
+int cli_load_case(const char *input, sl_dutycycle_t *dc, sl_diag_t *diag);
+
 
 /* The options of `run` that write an analysis state. */
 #define CLI_STATE_MAX_CYCLES 64

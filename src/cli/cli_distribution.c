@@ -850,12 +850,10 @@ int cli_distribution(int argc, char **argv)
     sl_diag_t diag;
     sl_diag_clear(&diag);
     sl_dutycycle_t dc;
-    int st = sl_dutycycle_load(a.input, &dc, &diag);
-    if (st != SL_OK) {
-        cli_error(&diag);
-        return sl_status_exit_code(st);
-    }
-    cli_print_warnings(&dc);
+    rc = cli_load_case(a.input, &dc, &diag);
+    if (rc)
+        return rc;
+    int st = SL_OK;
     d.dc = &dc;
     sl_raceway_model_t *m = malloc(sizeof *m);
     if (!m)

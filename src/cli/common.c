@@ -62,6 +62,17 @@ void cli_print_warnings(const sl_dutycycle_t *dc)
         fprintf(stderr, "slewlife: %s: warning: %s\n", dc->path, dc->warning[w]);
 }
 
+int cli_load_case(const char *input, sl_dutycycle_t *dc, sl_diag_t *diag)
+{
+    int st = sl_dutycycle_load(input, dc, diag);
+    if (st != SL_OK) {
+        cli_error(diag);
+        return sl_status_exit_code(st);
+    }
+    cli_print_warnings(dc);
+    return 0;
+}
+
 /* ---- the names of the outputs ---------------------------------------------------------- */
 
 /* The base of a case's outputs (path without extension, malloc'ed): -o without .pdf, else

@@ -163,12 +163,9 @@ static int cmd_loads(int argc, char **argv)
     sl_diag_t diag;
     sl_diag_clear(&diag);
     sl_dutycycle_t dc;
-    int st = sl_dutycycle_load(input, &dc, &diag);
-    if (st != SL_OK) {
-        cli_error(&diag);
-        return sl_status_exit_code(st);
-    }
-    cli_print_warnings(&dc);
+    int rc = cli_load_case(input, &dc, &diag);
+    if (rc)
+        return rc;
     size_t k = 0;
     if (cycle_name) {
         for (k = 0; k < dc.n_cycles && strcmp(dc.cycle[k].name, cycle_name) != 0; k++)
@@ -184,7 +181,7 @@ static int cmd_loads(int argc, char **argv)
     if (common.verbose)
         fprintf(stderr, "slewlife: note: %s: cycle '%s', %zu samples\n", input, dc.cycle[k].name,
                 sl_cycle_sample_count(&dc.cycle[k]));
-    st = output ? write_loads_file(&dc, input, k, output, &diag) : sl_run_write_loads(&dc, k, stdout, "stdout", &diag);
+    int st = output ? write_loads_file(&dc, input, k, output, &diag) : sl_run_write_loads(&dc, k, stdout, "stdout", &diag);
     if (st == SL_OK && !output && fflush(stdout) != 0)
         st = sl_diag_set(&diag, SL_EIO, "stdout", 0, "write error: %s", strerror(errno));
     if (st != SL_OK)
@@ -229,12 +226,9 @@ static int cmd_validate(int argc, char **argv)
     sl_diag_t diag;
     sl_diag_clear(&diag);
     sl_dutycycle_t dc;
-    int st = sl_dutycycle_load(input, &dc, &diag);
-    if (st != SL_OK) {
-        cli_error(&diag);
-        return sl_status_exit_code(st);
-    }
-    cli_print_warnings(&dc);
+    rc = cli_load_case(input, &dc, &diag);
+    if (rc)
+        return rc;
     size_t samples = 0;
     for (size_t c = 0; c < dc.n_cycles; c++)
         samples += sl_cycle_sample_count(&dc.cycle[c]);
