@@ -94,18 +94,20 @@ static int write_outputs(const char *input, const char *base, const outputs_t *o
     return st;
 }
 
+/* the options, read twice: by parse_args, and in their order by make_request */
+static const struct option envelope_options[] = {
+    {"joint", required_argument, NULL, 'J'}, {"payload", required_argument, NULL, 'P'},
+    {"fstat", required_argument, NULL, 'F'}, {"speed", required_argument, NULL, 'S'},
+    {"output", required_argument, NULL, 'o'}, {"quiet", no_argument, NULL, 'q'},
+    {"verbose", no_argument, NULL, 'v'},     {"help", no_argument, NULL, 'h'},
+    {NULL, 0, NULL, 0}};
+
 static int parse_args(int argc, char **argv, envelope_args_t *a)
 {
-    static const struct option longs[] = {
-        {"joint", required_argument, NULL, 'J'}, {"payload", required_argument, NULL, 'P'},
-        {"fstat", required_argument, NULL, 'F'}, {"speed", required_argument, NULL, 'S'},
-        {"output", required_argument, NULL, 'o'}, {"quiet", no_argument, NULL, 'q'},
-        {"verbose", no_argument, NULL, 'v'},     {"help", no_argument, NULL, 'h'},
-        {NULL, 0, NULL, 0}};
     int c;
     optind = 1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, ":o:qvh", longs, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":o:qvh", envelope_options, NULL)) != -1) {
         switch (c) {
         case 'o': a->base = optarg; break;
         case 'P': a->payload = optarg; break;
@@ -138,17 +140,11 @@ static int parse_args(int argc, char **argv, envelope_args_t *a)
 static int make_request(int argc, char **argv, const envelope_args_t *a, const sl_dutycycle_t *dc,
                         sl_envelope_request_t *rq, sl_diag_t *diag)
 {
-    static const struct option longs[] = {
-        {"joint", required_argument, NULL, 'J'}, {"payload", required_argument, NULL, 'P'},
-        {"fstat", required_argument, NULL, 'F'}, {"speed", required_argument, NULL, 'S'},
-        {"output", required_argument, NULL, 'o'}, {"quiet", no_argument, NULL, 'q'},
-        {"verbose", no_argument, NULL, 'v'},     {"help", no_argument, NULL, 'h'},
-        {NULL, 0, NULL, 0}};
     memset(rq, 0, sizeof *rq);
     rq->payload = -1;
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, ":o:qvh", longs, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":o:qvh", envelope_options, NULL)) != -1) {
         if (c != 'J')
             continue;
         if (rq->n_ranges == sizeof rq->range / sizeof rq->range[0])
