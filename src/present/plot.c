@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <cairo-pdf.h>
 #include <pango/pangocairo.h>
 
 #define FONT "DejaVu Sans"
@@ -697,6 +698,23 @@ cairo_status_t sl_pdf_stream_write(void *closure, const unsigned char *data, uns
     if (!s->err && fwrite(data, 1, length, s->fp) != length)
         s->err = errno ? errno : EIO;
     return CAIRO_STATUS_SUCCESS;
+}
+
+cairo_surface_t *sl_pdf_surface_new(sl_pdf_stream_t *stream, double width, double height, const char *title,
+                                    const char *subject, time_t date)
+{
+    cairo_surface_t *surface = cairo_pdf_surface_create_for_stream(sl_pdf_stream_write, stream, width, height);
+    char when[32];
+    struct tm tm;
+    gmtime_r(&date, &tm);
+    strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title);
+    if (subject)
+        cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_SUBJECT, subject);
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "slewlife");
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, when);
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_MOD_DATE, when);
+    return surface;
 }
 
 int sl_pdf_finish(cairo_t *cr, cairo_surface_t *surface, const sl_pdf_stream_t *stream, int drawn,

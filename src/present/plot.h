@@ -13,6 +13,7 @@
 
 #include <stddef.h>
 #include <stdio.h>
+#include <time.h>
 
 #include <cairo.h>
 
@@ -31,6 +32,11 @@ typedef struct {
 } sl_pdf_stream_t;
 
 cairo_status_t sl_pdf_stream_write(void *closure, const unsigned char *data, unsigned int length);
+
+/* A new PDF surface of width x height pt writing to stream, its metadata set: title, subject
+ * (NULL: none), creator "slewlife", created and modified at date (UTC, ISO 8601) */
+cairo_surface_t *sl_pdf_surface_new(sl_pdf_stream_t *stream, double width, double height, const char *title,
+                                    const char *subject, time_t date);
 
 /* End a PDF document and its output: destroy cr, finish and destroy surface (whose bytes went
  * to stream, onto out), then commit out, or abort it on the first failure of

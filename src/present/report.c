@@ -931,19 +931,11 @@ int sl_report_write(const sl_report_t *in, const char *path, sl_diag_t *diag)
     add_section(sec, &ns, &page, "Annex: method and sources", 1);
     doc_t d = {.in = in, .n_pages = page - 1, .cases_page = cases_page};
     sl_pdf_stream_t stream = {out.fp, 0};
-    d.surface = cairo_pdf_surface_create_for_stream(sl_pdf_stream_write, &stream, PAGE_W, PAGE_H);
-    char title[160], date[32];
+    char title[160];
     snprintf(title, sizeof title, "slewlife sizing report: %s", in->dutycycle->name);
-    struct tm tm;
-    time_t t = in->date;
-    gmtime_r(&t, &tm);
-    strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_TITLE, title);
-    cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_SUBJECT,
-                                   "Slewing bearing of a hydraulic excavator: ring loads, sizing and life");
-    cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_CREATOR, "slewlife");
-    cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_CREATE_DATE, date);
-    cairo_pdf_surface_set_metadata(d.surface, CAIRO_PDF_METADATA_MOD_DATE, date);
+    d.surface = sl_pdf_surface_new(&stream, PAGE_W, PAGE_H, title,
+                                   "Slewing bearing of a hydraulic excavator: ring loads, sizing and life",
+                                   in->date);
     d.cr = cairo_create(d.surface);
 
     rpt_new_page(&d, "Document control and contents", CAIRO_PDF_OUTLINE_ROOT);

@@ -255,16 +255,9 @@ int sl_envelope_report_write(const sl_dutycycle_t *dc, const sl_envelope_request
     if (st != SL_OK)
         return st;
     sl_pdf_stream_t stream = {out.fp, 0};
-    cairo_surface_t *surface = cairo_pdf_surface_create_for_stream(sl_pdf_stream_write, &stream, PAGE_W, PAGE_H);
-    char title[160], when[32];
+    char title[160];
     snprintf(title, sizeof title, "slewlife working-range envelope: %s", dc->name);
-    struct tm tm;
-    gmtime_r(&date, &tm);
-    strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title);
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "slewlife");
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, when);
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_MOD_DATE, when);
+    cairo_surface_t *surface = sl_pdf_surface_new(&stream, PAGE_W, PAGE_H, title, NULL, date);
     cairo_t *cr = cairo_create(surface);
     cairo_set_source_rgb(cr, 0, 0, 0);
     int nomem = page_one(cr, dc, rq, env, date);

@@ -623,16 +623,9 @@ int sl_sweep_report_write(const sl_sweep_t *s, const char *path, sl_outset_t *se
     if (st != SL_OK)
         return st;
     sl_pdf_stream_t stream = {out.fp, 0};
-    cairo_surface_t *surface = cairo_pdf_surface_create_for_stream(sl_pdf_stream_write, &stream, PAGE_W, PAGE_H);
-    char title[SL_PATH_MAX + 64], when[32];
+    char title[SL_PATH_MAX + 64];
     snprintf(title, sizeof title, "slewlife design study: %s", s->case_path);
-    struct tm tm;
-    gmtime_r(&date, &tm);
-    strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title);
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "slewlife");
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, when);
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_MOD_DATE, when);
+    cairo_surface_t *surface = sl_pdf_surface_new(&stream, PAGE_W, PAGE_H, title, NULL, date);
     doc_t d = {.s = s, .cr = cairo_create(surface), .page = 0};
     double y = new_page(&d, title);
     front_matter(&d, &y, date);
