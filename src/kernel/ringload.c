@@ -331,24 +331,39 @@ sl_isa_t sl_ringload_isa(void)
     return (sl_isa_t)isa;
 }
 
+/* lane l of a batch's q, qd, qdd (rows of SL_RINGLOAD_BATCH) into one sample's q1, qd1, qdd1 */
+static void lane_take(size_t n, size_t l, const double *q, const double *qd, const double *qdd, double *q1,
+                      double *qd1, double *qdd1)
+{
+    const size_t B = SL_RINGLOAD_BATCH;
+    for (size_t i = 0; i < n; i++) {
+        q1[i] = q[i * B + l];
+        qd1[i] = qd[i * B + l];
+        qdd1[i] = qdd[i * B + l];
+    }
+}
+
+/* one sample's five lambdas and its joint forces Q1 (NULL: none) into lane l of the batch */
+static void lane_put(size_t n, size_t l, const double *lam, const double *Q1, double *lambda, double *joint_force)
+{
+    const size_t B = SL_RINGLOAD_BATCH;
+    for (int r = 0; r < 5; r++)
+        lambda[r * B + l] = lam[r];
+    for (size_t i = 0; Q1 && i < n; i++)
+        joint_force[i * B + l] = Q1[i];
+}
+
 /* the scalar path: sl_ringload_eval on each sample of the batch */
 static void eval_batch_scalar(sl_ringload_t *w, size_t count, const double *q, const double *qd,
                               const double *qdd, const double *fw, const int *payload,
                               double *lambda, double *joint_force)
 {
-    const size_t B = SL_RINGLOAD_BATCH, n = w->n;
+    const size_t n = w->n;
     double *q1 = w->one, *qd1 = q1 + n, *qdd1 = qd1 + n, *Q1 = qdd1 + n, lam[5];
     for (size_t l = 0; l < count; l++) {
-        for (size_t i = 0; i < n; i++) {
-            q1[i] = q[i * B + l];
-            qd1[i] = qd[i * B + l];
-            qdd1[i] = qdd[i * B + l];
-        }
+        lane_take(n, l, q, qd, qdd, q1, qd1, qdd1);
         sl_ringload_eval(w, q1, qd1, qdd1, fw[l], payload[l], lam, joint_force ? Q1 : NULL);
-        for (int r = 0; r < 5; r++)
-            lambda[r * B + l] = lam[r];
-        for (size_t i = 0; joint_force && i < n; i++)
-            joint_force[i * B + l] = Q1[i];
+        lane_put(n, l, lam, joint_force ? Q1 : NULL, lambda, joint_force);
     }
 }
 
@@ -635,22 +650,15 @@ static void eval_batch_digging(sl_ringload_t *w, size_t count, const double *q, 
                                const int *payload, const sl_payload_t *const *load, const int *load_body,
                                double *lambda, double *joint_force)
 {
-    const size_t B = SL_RINGLOAD_BATCH, n = w->n;
+    const size_t n = w->n;
     double *q1 = w->one, *qd1 = q1 + n, *qdd1 = qd1 + n, *Q1 = qdd1 + n, lam[5];
     for (size_t l = 0; l < count; l++) {
-        for (size_t i = 0; i < n; i++) {
-            q1[i] = q[i * B + l];
-            qd1[i] = qd[i * B + l];
-            qdd1[i] = qdd[i * B + l];
-        }
+        lane_take(n, l, q, qd, qdd, q1, qd1, qdd1);
         if (dig[l])
             sl_ringload_eval_load(w, q1, qd1, qdd1, force[l], load[l], load_body[l], lam, Q1);
         else
             sl_ringload_eval(w, q1, qd1, qdd1, fw[l], payload[l], lam, Q1);
-        for (int r = 0; r < 5; r++)
-            lambda[r * B + l] = lam[r];
-        for (size_t i = 0; i < n; i++)
-            joint_force[i * B + l] = Q1[i];
+        lane_put(n, l, lam, Q1, lambda, joint_force);
     }
 }
 
