@@ -717,9 +717,9 @@ static void test_life_bases(void)
     one.b.cu = 40e3;
     one.dc.has_lubricant = 1;
     one.dc.lubricant = (sl_lubricant_t){.name = "g", .grease = 1, .nu40 = 220, .nu100 = 19, .density = 900,
-                                    .nlgi = 2, .temperature = 45, .cleanliness = 4, .roughness_raceway = 0.3e-6,
-                                    .roughness_element = 0.05e-6, .conformity = 0.53, .thrust_a_iso = 1,
-                                    .a_iso_cap = 50, .refill_fraction = 0.1};
+                                        .nlgi = 2, .temperature = 45, .cleanliness = 4, .roughness_raceway = 0.3e-6,
+                                        .roughness_element = 0.05e-6, .conformity = 0.53, .thrust_a_iso = 1,
+                                        .a_iso_cap = 50, .refill_fraction = 0.1};
     sl_ringload_history_t *h = moment_swing(300e3, 100e3);
     const sl_ringload_history_t *hist[1] = {h};
     sl_sizing_t s;
