@@ -17,6 +17,7 @@
 #include "sizing.h"
 #include "trace.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 
 #define PI 3.14159265358979323846
@@ -348,6 +349,52 @@ static void stream_against_history(size_t steps)
         free(pm);
         free(pf);
     }
+    sl_cycle_result_clear(&r);
+    sl_ringload_history_free(h);
+    sl_dutycycle_clear(&dc);
+}
+
+/* the pass's tap (analysis.h sl_analysis_pass_t.tap, a study's held samples): shown every sample
+ * of the cycle once, in order, before it counts; its failure stops the pass with its status.
+ * Reference: the paper's digging task (cases/salinic-digging.xml, 301 samples) as the kernel's
+ * history of the whole cycle at once (sl_ringload_history_compute), sample by sample. */
+typedef struct {
+    const sl_ringload_history_t *h;
+    size_t n, bad, fail_at;          /* fail_at: the sample whose tap fails (SIZE_MAX: none) */
+} tap_seen_t;
+
+static int tap_sample(void *ctx, const sl_ringload_sample_t *x)
+{
+    tap_seen_t *t = ctx;
+    size_t k = x->index;
+    t->bad += k != t->n || k >= t->h->n || x->m != t->h->m[k] || x->fa != t->h->fa[k] || x->q[0] != t->h->q[k];
+    t->n++;
+    return k == t->fail_at ? SL_EIO : SL_OK;
+}
+
+static void test_pass_tap(void)
+{
+    sl_dutycycle_t dc;
+    sl_diag_t d;
+    CHECK(sl_dutycycle_load("cases/salinic-digging.xml", &dc, &d) == SL_OK);
+    sl_ringload_history_t *h = sl_ringload_history_compute(&dc.machine, &dc.cycle[0], &d);
+    CHECK(h && h->n == 301);
+    if (!h) {
+        sl_dutycycle_clear(&dc);
+        return;
+    }
+    tap_seen_t t = {h, 0, 0, 100};
+    sl_analysis_pass_t pass = {.tap = tap_sample, .tap_ctx = &t};
+    sl_cycle_result_t r;
+    CHECK(sl_analysis_cycle(&dc, 0, &pass, &r, &d) == SL_EIO); /* bad first: the tap fails at sample 100 */
+    CHECK(t.n == 101 && t.bad == 0);
+    t = (tap_seen_t){h, 0, 0, SIZE_MAX};
+    CHECK(sl_analysis_cycle(&dc, 0, &pass, &r, &d) == SL_OK);
+    CHECK(t.n == h->n && t.bad == 0);
+    size_t imin, imax;
+    sl_ringload_extremes(h->m, h->n, &imin, &imax);
+    long m = sl_signals_find(r.n_joints, "M");
+    CHECK(m >= 0 && r.peak[m].max == h->m[imax] && r.peak[m].k_max == imax); /* the samples counted as well */
     sl_cycle_result_clear(&r);
     sl_ringload_history_free(h);
     sl_dutycycle_clear(&dc);
@@ -1123,6 +1170,7 @@ int main(void)
     test_trace_by_hand();
     stream_against_history(0);
     stream_against_history(30000);
+    test_pass_tap();
     test_run_against_history();
     test_bolt_fatigue_en1993();
     test_detail_damage_en1993();
