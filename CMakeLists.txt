@@ -305,6 +305,10 @@ set_tests_properties(distribution_flexible PROPERTIES LABELS cli)
 add_test(NAME boltfat COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_boltfat.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(boltfat PROPERTIES LABELS cli)
+# the run's bolts on a condensed ring from its bolt block (issue 27), a matrix made by the test
+add_test(NAME condensed_bolts COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_condensed_bolts.sh $<TARGET_FILE:slewlife>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(condensed_bolts PROPERTIES LABELS cli)
 # the CalculiX route (gmsh and ccx: Debian's gmsh, calculix-ccx): skipped without them
 add_test(NAME distribution_fe COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_fe.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

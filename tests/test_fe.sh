@@ -89,6 +89,6 @@ assert b[0]["psi"] is None, b
 PY
 # the run keeps the rigid ring's bolt force on a condensed ring and its notes say so
 "$SL" run "$T/fe-bolts.xml" -o "$T/fe-bolts.pdf" >/dev/null 2>"$T/err"; [ $? -le 1 ] && ok || { bad "run with bolts"; cat "$T/err" >&2; }
-grep -q "the inner ring's bolts from the rigid ring's 4 M / (n Db) - Fa / n: its condensed matrix's bolt block" \
+grep -q "the inner ring's bolts from the rigid ring's 4 M / (n Db) - Fa / n: its condensed matrix has no bolt block" \
   "$T/fe-bolts.json" && ok || bad "the run's note on a condensed ring's bolts"
 check_report test_fe

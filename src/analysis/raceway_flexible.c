@@ -218,19 +218,20 @@ void sl_flexible_rings_free(sl_flexible_rings_t *fr)
     free(fr);
 }
 
-/* circle k's bolts (*c) on its ring *ring (inner 0, outer 1) when that ring is level 1 (a beam on its
- * structure, not a condensed matrix whose bolts are inside it) */
+/* circle k's bolts (*c) on its ring *ring (inner 0, outer 1) when that ring is flexible: level 1 (a
+ * beam on its structure) or level 2 (a condensed matrix: its bolts from its bolt block, rings_bolts) */
 static int circle_on(const sl_bearing_t *b, int k, sl_bearing_bolts_t *c, int *ring)
 {
     const sl_ring_structure_t *str = &b->structure;
     sl_bearing_bolts_of(b, k, c);
     *ring = c->present && strcmp(c->ring, "inner") == 0 ? 0 : 1;
-    return c->present && str->ring[*ring].kind == SL_RING_BEAM && !str->condensed[*ring][0] && c->count > 0 &&
+    return c->present && (str->ring[*ring].kind == SL_RING_BEAM || str->condensed[*ring][0]) && c->count > 0 &&
            c->circle > 0.0;
 }
 
-/* the bolts' part of the candidate's rings: the circles on a level-1 ring and the models at the
- * orientations, made once (none when no circle is on them) */
+/* the bolts' part of the candidate's rings: the circles on a level-1 ring or on a level-2 ring whose
+ * bolt block has the circle's count of bolts (else the rigid ring's formula, sizing_flexible_bolts_note
+ * says why), and the models at the orientations, made once (none when no circle is on them) */
 static int rings_bolts(const sl_sizing_t *s, sl_flexible_rings_t *fr, sl_diag_t *diag)
 {
     if (fr->bolts_made) return SL_OK;
@@ -240,6 +241,9 @@ static int rings_bolts(const sl_sizing_t *s, sl_flexible_rings_t *fr, sl_diag_t 
         on[k] = circle_on(s->bearing, k, &c, &fr->ring[k]);
         fr->count[k] = c.present ? c.count : 0;
         fr->circle[k] = c.present ? c.circle : 0.0;
+        fr->level2[k] = on[k] && fr->condensed[fr->ring[k]];
+        fr->block[k] = fr->level2[k] && fr->rings[fr->ring[k]].bolt_nodes == c.count;
+        if (fr->level2[k] && !fr->block[k]) on[k] = 0;
     }
     int turns = 0;
     if (on[0] || on[1]) turns = ring_varies(&fr->rings[0]) || ring_varies(&fr->rings[1]) ? SL_FLEXIBLE_BOLT_TURNS : 1;
@@ -256,6 +260,20 @@ static int rings_bolts(const sl_sizing_t *s, sl_flexible_rings_t *fr, sl_diag_t 
     fr->turns = turns;
     fr->bolts_made = 1;
     return SL_OK;
+}
+
+/* the most loaded bolt of circle k at turn t from the balls' forces g: a level-2 ring's bolt block
+ * (ring.h sl_ring_condensed_bolt_forces: F_b = sum_n T_bn g_n), else the level-1 ring's forces at
+ * points angles (ring.h sl_ring_prep_bolt_forces; force[points] or NULL) */
+static int circle_bolt_force(const sl_flexible_rings_t *rs, const sl_raceway_model_t *mod, int k, int t,
+                             const sl_raceway_load_t *load, const double *g, int points, double *force,
+                             double *force_max, double *psi, sl_diag_t *diag)
+{
+    int ring = rs->ring[k];
+    if (rs->block[k])
+        return sl_ring_condensed_bolt_forces(&rs->rings[ring], mod, rs->angle[t][ring], g, NULL, force_max, psi, diag);
+    return sl_ring_prep_bolt_forces(&rs->prep, ring, mod, rs->angle[t][ring], load, g, rs->count[k], rs->circle[k],
+                                    points, force, force_max, psi, diag);
 }
 
 int sl_flexible_bolts_open(const sl_sizing_t *s, sl_flexible_bolts_t *fb, sl_diag_t *diag)
@@ -286,7 +304,6 @@ int sl_flexible_bolts_force(sl_flexible_bolts_t *fb, const sl_sizing_t *s, int k
     const sl_raceway_model_t *mod = &s->raceway->model;
     double g[SL_RACEWAY_MAX_BALLS];
     sl_raceway_load_t load = {fa, fr, fabs(m), 0.0, 0.0}; /* psi = 0 the side M presses down */
-    int ring = rs->ring[k];
     *force = -INFINITY;
     for (int t = 0; t < fb->turns; t++) {
         sl_ring_result_t r;
@@ -294,8 +311,7 @@ int sl_flexible_bolts_force(sl_flexible_bolts_t *fb, const sl_sizing_t *s, int k
         if (st == SL_ECHECK) st = SL_EINTERNAL; /* no equilibrium found: not a verdict on the bearing */
         if (st != SL_OK) return st;
         double f, psi;
-        st = sl_ring_prep_bolt_forces(&rs->prep, ring, mod, rs->angle[t][ring], &load, g, rs->count[k], rs->circle[k],
-                                      1440, NULL, &f, &psi, diag);
+        st = circle_bolt_force(rs, mod, k, t, &load, g, 1440, NULL, &f, &psi, diag);
         if (st != SL_OK) return st;
         *force = fmax(*force, f);
         if (f * factor > fb->top[k] || !(fb->top_factor[k] > 0.0)) {
@@ -320,6 +336,8 @@ int sl_flexible_bolts_lift_off(const sl_flexible_bolts_t *fb, const sl_sizing_t 
     memset(lift, 0, sizeof *lift);
     if (!fb->on[k] || !(fb->top_factor[k] > 0.0))
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "lift-off: no governing bolt load");
+    if (fb->fr->block[k]) /* the bolt block is the FE model's linear statics: no face to open in it */
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "lift-off: the bolts of a condensed matrix's bolt block");
     const sl_flexible_rings_t *rs = fb->fr;
     const sl_raceway_model_t *mod = &s->raceway->model;
     enum { POINTS = 1440 };
@@ -356,7 +374,7 @@ int sl_flexible_bolts_lift_off(const sl_flexible_bolts_t *fb, const sl_sizing_t 
 /* circle k's bolt maps at the turns (the candidate's, made once) */
 static int rings_maps(const sl_sizing_t *s, sl_flexible_rings_t *rs, int k, sl_diag_t *diag)
 {
-    if (rs->mapped[k]) return SL_OK;
+    if (rs->mapped[k] || rs->block[k]) return SL_OK; /* a bolt block is its own map (circle_bolt_force) */
     int ring = rs->ring[k], st = SL_OK, t;
     for (t = 0; t < rs->turns && st == SL_OK; t++)
         st = sl_ring_prep_bolt_map(&rs->prep, ring, &s->raceway->model, rs->angle[t][ring], rs->count[k],
@@ -387,7 +405,7 @@ int sl_flexible_fatigue_open(const sl_sizing_t *s, sl_flexible_fatigue_t *fa, sl
         }
         fa->f_open[k] = INFINITY;
         fa->phi[k] = 1.0;
-        if (c.has_vdi) { /* the opening force (FM,min - FZ) / (1 - Phi), F_KR = 0 (VDI 2230 R5), as the static check's */
+        if (c.has_vdi && !fa->fb.fr->block[k]) { /* the opening force (FM,min - FZ) / (1 - Phi), F_KR = 0 (VDI 2230 R5), as the static check's */
             sl_bolt_result_t r;
             st = sl_bolt_check(&c.vdi, 0.0, 0.0, &r, diag);
             if (st == SL_OK && r.phi_clamp < 1.0) {
@@ -440,7 +458,9 @@ int sl_flexible_fatigue_solve(sl_flexible_fatigue_t *fa, const sl_sizing_t *s, i
             fa->stalled[k]++;
             fa->residual[k] = fmax(fa->residual[k], r.residual);
         }
-        if (st == SL_OK) /* the map (ring.h); where the face may open, the forces all round as the static check's */
+        if (st == SL_OK && rs->block[k]) /* a condensed ring's bolt block (ring.h): linear in g, the face closed */
+            st = circle_bolt_force(rs, mod, k, t, &load, g, POINTS, NULL, &fmax_, &psi, diag);
+        else if (st == SL_OK) /* the map (ring.h); where the face may open, the forces all round as the static check's */
             sl_ring_bolt_map_force(&rs->map[k][t], &load, g, &fmax_, &psi);
         if (st == SL_OK && isfinite(fa->f_open[k]) && fmax_ > fa->f_open[k])
             st = sl_ring_prep_bolt_forces(&rs->prep, r_, mod, rs->angle[t][r_], &load, g, rs->count[k], rs->circle[k],

@@ -408,6 +408,9 @@ typedef struct sl_flexible_rings {
     int ring[2];                     /* its ring (inner 0, outer 1) */
     int count[2];
     double circle[2];                /* Db, m */
+    int level2[2];                   /* circle k is on a condensed ring (level 2) */
+    int block[2];                    /* ... whose bolt block has its count of bolts: its forces from the block
+                                        (ring.h sl_ring_condensed_bolt_forces, linear in the balls' forces) */
     int turns;                       /* orientations of the structure (1: the same all round) */
     sl_ring_model_t model[SL_FLEXIBLE_BOLT_TURNS]; /* the models at the turns (newton_max 0: ring.h's own) */
     double angle[SL_FLEXIBLE_BOLT_TURNS][2];

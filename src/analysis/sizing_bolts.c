@@ -308,6 +308,12 @@ static int flexible_lift_off(sl_sizing_t *s, const sl_flexible_bolts_t *fb, int 
     sl_bearing_bolts_of(s->bearing, k, &c);
     const char *ring = k ? s->bearing->bolts2.ring : s->bearing->bolt_ring;
     char text[256];
+    if (fb->fr->block[k]) {
+        snprintf(text, sizeof text, "with this structure: the %.5s ring's face lift-off not verified (its bolts from the "
+                 "condensed matrix's bolt block, the FE model's linear statics: the face closed)", ring);
+        sizing_note(s, "%s", text);
+        return SL_OK;
+    }
     if (!c.has_vdi || !(fb->top_factor[k] > 0.0)) {
         snprintf(text, sizeof text, "with this structure: the %.5s ring's face lift-off not verified (it needs the "
                  "bolts' preload: VDI 2230 data)", ring);
@@ -355,14 +361,21 @@ static int flexible_lift_off(sl_sizing_t *s, const sl_flexible_bolts_t *fb, int 
 /* the note of the flexible bolts: the largest force against the rigid ring's, and the face's lift-off */
 int sizing_flexible_bolts_note(sl_sizing_t *s, const sl_flexible_bolts_t *fb, sl_diag_t *diag)
 {
-    for (int k = 0; k < 2 && s->bearing->has_structure && s->bearing->has_bolts; k++) {
-        sl_bearing_bolts_t c; /* a circle on a condensed ring: the run keeps the rigid ring's force, said here */
-        sl_bearing_bolts_of(s->bearing, k, &c);
-        int ring = c.present && strcmp(c.ring, "inner") == 0 ? 0 : 1;
-        if (c.present && s->bearing->structure.condensed[ring][0])
-            sizing_note(s, "with this structure: the %s ring's bolts from the rigid ring's 4 M / (n Db) - Fa / n: its "
-                        "condensed matrix's bolt block (if any) is not taken by the run; slewlife distribution gives its "
-                        "most loaded bolt at a load", c.ring);
+    const sl_flexible_rings_t *rs = fb->fr;
+    for (int k = 0; k < 2 && rs; k++) { /* a circle on a condensed ring without its bolt block: the rigid ring's force */
+        if (!rs->level2[k] || rs->block[k])
+            continue;
+        int b = rs->rings[rs->ring[k]].bolt_nodes;
+        char text[256];
+        if (b)
+            snprintf(text, sizeof text, "with this structure: the %s ring's bolts from the rigid ring's 4 M / (n Db) - "
+                     "Fa / n: its condensed matrix's bolt block has %d bolts, the circle %d", rs->ring[k] ? "outer" : "inner",
+                     b, rs->count[k]);
+        else
+            snprintf(text, sizeof text, "with this structure: the %s ring's bolts from the rigid ring's 4 M / (n Db) - "
+                     "Fa / n: its condensed matrix has no bolt block (its bolts inside the matrix)",
+                     rs->ring[k] ? "outer" : "inner");
+        sizing_note(s, "%s", text);
     }
     for (int k = 0; k < 2; k++) {
         if (!fb->on[k])
@@ -371,8 +384,8 @@ int sizing_flexible_bolts_note(sl_sizing_t *s, const sl_flexible_bolts_t *fb, sl
         char text[256];
         snprintf(text, sizeof text, "with this structure: the %s ring's bolts on the flexible ring (ring.h): the most "
                  "loaded %.4g kN, %.3g x the rigid ring's %.4g kN (%d orientations; the bolt fatigue on the flexible "
-                 "rings too)", k ? s->bearing->bolts2.ring : s->bearing->bolt_ring, f * 1e-3, r > 0.0 ? f / r : 1.0,
-                 r * 1e-3, fb->turns);
+                 "rings too)%s", k ? s->bearing->bolts2.ring : s->bearing->bolt_ring, f * 1e-3, r > 0.0 ? f / r : 1.0,
+                 r * 1e-3, fb->turns, rs->block[k] ? "; from its condensed matrix's bolt block" : "");
         sizing_note(s, "%s", text);
         int st = flexible_lift_off(s, fb, k, diag);
         if (st != SL_OK)

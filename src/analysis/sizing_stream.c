@@ -296,8 +296,14 @@ int sl_sizing_stream_begin_piece(sl_sizing_stream_t *a, const sl_dutycycle_t *dc
         if (reported)
             return st; /* the message is set, the stream freed */
     }
-    if (st == SL_OK && b->has_structure && s->raceway) /* the bolts' fatigue on the flexible rings */
+    if (st == SL_OK && b->has_structure && s->raceway) { /* the bolts' fatigue on the flexible rings */
         st = bolt_flex_begin(a, diag);
+        if (st != SL_OK) { /* the rings' own message (a bad matrix: its file and line) */
+            sl_sizing_stream_abort(a);
+            sl_diag_default_file(diag, dc->path);
+            return st;
+        }
+    }
     if (st != SL_OK) {
         sl_sizing_stream_abort(a);
         return sl_diag_set(diag, st, dc->path, 0, "sizing of bearing '%s' in cycle '%s': cannot start the "
