@@ -167,6 +167,15 @@ static sl_raceway_load_t combined(void)
     return l;
 }
 
+/* a flexible solve at the rigid limit: the rigid solution's element loads and angle to 1e-9, converged */
+static void check_rigid_solution(const sl_ring_result_t *res)
+{
+    CHECK_CLOSE(res->q_max, res->rigid.q_max, 1e-9, 0);
+    CHECK(res->q_max_ball == res->rigid.q_max_ball && res->q_max_pair == res->rigid.q_max_pair);
+    CHECK(res->residual < 1e-9);
+    CHECK_CLOSE(res->contact_angle, res->rigid.contact_angle, 1e-9, 0);
+}
+
 /* stiff rings on a stiff structure: the rigid solution to 1e-9 (the issue's limit; the difference is
  * the structure's compliance, linear in it: 5e-8 at 1e17 N/m^2, 5e-11 at 1e20) */
 static void test_rigid_limit(void)
@@ -185,10 +194,7 @@ static void test_rigid_limit(void)
         sl_raceway_load_t l = combined();
         sl_ring_result_t res;
         CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK);
-        CHECK_CLOSE(res.q_max, res.rigid.q_max, 1e-9, 0);
-        CHECK(res.q_max_ball == res.rigid.q_max_ball && res.q_max_pair == res.rigid.q_max_pair);
-        CHECK(res.residual < 1e-9);
-        CHECK_CLOSE(res.contact_angle, res.rigid.contact_angle, 1e-9, 0);
+        check_rigid_solution(&res);
         CHECK_CLOSE(res.p_max, res.rigid.p_max, 1e-9, 0);
         CHECK(res.truncated == res.rigid.truncated && res.truncated); /* raceway.c's rule, the same verdict */
         CHECK_CLOSE(res.truncation, res.rigid.truncation, 1e-9, 0);
@@ -222,10 +228,7 @@ static void test_inplane_rigid_limit(void)
         sl_raceway_load_t l = combined();
         sl_ring_result_t res;
         CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK);
-        CHECK_CLOSE(res.q_max, res.rigid.q_max, 1e-9, 0);
-        CHECK(res.q_max_ball == res.rigid.q_max_ball && res.q_max_pair == res.rigid.q_max_pair);
-        CHECK(res.residual < 1e-9);
-        CHECK_CLOSE(res.contact_angle, res.rigid.contact_angle, 1e-9, 0);
+        check_rigid_solution(&res);
         sl_ring_model_free(&rm);
     }
 }
