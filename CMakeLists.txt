@@ -247,23 +247,33 @@ add_test(NAME measured_hdf5 COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_measured_h
 set_tests_properties(measured_hdf5 PROPERTIES LABELS bad-input TIMEOUT 600)
 add_test(NAME measured_nonrep COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_measured_nonrep.sh $<TARGET_FILE:slewlife>
          $<TARGET_FILE:measured_h5gen> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-add_test(NAME schema COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_schema.sh $<TARGET_FILE:slewlife>
+# the shipped cases' runs that schema and report_text both read (tests/case_runs.sh)
+add_test(NAME case_runs COMMAND sh ${CMAKE_SOURCE_DIR}/tests/case_runs.sh $<TARGET_FILE:slewlife> ${CMAKE_BINARY_DIR}/case-runs
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(case_runs PROPERTIES FIXTURES_SETUP case_runs)
+add_test(NAME schema COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_schema.sh $<TARGET_FILE:slewlife> ${CMAKE_BINARY_DIR}/case-runs
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME report COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-add_test(NAME report_text COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report_text.sh $<TARGET_FILE:slewlife>
+add_test(NAME report_text COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report_text.sh $<TARGET_FILE:slewlife> ${CMAKE_BINARY_DIR}/case-runs
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME report_pages COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report_pages.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 if(NOT SLEWLIFE_SANITIZE) # valgrind and ASan do not mix
   # memcheck: `check` of each reference case its own test (valgrind_CASE), and run, rainflow and a
-  # refused case (valgrind_commands), so that ctest -j runs them side by side
+  # refused case (valgrind_commands), so that ctest -j runs them side by side; the two whose size,
+  # not their code paths, made them the longest (the soft sector's flexible rings, the measured
+  # case's three cycles) `run` a shortened copy (test_valgrind.sh short: why it takes the same paths)
   file(GLOB valgrind_cases RELATIVE ${CMAKE_SOURCE_DIR}/cases CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/*.xml)
   set(valgrind_tests valgrind_commands)
   foreach(c ${valgrind_cases})
     string(REGEX REPLACE "\\.xml$" "" name ${c})
+    set(how "")
+    if(name STREQUAL "excavator-soft-sector" OR name STREQUAL "excavator-measured")
+      set(how short)
+    endif()
     add_test(NAME valgrind_${name} COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_valgrind.sh $<TARGET_FILE:slewlife>
-             cases/${c} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+             ${how} cases/${c} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     list(APPEND valgrind_tests valgrind_${name})
   endforeach()
   add_test(NAME valgrind_commands COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_valgrind.sh $<TARGET_FILE:slewlife>
@@ -345,7 +355,8 @@ set_tests_properties(motion soil ringload collective dutycycle fatigue series pl
                      PROPERTIES LABELS unit)
 set_tests_properties(reference_cases readme_tutorial measured_case measured_nonrep PROPERTIES LABELS cases)
 set_tests_properties(bad_input outputs outputs_long PROPERTIES LABELS bad-input)
-set_tests_properties(report report_text report_pages schema PROPERTIES LABELS report)
+set_tests_properties(report report_text report_pages schema case_runs PROPERTIES LABELS report)
+set_tests_properties(report_text schema PROPERTIES FIXTURES_REQUIRED case_runs)
 set_tests_properties(cli PROPERTIES LABELS cli)
 set_tests_properties(install PROPERTIES LABELS install)
 set_tests_properties(readme_reference labels mutation_anchors PROPERTIES LABELS docs)

@@ -16,13 +16,17 @@
 #     with the safety its check requires (smallest_static_safety, itself checked against the
 #     JSON's checks);
 #   - no "permissible force 0.0 kN".
-# usage: test_report_text.sh path/to/slewlife   (from the source folder)
+# The shipped cases' runs are the fixture case_runs' (tests/case_runs.sh, RUNS; without RUNS this
+# test runs them itself): the schema test reads the same runs; the edited copies run here.
+# usage: test_report_text.sh path/to/slewlife [RUNS]   (from the source folder)
 set -u
 SL=$1
 . "$(dirname "$0")/check.sh"
 export SOURCE_DATE_EPOCH=1765584000
 PY=/usr/bin/python3; [ -x "$PY" ] || PY=python3
 SRC=$(pwd)
+RUNS=${2:-}
+if [ -z "$RUNS" ]; then RUNS=$T/runs; sh "$(dirname "$0")/case_runs.sh" "$SL" "$RUNS" >/dev/null || bad "case_runs.sh failed"; fi
 
 # the edited copies: each switches one feature of the 22 t maker case (the richest) off or over
 M=cases/excavator-22t-maker.xml
@@ -52,8 +56,17 @@ k=0
 for CASE in cases/*.xml tests/hydraulics-case.xml tests/valid-input/*.xml "$T"/in/*.xml; do
   k=$((k + 1))
   b=$(basename "$CASE" .xml)
-  "$SL" run "$CASE" -o "$T/r$k.pdf" --json "$T/r$k.json" >/dev/null 2>"$T/r$k.err"
-  rc=$?
+  if [ "$CASE" = "cases/$b.xml" ]; then # a shipped case: the fixture's run
+    if [ -s "$RUNS/$b.rc" ]; then
+      rc=$(cat "$RUNS/$b.rc"); cp "$RUNS/$b.err" "$T/r$k.err"
+      [ ! -e "$RUNS/$b.pdf" ] || cp "$RUNS/$b.pdf" "$T/r$k.pdf"; [ ! -e "$RUNS/$b.json" ] || cp "$RUNS/$b.json" "$T/r$k.json"
+    else
+      rc=99; echo "not in $RUNS (the fixture case_runs)" > "$T/r$k.err"
+    fi
+  else
+    "$SL" run "$CASE" -o "$T/r$k.pdf" --json "$T/r$k.json" >/dev/null 2>"$T/r$k.err"
+    rc=$?
+  fi
   if [ "$rc" -gt 1 ] || [ ! -s "$T/r$k.pdf" ]; then bad "$b: run exit $rc"; cat "$T/r$k.err" >&2; continue; fi
   ok
   pdftotext -layout "$T/r$k.pdf" "$T/r$k.txt" && ok || { bad "$b: pdftotext"; continue; }

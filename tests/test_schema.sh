@@ -10,18 +10,24 @@
 # shipped case with a <raceway> bearing (standards/distribution.schema.json, strict likewise),
 # the merged results of `slewlife merge` (results.schema.json); the study CSVs (sweep, its
 # parameters' sidecar, tornado, Monte Carlo) have plain NAME_UNIT columns.
-# usage: test_schema.sh path/to/slewlife   (from the source folder)
+# The runs of the shipped cases are the fixture case_runs' (tests/case_runs.sh, RUNS; without
+# RUNS this test runs them itself), copied here: the report_text test reads the same runs.
+# usage: test_schema.sh path/to/slewlife [RUNS]   (from the source folder)
 set -u
 SL=$1
 . "$(dirname "$0")/check.sh"
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
 SCHEMA=standards/results.schema.json
+RUNS=${2:-}
+if [ -z "$RUNS" ]; then RUNS=$T/runs; sh "$(dirname "$0")/case_runs.sh" "$SL" "$RUNS" >/dev/null || bad "case_runs.sh failed"; fi
 
 for c in cases/*.xml; do
   name=$(basename "$c" .xml)
-  "$SL" run "$c" -o "$T/$name.pdf" --json "$T/$name.json" >/dev/null 2>"$T/err"; got=$?  # 1: a check fails, all written
-  [ "$got" -le 1 ] && ok || { bad "run $c: exit $got"; cat "$T/err" >&2; }
+  if [ ! -s "$RUNS/$name.rc" ]; then bad "run $c: not in $RUNS (the fixture case_runs)"; continue; fi
+  got=$(cat "$RUNS/$name.rc")  # 1: a check fails, all written
+  [ "$got" -le 1 ] && ok || { bad "run $c: exit $got"; cat "$RUNS/$name.err" >&2; }
+  for f in "$RUNS/$name".json "$RUNS/$name".pdf "$RUNS/$name"-*.csv; do [ -e "$f" ] && cp "$f" "$T/"; done
 done
 grep -q '"candidates"' "$T/salinic-digging.json" && bad "salinic-digging was meant to have no candidates" || ok
 
