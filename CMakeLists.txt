@@ -25,10 +25,13 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L SLEWLIFE_VERSION="${PROJECT_VERS
 if(SLEWLIFE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-  # -O1 in the Debug build (make sanitize), as clang's AddressSanitizer manual advises ("to get a
-  # reasonable performance add -O1 or higher"): the same checks on every access that is left, the
-  # asserts kept (NDEBUG unset); at -O0 the sanitizer pass of make test took 789 s of its 15 minutes
-  add_compile_options($<$<CONFIG:Debug>:-O1>)
+  # -O2 in the Debug build (make sanitize), within what clang's AddressSanitizer manual advises ("to
+  # get a reasonable performance add -O1 or higher"): the same checks on every access that is left,
+  # the asserts kept (NDEBUG unset); at -O0 the sanitizer pass of make test took 789 s of its 15
+  # minutes; -O2 against -O1 (issue 25, CPU time side by side): the shipped cases' runs 12.8 s
+  # against 17.2, the soft-sector case 5.3 against 7.4, test_state 77.0 against 96.2; the build
+  # itself 162 s of CPU against 95 (and a -Wformat-truncation warning in sweep_report.c that -O1 did not see)
+  add_compile_options($<$<CONFIG:Debug>:-O2>)
 endif()
 if(SLEWLIFE_FUZZ)
   # the whole library carries libFuzzer's coverage (and ASan/UBSan), not only the harnesses;
@@ -365,11 +368,14 @@ if(NOT SLEWLIFE_SANITIZE)
 endif()
 # the slowest tests first: ctest -j starts the tests of the highest COST first, and a fresh build
 # has no timings of its own yet (Testing/Temporary/CTestCostData.txt), so a long test started
-# last would run alone at the end; the figures are rough seconds under ASan + UBSan (the five
-# slowest as the fresh-clone CI at 59fc08e measured them, at -O0), in order
-foreach(t_cost state:170 sweep:165 merge_bucketed:140 distribution_flexible:125 merge_roller:110
-               merge_raceways:100 merge_measured:95 merge_computed:90 outputs:80 raceway_bucket:70 sizing:70 outputs_long:60
-               matrix:50 report_text:40 distribution_fe_full:30 numfmt:30 series:30
+# last would run alone at the end; only the order of the figures counts (rough seconds under ASan +
+# UBSan at -O0); the slowest in the order of issue 25's fresh-clone CI at -O1 (state 115 s,
+# distribution_flexible 87, merge_bucketed 75, report_text 72, schema 70), case_runs, the fixture
+# that report_text and schema wait for, before these two
+foreach(t_cost state:170 sweep:165 distribution_flexible:145 merge_bucketed:140 merge_roller:110
+               merge_raceways:100 merge_measured:95 merge_computed:90 case_runs:85 outputs:80 report_text:72 schema:70
+               raceway_bucket:70 sizing:70 outputs_long:60
+               matrix:50 distribution_fe_full:30 numfmt:30 series:30
                rainflow_ringdown_100k:130 rainflow_ringdown_1m:50 rainflow_textbook:35 rainflow_ringdown:20)
   string(REPLACE ":" ";" t_cost ${t_cost})
   list(GET t_cost 0 t)
