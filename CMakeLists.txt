@@ -25,10 +25,13 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L SLEWLIFE_VERSION="${PROJECT_VERS
 if(SLEWLIFE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-  # -O1 in the Debug build (make sanitize), as clang's AddressSanitizer manual advises ("to get a
-  # reasonable performance add -O1 or higher"): the same checks on every access that is left, the
-  # asserts kept (NDEBUG unset); at -O0 the sanitizer pass of make test took 789 s of its 15 minutes
-  add_compile_options($<$<CONFIG:Debug>:-O1>)
+  # -O2 in the Debug build (make sanitize), within what clang's AddressSanitizer manual advises ("to
+  # get a reasonable performance add -O1 or higher"): the same checks on every access that is left,
+  # the asserts kept (NDEBUG unset); at -O0 the sanitizer pass of make test took 789 s of its 15
+  # minutes; -O2 against -O1 (issue 25, CPU time side by side): the shipped cases' runs 12.8 s
+  # against 17.2, the soft-sector case 5.3 against 7.4, test_state 77.0 against 96.2; the build
+  # itself 162 s of CPU against 95 (and a -Wformat-truncation warning in sweep_report.c that -O1 did not see)
+  add_compile_options($<$<CONFIG:Debug>:-O2>)
 endif()
 if(SLEWLIFE_FUZZ)
   # the whole library carries libFuzzer's coverage (and ASan/UBSan), not only the harnesses;
@@ -247,23 +250,33 @@ add_test(NAME measured_hdf5 COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_measured_h
 set_tests_properties(measured_hdf5 PROPERTIES LABELS bad-input TIMEOUT 600)
 add_test(NAME measured_nonrep COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_measured_nonrep.sh $<TARGET_FILE:slewlife>
          $<TARGET_FILE:measured_h5gen> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-add_test(NAME schema COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_schema.sh $<TARGET_FILE:slewlife>
+# the shipped cases' runs that schema and report_text both read (tests/case_runs.sh)
+add_test(NAME case_runs COMMAND sh ${CMAKE_SOURCE_DIR}/tests/case_runs.sh $<TARGET_FILE:slewlife> ${CMAKE_BINARY_DIR}/case-runs
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(case_runs PROPERTIES FIXTURES_SETUP case_runs)
+add_test(NAME schema COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_schema.sh $<TARGET_FILE:slewlife> ${CMAKE_BINARY_DIR}/case-runs
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME report COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-add_test(NAME report_text COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report_text.sh $<TARGET_FILE:slewlife>
+add_test(NAME report_text COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report_text.sh $<TARGET_FILE:slewlife> ${CMAKE_BINARY_DIR}/case-runs
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME report_pages COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_report_pages.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 if(NOT SLEWLIFE_SANITIZE) # valgrind and ASan do not mix
   # memcheck: `check` of each reference case its own test (valgrind_CASE), and run, rainflow and a
-  # refused case (valgrind_commands), so that ctest -j runs them side by side
+  # refused case (valgrind_commands), so that ctest -j runs them side by side; the two whose size,
+  # not their code paths, made them the longest (the soft sector's flexible rings, the measured
+  # case's three cycles) `run` a shortened copy (test_valgrind.sh short: why it takes the same paths)
   file(GLOB valgrind_cases RELATIVE ${CMAKE_SOURCE_DIR}/cases CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/*.xml)
   set(valgrind_tests valgrind_commands)
   foreach(c ${valgrind_cases})
     string(REGEX REPLACE "\\.xml$" "" name ${c})
+    set(how "")
+    if(name STREQUAL "excavator-soft-sector" OR name STREQUAL "excavator-measured")
+      set(how short)
+    endif()
     add_test(NAME valgrind_${name} COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_valgrind.sh $<TARGET_FILE:slewlife>
-             cases/${c} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+             ${how} cases/${c} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     list(APPEND valgrind_tests valgrind_${name})
   endforeach()
   add_test(NAME valgrind_commands COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_valgrind.sh $<TARGET_FILE:slewlife>
@@ -349,7 +362,8 @@ set_tests_properties(motion soil ringload collective dutycycle fatigue series pl
                      PROPERTIES LABELS unit)
 set_tests_properties(reference_cases readme_tutorial measured_case measured_nonrep PROPERTIES LABELS cases)
 set_tests_properties(bad_input outputs outputs_long PROPERTIES LABELS bad-input)
-set_tests_properties(report report_text report_pages schema PROPERTIES LABELS report)
+set_tests_properties(report report_text report_pages schema case_runs PROPERTIES LABELS report)
+set_tests_properties(report_text schema PROPERTIES FIXTURES_REQUIRED case_runs)
 set_tests_properties(cli PROPERTIES LABELS cli)
 set_tests_properties(install PROPERTIES LABELS install)
 set_tests_properties(readme_reference labels mutation_anchors PROPERTIES LABELS docs)
@@ -358,11 +372,14 @@ if(NOT SLEWLIFE_SANITIZE)
 endif()
 # the slowest tests first: ctest -j starts the tests of the highest COST first, and a fresh build
 # has no timings of its own yet (Testing/Temporary/CTestCostData.txt), so a long test started
-# last would run alone at the end; the figures are rough seconds under ASan + UBSan (the five
-# slowest as the fresh-clone CI at 59fc08e measured them, at -O0), in order
-foreach(t_cost state:170 sweep:165 merge_bucketed:140 distribution_flexible:125 merge_roller:110
-               merge_raceways:100 merge_measured:95 merge_computed:90 outputs:80 raceway_bucket:70 sizing:70 outputs_long:60
-               matrix:50 report_text:40 distribution_fe_full:30 numfmt:30 series:30
+# last would run alone at the end; only the order of the figures counts (rough seconds under ASan +
+# UBSan at -O0); the slowest in the order of issue 25's fresh-clone CI at -O1 (state 115 s,
+# distribution_flexible 87, merge_bucketed 75, report_text 72, schema 70), case_runs, the fixture
+# that report_text and schema wait for, before these two
+foreach(t_cost state:170 sweep:165 distribution_flexible:145 merge_bucketed:140 merge_roller:110
+               merge_raceways:100 merge_measured:95 merge_computed:90 case_runs:85 outputs:80 report_text:72 schema:70
+               raceway_bucket:70 sizing:70 outputs_long:60
+               matrix:50 distribution_fe_full:30 numfmt:30 series:30
                rainflow_ringdown_100k:130 rainflow_ringdown_1m:50 rainflow_textbook:35 rainflow_ringdown:20)
   string(REPLACE ":" ";" t_cost ${t_cost})
   list(GET t_cost 0 t)
