@@ -336,14 +336,14 @@ static int compute_case(const char *path, const char *expected, int update, sl_r
     size_t *n = NULL;
     st = sl_refcase_probes(&dc, expected, update, &probes, &n, diag);
     if (st != SL_OK) {
-        sl_refcase_probes_free(&dc, probes, n);
+        sl_refcase_probes_free(dc.n_cycles, probes, n);
         sl_dutycycle_clear(&dc);
         return st;
     }
     sl_run_options_t opt = {.probes = (const sl_probe_t *const *)probes, .n_probes = n};
-    sl_dutycycle_t copy = dc; /* the run takes dc over; the probes need its cycle count */
+    size_t n_cycles = dc.n_cycles; /* the run takes dc over; the probes need its cycle count */
     st = sl_run_compute_with(run, &dc, &opt, diag);
-    sl_refcase_probes_free(&copy, probes, n);
+    sl_refcase_probes_free(n_cycles, probes, n);
     return st;
 }
 

@@ -102,9 +102,9 @@ int sl_refcase_probes(const sl_dutycycle_t *dc, const char *path, int update, sl
     return st == SL_OK ? SL_OK : sl_diag_set(diag, st, path, 0, "out of memory");
 }
 
-void sl_refcase_probes_free(const sl_dutycycle_t *dc, sl_probe_t **probes, size_t *n)
+void sl_refcase_probes_free(size_t n_cycles, sl_probe_t **probes, size_t *n)
 {
-    for (size_t c = 0; probes && c < dc->n_cycles; c++)
+    for (size_t c = 0; probes && c < n_cycles; c++)
         free(probes[c]);
     free(probes);
     free(n);

@@ -41,7 +41,7 @@ typedef struct {
  * do not parse are left to sl_refcase_check to report.  SL_OK or SL_ENOMEM. */
 int sl_refcase_probes(const sl_dutycycle_t *dc, const char *expected_path, int update, sl_probe_t ***probes,
                       size_t **n, sl_diag_t *diag);
-void sl_refcase_probes_free(const sl_dutycycle_t *dc, sl_probe_t **probes, size_t *n);
+void sl_refcase_probes_free(size_t n_cycles, sl_probe_t **probes, size_t *n); /* n_cycles: the case's */
 
 int sl_refcase_check(const sl_refcase_t *rc, const char *expected_path, FILE *report,
                      size_t *n_compared, size_t *n_drifted, sl_diag_t *diag);

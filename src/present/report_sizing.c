@@ -665,7 +665,7 @@ static int page_verdict(doc_t *d)
     for (size_t k = 0; s && k < s->n_notes; k++)
         y = bullet(d, y, s->note[k], &pages);
     for (size_t k = 0; s && k < s->n_checks; k++) {
-        char why[300];
+        char why[384];
         endurance_zero_note(s, &s->check[k], why, sizeof why);
         if (why[0])
             y = bullet(d, y, why, &pages);

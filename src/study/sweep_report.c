@@ -468,7 +468,7 @@ static double tornado_table(doc_t *d, double y)
     for (size_t p = 0; p < s->n_params; p++) {
         sl_sweep_tornado_t t;
         sl_sweep_tornado(s, p, &t);
-        char lab[SL_SWEEP_PATH_TEXT + 160], cell[5][200], unit[64];
+        char lab[SL_SWEEP_PATH_TEXT + 160], cell[5][224], unit[64];
         param_label(&s->param[p], "", lab, sizeof lab);
         escape(unit, sizeof unit, s->param[p].unit);
         snprintf(cell[0], sizeof cell[0], "p%zu (%s) %.170s", p + 1, soil_factor(&s->param[p]) ? "soil" : "design", lab);
