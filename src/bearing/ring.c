@@ -85,8 +85,6 @@ static void cholesky_solve_many_ld(const double *l, int n, int ld, double *b, in
     }
 }
 
-static void cholesky_solve_many(const double *l, int n, double *b, int m) { cholesky_solve_many_ld(l, n, n, b, m); }
-
 /* the inverse of the symmetric positive definite a (n x n) into inv; 0 if not definite */
 static int spd_inverse(const double *a, int n, double *inv, double *work)
 {
@@ -354,40 +352,26 @@ static int beam_factor(const sl_ring_t *r, double radius, int nh, double *kk, do
     return cholesky(kk, nb) ? SL_OK : SL_EINVAL;
 }
 
-/* a level-1 ring's compliance at the z ball angles (z x z) and its seat's offset w0 (z) from its
- * factored system (beam_factor): a unit load at ball j, K c = phi(psi_j), deflections phi(psi_l)'c */
-static int beam_compliance(const double *kk, const double *bh0, int nh, int z, const double *psi, double *c, double *w0)
+/* a level-1 ring's seat's offset w0 (z) at the z ball angles from its factored system (beam_factor): the
+ * seat on the wavy face (K_ring + K_f) w0 = K_f h, at the balls phi(psi_j)' w0 (its compliance: beam_split_at) */
+static int beam_seat(const double *kk, const double *bh0, int nh, int z, const double *psi, double *w0)
 {
-    int nb = 2 * nh + 1, st = SL_ENOMEM;
-    double *phi = malloc(sizeof(double) * (size_t)z * nb);
-    double *cols = malloc(sizeof(double) * (size_t)nb * z), *bh = malloc(sizeof(double) * (size_t)nb);
-    if (!phi || !cols || !bh) goto out;
-    for (int j = 0; j < z; j++) basis_at(nh, psi[j], phi + (size_t)j * nb);
-    for (int j = 0; j < z; j++) /* the unit loads' right-hand sides, column j = phi(psi_j) */
-        for (int q = 0; q < nb; q++) cols[(size_t)q * z + j] = phi[(size_t)j * nb + q];
-    cholesky_solve_many(kk, nb, cols, z);
-    for (int l = 0; l < z; l++) { /* c_lj = phi(psi_l)' K^-1 phi(psi_j), summed over q in order */
-        double *cl = c + (size_t)l * z;
-        memset(cl, 0, sizeof(double) * (size_t)z);
-        for (int q = 0; q < nb; q++) {
-            double p = phi[(size_t)l * nb + q];
-            const double *cq = cols + (size_t)q * z;
-            for (int j = 0; j < z; j++) cl[j] += p * cq[j];
-        }
+    int nb = 2 * nh + 1;
+    double *phi = malloc(sizeof(double) * (size_t)nb), *bh = malloc(sizeof(double) * (size_t)nb);
+    if (!phi || !bh) {
+        free(phi), free(bh);
+        return SL_ENOMEM;
     }
-    for (int j = 0; j < z; j++) /* exactly symmetric */
-        for (int l = 0; l < j; l++) c[(size_t)j * z + l] = c[(size_t)l * z + j] = 0.5 * (c[(size_t)j * z + l] + c[(size_t)l * z + j]);
     memcpy(bh, bh0, sizeof(double) * (size_t)nb);
-    cholesky_solve(kk, nb, bh); /* the seat on the wavy face: (K_ring + K_f) w0 = K_f h */
+    cholesky_solve(kk, nb, bh);
     for (int j = 0; j < z; j++) {
+        basis_at(nh, psi[j], phi);
         double s = 0.0;
-        for (int q = 0; q < nb; q++) s += phi[(size_t)j * nb + q] * bh[q];
+        for (int q = 0; q < nb; q++) s += phi[q] * bh[q];
         w0[j] = s;
     }
-    st = SL_OK;
-out:
-    free(phi), free(cols), free(bh);
-    return st;
+    free(phi), free(bh);
+    return SL_OK;
 }
 
 /* back substitution (L' x = b) with the leading n x n block of a Cholesky factor of row stride ld */
@@ -420,13 +404,16 @@ static int beam_split_factor(const sl_ring_t *r, double radius, int nh, double *
 
 /* the split compliance at the z ball angles from beam_split_factor's lp (ring.h, x + w): the modes'
  * elastic parts u (3 x z), U_mj - phi_r,m(psi_j) = -phi_e(psi_j)' K_ee^-1 K_er e_m, their stiffness S (3 x 3),
- * and the elastic compliance ce (z x z) = phi_e' K_ee^-1 phi_e */
-static int beam_split_at(const double *lp, int nh, int z, const double *psi, double *u, double *sm, double *ce)
+ * the elastic compliance ce (z x z) = phi_e' K_ee^-1 phi_e, and, when c is wanted, the whole compliance
+ * c (z x z) = U' S^-1 U + C_e (block inversion of the symmetric K, ring.h); with S = L_rr L_rr' and
+ * W = L_rr^-1 U: U' S^-1 U = W' W */
+static int beam_split_at(const double *lp, int nh, int z, const double *psi, double *u, double *sm, double *ce,
+                         double *c)
 {
     int nb = 2 * nh + 1, ne = nb - 3, st = SL_ENOMEM;
     double *phi = malloc(sizeof(double) * (size_t)z * nb), *y = malloc(sizeof(double) * (size_t)ne * z);
-    double *t = malloc(sizeof(double) * (size_t)3 * ne);
-    if (!phi || !y || !t) goto out;
+    double *t = malloc(sizeof(double) * (size_t)3 * ne), *wm = malloc(sizeof(double) * (size_t)3 * z);
+    if (!phi || !y || !t || !wm) goto out;
     for (int j = 0; j < z; j++) basis_at(nh, psi[j], phi + (size_t)j * nb);
     for (int j = 0; j < z; j++) /* column j = phi_e(psi_j), then K_ee^-1 phi_e(psi_j) */
         for (int q = 0; q < ne; q++) y[(size_t)q * z + j] = phi[(size_t)j * nb + 3 + q];
@@ -458,9 +445,24 @@ static int beam_split_at(const double *lp, int nh, int z, const double *psi, dou
             for (int k = 0; k <= (a < b ? a : b); k++) v += lp[(size_t)(ne + a) * nb + ne + k] * lp[(size_t)(ne + b) * nb + ne + k];
             sm[a * 3 + b] = v;
         }
+    if (c) {
+        for (int j = 0; j < z; j++) /* W = L_rr^-1 (phi_r(psi_j) + u_j), forward substitution */
+            for (int a = 0; a < 3; a++) {
+                const double *la = lp + (size_t)(ne + a) * nb + ne;
+                double v = phi[(size_t)j * nb + a] + u[(size_t)a * z + j];
+                for (int k = 0; k < a; k++) v -= la[k] * wm[(size_t)k * z + j];
+                wm[(size_t)a * z + j] = v / la[a];
+            }
+        for (int l = 0; l < z; l++) /* c = W' W + C_e, exactly symmetric */
+            for (int j = 0; j <= l; j++) {
+                double v = ce[(size_t)l * z + j];
+                for (int a = 0; a < 3; a++) v += wm[(size_t)a * z + l] * wm[(size_t)a * z + j];
+                c[(size_t)l * z + j] = c[(size_t)j * z + l] = v;
+            }
+    }
     st = SL_OK;
 out:
-    free(phi), free(y), free(t);
+    free(phi), free(y), free(t), free(wm);
     return st;
 }
 
@@ -780,11 +782,12 @@ static int prep_ring_at(sl_ring_prep_t *p, const sl_raceway_model_t *m, int k, d
         for (int j = 0; j < z; j++) /* the balls in the structure's frame: its tables stay with it */
             psi[j] = atan2(m->sin_psi[j], m->cos_psi[j]) + angle;
         p->have[k] = 0;
-        int st = p->ring[k]->kind == SL_RING_BEAM
-                     ? beam_compliance(p->factor[k], p->face[k], p->nh[k], z, psi, p->compliance[k], p->w0[k])
-                     : condensed_compliance(p->ring[k], p->factor[k], z, psi, p->compliance[k], p->w0[k]);
-        if (st == SL_OK && p->split[k] && p->ring[k]->kind == SL_RING_BEAM)
-            st = beam_split_at(p->split[k], p->nh[k], z, psi, p->mode_shape[k], p->mode_stiffness[k], p->elastic[k]);
+        int beam = p->ring[k]->kind == SL_RING_BEAM; /* level 1: C from its split parts (beam_split_at) */
+        int st = beam ? beam_seat(p->factor[k], p->face[k], p->nh[k], z, psi, p->w0[k])
+                      : condensed_compliance(p->ring[k], p->factor[k], z, psi, p->compliance[k], p->w0[k]);
+        if (st == SL_OK && beam)
+            st = beam_split_at(p->split[k], p->nh[k], z, psi, p->mode_shape[k], p->mode_stiffness[k], p->elastic[k],
+                               p->compliance[k]);
         else if (st == SL_OK && p->split[k])
             st = condensed_split_at(p->ring[k], p->split[k], z, psi, p->mode_shape[k], p->mode_stiffness[k], p->elastic[k]);
         free(psi);
