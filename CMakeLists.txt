@@ -114,8 +114,10 @@ slewlife_stage(bearing SOURCES src/bearing/bearing.c src/bearing/bolt.c src/bear
                ${generated}/sl_standard_maker_rules.c DEPENDS slewlife_rainflow slewlife_base m)
 slewlife_stage(lubrication SOURCES src/lubrication/lubrication.c ${generated}/sl_standard_iso281_ec.c
                ${generated}/sl_standard_agma925.c DEPENDS slewlife_base m)
-# the raceway's square roots vectorize only without errno (no caller reads it: raceway.h)
-set_source_files_properties(src/bearing/raceway.c PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# the raceway's square roots vectorize only without errno (no caller reads it: raceway.h), and the
+# bound's per-contact terms (eps_terms) only without trapping math (selects of a compare; no
+# caller reads the floating-point flags); neither changes a figure.  APPEND: keeps -ffp-contract=off
+set_property(SOURCE src/bearing/raceway.c APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno -fno-trapping-math)
 slewlife_stage(fatigue SOURCES src/fatigue/fatigue.c ${generated}/sl_standard_sn_curves.c
                DEPENDS slewlife_rainflow slewlife_base m)
 slewlife_stage(input SOURCES src/input/dutycycle.c src/input/dutycycle_xml.c src/input/dutycycle_sizing.c

@@ -1531,6 +1531,7 @@ struct sl_raceway_metric {
     double *u, *t;                 /* per contact, NDOF each */
     double *angle;                 /* per contact: asin(nz), the contact angle of an outward line (dr > 0) */
     double *high, *e, *turn;       /* per contact, sl_raceway_metric_bound's room: the approach's bound, |d2 - d1|'s, the turn's */
+    double *work;                  /* metric_eps2's room: six per contact */
     double *fixed;                 /* sl_raceway_metric_bound's last fixed point: its df (0: none), rho, eps_lo(rho),
                                       eps_hi(rho); and the smallest df that found none (INFINITY: none) */
 };
@@ -1640,7 +1641,7 @@ sl_raceway_metric_t *sl_raceway_metric_new(const sl_raceway_model_t *m, const sl
 {
     sl_raceway_metric_t *k = calloc(1, sizeof *k);
     size_t nc = (size_t)(2 * m->rows * m->g.balls);
-    if (!k || !(k->delta = malloc(((13 + 2 * NDOF) * nc + 5) * sizeof *k->delta))) {
+    if (!k || !(k->delta = malloc(((19 + 2 * NDOF) * nc + 5) * sizeof *k->delta))) {
         free(k);
         return NULL;
     }
@@ -1651,7 +1652,8 @@ sl_raceway_metric_t *sl_raceway_metric_new(const sl_raceway_model_t *m, const sl
     for (size_t i = 0; i < sizeof arrays / sizeof *arrays; i++, next += nc) *arrays[i] = next;
     k->u = next;
     k->t = next + NDOF * nc;
-    k->fixed = k->t + NDOF * nc;
+    k->work = k->t + NDOF * nc;
+    k->fixed = k->work + 6 * nc;
     k->fixed[0] = 0.0; /* no fixed point yet, none failed */
     k->fixed[4] = INFINITY;
     double x[NDOF], h[NDOF][NDOF];
@@ -1829,18 +1831,43 @@ static double spread_dot(const sl_raceway_spread_t *sp, const double *w, double 
     return max2(sp->lo * wv, sp->hi * wv) + w_norm * (sp->across + 1e-12 * sp->dk); /* the dot product's rounding */
 }
 
-/* the approach's rise over the ellipsoid |x - x1|_M <= rho (Cauchy-Schwarz): e = b_i rho the line's
- * move, a_i rho its part along n1, |d1 + e| <= |d1| + n1.e + e^2 / 2 (|d1| - |e|) */
-static double rise_within(const sl_raceway_metric_t *k, int i, double rho)
+/* metric_eps2's terms of each contact at rho, branch-free so that the compiler may take two contacts
+ * at once (each contact's arithmetic as it was in the sums: the same figures): per contact the falls
+ * and rises of kn and kt (kt's times c_i^2), the turning's kn^+ beta^2 and kt^+ beta^2, its approach's
+ * bound and e = b_i rho; an unloaded contact's figures are its sums' zeros (the sums skip it) */
+static void eps_terms(int n, double rho, double kp, const double *restrict bb, const double *restrict dl,
+                      const double *restrict aa, const double *restrict len, const double *restrict kn,
+                      const double *restrict kt, const double *restrict cc, double *restrict fall, double *restrict rise,
+                      double *restrict ktf, double *restrict ktr, double *restrict tn, double *restrict tt,
+                      double *restrict high, double *restrict e)
 {
-    double e = k->b[i] * rho, p = k->a[i] * rho;
-    return e < k->len[i] ? fmin(e, p + e * e / (2.0 * (k->len[i] - e))) : e;
+    for (int i = 0; i < n; i++) {
+        double ei = bb[i] * rho, low = dl[i] - aa[i] * rho, gap = len[i] - ei;
+        /* the approach's rise over the ellipsoid (Cauchy-Schwarz): e = b_i rho the line's move, a_i rho its
+         * part along n1, |d1 + e| <= |d1| + n1.e + e^2 / 2 (|d1| - |e|), at most e */
+        double p = aa[i] * rho, y = p + ei * ei / (2.0 * gap), m1 = y < ei ? y : ei, up = ei < len[i] ? m1 : ei;
+        double hi = dl[i] + up, hp = hi > 0.0 ? hi : 0.0, lp = low > 0.0 ? low : 0.0;
+        double kn_hi = 1.5 * kp * sqrt(hp), kn_lo = 1.5 * kp * sqrt(lp); /* dQ/d delta, Hertz (0 unloaded) */
+        double kt_hi = kp * hp * sqrt(hp) / gap, kt_lo = kp * lp * sqrt(lp) / (len[i] + ei);
+        double df = kn[i] - kn_lo, dr = kn_hi - kn[i], dtf = kt[i] - kt_lo, dtr = kt_hi - kt[i];
+        fall[i] = df > 0.0 ? df : 0.0; /* fmax(0, x) but for the sign of a zero (which the sums below cannot tell) */
+        rise[i] = dr > 0.0 ? dr : 0.0;
+        ktf[i] = (dtf > 0.0 ? dtf : 0.0) * cc[i] * cc[i];
+        ktr[i] = (dtr > 0.0 ? dtr : 0.0) * cc[i] * cc[i];
+        /* d = d1 + e, |e| <= e < |d1|: d's angle to d1 at most asin(s), s = e / |d1| (the tangent to the ball
+         * of radius e about d1), so |n - n1| = 2 sin(angle / 2) <= s / sqrt((1 + sqrt(1 - s^2)) / 2) */
+        double sn = ei / len[i], c2 = 1.0 - sn * sn, beta = bb[i] * sn / sqrt(0.5 * (1.0 + sqrt(c2 > 0.0 ? c2 : 0.0)));
+        tn[i] = kn_hi * beta * beta;
+        tt[i] = kt_hi * beta * beta;
+        high[i] = hi;
+        e[i] = ei;
+    }
 }
 
 /* The change of the Hessian over the ellipsoid |x - x1|_M <= rho (see raceway.h), each side apart:
  * L^-1 H(x) L^-T - I lies between -eps_lo I and eps_hi I.  Per contact the normal stiffness kn(x) in
  * [kn^-, kn^+], kn^-+ = 1.5 K sqrt(delta_i -+ ...) (the approach falls by at most a_i rho, rises by at
- * most rise_within; Hertz): the falls sum to sum (kn_i - kn^-) u_i u_i', the rises to sum (kn^+ - kn_i)
+ * most eps_terms's rise; Hertz): the falls sum to sum (kn_i - kn^-) u_i u_i', the rises to sum (kn^+ - kn_i)
  * u_i u_i', each positive semi-definite, at most its Frobenius norm (>= its largest eigenvalue); the
  * tangential kt(x) = Q/|d| in [K low^1.5 / (|d1| + e), K high^1.5 / (|d1| - e)], its fall at most
  * (kt_i - kt^-) c_i^2 and its rise (kt^+ - kt_i) c_i^2; the turning of u_i and t_i, |u(x) - u_i| <= beta
@@ -1850,30 +1877,26 @@ static double rise_within(const sl_raceway_metric_t *k, int i, double rho)
  * centre (e >= |d1|). */
 static void metric_eps2(const sl_raceway_metric_t *k, double rho, double *eps_lo, double *eps_hi)
 {
-    const double kp = k->m->k_pair;
     double s_lo[NDOF][NDOF] = {{0}}, s_hi[NDOF][NDOF] = {{0}}, turn_n = 0.0, turn_t = 0.0, kt_fall = 0.0, kt_rise = 0.0;
+    double *w = k->work, *fall = w, *rise = w + k->n, *ktf = w + 2 * k->n, *ktr = w + 3 * k->n, *tn = w + 4 * k->n,
+           *tt = w + 5 * k->n, *high = k->high, *e = k->e; /* six rooms of n apart, and the metric's own two */
+    eps_terms(k->n, rho, k->m->k_pair, k->b, k->delta, k->a, k->len, k->kn, k->kt, k->c, fall, rise, ktf, ktr, tn, tt,
+              high, e);
     for (int i = 0; i < k->n; i++) {
-        double e = k->b[i] * rho, low = k->delta[i] - k->a[i] * rho, high = k->delta[i] + rise_within(k, i, rho);
-        if (!(high > 0.0)) continue; /* unloaded over the whole ellipsoid */
-        if (!(e < k->len[i])) {
+        if (!(high[i] > 0.0)) continue; /* unloaded over the whole ellipsoid */
+        if (!(e[i] < k->len[i])) {
             *eps_lo = *eps_hi = INFINITY;
             return;
         }
-        double kn_hi = 1.5 * kp * sqrt(high), kn_lo = low > 0.0 ? 1.5 * kp * sqrt(low) : 0.0; /* dQ/d delta, Hertz */
-        double kt_hi = kp * high * sqrt(high) / (k->len[i] - e), kt_lo = low > 0.0 ? kp * low * sqrt(low) / (k->len[i] + e) : 0.0;
-        double fall = fmax(0.0, k->kn[i] - kn_lo), rise = fmax(0.0, kn_hi - k->kn[i]);
-        kt_fall += fmax(0.0, k->kt[i] - kt_lo) * k->c[i] * k->c[i];
-        kt_rise += fmax(0.0, kt_hi - k->kt[i]) * k->c[i] * k->c[i];
-        /* d = d1 + e, |e| <= e < |d1|: d's angle to d1 at most asin(s), s = e / |d1| (the tangent to the ball
-         * of radius e about d1), so |n - n1| = 2 sin(angle / 2) <= s / sqrt((1 + sqrt(1 - s^2)) / 2) */
-        double sn = e / k->len[i], beta = k->b[i] * sn / sqrt(0.5 * (1.0 + sqrt(1.0 - sn * sn)));
+        kt_fall += ktf[i];
+        kt_rise += ktr[i];
         const double *u = k->u + NDOF * i;
-        turn_n += kn_hi * beta * beta;
-        turn_t += kt_hi * beta * beta;
+        turn_n += tn[i];
+        turn_t += tt[i];
         for (int r = 0; r < NDOF; r++)
             for (int c = 0; c <= r; c++) {
-                s_lo[r][c] += fall * u[r] * u[c];
-                s_hi[r][c] += rise * u[r] * u[c];
+                s_lo[r][c] += fall[i] * u[r] * u[c];
+                s_hi[r][c] += rise[i] * u[r] * u[c];
             }
     }
     double f_lo = 0.0, f_hi = 0.0;
