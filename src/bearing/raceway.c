@@ -1934,6 +1934,38 @@ static void contact_reach(const sl_raceway_metric_t *k, int i, const double *a_c
             b->reach = fmax(b->reach, ellipse_end(m, k->angle[i] + turn, a_coef[ring] * q3) / edges[ring]);
 }
 
+/* sl_raceway_metric_bound_spread's mark of a contact whose bound is not found yet (a found one is finite) */
+#define HIGH_PENDING INFINITY
+
+/* contact i's approach bound delta_i + its rise over the spread's loads within rho (e = k->e[i]):
+ * n1.e = u_i.y2 <= u_i.g + a_i extra, |d1 + e| <= |d1| + n1.e + e^2 / 2 (|d1| - |e|), at most e */
+static double contact_high(const sl_raceway_metric_t *k, const sl_raceway_spread_t *sp, int i, double rho, double extra)
+{
+    double e = k->e[i];
+    double along = min2(k->a[i] * rho, spread_dot(sp, k->u + NDOF * i, k->a[i]) + k->a[i] * extra); /* n1.e = u_i.y2 */
+    double up = e < k->len[i] ? min2(e, along + e * e / (2.0 * (k->len[i] - e))) : e;
+    return k->delta[i] + up;
+}
+
+/* contact i's turn into k->turn[i]: the angle turns by atan(t1.e / (|d1| + n1.e)) <= (t1.e)+ / (|d1| - e),
+ * t1.e = t_i.y2 */
+static void contact_turn(const sl_raceway_metric_t *k, const sl_raceway_spread_t *sp, int i, double rho, double extra)
+{
+    double e = k->e[i], across = min2(k->c[i] * rho, spread_dot(sp, k->t + NDOF * i, k->c[i]) + k->c[i] * extra);
+    k->turn[i] = e < k->len[i] ? max2(0.0, across) / (k->len[i] - e) : SL_PI;
+}
+
+/* the largest reach contact i can have with a turn at most turn_up and the largest load's half-width
+ * end_top (both rings) */
+static double reach_up(const sl_raceway_metric_t *k, int i, double turn_up, const double *end_top, const double *edges)
+{
+    double up = 0.0;
+    for (int ring = 0; ring < 2; ring++)
+        if (edges[ring] > 0.0)
+            up = max2(up, (k->angle[i] + turn_up + end_top[ring]) / edges[ring]);
+    return up;
+}
+
 int sl_raceway_metric_bound(const sl_raceway_metric_t *k, double dk, double error, sl_raceway_near_t *b)
 {
     sl_raceway_spread_t sp = {.dk = dk, .across = dk}; /* no direction: Cauchy-Schwarz alone */
@@ -1979,41 +2011,41 @@ int sl_raceway_metric_bound_spread(const sl_raceway_metric_t *k, const sl_racewa
     double high_max = -HUGE_VAL;
     int top = -1;
     for (int i = 0; i < k->n; i++) { /* every approach's rise, and the largest */
-        double e = k->b[i] * rho; /* |d2 - d1| <= e */
+        double e = k->b[i] * rho, high_up = k->delta[i] + e; /* |d2 - d1| <= e, and the rise at most e */
         k->e[i] = e;
-        if (!(k->delta[i] + e > 0.0)) { /* the rise is at most e: unloaded within the ellipsoid */
-            k->high[i] = k->delta[i] + e;
+        if (!(high_up > 0.0)) { /* unloaded within the ellipsoid */
+            k->high[i] = high_up;
             continue;
         }
-        double along = min2(k->a[i] * rho, spread_dot(sp, k->u + NDOF * i, k->a[i]) + k->a[i] * extra); /* n1.e = u_i.y2 */
-        double up = e < k->len[i] ? min2(e, along + e * e / (2.0 * (k->len[i] - e))) : e; /* |d1 + e| <= |d1| + n1.e + e^2 / 2 (|d1| - |e|) */
-        k->high[i] = k->delta[i] + up;
+        if (high_up <= high_max) { /* its bound (at most high_up) cannot pass the largest: found later if its reach needs it */
+            k->high[i] = HIGH_PENDING;
+            continue;
+        }
+        k->high[i] = contact_high(k, sp, i, rho, extra);
         if (k->high[i] > high_max) {
             high_max = k->high[i];
             top = i;
         }
     }
     if (top >= 0 && high_max > 0.0 && has_edges(m)) {
-        for (int i = 0; i < k->n; i++) { /* the angle turns by atan(t1.e / (|d1| + n1.e)) <= (t1.e)+ / (|d1| - e), t1.e = t_i.y2 */
-            if (!(k->high[i] > 0.0)) continue; /* unloaded: no reach (contact_reach reads loaded ones alone) */
-            double e = k->e[i], across = min2(k->c[i] * rho, spread_dot(sp, k->t + NDOF * i, k->c[i]) + k->c[i] * extra);
-            k->turn[i] = e < k->len[i] ? max2(0.0, across) / (k->len[i] - e) : SL_PI;
-        }
         double end_top[2] = {0.0, 0.0}; /* the ellipse's half-width at the largest load, each ring */
+        contact_turn(k, sp, top, rho, extra);
         contact_reach(k, top, a_coef, edges, b);
         double q3_top = cbrt(m->k_pair * high_max * sqrt(high_max) * (1.0 + 1e-12)); /* contact_reach's q */
         for (int ring = 0; ring < 2; ring++)
             end_top[ring] = asin(fmin(1.0, 2.0 * a_coef[ring] * q3_top / m->g.ball_diameter)); /* ellipse_end's */
         for (int i = 0; i < k->n; i++) {
-            if (i == top || !(k->high[i] > 0.0)) continue; /* no load within df loads it */
+            if (i == top || !(k->high[i] > 0.0)) continue; /* no load within df loads it (pending: it may) */
             /* a contact that cannot pass the reach so far is left out: its half-width is at most the
-             * largest load's (a ~ Q^(1/3), monotone) and its turn asin(x) <= x / sqrt(1 - x^2) (tan t >= t) */
-            double x = k->e[i] / k->len[i], turn_up = x < 1.0 ? min2(x / sqrt(1.0 - x * x), k->turn[i]) : SL_PI;
-            double up = 0.0;
-            for (int ring = 0; ring < 2; ring++)
-                if (edges[ring] > 0.0)
-                    up = max2(up, (k->angle[i] + turn_up + end_top[ring]) / edges[ring]);
-            if (up * (1.0 + 1e-12) < b->reach) continue;
+             * largest load's (a ~ Q^(1/3), monotone) and its turn asin(x) <= x / sqrt(1 - x^2) (tan t >= t);
+             * first without its own turn's bound (at least the one with it: no bound or turn found), then with it */
+            double x = k->e[i] / k->len[i], tan_up = x < 1.0 ? x / sqrt(1.0 - x * x) : SL_PI;
+            if (reach_up(k, i, tan_up, end_top, edges) * (1.0 + 1e-12) < b->reach) continue;
+            if (k->high[i] == HIGH_PENDING && !((k->high[i] = contact_high(k, sp, i, rho, extra)) > 0.0))
+                continue; /* unloaded after all */
+            contact_turn(k, sp, i, rho, extra);
+            double turn_up = x < 1.0 ? min2(tan_up, k->turn[i]) : SL_PI;
+            if (reach_up(k, i, turn_up, end_top, edges) * (1.0 + 1e-12) < b->reach) continue;
             contact_reach(k, i, a_coef, edges, b);
         }
     }
