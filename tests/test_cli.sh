@@ -377,10 +377,11 @@ expect_status 2 "--joint with a hex count" "$SL" envelope tests/hydraulics-case.
 [ ! -e "$T/env2" ] && [ ! -e "$T/sw" ] && ok || bad "a refused number left outputs"
 
 # ---- the progress line (progress.h): on a terminal only, never with -q ----------------------
-# script(1) (util-linux) gives the command a pty; 60 variants take over the half second after
-# which the line appears; it holds a percentage and the time left, rewritten with \r
+# script(1) (util-linux) gives the command a pty; 300 variants on one worker take well over the half
+# second after which the line appears (60 on two took 0.4 s on a quiet machine once the sweep got
+# faster, and the line never came); it holds a percentage and the time left, rewritten with \r
 if command -v script >/dev/null 2>&1; then
-  P="sweep cases/excavator-working-cycle.xml --vary /dutycycle/machine/payload/@mass=800:1000:60 -j 2"
+  P="sweep cases/excavator-working-cycle.xml --vary /dutycycle/machine/payload/@mass=800:1000:300 -j 1"
   mkdir -p "$T/prog"
   script -qec "$SL $P -o $T/prog/a" "$T/prog/tty.txt" >/dev/null 2>&1
   grep -Eq "$(printf '\r')slewlife: variants: +[0-9]+ % \(about [0-9]+ s left\)" "$T/prog/tty.txt" && ok \
