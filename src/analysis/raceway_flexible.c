@@ -190,8 +190,8 @@ int sl_flexible_rings_get(const sl_sizing_t *s, sl_flexible_rings_t **rings, sl_
     const sl_ring_structure_t *str = &s->bearing->structure;
     sl_flexible_rings_t *fr = calloc(1, sizeof *fr);
     if (!fr) return sl_diag_set(diag, SL_ENOMEM, NULL, 0, "out of memory for the flexible rings");
+    fr->structure = str;
     int st = sl_ring_structure_open(str, &fr->rings, diag);
-    for (int k = 0; k < 2; k++) fr->condensed[k] = str->condensed[k][0] != 0;
     if (st == SL_OK) st = sl_ring_prep_init(&fr->prep, &p->model, &fr->rings[0], &fr->rings[1], diag);
     fr->prepared = st == SL_OK;
     if (st != SL_OK) {
@@ -210,11 +210,7 @@ void sl_flexible_rings_free(sl_flexible_rings_t *fr)
         for (int t = 0; fr->mapped[k] && t < fr->turns; t++) sl_ring_bolt_map_free(&fr->map[k][t]);
     for (int t = 0; fr->bolts_made && t < fr->turns; t++) sl_ring_model_free(&fr->model[t]);
     if (fr->prepared) sl_ring_prep_free(&fr->prep);
-    for (int k = 0; fr->rings && k < 2; k++) /* as sl_ring_structure_close: the matrices it read */
-        if (fr->condensed[k])
-            free(fr->rings[k].node_angle), free(fr->rings[k].stiffness), free(fr->rings[k].bolt_angle),
-                free(fr->rings[k].bolt_influence);
-    free(fr->rings);
+    sl_ring_structure_close(fr->structure, fr->rings); /* NULL rings: nothing */
     free(fr);
 }
 
@@ -241,7 +237,7 @@ static int rings_bolts(const sl_sizing_t *s, sl_flexible_rings_t *fr, sl_diag_t 
         on[k] = circle_on(s->bearing, k, &c, &fr->ring[k]);
         fr->count[k] = c.present ? c.count : 0;
         fr->circle[k] = c.present ? c.circle : 0.0;
-        fr->level2[k] = on[k] && fr->condensed[fr->ring[k]];
+        fr->level2[k] = on[k] && fr->structure->condensed[fr->ring[k]][0];
         fr->block[k] = fr->level2[k] && fr->rings[fr->ring[k]].bolt_nodes == c.count;
         if (fr->level2[k] && !fr->block[k]) on[k] = 0;
     }

@@ -409,7 +409,8 @@ int sl_raceway_pass_flexible(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t
  * kept (the next caller makes it again and meets the same failure). */
 typedef struct sl_flexible_rings {
     sl_ring_t *rings;                /* the structure's rings, their matrices read */
-    int condensed[2];                /* ring k's matrix was read (sl_ring_structure_open): freed with them */
+    const sl_ring_structure_t *structure; /* the bearing's, which they were read from (sl_ring_structure_close
+                                        frees them and the matrices read) */
     sl_ring_prep_t prep;             /* prepared once for every turn (ring.h) */
     int prepared;
     int bolts_made;                  /* 1: the bolts' part below is made */
