@@ -43,6 +43,16 @@ static int cholesky(double *a, int n)
     return 1;
 }
 
+/* back substitution (L' x = b) with the leading n x n block of a Cholesky factor of row stride ld */
+static void upper_solve_ld(const double *l, int n, int ld, double *b)
+{
+    for (int i = n - 1; i >= 0; i--) {
+        double s = b[i];
+        for (int k = i + 1; k < n; k++) s -= l[(size_t)k * ld + i] * b[k];
+        b[i] = s / l[(size_t)i * ld + i];
+    }
+}
+
 /* solve L L' x = b in place with the factor of cholesky() */
 static void cholesky_solve(const double *l, int n, double *b)
 {
@@ -51,11 +61,7 @@ static void cholesky_solve(const double *l, int n, double *b)
         for (int k = 0; k < i; k++) s -= l[(size_t)i * n + k] * b[k];
         b[i] = s / l[(size_t)i * n + i];
     }
-    for (int i = n - 1; i >= 0; i--) {
-        double s = b[i];
-        for (int k = i + 1; k < n; k++) s -= l[(size_t)k * n + i] * b[k];
-        b[i] = s / l[(size_t)i * n + i];
-    }
+    upper_solve_ld(l, n, n, b);
 }
 
 /* cholesky_solve for m right-hand sides at once with the leading n x n block of a factor of row stride
@@ -343,13 +349,21 @@ static int beam_system_k(const sl_ring_t *r, double radius, int nh, const double
 static int harmonics_of(int z) { return 2 * z < HARMONICS_MIN ? HARMONICS_MIN : (2 * z > HARMONICS_MAX ? HARMONICS_MAX : 2 * z); }
 
 /* a level-1 ring's Galerkin system factored (kk: nb x nb, its Cholesky factor) and the face's load
- * vector bh (nb, zero on a flat face): what does not depend on the ring's turn to the load */
-static int beam_factor(const sl_ring_t *r, double radius, int nh, double *kk, double *bh)
+ * vector bh (nb, zero on a flat face): what does not depend on the ring's turn to the load; lp (nb x nb)
+ * or NULL: the same system reordered, the elastic harmonics (basis 3 .. nb - 1) first and the rigid
+ * ones (1, cos, sin) last, Cholesky-factored: its leading block factors K_ee, its last rows hold
+ * L_re = K_re L_ee'^-1 and the factor of S = K_rr - K_re K_ee^-1 K_er (the split, ring.h x + w) */
+static int beam_factor(const sl_ring_t *r, double radius, int nh, double *kk, double *bh, double *lp)
 {
-    int nb = 2 * nh + 1, st;
+    int nb = 2 * nh + 1, ne = nb - 3, st;
     memset(bh, 0, sizeof(double) * (size_t)nb);
     if ((st = beam_system(r, radius, nh, kk, has_flatness(r) ? bh : NULL))) return st;
-    return cholesky(kk, nb) ? SL_OK : SL_EINVAL;
+    for (int i = 0; lp && i < nb; i++) { /* the system built once for both factors */
+        int pi = i < ne ? i + 3 : i - ne;
+        for (int j = 0; j < nb; j++) lp[(size_t)i * nb + j] = kk[(size_t)pi * nb + (j < ne ? j + 3 : j - ne)];
+    }
+    if (!cholesky(kk, nb)) return SL_EINVAL;
+    return !lp || cholesky(lp, nb) ? SL_OK : SL_EINVAL;
 }
 
 /* a level-1 ring's seat's offset w0 (z) at the z ball angles from its factored system (beam_factor): the
@@ -374,35 +388,7 @@ static int beam_seat(const double *kk, const double *bh0, int nh, int z, const d
     return SL_OK;
 }
 
-/* back substitution (L' x = b) with the leading n x n block of a Cholesky factor of row stride ld */
-static void upper_solve_ld(const double *l, int n, int ld, double *b)
-{
-    for (int i = n - 1; i >= 0; i--) {
-        double s = b[i];
-        for (int k = i + 1; k < n; k++) s -= l[(size_t)k * ld + i] * b[k];
-        b[i] = s / l[(size_t)i * ld + i];
-    }
-}
-
-/* the Galerkin system (beam_system) reordered, the elastic harmonics (basis 3 .. nb - 1) first and the
- * rigid ones (1, cos, sin) last, Cholesky-factored into lp (nb x nb): its leading block factors K_ee, its
- * last rows hold L_re = K_re L_ee'^-1 and the factor of S = K_rr - K_re K_ee^-1 K_er */
-static int beam_split_factor(const sl_ring_t *r, double radius, int nh, double *lp)
-{
-    int nb = 2 * nh + 1, ne = nb - 3;
-    double *kk = malloc(sizeof(double) * (size_t)nb * nb);
-    if (!kk) return SL_ENOMEM;
-    int st = beam_system(r, radius, nh, kk, NULL);
-    for (int i = 0; i < nb && !st; i++) {
-        int pi = i < ne ? i + 3 : i - ne;
-        for (int j = 0; j < nb; j++) lp[(size_t)i * nb + j] = kk[(size_t)pi * nb + (j < ne ? j + 3 : j - ne)];
-    }
-    free(kk);
-    if (st) return st;
-    return cholesky(lp, nb) ? SL_OK : SL_EINVAL;
-}
-
-/* the split compliance at the z ball angles from beam_split_factor's lp (ring.h, x + w): the modes'
+/* the split compliance at the z ball angles from beam_factor's lp (ring.h, x + w): the modes'
  * elastic parts u (3 x z), U_mj - phi_r,m(psi_j) = -phi_e(psi_j)' K_ee^-1 K_er e_m, their stiffness S (3 x 3),
  * the elastic compliance ce (z x z) = phi_e' K_ee^-1 phi_e, and, when c is wanted, the whole compliance
  * c (z x z) = U' S^-1 U + C_e (block inversion of the symmetric K, ring.h); with S = L_rr L_rr' and
@@ -732,17 +718,14 @@ int sl_ring_prep_init(sl_ring_prep_t *p, const sl_raceway_model_t *m, const sl_r
             p->radius[k] = ring_radius(r, 0.5 * m->g.pitch_diameter);
             p->factor[k] = malloc(sizeof(double) * (size_t)nb * nb);
             p->face[k] = malloc(sizeof(double) * (size_t)nb);
-            if (p->factor[k] && p->face[k] && p->compliance[k] && p->w0[k])
-                st = beam_factor(r, p->radius[k], nh, p->factor[k], p->face[k]);
-            if (st == SL_OK) { /* every level-1 ring's rigid modes apart (ring.h, x + w) */
-                p->split[k] = malloc(sizeof(double) * (size_t)nb * nb);
-                p->mode_shape[k] = malloc(sizeof(double) * (size_t)3 * z);
-                p->mode_stiffness[k] = malloc(sizeof(double) * 9);
-                p->elastic[k] = malloc(sizeof(double) * (size_t)z * z);
-                st = p->split[k] && p->mode_shape[k] && p->mode_stiffness[k] && p->elastic[k]
-                         ? beam_split_factor(r, p->radius[k], nh, p->split[k])
-                         : SL_ENOMEM;
-            }
+            /* every level-1 ring's rigid modes apart (ring.h, x + w): the split factor beside the system's */
+            p->split[k] = malloc(sizeof(double) * (size_t)nb * nb);
+            p->mode_shape[k] = malloc(sizeof(double) * (size_t)3 * z);
+            p->mode_stiffness[k] = malloc(sizeof(double) * 9);
+            p->elastic[k] = malloc(sizeof(double) * (size_t)z * z);
+            if (p->factor[k] && p->face[k] && p->compliance[k] && p->w0[k] && p->split[k] && p->mode_shape[k] &&
+                p->mode_stiffness[k] && p->elastic[k])
+                st = beam_factor(r, p->radius[k], nh, p->factor[k], p->face[k], p->split[k]);
         } else {
             p->factor[k] = r->compliance ? NULL : malloc(sizeof(double) * (size_t)r->nodes * r->nodes);
             if ((p->factor[k] || r->compliance) && p->compliance[k] && p->w0[k]) st = condensed_factor(r, p->factor[k], diag);
@@ -1071,7 +1054,7 @@ typedef struct {
     double f[NDOF];
     int z, nw;                   /* balls; the rings' unknowns (z, or 2 z with the radial ones) */
     eval_t ev;
-    double *u, *kw, *a, *y, *yy; /* work */
+    double *u, *kw, *a, *y, *yy; /* work; yy: A^-1 B' as nw rows of the right-hand sides' entries */
     double kw_magnitude;         /* the last potential()'s largest sum_j |K_ij u_j|, N */
     int newton_max;              /* the iterations' cap (ring.h sl_ring_model_t) */
 } solver_t;
@@ -1110,10 +1093,9 @@ static int newton_step(solver_t *s, const double *gx, const double *gw, double *
     int z = s->nw;
     ring_hessian(s->kmat, &s->ev, s->z, s->a);
     if (!cholesky(s->a, z)) return 0;
-    for (int i = 0; i < NDOF; i++) { /* Y = A^-1 B' */
-        for (int j = 0; j < z; j++) s->yy[(size_t)i * z + j] = s->ev.hxw[(size_t)i * z + j];
-        cholesky_solve(s->a, z, s->yy + (size_t)i * z);
-    }
+    for (int j = 0; j < z; j++) /* Y = A^-1 B' (z x NDOF: its columns solved together, cholesky_solve's bits) */
+        for (int i = 0; i < NDOF; i++) s->yy[(size_t)j * NDOF + i] = s->ev.hxw[(size_t)i * z + j];
+    cholesky_solve_many_ld(s->a, z, z, s->yy, NDOF);
     memcpy(s->y, gw, sizeof(double) * (size_t)z);
     cholesky_solve(s->a, z, s->y);
     double sc[NDOF * NDOF], rhs[NDOF], trace = 0.0;
@@ -1122,7 +1104,7 @@ static int newton_step(solver_t *s, const double *gx, const double *gw, double *
         for (int j = 0; j < z; j++) rhs[i] += s->ev.hxw[(size_t)i * z + j] * s->y[j];
         for (int k = 0; k < NDOF; k++) {
             double v = s->ev.hxx[i][k];
-            for (int j = 0; j < z; j++) v -= s->ev.hxw[(size_t)i * z + j] * s->yy[(size_t)k * z + j];
+            for (int j = 0; j < z; j++) v -= s->ev.hxw[(size_t)i * z + j] * s->yy[(size_t)j * NDOF + k];
             sc[i * NDOF + k] = v;
         }
         trace += fabs(sc[i * NDOF + i]);
@@ -1139,7 +1121,7 @@ static int newton_step(solver_t *s, const double *gx, const double *gw, double *
     cholesky_solve(fac, NDOF, px);
     for (int j = 0; j < z; j++) { /* pw = -A^-1 (gw + B' px) */
         double v = -s->y[j];
-        for (int i = 0; i < NDOF; i++) v -= s->yy[(size_t)i * z + j] * px[i];
+        for (int i = 0; i < NDOF; i++) v -= s->yy[(size_t)j * NDOF + i] * px[i];
         pw[j] = v;
     }
     return 1;
@@ -1333,10 +1315,9 @@ static int split_step(split_t *p, const double *gy, const double *gv, double *py
             hyy[a * ny + b] = hyy[b * ny + a] = v;
         }
     }
-    for (int i = 0; i < ny; i++) { /* Y = A^-1 B' */
-        memcpy(s->yy + (size_t)i * nw, p->hyv + (size_t)i * nw, sizeof(double) * (size_t)nw);
-        cholesky_solve(s->a, nw, s->yy + (size_t)i * nw);
-    }
+    for (int j = 0; j < nw; j++) /* Y = A^-1 B' (nw x ny: its columns solved together, cholesky_solve's bits) */
+        for (int i = 0; i < ny; i++) s->yy[(size_t)j * ny + i] = p->hyv[(size_t)i * nw + j];
+    cholesky_solve_many_ld(s->a, nw, nw, s->yy, ny);
     memcpy(s->y, gv, sizeof(double) * (size_t)nw);
     cholesky_solve(s->a, nw, s->y);
     double sc[NY_MAX * NY_MAX], rhs[NY_MAX], fac[NY_MAX * NY_MAX], trace = 0.0;
@@ -1345,7 +1326,7 @@ static int split_step(split_t *p, const double *gy, const double *gv, double *py
         for (int j = 0; j < nw; j++) rhs[i] += p->hyv[(size_t)i * nw + j] * s->y[j];
         for (int k = 0; k < ny; k++) {
             double v = hyy[i * ny + k];
-            for (int j = 0; j < nw; j++) v -= p->hyv[(size_t)i * nw + j] * s->yy[(size_t)k * nw + j];
+            for (int j = 0; j < nw; j++) v -= p->hyv[(size_t)i * nw + j] * s->yy[(size_t)j * ny + k];
             sc[i * ny + k] = v;
         }
         trace += fabs(sc[i * ny + i]);
@@ -1362,7 +1343,7 @@ static int split_step(split_t *p, const double *gy, const double *gv, double *py
     cholesky_solve(fac, ny, py);
     for (int j = 0; j < nw; j++) { /* pv = -A^-1 (gv + B' py) */
         double v = -s->y[j];
-        for (int i = 0; i < ny; i++) v -= s->yy[(size_t)i * nw + j] * py[i];
+        for (int i = 0; i < ny; i++) v -= s->yy[(size_t)j * ny + i] * py[i];
         pv[j] = v;
     }
     memcpy(p->fac, fac, sizeof(double) * (size_t)ny * ny);
@@ -1387,7 +1368,7 @@ static void split_chord(split_t *p, const double *gy, const double *gv, double *
     cholesky_solve(p->fac, ny, py);
     for (int j = 0; j < nw; j++) {
         double v = -s->y[j];
-        for (int i = 0; i < ny; i++) v -= s->yy[(size_t)i * nw + j] * py[i];
+        for (int i = 0; i < ny; i++) v -= s->yy[(size_t)j * ny + i] * py[i];
         pv[j] = v;
     }
 }
@@ -2012,7 +1993,7 @@ int sl_ring_bolt_forces(const sl_ring_t *ring, const sl_raceway_model_t *m, doub
     int nh = harmonics_of(m->g.balls), nb = 2 * nh + 1, st = SL_ENOMEM;
     double radius = ring_radius(ring, 0.5 * m->g.pitch_diameter);
     double *kk = malloc(sizeof(double) * (size_t)nb * nb), *bh = malloc(sizeof(double) * (size_t)nb);
-    if (kk && bh) st = beam_factor(ring, radius, nh, kk, bh);
+    if (kk && bh) st = beam_factor(ring, radius, nh, kk, bh, NULL);
     if (st == SL_EINVAL) sl_diag_set(diag, st, NULL, 0, "bolt forces: the ring's system is not positive definite");
     if (st == SL_OK)
         st = bolt_forces(ring, radius, nh, kk, bh, m, angle, load, g, bolts, db, points, force, force_max, psi_max);
