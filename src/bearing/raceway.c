@@ -777,6 +777,34 @@ static double ellipse_end(const sl_raceway_model_t *m, double alpha, double a)
     return alpha + asin(fmin(1.0, 2.0 * a / m->g.ball_diameter));
 }
 
+int sl_raceway_tie_before(double psi, double psi_best)
+{
+    double a = remainder(psi, 2.0 * SL_PI), b = remainder(psi_best, 2.0 * SL_PI); /* in [-pi, pi] */
+    if (fabs(a) < fabs(b) - SL_RACEWAY_TIE) return 1; /* nearer the pressed side (raceway.h) */
+    if (fabs(a) > fabs(b) + SL_RACEWAY_TIE) return 0;
+    return a > 0.0 && !(b > 0.0); /* mirror images: the positive side */
+}
+
+/* the tie rule (raceway.h sl_raceway_tie_before) on r's most loaded contact at x: of the contacts within
+ * SL_RACEWAY_TIE of r->q_max (a centre line at least ac + delta_t long, delta_t = (q_t / K)^(2/3): Q = K
+ * delta^1.5 grows with the line's length, no root taken for the others) the rule's; r->q_max kept */
+static void tie_pick(const sl_raceway_model_t *m, const double *x, sl_raceway_result_t *r)
+{
+    if (!(r->q_max > 0.0)) return;
+    double qt = r->q_max * (1.0 - SL_RACEWAY_TIE) / m->k_pair, lt = m->a_contact + cbrt(qt * qt), lt2 = lt * lt;
+    int z = m->g.balls, best = -1, best_pair = 0;
+    double best_psi = 0.0;
+    for (int j = 0; j < m->rows * z; j++)
+        for (int p = 0; p < 2; p++) {
+            double dr, dz;
+            centre_line(m, j / z, j % z, p == 0 ? 1.0 : -1.0, x, &dr, &dz);
+            if (!(dr * dr + dz * dz >= lt2)) continue;
+            double psi = atan2(m->sin_psi[j % z], m->cos_psi[j % z]);
+            if (best < 0 || sl_raceway_tie_before(psi, best_psi)) best = j, best_pair = p + 1, best_psi = psi;
+        }
+    if (best >= 0) r->q_max_ball = best, r->q_max_pair = best_pair;
+}
+
 /* the most loaded contact and the number of loaded contacts at x */
 static void scan_max(const sl_raceway_model_t *m, const double *x, sl_raceway_result_t *r)
 {
@@ -904,6 +932,7 @@ static void result_from(const sl_raceway_model_t *m, const double *x, const eval
     } else {
         scan_max(m, x, r);
     }
+    tie_pick(m, x, r); /* which of equal loads is named (raceway.h) */
     if (r->q_max_pair) {
         double q;
         contact_load(m, r->q_max_ball, r->q_max_pair - 1, x, &q, &r->contact_angle);

@@ -213,6 +213,20 @@ int sl_raceway_model_init(sl_raceway_model_t *m, const sl_raceway_geometry_t *g,
 int sl_raceway_hertz(double sum_rho, double f_rho, double e_factor, sl_raceway_contact_t *c,
                      sl_diag_t *diag);
 
+/* The most loaded contact (or bolt) a result names, chosen so that it does not hang on the
+ * arithmetic's last bits: a load symmetric about the plane of its pressed side (psi = 0) loads a ball
+ * and its mirror image alike, to rounding, and a change of 1e-14 in a solve's arithmetic would move the
+ * element named from one to the other.  Of the contacts within SL_RACEWAY_TIE (relative) of the largest
+ * load, the one nearest the pressed side is taken (the smallest |psi|, psi measured in (-pi, pi]: where
+ * the moment presses, the symmetric load's own centre), then at an equal |psi| (within SL_RACEWAY_TIE
+ * rad: mirror images) the one at positive psi (counter-clockwise seen from above, a fixed side), then
+ * the first in the caller's order (row, then ball, then pair 1 before 2).  The load named stays the
+ * largest (the checks' figure); the element, its psi and its contact angle are the rule's.
+ * sl_raceway_tie_before: 1 when a candidate at psi is taken before the best so far at psi_best (both
+ * within the tie; any psi in radians, taken modulo 2 pi). */
+#define SL_RACEWAY_TIE 1e-9
+int sl_raceway_tie_before(double psi, double psi_best);
+
 /* Complete elliptic integrals K(m), E(m) of the parameter m = k^2 (AGM). */
 void sl_raceway_elliptic(double m, double *k, double *e);
 

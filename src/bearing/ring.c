@@ -1489,16 +1489,23 @@ static void result_fill(const sl_raceway_model_t *m, const sl_ring_model_t *rm, 
                 double q = contact_q(m, dr, dz), alpha = atan2(dz, dr); /* the centre line's slope */
                 if (p == 0 && q1) q1[row * z + j] = q;
                 if (p == 1 && q2) q2[row * z + j] = q;
-                if (q > r->q_max) {
-                    r->q_max = q;
-                    r->q_max_ball = row * z + j;
-                    r->q_max_pair = p + 1;
-                    r->contact_angle = alpha;
-                }
+                if (q > r->q_max) r->q_max = q;
                 if (q > 0.0) truncation_of(m, q, alpha, r);
             }
-    double psi = atan2(m->sin_psi[r->q_max_ball % z], m->cos_psi[r->q_max_ball % z]);
-    r->q_max_psi = psi;
+    double best_psi = 0.0;
+    for (int row = 0; row < m->rows && r->q_max > 0.0; row++) /* which of equal loads is named (raceway.h's tie) */
+        for (int j = 0; j < z; j++)
+            for (int p = 0; p < 2; p++) {
+                double dr, dz, drx[NDOF], dzx[NDOF], psi = atan2(m->sin_psi[j], m->cos_psi[j]);
+                line_at(m, row, j, p == 0 ? 1.0 : -1.0, x, w[j], radial ? w[z + j] : 0.0, &dr, &dz, drx, dzx);
+                if (!(contact_q(m, dr, dz) >= r->q_max * (1.0 - SL_RACEWAY_TIE))) continue;
+                if (r->q_max_pair && !sl_raceway_tie_before(psi, best_psi)) continue;
+                r->q_max_ball = row * z + j;
+                r->q_max_pair = p + 1;
+                r->contact_angle = atan2(dz, dr);
+                best_psi = psi;
+            }
+    r->q_max_psi = atan2(m->sin_psi[r->q_max_ball % z], m->cos_psi[r->q_max_ball % z]);
     double pc = m->inner.p_coef >= m->outer.p_coef ? m->inner.p_coef : m->outer.p_coef;
     r->p_max = pc * cbrt(r->q_max); /* p0 = p_coef Q^(1/3), Hertz (raceway.h) */
     r->safety_pressure = r->p_max > 0.0 ? m->p_limit / r->p_max : HUGE_VAL;
@@ -1880,13 +1887,30 @@ int sl_ring_structure_model(sl_ring_model_t *rm, const sl_raceway_model_t *m, co
 
 /* ---------------------------------------------------------------- level 2's bolt block */
 
+/* the most loaded of n bolts' forces f at psi (rad in the load frame; NULL: psi_i = i dpsi) by the tie
+ * rule of raceway.h (sl_raceway_tie_before): of those within SL_RACEWAY_TIE of the largest force, the
+ * nearest the pressed side, then the positive side of mirror images, then the first */
+static int bolt_top(const double *f, const double *psi, int n, double dpsi)
+{
+    double top = -INFINITY;
+    for (int i = 0; i < n; i++)
+        if (f[i] > top) top = f[i];
+    double floor_ = top - SL_RACEWAY_TIE * fabs(top);
+    int best = -1;
+    for (int i = 0; i < n; i++)
+        if (f[i] >= floor_ &&
+            (best < 0 || sl_raceway_tie_before(psi ? psi[i] : i * dpsi, psi ? psi[best] : best * dpsi)))
+            best = i;
+    return best < 0 ? 0 : best;
+}
+
 int sl_ring_condensed_bolt_forces(const sl_ring_t *ring, const sl_raceway_model_t *m, double angle, const double *g,
                                   double *force, double *force_max, double *psi_max, sl_diag_t *diag)
 {
     if (!ring || ring->kind != SL_RING_CONDENSED || ring->bolt_nodes < 1 || !ring->bolt_influence || !g)
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "the condensed matrix has no bolt block (ring.h)");
     int n = ring->nodes, z = m->g.balls, b = ring->bolt_nodes;
-    double *gn = calloc((size_t)n, sizeof(double));
+    double *gn = calloc((size_t)n, sizeof(double)), fb[SL_RING_MAX_BOLTS], pb[SL_RING_MAX_BOLTS];
     if (!gn) return SL_ENOMEM;
     for (int j = 0; j < z; j++) { /* the ball's force onto its nodes: P g (condensed_compliance's weights) */
         int lo, hi;
@@ -1895,14 +1919,15 @@ int sl_ring_condensed_bolt_forces(const sl_ring_t *ring, const sl_raceway_model_
         gn[lo] += (1.0 - t) * g[j];
         gn[hi] += t * g[j];
     }
-    *force_max = -HUGE_VAL, *psi_max = 0.0;
     for (int i = 0; i < b; i++) {
         double f = 0.0; /* F_b = sum_n T_bn g_n: the FE model's linear statics (ring.h) */
         for (int k = 0; k < n; k++) f += ring->bolt_influence[(size_t)i * n + k] * gn[k];
         if (force) force[i] = f;
         double psi = fmod(ring->bolt_angle[i] - angle, 2.0 * SL_PI);
-        if (f > *force_max) *force_max = f, *psi_max = psi < 0.0 ? psi + 2.0 * SL_PI : psi;
+        fb[i] = f, pb[i] = psi < 0.0 ? psi + 2.0 * SL_PI : psi;
     }
+    int top = bolt_top(fb, pb, b, 0.0); /* which of equal forces is named (raceway.h's tie) */
+    *force_max = fb[top], *psi_max = pb[top];
     free(gn);
     return SL_OK;
 }
@@ -1937,15 +1962,18 @@ static int forces_from_compression(const double *comp, int points, int keep, con
         ca[1] = load->m / (SL_PI * 0.5 * db);
         cb[1] = load->m_t / (SL_PI * 0.5 * db);
     }
-    *force_max = -INFINITY;
-    *psi_max = 0.0;
+    if (points < 1) return SL_EINVAL;
+    double *fs = force ? force : malloc(sizeof(double) * (size_t)points);
+    if (!fs) return SL_ENOMEM;
     for (int i = 0; i < points; i++) {
         double psi = 2.0 * SL_PI * i / points, c = ca[0];
         for (int n = 1; n <= keep; n++) c += ca[n] * cos(n * psi) + cb[n] * sin(n * psi);
-        double f = -2.0 * SL_PI / bolts * c; /* the bolt's pitch share, tension > 0 */
-        if (force) force[i] = f;
-        if (f > *force_max) *force_max = f, *psi_max = psi;
+        fs[i] = -2.0 * SL_PI / bolts * c; /* the bolt's pitch share, tension > 0 */
     }
+    int top = bolt_top(fs, NULL, points, 2.0 * SL_PI / points); /* which of equal forces is named (raceway.h's tie) */
+    *force_max = fs[top];
+    *psi_max = 2.0 * SL_PI * top / points;
+    if (fs != force) free(fs);
     return SL_OK;
 }
 
@@ -2024,8 +2052,9 @@ int sl_ring_prep_bolt_map(const sl_ring_prep_t *p, int k, const sl_raceway_model
     const sl_ring_t *ring = p->ring[k];
     int z = m->g.balls, keep = (z < bolts ? z : bolts) / 2, nh = p->nh[k], nb = 2 * nh + 1;
     int rows = keep >= 2 ? 2 * (keep - 1) : 0; /* (cos, sin) of n = 2 .. keep */
-    if (keep > SL_RING_BOLT_MAP_KEEP)
-        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bolt map: %d harmonics, at most %d", keep, SL_RING_BOLT_MAP_KEEP);
+    if (keep > SL_RING_BOLT_MAP_KEEP || points > SL_RING_BOLT_MAP_POINTS)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "bolt map: %d harmonics (at most %d), %d points (at most %d)", keep,
+                           SL_RING_BOLT_MAP_KEEP, points, SL_RING_BOLT_MAP_POINTS);
     map->balls = z, map->keep = keep, map->rows = rows, map->points = points, map->bolts = bolts, map->db = db;
     map->c0 = calloc((size_t)rows + 1, sizeof(double));
     map->h = calloc((size_t)rows * z + 1, sizeof(double));
@@ -2119,15 +2148,16 @@ void sl_ring_bolt_map_force(const sl_ring_bolt_map_t *map, const sl_raceway_load
         for (int j = 0; j < z; j++) vc += hc[j] * g[j], vs += hs[j] * g[j];
         ca[n] = vc, cb[n] = vs;
     }
-    *force_max = -INFINITY;
-    *psi_max = 0.0;
+    double fs[SL_RING_BOLT_MAP_POINTS];
     for (int i = 0; i < map->points; i++) {
         const double *c = map->cs + (size_t)i * (keep + 1), *s = map->sn + (size_t)i * (keep + 1);
         double v = ca[0];
         for (int n = 1; n <= keep; n++) v += ca[n] * c[n] + cb[n] * s[n];
-        double f = -2.0 * SL_PI / map->bolts * v; /* the bolt's pitch share, tension > 0 */
-        if (f > *force_max) *force_max = f, *psi_max = 2.0 * SL_PI * i / map->points;
+        fs[i] = -2.0 * SL_PI / map->bolts * v; /* the bolt's pitch share, tension > 0 */
     }
+    int top = bolt_top(fs, NULL, map->points, 2.0 * SL_PI / map->points); /* which of equal forces (raceway.h's tie) */
+    *force_max = fs[top];
+    *psi_max = 2.0 * SL_PI * top / map->points;
 }
 
 /* the support's stiffness per unit length where the face is open: the structure in series with the
@@ -2240,9 +2270,7 @@ int sl_ring_lift_off(const double *force, int points, double f_open, double *arc
 {
     if (points < 1 || !isfinite(f_open))
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "lift-off: %d points, opening force %g N", points, f_open);
-    int lifted = 0, run = 0, longest = 0, top = 0, start = 0;
-    for (int i = 0; i < points; i++)
-        if (force[i] > force[top]) top = i;
+    int lifted = 0, run = 0, longest = 0, top = bolt_top(force, NULL, points, 2.0 * SL_PI / points), start = 0;
     while (start < points && force[start] >= f_open) start++; /* begin the runs at a closed point */
     for (int k = 0; k < points; k++) {
         int i = (start + k) % points;

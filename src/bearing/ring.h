@@ -263,6 +263,7 @@ int sl_ring_prep_bolt_forces(const sl_ring_prep_t *p, int k, const sl_raceway_mo
  * The same forces as sl_ring_prep_bolt_forces to rounding (the sums in another order; tests/test_ring.c).
  * keep = min(Z, n_b) / 2 at most SL_RING_BOLT_MAP_KEEP (SL_EINVAL), SL_ENOMEM. */
 #define SL_RING_BOLT_MAP_KEEP 256
+#define SL_RING_BOLT_MAP_POINTS 4096 /* a map's points around the circle at most (SL_EINVAL) */
 typedef struct {
     int balls, keep, rows, points, bolts;
     double db;
@@ -272,7 +273,8 @@ typedef struct {
 } sl_ring_bolt_map_t;
 int sl_ring_prep_bolt_map(const sl_ring_prep_t *p, int k, const sl_raceway_model_t *m, double angle, int bolts,
                           double db, int points, sl_ring_bolt_map_t *map, sl_diag_t *diag);
-/* The most loaded bolt's force (N, tension > 0) and its psi at the load and the balls' forces g. */
+/* The most loaded bolt's force (N, tension > 0) and its psi at the load and the balls' forces g (of equal
+ * forces the one raceway.h's tie rule names, sl_raceway_tie_before). */
 void sl_ring_bolt_map_force(const sl_ring_bolt_map_t *map, const sl_raceway_load_t *load, const double *g,
                             double *force_max, double *psi_max);
 void sl_ring_bolt_map_free(sl_ring_bolt_map_t *map);

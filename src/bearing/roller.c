@@ -661,6 +661,13 @@ static void fill_result(const sl_roller_model_t *m, const eval_t *ev, sl_roller_
         sl_roller_row_result_t *o = &res->row[r];
         *o = ev->row[r];
         o->loaded = 0;
+        double best_psi = 0.0; /* which of equal loads is named (raceway.h's tie), the load the largest */
+        for (int j = 0, first = 1; j < w->z && o->q_max > 0.0; j++) {
+            double psi = m->g.first_roller_angle + 2.0 * SL_PI * j / w->z;
+            if (!(ev->roller_q[r][j] >= o->q_max * (1.0 - SL_RACEWAY_TIE))) continue;
+            if (!first && !sl_raceway_tie_before(psi, best_psi)) continue;
+            o->q_max_roller = j, best_psi = psi, first = 0;
+        }
         o->q_max_psi = o->q_max > 0.0 ? m->g.first_roller_angle + 2.0 * SL_PI * o->q_max_roller / w->z : 0.0;
         o->p_max = sl_roller_pressure(m, r, o->line_max * w->width);
         if (o->p_max > res->p_max) {
@@ -672,6 +679,10 @@ static void fill_result(const sl_roller_model_t *m, const eval_t *ev, sl_roller_
             res->q_max_row = r;
         }
     }
+    for (int r = 0, best = -1; r < m->rows && res->q_max > 0.0; r++) /* rows of equal loads: the tie's rule */
+        if (res->row[r].q_max >= res->q_max * (1.0 - SL_RACEWAY_TIE) &&
+            (best < 0 || sl_raceway_tie_before(res->row[r].q_max_psi, res->row[best].q_max_psi)))
+            res->q_max_row = best = r;
     /* a loaded roller: above 1e-9 of the largest (zero play leaves round-off loads on an idle row) */
     for (int r = 0; r < m->rows; r++)
         for (int j = 0; j < m->row[r].z; j++)
