@@ -935,6 +935,49 @@ static void test_near_zero(void)
     CHECK(r.loaded_contacts == 0 && r.q_max == 0.0 && r.p_max == 0.0 && isinf(r.safety_load));
 }
 
+
+/* the tie rule of the most loaded contact (raceway.h sl_raceway_tie_before), its expectations the rule
+ * as raceway.h states it, by hand: nearest the pressed side, then the positive side, then the first */
+static int nearest_ball(double first, int z)
+{
+    int best = 0; /* the ball of the smallest |psi| in (-pi, pi], psi_j = first + 2 pi j / z, by hand */
+    double best_abs = HUGE_VAL;
+    for (int j = 0; j < z; j++) {
+        double a = fmod(first + 2 * PI * j / z, 2 * PI);
+        if (a > PI) a -= 2 * PI;
+        if (fabs(a) < best_abs - 1e-12) best_abs = fabs(a), best = j;
+    }
+    return best;
+}
+
+static void test_tie_rule(void)
+{
+    CHECK(sl_raceway_tie_before(0.1, 0.2) == 1 && sl_raceway_tie_before(0.2, 0.1) == 0);
+    CHECK(sl_raceway_tie_before(0.1, -0.1) == 1 && sl_raceway_tie_before(-0.1, 0.1) == 0); /* mirror: positive */
+    CHECK(sl_raceway_tie_before(-0.1 + 1e-12, 0.1) == 0);       /* mirror to rounding: still the positive one */
+    CHECK(sl_raceway_tie_before(2 * PI - 0.1, 0.1) == 0);       /* 2 pi - 0.1 is -0.1 */
+    CHECK(sl_raceway_tie_before(0.1, 0.1 + 2 * PI) == 0);       /* the same angle: the first stays */
+    CHECK(sl_raceway_tie_before(3.0, -3.0) == 1 && sl_raceway_tie_before(-0.05, 3.0) == 1);
+    /* a pure axial load loads every ball alike (test_pure_axial): the ball nearest psi = 0 is named */
+    sl_raceway_model_t m;
+    sl_raceway_geometry_t g = slewing(81, 0);
+    g.first_ball_angle = 0.3;
+    init(&m, &g);
+    sl_raceway_load_t l = {2e6, 0, 0, 0, 0};
+    sl_raceway_result_t r;
+    CHECK(sl_raceway_solve(&m, &l, NULL, &r, NULL) == SL_OK);
+    CHECK(nearest_ball(0.3, 81) == 77 && r.q_max_ball == 77 && r.q_max_pair == 1); /* psi = 0.3 - 8 pi / 81 */
+    CHECK_CLOSE(r.q_max_psi, 0.3 - 8 * PI / 81, 1e-12, 1e-12);
+    /* half a pitch off: balls 0 and 80 at +-pi / 81 are mirror images under a moment; the positive one */
+    g.first_ball_angle = PI / 81;
+    init(&m, &g);
+    sl_raceway_load_t lm = {1e6, 0, 2e5, 0, 0}; /* the thrust keeps pair 1 the most loaded, at psi = 0 */
+    CHECK(sl_raceway_solve(&m, &lm, NULL, &r, NULL) == SL_OK);
+    CHECK(r.q_max_ball == 0 && r.q_max_pair == 1 && r.q_max_psi > 0.0);
+    CHECK(sl_raceway_solve(&m, &l, NULL, &r, NULL) == SL_OK); /* and every ball alike */
+    CHECK(r.q_max_ball == 0);
+}
+
 int main(void)
 {
     test_hardness();
@@ -961,5 +1004,6 @@ int main(void)
     test_case_check();
     test_two_rows();
     test_near_zero();
+    test_tie_rule();
     return check_report("test_raceway");
 }

@@ -1627,6 +1627,45 @@ static void test_split_too_many_balls(void)
     }
 }
 
+
+/* the tie rule (raceway.h sl_raceway_tie_before) on the flexible rings and the bolts, its expectations
+ * the rule as raceway.h states it: a uniform structure under a pure thrust loads every ball alike, the
+ * ball nearest psi = 0 (by hand: psi_j = 0.3 + 2 pi j / 61, j = 58 at 0.3 - 6 pi / 61 = -0.0090) is
+ * named; bolts' forces of two equal maxima at +-60 deg: the one at +60 deg, at 170 and -60 deg: -60 deg */
+static void test_tie_rule(void)
+{
+    sl_raceway_geometry_t g = slewing(61, 0.0);
+    g.first_ball_angle = 0.3;
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    sl_ring_t r = beam_ring(1e9);
+    sl_ring_model_t rm;
+    CHECK(sl_ring_model_init(&rm, &m, &r, &r, NULL) == SL_OK);
+    sl_raceway_load_t l = {1e6, 0, 0, 0, 0};
+    sl_ring_result_t res;
+    CHECK(sl_ring_solve(&m, &rm, &l, &res, NULL, NULL, NULL, NULL, NULL) == SL_OK);
+    CHECK(res.q_max_ball == 58 && res.q_max_pair == 1);
+    CHECK_CLOSE(res.q_max_psi, 0.3 - 6 * PI / 61, 1e-12, 1e-12);
+    sl_ring_model_free(&rm);
+    enum { POINTS = 360 };
+    double f[POINTS], arc, span, centre;
+    for (int i = 0; i < POINTS; i++) /* two equal maxima at 60 and 300 deg (cos 3 psi's peaks at 0 lower) */
+        f[i] = 1000.0 * cos(3.0 * 2.0 * PI * i / POINTS) - (i == 0 ? 1.0 : 0.0);
+    f[60] = f[300] = 2000.0, f[180] = 1999.0;
+    CHECK(sl_ring_lift_off(f, POINTS, 5000.0, &arc, &span, &centre, NULL) == SL_OK);
+    CHECK_CLOSE(centre, 60.0 * PI / 180.0, 1e-12, 0);
+    f[60] = 1000.0, f[170] = 2000.0; /* equal maxima at 170 and 300 deg: the nearer the pressed side, -60 deg */
+    CHECK(sl_ring_lift_off(f, POINTS, 5000.0, &arc, &span, &centre, NULL) == SL_OK);
+    CHECK_CLOSE(centre, 300.0 * PI / 180.0, 1e-12, 0);
+    f[170] = 1000.0, f[60] = 2000.0;
+    f[300] = 2000.0 * (1.0 + 1e-12); /* within the tie of the largest: the same bolt */
+    CHECK(sl_ring_lift_off(f, POINTS, 5000.0, &arc, &span, &centre, NULL) == SL_OK);
+    CHECK_CLOSE(centre, 60.0 * PI / 180.0, 1e-12, 0);
+    f[300] = 2000.0 * (1.0 + 1e-6); /* beyond it: the larger */
+    CHECK(sl_ring_lift_off(f, POINTS, 5000.0, &arc, &span, &centre, NULL) == SL_OK);
+    CHECK_CLOSE(centre, 300.0 * PI / 180.0, 1e-12, 0);
+}
+
 int main(void)
 {
     test_lift_off();
@@ -1657,5 +1696,6 @@ int main(void)
     test_read_bolt_block();
     test_split_continuity();
     test_split_too_many_balls();
+    test_tie_rule();
     return check_report("test_ring");
 }
