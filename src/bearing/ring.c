@@ -66,8 +66,8 @@ static void cholesky_solve(const double *l, int n, double *b)
 
 /* cholesky_solve for m right-hand sides at once with the leading n x n block of a factor of row stride
  * ld: b is n x m, row i the i-th entries of all m; each column sees cholesky_solve's operations in its
- * order (the same bits), the rows contiguous */
-static void cholesky_solve_many_ld(const double *l, int n, int ld, double *b, int m)
+ * order (the same bits), the rows contiguous; lower_solve_many_ld its forward half, L y = b */
+static void lower_solve_many_ld(const double *l, int n, int ld, double *b, int m)
 {
     for (int i = 0; i < n; i++) {
         double *bi = b + (size_t)i * m;
@@ -79,6 +79,11 @@ static void cholesky_solve_many_ld(const double *l, int n, int ld, double *b, in
         double d = l[(size_t)i * ld + i];
         for (int j = 0; j < m; j++) bi[j] /= d;
     }
+}
+
+static void cholesky_solve_many_ld(const double *l, int n, int ld, double *b, int m)
+{
+    lower_solve_many_ld(l, n, ld, b, m);
     for (int i = n - 1; i >= 0; i--) {
         double *bi = b + (size_t)i * m;
         for (int k = i + 1; k < n; k++) {
@@ -398,31 +403,29 @@ static int beam_split_at(const double *lp, int nh, int z, const double *psi, dou
 {
     int nb = 2 * nh + 1, ne = nb - 3, st = SL_ENOMEM;
     double *phi = malloc(sizeof(double) * (size_t)z * nb), *y = malloc(sizeof(double) * (size_t)ne * z);
-    double *t = malloc(sizeof(double) * (size_t)3 * ne), *wm = malloc(sizeof(double) * (size_t)3 * z);
-    if (!phi || !y || !t || !wm) goto out;
+    double *wm = malloc(sizeof(double) * (size_t)3 * z);
+    if (!phi || !y || !wm) goto out;
     for (int j = 0; j < z; j++) basis_at(nh, psi[j], phi + (size_t)j * nb);
     for (int j = 0; j < z; j++) /* column j = phi_e(psi_j), then K_ee^-1 phi_e(psi_j) */
         for (int q = 0; q < ne; q++) y[(size_t)q * z + j] = phi[(size_t)j * nb + 3 + q];
-    cholesky_solve_many_ld(lp, ne, nb, y, z);
-    for (int l = 0; l < z; l++) { /* ce_lj = phi_e(psi_l)' K_ee^-1 phi_e(psi_j), summed over q in order */
+    lower_solve_many_ld(lp, ne, nb, y, z); /* Y = L_ee^-1 phi_e: K_ee^-1 = L_ee'^-1 L_ee^-1 */
+    for (int l = 0; l < z; l++) { /* ce_lj = phi_e(psi_l)' K_ee^-1 phi_e(psi_j) = Y_l . Y_j, summed over q in order */
         double *cl = ce + (size_t)l * z;
         memset(cl, 0, sizeof(double) * (size_t)z);
         for (int q = 0; q < ne; q++) {
-            double pq = phi[(size_t)l * nb + 3 + q];
             const double *yq = y + (size_t)q * z;
+            double pq = yq[l];
             for (int j = 0; j <= l; j++) cl[j] += pq * yq[j];
         }
         for (int j = 0; j < l; j++) ce[(size_t)j * z + l] = cl[j]; /* exactly symmetric */
     }
-    for (int m = 0; m < 3; m++) { /* K_ee^-1 K_er e_m = L_ee'^-1 (row m of L_re)' */
-        double *tm = t + (size_t)m * ne;
-        memcpy(tm, lp + (size_t)(ne + m) * nb, sizeof(double) * (size_t)ne);
-        upper_solve_ld(lp, ne, nb, tm);
-        for (int j = 0; j < z; j++) { /* the elastic part; the rigid phi_r(psi_j) is the body's motion */
-            double v = 0.0;
-            const double *pe = phi + (size_t)j * nb + 3;
-            for (int q = 0; q < ne; q++) v -= pe[q] * tm[q];
-            u[(size_t)m * z + j] = v;
+    for (int m = 0; m < 3; m++) { /* the elastic part -phi_e' K_ee^-1 K_er e_m = -Y' (row m of L_re)', K_er = L_ee L_re' */
+        const double *lm = lp + (size_t)(ne + m) * nb;
+        double *um = u + (size_t)m * z;
+        memset(um, 0, sizeof(double) * (size_t)z);
+        for (int q = 0; q < ne; q++) {
+            const double *yq = y + (size_t)q * z;
+            for (int j = 0; j < z; j++) um[j] -= lm[q] * yq[j];
         }
     }
     for (int a = 0; a < 3; a++) /* S = L_rr L_rr' */
@@ -448,7 +451,7 @@ static int beam_split_at(const double *lp, int nh, int z, const double *psi, dou
     }
     st = SL_OK;
 out:
-    free(phi), free(y), free(t), free(wm);
+    free(phi), free(y), free(wm);
     return st;
 }
 
