@@ -1950,29 +1950,47 @@ double sl_ring_inplane_pinch(double radius, double youngs_modulus, double i_inpl
 /* the bolts' working forces from the structure's compression per radian comp (points, psi =
  * 2 pi i / points): its harmonics n <= keep (trapezoidal, periodic; ca, cb keep + 1 zeroed), n = 0
  * and 1 by the statics of the load (ring.h), a bolt's pitch share -(2 pi / n_b) C(psi) */
+/* the circle's table: ct[k], st[k] = cos, sin 2 pi k / points (cos n psi_i = ct[n i mod points]: the
+ * angle reduced exactly, no sine of n psi each) */
+static void circle_table(int points, double *ct, double *st)
+{
+    for (int k = 0; k < points; k++) {
+        ct[k] = cos(2.0 * SL_PI * k / points);
+        st[k] = sin(2.0 * SL_PI * k / points);
+    }
+}
+
 static int forces_from_compression(const double *comp, int points, int keep, const sl_raceway_load_t *load, int bolts,
                                    double db, double *ca, double *cb, double *force, double *force_max, double *psi_max)
 {
-    for (int i = 0; i < points; i++) {
-        double psi = 2.0 * SL_PI * i / points;
-        for (int n = 0; n <= keep; n++) { /* its harmonics (trapezoidal, periodic) */
-            ca[n] += comp[i] * cos(n * psi) * (n ? 2.0 : 1.0) / points;
-            cb[n] += comp[i] * sin(n * psi) * 2.0 / points;
-        }
+    if (points < 1) return SL_EINVAL;
+    double *ct = malloc(sizeof(double) * (size_t)(points > 0 ? points : 1)), *st = malloc(sizeof(double) * (size_t)(points > 0 ? points : 1));
+    if (!ct || !st) {
+        free(ct), free(st);
+        return SL_ENOMEM;
     }
+    circle_table(points, ct, st);
+    for (int i = 0; i < points; i++)
+        for (int n = 0, k = 0; n <= keep; n++, k = (k + i) % points) { /* its harmonics (trapezoidal, periodic) */
+            ca[n] += comp[i] * ct[k] * (n ? 2.0 : 1.0) / points; /* k = n i mod points */
+            cb[n] += comp[i] * st[k] * 2.0 / points;
+        }
     ca[0] = load->fa / (2.0 * SL_PI); /* n = 0: the balls' axial forces sum to Fa (the flatness's part is 0) */
     if (keep >= 1) { /* n = 1: the load's moment over the bolt circle (ring.h) */
         ca[1] = load->m / (SL_PI * 0.5 * db);
         cb[1] = load->m_t / (SL_PI * 0.5 * db);
     }
-    if (points < 1) return SL_EINVAL;
     double *fs = force ? force : malloc(sizeof(double) * (size_t)points);
-    if (!fs) return SL_ENOMEM;
+    if (!fs) {
+        free(ct), free(st);
+        return SL_ENOMEM;
+    }
     for (int i = 0; i < points; i++) {
-        double psi = 2.0 * SL_PI * i / points, c = ca[0];
-        for (int n = 1; n <= keep; n++) c += ca[n] * cos(n * psi) + cb[n] * sin(n * psi);
+        double c = ca[0];
+        for (int n = 1, k = i % points; n <= keep; n++, k = (k + i) % points) c += ca[n] * ct[k] + cb[n] * st[k];
         fs[i] = -2.0 * SL_PI / bolts * c; /* the bolt's pitch share, tension > 0 */
     }
+    free(ct), free(st);
     int top = bolt_top(fs, NULL, points, 2.0 * SL_PI / points); /* which of equal forces is named (raceway.h's tie) */
     *force_max = fs[top];
     *psi_max = 2.0 * SL_PI * top / points;
@@ -1990,7 +2008,9 @@ static int bolt_forces(const sl_ring_t *ring, double radius, int nh, const doubl
     double *coef = malloc(sizeof(double) * (size_t)nb);
     double *phi = malloc(sizeof(double) * (size_t)nb), *comp = malloc(sizeof(double) * (size_t)points);
     double *ca = calloc((size_t)keep + 1, sizeof(double)), *cb = calloc((size_t)keep + 1, sizeof(double));
-    if (!coef || !phi || !comp || !ca || !cb) goto out;
+    double *ct = malloc(sizeof(double) * (size_t)points), *sn = malloc(sizeof(double) * (size_t)points);
+    double *an = malloc(sizeof(double) * (size_t)(nh + 1)), *bn = malloc(sizeof(double) * (size_t)(nh + 1));
+    if (!coef || !phi || !comp || !ca || !cb || !ct || !sn || !an || !bn) goto out;
     /* the seat's coefficients K^-1 (b_h - sum_j phi(theta_j) g_j) (ring.h) */
     memcpy(coef, bh, sizeof(double) * (size_t)nb);
     for (int j = 0; j < z; j++) { /* the balls push the seat by -g_j (g opens pair 1) */
@@ -1998,15 +2018,23 @@ static int bolt_forces(const sl_ring_t *ring, double radius, int nh, const doubl
         for (int q = 0; q < nb; q++) coef[q] -= g[j] * phi[q];
     }
     cholesky_solve(kk, nb, coef);
+    /* u at theta = psi + angle in the load frame's harmonics: cos n theta = cos n psi cos n angle - sin n psi
+     * sin n angle (and sin), so u = coef_0 + sum_n A_n cos n psi + B_n sin n psi, A_n = c_n cos na + s_n sin na,
+     * B_n = s_n cos na - c_n sin na (c_n, s_n the cos and sin coefficients); cos n psi_i from the circle's table */
+    circle_table(points, ct, sn);
+    for (int n = 1; n <= nh; n++) {
+        double cna = cos(n * angle), sna = sin(n * angle), cn = coef[2 * n - 1], sn_ = coef[2 * n];
+        an[n] = cn * cna + sn_ * sna;
+        bn[n] = sn_ * cna - cn * sna;
+    }
     for (int i = 0; i < points; i++) { /* the structure's compression per radian, R k (h - u) */
-        double psi = 2.0 * SL_PI * i / points, th = psi + angle, u = 0.0;
-        basis_at(nh, th, phi);
-        for (int q = 0; q < nb; q++) u += phi[q] * coef[q];
+        double th = 2.0 * SL_PI * i / points + angle, u = coef[0];
+        for (int n = 1, k = i % points; n <= nh; n++, k = (k + i) % points) u += an[n] * ct[k] + bn[n] * sn[k];
         comp[i] = radius * foundation_at(ring, radius, th) * (face_height(ring, th) - u);
     }
     st = forces_from_compression(comp, points, keep, load, bolts, db, ca, cb, force, force_max, psi_max);
 out:
-    free(coef), free(phi), free(comp), free(ca), free(cb);
+    free(coef), free(phi), free(comp), free(ca), free(cb), free(ct), free(sn), free(an), free(bn);
     return st;
 }
 
