@@ -33,9 +33,25 @@ static int cholesky(double *a, int n)
         if (!(d > 0.0)) return 0;
         d = sqrt(d);
         a[(size_t)j * n + j] = d;
-        for (int i = j + 1; i < n; i++) {
+        const double *rj = a + (size_t)j * n;
+        int i = j + 1;
+        for (; i + 3 < n; i += 4) { /* four rows' sums side by side: each in its own order (the same bits) */
+            const double *r0 = a + (size_t)i * n, *r1 = r0 + n, *r2 = r1 + n, *r3 = r2 + n;
+            double s0 = r0[j], s1 = r1[j], s2 = r2[j], s3 = r3[j];
+            for (int k = 0; k < j; k++) {
+                s0 -= r0[k] * rj[k];
+                s1 -= r1[k] * rj[k];
+                s2 -= r2[k] * rj[k];
+                s3 -= r3[k] * rj[k];
+            }
+            a[(size_t)i * n + j] = s0 / d;
+            a[(size_t)(i + 1) * n + j] = s1 / d;
+            a[(size_t)(i + 2) * n + j] = s2 / d;
+            a[(size_t)(i + 3) * n + j] = s3 / d;
+        }
+        for (; i < n; i++) {
             double s = a[(size_t)i * n + j];
-            const double *ri = a + (size_t)i * n, *rj = a + (size_t)j * n;
+            const double *ri = a + (size_t)i * n;
             for (int k = 0; k < j; k++) s -= ri[k] * rj[k];
             a[(size_t)i * n + j] = s / d;
         }
