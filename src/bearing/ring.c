@@ -83,18 +83,41 @@ static void cholesky_solve(const double *l, int n, double *b)
 /* cholesky_solve for m right-hand sides at once with the leading n x n block of a factor of row stride
  * ld: b is n x m, row i the i-th entries of all m; each column sees cholesky_solve's operations in its
  * order (the same bits), the rows contiguous; lower_solve_many_ld its forward half, L y = b */
+/* row i of lower_solve_many_ld: its updates by the rows k = k0 .. i - 1 (those before k0 made), then its pivot */
+static void lower_row_finish(const double *l, int ld, double *b, int m, int i, int k0)
+{
+    double *bi = b + (size_t)i * m;
+    for (int k = k0; k < i; k++) {
+        double lik = l[(size_t)i * ld + k];
+        const double *bk = b + (size_t)k * m;
+        for (int j = 0; j < m; j++) bi[j] -= lik * bk[j];
+    }
+    double d = l[(size_t)i * ld + i];
+    for (int j = 0; j < m; j++) bi[j] /= d;
+}
+
+/* four rows at a time: the rows before the four update all four as each is read (a fourth of the reads),
+ * then the four finish in order; every entry sees the updates in k's order (the same bits) */
 static void lower_solve_many_ld(const double *l, int n, int ld, double *b, int m)
 {
-    for (int i = 0; i < n; i++) {
-        double *bi = b + (size_t)i * m;
-        for (int k = 0; k < i; k++) {
-            double lik = l[(size_t)i * ld + k];
+    int i0 = 0;
+    for (; i0 + 3 < n; i0 += 4) {
+        double *b0 = b + (size_t)i0 * m, *b1 = b0 + m, *b2 = b1 + m, *b3 = b2 + m;
+        const double *l0 = l + (size_t)i0 * ld, *l1 = l0 + ld, *l2 = l1 + ld, *l3 = l2 + ld;
+        for (int k = 0; k < i0; k++) {
             const double *bk = b + (size_t)k * m;
-            for (int j = 0; j < m; j++) bi[j] -= lik * bk[j];
+            double a0 = l0[k], a1 = l1[k], a2 = l2[k], a3 = l3[k];
+            for (int j = 0; j < m; j++) {
+                double v = bk[j];
+                b0[j] -= a0 * v;
+                b1[j] -= a1 * v;
+                b2[j] -= a2 * v;
+                b3[j] -= a3 * v;
+            }
         }
-        double d = l[(size_t)i * ld + i];
-        for (int j = 0; j < m; j++) bi[j] /= d;
+        for (int i = i0; i < i0 + 4; i++) lower_row_finish(l, ld, b, m, i, i0);
     }
+    for (; i0 < n; i0++) lower_row_finish(l, ld, b, m, i0, 0);
 }
 
 static void cholesky_solve_many_ld(const double *l, int n, int ld, double *b, int m)
