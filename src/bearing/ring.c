@@ -2176,11 +2176,18 @@ int sl_ring_prep_bolt_map(const sl_ring_prep_t *p, int k, const sl_raceway_model
             es[q] = sc * ca - cc * sa;
         }
     }
-    for (int r = 0; r < rows; r++) { /* y_r = K^-1 e_r (K symmetric): c_r = a_r - y_r' b_h + y_r' Phi_b g */
-        double *y = e + (size_t)r * nb;
-        cholesky_solve(p->factor[k], nb, y);
-        for (int q = 0; q < nb; q++) map->c0[r] -= y[q] * p->face[k][q];
+    if (rows > 0) { /* y_r = K^-1 e_r (K symmetric), the rows solved together (cholesky_solve's bits each) */
+        double *et = malloc(sizeof(double) * (size_t)nb * rows);
+        if (!et) goto out;
+        for (int r = 0; r < rows; r++)
+            for (int q = 0; q < nb; q++) et[(size_t)q * rows + r] = e[(size_t)r * nb + q];
+        cholesky_solve_many_ld(p->factor[k], nb, nb, et, rows);
+        for (int r = 0; r < rows; r++)
+            for (int q = 0; q < nb; q++) e[(size_t)r * nb + q] = et[(size_t)q * rows + r];
+        free(et);
     }
+    for (int r = 0; r < rows; r++) /* c_r = a_r - y_r' b_h + y_r' Phi_b g */
+        for (int q = 0; q < nb; q++) map->c0[r] -= e[(size_t)r * nb + q] * p->face[k][q];
     for (int j = 0; j < z; j++) {
         basis_at(nh, atan2(m->sin_psi[j], m->cos_psi[j]) + angle, phi);
         for (int r = 0; r < rows; r++) {
