@@ -326,14 +326,43 @@ void sl_flexible_bolts_close(const sl_sizing_t *s, sl_flexible_bolts_t *fb)
     fb->turns = 0;
 }
 
+/* circle k's lift-off at a level-2 ring's bolt block (ring.h sl_ring_condensed_lift_off): the block's
+ * forces at the governing load and turn, times its factor (linear in the balls' forces); the face's
+ * opening is found, its redistribution not iterated (the block is linear: lift->block says so) */
+static int block_lift_off(const sl_flexible_bolts_t *fb, const sl_sizing_t *s, int k, double f_open,
+                          sl_flexible_lift_t *lift, sl_diag_t *diag)
+{
+    const sl_flexible_rings_t *rs = fb->fr;
+    const sl_raceway_model_t *mod = &s->raceway->model;
+    int t = fb->top_turn[k], ring = rs->ring[k];
+    const sl_ring_t *rg = &rs->rings[ring];
+    double g[SL_RACEWAY_MAX_BALLS], psi, fac = fb->top_factor[k];
+    double *f = malloc(sizeof(double) * (size_t)rg->bolt_nodes);
+    if (!f) return SL_ENOMEM;
+    sl_ring_result_t r;
+    int st = sl_ring_solve(mod, &rs->model[t], &fb->top_load[k], &r, NULL, NULL, NULL, g, diag);
+    if (st == SL_OK)
+        st = sl_ring_condensed_bolt_forces(rg, mod, rs->angle[t][ring], g, f, &lift->force_linear, &psi, diag);
+    if (st == SL_OK) {
+        for (int i = 0; i < rg->bolt_nodes; i++) f[i] *= fac; /* the rigid path's scaling: the check's load */
+        lift->force_linear *= fac;
+        lift->force = lift->force_linear;
+        lift->block = 1;
+        st = sl_ring_condensed_lift_off(rg, rs->angle[t][ring], f, f_open, &lift->arc, &lift->span, &lift->centre,
+                                        diag);
+    }
+    free(f);
+    return st == SL_ECHECK ? SL_EINTERNAL : st;
+}
+
 int sl_flexible_bolts_lift_off(const sl_flexible_bolts_t *fb, const sl_sizing_t *s, int k, double f_open, double phi,
                                sl_flexible_lift_t *lift, sl_diag_t *diag)
 {
     memset(lift, 0, sizeof *lift);
     if (!fb->on[k] || !(fb->top_factor[k] > 0.0))
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "lift-off: no governing bolt load");
-    if (fb->fr->block[k]) /* the bolt block is the FE model's linear statics: no face to open in it */
-        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "lift-off: the bolts of a condensed matrix's bolt block");
+    if (fb->fr->block[k])
+        return block_lift_off(fb, s, k, f_open, lift, diag);
     const sl_flexible_rings_t *rs = fb->fr;
     const sl_raceway_model_t *mod = &s->raceway->model;
     enum { POINTS = 1440 };

@@ -461,7 +461,9 @@ int sl_flexible_bolts_force(sl_flexible_bolts_t *fb, const sl_sizing_t *s, int k
 /* Where circle k's mounting face lifts (ring.h sl_ring_lift_off) at its governing load times its
  * factor, against the opening force f_open.  Where the linear solution opens the face, the face is
  * iterated as a support in compression only (ring.h sl_ring_bolt_forces_open, phi the bolts' load
- * factor Phi) and the lift-off is that solution's: the bolts' forces redistributed. */
+ * factor Phi) and the lift-off is that solution's: the bolts' forces redistributed.  A circle on a
+ * level-2 ring's bolt block lifts at its bolts (ring.h sl_ring_condensed_lift_off): the block's forces
+ * are linear, so an open face is found and said, its redistribution not iterated (lift->block). */
 typedef struct {
     double arc, span;                /* rad: the lifted part of the circumference, its longest run */
     double centre;                   /* rad from the pressed side (the load frame): the most loaded bolt */
@@ -469,6 +471,8 @@ typedef struct {
     double force_linear;             /* N, factored: the same from the linear support */
     int iterated;                    /* 1: the face opened and was iterated in compression only */
     int iterations;                  /* its active-set passes */
+    int block;                       /* 1: a level-2 ring's bolt block (ring.h sl_ring_condensed_lift_off): the
+                                        FE model's linear statics, an open face's redistribution not verified */
 } sl_flexible_lift_t;
 
 /* SL_EINVAL without a governing load, SL_EINTERNAL when the open face finds no equilibrium. */

@@ -288,8 +288,8 @@ typedef struct {
      * ring's history */
     int bolt_flexible[2];
     double bolt_rigid_max[2];    /* N, the rigid ring's largest force at the same loads (the ratio) */
-    /* the mounting face's lift-off at circle k's governing bolt load x its factor (ring.h sl_ring_lift_off;
-     * known with the flexible bolts and VDI 2230 data) */
+    /* the mounting face's lift-off at circle k's governing bolt load x its factor (ring.h sl_ring_lift_off,
+     * a condensed ring's bolt block sl_ring_condensed_lift_off; known with the flexible bolts and VDI 2230 data) */
     int bolt_lift_known[2];
     double bolt_lift_arc[2];     /* rad of the circumference where a bolt's F_KR <= 0 (0: closed) */
     double bolt_lift_span[2];    /* rad, the longest lifted run */
@@ -299,6 +299,8 @@ typedef struct {
                                     face opens (raceway_pass.h sl_flexible_bolts_lift_off) */
     double bolt_lift_force_linear[2]; /* N, x the factor: the same on the linear support */
     int bolt_lift_iterated[2];   /* 1: the face opened and was iterated in compression only */
+    int bolt_lift_block[2];      /* 1: from a condensed ring's bolt block (linear: where the face opens, the
+                                    bolts' redistribution is not verified; bolt_lift_force is the linear one) */
     size_t n_checks;
     sl_check_t *check;           /* work.check_cap of them, owned (sl_sizing_begin: never moved, so a
                                     check's address holds while others are added) */

@@ -300,20 +300,16 @@ int sizing_cycles_flexible_bolts(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_fl
     return SL_OK;
 }
 
-/* where circle k's mounting face lifts at the governing bolt load (ring.h sl_ring_lift_off): with
- * VDI 2230 data the opening force (FM,min - FZ) / (1 - Phi) of R5; the note says where */
+/* where circle k's mounting face lifts at the governing bolt load (ring.h sl_ring_lift_off, on a
+ * condensed ring's bolt block sl_ring_condensed_lift_off): with VDI 2230 data the opening force
+ * (FM,min - FZ) / (1 - Phi) of R5; the note says where, and on a bolt block that an open face's
+ * redistribution is not verified */
 static int flexible_lift_off(sl_sizing_t *s, const sl_flexible_bolts_t *fb, int k, sl_diag_t *diag)
 {
     sl_bearing_bolts_t c;
     sl_bearing_bolts_of(s->bearing, k, &c);
     const char *ring = k ? s->bearing->bolts2.ring : s->bearing->bolt_ring;
     char text[256];
-    if (fb->fr->block[k]) {
-        snprintf(text, sizeof text, "with this structure: the %.5s ring's face lift-off not verified (its bolts from the "
-                 "condensed matrix's bolt block, the FE model's linear statics: the face closed)", ring);
-        sizing_note(s, "%s", text);
-        return SL_OK;
-    }
     if (!c.has_vdi || !(fb->top_factor[k] > 0.0)) {
         snprintf(text, sizeof text, "with this structure: the %.5s ring's face lift-off not verified (it needs the "
                  "bolts' preload: VDI 2230 data)", ring);
@@ -337,6 +333,7 @@ static int flexible_lift_off(sl_sizing_t *s, const sl_flexible_bolts_t *fb, int 
     s->bolt_lift_force[k] = lift.force;
     s->bolt_lift_force_linear[k] = lift.force_linear;
     s->bolt_lift_iterated[k] = lift.iterated;
+    s->bolt_lift_block[k] = lift.block;
     if (lift.arc > 0.0)
         snprintf(text, sizeof text, "with this structure: the %.5s ring's face lifts off over %.0f deg (longest run %.0f "
                  "deg, about %.0f deg from the pressed side) at the bolts' governing load x %.3g: bolt force up to %.4g kN "
@@ -348,6 +345,12 @@ static int flexible_lift_off(sl_sizing_t *s, const sl_flexible_bolts_t *fb, int 
                  "governing load x %.3g: bolt force up to %.4g kN under the opening (FM,min - FZ)/(1 - Phi) %.4g kN", ring,
                  fb->top_factor[k], lift.force * 1e-3, open * 1e-3);
     sizing_note(s, "%s", text);
+    if (lift.block && lift.arc > 0.0) {
+        snprintf(text, sizeof text, "with this structure: the %.5s ring's open face from its condensed matrix's bolt "
+                 "block, the FE model's linear statics: the bolts' redistribution after opening not verified (it needs "
+                 "the face in compression only)", ring);
+        sizing_note(s, "%s", text);
+    }
     if (lift.iterated) {
         snprintf(text, sizeof text, "with this structure: the %.5s ring's open face in compression only (ring.h "
                  "sl_ring_bolt_forces_open, %d passes, the open arc's bolts alone at Phi %.3g): the most loaded bolt %.4g "

@@ -2275,3 +2275,39 @@ int sl_ring_lift_off(const double *force, int points, double f_open, double *arc
     *centre = 2.0 * SL_PI * top / points;
     return SL_OK;
 }
+
+/* bolt i's share of the circumference: half the gaps to its neighbours (the bolts' angles ascend,
+ * periodic in 2 pi) */
+static double bolt_share(const double *angle, int b, int i)
+{
+    double prev = i > 0 ? angle[i - 1] : angle[b - 1] - 2.0 * SL_PI;
+    double next = i < b - 1 ? angle[i + 1] : angle[0] + 2.0 * SL_PI;
+    return b == 1 ? 2.0 * SL_PI : 0.5 * (next - prev);
+}
+
+int sl_ring_condensed_lift_off(const sl_ring_t *ring, double angle, const double *force, double f_open, double *arc,
+                               double *span, double *centre, sl_diag_t *diag)
+{
+    if (!ring || ring->kind != SL_RING_CONDENSED || ring->bolt_nodes < 1 || !ring->bolt_angle || !force)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "lift-off: the condensed matrix has no bolt block (ring.h)");
+    if (!isfinite(f_open))
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "lift-off: opening force %g N", f_open);
+    int b = ring->bolt_nodes, top = 0, start = 0;
+    double lifted = 0.0, run = 0.0, longest = 0.0;
+    for (int i = 0; i < b; i++)
+        if (force[i] > force[top]) top = i;
+    while (start < b && force[start] >= f_open) start++; /* begin the runs at a closed bolt */
+    for (int k = 0; k < b; k++) {
+        int i = (start + k) % b;
+        double share = bolt_share(ring->bolt_angle, b, i);
+        int open = force[i] >= f_open; /* F_KR = FM,min - FZ - (1 - Phi) FA <= 0: the bolt lifts (VDI 2230 R5) */
+        lifted += open ? share : 0.0;
+        run = open ? run + share : 0.0;
+        longest = fmax(longest, run);
+    }
+    double psi = fmod(ring->bolt_angle[top] - angle, 2.0 * SL_PI); /* the load frame, as sl_ring_condensed_bolt_forces */
+    *arc = lifted;
+    *span = longest;
+    *centre = psi < 0.0 ? psi + 2.0 * SL_PI : psi;
+    return SL_OK;
+}

@@ -399,6 +399,19 @@ int sl_ring_read_condensed(sl_ring_t *ring, const char *path, const char *angles
 int sl_ring_condensed_bolt_forces(const sl_ring_t *ring, const sl_raceway_model_t *m, double angle, const double *g,
                                   double *force, double *force_max, double *psi_max, sl_diag_t *diag);
 
+/* Lift-off of the mounting face of a level-2 ring at its bolt block's bolts (force: B working forces,
+ * sl_ring_condensed_bolt_forces, the ring's structure turned by angle): as sl_ring_lift_off, bolt b
+ * lifts where its residual clamp load F_KR = FM,min - FZ - (1 - Phi) F_b <= 0 (VDI 2230 R5/R10), that
+ * is F_b >= f_open = (FM,min - FZ) / (1 - Phi); each bolt stands for its share of the circumference,
+ * half the gaps to its neighbours (2 pi / B for evenly spaced bolts).  *arc the lifted bolts' shares
+ * (rad, 0: closed), *span the longest run of neighbouring lifted bolts (rad), *centre the most loaded
+ * bolt's angle in the load frame (theta_b - angle, 0 ... 2 pi).  The block is the FE model's linear
+ * statics: where the face opens the forces are not redistributed (that needs a contact in compression
+ * only, which a linear matrix cannot iterate).  SL_EINVAL for a ring without a bolt block or a
+ * non-finite f_open. */
+int sl_ring_condensed_lift_off(const sl_ring_t *ring, double angle, const double *force, double f_open, double *arc,
+                               double *span, double *centre, sl_diag_t *diag);
+
 /* A bearing's structure as the duty cycle gives it (<raceway><structure>): both rings, the files
  * of condensed matrices (read at sl_ring_structure_model) and the maker's deflection limit. */
 typedef struct {

@@ -330,7 +330,10 @@ static void write_flexible_json(json_t *j, const sl_sizing_t *s)
             json_quantity(j, "opening_force", s->bolt_lift_open[k], 1.0, "N", 1, ", ");
             json_field(j, "force", s->bolt_lift_force[k], "N", ", ");
             json_field(j, "force_linear", s->bolt_lift_force_linear[k], "N", ", ");
-            fprintf(f, "\"iterated\": %s}}", s->bolt_lift_iterated[k] ? "true" : "false");
+            fprintf(f, "\"iterated\": %s", s->bolt_lift_iterated[k] ? "true" : "false");
+            if (s->bolt_lift_block[k]) /* a condensed ring's bolt block: linear, an open face not redistributed */
+                fprintf(f, ", \"redistribution_verified\": %s", s->bolt_lift_arc[k] > 0.0 ? "false" : "true");
+            fprintf(f, "}}");
         } else {
             fprintf(f, "null}");
         }
