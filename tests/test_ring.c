@@ -1112,13 +1112,14 @@ static void test_lift_off(void)
 /* the face's lift-off at a condensed ring's bolt block (ring.h sl_ring_condensed_lift_off), by hand:
  * five bolts at 0, 45, 90, 180 and 270 deg stand for half the gaps to their neighbours, 67.5, 45,
  * 67.5, 90 and 90 deg (summing to 360); a bolt lifts at F >= f_open (VDI 2230 R5's F_KR <= 0).  The
- * bolts at 270, 0 and 45 deg lifted are one run across 0 deg of 90 + 67.5 + 45 = 202.5 deg; with the
- * one at 180 deg too the arc is 292.5 deg, the run still 202.5; the most loaded bolt's angle in the
- * load frame is its angle less the structure's turn. */
+ * bolts at 270, 0 and 90 deg lifted: two runs, 270 and 0 across 0 deg (90 + 67.5 = 157.5 deg) and 90
+ * alone (67.5), an arc of 225 deg; with the one at 180 deg too, the runs join: 90, 180, 270, 0, one
+ * run of 315 deg; the most loaded bolt's angle in the load frame is its angle less the structure's
+ * turn. */
 static void test_condensed_lift_off(void)
 {
     double ang[5] = {0.0, 0.25 * PI, 0.5 * PI, PI, 1.5 * PI}, arc, span, centre;
-    double f[5] = {30e3, 25e3, 10e3, 5e3, 21e3}, open = 20e3, deg = PI / 180.0;
+    double f[5] = {30e3, 10e3, 25e3, 5e3, 21e3}, open = 20e3, deg = PI / 180.0;
     sl_ring_t r;
     sl_diag_t d;
     memset(&r, 0, sizeof r);
@@ -1129,13 +1130,13 @@ static void test_condensed_lift_off(void)
     CHECK(sl_ring_condensed_lift_off(&r, 0.0, f, NAN, &arc, &span, &centre, &d) == SL_EINVAL);
     CHECK_CONTAINS(d.message, "opening force");
     CHECK(sl_ring_condensed_lift_off(&r, 0.0, f, open, &arc, &span, &centre, NULL) == SL_OK);
-    CHECK_CLOSE(arc, 202.5 * deg, 1e-12, 0);
-    CHECK_CLOSE(span, 202.5 * deg, 1e-12, 0);
+    CHECK_CLOSE(arc, 225.0 * deg, 1e-12, 0);
+    CHECK_CLOSE(span, 157.5 * deg, 1e-12, 0);
     CHECK(centre == 0.0);
-    f[3] = 40e3; /* the bolt at 180 deg lifts too, apart from the run, and is the most loaded */
+    f[3] = 40e3; /* the bolt at 180 deg lifts too, joins the runs and is the most loaded */
     CHECK(sl_ring_condensed_lift_off(&r, 0.25 * PI, f, open, &arc, &span, &centre, NULL) == SL_OK);
-    CHECK_CLOSE(arc, 292.5 * deg, 1e-12, 0);
-    CHECK_CLOSE(span, 202.5 * deg, 1e-12, 0);
+    CHECK_CLOSE(arc, 315.0 * deg, 1e-12, 0);
+    CHECK_CLOSE(span, 315.0 * deg, 1e-12, 0);
     CHECK_CLOSE(centre, 0.75 * PI, 1e-12, 0);
     CHECK(sl_ring_condensed_lift_off(&r, 0.0, f, 41e3, &arc, &span, &centre, NULL) == SL_OK && arc == 0.0 && span == 0.0);
     CHECK(sl_ring_condensed_lift_off(&r, 0.0, f, 0.0, &arc, &span, &centre, NULL) == SL_OK);
