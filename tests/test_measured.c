@@ -84,6 +84,38 @@ static void setup(sl_measured_t *m, const char *path)
     snprintf(m->path, sizeof m->path, "%s", path);
 }
 
+/* which lambdas the loader takes (sl_measured_set_lambda_sources, printed by the report): the rule
+ * of slewlife-case(5), "Fa, Fr, M at angle psi become lambda1 = Fr, lambda2 = 0, lambda3 = -Fa,
+ * lambda4 = -M sin psi, lambda5 = M cos psi", psi = 0 without an M-angle column; lambda columns
+ * give all five */
+static void test_lambda_sources(void)
+{
+    static const struct {
+        const char *columns[8];
+        sl_lambda_source_t want[5];
+    } t[] = {
+        {{"t", "q1", "Fa", "Fr", "M", NULL},
+         {SL_LAMBDA_IS_FR, SL_LAMBDA_ZERO, SL_LAMBDA_GIVEN, SL_LAMBDA_ZERO, SL_LAMBDA_IS_M}},
+        {{"t", "q1", "Fa", "Fr", "M", "M-angle", NULL},
+         {SL_LAMBDA_IS_FR, SL_LAMBDA_ZERO, SL_LAMBDA_GIVEN, SL_LAMBDA_GIVEN, SL_LAMBDA_GIVEN}},
+        {{"t", "q1", "lambda1", "lambda2", "lambda3", "lambda4", "lambda5", NULL},
+         {SL_LAMBDA_GIVEN, SL_LAMBDA_GIVEN, SL_LAMBDA_GIVEN, SL_LAMBDA_GIVEN, SL_LAMBDA_GIVEN}},
+    };
+    for (size_t k = 0; k < sizeof t / sizeof t[0]; k++) {
+        sl_measured_t m;
+        setup(&m, "unused.csv");
+        for (size_t j = 0; t[k].columns[j]; j++)
+            add_column(&m, t[k].columns[j], t[k].columns[j], "");
+        for (int i = 0; i < 5; i++)
+            m.lambda_source[i] = (sl_lambda_source_t)99; /* every one must be set */
+        sl_diag_t d;
+        CHECK(sl_measured_check_columns(&m, "case.xml", &d) == SL_OK);
+        sl_measured_set_lambda_sources(&m);
+        for (int i = 0; i < 5; i++)
+            CHECK(m.lambda_source[i] == t[k].want[i]);
+    }
+}
+
 /* Fa, Fr, M with the moment's direction, in kN and kN m; q1 a quadratic in time on unequal steps */
 static void test_loads_mapping(void)
 {
@@ -802,6 +834,7 @@ int main(void)
     snprintf(cmd, sizeof cmd, "mkdir -p %s", dir);
     if (system(cmd) != 0)
         return 1;
+    test_lambda_sources();
     test_loads_mapping();
     test_lambda_mapping();
     test_refusals();

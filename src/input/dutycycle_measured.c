@@ -114,6 +114,7 @@ int dcx_read_measured(loader_t *ld, const xmlNode *node, sl_cycle_t *cy, sl_meas
     sl_diag_t d;
     if (sl_measured_check_columns(m, ld->path, &d) != SL_OK)
         return dcx_fail(ld, node, "%s", d.message);
+    sl_measured_set_lambda_sources(m); /* which lambdas the columns give, which are taken: the report prints it */
     if ((st = ld->light_measured ? sl_measured_open_light(m, ld->diag) : sl_measured_scan(m, ld->diag)) != SL_OK)
         return st; /* the diagnostic names the measured file and its line */
     if (ld->samples + (double)m->n_samples > (double)SL_DUTYCYCLE_MAX_SAMPLES + 1.0)

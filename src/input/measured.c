@@ -161,6 +161,25 @@ int sl_measured_check_columns(const sl_measured_t *m, const char *case_path, sl_
     return SL_OK;
 }
 
+void sl_measured_set_lambda_sources(sl_measured_t *m)
+{
+    int lambdas = 0, angle = 0;
+    for (size_t k = 0; k < m->n_columns; k++) {
+        lambdas |= m->column[k].kind == SL_MQ_LAMBDA;
+        angle |= m->column[k].kind == SL_MQ_M_ANGLE;
+    }
+    for (int i = 0; i < 5; i++)
+        m->lambda_source[i] = SL_LAMBDA_GIVEN;
+    if (lambdas)
+        return;
+    m->lambda_source[0] = SL_LAMBDA_IS_FR; /* loads_of_row: lambda1 = Fr, its direction not measured */
+    m->lambda_source[1] = SL_LAMBDA_ZERO;  /* lambda2 = 0 */
+    if (!angle) {
+        m->lambda_source[3] = SL_LAMBDA_ZERO; /* psi = 0: lambda4 = -M sin 0 */
+        m->lambda_source[4] = SL_LAMBDA_IS_M; /* lambda5 = M cos 0 */
+    }
+}
+
 int sl_measured_has_signal(const sl_measured_t *m, const char *signal)
 {
     sl_signal_t s; /* the one table of names, kernel/signals.c */

@@ -54,6 +54,17 @@ typedef enum {
     SL_MQ_Q, SL_MQ_QD1, SL_MQ_JOINT_FORCE /* index: the joint, 0-based */
 } sl_measured_kind_t;
 
+/* Where a measured cycle's ring load lambda_(i+1) comes from, the loader's rule where the file
+ * gives F_a, F_r and M instead of lambda1..5 (measured.c's loads_of_row): F_r's direction is not
+ * measured, so lambda1 = F_r and lambda2 = 0 (F_r along O*xi*); without an M-angle column
+ * lambda4 = 0 and lambda5 = M (M about O*eta*); lambda3 = -F_a always measured. */
+typedef enum {
+    SL_LAMBDA_GIVEN = 0, /* computed by the kernel, a lambda column, -F_a, or M at its measured angle */
+    SL_LAMBDA_IS_FR,     /* = F_r as measured, along O*xi* */
+    SL_LAMBDA_ZERO,      /* 0 taken, not measured */
+    SL_LAMBDA_IS_M       /* = M as measured, about O*eta* */
+} sl_lambda_source_t;
+
 typedef struct {
     sl_measured_kind_t kind;
     size_t index;
@@ -73,6 +84,7 @@ typedef struct {
     size_t n_joints;
     size_t n_columns;
     sl_measured_column_t column[SL_MEASURED_MAX_COLUMNS];
+    sl_lambda_source_t lambda_source[5]; /* set by sl_measured_set_lambda_sources (the loader) */
     /* from sl_measured_scan */
     size_t n_samples;
     double t_first, t_last;     /* s */
@@ -91,6 +103,10 @@ int sl_measured_column_kind(const char *quantity, size_t n_joints, sl_measured_c
 /* Check the set of columns (t; Fa, Fr, M or lambda1..5, not both; q1; each once): SL_OK or
  * SL_EINVAL naming what is missing or twice (diag's file: the case, line 0). */
 int sl_measured_check_columns(const sl_measured_t *m, const char *case_path, sl_diag_t *diag);
+
+/* m->lambda_source from the columns (checked): every lambda given where the file has lambda
+ * columns, else the rule of sl_lambda_source_t, M at its angle where M-angle is a column. */
+void sl_measured_set_lambda_sources(sl_measured_t *m);
 
 /* Read the whole file once: its units, every row's checks, the number of samples, the first
  * and last time and the SHA-256 of its bytes.  Errors name the file and the line (CSV) or the

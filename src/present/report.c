@@ -616,7 +616,11 @@ static double measured_note(doc_t *d, double y, const sl_measured_t *ms, size_t 
     return y + sl_text(d->cr, MARGIN, y, text, 7.5, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 3.0;
 }
 
-static int lambda_given(const sl_dutycycle_t *dc, size_t c, int i);
+/* where lambda_(i+1) of cycle c comes from: the loader's rule for a measured cycle (measured.h) */
+static sl_lambda_source_t lambda_source(const sl_dutycycle_t *dc, size_t c, int i)
+{
+    return dc->measured && dc->measured[c].present ? dc->measured[c].lambda_source[i] : SL_LAMBDA_GIVEN;
+}
 
 static double page_summary(doc_t *d)
 {
@@ -657,8 +661,9 @@ static double page_summary(doc_t *d)
     }
 
     y = rpt_heading(d, y + 4.0, "Peak values");
-    /* a measured cycle's lambdas that the loader took (lambda_given): marked in their row */
-    static const char *const taken[5] = {" (= F<sub>r</sub>)", " (0 taken)", "", " (0 taken)", " (= M)"};
+    /* a measured cycle's lambdas that the loader took (lambda_source): marked in their row */
+    static const char *const taken[] = {[SL_LAMBDA_GIVEN] = "", [SL_LAMBDA_IS_FR] = " (= F<sub>r</sub>)",
+                                        [SL_LAMBDA_ZERO] = " (0 taken)", [SL_LAMBDA_IS_M] = " (= M)"};
     int fr_taken = 0, m_taken = 0; /* lambda1-2 (F_r's direction), lambda4-5 (M's angle) */
     for (size_t c = 0; c < dc->n_cycles; c++) {
         const sl_cycle_result_t *h = &d->in->cycle[c];
@@ -676,8 +681,9 @@ static double page_summary(doc_t *d)
             char (*row)[48] = &text[(s + 1) * 5];
             char vals[4][32];
             if (s < 9) {
-                int took = s >= 1 && s <= 5 && taken[s - 1][0] && !lambda_given(dc, c, (int)s - 1);
-                snprintf(row[0], 48, "%s%s", names[s], took ? taken[s - 1] : "");
+                sl_lambda_source_t src = s >= 1 && s <= 5 ? lambda_source(dc, c, (int)s - 1) : SL_LAMBDA_GIVEN;
+                int took = src != SL_LAMBDA_GIVEN;
+                snprintf(row[0], 48, "%s%s", names[s], taken[src]);
                 fr_taken |= took && s <= 2;
                 m_taken |= took && s >= 4;
                 extremes(&h->peak[first + s], 1e-3, vals);
@@ -776,34 +782,21 @@ void rpt_trace_plot(doc_t *d, size_t c, double y, const char *title, const char 
     free(v);
 }
 
-/* the ring forces of a measured cycle whose file gives F_a, F_r and M (no lambda columns): which
- * lambdas are the loader's assumption (measured.c: F_r along O*xi*, lambda1 = F_r, lambda2 = 0; M at
- * the measured angle psi, lambda4 = -M sin psi, lambda5 = M cos psi, else psi = 0: lambda4 = 0,
- * lambda5 = M).  1 when lambda_(i+1) of cycle c is what the kernel computed or a column gave. */
-static int lambda_given(const sl_dutycycle_t *dc, size_t c, int i)
-{
-    const sl_measured_t *m = dc->measured && dc->measured[c].present ? &dc->measured[c] : NULL;
-    int lambda = 0, angle = 0;
-    for (size_t k = 0; m && k < m->n_columns; k++) {
-        lambda |= m->column[k].kind == SL_MQ_LAMBDA && m->column[k].index == (size_t)i;
-        angle |= m->column[k].kind == SL_MQ_M_ANGLE;
-    }
-    return !m || lambda || (i >= 3 && angle);
-}
-
 /* the title of cycle c's plot of lambda_(i+1) (what, its paper figure), or of the assumption that
- * stands for it on a measured cycle without it (lambda_given) */
+ * stands for it on a measured cycle without it (lambda_source; a zero is a force's or a moment's) */
 static void lambda_title(const doc_t *d, size_t c, int i, const char *nm, const char *what, char *buf, size_t size)
 {
-    static const char *const assumed[5] = {
-        "= F<sub>r</sub> as measured, along O*ξ* (its direction is not in the file)",
-        "= 0 taken, not measured (F<sub>r</sub>'s direction is not in the file: F<sub>r</sub> along O*ξ*)", "",
-        "= 0 taken, not measured (no angle of M in the file: M about O*η*)",
-        "= M as measured, about O*η* (no angle of M in the file)"};
-    if (lambda_given(d->in->dutycycle, c, i) || !assumed[i][0])
+    sl_lambda_source_t src = lambda_source(d->in->dutycycle, c, i);
+    const char *assumed =
+        src == SL_LAMBDA_IS_FR ? "= F<sub>r</sub> as measured, along O*ξ* (its direction is not in the file)"
+        : src == SL_LAMBDA_IS_M ? "= M as measured, about O*η* (no angle of M in the file)"
+        : src == SL_LAMBDA_ZERO && i < 3 ? "= 0 taken, not measured (F<sub>r</sub>'s direction is not in the file: "
+                                           "F<sub>r</sub> along O*ξ*)"
+        : src == SL_LAMBDA_ZERO ? "= 0 taken, not measured (no angle of M in the file: M about O*η*)" : NULL;
+    if (!assumed)
         snprintf(buf, size, "<b>%s</b> — λ<sub>%d</sub>, %s", nm, i + 1, what);
     else
-        snprintf(buf, size, "<b>%s</b> — λ<sub>%d</sub> %s", nm, i + 1, assumed[i]);
+        snprintf(buf, size, "<b>%s</b> — λ<sub>%d</sub> %s", nm, i + 1, assumed);
 }
 
 static void pages_cycle(doc_t *d, size_t c, int outline_parent)
