@@ -348,6 +348,10 @@ set_tests_properties(pieces_known PROPERTIES LABELS cli)
 add_test(NAME matrix COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_matrix.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(matrix PROPERTIES LABELS cli)
+# its two flexible-ring structures (a condensed ring's bolt block, a radial bed): run, merge, sweep
+add_test(NAME matrix_rings COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_matrix_rings.sh $<TARGET_FILE:slewlife>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(matrix_rings PROPERTIES LABELS cli)
 # the test suite's own rules (issue 29): every test has a label (test_labels.sh, which reads
 # ctest's listing of this folder), every line of tests/mutations.txt matches its file exactly once
 add_test(NAME labels COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_labels.sh ${CMAKE_CTEST_COMMAND} ${CMAKE_BINARY_DIR}
