@@ -28,4 +28,10 @@ for c in $cmds; do
 done
 # the examples name files an installed user has
 sed -n '/^EXAMPLES/,/^[A-Z]/p' "$T/slewlife.txt" | grep -E '(cases|tests)/[a-z]' && bad "slewlife.1: EXAMPLES name files of the source tree" || ok
+# reports/README.md names every output file that slewlife-results(5) lists (generated from what
+# the program writes), as CASE-NAME (run) or BASE-NAME (the studies)
+for f in $(sed -n 's/^\.I \\%BASE\\-\(.*\)$/\1/p' src/cli/slewlife-results.5 | sed 's/\\-/-/g'); do
+  grep -q -- "-$f\`" reports/README.md && ok || bad "reports/README.md does not name the output file BASE-$f"
+done
+[ "$(sed -n 's/^\.I \\%BASE\\-//p' src/cli/slewlife-results.5 | wc -l)" -ge 15 ] && ok || bad "slewlife-results.5: its file list was not read"
 check_report test_docs
