@@ -4,7 +4,7 @@
 # from standards/results.schema.json and the CSV files the program writes (slewlife-case(5),
 # from the schema, is checked by readme_reference), and all three pages render without a
 # warning (groff -ww, man --warnings), each command of slewlife(1) on a synopsis line of its own
-# and under a heading of its own.
+# and under a heading of its own, every long option of every command's --help on the page.
 # usage: test_docs.sh SLEWLIFE   (run from the source folder)
 set -u
 S=$1
@@ -26,6 +26,14 @@ for c in $cmds; do
   sed -n '/^SYNOPSIS/,/^DESCRIPTION/p' "$T/slewlife.txt" | grep -q "^       slewlife $c\b" && ok || bad "slewlife.1: SYNOPSIS has no line of its own for $c"
   sed -n '/^COMMANDS/,/^OPTIONS/p' "$T/slewlife.txt" | grep -q "^       $c\b" && ok || bad "slewlife.1: COMMANDS has no heading for $c"
 done
+# every long option of every command's --help is in slewlife(1) (the page is written by hand: an
+# option added to the program and not to the page fails here)
+for c in $cmds; do
+  for o in $("$S" "$c" --help 2>&1 | grep -o -- '--[a-z][a-z-]*' | sort -u); do
+    grep -q -- "$o\b" "$T/slewlife.txt" && ok || bad "slewlife.1 does not name $c's option $o"
+  done
+done
+"$S" run --help 2>&1 | grep -q -- '--state' && ok || bad "run --help lists no --state (the options were not read)"
 # the examples name files an installed user has
 sed -n '/^EXAMPLES/,/^[A-Z]/p' "$T/slewlife.txt" | grep -E '(cases|tests)/[a-z]' && bad "slewlife.1: EXAMPLES name files of the source tree" || ok
 # reports/README.md names every output file that slewlife-results(5) lists (generated from what
