@@ -33,6 +33,8 @@
 #define SL_CHECK_RACEWAY_PRESSURE "raceway_pressure"     /* (p_lim/p_max)^3 against the required safety */
 #define SL_CHECK_RACEWAY_TRUNCATION "raceway_truncation" /* reach of the ellipse over the edge angle, rad */
 #define SL_CHECK_RACEWAY_CASE_DEPTH "raceway_case_depth" /* required hardening depth against the given, m */
+#define SL_CHECK_STRUCTURE_DEFLECTION "structure_deflection" /* a ring's seat deflection against the maker's, m
+                                                             (the flexible rings, sl_raceway_pass_flexible) */
 
 /* the hydraulic cylinders (hydraulics.h) */
 #define SL_CHECK_CYLINDER_PRESSURE "cylinder_pressure" /* peak pressure of a cylinder against its relief pressure */

@@ -381,10 +381,9 @@ void sl_raceway_pass_free(sl_raceway_pass_t *p);
  * the rigid truncation point solved again on the flexible rings (ring.h); pressure and peak become
  * the candidates governing there (a structure may move them: a note names both points), the
  * truncation point the largest reach among them, the case-core check redone at peak, the check
- * structure_deflection added (not verified without the maker's permissible deflection).  Called by
+ * structure_deflection added (checks.h; not verified without the maker's permissible deflection).  Called by
  * sl_raceway_pass_finish before the raceway's checks; a no-op without a structure.  A point the
  * rigid screen ranks below the candidates is not re-solved. */
-#define SL_CHECK_STRUCTURE_DEFLECTION "structure_deflection" /* a ring's seat deflection against the maker's, m */
 int sl_raceway_pass_flexible(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag);
 
 /* The fixing bolts' working force on the flexible rings of the bearing's <structure> (ring.h
