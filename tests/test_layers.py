@@ -7,7 +7,9 @@
 # Reference: the DEPENDS lists of CMakeLists.txt, the stages' declared interface.
 # And no stage but the analysis reads a candidate's workspace (sizing.h sl_sizing_t.work): the
 # presenters get the product only; and no function takes the case (sl_dutycycle_t, 45 kB), a
-# candidate's sizing or a run by value.
+# candidate's sizing or a run by value.  And one home per fact (issue 29): the check identifiers
+# are defined in analysis/checks.h alone, pi, steel's Young's modulus and the turning threshold
+# are written as numbers in base/base.h alone (SL_PI, SL_STEEL_YOUNGS_MODULUS, SL_TURNING_RATE).
 # Bad input first: the parser is checked on a made-up CMake text and a made-up include.
 import os
 import re
@@ -21,6 +23,17 @@ INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 WORK = re.compile(r"(?:\.|->)work\.\w+")
 # a parameter of one of the large records by value (the case is 45 kB): they are passed by pointer
 BY_VALUE = re.compile(r"(?:[(,]|^)[ \t]*(?:const[ \t]+)?(sl_dutycycle_t|sl_sizing_t|sl_run_t)[ \t]+\w+[ \t]*(?:\[[^]]*\])?[ \t]*[,)]", re.M)
+# one home per fact: (what, the pattern of a second home, the one file that may hold it)
+ONE_HOME = (
+    ("a check identifier", re.compile(r"#\s*define\s+SL_CHECK_\w+\s"), os.path.join("analysis", "checks.h")),
+    ("pi", re.compile(r"\b3\.14159|\b6\.283[0-9]|#\s*define\s+\w*PI\b"), os.path.join("base", "base.h")),
+    ("steel's Young's modulus", re.compile(r"\b20[78](?:\.0*)?e9\b|\b20[78](?:\.0*)?e3\b|\b2\.0[78]e11\b"),
+     os.path.join("base", "base.h")),
+    # the turning threshold: a slew rate (qd1, omega, w, rate, speed) compared with 1e-6 rad/s
+    ("the turning threshold",
+     re.compile(r"#\s*define\s+\w*TURNING\w*\s|fabs\(\s*(?:qd\w*|omega\w*|w|rate\w*|speed\w*)\s*\)\s*[<>]=?\s*1e-0?6\b"),
+     os.path.join("base", "base.h")),
+)
 
 
 def stages_of(cmake):
@@ -96,6 +109,22 @@ def by_value(src):
     return bad
 
 
+def second_homes(src):
+    """(file, what) of every fact written outside its one home (ONE_HOME)"""
+    bad = []
+    for stage in sorted(os.listdir(src)):
+        folder = os.path.join(src, stage)
+        if not os.path.isdir(folder):
+            continue
+        for f in sorted(os.listdir(folder)):
+            if f.endswith(".c") or f.endswith(".h"):
+                name = os.path.join(stage, f)
+                with open(os.path.join(folder, f), encoding="utf-8") as fp:
+                    text = fp.read()
+                bad += [(name, what) for what, pattern, home in ONE_HOME if name != home and pattern.search(text)]
+    return bad
+
+
 def self_test(tmp):
     """the checker on made-up input: a missing DEPENDS is refused, an upward include is found"""
     try:
@@ -129,6 +158,13 @@ def self_test(tmp):
     found = [x for x in by_value(tmp) if x[0].endswith("v.c")]
     if found != [(os.path.join("high", "v.c"), "sl_sizing_t"), (os.path.join("high", "v.c"), "sl_run_t")]:
         return "the parameters by value of the made-up tree: found %r" % found
+    with open(os.path.join(tmp, "high", "h.c"), "w", encoding="utf-8") as fp:
+        fp.write('#define SL_CHECK_X "x"\nstatic const double e = 208e9, w = 6.2832;\nif (fabs(qd1) > 1e-6) {}\n')
+    found = second_homes(tmp)
+    want = [(os.path.join("high", "h.c"), w) for w in ("a check identifier", "pi", "steel's Young's modulus",
+                                                        "the turning threshold")]
+    if found != want:
+        return "the second homes of the made-up tree: found %r" % found
     return None
 
 
@@ -160,7 +196,12 @@ def main():
         print("not ok - src/%s takes a %s by value: pass a pointer (const unless the callee changes it)" % (f, ty))
     if not copies:
         print("ok - no function of src/ takes the case, a sizing or a run by value")
-    return 1 if bad or readers or copies else 0
+    homes = second_homes(os.path.join(root, "src"))
+    for f, what in homes:
+        print("not ok - src/%s writes %s outside its one home (test_layers.py ONE_HOME)" % (f, what))
+    if not homes:
+        print("ok - check identifiers, pi, steel's Young's modulus and the turning threshold each in one home")
+    return 1 if bad or readers or copies or homes else 0
 
 
 if __name__ == "__main__":
