@@ -5,7 +5,8 @@
 # standards/results.schema.json, the cylinders' CSVs are there and their check agrees with the
 # JSON, a relief pressure below the peak fails the run (exit 1, named); the envelope's usage
 # errors (exit 2), its three outputs, a PDF of two pages, byte-identical with
-# SOURCE_DATE_EPOCH, and its design cases pasted into the case pass `slewlife validate`.
+# SOURCE_DATE_EPOCH, and its design cases pasted into the case pass `slewlife validate`; a
+# measured cycle gets no full-rate cylinders CSV.
 # The figures themselves are checked in test_hydraulics.c and test_envelope.c.
 # usage: test_hydraulics_cli.sh path/to/slewlife   (from the source folder)
 set -u
@@ -48,7 +49,20 @@ expect_status 2 "envelope without --joint" "$SL" envelope "$CASE" -o "$T/e/x"
 expect_status 2 "envelope of an unknown joint" "$SL" envelope "$CASE" --joint arm=0:1:3 -o "$T/e/x"
 grep -q "no body is named 'arm'" "$T/err" && ok || bad "the unknown joint is not named"
 expect_status 2 "envelope with a bad count" "$SL" envelope "$CASE" --joint boom=0:1:0 -o "$T/e/x"
-[ ! -e "$T/e" ] && ok || bad "a refused envelope left outputs"
+[ ! -e "$T/e" ] && ok || bad "a refused envelope left outputs"# a measured history with cylinders: the file has no joint motion for the pins, so the analysis
+# computes no cylinder on it (hydraulics.h sl_hydraulics_takes) and no full-rate cylinders CSV
+# of that cycle is written (it was the kernel's, run on a history it does not have)
+mkdir -p "$T/w/cases"
+awk '/^#/ || /^[a-z]/ { print; next } { if (k++ % 5 == 0) print }' cases/excavator-measured.csv >"$T/w/cases/excavator-measured.csv"
+awk '/<body name="boom"/ { b = 1 } { print }
+     /<inertia / && b { print "      <cylinder name=\"boom\" bore=\"120\" rod=\"85\" count=\"2\" unit=\"mm\" relief-pressure=\"34.3\" pressure-unit=\"MPa\"><parent-pin>0 0.4 -0.8</parent-pin><child-pin>0 2.5 0.4</child-pin></cylinder>"; b = 0 }' \
+  cases/excavator-measured.xml | sed 's/step="0.01"/step="0.05"/' >"$T/w/cases/mc.xml"
+grep -q '<cylinder name="boom"' "$T/w/cases/mc.xml" && ok || bad "the measured case with a cylinder was not made"
+"$SL" run -q "$T/w/cases/mc.xml" -o "$T/mc/m.pdf" >"$T/out" 2>"$T/err"; st=$?
+[ "$st" -le 1 ] && [ -s "$T/mc/m.json" ] && [ -s "$T/mc/m-site-record-loads.csv" ] && ok || { bad "the measured case with a cylinder: exit $st"; cat "$T/err" >&2; }
+[ ! -e "$T/mc/m-site-record-cylinders.csv" ] && ok || bad "a measured cycle got a full-rate cylinders CSV"
+grep -q 'site-record-cylinders.csv' "$T/mc/m.json" && bad "the JSON lists a measured cycle's cylinders CSV" || ok
+
 expect_status 0 "envelope" "$SL" envelope "$CASE" --joint boom=-0.8:0.9:6 --joint stick=-0.1:1.3:5 \
   --joint bucket=-2.4:0.2:5 --speed 2 -o "$T/e/a"
 for f in a-envelope.csv a-envelope-loadcases.xml a-envelope.pdf; do

@@ -329,6 +329,8 @@ int sl_report_hydraulics_tables(const sl_report_t *in, const char *base, sl_diag
     int st = write_summary(in, base, diag);
     const sl_dutycycle_t *dc = in->dutycycle;
     for (size_t c = 0; st == SL_OK && c < dc->n_cycles; c++) {
+        if (!sl_hydraulics_takes(dc, c))
+            continue; /* a measured history: no joint motion for the pins, its cylinders not computed */
         if (sl_cycle_sample_count(&dc->cycle[c]) > 1000000UL)
             continue; /* a long cycle: its traces are on the page, its full-rate CSV would be gigabytes */
         char path[4200];
