@@ -4,7 +4,8 @@
  * and the degree (pi/180 rad) of table 8, the tonne (1e3 kg).  Bad input first: a unit of
  * another kind (a pressure in mm, a force in deg) is no unit (factor 0).  Then every unit the
  * case schema enumerates (standards/dutycycle.xsd, its *Unit simple types, read here) is in
- * the table under the kind its readers ask for, so the schema and the table cannot drift. */
+ * the table under the kind its readers ask for, so the schema and the table cannot drift.  The
+ * names a message lists come from the table (sl_unit_names). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,8 +36,37 @@ static int check_schema_type(const char *xsd, const char *type, sl_unit_kind_t k
     return n;
 }
 
+/* the names a message lists (sl_unit_names): bad input first (no kind, no room), then the force's
+ * three of the SI brochure (N, kN, MN), cut to the buffer, and every name listed of every kind
+ * a unit of that kind */
+static void test_names(void)
+{
+    char buf[256] = "x";
+    sl_unit_names(SL_UNIT_KINDS, buf, sizeof buf);
+    CHECK(strcmp(buf, "") == 0);
+    sl_unit_names(SL_UNIT_FORCE, buf, 0); /* no room: buf untouched */
+    CHECK(strcmp(buf, "") == 0);
+    sl_unit_names(SL_UNIT_FORCE, buf, sizeof buf);
+    CHECK(strcmp(buf, "N, kN, MN") == 0);
+    sl_unit_names(SL_UNIT_TIME, buf, sizeof buf);
+    CHECK(strcmp(buf, "s, ms") == 0);
+    sl_unit_names(SL_UNIT_FORCE, buf, 5);
+    CHECK(strlen(buf) == 4 && strncmp(buf, "N, k", 4) == 0);
+    for (int kind = 0; kind < SL_UNIT_KINDS; kind++) {
+        sl_unit_names((sl_unit_kind_t)kind, buf, sizeof buf);
+        int n = 0;
+        for (char *name = strtok(buf, ","); name; name = strtok(NULL, ",")) {
+            name += name[0] == ' ';
+            CHECK(sl_unit_factor((sl_unit_kind_t)kind, name) > 0.0);
+            n++;
+        }
+        CHECK(n >= 2); /* every kind has at least two spellings */
+    }
+}
+
 int main(void)
 {
+    test_names();
     /* bad input: the wrong kind, an unknown spelling, an empty name, no kind */
     CHECK(sl_unit_factor(SL_UNIT_PRESSURE, "mm") == 0.0);
     CHECK(sl_unit_factor(SL_UNIT_FORCE, "deg") == 0.0);

@@ -6,6 +6,7 @@
 #include "base.h"
 
 #include <stddef.h>
+#include <stdio.h>
 #include <string.h>
 
 typedef struct {
@@ -45,4 +46,20 @@ double sl_unit_factor(sl_unit_kind_t kind, const char *name)
         if (units[k].kind == kind && strcmp(units[k].name, name) == 0)
             return units[k].factor;
     return 0.0;
+}
+
+void sl_unit_names(sl_unit_kind_t kind, char *buf, size_t size)
+{
+    size_t n = 0;
+    if (size == 0)
+        return;
+    buf[0] = '\0';
+    for (size_t k = 0; k < sizeof units / sizeof units[0]; k++) {
+        if (units[k].kind != kind)
+            continue;
+        int w = snprintf(buf + n, size - n, "%s%s", n ? ", " : "", units[k].name);
+        if (w < 0 || (size_t)w >= size - n)
+            return; /* cut: buf holds what fitted */
+        n += (size_t)w;
+    }
 }

@@ -7,6 +7,8 @@
 #ifndef SL_UNITS_H
 #define SL_UNITS_H
 
+#include <stddef.h>
+
 typedef enum {
     SL_UNIT_LENGTH,        /* m */
     SL_UNIT_AREA,          /* m² */
@@ -29,5 +31,9 @@ typedef enum {
 /* The SI factor of the unit spelled name for a quantity of kind: a value v in name is
  * v * factor in SI.  0 when name is no unit of that kind (or kind is out of range). */
 double sl_unit_factor(sl_unit_kind_t kind, const char *name);
+
+/* The spellings of kind in the table's order, ", " between them, into buf (cut at size - 1
+ * characters; "" when kind is out of range): what a message lists as the units allowed. */
+void sl_unit_names(sl_unit_kind_t kind, char *buf, size_t size);
 
 #endif

@@ -86,18 +86,19 @@ static dim_t column_dim(const sl_measured_column_t *c)
     }
 }
 
-static const char *dim_units(dim_t d)
+static const sl_unit_kind_t dim_kind[] = {SL_UNIT_TIME, SL_UNIT_FORCE, SL_UNIT_MOMENT, SL_UNIT_ANGLE, SL_UNIT_RATE};
+
+/* the units of dimension d as a message lists them (the one unit table, base/units.c) */
+static const char *dim_units(dim_t d, char *buf, size_t size)
 {
-    static const char *const text[] = {"s, ms", "N, kN, MN", "N·m, kN·m, MN·m (or N m, Nm, kN m, kNm, ...)",
-                                       "rad, mrad, deg", "rad/s, rad_s, deg/s"};
-    return text[d];
+    sl_unit_names(dim_kind[d], buf, size);
+    return buf;
 }
 
 /* the SI factor of unit for dimension d, 0 when it is not one of its units */
 static double unit_scale(dim_t d, const char *u)
 {
-    static const sl_unit_kind_t kind[] = {SL_UNIT_TIME, SL_UNIT_FORCE, SL_UNIT_MOMENT, SL_UNIT_ANGLE, SL_UNIT_RATE};
-    return sl_unit_factor(kind[d], u); /* the one unit table, base/units.c */
+    return sl_unit_factor(dim_kind[d], u); /* the one unit table, base/units.c */
 }
 
 /* the column's scale from its unit (given in the case, else the file's unit: NULL or "" when
@@ -107,9 +108,10 @@ int sl_measured_unit(sl_measured_column_t *c, const char *file_unit, int suffix,
 {
     dim_t d = column_dim(c);
     int given = c->unit[0] != '\0', in_file = file_unit && file_unit[0];
+    char units[160];
     if (!given && !in_file)
         return sl_diag_set(diag, SL_EINVAL, path, line, "column '%s' (%s): no unit: give <column unit=...> (%s)",
-                           c->name, c->quantity, dim_units(d));
+                           c->name, c->quantity, dim_units(d, units, sizeof units));
     /* a CSV header's suffix that is no unit of this quantity (Fa_left) says nothing when the case gives the unit */
     if (given && in_file && suffix && unit_scale(d, file_unit) == 0.0)
         in_file = 0;
@@ -117,7 +119,8 @@ int sl_measured_unit(sl_measured_column_t *c, const char *file_unit, int suffix,
     double s = unit_scale(d, u);
     if (s == 0.0)
         return sl_diag_set(diag, SL_EINVAL, path, line, "column '%s' (%s): unknown unit '%.32s'%s: the units of %s are %s",
-                           c->name, c->quantity, u, given ? "" : " (the file's)", c->quantity, dim_units(d));
+                           c->name, c->quantity, u, given ? "" : " (the file's)", c->quantity,
+                           dim_units(d, units, sizeof units));
     if (given && in_file && unit_scale(d, file_unit) != 0.0 && unit_scale(d, file_unit) != s)
         return sl_diag_set(diag, SL_EINVAL, path, line, "column '%s' (%s): the case says unit '%s', the file '%.32s'",
                            c->name, c->quantity, c->unit, file_unit);
