@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "sizing_acc.h"
 #include "dutycycle.h"
 #include "sizing.h"
 

@@ -5,9 +5,12 @@
 # stage whole with --no-undefined, which catches an upward call but not an upward use of a
 # header alone (a type, a macro, an inline): this test catches those.
 # Reference: the DEPENDS lists of CMakeLists.txt, the stages' declared interface.
-# And no stage but the analysis reads a candidate's workspace (sizing.h sl_sizing_t.work): the
-# presenters get the product only; and no function takes the case (sl_dutycycle_t, 45 kB), a
-# candidate's sizing or a run by value.
+# And no stage but the analysis reads a candidate's accumulator (sizing_acc.h, sl_sizing_t.acc); the
+# presenters (src/present) get the product only, at the type level: no header they include, directly
+# or through other headers, is one of the analysis' state headers (the accumulator and the passes'
+# streams: STATE_HEADERS), so sl_sizing_t.acc is an incomplete type there and the passes' running
+# state unknown; nor does a product header (PRODUCT_HEADERS) include one.  And no function takes
+# the case (sl_dutycycle_t, 45 kB), a candidate's sizing or a run by value.
 # Bad input first: the parser is checked on a made-up CMake text and a made-up include.
 import os
 import re
@@ -17,8 +20,12 @@ import tempfile
 
 STAGE = re.compile(r"slewlife_stage\((\w+)(.*?)\)\s*$", re.S | re.M)
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
-# a candidate's workspace (sizing.h sl_sizing_t.work, sl_sizing_work_t): the analysis' own, never a presenter's
-WORK = re.compile(r"(?:\.|->)work\.\w+")
+# a candidate's accumulator (sizing.h sl_sizing_t.acc, sizing_acc.h sl_sizing_acc_t): the analysis' own
+WORK = re.compile(r"(?:\.|->)acc->\w+")
+# the analysis' state of a candidate and its passes (the accumulator, the streams, the state files)
+STATE_HEADERS = ("sizing_acc.h", "sizing_internal.h", "raceway_pass.h", "roller_pass.h", "state.h", "run_state.h")
+# what the presenters read of a candidate: its sizing, its ball and its roller raceway's distribution
+PRODUCT_HEADERS = ("sizing.h", "raceway_result.h", "roller_result.h")
 # a parameter of one of the large records by value (the case is 45 kB): they are passed by pointer
 BY_VALUE = re.compile(r"(?:[(,]|^)[ \t]*(?:const[ \t]+)?(sl_dutycycle_t|sl_sizing_t|sl_run_t)[ \t]+\w+[ \t]*(?:\[[^]]*\])?[ \t]*[,)]", re.M)
 
@@ -67,8 +74,47 @@ def violations(src, deps):
     return bad
 
 
+def headers_of(src):
+    """header name -> its path under src"""
+    home = {}
+    for stage in os.listdir(src):
+        folder = os.path.join(src, stage)
+        if os.path.isdir(folder):
+            for f in os.listdir(folder):
+                if f.endswith(".h"):
+                    home[f] = os.path.join(folder, f)
+    return home
+
+
+def closure(path, home, seen):
+    """the headers of src that path includes, directly or through other headers (into seen)"""
+    with open(path, encoding="utf-8") as fp:
+        text = fp.read()
+    for h in INCLUDE.findall(text):
+        h = os.path.basename(h)
+        if h in home and h not in seen:
+            seen.add(h)
+            closure(home[h], home, seen)
+    return seen
+
+
+def state_reach(src):
+    """(file, state header) of every presenter (src/present) and product header that includes one of
+    STATE_HEADERS, directly or through other headers"""
+    home = headers_of(src)
+    files = [home[h] for h in PRODUCT_HEADERS if h in home]
+    folder = os.path.join(src, "present")
+    if os.path.isdir(folder):
+        files += [os.path.join(folder, f) for f in sorted(os.listdir(folder)) if f.endswith((".c", ".h"))]
+    bad = []
+    for path in files:
+        reached = closure(path, home, set())
+        bad += [(os.path.relpath(path, src), h) for h in STATE_HEADERS if h in reached]
+    return bad
+
+
 def work_readers(src):
-    """(file, use) of every read of a candidate's workspace (sl_sizing_work_t) outside src/analysis: the
+    """(file, use) of every read of a candidate's accumulator (sl_sizing_acc_t) outside src/analysis: the
     presenters, the study and the cli read the product only (sizing.h)"""
     bad = []
     for stage in sorted(os.listdir(src)):
@@ -116,13 +162,24 @@ def self_test(tmp):
         return "the upward include of the made-up tree: found %r" % bad
     os.makedirs(os.path.join(tmp, "analysis"), exist_ok=True)
     with open(os.path.join(tmp, "analysis", "a.c"), "w", encoding="utf-8") as fp:
-        fp.write("s->work.study = 1;\n")
+        fp.write("s->acc->study = 1;\n")
     with open(os.path.join(tmp, "high", "p.c"), "w", encoding="utf-8") as fp:
-        fp.write("if (s->work.raceway_deferred || r.work.may_pass || s->worker.x) {}\n")
+        fp.write("if (s->acc->raceway_deferred || r.acc->may_pass || s->worker.x) {}\n")
     found = work_readers(tmp)
-    want = [(os.path.join("high", "p.c"), "->work.raceway_deferred"), (os.path.join("high", "p.c"), ".work.may_pass")]
+    want = [(os.path.join("high", "p.c"), "->acc->raceway_deferred"), (os.path.join("high", "p.c"), ".acc->may_pass")]
     if found != want:
-        return "the workspace reads of the made-up tree: found %r" % found
+        return "the accumulator reads of the made-up tree: found %r" % found
+    os.makedirs(os.path.join(tmp, "present"), exist_ok=True)
+    os.makedirs(os.path.join(tmp, "analysis"), exist_ok=True)
+    for stage, name, text in (("present", "page.c", '#include "sizing.h"\n'), ("present", "table.c", '#include "mid.h"\n'),
+                              ("analysis", "sizing.h", "struct sl_sizing_acc;\n"), ("analysis", "mid.h", '#include "raceway_pass.h"\n'),
+                              ("analysis", "raceway_pass.h", '#include "sizing_acc.h"\n'), ("analysis", "sizing_acc.h", "\n")):
+        with open(os.path.join(tmp, stage, name), "w", encoding="utf-8") as fp:
+            fp.write(text)
+    found = state_reach(tmp)
+    want = [(os.path.join("present", "table.c"), "sizing_acc.h"), (os.path.join("present", "table.c"), "raceway_pass.h")]
+    if found != want:
+        return "the state headers a presenter reaches in the made-up tree: found %r" % found
     with open(os.path.join(tmp, "high", "v.c"), "w", encoding="utf-8") as fp:
         fp.write("int f(const sl_dutycycle_t *dc, int k);\nint g(int k,\n           const sl_sizing_t s);\n"
                  "void h(sl_run_t run) { sl_dutycycle_t copy = *dc; sl_sizing_t s[2]; }\n")
@@ -152,15 +209,21 @@ def main():
         print("ok - every include of src/ within its stage's DEPENDS (%d stages)" % len(deps))
     readers = work_readers(os.path.join(root, "src"))
     for f, use in readers:
-        print("not ok - src/%s reads a candidate's workspace (%s): outside src/analysis only the product" % (f, use))
+        print("not ok - src/%s reads a candidate's accumulator (%s): outside src/analysis only the product" % (f, use))
     if not readers:
-        print("ok - no stage but the analysis reads a candidate's workspace (sizing.h sl_sizing_work_t)")
+        print("ok - no stage but the analysis reads a candidate's accumulator (sizing_acc.h sl_sizing_acc_t)")
+    reach = state_reach(os.path.join(root, "src"))
+    for f, h in reach:
+        print("not ok - src/%s includes the analysis' state header %s: presenters and product headers see the "
+              "product only" % (f, h))
+    if not reach:
+        print("ok - no presenter and no product header includes a state header (%s)" % ", ".join(STATE_HEADERS))
     copies = by_value(os.path.join(root, "src"))
     for f, ty in copies:
         print("not ok - src/%s takes a %s by value: pass a pointer (const unless the callee changes it)" % (f, ty))
     if not copies:
         print("ok - no function of src/ takes the case, a sizing or a run by value")
-    return 1 if bad or readers or copies else 0
+    return 1 if bad or readers or copies or reach else 0
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@
  * rev per h = cycles per hour * revolutions (kinematic rule), s0 = C0a / P0, the bolt force
  * is constant (no fatigue), one oscillation of range 2 theta0 per cycle. */
 #include "analysis.h"
+#include "sizing_acc.h"
 #include "check.h"
 #include "dutycycle.h"
 #include "fatigue.h"
@@ -599,7 +600,7 @@ static void test_load_case_own_fstat(void)
         CHECK_CLOSE(bf[1]->value, 43272.727, 1e-7, 0);
         CHECK_CLOSE(bf[1]->utilisation, 0.2523191, 1e-6, 0);
     }
-    CHECK_CLOSE(s.work.loadcase_bolt_max, 43272.727, 1e-7, 0);
+    CHECK_CLOSE(s.acc->loadcase_bolt_max, 43272.727, 1e-7, 0);
     CHECK(!s.pass);
     sl_sizing_clear(&s);
     sl_ringload_history_free(h);
@@ -1076,18 +1077,16 @@ static void test_soft_raceway_static(void)
     sl_sizing_clear(&soft);
 }
 
-/* The notes' limit (sizing.h SL_SIZING_MAX_NOTES = 16), like the checks': a note beyond it fails
- * the sizing with SL_EINTERNAL naming the limit, never a silent drop.  Bad input first: a
- * candidate whose own n0 notes (the maker's bearing without <lubricant>: at least the a_ISO = 1
- * note) come after 16 - n0 + 1 notes given by hand; then 16 - n0, which fill it exactly. */
-static int notes_run_with(size_t prefill, size_t prefill_checks, sl_sizing_t *s, sl_diag_t *d)
+/* A candidate sized with prefill notes of the text note given by hand (after sl_sizing_begin, so they
+ * come first) and prefill_checks checks. */
+static int notes_run_text(size_t prefill, const char *note, size_t prefill_checks, sl_sizing_t *s, sl_diag_t *d)
 {
     duty_case_t one;
     duty_case(&one, 1);
     sl_ringload_history_t *h = moment_swing(400e3, 100e3);
     int st = sl_sizing_begin(&one.dc, &one.b, s, d);
     for (size_t k = 0; st == SL_OK && k < prefill; k++)
-        sl_sizing_note(s, "a note given by hand");
+        sl_sizing_note(s, note);
     for (size_t k = 0; st == SL_OK && k < prefill_checks; k++)
         sl_sizing_push_check(s, SL_CHECK_SERIES_RULE, "a check given by hand", 0.5, 1.0, "-", 0.5, "by hand");
     double buf[8];
@@ -1107,9 +1106,9 @@ static int notes_run_with(size_t prefill, size_t prefill_checks, sl_sizing_t *s,
     return st;
 }
 
-static int notes_run(size_t prefill, sl_sizing_t *s, sl_diag_t *d)
+static int notes_run_with(size_t prefill, size_t prefill_checks, sl_sizing_t *s, sl_diag_t *d)
 {
-    return notes_run_with(prefill, 0, s, d);
+    return notes_run_text(prefill, "a note given by hand", prefill_checks, s, d);
 }
 
 /* The checks' cap of a candidate, sized to its case (sizing.h): SL_SIZING_FIXED_CHECKS = 48 for the
@@ -1126,40 +1125,58 @@ static void test_checks_limit(void)
     sl_diag_t d;
     CHECK(notes_run_with(0, 0, &s, &d) == SL_OK);
     size_t n0 = s.n_checks;
-    CHECK(s.work.check_cap == 48 && n0 >= 1 && n0 < 48 && !s.work.checks_full);
+    CHECK(s.acc->check_cap == 48 && n0 >= 1 && n0 < 48 && !s.acc->checks_full);
     sl_sizing_clear(&s);
     CHECK(notes_run_with(0, 48 - n0 + 1, &s, &d) == SL_EINTERNAL);
     CHECK_CONTAINS(d.message, "more than 48 checks");
-    CHECK(s.work.checks_full && !s.pass && s.n_checks == 48);
+    CHECK(s.acc->checks_full && !s.pass && s.n_checks == 48);
     sl_sizing_clear(&s);
     CHECK(notes_run_with(0, 48 - n0, &s, &d) == SL_OK);
-    CHECK(!s.work.checks_full && s.n_checks == 48 && strcmp(s.check[0].name, "a check given by hand") == 0);
+    CHECK(!s.acc->checks_full && s.n_checks == 48 && strcmp(s.check[0].name, "a check given by hand") == 0);
     sl_sizing_clear(&s);
-    CHECK(s.check == NULL && s.work.check_cap == 0); /* cleared: the array is freed */
+    CHECK(s.check == NULL && s.acc == NULL); /* cleared: the array and the accumulator are freed */
 }
 
-static void test_notes_limit(void)
+/* The notes are a list that grows, each kept whole (sizing.h sl_sizing_t.note): no count and no length
+ * limit, no silent cut (the 16 x 256 array it replaces failed the 17th note and cut the 256th
+ * character).  Reference: the texts the test gives, compared whole, in the order given.  Bad input
+ * first: a NULL note fails the sizing (SL_ENOMEM naming it, pass 0) as a note out of memory would;
+ * then 100 notes by hand before the candidate's own n0 (the maker's bearing without <lubricant>:
+ * at least the a_ISO = 1 note), and a note of 1000 characters, by text and by format. */
+static void test_notes_list(void)
 {
     sl_sizing_t s;
     sl_diag_t d;
-    CHECK(notes_run(0, &s, &d) == SL_OK);
+    CHECK(notes_run_text(1, NULL, 0, &s, &d) == SL_ENOMEM);
+    CHECK_CONTAINS(d.message, "a note could not be kept");
+    CHECK(s.acc->notes_failed && !s.pass);
+    sl_sizing_clear(&s);
+    CHECK(notes_run_with(0, 0, &s, &d) == SL_OK);
     size_t n0 = s.n_notes;
-    CHECK(n0 >= 1 && n0 < SL_SIZING_MAX_NOTES && !s.work.notes_full);
+    CHECK(n0 >= 1 && !s.acc->notes_failed && strstr(s.note[0], "a_ISO = 1") != NULL);
     sl_sizing_clear(&s);
-    CHECK(notes_run(SL_SIZING_MAX_NOTES - n0 + 1, &s, &d) == SL_EINTERNAL);
-    CHECK_CONTAINS(d.message, "more than 16 notes (SL_SIZING_MAX_NOTES)");
-    CHECK(s.work.notes_full && !s.pass && s.n_notes == SL_SIZING_MAX_NOTES);
-    sl_sizing_clear(&s);
-    CHECK(notes_run(SL_SIZING_MAX_NOTES - n0, &s, &d) == SL_OK);
-    CHECK(!s.work.notes_full && s.n_notes == SL_SIZING_MAX_NOTES);
-    CHECK(strcmp(s.note[SL_SIZING_MAX_NOTES - n0 - 1], "a note given by hand") == 0);
+    CHECK(s.note == NULL && s.n_notes == 0);
+    CHECK(notes_run_with(100, 0, &s, &d) == SL_OK);
+    CHECK(!s.acc->notes_failed && s.n_notes == n0 + 100);
+    size_t hand = 0;
+    for (size_t k = 0; k < 100; k++)
+        hand += strcmp(s.note[k], "a note given by hand") == 0;
+    CHECK(hand == 100 && strstr(s.note[100], "a_ISO = 1") != NULL);
+    char long_note[1001];
+    memset(long_note, 'x', 1000);
+    long_note[1000] = '\0';
+    long_note[999] = 'y'; /* the last character: a cut would lose it */
+    sl_sizing_note(&s, long_note);
+    sl_sizing_notef(&s, "%s|%d", long_note, 7);
+    CHECK(s.n_notes == n0 + 102 && strlen(s.note[n0 + 100]) == 1000 && strcmp(s.note[n0 + 100], long_note) == 0);
+    CHECK(strlen(s.note[n0 + 101]) == 1002 && s.note[n0 + 101][999] == 'y' && strcmp(s.note[n0 + 101] + 1000, "|7") == 0);
     sl_sizing_clear(&s);
 }
 
 int main(void)
 {
     test_checks_limit();
-    test_notes_limit();
+    test_notes_list();
     test_small_oscillations();
     test_dg03_cap();
     test_gear_normal_limit();

@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "sizing_acc.h"
 #include "output.h"
 #include "raceway_pass.h"
 #include "roller_pass.h"

@@ -30,6 +30,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "sizing_acc.h"
 #include "raceway_pass.h"
 #include "run.h"
 
@@ -97,7 +98,7 @@ static void check_same(const sl_run_t *full, const sl_run_t *study, int b)
     if (b < 0)
         return;
     const sl_sizing_t *f = &full->sizing[b], *s = &study->sizing[b];
-    CHECK(!s->work.raceway_deferred);
+    CHECK(!s->acc->raceway_deferred);
     CHECK(f->n_checks == s->n_checks);
     for (size_t k = 0; k < f->n_checks && k < s->n_checks; k++) {
         const sl_check_t *cf = &f->check[k], *cs = &s->check[k];
@@ -137,14 +138,14 @@ static void test_situation(const char *what, const situation_t *sit, int expect_
     check_same(&full, &study, full.shown);
     size_t deferred = 0; /* the study left some distributions out, where it could */
     for (size_t b = 0; b < study.dc->n_bearings; b++)
-        deferred += study.sizing[b].work.raceway_deferred;
+        deferred += study.sizing[b].acc->raceway_deferred;
     if (full.chosen >= 0)
         CHECK(deferred > 0);
     else
         CHECK(deferred == 0);
     if (sit->limit_first > 0.0) { /* the situation is what it says: that one fails on its raceway alone */
         CHECK(fails_only_its_raceway(&full.sizing[sit->limit_index]));
-        CHECK(!study.sizing[sit->limit_index].work.raceway_deferred && full.chosen != (int)sit->limit_index);
+        CHECK(!study.sizing[sit->limit_index].acc->raceway_deferred && full.chosen != (int)sit->limit_index);
     }
     sl_run_clear(&full);
     sl_run_clear(&study);
@@ -167,7 +168,7 @@ static void test_cut_short(void)
     CHECK(compute(&(situation_t){0}, 1, &study) == SL_OK);
     size_t partial = 0;
     for (size_t b = 0; b < study.dc->n_bearings; b++) {
-        if (!study.sizing[b].work.raceway_partial)
+        if (!study.sizing[b].acc->raceway_partial)
             continue;
         partial++;
         const sl_check_t *t = check_of(&full.sizing[b], "raceway_truncation");
@@ -188,13 +189,13 @@ static void test_own(size_t b)
     CHECK(compute_own(&(situation_t){0}, 1, own, &study) == SL_OK);
     const sl_sizing_t *f = &full.sizing[b], *s = &study.sizing[b];
     fprintf(stderr, "own %s: static safety %.17g (study %.17g), partial %d\n", own,
-            sl_sizing_verdict_static_safety(f), sl_sizing_verdict_static_safety(s), s->work.raceway_partial);
-    CHECK(!s->work.raceway_deferred);
+            sl_sizing_verdict_static_safety(f), sl_sizing_verdict_static_safety(s), s->acc->raceway_partial);
+    CHECK(!s->acc->raceway_deferred);
     CHECK(close_number(sl_sizing_verdict_static_safety(f), sl_sizing_verdict_static_safety(s)));
     CHECK(same_number(f->lnm_hours, s->lnm_hours));
     CHECK(full.chosen == study.chosen && full.shown == study.shown);
     if (f->pass != s->pass) /* only a partial one the choice cannot fall on */
-        CHECK(s->work.raceway_partial && study.chosen != (int)b);
+        CHECK(s->acc->raceway_partial && study.chosen != (int)b);
     sl_run_clear(&full);
     sl_run_clear(&study);
 }

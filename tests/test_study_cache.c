@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "sizing_acc.h"
 #include "raceway_pass.h"
 #include "run.h"
 
@@ -81,13 +82,13 @@ static void check_same(const char *what, const sl_run_t *ref, const sl_run_t *go
     int same = ref->chosen == got->chosen && ref->shown == got->shown;
     for (size_t b = 0; b < ref->dc->n_bearings; b++) {
         const sl_sizing_t *r = &ref->sizing[b], *g = &got->sizing[b];
-        same = same && r->n_checks == g->n_checks && r->pass == g->pass && r->work.raceway_deferred == g->work.raceway_deferred &&
-               r->work.raceway_partial == g->work.raceway_partial && same_number(r->lnm_hours, g->lnm_hours) &&
+        same = same && r->n_checks == g->n_checks && r->pass == g->pass && r->acc->raceway_deferred == g->acc->raceway_deferred &&
+               r->acc->raceway_partial == g->acc->raceway_partial && same_number(r->lnm_hours, g->lnm_hours) &&
                same_number(sl_sizing_verdict_static_safety(r), sl_sizing_verdict_static_safety(g));
         for (size_t k = 0; same && k < r->n_checks; k++)
             same = strcmp(r->check[k].id, g->check[k].id) == 0 && same_number(r->check[k].value, g->check[k].value) &&
                    same_number(r->check[k].utilisation, g->check[k].utilisation) && r->check[k].pass == g->check[k].pass;
-        if (!same || !r->raceway || r->work.raceway_deferred)
+        if (!same || !r->raceway || r->acc->raceway_deferred)
             continue;
         for (size_t c = 0; c < r->raceway->n_cycles; c++) {
             const sl_raceway_cycle_t *x = &r->raceway->cycle[c], *y = &g->raceway->cycle[c];

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* analysis.c — the streaming pass over one working cycle (analysis.h). */
 #include "analysis.h"
+#include "sizing_acc.h"
 
 #include "base.h"
 

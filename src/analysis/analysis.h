@@ -110,10 +110,10 @@ typedef struct {
     size_t q1_n;
     double q1_buf[256];
     size_t n_sizing;
-    sl_sizing_stream_t *cand;       /* one per candidate of the pass */
+    struct sl_sizing_stream *cand;  /* one per candidate of the pass (sizing_acc.h) */
     sl_cycle_sizing_t *cand_cycle;  /* their cycle records (the piece's own) */
     size_t n_details;
-    sl_damage_count_t *det;         /* per detail (rf NULL: outside the duty) */
+    struct sl_damage_count *det;    /* per detail (rf NULL: outside the duty; sizing_acc.h) */
     long *det_signal;
     sl_hydraulics_t *hydraulics;    /* the pass's cylinders, when they take this cycle (whole cycles only) */
     int no_collective, candidates_only; /* the pass's (sl_analysis_pass_t) */

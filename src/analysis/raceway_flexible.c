@@ -148,26 +148,22 @@ int sl_raceway_pass_flexible(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t
     }
     p->flexible = 1;
     deflection_check(dc, s, p);
-    char note[sizeof s->note[0]];
-    snprintf(note, sizeof note, "with this structure: the raceway checks on the flexible rings (ring.h) at the rigid "
+    sl_sizing_notef(s, "with this structure: the raceway checks on the flexible rings (ring.h) at the rigid "
              "screen's %d largest utilisations; q_max %.4g kN, %.3g x the rigid rings' %.4g kN", p->n_candidates,
              p->pressure.result.q_max * 1e-3,
              p->flexible_rigid_q_max > 0.0 ? p->pressure.result.q_max / p->flexible_rigid_q_max : 1.0,
              p->flexible_rigid_q_max * 1e-3);
-    sl_sizing_note(s, note);
     char frames[96] = "";
     for (int k = 0; k < 2; k++) /* where each ring's structure stays (ring.h): the loads turn over it */
         if (s->bearing->structure.ring[k].kind != SL_RING_RIGID)
             snprintf(frames + strlen(frames), sizeof frames - strlen(frames), "%s%s ring: %s", frames[0] ? ", " : "",
                      k ? "outer" : "inner",
                      s->bearing->structure.ring[k].frame == SL_RING_FRAME_LOWER ? "undercarriage" : "upper carriage");
-    snprintf(note, sizeof note, "with this structure: the rings' structures stay with their frames (%s); their "
+    sl_sizing_notef(s, "with this structure: the rings' structures stay with their frames (%s); their "
              "angles from the boom's side at q1 = 0", frames);
-    sl_sizing_note(s, note);
     if (p->flexible_moved) {
-        snprintf(note, sizeof note, "with this structure the raceway pressure is governed by %.80s, not by the rigid "
+        sl_sizing_notef(s, "with this structure the raceway pressure is governed by %.80s, not by the rigid "
                  "rings' %.80s", p->pressure.source, p->flexible_rigid_source);
-        sl_sizing_note(s, note);
     }
     return SL_OK;
 }

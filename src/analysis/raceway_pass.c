@@ -96,14 +96,14 @@ int sl_raceway_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *
         return SL_OK;
     sl_raceway_stream_t *r = calloc(1, sizeof *r);
     sl_raceway_cycle_t *cy = r ? &r->own : NULL; /* the piece's own figures (raceway_pass.h) */
-    if (!r || sl_trace_init_buckets(&cy->p_max, 1, n_samples, a->s->work.study ? SL_STUDY_TRACE_BUCKETS : 0) != SL_OK) {
+    if (!r || sl_trace_init_buckets(&cy->p_max, 1, n_samples, a->s->acc->study ? SL_STUDY_TRACE_BUCKETS : 0) != SL_OK) {
         free(r);
         return sl_diag_set(diag, SL_ENOMEM, a->dc->path, 0, "sizing of bearing '%s' in cycle '%s': out of memory "
                            "for the raceway", a->s->bearing->name, a->cy->name);
     }
     r->p = p;
     r->factor = a->dc->duty.application_factor;
-    r->with_life = !a->s->work.study; /* information, in no check: a study leaves it out */
+    r->with_life = !a->s->acc->study; /* information, in no check: a study leaves it out */
     r->cy = cy;
     r->dc = a->dc;
     r->c = a->c;
@@ -115,10 +115,10 @@ int sl_raceway_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *
     for (int i = 0; i < 8; i++)
         sl_xsum_zero(&r->damage_sum[i]);
     /* the rigid reach decides the truncation only without flexible rings (which solve it again) */
-    r->want = !p->collect_candidates && !r->bucketed ? a->s->work.raceway_want : SL_SIZING_RACEWAY_ALL;
+    r->want = !p->collect_candidates && !r->bucketed ? a->s->acc->raceway_want : SL_SIZING_RACEWAY_ALL;
     a->raceway = r;
     /* a study's whole cycle, every sample solved, rigid rings, no life: held to its end (hold_end) */
-    if (a->s->work.study && !r->with_life && !r->bucketed && !p->collect_candidates && a->k0 == 0 &&
+    if (a->s->acc->study && !r->with_life && !r->bucketed && !p->collect_candidates && a->k0 == 0 &&
         !(r->hold = hold_new(n_samples)))
         return sl_diag_set(diag, SL_ENOMEM, a->dc->path, 0, "sizing of bearing '%s' in cycle '%s': out of memory "
                            "for the raceway's held samples", a->s->bearing->name, a->cy->name);
@@ -1899,7 +1899,7 @@ static int static_points(const sl_dutycycle_t *dc, sl_sizing_t *s, double *damag
             continue; /* a cycle's use */
         const sl_spectrum_t *sp = &dc->spectrum[use->spectrum];
         for (size_t r = 0; r < sp->n_rows; r++) {
-            st = spectrum_row(p, sp, r, use, dc->duty.application_factor, !s->work.study, &warm, &have_warm, damage_h, diag);
+            st = spectrum_row(p, sp, r, use, dc->duty.application_factor, !s->acc->study, &warm, &have_warm, damage_h, diag);
             if (st != SL_OK) {
                 snprintf(why, sizeof why, "%.200s", diag ? diag->message : "");
                 return sl_diag_set(diag, st, dc->path, 0, "sizing of bearing '%s': spectrum '%.63s', row %zu: %s",
@@ -2100,9 +2100,9 @@ int sl_raceway_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *
 {
     sl_raceway_pass_t *p = s->raceway;
     double damage_h[8] = {0};
-    s->work.raceway_partial = 0;
+    s->acc->raceway_partial = 0;
     for (size_t c = 0; c < p->n_cycles; c++)
-        s->work.raceway_partial = s->work.raceway_partial || (s->cycle[c].in_duty && p->cycle[c].partial);
+        s->acc->raceway_partial = s->acc->raceway_partial || (s->cycle[c].in_duty && p->cycle[c].partial);
     for (size_t c = 0; c < p->n_cycles; c++) {
         sl_raceway_cycle_t *cy = &p->cycle[c];
         if (!s->cycle[c].in_duty || !cy->valid)
@@ -2124,19 +2124,19 @@ int sl_raceway_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *
     if (held && held->has_case && held->governing.sample == p->peak.sample) { /* that cycle's governing point */
         p->case_check = held->case_check;
         p->has_case = 1;
-    } else if (p->peak.valid && p->model.g.core_yield > 0.0 && !s->work.raceway_partial) {
+    } else if (p->peak.valid && p->model.g.core_yield > 0.0 && !s->acc->raceway_partial) {
         sl_diag_t d;
         p->has_case = sl_raceway_case_check(&p->model, &p->peak.result, &p->case_check, &d) == SL_OK;
     }
     if ((st = sl_raceway_pass_flexible(dc, s, diag)) != SL_OK) /* with this structure (issue 27) */
         return st;
     /* the shear profile for the report (drawn: not in a study), down past both depths */
-    if (!s->work.study && p->has_case && p->peak.result.p_max > 0.0 && case_profile(p) != SL_OK)
+    if (!s->acc->study && p->has_case && p->peak.result.p_max > 0.0 && case_profile(p) != SL_OK)
         return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing of bearing '%s': out of memory for the shear "
                            "profile", s->bearing->name);
-    if (!s->work.study && (st = limit_diagram(dc, s, diag)) != SL_OK) /* drawn, not checked */
+    if (!s->acc->study && (st = limit_diagram(dc, s, diag)) != SL_OK) /* drawn, not checked */
         return st;
-    if (!s->work.study)
+    if (!s->acc->study)
         life_over_duty(s, damage_h);
     else {
         p->l10r_hours = p->l10_closed_hours = p->life_difference = NAN;

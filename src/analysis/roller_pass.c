@@ -55,7 +55,7 @@ int sl_roller_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *d
     if (!p || !a->cs->in_duty)
         return SL_OK;
     sl_roller_stream_t *r = calloc(1, sizeof *r);
-    if (!r || sl_trace_init_buckets(&r->own.p_max, 1, n_samples, a->s->work.study ? SL_STUDY_TRACE_BUCKETS : 0) != SL_OK) {
+    if (!r || sl_trace_init_buckets(&r->own.p_max, 1, n_samples, a->s->acc->study ? SL_STUDY_TRACE_BUCKETS : 0) != SL_OK) {
         free(r);
         return sl_diag_set(diag, SL_ENOMEM, a->dc->path, 0, "sizing of bearing '%s' in cycle '%s': out of memory "
                            "for the raceway", a->s->bearing->name, a->cy->name);
@@ -864,11 +864,11 @@ int sl_roller_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *d
     if (p->pressure.valid && governing_loads(p) != SL_OK)
         return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing of bearing '%s': out of memory for the slices",
                            s->bearing->name);
-    if (!s->work.study && (st = limit_diagram(dc, s, diag)) != SL_OK) /* drawn, not checked: not in a study */
+    if (!s->acc->study && (st = limit_diagram(dc, s, diag)) != SL_OK) /* drawn, not checked: not in a study */
         return st;
     life_over_duty(s, damage_h);
     row_figures(p);
-    if (p->pressure.valid && !s->work.study) /* the annex: against the limiting load diagram, drawn only */
+    if (p->pressure.valid && !s->acc->study) /* the annex: against the limiting load diagram, drawn only */
         closed_forms(s);
     raceway_checks(dc, s);
     closed_form_cross_checks(s);

@@ -2,6 +2,7 @@
 /* run.c — the computing pipeline of one case (run.h): one streaming pass per cycle, the
  * sizing's checks and choice, the collective, the pose, the structure and the cylinders. */
 #include "run.h"
+#include "sizing_acc.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -68,7 +69,7 @@ static struct sl_run_held *held_new(const sl_run_t *run)
     const sl_dutycycle_t *d = run->dc;
     int deferred = 0;
     for (size_t b = 0; run->study && run->sizing && b < d->n_bearings; b++)
-        deferred |= run->sizing[b].work.raceway_deferred;
+        deferred |= run->sizing[b].acc->raceway_deferred;
     struct sl_run_held *h = deferred ? calloc(1, sizeof *h) : NULL;
     if (!h || !(h->cycle = calloc(d->n_cycles ? d->n_cycles : 1, sizeof *h->cycle))) {
         free(h);
@@ -237,7 +238,7 @@ static int study_candidate(sl_run_t *run, size_t b, int want, sl_diag_t *diag)
     sl_sizing_t *s = &run->sizing[b];
     sl_sizing_clear(s);
     int st = sl_sizing_begin_study(d, &d->bearing[b], 0, s, diag);
-    s->work.raceway_want = want;
+    s->acc->raceway_want = want;
     for (size_t c = 0; st == SL_OK && c < d->n_cycles; c++) {
         sl_analysis_pass_t pass = {.sizing = s, .n_sizing = 1, .trace_buckets = SL_STUDY_TRACE_BUCKETS,
                                    .candidates_only = 1}; /* the cycle's own figures are the first pass's */
@@ -265,7 +266,7 @@ static int study_next(const sl_run_t *run)
     int chosen = sl_sizing_choose(run->sizing, n), next = -1;
     for (size_t b = 0; b < n; b++) {
         const sl_sizing_t *s = &run->sizing[b];
-        if (!s->work.raceway_deferred || !s->work.may_pass)
+        if (!s->acc->raceway_deferred || !s->acc->may_pass)
             continue;
         if (chosen >= 0 && !sl_sizing_precedes(s, b, &run->sizing[chosen], (size_t)chosen))
             continue;
@@ -280,7 +281,7 @@ static int study_next(const sl_run_t *run)
  * chosen one comes first): its static safety alone (the sweep's case_bearing columns) */
 static int study_own_want(const sl_run_t *run, size_t k, int chosen)
 {
-    if (chosen < 0 || run->sizing[chosen].n_not_verified > 0 || !run->sizing[k].work.raceway_deferred)
+    if (chosen < 0 || run->sizing[chosen].n_not_verified > 0 || !run->sizing[k].acc->raceway_deferred)
         return SL_SIZING_RACEWAY_ALL;
     return SL_SIZING_RACEWAY_SAFETY_ONLY;
 }
@@ -298,9 +299,9 @@ static int study_raceways(sl_run_t *run, sl_diag_t *diag)
     int chosen = sl_sizing_choose(run->sizing, run->dc->n_bearings);
     for (size_t k = 0; st == SL_OK && k < run->dc->n_bearings; k++) {
         const sl_sizing_t *s = &run->sizing[k];
-        if (chosen < 0 && (s->work.raceway_deferred || s->work.raceway_partial))
+        if (chosen < 0 && (s->acc->raceway_deferred || s->acc->raceway_partial))
             st = study_candidate(run, k, SL_SIZING_RACEWAY_ALL, diag);
-        else if (chosen >= 0 && s->work.raceway_deferred && study_own(run, k))
+        else if (chosen >= 0 && s->acc->raceway_deferred && study_own(run, k))
             st = study_candidate(run, k, study_own_want(run, k, chosen), diag);
     }
     return st;

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* run_state.c — a run from merged analysis states (run_state.h). */
 #include "run_state.h"
+#include "sizing_acc.h"
 
 #include <stdlib.h>
 #include <string.h>

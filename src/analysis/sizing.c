@@ -8,6 +8,7 @@
 #include "sizing_internal.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,21 +21,53 @@
 #include "raceway_pass.h"
 #include "roller_pass.h"
 
-void sl_sizing_note(sl_sizing_t *s, const char *text)
+/* the note list of s with room for one more (doubling): 0 when the memory ran out */
+static int note_room(sl_sizing_t *s)
 {
-    if (s->n_notes >= SL_SIZING_MAX_NOTES) {
-        s->work.notes_full = 1;
+    if (s->n_notes < s->acc->note_cap)
+        return 1;
+    size_t cap = s->acc->note_cap ? 2 * s->acc->note_cap : 16;
+    char **grown = realloc(s->note, cap * sizeof *grown);
+    if (!grown)
+        return 0;
+    s->note = grown;
+    s->acc->note_cap = cap;
+    return 1;
+}
+
+/* the note text (owned, or NULL) kept at the end of s's list, or s failed (sizing_acc.h) */
+static void note_keep(sl_sizing_t *s, char *text)
+{
+    if (!text || !note_room(s)) {
+        free(text);
+        s->acc->notes_failed = 1;
         s->pass = 0;
         return;
     }
-    snprintf(s->note[s->n_notes++], sizeof s->note[0], "%s", text);
+    s->note[s->n_notes++] = text;
 }
 
-void sizing_note(sl_sizing_t *s, const char *fmt, const char *arg)
+void sl_sizing_note(sl_sizing_t *s, const char *text)
 {
-    char text[sizeof s->note[0]];
-    snprintf(text, sizeof text, fmt, arg);
-    sl_sizing_note(s, text);
+    char *copy = text ? malloc(strlen(text) + 1) : NULL;
+    if (copy)
+        memcpy(copy, text, strlen(text) + 1);
+    note_keep(s, copy);
+}
+
+void sl_sizing_notef(sl_sizing_t *s, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(NULL, 0, fmt, ap); /* its length first: the note is kept whole */
+    va_end(ap);
+    char *text = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (text) {
+        va_start(ap, fmt);
+        vsnprintf(text, (size_t)n + 1, fmt, ap);
+        va_end(ap);
+    }
+    note_keep(s, text);
 }
 
 size_t sl_sizing_check_cap(const sl_dutycycle_t *dc)
@@ -44,8 +77,8 @@ size_t sl_sizing_check_cap(const sl_dutycycle_t *dc)
 
 sl_check_t *sl_sizing_new_check(sl_sizing_t *s)
 {
-    if (s->n_checks >= s->work.check_cap) {
-        s->work.checks_full = 1;
+    if (s->n_checks >= s->acc->check_cap) {
+        s->acc->checks_full = 1;
         s->pass = 0;
         return NULL;
     }
@@ -257,10 +290,13 @@ static int sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, int stu
                         sl_sizing_t *s, sl_diag_t *diag)
 {
     memset(s, 0, sizeof *s);
+    s->acc = calloc(1, sizeof *s->acc);
+    if (!s->acc)
+        return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing: out of memory");
     s->bearing = b;
     s->pass = 1;
-    s->work.study = study;
-    s->work.raceway_deferred = defer_raceway && b->has_raceway;
+    s->acc->study = study;
+    s->acc->raceway_deferred = defer_raceway && b->has_raceway;
     if (!dc->duty.present)
         return sl_diag_set(diag, SL_EINVAL, dc->path, 0, "sizing needs a <duty> profile");
     int st = sl_bearing_ratings(b, &s->ratings, diag);
@@ -268,8 +304,8 @@ static int sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, int stu
         return st;
     s->n_cycles = dc->n_cycles;
     s->cycle = calloc(dc->n_cycles ? dc->n_cycles : 1, sizeof *s->cycle);
-    s->work.check_cap = sl_sizing_check_cap(dc);
-    s->check = calloc(s->work.check_cap, sizeof *s->check);
+    s->acc->check_cap = sl_sizing_check_cap(dc);
+    s->check = calloc(s->acc->check_cap, sizeof *s->check);
     if (!s->cycle || !s->check)
         return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing: out of memory");
     s->static_on_curve = b->n_curve >= 2;
@@ -284,7 +320,7 @@ static int sizing_begin(const sl_dutycycle_t *dc, const sl_bearing_t *b, int stu
     st = sl_bearing_check_life_method(b, dc->duty.dg03_oscillations, dc->duty.life_basis == SL_LIFE_SERVICE_CURVE, diag);
     if (st != SL_OK)
         sl_diag_default_file(diag, dc->path);
-    if (st == SL_OK && b->has_raceway && !s->work.raceway_deferred) /* the load distribution (raceway_pass.h) */
+    if (st == SL_OK && b->has_raceway && !s->acc->raceway_deferred) /* the load distribution (raceway_pass.h) */
         st = sl_raceway_pass_begin(dc, s, diag);
     if (st == SL_OK && b->has_roller_raceway) /* the roller slices (roller_pass.h), a study's variant too */
         st = sl_roller_pass_begin(dc, s, diag);
@@ -312,7 +348,7 @@ double sl_sizing_verdict_static_safety(const sl_sizing_t *s)
     for (size_t k = 0; k < s->n_checks; k++)
         if (strcmp(s->check[k].id, SL_CHECK_RACEWAY_PRESSURE) == 0)
             return s->check[k].value;
-    return s->work.raceway_deferred ? NAN : s->static_safety;
+    return s->acc->raceway_deferred ? NAN : s->static_safety;
 }
 
 int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *b, size_t index_b)
@@ -328,10 +364,10 @@ int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *
 /* a deferred candidate: whether it can pass once its distribution is known; undecided till then */
 static void defer_verdict(sl_sizing_t *s)
 {
-    s->work.may_pass = 1;
+    s->acc->may_pass = 1;
     for (size_t k = 0; k < s->n_checks; k++)
         if (!s->check[k].pass && !s->check[k].not_verified && !sl_sizing_check_replaced_by_raceway(&s->check[k]))
-            s->work.may_pass = 0;
+            s->acc->may_pass = 0;
     s->pass = 0;
 }
 
@@ -367,15 +403,15 @@ static int state_outside_rule(sl_sizing_t *s, double fa, double fr, double m, co
     if (!sizing_rule_has_fr_limit(s))
         return 0;
     double share = sl_bearing_rule_fr_share(fa, fr);
-    if (share > s->work.rule_share) {
-        s->work.rule_share = share;
-        s->work.rule_fa = fa;
-        s->work.rule_fr = fr;
-        s->work.rule_m = m;
-        snprintf(s->work.rule_source, sizeof s->work.rule_source, "%s", source);
+    if (share > s->acc->rule_share) {
+        s->acc->rule_share = share;
+        s->acc->rule_fa = fa;
+        s->acc->rule_fr = fr;
+        s->acc->rule_m = m;
+        snprintf(s->acc->rule_source, sizeof s->acc->rule_source, "%s", source);
     }
     int outside = !sl_bearing_rule_covers(&s->rule, fa, fr);
-    s->work.outside_rule_states += (size_t)outside;
+    s->acc->outside_rule_states += (size_t)outside;
     return outside;
 }
 
@@ -403,8 +439,8 @@ static int spectra_static(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_flexible_
                 s->static_safety = out.safety;
                 *gov = sp;
                 *gov_row = r;
-                s->work.static_ref_fa = out.fa_ref;
-                s->work.static_ref_m = out.m_ref;
+                s->acc->static_ref_fa = out.fa_ref;
+                s->acc->static_ref_m = out.m_ref;
             }
             double f = -INFINITY, f2 = -INFINITY;
             double fs = dc->duty.application_factor;
@@ -454,11 +490,9 @@ static int loadcase_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_flexible
             return sl_diag_set(diag, st, dc->path, 0, "sizing of bearing '%s': load case '%s': %.200s", b->name,
                                lc->name, sizing_inner_message(diag, why, sizeof why));
         if (outside) { /* no safety on the maker's curve: the series_rule check says so */
-            char text[256];
-            snprintf(text, sizeof text, "load case '%.63s': Fr = %.4g kN above %.0f %% of |Fa| = %.4g kN: outside the "
+            sl_sizing_notef(s, "load case '%.63s': Fr = %.4g kN above %.0f %% of |Fa| = %.4g kN: outside the "
                      "rule of series %s, its static safety needs the maker's calculation", lc->name, l.fr * 1e-3,
                      100.0 * s->rule.fr_neglect, fabs(l.fa) * 1e-3, s->rule.series);
-            sizing_note(s, "%s", text);
         }
         snprintf(name, sizeof name, "static safety, load case '%.63s'", lc->name);
         if (s->static_on_curve)
@@ -483,12 +517,12 @@ static int loadcase_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_flexible
             return sl_diag_set(diag, st, dc->path, 0, "sizing of bearing '%s': load case '%s': the bolts on the "
                                "flexible rings: %.200s", b->name, lc->name, sizing_inner_message(diag, why, sizeof why));
         f *= lc->fstat, f2 *= lc->fstat;
-        if (k == 0 || f > s->work.loadcase_bolt_max)
-            s->work.loadcase_bolt_max = f;
-        if (k == 0 || f / lc->fstat > s->work.loadcase_bolt_work)
-            s->work.loadcase_bolt_work = f / lc->fstat;
-        if (fabs(l.fr) > s->work.loadcase_fr_max)
-            s->work.loadcase_fr_max = fabs(l.fr);
+        if (k == 0 || f > s->acc->loadcase_bolt_max)
+            s->acc->loadcase_bolt_max = f;
+        if (k == 0 || f / lc->fstat > s->acc->loadcase_bolt_work)
+            s->acc->loadcase_bolt_work = f / lc->fstat;
+        if (fabs(l.fr) > s->acc->loadcase_fr_max)
+            s->acc->loadcase_fr_max = fabs(l.fr);
         if (b->has_bolts && b->bolt_limit > 0.0) { /* the bolt's permissible force, as for the cycles */
             snprintf(name, sizeof name, "bolt force, load case '%.63s'", lc->name);
             c = sizing_add_check(s, SL_CHECK_LOADCASE_BOLT_FORCE, name, f, b->bolt_limit, "N", f / b->bolt_limit,
@@ -504,10 +538,10 @@ static int loadcase_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_flexible
         if (b->bolts2.present) { /* the other ring's circle */
             circle_t cc;
             sizing_circle_init(b, 1, &cc);
-            if (k == 0 || f2 > s->work.loadcase_bolt2_max)
-                s->work.loadcase_bolt2_max = f2;
-            if (k == 0 || f2 / lc->fstat > s->work.loadcase_bolt2_work)
-                s->work.loadcase_bolt2_work = f2 / lc->fstat;
+            if (k == 0 || f2 > s->acc->loadcase_bolt2_max)
+                s->acc->loadcase_bolt2_max = f2;
+            if (k == 0 || f2 / lc->fstat > s->acc->loadcase_bolt2_work)
+                s->acc->loadcase_bolt2_work = f2 / lc->fstat;
             if (cc.c.limit > 0.0) {
                 snprintf(name, sizeof name, "bolt force, load case '%.63s'", lc->name);
                 c = sizing_circle_check(s, &cc, SL_CHECK_LOADCASE_BOLT_FORCE, name, f2, cc.c.limit, "N", f2 / cc.c.limit,
@@ -522,7 +556,7 @@ static int loadcase_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_flexible
             }
         }
         if (l.lift_off)
-            sizing_note(s, "load case '%.63s': Fa < 0, the upper carriage lifts off the ring (bearing and bolts hold it)",
+            sl_sizing_notef(s, "load case '%.63s': Fa < 0, the upper carriage lifts off the ring (bearing and bolts hold it)",
                         lc->name);
         *reversed += sizing_side_unloaded(b, l.fa, l.m);
     }
@@ -538,7 +572,7 @@ static void series_rule_check(const sl_dutycycle_t *dc, sl_sizing_t *s)
     if (!sizing_rule_has_fr_limit(s))
         return;
     size_t worst = (size_t)-1, samples = 0;
-    double share = s->work.rule_share;
+    double share = s->acc->rule_share;
     for (size_t c = 0; c < s->n_cycles; c++) {
         samples += s->cycle[c].in_duty ? s->cycle[c].outside_rule_samples : 0;
         if (s->cycle[c].in_duty && s->cycle[c].rule_share > share) {
@@ -557,19 +591,17 @@ static void series_rule_check(const sl_dutycycle_t *dc, sl_sizing_t *s)
         sizing_where(c, dc, worst, cs->rule_phase, cs->rule_sample, cs->rule_time);
         sizing_loads(c, cs->rule_fa, cs->rule_fr, cs->rule_m, 1.0);
     } else if (c && share > 0.0) {
-        snprintf(c->where, sizeof c->where, "%.159s", s->work.rule_source);
-        snprintf(c->source, sizeof c->source, "%s", s->work.rule_source);
-        sizing_loads(c, s->work.rule_fa, s->work.rule_fr, s->work.rule_m, 1.0);
+        snprintf(c->where, sizeof c->where, "%.159s", s->acc->rule_source);
+        snprintf(c->source, sizeof c->source, "%s", s->acc->rule_source);
+        sizing_loads(c, s->acc->rule_fa, s->acc->rule_fr, s->acc->rule_m, 1.0);
     }
-    if (samples == 0 && s->work.outside_rule_states == 0)
+    if (samples == 0 && s->acc->outside_rule_states == 0)
         return;
     s->outside_rule = 1;
     s->pass = 0; /* not verified is never a pass */
-    char text[256];
-    snprintf(text, sizeof text, "outside the rule of series %s: needs the maker's calculation (Fr above %.0f %% of "
+    sl_sizing_notef(s, "outside the rule of series %s: needs the maker's calculation (Fr above %.0f %% of "
              "|Fa| in %zu samples and %zu spectrum rows or load cases; no safety is read on the curve for them): not "
-             "verified", s->rule.series, 100.0 * s->rule.fr_neglect, samples, s->work.outside_rule_states);
-    sizing_note(s, "%s", text);
+             "verified", s->rule.series, 100.0 * s->rule.fr_neglect, samples, s->acc->outside_rule_states);
 }
 
 /* the smallest static safety over the static checks in the verdict, with its requirement (sizing.h) */
@@ -627,7 +659,7 @@ static void static_min(sl_sizing_t *s)
                         strcmp(c->id, SL_CHECK_RACEWAY_PRESSURE) == 0;
         if (!is_static || c->cross_check || c->not_verified || isnan(c->value))
             continue;
-        if (s->work.raceway_deferred && sl_sizing_check_replaced_by_raceway(c))
+        if (s->acc->raceway_deferred && sl_sizing_check_replaced_by_raceway(c))
             continue; /* the distribution decides: left out here */
         if (s->static_min_id[0] && !(c->value < s->static_min))
             continue;
@@ -724,8 +756,8 @@ int sl_sizing_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag)
         snprintf(c->where, sizeof c->where, "spectrum '%s', row %zu", gov_sp->name, gov_row + 1);
         snprintf(c->source, sizeof c->source, "spectrum '%s', row %zu", gov_sp->name, gov_row + 1);
         sizing_loads(c, r->fa, r->fr, r->m, fs);
-        c->ref_fa = s->work.static_ref_fa;
-        c->ref_m = s->work.static_ref_m;
+        c->ref_fa = s->acc->static_ref_fa;
+        c->ref_m = s->acc->static_ref_m;
     } else if (c && isfinite(s->static_safety)) {
         const sl_cycle_sizing_t *cs = &s->cycle[s->static_cycle];
         sizing_where(c, dc, s->static_cycle, cs->static_phase, cs->static_sample, cs->static_time);
@@ -775,11 +807,11 @@ int sl_sizing_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag)
         }
     }
     if (s->ratings.from_geometry)
-        sizing_note(s, "%s", "ratings from geometry (ISO 281 / ISO 76): pre-sizing; a final verdict needs the maker's data");
+        sl_sizing_notef(s, "%s", "ratings from geometry (ISO 281 / ISO 76): pre-sizing; a final verdict needs the maker's data");
     if (b->sample_data)
-        sizing_note(s, "%s", "the bearing's data are sample data, not a maker's");
+        sl_sizing_notef(s, "%s", "the bearing's data are sample data, not a maker's");
     if (s->ratings.caveat[0])
-        sizing_note(s, "%s", s->ratings.caveat);
+        sl_sizing_notef(s, "%s", s->ratings.caveat);
     small_oscillation_check(dc, s);
     raceway_not_verified(s);
     if (s->raceway && (st = sl_raceway_pass_finish(dc, s, diag)) != SL_OK) /* it takes the verdict again */
@@ -787,16 +819,16 @@ int sl_sizing_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag)
     if (s->roller && (st = sl_roller_pass_finish(dc, s, diag)) != SL_OK) /* as the ball raceway's */
         return st;
     hardness_static(s); /* last: it too takes the verdict again */
-    if (s->work.raceway_deferred)
+    if (s->acc->raceway_deferred)
         defer_verdict(s);
     static_min(s);
     static_ray(dc, s);
-    if (s->work.checks_full)
+    if (s->acc->checks_full)
         return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "bearing '%s': more than %zu checks (SL_SIZING_FIXED_CHECKS "
-                           "and three per load case)", b->name, s->work.check_cap);
-    if (s->work.notes_full)
-        return sl_diag_set(diag, SL_EINTERNAL, NULL, 0, "bearing '%s': more than %d notes (SL_SIZING_MAX_NOTES)",
-                           b->name, SL_SIZING_MAX_NOTES);
+                           "and three per load case)", b->name, s->acc->check_cap);
+    if (s->acc->notes_failed)
+        return sl_diag_set(diag, SL_ENOMEM, NULL, 0, "bearing '%s': a note could not be kept (out of memory)",
+                           b->name);
     return SL_OK;
 }
 
@@ -947,7 +979,13 @@ void sl_sizing_clear(sl_sizing_t *s)
     free(s->check);
     s->check = NULL;
     s->n_checks = 0;
-    s->work.check_cap = 0;
+    for (size_t k = 0; k < s->n_notes; k++)
+        free(s->note[k]);
+    free(s->note);
+    s->note = NULL;
+    s->n_notes = 0;
+    free(s->acc);
+    s->acc = NULL;
     sl_raceway_pass_free(s->raceway);
     s->raceway = NULL;
     sl_roller_pass_free(s->roller);

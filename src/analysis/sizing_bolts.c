@@ -45,18 +45,14 @@ void sizing_lift_off_note(const sl_dutycycle_t *dc, sl_sizing_t *s, size_t rever
         samples += cs->samples;
         if (cs->lift_off_samples == 0)
             continue;
-        char text[320];
-        snprintf(text, sizeof text, "cycle '%.63s': Fa < 0 in %zu samples (the upper carriage lifts off the ring), "
+        sl_sizing_notef(s, "cycle '%.63s': Fa < 0 in %zu samples (the upper carriage lifts off the ring), "
                  "the first at %.63s, t = %.2f s", dc->cycle[c].name, cs->lift_off_samples,
                  dc->cycle[c].phase[cs->lift_off_phase].name, cs->lift_off_time);
-        sizing_note(s, "%.255s", text);
     }
     if (reversed || reversed_cases) {
-        char text[320];
-        snprintf(text, sizeof text, "M > Fa Dpw / 4 in %zu of %zu samples and %zu of %zu load cases: on one side the "
+        sl_sizing_notef(s, "M > Fa Dpw / 4 in %zu of %zu samples and %zu of %zu load cases: on one side the "
                  "load passes to the other contact pair (a tilting-moment bearing; a rigid ring)", reversed, samples,
                  reversed_cases, dc->n_loadcases);
-        sizing_note(s, "%.255s", text);
     }
 }
 
@@ -134,7 +130,7 @@ static int vdi_slip(const sl_dutycycle_t *dc, sl_sizing_t *s, const circle_t *cc
         for (size_t k = 0; k < sp->n_rows; k++)
             fr = fmax(fr, fabs(sp->row[k].fr));
     }
-    fr = fmax(fr, s->work.loadcase_fr_max);
+    fr = fmax(fr, s->acc->loadcase_fr_max);
     *(cc->k ? &s->bolt2_fr : &s->bolt_fr) = fr;
     *(cc->k ? &s->bolt2_torque : &s->bolt_torque) = t; /* the turning torque passes through both joints */
     if (unknown) {
@@ -145,7 +141,7 @@ static int vdi_slip(const sl_dutycycle_t *dc, sl_sizing_t *s, const circle_t *cc
     double fq = (fr + 2.0 * t / j->circle) / j->count;     /* per bolt, the bound |Fr/n| + 2 T/(n Db) */
     double fa_work = fmax(cc->k ? s->bolt2_force_max : s->bolt_force_max, 0.0);
     if (dc->n_loadcases)
-        fa_work = fmax(fa_work, cc->k ? s->work.loadcase_bolt2_work : s->work.loadcase_bolt_work);
+        fa_work = fmax(fa_work, cc->k ? s->acc->loadcase_bolt2_work : s->acc->loadcase_bolt_work);
     sl_bolt_result_t w; /* F_KR,min at the working F_A,max (VDI 2230 R12) */
     int st = sl_bolt_check(j, 0.0, fa_work, &w, diag);
     if (st == SL_OK)
@@ -180,7 +176,7 @@ static int vdi_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, const circle_t *
         if (s->cycle[c].in_duty && f < fmin)
             fmin = f;
     }
-    double lc_max = cc->k ? s->work.loadcase_bolt2_max : s->work.loadcase_bolt_max;
+    double lc_max = cc->k ? s->acc->loadcase_bolt2_max : s->acc->loadcase_bolt_max;
     if (dc->n_loadcases && lc_max > fmax_) /* loadcase_checks ran before */
         fmax_ = lc_max;
     if (!isfinite(fmin) || fmin > fmax_)
@@ -231,7 +227,7 @@ int sizing_circle_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, int k, const 
     circle_t cc;
     sizing_circle_init(s->bearing, k, &cc);
     double fmax_ = k ? s->bolt2_force_max : s->bolt_force_max;
-    size_t worst = s->bolt_flexible[k] ? s->work.bolt_flexible_cycle[k] : 0;
+    size_t worst = s->bolt_flexible[k] ? s->acc->bolt_flexible_cycle[k] : 0;
     for (size_t i = 0; !s->bolt_flexible[k] && i < s->n_cycles; i++)
         if ((k ? s->cycle[i].bolt2_force_max : s->cycle[i].bolt_force_max) == fmax_)
             worst = i;
@@ -292,7 +288,7 @@ int sizing_cycles_flexible_bolts(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_fl
                                    sizing_inner_message(diag, why, sizeof why));
             if (f > best) {
                 best = f;
-                s->work.bolt_flexible_cycle[k] = c;
+                s->acc->bolt_flexible_cycle[k] = c;
             }
         }
         *(k ? &s->bolt2_force_max : &s->bolt_force_max) = best;
@@ -307,17 +303,14 @@ static int flexible_lift_off(sl_sizing_t *s, const sl_flexible_bolts_t *fb, int 
     sl_bearing_bolts_t c;
     sl_bearing_bolts_of(s->bearing, k, &c);
     const char *ring = k ? s->bearing->bolts2.ring : s->bearing->bolt_ring;
-    char text[256];
     if (fb->fr->block[k]) {
-        snprintf(text, sizeof text, "with this structure: the %.5s ring's face lift-off not verified (its bolts from the "
+        sl_sizing_notef(s, "with this structure: the %.5s ring's face lift-off not verified (its bolts from the "
                  "condensed matrix's bolt block, the FE model's linear statics: the face closed)", ring);
-        sizing_note(s, "%s", text);
         return SL_OK;
     }
     if (!c.has_vdi || !(fb->top_factor[k] > 0.0)) {
-        snprintf(text, sizeof text, "with this structure: the %.5s ring's face lift-off not verified (it needs the "
+        sl_sizing_notef(s, "with this structure: the %.5s ring's face lift-off not verified (it needs the "
                  "bolts' preload: VDI 2230 data)", ring);
-        sizing_note(s, "%s", text);
         return SL_OK;
     }
     sl_bolt_result_t r;
@@ -338,22 +331,20 @@ static int flexible_lift_off(sl_sizing_t *s, const sl_flexible_bolts_t *fb, int 
     s->bolt_lift_force_linear[k] = lift.force_linear;
     s->bolt_lift_iterated[k] = lift.iterated;
     if (lift.arc > 0.0)
-        snprintf(text, sizeof text, "with this structure: the %.5s ring's face lifts off over %.0f deg (longest run %.0f "
+        sl_sizing_notef(s, "with this structure: the %.5s ring's face lifts off over %.0f deg (longest run %.0f "
                  "deg, about %.0f deg from the pressed side) at the bolts' governing load x %.3g: bolt force up to %.4g kN "
                  "over the opening (FM,min - FZ)/(1 - Phi) %.4g kN", ring,
                  lift.arc * 180.0 / SL_PI, lift.span * 180.0 / SL_PI, lift.centre * 180.0 / SL_PI, fb->top_factor[k],
                  lift.force * 1e-3, open * 1e-3);
     else
-        snprintf(text, sizeof text, "with this structure: the %.5s ring's face stays closed all round at the bolts' "
+        sl_sizing_notef(s, "with this structure: the %.5s ring's face stays closed all round at the bolts' "
                  "governing load x %.3g: bolt force up to %.4g kN under the opening (FM,min - FZ)/(1 - Phi) %.4g kN", ring,
                  fb->top_factor[k], lift.force * 1e-3, open * 1e-3);
-    sizing_note(s, "%s", text);
     if (lift.iterated) {
-        snprintf(text, sizeof text, "with this structure: the %.5s ring's open face in compression only (ring.h "
+        sl_sizing_notef(s, "with this structure: the %.5s ring's open face in compression only (ring.h "
                  "sl_ring_bolt_forces_open, %d passes, the open arc's bolts alone at Phi %.3g): the most loaded bolt %.4g "
                  "kN, the linear support's %.4g kN", ring, lift.iterations, r.phi_clamp, lift.force * 1e-3,
                  lift.force_linear * 1e-3);
-        sizing_note(s, "%s", text);
     }
     return SL_OK;
 }
@@ -366,27 +357,23 @@ int sizing_flexible_bolts_note(sl_sizing_t *s, const sl_flexible_bolts_t *fb, sl
         if (!rs->level2[k] || rs->block[k])
             continue;
         int b = rs->rings[rs->ring[k]].bolt_nodes;
-        char text[256];
         if (b)
-            snprintf(text, sizeof text, "with this structure: the %s ring's bolts from the rigid ring's 4 M / (n Db) - "
+            sl_sizing_notef(s, "with this structure: the %s ring's bolts from the rigid ring's 4 M / (n Db) - "
                      "Fa / n: its condensed matrix's bolt block has %d bolts, the circle %d", rs->ring[k] ? "outer" : "inner",
                      b, rs->count[k]);
         else
-            snprintf(text, sizeof text, "with this structure: the %s ring's bolts from the rigid ring's 4 M / (n Db) - "
+            sl_sizing_notef(s, "with this structure: the %s ring's bolts from the rigid ring's 4 M / (n Db) - "
                      "Fa / n: its condensed matrix has no bolt block (its bolts inside the matrix)",
                      rs->ring[k] ? "outer" : "inner");
-        sizing_note(s, "%s", text);
     }
     for (int k = 0; k < 2; k++) {
         if (!fb->on[k])
             continue;
         double f = k ? s->bolt2_force_max : s->bolt_force_max, r = s->bolt_rigid_max[k];
-        char text[256];
-        snprintf(text, sizeof text, "with this structure: the %s ring's bolts on the flexible ring (ring.h): the most "
+        sl_sizing_notef(s, "with this structure: the %s ring's bolts on the flexible ring (ring.h): the most "
                  "loaded %.4g kN, %.3g x the rigid ring's %.4g kN (%d orientations; the bolt fatigue on the flexible "
                  "rings too)%s", k ? s->bearing->bolts2.ring : s->bearing->bolt_ring, f * 1e-3, r > 0.0 ? f / r : 1.0,
                  r * 1e-3, fb->turns, rs->block[k] ? "; from its condensed matrix's bolt block" : "");
-        sizing_note(s, "%s", text);
         int st = flexible_lift_off(s, fb, k, diag);
         if (st != SL_OK)
             return st;

@@ -98,17 +98,17 @@ void sizing_gear_check(const sl_dutycycle_t *dc, sl_sizing_t *s)
     for (size_t c = 0; c < s->n_cycles; c++)
         if (s->cycle[c].in_duty && s->cycle[c].torque_unknown) {
             if (b->has_gear || b->friction > 0.0)
-                sizing_note(s, "turning torque and gear check not computed: cycle '%s' is measured without the slew "
+                sl_sizing_notef(s, "turning torque and gear check not computed: cycle '%s' is measured without the slew "
                             "torque Q1", dc->cycle[c].name);
             return;
         }
     s->has_turning_torque = b->friction > 0.0; /* every sample has Q1: the friction torque is added */
     if (b->friction > 0.0 && !b->has_gear && s->torque_max > 0.0)
-        sizing_note(s, "%s", "turning torque computed (Q1 and the friction torque); no <gear> data: no gear check");
+        sl_sizing_notef(s, "%s", "turning torque computed (Q1 and the friction torque); no <gear> data: no gear check");
     if (!b->has_gear)
         return;
     if (!(b->friction > 0.0))
-        sizing_note(s, "%s", "gear check without the bearing's friction torque (no friction= given): the slew torque Q1 alone");
+        sl_sizing_notef(s, "%s", "gear check without the bearing's friction torque (no friction= given): the slew torque Q1 alone");
     sl_bearing_gear_check_t g;
     sl_diag_t d;
     if (sl_bearing_gear_check(s->torque_max, b->gear_diameter, b->gear_pinions, b->gear_ft_normal, b->gear_ft_maximum,

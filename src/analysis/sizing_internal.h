@@ -5,6 +5,7 @@
 #define SL_SIZING_INTERNAL_H
 
 #include "sizing.h"
+#include "sizing_acc.h"
 #include "lubrication.h"
 #include "raceway_pass.h"
 
@@ -22,8 +23,6 @@ typedef struct {
     char label[24];
 } circle_t;
 
-/* a note of the candidate (sl_sizing_note), fmt with one string argument */
-void sizing_note(sl_sizing_t *s, const char *fmt, const char *arg);
 /* a check pushed (sl_sizing_push_check); a failing one fails the candidate */
 sl_check_t *sizing_add_check(sl_sizing_t *s, const char *id, const char *name, double value, double limit,
                              const char *unit, double utilisation, const char *basis);

@@ -24,7 +24,7 @@ static void lube_figures(const sl_dutycycle_t *dc, sl_sizing_t *s)
     const sl_bearing_t *b = s->bearing;
     if (!dc->has_lubricant) {
         s->a_iso = 1.0;
-        sizing_note(s, "%s", "a_ISO = 1: no <lubricant> given; the life is the basic rating life with a1 only");
+        sl_sizing_notef(s, "%s", "a_ISO = 1: no <lubricant> given; the life is the basic rating life with a1 only");
         return;
     }
     const sl_lubricant_t *l = &dc->lubricant;
@@ -58,7 +58,7 @@ static void lube_figures(const sl_dutycycle_t *dc, sl_sizing_t *s)
         film = sizing_element_film(&lt, b, q_max, sizing_entrainment_speed(b, lu->n_effective * 2.0 * SL_PI / 60.0));
     }
     if (b->has_geometry && !sl_bearing_is_ball(b->type))
-        sizing_note(s, "%s", "roller film: the Dowson-Toyoda central film stands for h_min (no sourced minimum-film "
+        sl_sizing_notef(s, "%s", "roller film: the Dowson-Toyoda central film stands for h_min (no sourced minimum-film "
                              "formula for line contact [U])");
     lu->ball_load = q_max;
     lu->h_min = film.h_min;
@@ -85,7 +85,7 @@ static void lube_figures(const sl_dutycycle_t *dc, sl_sizing_t *s)
     }
     if (lu->boundary) { /* ISO 281 9.3.3.4 stops at kappa = 0.1: worse lubrication never lasts longer */
         s->a_iso = fmin(lu->a_iso_at_kappa, 1.0);
-        sizing_note(s, "%s", "kappa < 0.1 (boundary lubrication, slow slewing): outside ISO 281; a_ISO is taken at "
+        sl_sizing_notef(s, "%s", "kappa < 0.1 (boundary lubrication, slow slewing): outside ISO 281; a_ISO is taken at "
                              "kappa = 0.1 and never above 1 (conservative)");
     } else {
         s->a_iso = lu->a_iso_at_kappa;
@@ -158,13 +158,11 @@ static void dg03_cap(sl_sizing_t *s, double rev_h, double theta_deg)
     double rotating = 1e6 * pow(s->ratings.ca / s->equivalent_load, p) / rev_h; /* ISO 281: L10 = (C/P)^p */
     if (!(rotating < s->l10_hours))
         return;
-    char text[200];
-    snprintf(text, sizeof text, "theta_e %.0f deg >= 180 deg: the DG03 life %.4g h is capped at the rotating life "
+    sl_sizing_notef(s, "theta_e %.0f deg >= 180 deg: the DG03 life %.4g h is capped at the rotating life "
              "%.4g h (kinematic revolutions; an oscillation of 180 deg or more is rotation)", theta_deg,
              s->l10_hours, rotating);
     s->l10_hours = rotating;
     s->dg03_capped = 1;
-    sizing_note(s, "%s", text);
 }
 
 int sizing_life_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag)
@@ -210,7 +208,7 @@ int sizing_life_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag
         double ca_osc = s->ratings.ca * (ball ? pow(180.0 / theta_deg, 0.3) * pow(z, 0.033)
                                               : pow(180.0 / theta_deg, 2.0 / 9.0) * pow(z, 0.028));
         s->l10_hours = 1e6 * pow(ca_osc / s->equivalent_load, p) / osc_h;
-        sizing_note(s, "%s", "DG03 capacity correction (option): theta_e = the mean rainflow range of q1, end to end "
+        sl_sizing_notef(s, "%s", "DG03 capacity correction (option): theta_e = the mean rainflow range of q1, end to end "
                              "(twice the amplitude), as MESYS reads Harris et al. 2009 [V: MESYS; DG03 unread]; as an "
                              "amplitude the life would be about 1.87 times longer");
         if (theta_deg >= 180.0 && rev_h > 0.0)
@@ -220,7 +218,7 @@ int sizing_life_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *diag
         s->l10_hours = l10_rev / rev_h;
     } else {
         s->l10_hours = INFINITY;
-        sizing_note(s, "%s", "the ring does not turn in this duty: no rolling, the rating life does not apply");
+        sl_sizing_notef(s, "%s", "the ring does not turn in this duty: no rolling, the rating life does not apply");
     }
     int iso = duty->life_basis == SL_LIFE_ISO281; /* a_ISO only when chosen */
     s->a_iso_in_life = iso && dc->has_lubricant; /* without a lubricant a_ISO is 1: nothing enters */

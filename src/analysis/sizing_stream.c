@@ -262,7 +262,7 @@ int sl_sizing_stream_begin_piece(sl_sizing_stream_t *a, const sl_dutycycle_t *dc
         a->z *= 0.5; /* half the rollers per load direction, as max_ball_load */
     lubricant_phase(a, 0);
     if (dc->has_lubricant && sl_trace_init_buckets(&cs->film, SL_FILM_COLUMNS, n_samples,
-                                                    s->work.study ? SL_STUDY_TRACE_BUCKETS : 0) != SL_OK)
+                                                    s->acc->study ? SL_STUDY_TRACE_BUCKETS : 0) != SL_OK)
         return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing of bearing '%s' in cycle '%s': out of memory "
                            "for the film", b->name, a->cy->name);
     a->film_head_open = dc->has_lubricant && k0 % cs->film.per_bucket != 0;

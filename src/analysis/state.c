@@ -2,6 +2,7 @@
 /* state.c — analysis state files and their merge (state.h). */
 #define _POSIX_C_SOURCE 200809L /* strdup */
 #include "state.h"
+#include "sizing_acc.h"
 
 #include <errno.h>
 #include <fcntl.h>

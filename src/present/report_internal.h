@@ -9,7 +9,7 @@
 #include <cairo-pdf.h>
 
 #include "plot.h"
-#include "raceway_pass.h"
+#include "raceway_result.h"
 #include "report.h"
 
 #define PAGE_W 595.276 /* A4, pt */

@@ -7,7 +7,7 @@
  * every cycle with its limits.  Lays out results; computes nothing. */
 #include "report_internal.h"
 
-#include "raceway_pass.h"
+#include "raceway_result.h"
 #include "base.h"
 
 #include <math.h>

@@ -7,7 +7,7 @@
  * Lays out results; computes nothing. */
 #include "report_internal.h"
 
-#include "roller_pass.h"
+#include "roller_result.h"
 #include "base.h"
 
 #include <math.h>

@@ -43,7 +43,7 @@
 #include "numfmt.h"
 #include "numparse.h"
 #include "progress.h"
-#include "roller_pass.h"
+#include "roller_result.h"
 #include "run.h"
 
 /* ---- the random stream ---------------------------------------------------------------- */

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 
 #include "dutycycle.h"
+#include "sizing_acc.h"
 #include "ringload.h"
 #include "sizing.h"
 
