@@ -348,7 +348,7 @@ double sl_sizing_verdict_static_safety(const sl_sizing_t *s)
     for (size_t k = 0; k < s->n_checks; k++)
         if (strcmp(s->check[k].id, SL_CHECK_RACEWAY_PRESSURE) == 0)
             return s->check[k].value;
-    return s->acc->raceway_deferred ? NAN : s->static_safety;
+    return s->acc && s->acc->raceway_deferred ? NAN : s->static_safety; /* acc NULL: a sizing not begun */
 }
 
 int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *b, size_t index_b)

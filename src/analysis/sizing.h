@@ -32,11 +32,8 @@
 #include "bearing.h"
 #include "checks.h"
 #include "dutycycle.h"
-#include "fatigue.h"
-#include "ringload.h"
 #include "status.h"
 #include "trace.h"
-#include "xsum.h"
 
 /* The checks of one candidate: at most SL_SIZING_FIXED_CHECKS of the duty (every kind once, the
  * bolt kinds once per bolt circle) and three per load case (static safety, and the bolt force of
@@ -172,11 +169,14 @@ typedef struct {
     double curve_a_iso[SL_LUBE_CURVE_X][SL_LUBE_CURVE_KAPPA];
 } sl_lube_sizing_t;
 
-/* One candidate's sizing, filled in three steps: sl_sizing_begin (the bearing, its ratings, rule,
+/* One candidate's sizing: the product, what the presenters read and print (the checks, notes,
+ * figures and limits; the raceway's and roller's in raceway_result.h, roller_result.h).  The
+ * analysis fills it in three steps (sizing_acc.h): sl_sizing_begin (the bearing, its ratings, rule,
  * critical angle, gear levels, the cycle records zeroed), which the streams read and do not
  * write (sl_sizing_stream_t.s is const); the streams, which add only to the cycle records
  * cycle[c] and the raceway's pass; sl_sizing_finish (the duty's figures, the checks, the notes,
- * pass), after which the outputs read it, const. */
+ * pass), after which the outputs read it, const.  Its running state is the accumulator acc, which
+ * it owns and no presenter can read (an incomplete type outside the analysis). */
 typedef struct {
     const sl_bearing_t *bearing;
     sl_bearing_ratings_t ratings;
