@@ -10,9 +10,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "sizing_acc.h"
 #include "dutycycle.h"
 #include "sizing.h"
+#include "sizing_acc.h"
 
 #define SYNTHETIC_PI 3.14159265358979323846
 

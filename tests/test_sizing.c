@@ -6,7 +6,6 @@
  * rev per h = cycles per hour * revolutions (kinematic rule), s0 = C0a / P0, the bolt force
  * is constant (no fatigue), one oscillation of range 2 theta0 per cycle. */
 #include "analysis.h"
-#include "sizing_acc.h"
 #include "check.h"
 #include "dutycycle.h"
 #include "fatigue.h"
@@ -16,6 +15,7 @@
 #include "run.h"
 #include "signals.h"
 #include "sizing.h"
+#include "sizing_acc.h"
 #include "trace.h"
 
 #include <stdint.h>

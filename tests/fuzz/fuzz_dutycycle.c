@@ -9,9 +9,9 @@
 #include <stdlib.h>
 
 #include "dutycycle.h"
-#include "sizing_acc.h"
 #include "ringload.h"
 #include "sizing.h"
+#include "sizing_acc.h"
 
 static int stop_early(void *ctx, const sl_ringload_sample_t *s)
 {
