@@ -12,6 +12,7 @@
 
 #include "dutycycle.h"
 #include "sizing.h"
+#include "sizing_acc.h"
 
 #define SYNTHETIC_PI 3.14159265358979323846
 

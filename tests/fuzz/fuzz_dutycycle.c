@@ -11,6 +11,7 @@
 #include "dutycycle.h"
 #include "ringload.h"
 #include "sizing.h"
+#include "sizing_acc.h"
 
 static int stop_early(void *ctx, const sl_ringload_sample_t *s)
 {
