@@ -581,9 +581,67 @@ static void test_bound_never_below_solve(void)
             solved, skipped_scan, worst_q, worst_reach);
 }
 
+/* The study's solve (sl_raceway_solve_study: the contacts' sums in four interleaved lanes) against
+ * sl_raceway_solve_screened, the reference, at the same loads and floors (the random geometries and
+ * loads above): the same sums in another order, so every figure within their rounding, 1e-10
+ * relative (the study's screen is bounded at 1e-9, raceway_pass.h); the same verdict on the edge
+ * scan wherever the floors are not within that of the figures. */
+static void test_study_solve_is_the_screened_solve(void)
+{
+    unsigned long long st = 77;
+    int solved = 0, bad = 0, exact = 0;
+    double worst = 0.0;
+    for (int it = 0; it < 4000; it++) {
+        sl_raceway_geometry_t g;
+        random_ball_ring(&st, &g);
+        sl_raceway_model_t m;
+        sl_diag_t d;
+        if (sl_raceway_model_init(&m, &g, &d) != SL_OK)
+            continue;
+        double p_coef = fmax(m.inner.p_coef, m.outer.p_coef);
+        double q_lim = pow(4200e6 / p_coef, 3.0);
+        double scale = q_lim * (double)g.balls * 0.45 * pow(10.0, -2.0 * lcg(&st));
+        sl_raceway_load_t load = {(2.0 * lcg(&st) - 1.0) * scale, (2.0 * lcg(&st) - 1.0) * 0.3 * scale,
+                                  (2.0 * lcg(&st) - 1.0) * scale * g.pitch_diameter / 3.0,
+                                  lcg(&st) < 0.3 ? (2.0 * lcg(&st) - 1.0) * 0.1 * scale : 0.0,
+                                  lcg(&st) < 0.2 ? (2.0 * lcg(&st) - 1.0) * 0.1 * scale * g.pitch_diameter : 0.0};
+        if (lcg(&st) < 0.2) load.m = 0.0;
+        if (lcg(&st) < 0.2) load.fa = 0.0;
+        sl_raceway_result_t r, rs;
+        if (sl_raceway_solve(&m, &load, NULL, &r, &d) != SL_OK)
+            continue;
+        double p_floor = r.p_max * (0.5 + lcg(&st)), reach_floor = r.reach * (0.9 + 0.3 * lcg(&st));
+        if (sl_raceway_solve_screened(&m, &load, NULL, p_floor, reach_floor, &r, &d) != SL_OK)
+            continue;
+        solved++;
+        if (sl_raceway_solve_study(&m, &load, NULL, p_floor, reach_floor, &rs, &d) != SL_OK) {
+            bad++;
+            continue;
+        }
+        exact += memcmp(&rs, &r, sizeof r) == 0;
+        double fig[][2] = {{r.q_max, rs.q_max}, {r.p_max, rs.p_max}, {r.a, rs.a}, {r.b, rs.b},
+                           {r.safety_load, rs.safety_load}, {r.contact_angle, rs.contact_angle}};
+        for (size_t k = 0; k < sizeof fig / sizeof fig[0]; k++) {
+            double e = fabs(fig[k][1] - fig[k][0]) / fmax(fabs(fig[k][0]), 1e-300);
+            worst = fmax(worst, fig[k][0] == 0.0 && fig[k][1] == 0.0 ? 0.0 : e);
+        }
+        int near_floor = fabs(r.p_max - p_floor) <= 1e-10 * p_floor || fabs(r.reach - reach_floor) <= 1e-9 * reach_floor;
+        if (!near_floor && rs.reach_is_bound != r.reach_is_bound)
+            bad++;
+        if (!r.reach_is_bound && !rs.reach_is_bound && r.reach > 0.0)
+            worst = fmax(worst, fabs(rs.reach - r.reach) / r.reach);
+    }
+    CHECK(solved > 3000);
+    CHECK(bad == 0);
+    CHECK(worst <= 1e-10);
+    CHECK(exact < solved); /* not the same code: some figure differs in its last bits */
+    fprintf(stderr, "study solve: %d solves, %d bit for bit, largest relative difference %.3g\n", solved, exact, worst);
+}
+
 int main(void)
 {
     test_bound_never_below_solve();
+    test_study_solve_is_the_screened_solve();
     test_fr_direction();
     test_stream_equals_brute_force();
     test_repeated_loads();

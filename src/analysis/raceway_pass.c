@@ -1416,7 +1416,7 @@ static void screen_sample(sl_raceway_stream_t *r, hold_screen_t *w, size_t i, in
     sl_raceway_result_t res;
     sl_diag_t d;
     sl_raceway_displacement_t start;
-    int st = sl_raceway_solve_screened(&p->model, &factored, screen_start(r, w, i, &start) ? &start : NULL, p_floor,
+    int st = sl_raceway_solve_study(&p->model, &factored, screen_start(r, w, i, &start) ? &start : NULL, p_floor,
                                        reach_floor, &res, &d);
     if (st == SL_OK)
         chain_push(&r->chain, k, z->t[i], &res.disp);

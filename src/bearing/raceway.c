@@ -463,6 +463,128 @@ static void evaluate(const sl_raceway_model_t *m, const double *x, eval_t *ev)
     memcpy(ev->hess, h, sizeof h);
 }
 
+/* evaluate's figures with the contacts' sums taken in LANES interleaved partial sums, added at the
+ * end (a study's screen, sl_raceway_solve_study): the per-contact terms of a chunk first (without a
+ * branch: an unloaded contact's terms are zeros), then each term's sums four contacts wide.  The sums
+ * are the same sums in another order, so energy, forces and stiffness differ from evaluate's by their
+ * rounding alone (~1e-16 of them); the most loaded contact, the largest sin(alpha) and sqrt(delta),
+ * their contacts and the count of loaded ones are evaluate's, bit for bit (the same scan). */
+#define LANES 4
+#define TERMS 20 /* U, the 5 forces, the 14 sums of the Hessian */
+
+#if defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static void evaluate_lanes(const sl_raceway_model_t *m, const double *x, eval_t *ev)
+{
+    memset(ev, 0, sizeof *ev);
+    double k = m->k_pair, ac = m->a_contact, eta = m->eta;
+    double acc[TERMS][LANES] = {{0}};
+    ev->nz_max = -HUGE_VAL;
+    ev->outward = 1;
+    int z = m->g.balls;
+    for (int row = 0; row < m->rows; row++) {
+        double zeta_p[2] = {m->row_zeta[row] + m->zeta, -m->row_zeta[row] + m->zeta}; /* sigma (zeta_row + sigma zeta) */
+        double zeta_c[2] = {m->row_zeta[row] + m->zeta, m->row_zeta[row] - m->zeta};  /* zeta_row + sigma zeta */
+        for (int j0 = 0; j0 < z; j0 += CHUNK) {
+            int n = z - j0 < CHUNK ? z - j0 : CHUNK, n4 = (n + LANES - 1) / LANES * LANES;
+            double dr[2][CHUNK], dz[2][CHUNK], len[2][CHUNK], sq[2][CHUNK], inv[2][CHUNK], cs[CHUNK], sn[CHUNK];
+            double t[TERMS][CHUNK];
+            for (int i = 0; i < n4; i++) { /* centre_line() of both pairs; past n a ball far away (unloaded) */
+                int live = i < n;
+                double c = live ? m->cos_psi[j0 + i] : 0.0, s = live ? m->sin_psi[j0 + i] : 0.0;
+                double tilt = x[2] * c + x[4] * s, radial = x[1] * c + x[3] * s;
+                double axial = x[0] + eta * tilt;
+                cs[i] = c;
+                sn[i] = s;
+                dr[0][i] = live ? m->line_r0 + radial - zeta_c[0] * tilt : 0.0;
+                dz[0][i] = live ? m->line_z0 + axial : 0.0;
+                dr[1][i] = live ? m->line_r0 + radial - zeta_c[1] * tilt : 0.0;
+                dz[1][i] = live ? m->line_z0 - axial : 0.0;
+            }
+            for (int p = 0; p < 2; p++)
+                for (int i = 0; i < n4; i++) {
+                    len[p][i] = sqrt(dr[p][i] * dr[p][i] + dz[p][i] * dz[p][i]);
+                    double delta = len[p][i] - ac; /* elastic approach, Harris */
+                    sq[p][i] = sqrt(delta > 0.0 ? delta : 0.0);
+                    inv[p][i] = len[p][i] > ac ? 1.0 / len[p][i] : 0.0;
+                }
+            for (int p = 0; p < 2; p++) {
+                double sigma = p == 0 ? 1.0 : -1.0, zeta = zeta_p[p];
+                for (int i = 0; i < n4; i++) { /* evaluate's terms; zeros where unloaded (sq = inv = 0) */
+                    double c = cs[i], s = sn[i], sqd = sq[p][i], iv = inv[p][i];
+                    double delta = iv > 0.0 ? len[p][i] - ac : 0.0;
+                    double q = k * delta * sqd;               /* Q = K delta^1.5, Hertz */
+                    double nr = dr[p][i] * iv, nz = dz[p][i] * iv;
+                    double w0 = sigma * nz, w1 = nr, w2 = sigma * (eta * nz - zeta * nr);
+                    double v0 = sigma * nr, v1 = -nz, v2 = sigma * (eta * nr + zeta * nz);
+                    double kn = 1.5 * k * sqd, kt = q * iv; /* dQ/d delta; Q/|d| */
+                    double qw1 = q * w1, qw2 = q * w2;
+                    double p00 = kn * w0 * w0 + kt * v0 * v0, p01 = kn * w0 * w1 + kt * v0 * v1;
+                    double p02 = kn * w0 * w2 + kt * v0 * v2, p11 = kn * w1 * w1 + kt * v1 * v1;
+                    double p12 = kn * w1 * w2 + kt * v1 * v2, p22 = kn * w2 * w2 + kt * v2 * v2;
+                    double cc = c * c, cn = c * s, ss = s * s;
+                    t[0][i] = 0.4 * q * delta;                /* U = 2/5 K delta^2.5 */
+                    t[1][i] = q * w0;
+                    t[2][i] = qw1 * c;
+                    t[3][i] = qw2 * c;
+                    t[4][i] = qw1 * s;
+                    t[5][i] = qw2 * s;
+                    t[6][i] = p00;
+                    t[7][i] = p01 * c;
+                    t[8][i] = p02 * c;
+                    t[9][i] = p01 * s;
+                    t[10][i] = p02 * s;
+                    t[11][i] = p11 * cc;
+                    t[12][i] = p12 * cc;
+                    t[13][i] = p22 * cc;
+                    t[14][i] = p11 * cn;
+                    t[15][i] = p12 * cn;
+                    t[16][i] = p22 * cn;
+                    t[17][i] = p11 * ss;
+                    t[18][i] = p12 * ss;
+                    t[19][i] = p22 * ss;
+                }
+                for (int a = 0; a < TERMS; a++)
+                    for (int i = 0; i < n4; i += LANES)
+                        for (int l = 0; l < LANES; l++)
+                            acc[a][l] += t[a][i + l];
+            }
+            for (int i = 0; i < n; i++) /* evaluate's scan of the loaded contacts, the same order */
+                for (int p = 0; p < 2; p++) {
+                    if (!(len[p][i] > ac)) continue;
+                    double q = k * (len[p][i] - ac) * sq[p][i], nz = dz[p][i] * inv[p][i], sqd = sq[p][i];
+                    int ball = row * z + j0 + i;
+                    ev->loaded++;
+                    if (q > ev->q_max) {
+                        ev->q_max = q;
+                        ev->q_max_ball = ball;
+                        ev->q_max_pair = p + 1;
+                    }
+                    if (nz > ev->nz_max) { ev->nz_max = nz; ev->nz_ball = ball; ev->nz_pair = p; }
+                    if (sqd > ev->sq_max) { ev->sq_max = sqd; ev->sq_ball = ball; ev->sq_pair = p; }
+                    if (!(dr[p][i] > 0.0)) ev->outward = 0;
+                }
+        }
+    }
+    double sum[TERMS];
+    for (int a = 0; a < TERMS; a++)
+        sum[a] = (acc[a][0] + acc[a][1]) + (acc[a][2] + acc[a][3]);
+    ev->energy = sum[0];
+    memcpy(ev->grad, sum + 1, NDOF * sizeof *sum);
+    const double *hs = sum + 6;
+    double h[NDOF][NDOF] = {
+        {hs[0], hs[1], hs[2], hs[3], hs[4]},
+        {hs[1], hs[5], hs[6], hs[8], hs[9]},
+        {hs[2], hs[6], hs[7], hs[9], hs[10]},
+        {hs[3], hs[8], hs[9], hs[11], hs[12]},
+        {hs[4], hs[9], hs[10], hs[12], hs[13]}};
+    memcpy(ev->hess, h, sizeof h);
+}
+
+/* the evaluation a solve takes: evaluate, or evaluate_lanes */
+typedef void (*eval_fn_t)(const sl_raceway_model_t *m, const double *x, eval_t *ev);
+
 /* Cholesky solve of (H + mu I) p = b; 0 if not positive definite */
 static int cholesky_solve(double h[NDOF][NDOF], double mu, const double *b, double *p)
 {
@@ -611,8 +733,8 @@ static void newton_direction(const eval_t *ev, const double *f, double mu_scale,
  * convex along the line, by phi'(t) <= c phi'(0) (which implies it without the cancellation
  * of phi(t) - phi(0)), or, where the potential no longer resolves the change, by a
  * sufficient decrease of the residual (the Newton direction descends on |grad U - F|^2). */
-static int line_search(const sl_raceway_model_t *m, const double *f, const double *p, double *x, eval_t *ev,
-                       int *evals)
+static int line_search(const sl_raceway_model_t *m, eval_fn_t eval, const double *f, const double *p, double *x,
+                       eval_t *ev, int *evals)
 {
     double pot = potential(ev, f, x), r2 = residual_sq(ev, f), slope = 0.0;
     for (int i = 0; i < NDOF; i++) slope += (ev->grad[i] - f[i]) * p[i];
@@ -620,7 +742,7 @@ static int line_search(const sl_raceway_model_t *m, const double *f, const doubl
         double xt[NDOF];
         for (int i = 0; i < NDOF; i++) xt[i] = x[i] + t * p[i];
         eval_t trial;
-        evaluate(m, xt, &trial);
+        eval(m, xt, &trial);
         (*evals)++;
         double pot_t = potential(&trial, f, xt), slope_t = 0.0;
         for (int i = 0; i < NDOF; i++) slope_t += (trial.grad[i] - f[i]) * p[i];
@@ -638,11 +760,11 @@ static int line_search(const sl_raceway_model_t *m, const double *f, const doubl
 
 /* Newton on U(x) - F.x from x until the residual is 1e-12 of fscale, the line search stalls or
  * the step is at the resolution of x; the residual left in *res */
-static void newton_solve(const sl_raceway_model_t *m, const double *f, double fscale, double *x, eval_t *ev,
-                         int *evals, double *res)
+static void newton_solve(const sl_raceway_model_t *m, eval_fn_t eval, const double *f, double fscale, double *x,
+                         eval_t *ev, int *evals, double *res)
 {
     double nb = (double)(m->rows * m->g.balls);
-    evaluate(m, x, ev);
+    eval(m, x, ev);
     (*evals)++;
     *res = max_abs_residual(ev->grad, f);
     double mu_scale = nb * m->k_pair_23 * cbrt(fscale / nb);
@@ -650,7 +772,7 @@ static void newton_solve(const sl_raceway_model_t *m, const double *f, double fs
         double p[NDOF], x_old[NDOF];
         memcpy(x_old, x, NDOF * sizeof *x);
         newton_direction(ev, f, mu_scale, p);
-        if (!line_search(m, f, p, x, ev, evals)) break;
+        if (!line_search(m, eval, f, p, x, ev, evals)) break;
         *res = max_abs_residual(ev->grad, f);
         double x_max = 0.0, step = 0.0; /* at the resolution of x (a small load after a large play): done */
         for (int i = 0; i < NDOF; i++) {
@@ -671,8 +793,8 @@ static int converged(const sl_raceway_model_t *m, const eval_t *ev, const double
  * the floating ring: the same load direction from a load whose approach is 1e-6 of the centre
  * distance down to this one, 10^-3 at a time, each solve started from the last (the approach
  * scales as the load^(2/3), Hertz) */
-static void continuation_solve(const sl_raceway_model_t *m, const double *f, double fscale, double *x, eval_t *ev,
-                               int *evals, double *res)
+static void continuation_solve(const sl_raceway_model_t *m, eval_fn_t eval, const double *f, double fscale, double *x,
+                               eval_t *ev, int *evals, double *res)
 {
     double nb = (double)(m->rows * m->g.balls);
     double f_ok = nb * m->k_pair * pow(1e-6 * m->a_contact, 1.5); /* Q = K delta^1.5 at delta = 1e-6 A */
@@ -683,7 +805,7 @@ static void continuation_solve(const sl_raceway_model_t *m, const double *f, dou
         if (!isfinite(x[i])) x[i] = 0.0;
     for (;;) {
         *evals = 0;
-        newton_solve(m, fs, fscale * scale, x, ev, evals, res);
+        newton_solve(m, eval, fs, fscale * scale, x, ev, evals, res);
         if (scale == 1.0 || !converged(m, ev, x, *res, fscale * scale))
             return;
         scale = fmax(1.0, scale * 1e-3);
@@ -694,7 +816,7 @@ static void continuation_solve(const sl_raceway_model_t *m, const double *f, dou
 /* the equilibrium at load; full: every figure of the result, else the displacement, the
  * evaluations and the residual alone (no contact scan: the life's need) */
 static int solve(const sl_raceway_model_t *m, const sl_raceway_load_t *load, const sl_raceway_displacement_t *start,
-                 sl_raceway_result_t *r, int full, const double *floors, sl_diag_t *diag)
+                 sl_raceway_result_t *r, int full, const double *floors, eval_fn_t eval, sl_diag_t *diag)
 {
     memset(r, 0, sizeof *r);
     double rr = 0.5 * m->g.pitch_diameter;
@@ -721,10 +843,10 @@ static int solve(const sl_raceway_model_t *m, const sl_raceway_load_t *load, con
     eval_t ev;
     int evals = 0;
     double res;
-    newton_solve(m, f, fscale, x, &ev, &evals, &res);
+    newton_solve(m, eval, f, fscale, x, &ev, &evals, &res);
     if (!converged(m, &ev, x, res, fscale) && m->play > 0.0) {
         int first = evals;
-        continuation_solve(m, f, fscale, x, &ev, &evals, &res);
+        continuation_solve(m, eval, f, fscale, x, &ev, &evals, &res);
         evals += first;
     }
     if (full) result_from(m, x, &ev, floors, r); else x_to_disp(m, x, &r->disp);
@@ -740,7 +862,7 @@ static int solve(const sl_raceway_model_t *m, const sl_raceway_load_t *load, con
 int sl_raceway_solve(const sl_raceway_model_t *m, const sl_raceway_load_t *load,
                      const sl_raceway_displacement_t *start, sl_raceway_result_t *r, sl_diag_t *diag)
 {
-    return solve(m, load, start, r, 1, NULL, diag);
+    return solve(m, load, start, r, 1, NULL, evaluate, diag);
 }
 
 int sl_raceway_solve_screened(const sl_raceway_model_t *m, const sl_raceway_load_t *load,
@@ -748,7 +870,15 @@ int sl_raceway_solve_screened(const sl_raceway_model_t *m, const sl_raceway_load
                               sl_raceway_result_t *r, sl_diag_t *diag)
 {
     double floors[2] = {p_floor, reach_floor};
-    return solve(m, load, start, r, 1, floors, diag);
+    return solve(m, load, start, r, 1, floors, evaluate, diag);
+}
+
+int sl_raceway_solve_study(const sl_raceway_model_t *m, const sl_raceway_load_t *load,
+                           const sl_raceway_displacement_t *start, double p_floor, double reach_floor,
+                           sl_raceway_result_t *r, sl_diag_t *diag)
+{
+    double floors[2] = {p_floor, reach_floor};
+    return solve(m, load, start, r, 1, floors, evaluate_lanes, diag);
 }
 
 int sl_raceway_solve_displacement(const sl_raceway_model_t *m, const sl_raceway_load_t *load,
@@ -756,7 +886,7 @@ int sl_raceway_solve_displacement(const sl_raceway_model_t *m, const sl_raceway_
                                   sl_diag_t *diag)
 {
     sl_raceway_result_t r;
-    int st = solve(m, load, start, &r, 0, NULL, diag);
+    int st = solve(m, load, start, &r, 0, NULL, evaluate, diag);
     *disp = r.disp;
     return st;
 }

@@ -236,6 +236,14 @@ int sl_raceway_solve_screened(const sl_raceway_model_t *m, const sl_raceway_load
                               const sl_raceway_displacement_t *start, double p_floor, double reach_floor,
                               sl_raceway_result_t *r, sl_diag_t *diag);
 
+/* sl_raceway_solve_screened for a design study's screen (raceway_pass.h): the contacts' sums of the
+ * energy, forces and stiffness taken in four interleaved partial sums (vectorised), so every figure is
+ * sl_raceway_solve_screened's to the rounding of those sums and of the solve (~1e-13 relative, within
+ * the study's SL_RACEWAY_PASS_SCREEN_BOUND), not bit for bit; `run` never calls it. */
+int sl_raceway_solve_study(const sl_raceway_model_t *m, const sl_raceway_load_t *load,
+                           const sl_raceway_displacement_t *start, double p_floor, double reach_floor,
+                           sl_raceway_result_t *r, sl_diag_t *diag);
+
 /* The same equilibrium, its displacement alone (the element loads follow from it,
  * sl_raceway_elements, sl_raceway_life): no contact scan, the same status. */
 int sl_raceway_solve_displacement(const sl_raceway_model_t *m, const sl_raceway_load_t *load,
