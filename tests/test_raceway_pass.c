@@ -638,8 +638,58 @@ static void test_study_solve_is_the_screened_solve(void)
     fprintf(stderr, "study solve: %d solves, %d bit for bit, largest relative difference %.3g\n", solved, exact, worst);
 }
 
+/* The study's case-core check (sl_raceway_case_check_study: a shorter golden search, the depth by the
+ * Illinois method) against sl_raceway_case_check (60 golden steps, bisection to 1e-12 of the depth),
+ * the reference, at the equilibria of random geometries and loads, core strengths 300 .. 1100 MPa
+ * (some contacts below the core's shear: a required depth of 0): the required depth and the largest
+ * shear within 1e-11 relative, the same verdict against given depths away from the required one. */
+static void test_study_case_check(void)
+{
+    unsigned long long st = 91;
+    int checked = 0, zero = 0, bad = 0;
+    double worst = 0.0;
+    for (int it = 0; it < 300; it++) {
+        sl_raceway_geometry_t g;
+        random_ball_ring(&st, &g);
+        g.core_yield = (300.0 + 800.0 * lcg(&st)) * 1e6;
+        g.case_depth = (0.5 + 4.0 * lcg(&st)) * 1e-3;
+        sl_raceway_model_t m;
+        sl_diag_t d;
+        if (sl_raceway_model_init(&m, &g, &d) != SL_OK)
+            continue;
+        double p_coef = fmax(m.inner.p_coef, m.outer.p_coef);
+        double scale = pow(4200e6 / p_coef, 3.0) * (double)g.balls * 0.45 * pow(10.0, -2.0 * lcg(&st));
+        sl_raceway_load_t load = {(2.0 * lcg(&st) - 1.0) * scale, 0.3 * lcg(&st) * scale,
+                                  (2.0 * lcg(&st) - 1.0) * scale * g.pitch_diameter / 3.0, 0.0, 0.0};
+        sl_raceway_result_t r;
+        if (sl_raceway_solve(&m, &load, NULL, &r, &d) != SL_OK || !(r.p_max > 0.0))
+            continue;
+        sl_raceway_case_t ref, fast;
+        if (sl_raceway_case_check(&m, &r, &ref, &d) != SL_OK || sl_raceway_case_check_study(&m, &r, &fast, &d) != SL_OK) {
+            bad++;
+            continue;
+        }
+        checked++;
+        zero += ref.required_depth == 0.0;
+        if ((ref.required_depth == 0.0) != (fast.required_depth == 0.0))
+            bad++;
+        if (ref.required_depth > 0.0)
+            worst = fmax(worst, fabs(fast.required_depth - ref.required_depth) / ref.required_depth);
+        worst = fmax(worst, fabs(fast.tau_max - ref.tau_max) / ref.tau_max);
+        if (fabs(ref.required_depth - g.case_depth) > 1e-9 * g.case_depth && fast.ok != ref.ok)
+            bad++;
+    }
+    CHECK(checked > 200);
+    CHECK(zero > 0 && zero < checked); /* both branches of the rule */
+    CHECK(bad == 0);
+    CHECK(worst <= 1e-11);
+    fprintf(stderr, "study case check: %d contacts (%d below the core's shear), largest relative difference %.3g\n",
+            checked, zero, worst);
+}
+
 int main(void)
 {
+    test_study_case_check();
     test_bound_never_below_solve();
     test_study_solve_is_the_screened_solve();
     test_fr_direction();

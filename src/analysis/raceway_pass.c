@@ -1581,8 +1581,10 @@ static int hold_solve_screened(sl_raceway_stream_t *r)
  * sample's), or every one along the chain */
 static void hold_solve(sl_raceway_stream_t *r)
 {
-    if (study_screen && r->hold->n >= 3 * SL_RACEWAY_PASS_SCREEN_STRIDE && hold_solve_screened(r))
+    if (study_screen && r->hold->n >= 3 * SL_RACEWAY_PASS_SCREEN_STRIDE && hold_solve_screened(r)) {
+        r->screened = 1;
         return;
+    }
     hold_solve_every(r);
 }
 
@@ -1726,7 +1728,10 @@ int sl_raceway_stream_end(sl_raceway_stream_t *r, const char *bearing, sl_diag_t
             sl_raceway_point_name(&cy->candidate[i], r->dc);
         if (cy->valid && r->p->model.g.core_yield > 0.0 && !cy->partial) {
             sl_diag_t d;
-            cy->has_case = sl_raceway_case_check(&r->p->model, &cy->governing.result, &cy->case_check, &d) == SL_OK;
+            /* a screened cycle's figures are within the screen's bound anyway: its case check to that accuracy */
+            int (*check)(const sl_raceway_model_t *, const sl_raceway_result_t *, sl_raceway_case_t *, sl_diag_t *) =
+                r->screened ? sl_raceway_case_check_study : sl_raceway_case_check;
+            cy->has_case = check(&r->p->model, &cy->governing.result, &cy->case_check, &d) == SL_OK;
         }
         if (study_cache && r->hold)
             hold_keep(r);

@@ -198,6 +198,7 @@ typedef struct sl_raceway_stream {
     size_t k;
     int want;                        /* sl_sizing_work_t.raceway_want (SL_SIZING_RACEWAY_ALL when it cannot apply) */
     struct sl_raceway_hold *hold;    /* a study's cycle: its samples held, solved at its end unless cached */
+    int screened;                    /* its held samples went through the screen (hold_solve_screened) */
     int stopped;                     /* SL_SIZING_RACEWAY_VERDICT and the truncation failed: later samples left out */
     int status;
     char message[400];

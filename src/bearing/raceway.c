@@ -1385,8 +1385,12 @@ static double ctx_shear(const void *ctx, double z)
     return grid_shear(c->g, c->nu, z);
 }
 
-int sl_raceway_case_check(const sl_raceway_model_t *m, const sl_raceway_result_t *r, sl_raceway_case_t *c,
-                          sl_diag_t *diag)
+static void case_rule_study(sl_raceway_fn shear, const void *ctx, double b, double core_yield, double given_depth,
+                            sl_raceway_case_t *c);
+
+/* the case-core check at r by sl_raceway_case_rule, or (study) by case_rule_study */
+static int case_check(const sl_raceway_model_t *m, const sl_raceway_result_t *r, sl_raceway_case_t *c, int study,
+                      sl_diag_t *diag)
 {
     memset(c, 0, sizeof *c);
     if (!(m->g.core_yield > 0.0))
@@ -1401,17 +1405,33 @@ int sl_raceway_case_check(const sl_raceway_model_t *m, const sl_raceway_result_t
     if (!ctx.g)
         return sl_diag_set(diag, SL_ENOMEM, NULL, 0, "raceway: out of memory for the case-core check");
     shear_grid(ctx.g, r->p_max, r->a, r->b);
-    sl_raceway_case_rule(ctx_shear, &ctx, r->b, m->g.core_yield, m->g.case_depth, c);
+    if (study)
+        case_rule_study(ctx_shear, &ctx, r->b, m->g.core_yield, m->g.case_depth, c);
+    else
+        sl_raceway_case_rule(ctx_shear, &ctx, r->b, m->g.core_yield, m->g.case_depth, c);
     free(ctx.g);
     return SL_OK;
 }
 
-double sl_raceway_golden_max(sl_raceway_fn f, const void *ctx, double lo, double hi, double *f_max)
+int sl_raceway_case_check(const sl_raceway_model_t *m, const sl_raceway_result_t *r, sl_raceway_case_t *c,
+                          sl_diag_t *diag)
+{
+    return case_check(m, r, c, 0, diag);
+}
+
+int sl_raceway_case_check_study(const sl_raceway_model_t *m, const sl_raceway_result_t *r, sl_raceway_case_t *c,
+                                sl_diag_t *diag)
+{
+    return case_check(m, r, c, 1, diag);
+}
+
+/* the golden-section search for the maximum of f on (lo, hi), steps of them */
+static double golden_max(sl_raceway_fn f, const void *ctx, double lo, double hi, int steps, double *f_max)
 {
     double gr = 0.5 * (sqrt(5.0) - 1.0); /* the golden section, one new point a step */
     double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
     double f1 = f(ctx, x1), f2 = f(ctx, x2);
-    for (int i = 0; i < 60; i++) {
+    for (int i = 0; i < steps; i++) {
         if (f1 > f2) {
             hi = x2;
             x2 = x1;
@@ -1429,6 +1449,11 @@ double sl_raceway_golden_max(sl_raceway_fn f, const void *ctx, double lo, double
     double x = 0.5 * (lo + hi);
     *f_max = f(ctx, x);
     return x;
+}
+
+double sl_raceway_golden_max(sl_raceway_fn f, const void *ctx, double lo, double hi, double *f_max)
+{
+    return golden_max(f, ctx, lo, hi, 60, f_max);
 }
 
 void sl_raceway_case_rule(sl_raceway_fn shear, const void *ctx, double b, double core_yield, double given_depth,
@@ -1450,6 +1475,51 @@ void sl_raceway_case_rule(sl_raceway_fn shear, const void *ctx, double b, double
         for (int i = 0; i < 60 && zh - zl > 1e-12 * zh; i++) { /* to 1e-12 of the depth */
             double mid = 0.5 * (zl + zh);
             if (shear(ctx, mid) > c->tau_core) zl = mid; else zh = mid;
+        }
+        c->required_depth = 0.5 * (zl + zh);
+    }
+    c->ok = c->given_depth >= c->required_depth;
+}
+
+/* sl_raceway_case_rule to a study's accuracy with fewer shears (each a quadrature of GL_N^2 points): the
+ * maximum by 34 golden steps (its interval to 1e-7, so the largest shear to ~1e-13 of itself, the
+ * shear being flat to second order there), the depth where the shear falls to the core's by the
+ * Illinois method (regula falsi with the stalled end's value halved: Dowell & Jarratt, BIT 11 (1971)
+ * 168-174) to the bisection's 1e-12 of the depth; the figures those of sl_raceway_case_rule to ~1e-12 */
+static void case_rule_study(sl_raceway_fn shear, const void *ctx, double b, double core_yield, double given_depth,
+                            sl_raceway_case_t *c)
+{
+    memset(c, 0, sizeof *c);
+    c->given_depth = given_depth;
+    c->tau_core = 0.5 * core_yield; /* Tresca shear yield */
+    c->z_tau_max = golden_max(shear, ctx, 0.05 * b, 3.0 * b, 34, &c->tau_max);
+    if (c->tau_max <= c->tau_core) {
+        c->required_depth = 0.0;
+    } else { /* below the maximum the shear falls off: bracket, then Illinois on shear - tau_core */
+        double zl = c->z_tau_max, zh = 2.0 * c->z_tau_max;
+        double gl = c->tau_max - c->tau_core, gh;
+        while ((gh = shear(ctx, zh) - c->tau_core) > 0.0) {
+            zl = zh;
+            gl = gh;
+            zh *= 2.0;
+        }
+        int side = 0; /* the end kept last time: -1 low, +1 high */
+        for (int i = 0; i < 100 && zh - zl > 1e-12 * zh; i++) {
+            double z = (zl * gh - zh * gl) / (gh - gl); /* the secant's zero, within (zl, zh) */
+            if (!(z > zl && z < zh))
+                z = 0.5 * (zl + zh);
+            double g = shear(ctx, z) - c->tau_core;
+            if (g > 0.0) {
+                zl = z;
+                gl = g;
+                if (side == -1) gh *= 0.5; /* the high end stalled twice: halve its value (Illinois) */
+                side = -1;
+            } else {
+                zh = z;
+                gh = g;
+                if (side == 1) gl *= 0.5;
+                side = 1;
+            }
         }
         c->required_depth = 0.5 * (zl + zh);
     }

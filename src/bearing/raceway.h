@@ -398,6 +398,12 @@ int sl_raceway_axis_shear_profile(double p0, double a, double b, double nu, cons
 int sl_raceway_case_check(const sl_raceway_model_t *m, const sl_raceway_result_t *r, sl_raceway_case_t *c,
                           sl_diag_t *diag);
 
+/* sl_raceway_case_check for a design study's screened cycle (raceway_pass.h): the same rule with fewer
+ * shears (a shorter golden search, the depth by the Illinois method): required depth and largest shear
+ * those of sl_raceway_case_check to ~1e-12, within the study's SL_RACEWAY_PASS_SCREEN_BOUND */
+int sl_raceway_case_check_study(const sl_raceway_model_t *m, const sl_raceway_result_t *r, sl_raceway_case_t *c,
+                                sl_diag_t *diag);
+
 /* A function of one length (a depth, a distance) with its context. */
 typedef double (*sl_raceway_fn)(const void *ctx, double x);
 
