@@ -442,56 +442,92 @@ static void test_catalogue_defaults(void)
     free(b);
 }
 
-/* a catalogue loaded again (a study's every variant) is taken from the last one read well only when its
- * path and bytes are the same (sl_catalogue_load's memo): the reference is the first, fresh parse of
- * standards/catalogue-sample.xml; a file changed under the same path, or refused once, is parsed again
- * and refused with the parse's own message */
-static void test_catalogue_memo(void)
+/* the whole text of a file into a malloc'ed string, or NULL */
+static char *read_text(const char *path)
 {
-    static char good[1 << 16], bad[1 << 16];
-    FILE *in = fopen("standards/catalogue-sample.xml", "rb");
-    CHECK(in != NULL);
+    FILE *in = fopen(path, "rb");
     if (!in)
-        return;
-    size_t len = fread(good, 1, sizeof good - 1, in);
+        return NULL;
+    char *t = malloc(1 << 17);
+    size_t len = t ? fread(t, 1, (1 << 17) - 1, in) : 0;
     fclose(in);
-    good[len] = '\0';
-    memcpy(bad, good, len + 1);
-    char *pd = strstr(bad, "pitch-diameter=\"700\"");
-    CHECK(pd != NULL);
-    if (!pd)
+    if (t)
+        t[len] = '\0';
+    return t;
+}
+
+/* a catalogue held (sl_catalogue_read, a design study's) against the loads that read the file: bad input
+ * first (a refused catalogue holds nothing); the held bearings, source check and defaults are a fresh
+ * sl_catalogue_load's of standards/catalogue-sample.xml (the reference); a case whose catalogue is the
+ * held one's path takes the held bearings and reads no file (the file made bad under it: the load
+ * without the held one fails, the one with it gives the fresh bearings), a case of another path reads
+ * its own */
+static void test_catalogue_held(void)
+{
+    char *good = read_text("standards/catalogue-sample.xml"), *work = read_text("cases/excavator-working-cycle.xml");
+    CHECK(good != NULL && work != NULL);
+    if (!good || !work) {
+        free(good);
+        free(work);
         return;
-    memcpy(pd, "pitch-diameter=\"-70\"", strlen("pitch-diameter=\"-70\"")); /* a bad SL4P-700, same length */
-    const char *path = "/tmp/slewlife_test_dc_memo.xml";
-    sl_bearing_t *b = NULL, *again = NULL;
-    size_t nb = 0, n_again = 0;
-    sl_diag_t d, d2;
-    sl_dutycycle_t notes, notes2;
-    memset(&notes, 0, sizeof notes);
-    write_tmp("memo", bad); /* bad input first: refused, and again (a refusal is never kept) */
-    CHECK(sl_catalogue_load(path, &b, &nb, NULL, 0, dcx_test_note, &notes, &d) == SL_EINVAL && b == NULL && nb == 0);
-    CHECK(sl_catalogue_load(path, &b, &nb, NULL, 0, dcx_test_note, &notes, &d2) == SL_EINVAL);
-    CHECK(strcmp(d.message, d2.message) == 0 && d.line == d2.line && d.line > 0);
-    sl_diag_t first_bad = d;
-    write_tmp("memo", good);
-    char source[SL_PATH_MAX] = "", source2[SL_PATH_MAX] = "";
-    memset(&notes, 0, sizeof notes);
-    CHECK(sl_catalogue_load(path, &b, &nb, source, sizeof source, dcx_test_note, &notes, &d) == SL_OK && nb == 8);
-    memset(&notes2, 0, sizeof notes2);
-    CHECK(sl_catalogue_load(path, &again, &n_again, source2, sizeof source2, dcx_test_note, &notes2, &d) == SL_OK);
-    CHECK(n_again == nb && again != b && b && again && memcmp(again, b, nb * sizeof *b) == 0);
-    CHECK(strcmp(source, "slewlife sample data (not a maker's)") == 0 && strcmp(source2, source) == 0);
-    CHECK(notes.n_defaults > 0 && notes2.n_defaults == notes.n_defaults);
-    for (size_t k = 0; k < notes.n_defaults && k < notes2.n_defaults; k++)
-        CHECK(strcmp(notes.defaults[k], notes2.defaults[k]) == 0);
-    free(again);
-    again = NULL;
-    /* the same path, other bytes: parsed, and refused as the fresh parse above refused them */
-    write_tmp("memo", bad);
-    CHECK(sl_catalogue_load(path, &again, &n_again, source2, sizeof source2, dcx_test_note, &notes2, &d2) == SL_EINVAL);
-    CHECK(again == NULL && n_again == 0);
-    CHECK(strcmp(first_bad.message, d2.message) == 0 && first_bad.line == d2.line);
+    }
+    char *bad = strdup(good), *pd = bad ? strstr(bad, "pitch-diameter=\"700\"") : NULL;
+    CHECK(pd != NULL);
+    if (pd)
+        memcpy(pd, "pitch-diameter=\"-70\"", strlen("pitch-diameter=\"-70\"")); /* a bad SL4P-700, same length */
+    const char *path = "/tmp/slewlife_test_dc_held.xml";
+    sl_catalogue_t held;
+    sl_diag_t d;
+    write_tmp("held", bad);
+    CHECK(sl_catalogue_read(path, &held, &d) == SL_EINVAL && held.n == 0 && held.bearing == NULL);
+    write_tmp("held", good);
+    CHECK(sl_catalogue_read(path, &held, &d) == SL_OK && held.n == 8 && strcmp(held.path, path) == 0);
+    sl_bearing_t *b = NULL;
+    size_t nb = 0;
+    char source[SL_PATH_MAX];
+    sl_dutycycle_t *notes = calloc(1, sizeof *notes);
+    CHECK(notes && sl_catalogue_load(path, &b, &nb, source, sizeof source, dcx_test_note, notes, &d) == SL_OK);
+    CHECK(nb == held.n && b && memcmp(b, held.bearing, nb * sizeof *b) == 0);
+    CHECK(notes && notes->n_defaults > 0 && notes->n_defaults == held.n_defaults);
+    for (size_t k = 0; notes && k < notes->n_defaults && k < held.n_defaults; k++)
+        CHECK(strcmp(notes->defaults[k], held.defaults[k]) == 0);
+    /* the case with its catalogue at the held path (relative to the case, as written in it) */
+    char *text = malloc(strlen(work) + 64), *at = strstr(work, "catalogue=\"../standards/catalogue-sample.xml\"");
+    CHECK(text && at);
+    if (text && at) {
+        snprintf(text, strlen(work) + 64, "%.*scatalogue=\"slewlife_test_dc_held.xml\"%s", (int)(at - work), work,
+                 at + strlen("catalogue=\"../standards/catalogue-sample.xml\""));
+        const char *name = "/tmp/slewlife_test_dc_case.xml";
+        sl_dutycycle_t *fresh = calloc(1, sizeof *fresh), *with = calloc(1, sizeof *with), *other = calloc(1, sizeof *other);
+        CHECK(fresh && with && other);
+        if (fresh && with && other) {
+            CHECK(sl_dutycycle_load_buffer(text, strlen(text), name, fresh, &d) == SL_OK);
+            write_tmp("held", bad); /* the file changed: only the held catalogue can still give its bearings */
+            CHECK(sl_dutycycle_load_buffer(text, strlen(text), name, other, &d) == SL_EINVAL);
+            CHECK(sl_dutycycle_load_buffer_with(text, strlen(text), name, &held, with, &d) == SL_OK);
+            CHECK(with->n_bearings == fresh->n_bearings && with->n_bearings >= 8 &&
+                  memcmp(with->bearing, fresh->bearing, with->n_bearings * sizeof *with->bearing) == 0);
+            CHECK(with->n_defaults == fresh->n_defaults);
+            for (size_t k = 0; k < with->n_defaults && k < fresh->n_defaults; k++)
+                CHECK(strcmp(with->defaults[k], fresh->defaults[k]) == 0);
+            sl_catalogue_t elsewhere = held; /* held from another path: the case reads its own (the bad file) */
+            snprintf(elsewhere.path, sizeof elsewhere.path, "/tmp/slewlife_test_dc_other.xml");
+            CHECK(sl_dutycycle_load_buffer_with(text, strlen(text), name, &elsewhere, other, &d) == SL_EINVAL);
+            sl_dutycycle_clear(fresh);
+            sl_dutycycle_clear(with);
+        }
+        free(fresh);
+        free(with);
+        free(other);
+    }
+    sl_catalogue_free(&held);
+    CHECK(held.n == 0 && held.bearing == NULL);
+    free(text);
+    free(notes);
     free(b);
+    free(bad);
+    free(good);
+    free(work);
 }
 
 /* standards/plausibility.csv (issue 23's unit traps): the table compiles in and says, for
@@ -587,7 +623,7 @@ int main(void)
     test_size_limit();
     test_sample_limit();
     test_catalogue_defaults();
-    test_catalogue_memo();
+    test_catalogue_held();
     test_plausibility_table();
     test_digging_force_kn_as_n();
     test_machine_mass_kg_as_t();

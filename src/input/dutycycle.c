@@ -915,7 +915,8 @@ static int check_bearings_for_duty(const sl_dutycycle_t *dc, sl_diag_t *diag)
     return SL_OK;
 }
 
-static int load_buffer(const char *buf, size_t len, const char *name, int light, sl_dutycycle_t *dc, sl_diag_t *diag);
+static int load_buffer(const char *buf, size_t len, const char *name, int light, const sl_catalogue_t *held,
+                       sl_dutycycle_t *dc, sl_diag_t *diag);
 
 static int load(const char *path, int light, sl_dutycycle_t *dc, sl_diag_t *diag)
 {
@@ -928,7 +929,7 @@ static int load(const char *path, int light, sl_dutycycle_t *dc, sl_diag_t *diag
     size_t len = 0;
     int st = dcx_read_file(&ld, &buf, &len);
     if (st == SL_OK)
-        st = load_buffer(buf, len, path, light, dc, diag);
+        st = load_buffer(buf, len, path, light, NULL, dc, diag);
     free(buf);
     return st;
 }
@@ -946,10 +947,17 @@ int sl_dutycycle_load_light(const char *path, sl_dutycycle_t *dc, sl_diag_t *dia
 int sl_dutycycle_load_buffer(const char *buf, size_t len, const char *name, sl_dutycycle_t *dc,
                              sl_diag_t *diag)
 {
-    return load_buffer(buf, len, name, 0, dc, diag);
+    return load_buffer(buf, len, name, 0, NULL, dc, diag);
 }
 
-static int load_buffer(const char *buf, size_t len, const char *name, int light, sl_dutycycle_t *dc, sl_diag_t *diag)
+int sl_dutycycle_load_buffer_with(const char *buf, size_t len, const char *name, const sl_catalogue_t *held,
+                                  sl_dutycycle_t *dc, sl_diag_t *diag)
+{
+    return load_buffer(buf, len, name, 0, held, dc, diag);
+}
+
+static int load_buffer(const char *buf, size_t len, const char *name, int light, const sl_catalogue_t *held,
+                       sl_dutycycle_t *dc, sl_diag_t *diag)
 {
     memset(dc, 0, sizeof *dc);
     if (strlen(name) >= sizeof dc->path)
@@ -966,7 +974,7 @@ static int load_buffer(const char *buf, size_t len, const char *name, int light,
     xmlFreeDoc(doc);
     size_t own = dc->n_bearings; /* the file's; the catalogue's follow */
     if (st == SL_OK && dc->catalogue[0])
-        st = dcx_append_catalogue(dc, diag);
+        st = dcx_append_catalogue(dc, held, diag);
     if (st == SL_OK)
         st = dcx_check_catalogue_conformity(&ld, own);
     if (st == SL_OK)

@@ -235,6 +235,21 @@ int sl_dutycycle_load_light(const char *path, sl_dutycycle_t *dc, sl_diag_t *dia
 int sl_dutycycle_load_buffer(const char *buf, size_t len, const char *name, sl_dutycycle_t *dc,
                              sl_diag_t *diag);
 
+/* A catalogue read once (sl_catalogue_read): the path it was read from, its bearings and the defaults
+ * they got.  A design study holds its case's, so that its variants do not read the file again. */
+typedef struct {
+    char path[SL_PATH_MAX];
+    sl_bearing_t *bearing;
+    size_t n;
+    size_t n_defaults;
+    char (*defaults)[160];
+} sl_catalogue_t;
+
+/* sl_dutycycle_load_buffer with a catalogue held (may be NULL): when the case's catalogue resolves to
+ * held->path the case takes held's bearings and defaults (read then, not now), else it reads its own. */
+int sl_dutycycle_load_buffer_with(const char *buf, size_t len, const char *name, const sl_catalogue_t *held,
+                                  sl_dutycycle_t *dc, sl_diag_t *diag);
+
 /* The cycle that stands for the duty on single-cycle pages and tables: the first cycle of the
  * duty profile, else the first cycle. */
 size_t sl_dutycycle_main_cycle(const sl_dutycycle_t *dc);
@@ -248,6 +263,10 @@ void sl_dutycycle_clear(sl_dutycycle_t *dc);
  * catalogue gets (sl_bearing_complete) is handed to note (may be NULL) with ctx. */
 int sl_catalogue_load(const char *path, sl_bearing_t **bearings, size_t *n, char *source,
                       size_t source_size, sl_note_fn note, void *ctx, sl_diag_t *diag);
+
+/* sl_catalogue_load into cat (zeroed first; released by sl_catalogue_free, also after a failure). */
+int sl_catalogue_read(const char *path, sl_catalogue_t *cat, sl_diag_t *diag);
+void sl_catalogue_free(sl_catalogue_t *cat);
 
 /* The schema text compiled into the program (standards/dutycycle.xsd). */
 const char *sl_dutycycle_schema(void);

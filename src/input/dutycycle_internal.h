@@ -181,6 +181,6 @@ int dcx_read_loadcases(loader_t *ld, const xmlNode *root);
 int dcx_read_spectra(loader_t *ld, const xmlNode *root);
 void dcx_clear_cases(sl_dutycycle_t *dc);
 /* the candidates of dc's catalogue join the bearings named in the file */
-int dcx_append_catalogue(sl_dutycycle_t *dc, sl_diag_t *diag);
+int dcx_append_catalogue(sl_dutycycle_t *dc, const sl_catalogue_t *held, sl_diag_t *diag);
 
 #endif

@@ -8,7 +8,6 @@
 #include "signals.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -939,13 +938,24 @@ int dcx_read_duty(loader_t *ld, const xmlNode *node)
     return SL_OK;
 }
 
-/* The candidates of the catalogue join the bearings named in the file. */
-int dcx_append_catalogue(sl_dutycycle_t *dc, sl_diag_t *diag)
+/* The candidates of the catalogue join the bearings named in the file: the held catalogue's when it was
+ * read from the case's catalogue path (its defaults said again), else the file's. */
+int dcx_append_catalogue(sl_dutycycle_t *dc, const sl_catalogue_t *held, sl_diag_t *diag)
 {
     sl_bearing_t *cat;
     size_t n;
     char source[SL_PATH_MAX]; /* not kept; the catalogue's source attribute, checked whole */
-    int st = sl_catalogue_load(dc->catalogue, &cat, &n, source, sizeof source, dcx_note_into, dc, diag);
+    int st = SL_OK;
+    if (held && strcmp(held->path, dc->catalogue) == 0) {
+        n = held->n;
+        if (!(cat = malloc((n ? n : 1) * sizeof *cat)))
+            return sl_diag_set(diag, SL_ENOMEM, dc->catalogue, 0, "out of memory");
+        memcpy(cat, held->bearing, n * sizeof *cat);
+        for (size_t k = 0; k < held->n_defaults; k++)
+            dcx_note_into(dc, held->defaults[k]);
+    } else {
+        st = sl_catalogue_load(dc->catalogue, &cat, &n, source, sizeof source, dcx_note_into, dc, diag);
+    }
     if (st != SL_OK)
         return st;
     sl_bearing_t *all = realloc(dc->bearing, (dc->n_bearings + n + 1) * sizeof *all);
@@ -961,76 +971,35 @@ int dcx_append_catalogue(sl_dutycycle_t *dc, sl_diag_t *diag)
     return SL_OK;
 }
 
-/* The last catalogue read well, kept for the next load of the same file: a design study loads its case,
- * and so its catalogue, once a variant (parsing the catalogue was a sixth of loading a variant).  The
- * bearings are a function of the file's bytes alone (the same parse, the same checks, the same
- * defaults), so a load whose path and bytes are the memo's, asked for the same source room, takes the
- * memo's bearings, source and defaults; any other is parsed and, read well, becomes the memo. */
-typedef struct {
-    int valid;
-    char path[SL_PATH_MAX];
-    char *bytes;
-    size_t len, source_size;
-    sl_bearing_t *bearings;
-    size_t n;
+int sl_catalogue_read(const char *path, sl_catalogue_t *cat, sl_diag_t *diag)
+{
+    memset(cat, 0, sizeof *cat);
+    if (strlen(path) >= sizeof cat->path)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "the catalogue path '%.60s...' is %zu bytes long; at most "
+                           "%d are allowed", path, strlen(path), SL_PATH_MAX - 1);
+    sl_dutycycle_t *notes = calloc(1, sizeof *notes); /* the defaults the bearings get, as a load collects them */
+    if (!notes)
+        return sl_diag_set(diag, SL_ENOMEM, path, 0, "out of memory");
     char source[SL_PATH_MAX];
-    size_t n_defaults;
-    char (*defaults)[160];
-} catalogue_memo_t;
-
-static catalogue_memo_t catalogue_memo;
-static pthread_mutex_t catalogue_memo_lock = PTHREAD_MUTEX_INITIALIZER;
-
-static void memo_clear(catalogue_memo_t *m)
-{
-    free(m->bytes);
-    free(m->bearings);
-    free(m->defaults);
-    memset(m, 0, sizeof *m);
-}
-
-/* the memo's bearings for this load (1), or 0: not the memo's file */
-static int memo_take(const char *path, const char *buf, size_t len, sl_bearing_t **bearings, size_t *n, char *source,
-                     size_t source_size, sl_note_fn note, void *ctx)
-{
-    const catalogue_memo_t *m = &catalogue_memo;
-    if (!m->valid || strcmp(m->path, path) != 0 || m->len != len || m->source_size != source_size ||
-        memcmp(m->bytes, buf, len) != 0)
-        return 0;
-    sl_bearing_t *b = malloc(m->n * sizeof *b);
-    if (!b)
-        return 0; /* parsed again: that fails or succeeds on its own */
-    memcpy(b, m->bearings, m->n * sizeof *b);
-    *bearings = b;
-    *n = m->n;
-    if (source_size)
-        memcpy(source, m->source, source_size < sizeof m->source ? source_size : sizeof m->source);
-    for (size_t k = 0; note && k < m->n_defaults; k++)
-        note(ctx, m->defaults[k]);
-    return 1;
-}
-
-/* a catalogue read well becomes the memo (left as it was when memory is short) */
-static void memo_keep(const char *path, char *buf, size_t len, const sl_bearing_t *bearings, size_t n,
-                      const char *source, size_t source_size, const sl_dutycycle_t *scratch)
-{
-    catalogue_memo_t m = {.valid = 1, .bytes = buf, .len = len, .source_size = source_size, .n = n,
-                          .n_defaults = scratch->n_defaults};
-    snprintf(m.path, sizeof m.path, "%s", path);
-    m.bearings = malloc((n ? n : 1) * sizeof *m.bearings);
-    m.defaults = malloc((m.n_defaults ? m.n_defaults : 1) * sizeof *m.defaults);
-    if (!m.bearings || !m.defaults) {
-        free(m.bearings);
-        free(m.defaults);
-        free(buf);
-        return;
+    int st = sl_catalogue_load(path, &cat->bearing, &cat->n, source, sizeof source, dcx_note_into, notes, diag);
+    if (st == SL_OK && notes->n_defaults && !(cat->defaults = malloc(notes->n_defaults * sizeof *cat->defaults)))
+        st = sl_diag_set(diag, SL_ENOMEM, path, 0, "out of memory");
+    if (st == SL_OK) {
+        memcpy(cat->defaults, notes->defaults, notes->n_defaults * sizeof *cat->defaults);
+        cat->n_defaults = notes->n_defaults;
+        snprintf(cat->path, sizeof cat->path, "%s", path);
     }
-    memcpy(m.bearings, bearings, n * sizeof *bearings);
-    memcpy(m.defaults, scratch->defaults, m.n_defaults * sizeof *m.defaults);
-    if (source_size)
-        memcpy(m.source, source, source_size < sizeof m.source ? source_size : sizeof m.source);
-    memo_clear(&catalogue_memo);
-    catalogue_memo = m;
+    free(notes);
+    if (st != SL_OK)
+        sl_catalogue_free(cat);
+    return st;
+}
+
+void sl_catalogue_free(sl_catalogue_t *cat)
+{
+    free(cat->bearing);
+    free(cat->defaults);
+    memset(cat, 0, sizeof *cat);
 }
 
 int sl_catalogue_load(const char *path, sl_bearing_t **bearings, size_t *n, char *source,
@@ -1047,12 +1016,6 @@ int sl_catalogue_load(const char *path, sl_bearing_t **bearings, size_t *n, char
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "the catalogue path '%.60s...' is %zu bytes long; at most "
                            "%d are allowed", path, strlen(path), SL_PATH_MAX - 1);
     int st = dcx_read_file(&ld, &buf, &len);
-    pthread_mutex_lock(&catalogue_memo_lock);
-    if (st == SL_OK && memo_take(path, buf, len, bearings, n, source, source_size, note, ctx)) {
-        pthread_mutex_unlock(&catalogue_memo_lock);
-        free(buf);
-        return SL_OK;
-    }
     xmlDoc *doc = NULL;
     if (st == SL_OK)
         st = dcx_parse(&ld, buf, len, &doc); /* the same refusals as a duty cycle: encodings, DTDs */
@@ -1070,11 +1033,7 @@ int sl_catalogue_load(const char *path, sl_bearing_t **bearings, size_t *n, char
     xmlFreeDoc(doc);
     for (size_t k = 0; st == SL_OK && note && k < scratch.n_defaults; k++)
         note(ctx, scratch.defaults[k]); /* the catalogue's defaults reach the caller */
-    if (st == SL_OK)
-        memo_keep(path, buf, len, *bearings, *n, source, source_size, &scratch); /* takes buf */
-    else
-        free(buf);
-    pthread_mutex_unlock(&catalogue_memo_lock);
+    free(buf);
     if (st != SL_OK) {
         free(*bearings);
         *bearings = NULL;

@@ -4,10 +4,9 @@
  * the CSVs.
  *
  * Workers are processes (fork), not threads: the loader sets libxml2's structured error
- * handler (process-wide state of the parser), the catalogue's parse is kept for the next load
- * (sl_catalogue_load: each worker takes the one its parent read opening the study) and nothing in
- * the loader or the run was written to be re-entrant; a process per worker needs none of
- * that.  The rows live in an anonymous shared mapping made before the fork: each worker
+ * handler (process-wide state of the parser) and nothing in the loader or the run was written
+ * to be re-entrant; a process per worker needs none of that.  The study holds its case's
+ * catalogue, read once opening it: each worker's variants take its bearings from there.  The rows live in an anonymous shared mapping made before the fork: each worker
  * writes only the rows of its variants, the parent reads them after waitpid, so the order of
  * rows never depends on scheduling.
  */
@@ -277,6 +276,10 @@ int sl_sweep_open(sl_sweep_t *s, const char *case_path, sl_diag_t *diag)
     if (st != SL_OK)
         return st;
     memcpy(s->case_sha256, dc.sha256, sizeof s->case_sha256);
+    if (dc.catalogue[0] && (st = sl_catalogue_read(dc.catalogue, &s->catalogue, diag)) != SL_OK) {
+        sl_dutycycle_clear(&dc);
+        return st;
+    }
     sl_run_t run;
     sl_run_options_t base = {.study = 1, .study_every_candidate = 1}; /* every candidate's columns, nothing drawn */
     st = sl_run_compute_with(&run, &dc, &base, diag);
@@ -793,7 +796,8 @@ static void run_variant(sl_sweep_t *s, size_t i)
     sl_diag_t diag;
     sl_diag_clear(&diag);
     sl_dutycycle_t dc;
-    int st = text ? sl_dutycycle_load_buffer((const char *)text, (size_t)len, s->case_path, &dc, &diag)
+    const sl_catalogue_t *held = s->catalogue.n ? &s->catalogue : NULL;
+    int st = text ? sl_dutycycle_load_buffer_with((const char *)text, (size_t)len, s->case_path, held, &dc, &diag)
                   : sl_diag_set(&diag, SL_ENOMEM, NULL, 0, "cannot serialise the variant");
     xmlFree(text);
     if (st == SL_OK) {
@@ -1215,6 +1219,7 @@ void sl_sweep_free(sl_sweep_t *s)
         munmap(s->row, s->row_bytes);
     if (s->doc)
         xmlFreeDoc(s->doc);
+    sl_catalogue_free(&s->catalogue);
     sl_run_study_release(); /* those of the study's base run (run.h) */
     memset(s, 0, sizeof *s);
 }

@@ -7,8 +7,9 @@
  * at least one node and every node must hold one finite number; every selected node gets the
  * parameter's value (a tornado scales each from its own value).  Each variant is the parsed
  * case with its parameters' values written in (shortest round-trip text, numfmt.h),
- * serialised and loaded with sl_dutycycle_load_buffer, so it is validated like a case (a
- * variant that fails becomes a row with its error), then run through sl_run_compute.
+ * serialised and loaded with sl_dutycycle_load_buffer_with, so it is validated like a case (a
+ * variant that fails becomes a row with its error), its candidates the study's catalogue read
+ * once when it opened (a variant reads no file), then run through sl_run_compute.
  *
  * Variants are numbered 0..n_variants-1: in a grid the last parameter varies fastest; in a
  * tornado variant 0 is the case itself, then parameter p down (1 + 2p) and up (2 + 2p); in
@@ -108,6 +109,7 @@ typedef struct {
     sl_sweep_row_t *row;            /* n_variants, shared with the workers while they run */
     size_t row_bytes;
     void *doc;                      /* the parsed case (xmlDoc), private */
+    sl_catalogue_t catalogue;       /* the case's catalogue, read once (n 0: none), every variant's candidates */
 } sl_sweep_t;
 
 /* Read the case, validate it and run it once (its checks name the columns).  s is zeroed
