@@ -464,11 +464,12 @@ static void evaluate(const sl_raceway_model_t *m, const double *x, eval_t *ev)
 }
 
 /* evaluate's figures with the contacts' sums taken in LANES interleaved partial sums, added at the
- * end (a study's screen, sl_raceway_solve_study): the per-contact terms of a chunk first (without a
- * branch: an unloaded contact's terms are zeros), then each term's sums four contacts wide.  The sums
- * are the same sums in another order, so energy, forces and stiffness differ from evaluate's by their
- * rounding alone (~1e-16 of them); the most loaded contact, the largest sin(alpha) and sqrt(delta),
- * their contacts and the count of loaded ones are evaluate's, bit for bit (the same scan). */
+ * end (a study's screen, sl_raceway_solve_study): a chunk's centre lines first, then its loaded
+ * contacts gathered in their order (ball, pair), their terms without a branch, and each term's sums
+ * four contacts wide.  The sums are the same sums in another order, so energy, forces and stiffness
+ * differ from evaluate's by their rounding alone (~1e-16 of them); the most loaded contact, the largest
+ * sin(alpha) and sqrt(delta), their contacts and the count of loaded ones are evaluate's, bit for bit
+ * (the same arithmetic, scanned in the same order). */
 #define LANES 4
 #define TERMS 20 /* U, the 5 forces, the 14 sums of the Hessian */
 
@@ -487,89 +488,103 @@ static void evaluate_lanes(const sl_raceway_model_t *m, const double *x, eval_t 
         double zeta_p[2] = {m->row_zeta[row] + m->zeta, -m->row_zeta[row] + m->zeta}; /* sigma (zeta_row + sigma zeta) */
         double zeta_c[2] = {m->row_zeta[row] + m->zeta, m->row_zeta[row] - m->zeta};  /* zeta_row + sigma zeta */
         for (int j0 = 0; j0 < z; j0 += CHUNK) {
-            int n = z - j0 < CHUNK ? z - j0 : CHUNK, n4 = (n + LANES - 1) / LANES * LANES;
-            double dr[2][CHUNK], dz[2][CHUNK], len[2][CHUNK], sq[2][CHUNK], inv[2][CHUNK], cs[CHUNK], sn[CHUNK];
-            double t[TERMS][CHUNK];
-            for (int i = 0; i < n4; i++) { /* centre_line() of both pairs; past n a ball far away (unloaded) */
-                int live = i < n;
-                double c = live ? m->cos_psi[j0 + i] : 0.0, s = live ? m->sin_psi[j0 + i] : 0.0;
-                double tilt = x[2] * c + x[4] * s, radial = x[1] * c + x[3] * s;
+            int n = z - j0 < CHUNK ? z - j0 : CHUNK;
+            double dr[2][CHUNK], dz[2][CHUNK], len[2][CHUNK];
+            const double *cp = m->cos_psi + j0, *sp = m->sin_psi + j0;
+            for (int i = 0; i < n; i++) { /* centre_line() of both pairs */
+                double tilt = x[2] * cp[i] + x[4] * sp[i], radial = x[1] * cp[i] + x[3] * sp[i];
                 double axial = x[0] + eta * tilt;
-                cs[i] = c;
-                sn[i] = s;
-                dr[0][i] = live ? m->line_r0 + radial - zeta_c[0] * tilt : 0.0;
-                dz[0][i] = live ? m->line_z0 + axial : 0.0;
-                dr[1][i] = live ? m->line_r0 + radial - zeta_c[1] * tilt : 0.0;
-                dz[1][i] = live ? m->line_z0 - axial : 0.0;
+                dr[0][i] = m->line_r0 + radial - zeta_c[0] * tilt;
+                dz[0][i] = m->line_z0 + axial;
+                dr[1][i] = m->line_r0 + radial - zeta_c[1] * tilt;
+                dz[1][i] = m->line_z0 - axial;
             }
             for (int p = 0; p < 2; p++)
-                for (int i = 0; i < n4; i++) {
+                for (int i = 0; i < n; i++)
                     len[p][i] = sqrt(dr[p][i] * dr[p][i] + dz[p][i] * dz[p][i]);
-                    double delta = len[p][i] - ac; /* elastic approach, Harris */
-                    sq[p][i] = sqrt(delta > 0.0 ? delta : 0.0);
-                    inv[p][i] = len[p][i] > ac ? 1.0 / len[p][i] : 0.0;
-                }
-            for (int p = 0; p < 2; p++) {
-                double sigma = p == 0 ? 1.0 : -1.0, zeta = zeta_p[p];
-                for (int i = 0; i < n4; i++) { /* evaluate's terms; zeros where unloaded (sq = inv = 0) */
-                    double c = cs[i], s = sn[i], sqd = sq[p][i], iv = inv[p][i];
-                    double delta = iv > 0.0 ? len[p][i] - ac : 0.0;
-                    double q = k * delta * sqd;               /* Q = K delta^1.5, Hertz */
-                    double nr = dr[p][i] * iv, nz = dz[p][i] * iv;
-                    double w0 = sigma * nz, w1 = nr, w2 = sigma * (eta * nz - zeta * nr);
-                    double v0 = sigma * nr, v1 = -nz, v2 = sigma * (eta * nr + zeta * nz);
-                    double kn = 1.5 * k * sqd, kt = q * iv; /* dQ/d delta; Q/|d| */
-                    double qw1 = q * w1, qw2 = q * w2;
-                    double p00 = kn * w0 * w0 + kt * v0 * v0, p01 = kn * w0 * w1 + kt * v0 * v1;
-                    double p02 = kn * w0 * w2 + kt * v0 * v2, p11 = kn * w1 * w1 + kt * v1 * v1;
-                    double p12 = kn * w1 * w2 + kt * v1 * v2, p22 = kn * w2 * w2 + kt * v2 * v2;
-                    double cc = c * c, cn = c * s, ss = s * s;
-                    t[0][i] = 0.4 * q * delta;                /* U = 2/5 K delta^2.5 */
-                    t[1][i] = q * w0;
-                    t[2][i] = qw1 * c;
-                    t[3][i] = qw2 * c;
-                    t[4][i] = qw1 * s;
-                    t[5][i] = qw2 * s;
-                    t[6][i] = p00;
-                    t[7][i] = p01 * c;
-                    t[8][i] = p02 * c;
-                    t[9][i] = p01 * s;
-                    t[10][i] = p02 * s;
-                    t[11][i] = p11 * cc;
-                    t[12][i] = p12 * cc;
-                    t[13][i] = p22 * cc;
-                    t[14][i] = p11 * cn;
-                    t[15][i] = p12 * cn;
-                    t[16][i] = p22 * cn;
-                    t[17][i] = p11 * ss;
-                    t[18][i] = p12 * ss;
-                    t[19][i] = p22 * ss;
-                }
-                for (int a = 0; a < TERMS; a++)
-                    for (int i = 0; i < n4; i += LANES)
-                        for (int l = 0; l < LANES; l++)
-                            acc[a][l] += t[a][i + l];
-            }
-            for (int i = 0; i < n; i++) /* evaluate's scan of the loaded contacts, the same order */
+            /* the loaded contacts in evaluate's order; padded to LANES with unloaded ones (delta 0) */
+            double gr[2 * CHUNK + LANES], gz[2 * CHUNK + LANES], gl[2 * CHUNK + LANES], gc[2 * CHUNK + LANES],
+                gs[2 * CHUNK + LANES], gsig[2 * CHUNK + LANES], gzeta[2 * CHUNK + LANES];
+            int gball[2 * CHUNK], gpair[2 * CHUNK], nl = 0;
+            for (int i = 0; i < n; i++)
                 for (int p = 0; p < 2; p++) {
                     if (!(len[p][i] > ac)) continue;
-                    double q = k * (len[p][i] - ac) * sq[p][i], nz = dz[p][i] * inv[p][i], sqd = sq[p][i];
-                    int ball = row * z + j0 + i;
-                    ev->loaded++;
-                    if (q > ev->q_max) {
-                        ev->q_max = q;
-                        ev->q_max_ball = ball;
-                        ev->q_max_pair = p + 1;
-                    }
-                    if (nz > ev->nz_max) { ev->nz_max = nz; ev->nz_ball = ball; ev->nz_pair = p; }
-                    if (sqd > ev->sq_max) { ev->sq_max = sqd; ev->sq_ball = ball; ev->sq_pair = p; }
-                    if (!(dr[p][i] > 0.0)) ev->outward = 0;
+                    gr[nl] = dr[p][i];
+                    gz[nl] = dz[p][i];
+                    gl[nl] = len[p][i];
+                    gc[nl] = cp[i];
+                    gs[nl] = sp[i];
+                    gsig[nl] = p == 0 ? 1.0 : -1.0;
+                    gzeta[nl] = zeta_p[p];
+                    gball[nl] = row * z + j0 + i;
+                    gpair[nl++] = p;
                 }
+            int n4 = (nl + LANES - 1) / LANES * LANES;
+            for (int a = nl; a < n4; a++) { /* at the contact's own distance: no approach, no terms */
+                gr[a] = ac;
+                gz[a] = gc[a] = gs[a] = gzeta[a] = 0.0;
+                gl[a] = ac;
+                gsig[a] = 1.0;
+            }
+            double t[TERMS][2 * CHUNK], sq[2 * CHUNK + LANES], inv[2 * CHUNK + LANES];
+            for (int a = 0; a < n4; a++) { /* evaluate's terms, contact by contact */
+                double c = gc[a], s = gs[a], sigma = gsig[a], zeta = gzeta[a], ln = gl[a];
+                double delta = ln - ac, sqd = sqrt(delta); /* elastic approach, Harris */
+                double iv = 1.0 / ln;
+                sq[a] = sqd;
+                inv[a] = iv;
+                double q = k * delta * sqd;               /* Q = K delta^1.5, Hertz */
+                double nr = gr[a] * iv, nz = gz[a] * iv;
+                double w0 = sigma * nz, w1 = nr, w2 = sigma * (eta * nz - zeta * nr);
+                double v0 = sigma * nr, v1 = -nz, v2 = sigma * (eta * nr + zeta * nz);
+                double kn = 1.5 * k * sqd, kt = q * iv; /* dQ/d delta; Q/|d| */
+                double qw1 = q * w1, qw2 = q * w2;
+                double p00 = kn * w0 * w0 + kt * v0 * v0, p01 = kn * w0 * w1 + kt * v0 * v1;
+                double p02 = kn * w0 * w2 + kt * v0 * v2, p11 = kn * w1 * w1 + kt * v1 * v1;
+                double p12 = kn * w1 * w2 + kt * v1 * v2, p22 = kn * w2 * w2 + kt * v2 * v2;
+                double cc = c * c, cn = c * s, ss = s * s;
+                t[0][a] = 0.4 * q * delta;                /* U = 2/5 K delta^2.5 */
+                t[1][a] = q * w0;
+                t[2][a] = qw1 * c;
+                t[3][a] = qw2 * c;
+                t[4][a] = qw1 * s;
+                t[5][a] = qw2 * s;
+                t[6][a] = p00;
+                t[7][a] = p01 * c;
+                t[8][a] = p02 * c;
+                t[9][a] = p01 * s;
+                t[10][a] = p02 * s;
+                t[11][a] = p11 * cc;
+                t[12][a] = p12 * cc;
+                t[13][a] = p22 * cc;
+                t[14][a] = p11 * cn;
+                t[15][a] = p12 * cn;
+                t[16][a] = p22 * cn;
+                t[17][a] = p11 * ss;
+                t[18][a] = p12 * ss;
+                t[19][a] = p22 * ss;
+            }
+            for (int b = 0; b < TERMS; b++)
+                for (int a = 0; a < n4; a += LANES)
+                    for (int l = 0; l < LANES; l++)
+                        acc[b][l] += t[b][a + l];
+            for (int a = 0; a < nl; a++) { /* evaluate's scan of the loaded contacts, the same order */
+                double q = k * (gl[a] - ac) * sq[a], nz = gz[a] * inv[a], sqd = sq[a];
+                ev->loaded++;
+                if (q > ev->q_max) {
+                    ev->q_max = q;
+                    ev->q_max_ball = gball[a];
+                    ev->q_max_pair = gpair[a] + 1;
+                }
+                if (nz > ev->nz_max) { ev->nz_max = nz; ev->nz_ball = gball[a]; ev->nz_pair = gpair[a]; }
+                if (sqd > ev->sq_max) { ev->sq_max = sqd; ev->sq_ball = gball[a]; ev->sq_pair = gpair[a]; }
+                if (!(gr[a] > 0.0)) ev->outward = 0;
+            }
         }
     }
     double sum[TERMS];
-    for (int a = 0; a < TERMS; a++)
-        sum[a] = (acc[a][0] + acc[a][1]) + (acc[a][2] + acc[a][3]);
+    for (int b = 0; b < TERMS; b++)
+        sum[b] = (acc[b][0] + acc[b][1]) + (acc[b][2] + acc[b][3]);
     ev->energy = sum[0];
     memcpy(ev->grad, sum + 1, NDOF * sizeof *sum);
     const double *hs = sum + 6;
