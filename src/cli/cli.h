@@ -5,6 +5,9 @@
 #ifndef SL_CLI_H
 #define SL_CLI_H
 
+#include <getopt.h>
+#include <stdio.h>
+
 #include "status.h"
 
 /* Print a diagnostic as "slewlife: FILE:LINE: error: message" on stderr. */
@@ -27,9 +30,45 @@ typedef struct {
  * cmd (argv as given to getopt_long) and return exit status 2. */
 int cli_option_error(const char *cmd, int c, char **argv);
 
-/* Print a command's usage to stdout and return 0 (help asked for), or return 3 when stdout
- * cannot be written. */
-int cli_help(const char *text);
+/* ---- the option tables: what getopt_long parses, --help prints and slewlife(1) lists ------- */
+
+/* One option of a command.  src/cli/manpages.py reads the tables through --help (cmd). */
+typedef struct {
+    int key;            /* what getopt_long returns for it: the short letter, or a code of its own */
+    char letter;        /* the short option (-o), or 0 */
+    const char *name;   /* the long option (--output) */
+    const char *value;  /* the name of its value (REPORT.pdf), or NULL for a switch */
+    const char *help;   /* its help, lines separated by '\n'; NULL: shown on the line of the one before */
+} cli_option_t;
+
+/* One command: its usage line, the lines under it and its options. */
+typedef struct {
+    const char *name;            /* run */
+    const char *operands;        /* what follows the name on the usage line */
+    const char *about;           /* the lines under the usage line, each ending in '\n' */
+    const cli_option_t *options; /* its own options, ended by a NULL name; -q, -v, -h follow */
+    int column;                  /* the column the help of an option starts in */
+    int list_common;             /* 1: -q, -v, -h each on a line with its help; 0: together on one */
+} cli_command_t;
+
+/* -q/--quiet, -v/--verbose, -h/--help: the options every command takes after its own. */
+extern const cli_option_t cli_common_options[];
+
+#define CLI_OPTIONS_MAX 32
+/* getopt_long's arguments for a command, made from its table. */
+typedef struct {
+    struct option longs[CLI_OPTIONS_MAX + 1]; /* its options, then the common ones, then zeros */
+    char shorts[2 * CLI_OPTIONS_MAX + 2];     /* ":o:qvh": a leading ':', a letter (':' if it takes a value) */
+} cli_getopt_t;
+
+/* Fill g from cmd's table (an internal error, exit 4, if the table is too long). */
+void cli_getopt_init(cli_getopt_t *g, const cli_command_t *cmd);
+
+/* Print cmd's usage: the usage line, the lines under it and one line an option. */
+void cli_usage_print(FILE *out, const cli_command_t *cmd);
+
+/* Print a command's usage and the exit statuses to stdout and return 0 (help asked for). */
+int cli_help(const cli_command_t *cmd);
 
 /* The default base of a command's outputs, reports/NAME for CASE = .../NAME.xml (malloc'ed;
  * NULL when out of memory): shared by run, sweep and envelope. */
@@ -42,23 +81,21 @@ char *cli_output_base(const char *input, const char *pdf_path);
 /* base followed by suffix (malloc'ed; NULL when out of memory). */
 char *cli_with_suffix(const char *base, const char *suffix);
 
-/* The usage of slewlife rainflow. */
-extern const char cli_rainflow_usage[];
+/* The options of slewlife rainflow. */
+extern const cli_command_t cli_rainflow_command;
 
 /* slewlife rainflow SERIES.csv [...] (argv[0] is "rainflow"): returns the exit status. */
 int cli_rainflow(int argc, char **argv);
 
-/* The usage of slewlife sweep, and the command (cli_sweep.c; argv[0] is "sweep"). */
-extern const char cli_sweep_usage[];
+/* The options of slewlife sweep, and the command (cli_sweep.c; argv[0] is "sweep"). */
+extern const cli_command_t cli_sweep_command;
 int cli_sweep(int argc, char **argv);
 
-/* The usage of slewlife distribution, and the command (cli_distribution.c; argv[0] is
+/* The options of slewlife distribution, and the command (cli_distribution.c; argv[0] is
  * "distribution"). */
-extern const char cli_distribution_usage[];
+extern const cli_command_t cli_distribution_command;
 int cli_distribution(int argc, char **argv);
 /* ---- analysis states (cli_merge.c) ---- */
-
-#include <stdio.h>
 
 #include "output.h"
 #include "run_outputs.h"
@@ -98,11 +135,11 @@ int cli_state_run(sl_run_t *run, const sl_dutycycle_t *dc, const char *input, co
 /* The verdict lines of a finished run (to out, none when quiet); SL_ECHECK when a check failed. */
 int cli_print_verdict(FILE *out, const char *input, const sl_run_t *run, const char *pdf, const char *json, int quiet);
 
-/* The usage of slewlife merge, and the command (argv[0] is "merge"). */
-extern const char cli_merge_usage[];
+/* The options of slewlife merge, and the command (argv[0] is "merge"). */
+extern const cli_command_t cli_merge_command;
 int cli_merge(int argc, char **argv);
-/* The usage of slewlife envelope, and the command (cli_envelope.c; argv[0] is "envelope"). */
-extern const char cli_envelope_usage[];
+/* The options of slewlife envelope, and the command (cli_envelope.c; argv[0] is "envelope"). */
+extern const cli_command_t cli_envelope_command;
 int cli_envelope(int argc, char **argv);
 
 #endif

@@ -23,8 +23,16 @@
 #include "roller.h"
 #include "ring.h"
 
-const char cli_distribution_usage[] =
-    "usage: slewlife distribution [OPTIONS] CASE.xml --load FA,FR,M\n"
+static const cli_option_t distribution_options[] = {
+    {'l', 0, "load", "FA,FR,M", "axial force N (+ presses contact pair 1), radial force N,\n"
+        "tilting moment N·m, signed"},
+    {'b', 'b', "bearing", "NAME", "a bearing of the case or its catalogue that has a <raceway>\n"
+        "(default: the first that has one)"},
+    {'o', 'o', "output", "FILE.json", "the JSON (default and -: stdout)"},
+    {0, 0, NULL, NULL, NULL}};
+
+const cli_command_t cli_distribution_command = {
+    "distribution", "[OPTIONS] CASE.xml --load FA,FR,M",
     "  The raceway load distribution of one bearing at one load point (rigid rings, exact\n"
     "  Hertz): the most loaded element, its contact angle, pressure and ellipse, the rings'\n"
     "  displacement, every element's loads, the safety against the pressure limit, the\n"
@@ -33,13 +41,8 @@ const char cli_distribution_usage[] =
     "  (ring.h), and the verdict from it (\"with this structure\"), the rings' deflection\n"
     "  against the maker's permissible value where given.\n"
     "  Exit 1 when the pressure limit is exceeded, an ellipse is truncated, the case is\n"
-    "  too shallow or a ring's seat deflects more than permitted (the JSON is written all the same).\n"
-    "      --load=FA,FR,M        axial force N (+ presses contact pair 1), radial force N,\n"
-    "                            tilting moment N·m, signed\n"
-    "  -b, --bearing=NAME        a bearing of the case or its catalogue that has a <raceway>\n"
-    "                            (default: the first that has one)\n"
-    "  -o, --output=FILE.json    the JSON (default and -: stdout)\n"
-    "  -q, --quiet  -v, --verbose  -h, --help\n";
+    "  too shallow or a ring's seat deflects more than permitted (the JSON is written all the same).\n",
+    distribution_options, 28, 0};
 
 typedef struct {
     const char *input, *output, *bearing, *load;
@@ -79,25 +82,20 @@ static int parse_load(const char *text, sl_raceway_load_t *load)
 /* 0: go on; -1: the help was printed; else the exit status */
 static int parse_args(int argc, char **argv, dist_args_t *a, sl_raceway_load_t *load)
 {
-    static const struct option longs[] = {{"load", required_argument, NULL, 'l'},
-                                          {"bearing", required_argument, NULL, 'b'},
-                                          {"output", required_argument, NULL, 'o'},
-                                          {"quiet", no_argument, NULL, 'q'},
-                                          {"verbose", no_argument, NULL, 'v'},
-                                          {"help", no_argument, NULL, 'h'},
-                                          {NULL, 0, NULL, 0}};
+    cli_getopt_t g;
+    cli_getopt_init(&g, &cli_distribution_command);
     memset(a, 0, sizeof *a);
     int c;
     optind = 1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, ":b:o:qvh", longs, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, g.shorts, g.longs, NULL)) != -1) {
         switch (c) {
         case 'l': a->load = optarg; break;
         case 'b': a->bearing = optarg; break;
         case 'o': a->output = optarg; break;
         case 'q': a->common.quiet = 1; break;
         case 'v': a->common.verbose = 1; break;
-        case 'h': return cli_help(cli_distribution_usage) == 0 ? -1 : 3;
+        case 'h': return cli_help(&cli_distribution_command) == 0 ? -1 : 3;
         default: return cli_option_error("distribution", c, argv);
         }
     }

@@ -16,21 +16,24 @@
 #include "progress.h"
 #include "report.h"
 
-const char cli_envelope_usage[] =
-    "usage: slewlife envelope [OPTIONS] CASE.xml\n"
+static const cli_option_t envelope_options[] = {
+    {'J', 0, "joint", "NAME=FROM:TO:N", "the joint of body NAME over N angles FROM..TO in rad (a trailing\n"
+        "deg: in degrees, e.g. boom=-40:50:19deg); repeat per joint"},
+    {'P', 0, "payload", "NAME", "the payload carried in every pose (default: none)"},
+    {'F', 0, "fstat", "F", "the static safety the design cases require (default: the duty's\n"
+        "application factor; needed when the case has no duty)"},
+    {'S', 0, "speed", "RPM", "also write the spectrum of M as a <spectrum> at this slewing speed"},
+    {'o', 'o', "output", "BASE", "BASE-envelope.csv, BASE-envelope-loadcases.xml, BASE-envelope.pdf\n"
+        "(default reports/CASE)"},
+    {0, 0, NULL, NULL, NULL}};
+
+const cli_command_t cli_envelope_command = {
+    "envelope", "[OPTIONS] CASE.xml",
     "  The working-range envelope of a case with <cylinder>s: poses on a grid over the joint ranges\n"
     "  (the other joints at 0), at each the largest digging force the cylinders (at relief pressure)\n"
     "  and the tipping limit (with <undercarriage>) allow, the ring loads of those static states,\n"
-    "  the static design cases (largest M, Fa, Fr, smallest Fa, largest M/Fa) and the spectrum of M.\n"
-    "      --joint=NAME=FROM:TO:N  the joint of body NAME over N angles FROM..TO in rad (a trailing\n"
-    "                              deg: in degrees, e.g. boom=-40:50:19deg); repeat per joint\n"
-    "      --payload=NAME          the payload carried in every pose (default: none)\n"
-    "      --fstat=F               the static safety the design cases require (default: the duty's\n"
-    "                              application factor; needed when the case has no duty)\n"
-    "      --speed=RPM             also write the spectrum of M as a <spectrum> at this slewing speed\n"
-    "  -o, --output=BASE           BASE-envelope.csv, BASE-envelope-loadcases.xml, BASE-envelope.pdf\n"
-    "                              (default reports/CASE)\n"
-    "  -q, --quiet  -v, --verbose  -h, --help\n";
+    "  the static design cases (largest M, Fa, Fr, smallest Fa, largest M/Fa) and the spectrum of M.\n",
+    envelope_options, 30, 0};
 
 typedef struct {
     const char *input, *base, *payload;
@@ -94,20 +97,14 @@ static int write_outputs(const char *input, const char *base, const outputs_t *o
     return st;
 }
 
-/* the options, read twice: by parse_args, and in their order by make_request */
-static const struct option envelope_options[] = {
-    {"joint", required_argument, NULL, 'J'}, {"payload", required_argument, NULL, 'P'},
-    {"fstat", required_argument, NULL, 'F'}, {"speed", required_argument, NULL, 'S'},
-    {"output", required_argument, NULL, 'o'}, {"quiet", no_argument, NULL, 'q'},
-    {"verbose", no_argument, NULL, 'v'},     {"help", no_argument, NULL, 'h'},
-    {NULL, 0, NULL, 0}};
-
 static int parse_args(int argc, char **argv, envelope_args_t *a)
 {
+    cli_getopt_t g; /* the options, read twice: here, and in their order by make_request */
+    cli_getopt_init(&g, &cli_envelope_command);
     int c;
     optind = 1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, ":o:qvh", envelope_options, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, g.shorts, g.longs, NULL)) != -1) {
         switch (c) {
         case 'o': a->base = optarg; break;
         case 'P': a->payload = optarg; break;
@@ -121,7 +118,7 @@ static int parse_args(int argc, char **argv, envelope_args_t *a)
             break;
         case 'q': a->common.quiet = 1; break;
         case 'v': a->common.verbose = 1; break;
-        case 'h': return cli_help(cli_envelope_usage);
+        case 'h': return cli_help(&cli_envelope_command);
         case 'J': break; /* read once the case is open */
         default: return cli_option_error("envelope", c, argv);
         }
@@ -142,9 +139,11 @@ static int make_request(int argc, char **argv, const envelope_args_t *a, const s
 {
     memset(rq, 0, sizeof *rq);
     rq->payload = -1;
+    cli_getopt_t g;
+    cli_getopt_init(&g, &cli_envelope_command);
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, ":o:qvh", envelope_options, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, g.shorts, g.longs, NULL)) != -1) {
         if (c != 'J')
             continue;
         if (rq->n_ranges == sizeof rq->range / sizeof rq->range[0])

@@ -24,18 +24,21 @@
 #define SLEWLIFE_VERSION "0.0.0"
 #endif
 
-const char cli_merge_usage[] =
-    "usage: slewlife merge [OPTIONS] STATE... -o REPORT.pdf\n"
+static const cli_option_t merge_options[] = {
+    {'o', 'o', "output", "REPORT.pdf", "the report; the JSON and the CSVs beside it (REPORT.json, REPORT-*.csv);\n"
+        "- or a device writes the PDF alone there (no CSVs)"},
+    {'j', 0, "json", "RESULTS.json", "the JSON results elsewhere (- for stdout)"},
+    {'c', 0, "case", "CASE.xml", "the case, if it has moved since the states were written (its\n"
+        "SHA-256 must be the states')"},
+    {0, 0, NULL, NULL, NULL}};
+
+const cli_command_t cli_merge_command = {
+    "merge", "[OPTIONS] STATE... -o REPORT.pdf",
     "  Merge the analysis states of `run --state` into the results and the report of one run:\n"
     "  consecutive pieces of one machine's history (joined in the order of their samples; an\n"
     "  overlap or a gap is refused), or the machines of a fleet (states with different --machine\n"
-    "  names, each over its own cycles of the case: the duty's shares become the machines' hours).\n"
-    "  -o, --output=REPORT.pdf   the report; the JSON and the CSVs beside it (REPORT.json, REPORT-*.csv);\n"
-    "                            - or a device writes the PDF alone there (no CSVs)\n"
-    "      --json=RESULTS.json   the JSON results elsewhere (- for stdout)\n"
-    "      --case=CASE.xml       the case, if it has moved since the states were written (its\n"
-    "                            SHA-256 must be the states')\n"
-    "  -q, --quiet  -v, --verbose  -h, --help\n";
+    "  names, each over its own cycles of the case: the duty's shares become the machines' hours).\n",
+    merge_options, 28, 0};
 
 int cli_state_option(cli_state_options_t *o, int c, const char *arg)
 {
@@ -324,26 +327,21 @@ static int merge_run(char *const *states, size_t n, const merge_options_t *o)
 
 int cli_merge(int argc, char **argv)
 {
-    static const struct option longs[] = {{"output", required_argument, NULL, 'o'},
-                                          {"json", required_argument, NULL, 'j'},
-                                          {"case", required_argument, NULL, 'c'},
-                                          {"quiet", no_argument, NULL, 'q'},
-                                          {"verbose", no_argument, NULL, 'v'},
-                                          {"help", no_argument, NULL, 'h'},
-                                          {NULL, 0, NULL, 0}};
+    cli_getopt_t g;
+    cli_getopt_init(&g, &cli_merge_command);
     merge_options_t o;
     memset(&o, 0, sizeof o);
     int c;
     optind = 1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, ":o:qvh", longs, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, g.shorts, g.longs, NULL)) != -1) {
         switch (c) {
         case 'o': o.pdf = optarg; break;
         case 'j': o.json = optarg; break;
         case 'c': o.case_path = optarg; break;
         case 'q': o.common.quiet = 1; break;
         case 'v': o.common.verbose = 1; break;
-        case 'h': return cli_help(cli_merge_usage);
+        case 'h': return cli_help(&cli_merge_command);
         default: return cli_option_error("merge", c, argv);
         }
     }

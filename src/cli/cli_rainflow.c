@@ -49,14 +49,8 @@ typedef struct {
 
 static int parse_args(int argc, char **argv, args_t *a)
 {
-    static const struct option longs[] = {
-        {"output", required_argument, NULL, 'o'},        {"column", required_argument, NULL, 'c'},
-        {"sn", required_argument, NULL, 's'},            {"gate", required_argument, NULL, 'g'},
-        {"stress-factor", required_argument, NULL, 'f'}, {"ultimate", required_argument, NULL, 'u'},
-        {"del-slope", required_argument, NULL, 'm'},     {"del-cycles", required_argument, NULL, 'n'},
-        {"residue", required_argument, NULL, 'r'},       {"method", required_argument, NULL, 'M'},
-        {"quiet", no_argument, NULL, 'q'},               {"verbose", no_argument, NULL, 'v'},
-        {"help", no_argument, NULL, 'h'},                {NULL, 0, NULL, 0}};
+    cli_getopt_t g;
+    cli_getopt_init(&g, &cli_rainflow_command);
     memset(a, 0, sizeof *a);
     a->stress_factor = NAN; /* required with --sn: no silent 1 */
     a->del_slope = 0.0;
@@ -64,7 +58,7 @@ static int parse_args(int argc, char **argv, args_t *a)
     int c;
     optind = 1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, ":o:qvh", longs, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, g.shorts, g.longs, NULL)) != -1) {
         const char *name = argv[optind - 1];
         switch (c) {
         case 'o': a->output = optarg; break;
@@ -85,7 +79,7 @@ static int parse_args(int argc, char **argv, args_t *a)
             break;
         case 'q': a->common.quiet = 1; break;
         case 'v': a->common.verbose = 1; break;
-        case 'h': return cli_help(cli_rainflow_usage) == 0 ? -1 : 3;
+        case 'h': return cli_help(&cli_rainflow_command) == 0 ? -1 : 3;
         default: return cli_option_error("rainflow", c, argv);
         }
     }
@@ -107,21 +101,24 @@ static int parse_args(int argc, char **argv, args_t *a)
     return 0;
 }
 
-const char cli_rainflow_usage[] =
-    "usage: slewlife rainflow [OPTIONS] SERIES.csv\n"
+static const cli_option_t rainflow_options[] = {
+    {'o', 'o', "output", "CYCLES.csv", "the cycles (default and -: stdout)"},
+    {'c', 0, "column", "NAME", "the column to count"},
+    {'g', 0, "gate", "H", "drop reversals smaller than H (default: none)"},
+    {'r', 0, "residue", "POLICY", "half (ASTM, default), discard, full or repeat"},
+    {'M', 0, "method", "METHOD", "three-point (ASTM 5.4.4, default) or four-point"},
+    {'s', 0, "sn", "CURVE", "S-N curve FAMILY:FAT (e.g. EN1993-1-9:71) for Miner damage"},
+    {'f', 0, "stress-factor", "F", "stress per unit of the signal, MPa"},
+    {'u', 0, "ultimate", "SU", "ultimate strength for Goodman's correction, MPa"},
+    {'m', 0, "del-slope", "M", "slope of the damage-equivalent load"},
+    {'n', 0, "del-cycles", "N", "cycles of the damage-equivalent load (default 1e7)"},
+    {0, 0, NULL, NULL, NULL}};
+
+const cli_command_t cli_rainflow_command = {
+    "rainflow", "[OPTIONS] SERIES.csv",
     "  Rainflow-count one column of a CSV (ASTM E1049-85); the cycles as CSV\n"
-    "  (from,to,range,mean,count,start,end), a summary on stderr.\n"
-    "  -o, --output=CYCLES.csv   the cycles (default and -: stdout)\n"
-    "      --column=NAME         the column to count\n"
-    "      --gate=H              drop reversals smaller than H (default: none)\n"
-    "      --residue=POLICY      half (ASTM, default), discard, full or repeat\n"
-    "      --method=METHOD       three-point (ASTM 5.4.4, default) or four-point\n"
-    "      --sn=CURVE            S-N curve FAMILY:FAT (e.g. EN1993-1-9:71) for Miner damage\n"
-    "      --stress-factor=F     stress per unit of the signal, MPa\n"
-    "      --ultimate=SU         ultimate strength for Goodman's correction, MPa\n"
-    "      --del-slope=M         slope of the damage-equivalent load\n"
-    "      --del-cycles=N        cycles of the damage-equivalent load (default 1e7)\n"
-    "  -q, --quiet  -v, --verbose  -h, --help\n";
+    "  (from,to,range,mean,count,start,end), a summary on stderr.\n",
+    rainflow_options, 28, 0};
 
 int cli_rainflow(int argc, char **argv)
 {

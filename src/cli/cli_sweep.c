@@ -18,25 +18,29 @@
 #include "report.h"
 #include "sweep.h"
 
-const char cli_sweep_usage[] =
-    "usage: slewlife sweep [OPTIONS] CASE.xml\n"
+static const cli_option_t sweep_options[] = {
+    {'V', 0, "vary", "PATH=FROM:TO:N", "N evenly spaced values (or PATH=v1,v2,...); several: a grid,\n"
+        "the last one varying fastest"},
+    {'T', 0, "tornado", "PATH=±PCT", "each parameter down and up by PCT % alone (also +-PCT);\n"
+        "elasticities d ln L / d ln p in BASE-tornado.csv"},
+    {'D', 0, "dist", "PATH=DIST", "Monte Carlo: normal:MEAN:SD, lognormal:MU:SIGMA (of ln x),\n"
+        "uniform:LO:HI, triangular:LO:MODE:HI"},
+    {'N', 0, "mc", "N", "N samples (1 to 100000) from seed S (default 1); BASE-mc.csv"},
+    {'S', 0, "seed", "S", NULL},
+    {'o', 'o', "output", "BASE", "outputs BASE-sweep.csv, BASE-sweep-parameters.csv (each parameter's\n"
+        "column, unit and XPath) and BASE-sweep.pdf (default reports/CASE)"},
+    {'j', 'j', "jobs", "N", "worker processes (default: the online CPUs)"},
+    {'K', 0, "slice", "K/M", "only the variants K, K+M, K+2M, ... (0 <= K < M), for a cluster:\n"
+        "BASE-sweep.csv and its parameters alone, whose rows merge with the\n"
+        "other slices'"},
+    {0, 0, NULL, NULL, NULL}};
+
+const cli_command_t cli_sweep_command = {
+    "sweep", "[OPTIONS] CASE.xml",
     "  A design study of the case: every variant validated and run through the whole analysis.\n"
     "  PATH is an XPath to numeric attributes or element texts, without namespace prefixes\n"
-    "  (/dutycycle/machine/payload/@mass); every node it selects gets the value.\n"
-    "      --vary=PATH=FROM:TO:N   N evenly spaced values (or PATH=v1,v2,...); several: a grid,\n"
-    "                              the last one varying fastest\n"
-    "      --tornado=PATH=±PCT     each parameter down and up by PCT % alone (also +-PCT);\n"
-    "                              elasticities d ln L / d ln p in BASE-tornado.csv\n"
-    "      --dist=PATH=DIST        Monte Carlo: normal:MEAN:SD, lognormal:MU:SIGMA (of ln x),\n"
-    "                              uniform:LO:HI, triangular:LO:MODE:HI\n"
-    "      --mc=N --seed=S         N samples (1 to 100000) from seed S (default 1); BASE-mc.csv\n"
-    "  -o, --output=BASE           outputs BASE-sweep.csv, BASE-sweep-parameters.csv (each parameter's\n"
-    "                              column, unit and XPath) and BASE-sweep.pdf (default reports/CASE)\n"
-    "  -j, --jobs=N                worker processes (default: the online CPUs)\n"
-    "      --slice=K/M             only the variants K, K+M, K+2M, ... (0 <= K < M), for a cluster:\n"
-    "                              BASE-sweep.csv and its parameters alone, whose rows merge with the\n"
-    "                              other slices'\n"
-    "  -q, --quiet  -v, --verbose  -h, --help\n";
+    "  (/dutycycle/machine/payload/@mass); every node it selects gets the value.\n",
+    sweep_options, 30, 0};
 
 typedef struct {
     const char *input, *base;
@@ -148,19 +152,14 @@ static void print_summary(const sl_sweep_t *s, const sweep_args_t *a, const char
 
 static int parse_args(int argc, char **argv, sweep_args_t *a, sl_sweep_t *s)
 {
-    static const struct option longs[] = {
-        {"vary", required_argument, NULL, 'V'},  {"tornado", required_argument, NULL, 'T'},
-        {"dist", required_argument, NULL, 'D'},  {"mc", required_argument, NULL, 'N'},
-        {"seed", required_argument, NULL, 'S'},  {"output", required_argument, NULL, 'o'},
-        {"jobs", required_argument, NULL, 'j'},  {"slice", required_argument, NULL, 'K'},
-        {"quiet", no_argument, NULL, 'q'},       {"verbose", no_argument, NULL, 'v'},
-        {"help", no_argument, NULL, 'h'},        {NULL, 0, NULL, 0}};
+    cli_getopt_t g;
+    cli_getopt_init(&g, &cli_sweep_command);
     /* the case first: parameters are resolved against it as they come */
     int c;
     unsigned long long v;
     optind = 1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, ":o:j:qvh", longs, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, g.shorts, g.longs, NULL)) != -1) {
         switch (c) {
         case 'o': a->base = optarg; break;
         case 'j':
@@ -186,7 +185,7 @@ static int parse_args(int argc, char **argv, sweep_args_t *a, sl_sweep_t *s)
             break;
         case 'q': a->common.quiet = 1; break;
         case 'v': a->common.verbose = 1; break;
-        case 'h': return cli_help(cli_sweep_usage);
+        case 'h': return cli_help(&cli_sweep_command);
         case 'V': case 'T': case 'D': break; /* read below, once the case is open */
         default: return cli_option_error("sweep", c, argv);
         }
@@ -204,7 +203,7 @@ static int parse_args(int argc, char **argv, sweep_args_t *a, sl_sweep_t *s)
     if (sl_sweep_open(s, a->input, &diag) != SL_OK)
         return study_error(s, &diag);
     optind = 1;
-    while ((c = getopt_long(argc, argv, ":o:j:qvh", longs, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, g.shorts, g.longs, NULL)) != -1) {
         sl_sweep_kind_t kind = c == 'V' ? SL_SWEEP_GRID : c == 'T' ? SL_SWEEP_TORNADO : SL_SWEEP_MC;
         if ((c == 'V' || c == 'T' || c == 'D') && sl_sweep_add(s, kind, optarg, &diag) != SL_OK)
             return study_error(s, &diag);

@@ -37,9 +37,93 @@ int cli_option_error(const char *cmd, int c, char **argv)
     return 2;
 }
 
-int cli_help(const char *text)
+/* ---- the option tables ------------------------------------------------------------------ */
+
+const cli_option_t cli_common_options[] = {
+    {'q', 'q', "quiet", NULL, "no summary lines, only warnings and errors"},
+    {'v', 'v', "verbose", NULL, "notes on what was computed, and how long it took"},
+    {'h', 'h', "help", NULL, "this text"},
+    {0, 0, NULL, NULL, NULL}};
+
+static void getopt_add(cli_getopt_t *g, size_t *n, size_t *k, const cli_option_t *o)
 {
-    fputs(text, stdout);
+    if (*n >= CLI_OPTIONS_MAX) {
+        fprintf(stderr, "slewlife: internal error: more than %d options\n", CLI_OPTIONS_MAX);
+        exit(4);
+    }
+    g->longs[*n] = (struct option){o->name, o->value ? required_argument : no_argument, NULL, o->key};
+    (*n)++;
+    if (o->letter) {
+        g->shorts[(*k)++] = o->letter;
+        if (o->value)
+            g->shorts[(*k)++] = ':';
+    }
+}
+
+void cli_getopt_init(cli_getopt_t *g, const cli_command_t *cmd)
+{
+    size_t n = 0, k = 0;
+    memset(g, 0, sizeof *g);
+    g->shorts[k++] = ':'; /* a missing value returns ':' */
+    for (const cli_option_t *o = cmd->options; o && o->name; o++)
+        getopt_add(g, &n, &k, o);
+    for (const cli_option_t *o = cli_common_options; o->name; o++)
+        getopt_add(g, &n, &k, o);
+}
+
+/* the columns text takes on a terminal: UTF-8 continuation bytes take none */
+static int text_width(const char *text)
+{
+    int w = 0;
+    for (const unsigned char *p = (const unsigned char *)text; *p; p++)
+        w += (*p & 0xC0) != 0x80;
+    return w;
+}
+
+/* one option's line(s): "  -o, --output=VALUE" (and the options that share its line), its help
+ * from column on, each further line of the help indented to column */
+static void option_print(FILE *out, const cli_option_t *o, int column)
+{
+    char spelling[256];
+    int n = 0;
+    if (o->letter)
+        n = snprintf(spelling, sizeof spelling, "  -%c, ", o->letter);
+    else
+        n = snprintf(spelling, sizeof spelling, "      ");
+    for (const cli_option_t *p = o; p == o || (p->name && !p->help); p++)
+        n += snprintf(spelling + n, sizeof spelling - (size_t)n, "%s--%s%s%s", p == o ? "" : " ", p->name,
+                      p->value ? "=" : "", p->value ? p->value : "");
+    fputs(spelling, out);
+    for (int w = text_width(spelling); w < column; w++)
+        fputc(' ', out);
+    for (const char *h = o->help; *h; h++) {
+        fputc(*h, out);
+        if (*h == '\n')
+            fprintf(out, "%*s", column, "");
+    }
+    fputc('\n', out);
+}
+
+void cli_usage_print(FILE *out, const cli_command_t *cmd)
+{
+    fprintf(out, "usage: slewlife %s %s\n", cmd->name, cmd->operands);
+    fputs(cmd->about, out);
+    for (const cli_option_t *o = cmd->options; o && o->name; o++)
+        if (o->help)
+            option_print(out, o, cmd->column);
+    if (cmd->list_common) {
+        for (const cli_option_t *o = cli_common_options; o->name; o++)
+            option_print(out, o, cmd->column);
+        return;
+    }
+    fputs(" ", out);
+    for (const cli_option_t *o = cli_common_options; o->name; o++)
+        fprintf(out, " -%c, --%s%s", o->letter, o->name, o[1].name ? " " : "\n");
+}
+
+int cli_help(const cli_command_t *cmd)
+{
+    cli_usage_print(stdout, cmd);
     fputs("\n", stdout);
     fputs(cli_exit_text, stdout);
     return 0;

@@ -66,44 +66,49 @@ static const char usage_text[] =
     "  --help, --version (alone)\n"
     "\n";
 
-static const char run_usage[] =
-    "usage: slewlife run [OPTIONS] [CASE.xml ...]\n"
+static const cli_option_t run_options[] = {
+    {'o', 'o', "output", "REPORT.pdf", "the report (one case only); a missing folder is created;\n"
+                                       "- or a device writes the PDF alone there (no CSVs)"},
+    {'j', 0, "json", "RESULTS.json", "the JSON results (one case only; - for stdout)"},
+    {'F', 0, "full-csv", NULL, "the full-rate loads and drives CSVs of every cycle, also of\n"
+                               "cycles over 1000000 samples (without it those have none)"},
+    {CLI_OPT_STATE, 0, "state", "FILE", "also write the analysis state (for slewlife merge)"},
+    {CLI_OPT_PIECE, 0, "piece", "I/N", "only piece I of N of every cycle's samples: the state alone"},
+    {CLI_OPT_CYCLE, 0, "cycle", "NAME", "only this cycle (repeatable): the state alone"},
+    {CLI_OPT_MACHINE, 0, "machine", "NAME", "the machine whose history it is (a fleet's states differ)"},
+    {CLI_OPT_HOURS, 0, "hours", "H", "the operating hours this state stands for (a fleet's shares;\n"
+                                     "the pieces of one machine add theirs: give each its part)"},
+    {0, 0, NULL, NULL, NULL}};
+
+static const cli_command_t run_command = {
+    "run", "[OPTIONS] [CASE.xml ...]",
     "  The whole pipeline for each case (without one: every cases/*.xml): the PDF report, the\n"
     "  JSON results and the CSVs beside the report (BASE-*.csv), all published together or\n"
-    "  not at all.  Default report: reports/CASE.pdf.\n"
-    "  -o, --output=REPORT.pdf   the report (one case only); a missing folder is created;\n"
-    "                            - or a device writes the PDF alone there (no CSVs)\n"
-    "      --json=RESULTS.json   the JSON results (one case only; - for stdout)\n"
-    "      --full-csv            the full-rate loads and drives CSVs of every cycle, also of\n"
-    "                            cycles over 1000000 samples (without it those have none)\n"
-    "      --state=FILE          also write the analysis state (for slewlife merge)\n"
-    "      --piece=I/N           only piece I of N of every cycle's samples: the state alone\n"
-    "      --cycle=NAME          only this cycle (repeatable): the state alone\n"
-    "      --machine=NAME        the machine whose history it is (a fleet's states differ)\n"
-    "      --hours=H             the operating hours this state stands for (a fleet's shares;\n"
-    "                            the pieces of one machine add theirs: give each its part)\n"
-    "  -q, --quiet               no summary lines, only warnings and errors\n"
-    "  -v, --verbose             notes on what was computed, and how long it took\n"
-    "  -h, --help                this text\n";
+    "  not at all.  Default report: reports/CASE.pdf.\n",
+    run_options, 28, 1};
 
-static const char loads_usage[] =
-    "usage: slewlife loads [OPTIONS] CASE.xml\n"
-    "  The ring-load history of one cycle as CSV, one row per sample, SI units.\n"
-    "  -o, --output=LOADS.csv    the CSV (default and -: stdout)\n"
-    "      --cycle=NAME          the cycle (default: the first)\n"
-    "  -q, --quiet  -v, --verbose  -h, --help\n";
+static const cli_option_t loads_options[] = {
+    {'o', 'o', "output", "LOADS.csv", "the CSV (default and -: stdout)"},
+    {'c', 0, "cycle", "NAME", "the cycle (default: the first)"},
+    {0, 0, NULL, NULL, NULL}};
 
-static const char check_usage[] =
-    "usage: slewlife check [OPTIONS] [CASE.xml ...]\n"
+static const cli_command_t loads_command = {
+    "loads", "[OPTIONS] CASE.xml",
+    "  The ring-load history of one cycle as CSV, one row per sample, SI units.\n",
+    loads_options, 28, 0};
+
+static const cli_option_t check_options[] = {
+    {'u', 0, "update", NULL, "rewrite the expected files instead (they catch drift, not error)"},
+    {0, 0, NULL, NULL, NULL}};
+
+static const cli_command_t check_command = {
+    "check", "[OPTIONS] [CASE.xml ...]",
     "  Recompute reference cases (default: every cases/*.xml) and compare them with\n"
-    "  CASE.expected; ends with a summary line.\n"
-    "      --update              rewrite the expected files instead (they catch drift, not error)\n"
-    "  -q, --quiet  -v, --verbose  -h, --help\n";
+    "  CASE.expected; ends with a summary line.\n",
+    check_options, 28, 0};
 
-static const char validate_usage[] =
-    "usage: slewlife validate [OPTIONS] CASE.xml\n"
-    "  Schema and sanity checks of a case only.\n"
-    "  -q, --quiet  -v, --verbose  -h, --help\n";
+static const cli_command_t validate_command = {
+    "validate", "[OPTIONS] CASE.xml", "  Schema and sanity checks of a case only.\n", NULL, 28, 0};
 
 /* ---- loads ------------------------------------------------------------------------------ */
 
@@ -132,24 +137,20 @@ static int write_loads_file(const sl_dutycycle_t *dc, const char *input, size_t 
 
 static int cmd_loads(int argc, char **argv)
 {
-    static const struct option longs[] = {{"output", required_argument, NULL, 'o'},
-                                          {"cycle", required_argument, NULL, 'c'},
-                                          {"quiet", no_argument, NULL, 'q'},
-                                          {"verbose", no_argument, NULL, 'v'},
-                                          {"help", no_argument, NULL, 'h'},
-                                          {NULL, 0, NULL, 0}};
+    cli_getopt_t g;
+    cli_getopt_init(&g, &loads_command);
     const char *output = NULL, *cycle_name = NULL;
     cli_common_t common = {0, 0};
     int c;
     optind = 1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, ":o:qvh", longs, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, g.shorts, g.longs, NULL)) != -1) {
         switch (c) {
         case 'o': output = optarg; break;
         case 'c': cycle_name = optarg; break;
         case 'q': common.quiet = 1; break;
         case 'v': common.verbose = 1; break;
-        case 'h': return cli_help(loads_usage);
+        case 'h': return cli_help(&loads_command);
         default: return cli_option_error("loads", c, argv);
         }
     }
@@ -194,21 +195,19 @@ static int cmd_loads(int argc, char **argv)
 
 /* the options of a command that takes only the common ones; returns -1 to go on, else the
  * exit status (help, or a bad option) */
-static int common_options(const char *cmd, const char *usage, int argc, char **argv, cli_common_t *common)
+static int common_options(const cli_command_t *cmd, int argc, char **argv, cli_common_t *common)
 {
-    static const struct option longs[] = {{"quiet", no_argument, NULL, 'q'},
-                                          {"verbose", no_argument, NULL, 'v'},
-                                          {"help", no_argument, NULL, 'h'},
-                                          {NULL, 0, NULL, 0}};
+    cli_getopt_t g;
+    cli_getopt_init(&g, cmd);
     int c;
     optind = 1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, ":qvh", longs, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, g.shorts, g.longs, NULL)) != -1) {
         switch (c) {
         case 'q': common->quiet = 1; break;
         case 'v': common->verbose = 1; break;
-        case 'h': return cli_help(usage);
-        default: return cli_option_error(cmd, c, argv);
+        case 'h': return cli_help(cmd);
+        default: return cli_option_error(cmd->name, c, argv);
         }
     }
     return -1;
@@ -217,7 +216,7 @@ static int common_options(const char *cmd, const char *usage, int argc, char **a
 static int cmd_validate(int argc, char **argv)
 {
     cli_common_t common = {0, 0};
-    int rc = common_options("validate", validate_usage, argc, argv, &common);
+    int rc = common_options(&validate_command, argc, argv, &common);
     if (rc >= 0)
         return rc;
     if (optind + 1 != argc)
@@ -392,21 +391,18 @@ static int check_one(const char *path, int update, const cli_common_t *common, c
 
 static int cmd_check(int argc, char **argv)
 {
-    static const struct option longs[] = {{"update", no_argument, NULL, 'u'},
-                                          {"quiet", no_argument, NULL, 'q'},
-                                          {"verbose", no_argument, NULL, 'v'},
-                                          {"help", no_argument, NULL, 'h'},
-                                          {NULL, 0, NULL, 0}};
+    cli_getopt_t g;
+    cli_getopt_init(&g, &check_command);
     cli_common_t common = {0, 0};
     int update = 0, c;
     optind = 1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, ":qvh", longs, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, g.shorts, g.longs, NULL)) != -1) {
         switch (c) {
         case 'u': update = 1; break;
         case 'q': common.quiet = 1; break;
         case 'v': common.verbose = 1; break;
-        case 'h': return cli_help(check_usage);
+        case 'h': return cli_help(&check_command);
         default: return cli_option_error("check", c, argv);
         }
     }
@@ -566,24 +562,14 @@ static int same_outputs(const case_list_t *cases)
 
 static int cmd_run(int argc, char **argv)
 {
-    static const struct option longs[] = {{"output", required_argument, NULL, 'o'},
-                                          {"json", required_argument, NULL, 'j'},
-                                          {"full-csv", no_argument, NULL, 'F'},
-                                          {"state", required_argument, NULL, CLI_OPT_STATE},
-                                          {"piece", required_argument, NULL, CLI_OPT_PIECE},
-                                          {"cycle", required_argument, NULL, CLI_OPT_CYCLE},
-                                          {"machine", required_argument, NULL, CLI_OPT_MACHINE},
-                                          {"hours", required_argument, NULL, CLI_OPT_HOURS},
-                                          {"quiet", no_argument, NULL, 'q'},
-                                          {"verbose", no_argument, NULL, 'v'},
-                                          {"help", no_argument, NULL, 'h'},
-                                          {NULL, 0, NULL, 0}};
+    cli_getopt_t g;
+    cli_getopt_init(&g, &run_command);
     run_options_t o;
     memset(&o, 0, sizeof o);
     int c, rc;
     optind = 1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, ":o:qvh", longs, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, g.shorts, g.longs, NULL)) != -1) {
         switch (c) {
         case 'o': o.pdf = optarg; break;
         case 'j': o.json = optarg; break;
@@ -594,7 +580,7 @@ static int cmd_run(int argc, char **argv)
             break;
         case 'q': o.common.quiet = 1; break;
         case 'v': o.common.verbose = 1; break;
-        case 'h': return cli_help(run_usage);
+        case 'h': return cli_help(&run_command);
         default: return cli_option_error("run", c, argv);
         }
     }
@@ -647,15 +633,11 @@ static int dispatch(int argc, char **argv)
     const char *cmd = argv[1];
     if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
         fputs(usage_text, stdout);
-        fputs(run_usage, stdout);
-        fputs(loads_usage, stdout);
-        fputs(cli_rainflow_usage, stdout);
-        fputs(check_usage, stdout);
-        fputs(validate_usage, stdout);
-        fputs(cli_sweep_usage, stdout);
-        fputs(cli_distribution_usage, stdout);
-        fputs(cli_merge_usage, stdout);
-        fputs(cli_envelope_usage, stdout);
+        const cli_command_t *all[] = {&run_command, &loads_command, &cli_rainflow_command, &check_command,
+                                      &validate_command, &cli_sweep_command, &cli_distribution_command,
+                                      &cli_merge_command, &cli_envelope_command};
+        for (size_t k = 0; k < sizeof all / sizeof all[0]; k++)
+            cli_usage_print(stdout, all[k]);
         fputs("\n", stdout);
         fputs(cli_exit_text, stdout);
         return 0;
