@@ -288,8 +288,9 @@ add_test(NAME readme_reference COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_readme.
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME readme_tutorial COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_readme.sh tutorial $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-# the manual pages: slewlife-results(5) generated from the JSON Schema and the program's CSVs, all
-# three rendered without warnings (slewlife-case(5) is checked by readme_reference)
+# the manual pages: slewlife-results(5) generated from the JSON Schema and the program's CSVs,
+# slewlife(1) from slewlife.1.md and the commands' option tables (through --help), all three rendered
+# without warnings (slewlife-case(5) is checked by readme_reference)
 add_test(NAME docs_man COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_docs.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(docs_man PROPERTIES LABELS docs)

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* main.c — the slewlife command line: run, loads, check, validate (rainflow in
- * cli_rainflow.c); the manual page is slewlife.1 beside this file.
+ * cli_rainflow.c); the manual page slewlife.1 beside this file is generated from slewlife.1.md
+ * and the option tables (cli_command_t) by manpages.py.
  *
  *   slewlife run [OPTIONS] [CASE.xml ...]      slewlife loads [OPTIONS] CASE.xml
  *   slewlife rainflow [OPTIONS] SERIES.csv     slewlife check [--update] [CASE.xml ...]

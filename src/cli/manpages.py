@@ -10,11 +10,17 @@
         src/cli/slewlife-results.5.md, every key of standards/results.schema.json and every
         CSV file with its columns, as the program SLEWLIFE writes them for the shipped cases
 
+  python3 src/cli/manpages.py cmd SLEWLIFE [--update]      slewlife(1): the prose of
+        src/cli/slewlife.1.md, its SYNOPSIS and every command's options from the option
+        tables of the program SLEWLIFE (src/cli/*.c), read through its --help
+
 Without --update the page is generated and compared with the checked-in src/cli/slewlife-*.5:
 exit 1 and a diff when they differ (ctest readme_reference and docs_man).  The prose files are
 a small Markdown subset: "# SECTION", "## Subsection", paragraphs, "* " items (continued by
 indented lines), ``` blocks, "| a | b |" tables (a tagged paragraph a row), `code`, **bold**,
-*italic*, and "@@NAME@@" on a line of its own where a generated part goes.
+*italic*, "### TAG" a tagged paragraph (the paragraphs up to the next heading are its body),
+and "@@NAME@@" or "@@NAME ARG@@" on a line of its own where a generated part goes; the "* `--opt`:
+..." items right after "@@OPTIONS CMD@@" add to the help of those options of CMD.
 """
 import difflib
 import json
@@ -57,7 +63,13 @@ def inline(text):
     for m in pat.finditer(text):
         out.append(esc(text[i:m.start()]))
         if m.group(1) is not None:
-            out.append("\\fB" + esc(m.group(1), code=True) + "\\fR")
+            code = esc(m.group(1), code=True)
+            done = "".join(out)
+            k = max(done.rfind(" "), done.rfind("\n")) + 1
+            if k < len(done):  # inside a word, "(`x`": \% before the word (no hyphenation), not in it (a hyphen)
+                done = done if "\\%" in done[k:] else done[:k] + "\\%" + done[k:]
+                code = code[2:]
+            out = [done, "\\fB" + code + "\\fR"]
         elif m.group(2) is not None:
             out.append("\\fB" + inline(m.group(2)) + "\\fR")
         elif m.group(3) is not None:
@@ -79,16 +91,40 @@ def fill(words):
     return "\n".join(lines_of(inline(" ".join(w.strip() for w in words))))
 
 
+def notes_after(src, i):
+    """the "* `--opt`: text" items from line i on: ({opt: text}, the line after them)"""
+    notes, name = {}, None
+    while i < len(src):
+        line = src[i]
+        m = re.match(r"\* `(--[a-z][a-z-]*)`: (.*)$", line)
+        if m:
+            if m.group(1) in notes:
+                raise SystemExit("manpages.py: two notes on %s" % m.group(1))
+            name = m.group(1)
+            notes[name] = [m.group(2)]
+        elif name and line.startswith("  ") and line.strip():
+            notes[name].append(line)
+        elif line.strip():
+            break
+        i += 1
+    return notes, i
+
+
 def markdown(text, parts):
-    """the Markdown subset to roff; parts: NAME -> generated roff"""
+    """the Markdown subset to roff; parts: NAME -> generated roff, or a function of the notes
+    that follow its marker"""
     out, para, item = [], [], None
+    tagged = 0  # 1: under a ### tag, its first paragraph next; 2: its further paragraphs
     src = text.split("\n")
 
     def flush():
-        nonlocal para, item
+        nonlocal para, item, tagged
         if item is not None:
             out.append(".IP \\(bu 2\n" + fill(item))
             item = None
+        elif para and tagged:
+            out.append((".IP\n" if tagged == 2 else "") + fill(para))
+            tagged = 2
         elif para:
             out.append(".PP\n" + fill(para))
         para = []
@@ -103,18 +139,32 @@ def markdown(text, parts):
             while not src[j].startswith("```"):
                 block.append(esc(src[j]))
                 j += 1
-            out.append(".PP\n.EX\n" + "\n".join(lines_of("\n".join(block))) + "\n.EE")
+            out.append((".IP\n" if tagged else ".PP\n") + ".EX\n" + "\n".join(lines_of("\n".join(block))) + "\n.EE")
             i = j + 1
             continue
-        m = re.match(r"@@(\w+)@@$", line.strip())
-        if m:
+        m = re.match(r"@@(\w+(?: [\w-]+)?)@@$", line.strip())
+        if re.match(r"<!--.*-->$", line.strip()):
+            flush()  # a comment: the SPDX line
+        elif m:
             flush()
-            out.append(parts[m.group(1)].rstrip("\n"))
+            tagged = 0
+            part = parts[m.group(1)]
+            if callable(part):
+                notes, i = notes_after(src, i + 1)
+                out.append(part(notes).rstrip("\n"))
+                continue
+            out.append(part.rstrip("\n"))
+        elif line.startswith("### "):
+            flush()
+            tagged = 1
+            out.append(".TP\n" + fill([line[4:].strip()]))
         elif line.startswith("## "):
             flush()
+            tagged = 0
             out.append(".SS " + esc(line[3:].strip()))
         elif line.startswith("# "):
             flush()
+            tagged = 0
             out.append(".SH " + esc(line[2:].strip()))
         elif line.startswith("|"):
             flush()
@@ -541,6 +591,122 @@ def results_page(slewlife):
                  "DISTRIBUTION": ".PP\nKeys: " + keys + "."})
 
 
+# ---- slewlife(1): the option tables of the command line, read through --help ------------------
+COMMON = ("quiet", "verbose", "help")
+OPTION = re.compile(r"^  (?:-(\w), |    )(--[a-z][a-z-]*(?:=\S+)?(?: --[a-z][a-z-]*(?:=\S+)?)*)( {2,})(\S.*)$")
+
+
+def help_text(slewlife, args, whole=False):
+    """what `slewlife ARGS` prints up to its first blank line (the exit statuses follow it)"""
+    r = subprocess.run([slewlife] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    if r.returncode != 0:
+        raise SystemExit("manpages.py: %s %s failed (exit %d)" % (slewlife, " ".join(args), r.returncode))
+    text = r.stdout.decode("utf-8")
+    return text if whole else text.split("\n\n")[0]
+
+
+def read_usage(text):
+    """a command's --help, printed from its option table (cli_usage_print): the command, its
+    operands and its options as {letter, spellings [(name, value)], help}"""
+    lines = text.split("\n")
+    m = re.match(r"usage: slewlife (\S+) (.*)$", lines[0])
+    if not m:
+        raise SystemExit("manpages.py: not a usage line: %r" % lines[0])
+    options, column = [], None
+    for line in lines[1:]:
+        o = OPTION.match(line)
+        if line == "  -q, --quiet  -v, --verbose  -h, --help":
+            continue
+        if o and (column is None or line[:column].strip()):
+            column = len(line) - len(o.group(4))
+            spellings = [tuple((w[2:] + "=").split("=", 1)) for w in o.group(2).split(" ")]
+            options.append({"letter": o.group(1), "spellings": [(n, v.rstrip("=")) for n, v in spellings],
+                            "help": o.group(4)})
+        elif options and line.startswith(" " * column) and line.strip():
+            options[-1]["help"] += " " + line.strip()
+        elif options:
+            raise SystemExit("manpages.py: slewlife %s --help: a line that is no option: %r" % (m.group(1), line))
+    return m.group(1), m.group(2), options
+
+
+def words_roff(text):
+    """usage words: --options bold, VALUES italic, the rest as it is"""
+    out, i = [], 0
+    for t in re.finditer(r"(?<![\w.])--?[a-z][a-z-]*|[A-Z][A-Za-z0-9_]*(?:\.[a-z]+)?", text):
+        out.append(esc(text[i:t.start()]))
+        font = "B" if t.group(0).startswith("-") else "I"
+        out.append("\\f%s%s\\fR" % (font, esc(t.group(0)).replace("-", "\\-")))
+        i = t.end()
+    return "".join(out) + esc(text[i:])
+
+
+def help_roff(text):
+    """an option's help as a sentence: capitalised, ended by a full stop, options bold, a lone -
+    (standard output) a minus"""
+    text = text[:1].upper() + text[1:]
+    if not text.endswith("."):
+        text += "."
+    out = esc(text)
+    out = re.sub(r"(?<![\w.+-])--?[a-z][a-z-]*", lambda t: "\\fB" + t.group(0).replace("-", "\\-") + "\\fR", out)
+    out = re.sub(r"(?<![\w-])-(?![\w-])", "\\-", out)
+    return "\n".join(lines_of(out))
+
+
+def option_roff(o, note):
+    spell = ", ".join("\\fB\\-\\-%s\\fR%s" % (n.replace("-", "\\-"), "=" + words_roff(v) if v else "")
+                      for n, v in o["spellings"])
+    if o["letter"]:
+        spell = "\\fB\\-%s\\fR, " % o["letter"] + spell
+    return ".TP\n" + spell + "\n" + help_roff(o["help"]) + ("\n" + fill(note) if note else "")
+
+
+def options_roff(command, options, notes):
+    names = {"--" + n for o in options for n, _ in o["spellings"]}
+    for n in notes:
+        if n not in names:
+            raise SystemExit("manpages.py: slewlife.1.md has a note on %s, which `slewlife %s --help` does not list"
+                             % (n, command))
+    out = []
+    for o in options:
+        note = [w for n, _ in o["spellings"] for w in notes.get("--" + n, [])]
+        out.append(option_roff(o, note))
+    return "\n".join(out) + "\n"
+
+
+def cmd_page(slewlife):
+    general = help_text(slewlife, ["--help"], whole=True)
+    block = re.search(r"\ncommands [^\n]*\n((?:  [^\n]*\n)+)", general)
+    names = re.findall(r"(?m)^  ([a-z]+) ", block.group(1)) if block else []
+    if not names or "--version" not in general or "COMMAND --help" not in general:
+        raise SystemExit("manpages.py: slewlife --help lists no commands, or no --help and --version")
+    synopsis, common, parts = [], None, {}
+    md = open(os.path.join(HERE, "slewlife.1.md"), encoding="utf-8").read()
+    for name in names:
+        command, operands, options = read_usage(help_text(slewlife, [name, "--help"]))
+        own = [o for o in options if o["spellings"][0][0] not in COMMON]
+        if len(own) < len(options):
+            common = [o for o in options if o["spellings"][0][0] in COMMON]
+        synopsis.append("\\fBslewlife %s\\fR %s\n.br" % (command, words_roff(operands)))
+        if "@@OPTIONS %s@@" % command not in md:
+            raise SystemExit("manpages.py: slewlife.1.md has no @@OPTIONS %s@@" % command)
+
+        def part(notes, command=command, own=own):
+            head = ".SS %s\n" % command
+            if not own:
+                if notes:
+                    raise SystemExit("manpages.py: notes on %s, which has no options of its own" % command)
+                return head + ".PP\nOnly the options of every command.\n"
+            return head + options_roff(command, own, notes)
+        parts["OPTIONS " + command] = part
+    if common is None:
+        raise SystemExit("manpages.py: no command's --help lists -q, -v and -h with their help")
+    synopsis.append("\\fBslewlife\\fR [\\fICOMMAND\\fR] \\fB\\-\\-help\\fR\n.br\n\\fBslewlife \\-\\-version\\fR")
+    parts["SYNOPSIS"] = "\n".join(synopsis) + "\n"
+    parts["COMMON"] = lambda notes: options_roff("run", common, notes)
+    return page("slewlife", "1", "User Commands",
+                "size the slewing bearing of a hydraulic excavator and predict its fatigue life", "slewlife.1.md", parts)
+
+
 # ---- main -----------------------------------------------------------------------------------
 def compare_or_update(path, text, update):
     current = open(path, encoding="utf-8").read() if os.path.exists(path) else ""
@@ -567,6 +733,8 @@ def main(argv):
         return compare_or_update(os.path.join(HERE, "slewlife-case.5"), case_page(), update)
     if args[:1] == ["results"] and len(args) == 2:
         return compare_or_update(os.path.join(HERE, "slewlife-results.5"), results_page(os.path.abspath(args[1])), update)
+    if args[:1] == ["cmd"] and len(args) == 2:
+        return compare_or_update(os.path.join(HERE, "slewlife.1"), cmd_page(os.path.abspath(args[1])), update)
     print(__doc__, file=sys.stderr)
     return 2
 
