@@ -20,7 +20,8 @@ a small Markdown subset: "# SECTION", "## Subsection", paragraphs, "* " items (c
 indented lines), ``` blocks, "| a | b |" tables (a tagged paragraph a row), `code`, **bold**,
 *italic*, "### TAG" a tagged paragraph (the paragraphs up to the next heading are its body),
 and "@@NAME@@" or "@@NAME ARG@@" on a line of its own where a generated part goes; the "* `--opt`:
-..." items right after "@@OPTIONS CMD@@" add to the help of those options of CMD.
+..." items right after "@@OPTIONS CMD@@" add to the help of those options of CMD ("* `--opt`
+instead: ..." replaces it).
 """
 import difflib
 import json
@@ -91,17 +92,21 @@ def fill(words):
     return "\n".join(lines_of(inline(" ".join(w.strip() for w in words))))
 
 
+INSTEAD = object()  # a note that takes the place of the help's words ("this text" reads wrong on a page)
+
+
 def notes_after(src, i):
-    """the "* `--opt`: text" items from line i on: ({opt: text}, the line after them)"""
+    """the "* `--opt`: text" items from line i on: ({opt: [lines]}, the line after them); "* `--opt`
+    instead: text" stands in place of the option's help"""
     notes, name = {}, None
     while i < len(src):
         line = src[i]
-        m = re.match(r"\* `(--[a-z][a-z-]*)`: (.*)$", line)
+        m = re.match(r"\* `(--[a-z][a-z-]*)`( instead)?: (.*)$", line)
         if m:
             if m.group(1) in notes:
                 raise SystemExit("manpages.py: two notes on %s" % m.group(1))
             name = m.group(1)
-            notes[name] = [m.group(2)]
+            notes[name] = [INSTEAD] * bool(m.group(2)) + [m.group(3)]
         elif name and line.startswith("  ") and line.strip():
             notes[name].append(line)
         elif line.strip():
@@ -653,11 +658,14 @@ def help_roff(text):
 
 
 def option_roff(o, note):
+    if note[:1] == [INSTEAD]:
+        return option_roff(dict(o, help=""), note[1:])
     spell = ", ".join("\\fB\\-\\-%s\\fR%s" % (n.replace("-", "\\-"), "=" + words_roff(v) if v else "")
                       for n, v in o["spellings"])
     if o["letter"]:
         spell = "\\fB\\-%s\\fR, " % o["letter"] + spell
-    return ".TP\n" + spell + "\n" + help_roff(o["help"]) + ("\n" + fill(note) if note else "")
+    text = [help_roff(o["help"])] if o["help"] else []
+    return "\n".join([".TP", spell] + text + ([fill(note)] if note else []))
 
 
 def options_roff(command, options, notes):
