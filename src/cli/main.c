@@ -47,21 +47,14 @@
 
 #define CASES_DIR "cases"
 
-static const char usage_text[] =
+static const char usage_head[] =
     "usage: slewlife COMMAND [OPTIONS] [ARGS]\n"
     "\n"
     "Sizes the slewing bearing of a hydraulic excavator from its duty cycle.\n"
     "\n"
-    "commands (slewlife COMMAND --help shows one):\n"
-    "  run [CASE.xml ...]     the whole pipeline: PDF report, JSON results, CSVs\n"
-    "  loads CASE.xml         the ring-load history of one cycle as CSV\n"
-    "  rainflow SERIES.csv    rainflow-count one signal (ASTM E1049-85)\n"
-    "  check [CASE.xml ...]   recompute reference cases and compare with CASE.expected\n"
-    "  validate CASE.xml      schema and sanity check only\n"
-    "  sweep CASE.xml         design study: grid, tornado or Monte Carlo of the case\n"
-    "  distribution CASE.xml  the raceway load distribution at one load point (JSON)\n"
-    "  merge STATE... -o R    merge the analysis states of run --state into one run's results\n"
-    "  envelope CASE.xml      working-range envelope: digging force, ring loads, design cases\n"
+    "commands (slewlife COMMAND --help shows one):\n";
+
+static const char usage_tail[] =
     "\n"
     "options of every command: -h, --help   -q, --quiet   -v, --verbose\n"
     "  --help, --version (alone)\n"
@@ -627,22 +620,50 @@ static void open_standard_fds(void)
         }
 }
 
+/* The commands, in the order slewlife --help lists them (and slewlife(1), which reads that list). */
+typedef struct {
+    const cli_command_t *command; /* its name, usage and options */
+    const char *operands;         /* its operands as the list of commands shows them */
+    const char *summary;          /* its line in the list */
+    int (*run)(int argc, char **argv);
+} command_entry_t;
+
+static const command_entry_t commands[] = {
+    {&run_command, "[CASE.xml ...]", "the whole pipeline: PDF report, JSON results, CSVs", cmd_run},
+    {&loads_command, "CASE.xml", "the ring-load history of one cycle as CSV", cmd_loads},
+    {&cli_rainflow_command, "SERIES.csv", "rainflow-count one signal (ASTM E1049-85)", cli_rainflow},
+    {&check_command, "[CASE.xml ...]", "recompute reference cases and compare with CASE.expected", cmd_check},
+    {&validate_command, "CASE.xml", "schema and sanity check only", cmd_validate},
+    {&cli_sweep_command, "CASE.xml", "design study: grid, tornado or Monte Carlo of the case", cli_sweep},
+    {&cli_distribution_command, "CASE.xml", "the raceway load distribution at one load point (JSON)", cli_distribution},
+    {&cli_merge_command, "STATE... -o R", "merge the analysis states of run --state into one run's results", cli_merge},
+    {&cli_envelope_command, "CASE.xml", "working-range envelope: digging force, ring loads, design cases", cli_envelope}};
+#define N_COMMANDS (sizeof commands / sizeof commands[0])
+
+/* slewlife --help: the commands, then every command's usage */
+static int general_help(void)
+{
+    fputs(usage_head, stdout);
+    for (size_t k = 0; k < N_COMMANDS; k++) {
+        char entry[64];
+        snprintf(entry, sizeof entry, "%s %s", commands[k].command->name, commands[k].operands);
+        printf("  %-22s %s\n", entry, commands[k].summary);
+    }
+    fputs(usage_tail, stdout);
+    for (size_t k = 0; k < N_COMMANDS; k++)
+        cli_usage_print(stdout, commands[k].command);
+    fputs("\n", stdout);
+    fputs(cli_exit_text, stdout);
+    return 0;
+}
+
 static int dispatch(int argc, char **argv)
 {
     if (argc < 2)
         return cli_usage_error(NULL, "%s", "a command is needed");
     const char *cmd = argv[1];
-    if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
-        fputs(usage_text, stdout);
-        const cli_command_t *all[] = {&run_command, &loads_command, &cli_rainflow_command, &check_command,
-                                      &validate_command, &cli_sweep_command, &cli_distribution_command,
-                                      &cli_merge_command, &cli_envelope_command};
-        for (size_t k = 0; k < sizeof all / sizeof all[0]; k++)
-            cli_usage_print(stdout, all[k]);
-        fputs("\n", stdout);
-        fputs(cli_exit_text, stdout);
-        return 0;
-    }
+    if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0)
+        return general_help();
     if (strcmp(cmd, "--version") == 0) {
         printf("slewlife %s (libxml2 %s, cairo %s, pango %s)\n", SLEWLIFE_VERSION, LIBXML_DOTTED_VERSION,
                cairo_version_string(), pango_version_string());
@@ -650,15 +671,9 @@ static int dispatch(int argc, char **argv)
         return 0;
     }
     /* each command parses its own argv, argv[0] being the command's name */
-    if (strcmp(cmd, "run") == 0) return cmd_run(argc - 1, argv + 1);
-    if (strcmp(cmd, "loads") == 0) return cmd_loads(argc - 1, argv + 1);
-    if (strcmp(cmd, "rainflow") == 0) return cli_rainflow(argc - 1, argv + 1);
-    if (strcmp(cmd, "check") == 0) return cmd_check(argc - 1, argv + 1);
-    if (strcmp(cmd, "validate") == 0) return cmd_validate(argc - 1, argv + 1);
-    if (strcmp(cmd, "sweep") == 0) return cli_sweep(argc - 1, argv + 1);
-    if (strcmp(cmd, "distribution") == 0) return cli_distribution(argc - 1, argv + 1);
-    if (strcmp(cmd, "merge") == 0) return cli_merge(argc - 1, argv + 1);
-    if (strcmp(cmd, "envelope") == 0) return cli_envelope(argc - 1, argv + 1);
+    for (size_t k = 0; k < N_COMMANDS; k++)
+        if (strcmp(cmd, commands[k].command->name) == 0)
+            return commands[k].run(argc - 1, argv + 1);
     return cli_usage_error(NULL, "unknown command '%s'", cmd);
 }
 
