@@ -23,6 +23,7 @@
 #include "roller.h"
 #include "ring.h"
 
+/* the options of slewlife distribution: what getopt_long parses, --help prints and slewlife(1) lists */
 static const cli_option_t distribution_options[] = {
     {'l', 0, "load", "FA,FR,M", "axial force N (+ presses contact pair 1), radial force N,\n"
         "tilting moment N·m, signed"},

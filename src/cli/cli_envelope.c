@@ -16,6 +16,7 @@
 #include "progress.h"
 #include "report.h"
 
+/* the options of slewlife envelope: what getopt_long parses, --help prints and slewlife(1) lists */
 static const cli_option_t envelope_options[] = {
     {'J', 0, "joint", "NAME=FROM:TO:N", "the joint of body NAME over N angles FROM..TO in rad (a trailing\n"
         "deg: in degrees, e.g. boom=-40:50:19deg); repeat per joint"},

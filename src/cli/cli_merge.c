@@ -24,6 +24,7 @@
 #define SLEWLIFE_VERSION "0.0.0"
 #endif
 
+/* the options of slewlife merge: what getopt_long parses, --help prints and slewlife(1) lists */
 static const cli_option_t merge_options[] = {
     {'o', 'o', "output", "REPORT.pdf", "the report; the JSON and the CSVs beside it (REPORT.json, REPORT-*.csv);\n"
         "- or a device writes the PDF alone there (no CSVs)"},

@@ -101,6 +101,7 @@ static int parse_args(int argc, char **argv, args_t *a)
     return 0;
 }
 
+/* the options of slewlife rainflow: what getopt_long parses, --help prints and slewlife(1) lists */
 static const cli_option_t rainflow_options[] = {
     {'o', 'o', "output", "CYCLES.csv", "the cycles (default and -: stdout)"},
     {'c', 0, "column", "NAME", "the column to count"},

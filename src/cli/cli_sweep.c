@@ -18,6 +18,7 @@
 #include "report.h"
 #include "sweep.h"
 
+/* the options of slewlife sweep: what getopt_long parses, --help prints and slewlife(1) lists */
 static const cli_option_t sweep_options[] = {
     {'V', 0, "vary", "PATH=FROM:TO:N", "N evenly spaced values (or PATH=v1,v2,...); several: a grid,\n"
         "the last one varying fastest"},

@@ -60,6 +60,7 @@ static const char usage_tail[] =
     "  --help, --version (alone)\n"
     "\n";
 
+/* the options of slewlife run: what getopt_long parses, --help prints and slewlife(1) lists */
 static const cli_option_t run_options[] = {
     {'o', 'o', "output", "REPORT.pdf", "the report (one case only); a missing folder is created;\n"
                                        "- or a device writes the PDF alone there (no CSVs)"},
@@ -81,6 +82,7 @@ static const cli_command_t run_command = {
     "  not at all.  Default report: reports/CASE.pdf.\n",
     run_options, 28, 1};
 
+/* the options of slewlife loads: what getopt_long parses, --help prints and slewlife(1) lists */
 static const cli_option_t loads_options[] = {
     {'o', 'o', "output", "LOADS.csv", "the CSV (default and -: stdout)"},
     {'c', 0, "cycle", "NAME", "the cycle (default: the first)"},
@@ -91,6 +93,7 @@ static const cli_command_t loads_command = {
     "  The ring-load history of one cycle as CSV, one row per sample, SI units.\n",
     loads_options, 28, 0};
 
+/* the options of slewlife check: what getopt_long parses, --help prints and slewlife(1) lists */
 static const cli_option_t check_options[] = {
     {'u', 0, "update", NULL, "rewrite the expected files instead (they catch drift, not error)"},
     {0, 0, NULL, NULL, NULL}};
