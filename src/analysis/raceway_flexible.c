@@ -148,26 +148,22 @@ int sl_raceway_pass_flexible(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t
     }
     p->flexible = 1;
     deflection_check(dc, s, p);
-    char note[sizeof s->note[0]];
-    snprintf(note, sizeof note, "with this structure: the raceway checks on the flexible rings (ring.h) at the rigid "
+    sl_sizing_notef(s, "with this structure: the raceway checks on the flexible rings (ring.h) at the rigid "
              "screen's %d largest utilisations; q_max %.4g kN, %.3g x the rigid rings' %.4g kN", p->n_candidates,
              p->pressure.result.q_max * 1e-3,
              p->flexible_rigid_q_max > 0.0 ? p->pressure.result.q_max / p->flexible_rigid_q_max : 1.0,
              p->flexible_rigid_q_max * 1e-3);
-    sl_sizing_note(s, note);
     char frames[96] = "";
     for (int k = 0; k < 2; k++) /* where each ring's structure stays (ring.h): the loads turn over it */
         if (s->bearing->structure.ring[k].kind != SL_RING_RIGID)
             snprintf(frames + strlen(frames), sizeof frames - strlen(frames), "%s%s ring: %s", frames[0] ? ", " : "",
                      k ? "outer" : "inner",
                      s->bearing->structure.ring[k].frame == SL_RING_FRAME_LOWER ? "undercarriage" : "upper carriage");
-    snprintf(note, sizeof note, "with this structure: the rings' structures stay with their frames (%s); their "
+    sl_sizing_notef(s, "with this structure: the rings' structures stay with their frames (%s); their "
              "angles from the boom's side at q1 = 0", frames);
-    sl_sizing_note(s, note);
     if (p->flexible_moved) {
-        snprintf(note, sizeof note, "with this structure the raceway pressure is governed by %.80s, not by the rigid "
+        sl_sizing_notef(s, "with this structure the raceway pressure is governed by %.80s, not by the rigid "
                  "rings' %.80s", p->pressure.source, p->flexible_rigid_source);
-        sl_sizing_note(s, note);
     }
     return SL_OK;
 }
@@ -326,14 +322,43 @@ void sl_flexible_bolts_close(const sl_sizing_t *s, sl_flexible_bolts_t *fb)
     fb->turns = 0;
 }
 
+/* circle k's lift-off at a level-2 ring's bolt block (ring.h sl_ring_condensed_lift_off): the block's
+ * forces at the governing load and turn, times its factor (linear in the balls' forces); the face's
+ * opening is found, its redistribution not iterated (the block is linear: lift->block says so) */
+static int block_lift_off(const sl_flexible_bolts_t *fb, const sl_sizing_t *s, int k, double f_open,
+                          sl_flexible_lift_t *lift, sl_diag_t *diag)
+{
+    const sl_flexible_rings_t *rs = fb->fr;
+    const sl_raceway_model_t *mod = &s->raceway->model;
+    int t = fb->top_turn[k], ring = rs->ring[k];
+    const sl_ring_t *rg = &rs->rings[ring];
+    double g[SL_RACEWAY_MAX_BALLS], psi, fac = fb->top_factor[k];
+    double *f = malloc(sizeof(double) * (size_t)rg->bolt_nodes);
+    if (!f) return SL_ENOMEM;
+    sl_ring_result_t r;
+    int st = sl_ring_solve(mod, &rs->model[t], &fb->top_load[k], &r, NULL, NULL, NULL, g, diag);
+    if (st == SL_OK)
+        st = sl_ring_condensed_bolt_forces(rg, mod, rs->angle[t][ring], g, f, &lift->force_linear, &psi, diag);
+    if (st == SL_OK) {
+        for (int i = 0; i < rg->bolt_nodes; i++) f[i] *= fac; /* the rigid path's scaling: the check's load */
+        lift->force_linear *= fac;
+        lift->force = lift->force_linear;
+        lift->block = 1;
+        st = sl_ring_condensed_lift_off(rg, rs->angle[t][ring], f, f_open, &lift->arc, &lift->span, &lift->centre,
+                                        diag);
+    }
+    free(f);
+    return st == SL_ECHECK ? SL_EINTERNAL : st;
+}
+
 int sl_flexible_bolts_lift_off(const sl_flexible_bolts_t *fb, const sl_sizing_t *s, int k, double f_open, double phi,
                                sl_flexible_lift_t *lift, sl_diag_t *diag)
 {
     memset(lift, 0, sizeof *lift);
     if (!fb->on[k] || !(fb->top_factor[k] > 0.0))
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "lift-off: no governing bolt load");
-    if (fb->fr->block[k]) /* the bolt block is the FE model's linear statics: no face to open in it */
-        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "lift-off: the bolts of a condensed matrix's bolt block");
+    if (fb->fr->block[k])
+        return block_lift_off(fb, s, k, f_open, lift, diag);
     const sl_flexible_rings_t *rs = fb->fr;
     const sl_raceway_model_t *mod = &s->raceway->model;
     enum { POINTS = 1440 };

@@ -463,6 +463,143 @@ static void evaluate(const sl_raceway_model_t *m, const double *x, eval_t *ev)
     memcpy(ev->hess, h, sizeof h);
 }
 
+/* evaluate's figures with the contacts' sums taken in LANES interleaved partial sums, added at the
+ * end (a study's screen, sl_raceway_solve_study): a chunk's centre lines first, then its loaded
+ * contacts gathered in their order (ball, pair), their terms without a branch, and each term's sums
+ * four contacts wide.  The sums are the same sums in another order, so energy, forces and stiffness
+ * differ from evaluate's by their rounding alone (~1e-16 of them); the most loaded contact, the largest
+ * sin(alpha) and sqrt(delta), their contacts and the count of loaded ones are evaluate's, bit for bit
+ * (the same arithmetic, scanned in the same order). */
+#define LANES 4
+#define TERMS 20 /* U, the 5 forces, the 14 sums of the Hessian */
+
+#if defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static void evaluate_lanes(const sl_raceway_model_t *m, const double *x, eval_t *ev)
+{
+    memset(ev, 0, sizeof *ev);
+    double k = m->k_pair, ac = m->a_contact, eta = m->eta;
+    double acc[TERMS][LANES] = {{0}};
+    ev->nz_max = -HUGE_VAL;
+    ev->outward = 1;
+    int z = m->g.balls;
+    for (int row = 0; row < m->rows; row++) {
+        double zeta_p[2] = {m->row_zeta[row] + m->zeta, -m->row_zeta[row] + m->zeta}; /* sigma (zeta_row + sigma zeta) */
+        double zeta_c[2] = {m->row_zeta[row] + m->zeta, m->row_zeta[row] - m->zeta};  /* zeta_row + sigma zeta */
+        for (int j0 = 0; j0 < z; j0 += CHUNK) {
+            int n = z - j0 < CHUNK ? z - j0 : CHUNK;
+            double dr[2][CHUNK], dz[2][CHUNK], len[2][CHUNK];
+            const double *cp = m->cos_psi + j0, *sp = m->sin_psi + j0;
+            for (int i = 0; i < n; i++) { /* centre_line() of both pairs */
+                double tilt = x[2] * cp[i] + x[4] * sp[i], radial = x[1] * cp[i] + x[3] * sp[i];
+                double axial = x[0] + eta * tilt;
+                dr[0][i] = m->line_r0 + radial - zeta_c[0] * tilt;
+                dz[0][i] = m->line_z0 + axial;
+                dr[1][i] = m->line_r0 + radial - zeta_c[1] * tilt;
+                dz[1][i] = m->line_z0 - axial;
+            }
+            for (int p = 0; p < 2; p++)
+                for (int i = 0; i < n; i++)
+                    len[p][i] = sqrt(dr[p][i] * dr[p][i] + dz[p][i] * dz[p][i]);
+            /* the loaded contacts in evaluate's order; padded to LANES with unloaded ones (delta 0) */
+            double gr[2 * CHUNK + LANES], gz[2 * CHUNK + LANES], gl[2 * CHUNK + LANES], gc[2 * CHUNK + LANES],
+                gs[2 * CHUNK + LANES], gsig[2 * CHUNK + LANES], gzeta[2 * CHUNK + LANES];
+            int gball[2 * CHUNK], gpair[2 * CHUNK], nl = 0;
+            for (int i = 0; i < n; i++)
+                for (int p = 0; p < 2; p++) {
+                    if (!(len[p][i] > ac)) continue;
+                    gr[nl] = dr[p][i];
+                    gz[nl] = dz[p][i];
+                    gl[nl] = len[p][i];
+                    gc[nl] = cp[i];
+                    gs[nl] = sp[i];
+                    gsig[nl] = p == 0 ? 1.0 : -1.0;
+                    gzeta[nl] = zeta_p[p];
+                    gball[nl] = row * z + j0 + i;
+                    gpair[nl++] = p;
+                }
+            int n4 = (nl + LANES - 1) / LANES * LANES;
+            for (int a = nl; a < n4; a++) { /* at the contact's own distance: no approach, no terms */
+                gr[a] = ac;
+                gz[a] = gc[a] = gs[a] = gzeta[a] = 0.0;
+                gl[a] = ac;
+                gsig[a] = 1.0;
+            }
+            double t[TERMS][2 * CHUNK], sq[2 * CHUNK + LANES], inv[2 * CHUNK + LANES];
+            for (int a = 0; a < n4; a++) { /* evaluate's terms, contact by contact */
+                double c = gc[a], s = gs[a], sigma = gsig[a], zeta = gzeta[a], ln = gl[a];
+                double delta = ln - ac, sqd = sqrt(delta); /* elastic approach, Harris */
+                double iv = 1.0 / ln;
+                sq[a] = sqd;
+                inv[a] = iv;
+                double q = k * delta * sqd;               /* Q = K delta^1.5, Hertz */
+                double nr = gr[a] * iv, nz = gz[a] * iv;
+                double w0 = sigma * nz, w1 = nr, w2 = sigma * (eta * nz - zeta * nr);
+                double v0 = sigma * nr, v1 = -nz, v2 = sigma * (eta * nr + zeta * nz);
+                double kn = 1.5 * k * sqd, kt = q * iv; /* dQ/d delta; Q/|d| */
+                double qw1 = q * w1, qw2 = q * w2;
+                double p00 = kn * w0 * w0 + kt * v0 * v0, p01 = kn * w0 * w1 + kt * v0 * v1;
+                double p02 = kn * w0 * w2 + kt * v0 * v2, p11 = kn * w1 * w1 + kt * v1 * v1;
+                double p12 = kn * w1 * w2 + kt * v1 * v2, p22 = kn * w2 * w2 + kt * v2 * v2;
+                double cc = c * c, cn = c * s, ss = s * s;
+                t[0][a] = 0.4 * q * delta;                /* U = 2/5 K delta^2.5 */
+                t[1][a] = q * w0;
+                t[2][a] = qw1 * c;
+                t[3][a] = qw2 * c;
+                t[4][a] = qw1 * s;
+                t[5][a] = qw2 * s;
+                t[6][a] = p00;
+                t[7][a] = p01 * c;
+                t[8][a] = p02 * c;
+                t[9][a] = p01 * s;
+                t[10][a] = p02 * s;
+                t[11][a] = p11 * cc;
+                t[12][a] = p12 * cc;
+                t[13][a] = p22 * cc;
+                t[14][a] = p11 * cn;
+                t[15][a] = p12 * cn;
+                t[16][a] = p22 * cn;
+                t[17][a] = p11 * ss;
+                t[18][a] = p12 * ss;
+                t[19][a] = p22 * ss;
+            }
+            for (int b = 0; b < TERMS; b++)
+                for (int a = 0; a < n4; a += LANES)
+                    for (int l = 0; l < LANES; l++)
+                        acc[b][l] += t[b][a + l];
+            for (int a = 0; a < nl; a++) { /* evaluate's scan of the loaded contacts, the same order */
+                double q = k * (gl[a] - ac) * sq[a], nz = gz[a] * inv[a], sqd = sq[a];
+                ev->loaded++;
+                if (q > ev->q_max) {
+                    ev->q_max = q;
+                    ev->q_max_ball = gball[a];
+                    ev->q_max_pair = gpair[a] + 1;
+                }
+                if (nz > ev->nz_max) { ev->nz_max = nz; ev->nz_ball = gball[a]; ev->nz_pair = gpair[a]; }
+                if (sqd > ev->sq_max) { ev->sq_max = sqd; ev->sq_ball = gball[a]; ev->sq_pair = gpair[a]; }
+                if (!(gr[a] > 0.0)) ev->outward = 0;
+            }
+        }
+    }
+    double sum[TERMS];
+    for (int b = 0; b < TERMS; b++)
+        sum[b] = (acc[b][0] + acc[b][1]) + (acc[b][2] + acc[b][3]);
+    ev->energy = sum[0];
+    memcpy(ev->grad, sum + 1, NDOF * sizeof *sum);
+    const double *hs = sum + 6;
+    double h[NDOF][NDOF] = {
+        {hs[0], hs[1], hs[2], hs[3], hs[4]},
+        {hs[1], hs[5], hs[6], hs[8], hs[9]},
+        {hs[2], hs[6], hs[7], hs[9], hs[10]},
+        {hs[3], hs[8], hs[9], hs[11], hs[12]},
+        {hs[4], hs[9], hs[10], hs[12], hs[13]}};
+    memcpy(ev->hess, h, sizeof h);
+}
+
+/* the evaluation a solve takes: evaluate, or evaluate_lanes */
+typedef void (*eval_fn_t)(const sl_raceway_model_t *m, const double *x, eval_t *ev);
+
 /* Cholesky solve of (H + mu I) p = b; 0 if not positive definite */
 static int cholesky_solve(double h[NDOF][NDOF], double mu, const double *b, double *p)
 {
@@ -611,8 +748,8 @@ static void newton_direction(const eval_t *ev, const double *f, double mu_scale,
  * convex along the line, by phi'(t) <= c phi'(0) (which implies it without the cancellation
  * of phi(t) - phi(0)), or, where the potential no longer resolves the change, by a
  * sufficient decrease of the residual (the Newton direction descends on |grad U - F|^2). */
-static int line_search(const sl_raceway_model_t *m, const double *f, const double *p, double *x, eval_t *ev,
-                       int *evals)
+static int line_search(const sl_raceway_model_t *m, eval_fn_t eval, const double *f, const double *p, double *x,
+                       eval_t *ev, int *evals)
 {
     double pot = potential(ev, f, x), r2 = residual_sq(ev, f), slope = 0.0;
     for (int i = 0; i < NDOF; i++) slope += (ev->grad[i] - f[i]) * p[i];
@@ -620,7 +757,7 @@ static int line_search(const sl_raceway_model_t *m, const double *f, const doubl
         double xt[NDOF];
         for (int i = 0; i < NDOF; i++) xt[i] = x[i] + t * p[i];
         eval_t trial;
-        evaluate(m, xt, &trial);
+        eval(m, xt, &trial);
         (*evals)++;
         double pot_t = potential(&trial, f, xt), slope_t = 0.0;
         for (int i = 0; i < NDOF; i++) slope_t += (trial.grad[i] - f[i]) * p[i];
@@ -638,11 +775,11 @@ static int line_search(const sl_raceway_model_t *m, const double *f, const doubl
 
 /* Newton on U(x) - F.x from x until the residual is 1e-12 of fscale, the line search stalls or
  * the step is at the resolution of x; the residual left in *res */
-static void newton_solve(const sl_raceway_model_t *m, const double *f, double fscale, double *x, eval_t *ev,
-                         int *evals, double *res)
+static void newton_solve(const sl_raceway_model_t *m, eval_fn_t eval, const double *f, double fscale, double *x,
+                         eval_t *ev, int *evals, double *res)
 {
     double nb = (double)(m->rows * m->g.balls);
-    evaluate(m, x, ev);
+    eval(m, x, ev);
     (*evals)++;
     *res = max_abs_residual(ev->grad, f);
     double mu_scale = nb * m->k_pair_23 * cbrt(fscale / nb);
@@ -650,7 +787,7 @@ static void newton_solve(const sl_raceway_model_t *m, const double *f, double fs
         double p[NDOF], x_old[NDOF];
         memcpy(x_old, x, NDOF * sizeof *x);
         newton_direction(ev, f, mu_scale, p);
-        if (!line_search(m, f, p, x, ev, evals)) break;
+        if (!line_search(m, eval, f, p, x, ev, evals)) break;
         *res = max_abs_residual(ev->grad, f);
         double x_max = 0.0, step = 0.0; /* at the resolution of x (a small load after a large play): done */
         for (int i = 0; i < NDOF; i++) {
@@ -671,8 +808,8 @@ static int converged(const sl_raceway_model_t *m, const eval_t *ev, const double
  * the floating ring: the same load direction from a load whose approach is 1e-6 of the centre
  * distance down to this one, 10^-3 at a time, each solve started from the last (the approach
  * scales as the load^(2/3), Hertz) */
-static void continuation_solve(const sl_raceway_model_t *m, const double *f, double fscale, double *x, eval_t *ev,
-                               int *evals, double *res)
+static void continuation_solve(const sl_raceway_model_t *m, eval_fn_t eval, const double *f, double fscale, double *x,
+                               eval_t *ev, int *evals, double *res)
 {
     double nb = (double)(m->rows * m->g.balls);
     double f_ok = nb * m->k_pair * pow(1e-6 * m->a_contact, 1.5); /* Q = K delta^1.5 at delta = 1e-6 A */
@@ -683,7 +820,7 @@ static void continuation_solve(const sl_raceway_model_t *m, const double *f, dou
         if (!isfinite(x[i])) x[i] = 0.0;
     for (;;) {
         *evals = 0;
-        newton_solve(m, fs, fscale * scale, x, ev, evals, res);
+        newton_solve(m, eval, fs, fscale * scale, x, ev, evals, res);
         if (scale == 1.0 || !converged(m, ev, x, *res, fscale * scale))
             return;
         scale = fmax(1.0, scale * 1e-3);
@@ -694,7 +831,7 @@ static void continuation_solve(const sl_raceway_model_t *m, const double *f, dou
 /* the equilibrium at load; full: every figure of the result, else the displacement, the
  * evaluations and the residual alone (no contact scan: the life's need) */
 static int solve(const sl_raceway_model_t *m, const sl_raceway_load_t *load, const sl_raceway_displacement_t *start,
-                 sl_raceway_result_t *r, int full, const double *floors, sl_diag_t *diag)
+                 sl_raceway_result_t *r, int full, const double *floors, eval_fn_t eval, sl_diag_t *diag)
 {
     memset(r, 0, sizeof *r);
     double rr = 0.5 * m->g.pitch_diameter;
@@ -721,10 +858,10 @@ static int solve(const sl_raceway_model_t *m, const sl_raceway_load_t *load, con
     eval_t ev;
     int evals = 0;
     double res;
-    newton_solve(m, f, fscale, x, &ev, &evals, &res);
+    newton_solve(m, eval, f, fscale, x, &ev, &evals, &res);
     if (!converged(m, &ev, x, res, fscale) && m->play > 0.0) {
         int first = evals;
-        continuation_solve(m, f, fscale, x, &ev, &evals, &res);
+        continuation_solve(m, eval, f, fscale, x, &ev, &evals, &res);
         evals += first;
     }
     if (full) result_from(m, x, &ev, floors, r); else x_to_disp(m, x, &r->disp);
@@ -740,7 +877,7 @@ static int solve(const sl_raceway_model_t *m, const sl_raceway_load_t *load, con
 int sl_raceway_solve(const sl_raceway_model_t *m, const sl_raceway_load_t *load,
                      const sl_raceway_displacement_t *start, sl_raceway_result_t *r, sl_diag_t *diag)
 {
-    return solve(m, load, start, r, 1, NULL, diag);
+    return solve(m, load, start, r, 1, NULL, evaluate, diag);
 }
 
 int sl_raceway_solve_screened(const sl_raceway_model_t *m, const sl_raceway_load_t *load,
@@ -748,7 +885,15 @@ int sl_raceway_solve_screened(const sl_raceway_model_t *m, const sl_raceway_load
                               sl_raceway_result_t *r, sl_diag_t *diag)
 {
     double floors[2] = {p_floor, reach_floor};
-    return solve(m, load, start, r, 1, floors, diag);
+    return solve(m, load, start, r, 1, floors, evaluate, diag);
+}
+
+int sl_raceway_solve_study(const sl_raceway_model_t *m, const sl_raceway_load_t *load,
+                           const sl_raceway_displacement_t *start, double p_floor, double reach_floor,
+                           sl_raceway_result_t *r, sl_diag_t *diag)
+{
+    double floors[2] = {p_floor, reach_floor};
+    return solve(m, load, start, r, 1, floors, evaluate_lanes, diag);
 }
 
 int sl_raceway_solve_displacement(const sl_raceway_model_t *m, const sl_raceway_load_t *load,
@@ -756,7 +901,7 @@ int sl_raceway_solve_displacement(const sl_raceway_model_t *m, const sl_raceway_
                                   sl_diag_t *diag)
 {
     sl_raceway_result_t r;
-    int st = solve(m, load, start, &r, 0, NULL, diag);
+    int st = solve(m, load, start, &r, 0, NULL, evaluate, diag);
     *disp = r.disp;
     return st;
 }
@@ -1284,8 +1429,12 @@ static double ctx_shear(const void *ctx, double z)
     return grid_shear(c->g, c->nu, z);
 }
 
-int sl_raceway_case_check(const sl_raceway_model_t *m, const sl_raceway_result_t *r, sl_raceway_case_t *c,
-                          sl_diag_t *diag)
+static void case_rule_study(sl_raceway_fn shear, const void *ctx, double b, double core_yield, double given_depth,
+                            sl_raceway_case_t *c);
+
+/* the case-core check at r by sl_raceway_case_rule, or (study) by case_rule_study */
+static int case_check(const sl_raceway_model_t *m, const sl_raceway_result_t *r, sl_raceway_case_t *c, int study,
+                      sl_diag_t *diag)
 {
     memset(c, 0, sizeof *c);
     if (!(m->g.core_yield > 0.0))
@@ -1300,17 +1449,33 @@ int sl_raceway_case_check(const sl_raceway_model_t *m, const sl_raceway_result_t
     if (!ctx.g)
         return sl_diag_set(diag, SL_ENOMEM, NULL, 0, "raceway: out of memory for the case-core check");
     shear_grid(ctx.g, r->p_max, r->a, r->b);
-    sl_raceway_case_rule(ctx_shear, &ctx, r->b, m->g.core_yield, m->g.case_depth, c);
+    if (study)
+        case_rule_study(ctx_shear, &ctx, r->b, m->g.core_yield, m->g.case_depth, c);
+    else
+        sl_raceway_case_rule(ctx_shear, &ctx, r->b, m->g.core_yield, m->g.case_depth, c);
     free(ctx.g);
     return SL_OK;
 }
 
-double sl_raceway_golden_max(sl_raceway_fn f, const void *ctx, double lo, double hi, double *f_max)
+int sl_raceway_case_check(const sl_raceway_model_t *m, const sl_raceway_result_t *r, sl_raceway_case_t *c,
+                          sl_diag_t *diag)
+{
+    return case_check(m, r, c, 0, diag);
+}
+
+int sl_raceway_case_check_study(const sl_raceway_model_t *m, const sl_raceway_result_t *r, sl_raceway_case_t *c,
+                                sl_diag_t *diag)
+{
+    return case_check(m, r, c, 1, diag);
+}
+
+/* the golden-section search for the maximum of f on (lo, hi), steps of them */
+static double golden_max(sl_raceway_fn f, const void *ctx, double lo, double hi, int steps, double *f_max)
 {
     double gr = 0.5 * (sqrt(5.0) - 1.0); /* the golden section, one new point a step */
     double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
     double f1 = f(ctx, x1), f2 = f(ctx, x2);
-    for (int i = 0; i < 60; i++) {
+    for (int i = 0; i < steps; i++) {
         if (f1 > f2) {
             hi = x2;
             x2 = x1;
@@ -1328,6 +1493,11 @@ double sl_raceway_golden_max(sl_raceway_fn f, const void *ctx, double lo, double
     double x = 0.5 * (lo + hi);
     *f_max = f(ctx, x);
     return x;
+}
+
+double sl_raceway_golden_max(sl_raceway_fn f, const void *ctx, double lo, double hi, double *f_max)
+{
+    return golden_max(f, ctx, lo, hi, 60, f_max);
 }
 
 void sl_raceway_case_rule(sl_raceway_fn shear, const void *ctx, double b, double core_yield, double given_depth,
@@ -1349,6 +1519,51 @@ void sl_raceway_case_rule(sl_raceway_fn shear, const void *ctx, double b, double
         for (int i = 0; i < 60 && zh - zl > 1e-12 * zh; i++) { /* to 1e-12 of the depth */
             double mid = 0.5 * (zl + zh);
             if (shear(ctx, mid) > c->tau_core) zl = mid; else zh = mid;
+        }
+        c->required_depth = 0.5 * (zl + zh);
+    }
+    c->ok = c->given_depth >= c->required_depth;
+}
+
+/* sl_raceway_case_rule to a study's accuracy with fewer shears (each a quadrature of GL_N^2 points): the
+ * maximum by 34 golden steps (its interval to 1e-7, so the largest shear to ~1e-13 of itself, the
+ * shear being flat to second order there), the depth where the shear falls to the core's by the
+ * Illinois method (regula falsi with the stalled end's value halved: Dowell & Jarratt, BIT 11 (1971)
+ * 168-174) to the bisection's 1e-12 of the depth; the figures those of sl_raceway_case_rule to ~1e-12 */
+static void case_rule_study(sl_raceway_fn shear, const void *ctx, double b, double core_yield, double given_depth,
+                            sl_raceway_case_t *c)
+{
+    memset(c, 0, sizeof *c);
+    c->given_depth = given_depth;
+    c->tau_core = 0.5 * core_yield; /* Tresca shear yield */
+    c->z_tau_max = golden_max(shear, ctx, 0.05 * b, 3.0 * b, 34, &c->tau_max);
+    if (c->tau_max <= c->tau_core) {
+        c->required_depth = 0.0;
+    } else { /* below the maximum the shear falls off: bracket, then Illinois on shear - tau_core */
+        double zl = c->z_tau_max, zh = 2.0 * c->z_tau_max;
+        double gl = c->tau_max - c->tau_core, gh;
+        while ((gh = shear(ctx, zh) - c->tau_core) > 0.0) {
+            zl = zh;
+            gl = gh;
+            zh *= 2.0;
+        }
+        int side = 0; /* the end kept last time: -1 low, +1 high */
+        for (int i = 0; i < 100 && zh - zl > 1e-12 * zh; i++) {
+            double z = (zl * gh - zh * gl) / (gh - gl); /* the secant's zero, within (zl, zh) */
+            if (!(z > zl && z < zh))
+                z = 0.5 * (zl + zh);
+            double g = shear(ctx, z) - c->tau_core;
+            if (g > 0.0) {
+                zl = z;
+                gl = g;
+                if (side == -1) gh *= 0.5; /* the high end stalled twice: halve its value (Illinois) */
+                side = -1;
+            } else {
+                zh = z;
+                gh = g;
+                if (side == 1) gl *= 0.5;
+                side = 1;
+            }
         }
         c->required_depth = 0.5 * (zl + zh);
     }
