@@ -503,8 +503,10 @@ int main(int argc, char **argv)
             return 1;
         for (size_t b = 0; b < run.dc->n_bearings; b++)
             if (run.sizing[b].raceway)
-                printf("  %-24s solved %zu of %zu samples\n", run.sizing[b].bearing->name,
-                       run.sizing[b].raceway->cycle[0].solved, run.sizing[b].raceway->cycle[0].samples);
+                printf("  %-24s solved %zu of %zu samples, %zu dismissed by their cell (%zu cells bounded)\n",
+                       run.sizing[b].bearing->name, run.sizing[b].raceway->cycle[0].solved,
+                       run.sizing[b].raceway->cycle[0].samples, run.sizing[b].raceway->cycle[0].cell_dismissed,
+                       run.sizing[b].raceway->cycle[0].cells);
         printf("CPU %.2f s\n", cpu);
         sl_run_clear(&run);
         return 0;

@@ -5,6 +5,7 @@
 #include "base.h"
 #include "loadcase.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -575,6 +576,7 @@ static void bucket_life(sl_raceway_stream_t *r, const sl_ringload_sample_t *x, s
 typedef struct {
     double t;
     size_t phase;
+    size_t k;                            /* its sample (the bucket's held samples thin out: held_cells) */
 } held_sample_t;
 
 /* a solved sample's bound, kept across the levels of a bisection: the metric at its solve */
@@ -651,7 +653,7 @@ static void consider_sample(sl_raceway_stream_t *r, const struct sl_raceway_held
     sl_raceway_cycle_t *cy = r->cy;
     const held_sample_t *x = &h->s[i];
     const sl_raceway_load_t load = h->load[i];
-    size_t k = h->k0 + i;
+    size_t k = x->k;
     if (h->frame) /* the points below take it */
         r->frame[0] = h->frame[i][0], r->frame[1] = h->frame[i][1];
     const sl_raceway_point_t *g = &cy->governing, *t = &cy->truncation;
@@ -750,7 +752,7 @@ static int known_below(sl_raceway_stream_t *r, const struct sl_raceway_held *h, 
     known_load_t *e = cy->governing.valid && r->known ? known_entry(r, &h->load[i], 0) : NULL;
     if (!e || !(e->have_res || e->have_bound))
         return 0;
-    size_t k = h->k0 + i;
+    size_t k = h->s[i].k;
     int ties = !r->p->collect_candidates, p_exact = e->have_res, reach_exact = e->reach_exact;
     double p = e->p, reach = e->reach;
     const sl_raceway_point_t *g = &cy->governing, *t = &cy->truncation;
@@ -787,6 +789,185 @@ static void known_bounded(sl_raceway_stream_t *r, const struct sl_raceway_held *
             e->reach = reach;
         e->have_bound = 1;
     }
+}
+
+/* ---- cells of load space (raceway_pass.h SL_RACEWAY_PASS_CELLS) ---------------------------- */
+
+typedef struct {
+    int key[5];                          /* level + 1 (0: an empty slot), the indices in Fa, Fr, M, Fr across */
+    int found;                           /* 1: b holds the cell's bound at fs x load */
+    int solved;                          /* 1: centre holds the displacement solved at its centre */
+    sl_raceway_near_t b;
+    sl_raceway_displacement_t centre;    /* the start of its smaller cells' centre solves */
+} cell_t;
+
+#define CELL_ROOM (3 * SL_RACEWAY_PASS_CELLS / 4) /* the cells kept: the index at most 3/4 full */
+#define CELL_ZERO INT_MIN                /* the index of a zero Fr across: that side is the one value 0 */
+#define CELL_INDEX_MAX 1048576.0         /* |load / side| below 2^20: the index's rounding under 1e-9 of a side */
+#define CELL_WIDEN 1e-6                  /* of a side, each way: the box holds every load whose index is its */
+
+struct sl_raceway_cells {
+    size_t n;
+    double side[SL_RACEWAY_PASS_CELL_LEVELS][4]; /* each level's: dFa, dFr, dM, dFr across (raceway_pass.h) */
+    double inv[SL_RACEWAY_PASS_CELL_LEVELS][4];  /* their inverses */
+    cell_t *last[SL_RACEWAY_PASS_CELL_LEVELS];   /* each level's cell looked up last (NULL: none): a history
+                                                    stays in a cell for some samples */
+    int hint;                                    /* the level of the last sample's dismissal (-1: none) */
+    cell_t *slot;
+};
+
+static void cells_free(struct sl_raceway_cells *z)
+{
+    if (z)
+        free(z->slot);
+    free(z);
+}
+
+/* the grid at the bearing's load scale (raceway_pass.h): F0 = Z Qlim sin a0, Qlim = (p_lim / p_coef)^3 (p0 =
+ * p_coef Q^(1/3), Hertz); dFa = F0 / L, dFr = dFa tan(a0) / 2 and dM = dFa Dpw / 4 (DG03's Qmax: 2 Fr / (Z cos a),
+ * Fa / (Z sin a), 4 M / (Dpw Z sin a) in equal steps); NULL: no memory, or no scale (no cells: the buckets' screens) */
+static struct sl_raceway_cells *cells_new(const sl_raceway_model_t *m)
+{
+    double p_coef = max2(m->inner.p_coef, m->outer.p_coef), a0 = m->g.contact_angle;
+    double q_lim = pow(m->p_limit / p_coef, 3.0), nb = (double)(m->rows * m->g.balls);
+    double d_fa = nb * q_lim * sin(a0) / SL_RACEWAY_PASS_CELL_DIVISIONS;
+    if (!(d_fa > 0.0) || !isfinite(d_fa))
+        return NULL;
+    struct sl_raceway_cells *z = calloc(1, sizeof *z);
+    if (z && !(z->slot = calloc(SL_RACEWAY_PASS_CELLS, sizeof *z->slot))) {
+        free(z);
+        return NULL;
+    }
+    if (z)
+        z->hint = -1;
+    for (int l = 0; z && l < SL_RACEWAY_PASS_CELL_LEVELS; l++) { /* each level's sides half the last's */
+        double d = ldexp(d_fa, -l), side[4] = {d, d * tan(a0) / 2.0, d * m->g.pitch_diameter / 4.0, d * tan(a0) / 2.0};
+        for (int c = 0; c < 4; c++) {
+            z->side[l][c] = side[c];
+            z->inv[l][c] = 1.0 / side[c];
+        }
+    }
+    return z;
+}
+
+/* the index of value v on a side whose inverse length is inv (0: out of the grid's range) */
+static int cell_index(double v, double inv, int *i)
+{
+    double q = floor(v * inv);
+    if (!(fabs(q) < CELL_INDEX_MAX))
+        return 0;
+    *i = (int)q;
+    return 1;
+}
+
+static size_t cell_hash(const int key[5])
+{
+    unsigned long long x = 0;
+    for (int c = 0; c < 5; c++) /* each index times an odd constant, then splitmix64's finalizer (known_hash's) */
+        x = (x ^ (unsigned long long)(unsigned)key[c]) * 0x9E3779B97F4A7C15ULL;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+    return (size_t)((x ^ (x >> 31)) & (SL_RACEWAY_PASS_CELLS - 1));
+}
+
+/* the box of a cell's working loads, widened by CELL_WIDEN of a side each way, times fs (fs > 0: the
+ * rounding of fs x load is monotone, so fs x any load of the cell lies in fs x the box) */
+static void cell_box(const sl_raceway_stream_t *r, const double side[4], const int key[5], sl_raceway_load_t *lo,
+                     sl_raceway_load_t *hi)
+{
+    double l[4], h[4];
+    for (int c = 0; c < 4; c++) {
+        if (key[c + 1] == CELL_ZERO) {
+            l[c] = h[c] = 0.0;
+            continue;
+        }
+        l[c] = ((double)key[c + 1] - CELL_WIDEN) * side[c];
+        h[c] = ((double)key[c + 1] + 1.0 + CELL_WIDEN) * side[c];
+    }
+    sl_raceway_load_t a = {l[0], l[1], l[2], l[3], 0.0}, b = {h[0], h[1], h[2], h[3], 0.0};
+    *lo = sl_raceway_pass_factored(&a, r->factor);
+    *hi = sl_raceway_pass_factored(&b, r->factor);
+}
+
+/* the cell of working load f at a level (its sides halved `level` times), found or (make) made with its
+ * bound while there is room, its centre solved from the centre of the cell of the level above it (the one
+ * looked up last there: the walk of cell_dismissed goes down from level 0); without make only one made
+ * before; NULL: none */
+static cell_t *cell_entry(sl_raceway_stream_t *r, const sl_raceway_load_t *f, int level, int make)
+{
+    struct sl_raceway_cells *z = r->cells;
+    double v[4] = {f->fa, f->fr, f->m, f->fr_t};
+    int key[5] = {level + 1, 0, 0, 0, 0};
+    for (int c = 0; c < 4; c++) {
+        if (c == 3 && f->fr_t == 0.0)
+            key[4] = CELL_ZERO;
+        else if (!cell_index(v[c], z->inv[level][c], &key[c + 1]))
+            return NULL;
+    }
+    if (z->last[level] && memcmp(z->last[level]->key, key, sizeof key) == 0)
+        return z->last[level];
+    size_t mask = SL_RACEWAY_PASS_CELLS - 1;
+    for (size_t n = 0, at = cell_hash(key); n < SL_RACEWAY_PASS_CELLS; n++, at = (at + 1) & mask) {
+        cell_t *e = &z->slot[at]; /* linear probing */
+        if (e->key[0] == 0) {
+            if (!make || z->n >= CELL_ROOM)
+                return NULL;
+            sl_raceway_load_t lo, hi;
+            cell_box(r, z->side[level], key, &lo, &hi);
+            memcpy(e->key, key, sizeof key);
+            const cell_t *up = level > 0 ? z->last[level - 1] : NULL;
+            e->found = sl_raceway_box_bound(&r->p->model, &lo, &hi, up && up->solved ? &up->centre : NULL,
+                                            &e->centre, &e->solved, &e->b);
+            z->n++;
+            r->cy->cells++;
+            return z->last[level] = e;
+        }
+        if (memcmp(e->key, key, sizeof key) == 0)
+            return z->last[level] = e;
+    }
+    return NULL;
+}
+
+/* 1 when working load f lies in a cell whose bound is below the maxima so far (below_maxima): the
+ * coarsest cell first, then the cells of half its side, to SL_RACEWAY_PASS_CELL_LEVELS */
+static int cell_dismissed(sl_raceway_stream_t *r, const sl_raceway_load_t *f)
+{
+    if (!r->cy->governing.valid || (!r->cells && !(r->cells = cells_new(&r->p->model))))
+        return 0;
+    struct sl_raceway_cells *z = r->cells;
+    const cell_t *e = z->hint >= 0 ? cell_entry(r, f, z->hint, 0) : NULL; /* the last dismissal's level first */
+    if (e && e->found && below_maxima(r, &e->b))
+        return 1;
+    for (int level = 0; level < SL_RACEWAY_PASS_CELL_LEVELS; level++) {
+        if (!(e = cell_entry(r, f, level, 1)))
+            return 0;
+        if (e->found && below_maxima(r, &e->b)) {
+            z->hint = level;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* the held samples of h (its representative aside) in a cell below the maxima so far left out, the others
+ * kept in their order: what the buckets' screens then take */
+static void held_cells(sl_raceway_stream_t *r, struct sl_raceway_held *h)
+{
+    size_t kept = 0, rep = h->rep;
+    for (size_t i = 0; i < h->n; i++) {
+        if (i != rep && cell_dismissed(r, &h->load[i])) {
+            r->cy->cell_dismissed++;
+            continue;
+        }
+        if (i == rep)
+            h->rep = kept;
+        h->s[kept] = h->s[i];
+        h->load[kept] = h->load[i];
+        if (h->frame)
+            h->frame[kept][0] = h->frame[i][0], h->frame[kept][1] = h->frame[i][1];
+        kept++;
+    }
+    h->n = kept;
 }
 
 /* one half of a bisected range: its solved sample, that solve's bound over the half, and the bound */
@@ -958,10 +1139,20 @@ static void held_close(sl_raceway_stream_t *r)
     if (held_solve(r, h, h->rep, 0, &res, &h->rep_force_error) != SL_OK)
         return;
     h->rep_disp = res.disp;
-    size_t k = h->k0 + h->rep;
+    size_t k = h->s[h->rep].k;
     sl_trace_put(&cy->p_max, 0, k, h->s[h->rep].t, res.p_max, h->k0 % cy->p_max.per_bucket == 0);
     cycle_candidate(r, h->s[h->rep].phase, h->s[h->rep].t, &h->load[h->rep], k, &res); /* its frame: held_solve's */
-    if (known_range(r, h, 0, h->n)) { /* every load seen before, below the maxima: no bound needed */
+    held_cells(r, h);
+    if (h->n > 1 && h->n <= SL_RACEWAY_PASS_CELL_DIRECT + 1 && !known_range(r, h, 0, h->n)) { /* a few left: solved */
+        for (size_t i = 0; i < h->n; i++) {
+            double error;
+            if (i != h->rep && !known_below(r, h, i) && held_solve(r, h, i, 1, &res, &error) != SL_OK)
+                return;
+        }
+        h->n = 0;
+        return;
+    }
+    if (h->n <= 1 || known_range(r, h, 0, h->n)) { /* every load seen before, below the maxima: no bound needed */
         h->n = 0;
         return;
     }
@@ -989,6 +1180,8 @@ static void held_close(sl_raceway_stream_t *r)
             r->deferred[i] = now;
             now = t;
         }
+    if (now != h)
+        held_cells(r, now); /* a held-back bucket against the maxima now */
     if (held_range(r, now, 0, now->n, now->rep, &now->rep_disp, &now->rep_near, now->rep_force_error) != SL_OK)
         return;
     now->n = 0;
@@ -1007,6 +1200,7 @@ static void held_finish(sl_raceway_stream_t *r)
                 top = i;
         struct sl_raceway_held *h = r->deferred[top];
         r->deferred[top] = r->deferred[--r->n_deferred];
+        held_cells(r, h); /* against the maxima now */
         if (held_range(r, h, 0, h->n, h->rep, &h->rep_disp, &h->rep_near, h->rep_force_error) != SL_OK)
             return;
         h->n = 0;
@@ -1022,7 +1216,7 @@ static void held_sample(sl_raceway_stream_t *r, const sl_ringload_sample_t *x, s
         h->k0 = k;
     if (h->frame) /* with a structure: where the load frame lies (raceway_flexible.c) */
         h->frame[h->n][0] = r->frame[0], h->frame[h->n][1] = r->frame[1];
-    h->s[h->n] = (held_sample_t){x->info.t, x->info.phase};
+    h->s[h->n] = (held_sample_t){x->info.t, x->info.phase, k};
     h->load[h->n++] = (sl_raceway_load_t){load->fa, load->fr, load->m, load->fr_t, 0.0};
     if ((k + 1) % r->per_bucket == 0 || k + 1 >= r->n_samples || h->n == h->cap)
         held_close(r);
@@ -1686,6 +1880,8 @@ void sl_raceway_stream_join(sl_raceway_stream_t *a, const sl_raceway_stream_t *b
         bucket_join(a, b);
     x->samples += y->samples;
     x->solved += y->solved;
+    x->cell_dismissed += y->cell_dismissed;
+    x->cells += y->cells;
     a->stopped = a->stopped || b->stopped;
     if (y->max_iterations > x->max_iterations)
         x->max_iterations = y->max_iterations;
@@ -1748,6 +1944,7 @@ void sl_raceway_stream_free(sl_raceway_stream_t *r)
     held_free(r->held);
     hold_free(r->hold);
     known_free(r->known);
+    cells_free(r->cells);
     for (int i = 0; i < r->n_deferred; i++)
         held_free(r->deferred[i]);
     for (int i = 0; i < r->n_spare; i++)

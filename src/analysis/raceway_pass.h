@@ -74,6 +74,8 @@ typedef struct {
     int has_case;                   /* the case-core check at the governing sample (core strength given) */
     sl_raceway_case_t case_check;
     size_t solved;                  /* the samples solved at fs x load (all of them unless bucketed) */
+    size_t cell_dismissed;          /* bucketed: samples dismissed by their cell's bound (SL_RACEWAY_PASS_CELLS) */
+    size_t cells;                   /* bucketed: the cells' bounds made (one solve and one metric each) */
     size_t bucket_samples;          /* > 0: bucketed: the p_max trace holds one solved sample of each time
                                        bucket of this many samples (the checks' maxima are every sample's) */
     int partial;                    /* less than every figure, as sl_sizing_work_t.raceway_want allows (the verdict
@@ -195,6 +197,7 @@ typedef struct sl_raceway_stream {
     struct sl_raceway_held *spare[SL_RACEWAY_PASS_DEFERRED]; /* empty ones */
     int n_spare;
     struct sl_raceway_known *known;  /* bucketed: the loads solved or bounded so far in this stream (NULL: none yet) */
+    struct sl_raceway_cells *cells;  /* bucketed: the cells of load space bounded so far (NULL: none yet) */
     size_t k;
     int want;                        /* sl_sizing_work_t.raceway_want (SL_SIZING_RACEWAY_ALL when it cannot apply) */
     struct sl_raceway_hold *hold;    /* a study's cycle: its samples held, solved at its end unless cached */
@@ -218,6 +221,26 @@ typedef struct sl_raceway_stream {
  * each stream's own, a piece starts with none); a history that repeats itself bit for bit (a
  * synthetic one, a measured cycle looped) is solved about once a period. */
 #define SL_RACEWAY_PASS_KNOWN 16384 /* a power of two (the index is the hash's low bits) */
+
+/* Cells of load space (issue 25): a bucketed cycle's held sample whose working load lies in a cell
+ * whose bound (sl_raceway_box_bound at fs x the cell, one solve at its centre and one metric for
+ * the whole cell) is below the maxima so far of p_max and the reach is dismissed by a lookup and
+ * two compares, before the time buckets' screens; a sample in a cell that could govern goes to them.
+ * The cells are a grid of Fa, Fr (along), M and Fr across (a zero Fr across its own value) at the
+ * bearing's load scale, the contact load at the pressure limit on every ball (F0 = Z Qlim sin a0, Qlim
+ * = (p_lim / p_coef)^3, Hertz): dFa = F0 / L, dFr = dFa tan(a0) / 2, dM = dFa Dpw / 4 (equal steps of
+ * DG03's Qmax, sl_raceway_dg03_qmax), L = SL_RACEWAY_PASS_CELL_DIVISIONS; where a cell's bound reaches
+ * the maxima, the cell of half its side, down to SL_RACEWAY_PASS_CELL_LEVELS levels.  A cell's bound is
+ * a function of its place alone (no sample's), the maxima only rise: a dismissed sample is below the
+ * cycle's maxima.  Each stream keeps at most SL_RACEWAY_PASS_CELLS cells (then no new one: its samples
+ * go to the buckets' screens), some 3 MB. */
+#define SL_RACEWAY_PASS_CELL_DIVISIONS 256
+#define SL_RACEWAY_PASS_CELL_LEVELS 12
+#define SL_RACEWAY_PASS_CELL_DIRECT 16 /* at most this many of a bucket's samples left by the cells: each solved (a
+                                         bound of each costs about a solve and mostly reaches the maxima there) */
+#define SL_RACEWAY_PASS_CELLS 65536 /* slots, a power of two; 3/4 of them kept at most */
+/* The cells of a bucketed stream (raceway_pass.c). */
+struct sl_raceway_cells;
 
 /* The bucketed life's largest relative difference from every sample's, as measured
  * (test_raceway_bucket: the working cycle at 1e5 and 1e6 samples 5.1e-7, the measured case

@@ -2056,3 +2056,64 @@ int sl_raceway_metric_bound_spread(const sl_raceway_metric_t *k, const sl_racewa
     b->reach = b->reach * (1.0 + 1e-9) + 1e-12;
     return 1;
 }
+
+/* the generalized forces of a load (sl_raceway_bound_near's) */
+static void load_forces(const sl_raceway_load_t *f, double rr, double *g)
+{
+    g[0] = f->fa;
+    g[1] = f->fr;
+    g[2] = f->m / rr;
+    g[3] = f->fr_t;
+    g[4] = f->m_t / rr;
+}
+
+int sl_raceway_box_bound(const sl_raceway_model_t *m, const sl_raceway_load_t *lo, const sl_raceway_load_t *hi,
+                         const sl_raceway_displacement_t *start, sl_raceway_displacement_t *centre_disp, int *solved,
+                         sl_raceway_near_t *b)
+{
+    memset(b, 0, sizeof *b);
+    *solved = 0;
+    double rr = 0.5 * m->g.pitch_diameter, gl[NDOF], gh[NDOF], gc[NDOF], scale = 0.0;
+    load_forces(lo, rr, gl);
+    load_forces(hi, rr, gh);
+    for (int c = 0; c < NDOF; c++) {
+        if (!(gl[c] <= gh[c]) || !isfinite(gl[c] + gh[c])) return 0; /* a bad box: no bound */
+        gc[c] = gl[c] + 0.5 * (gh[c] - gl[c]);
+        scale = max2(scale, max2(fabs(gl[c]), fabs(gh[c]))); /* solve's fscale, the largest over the box */
+    }
+    double nb = (double)(m->rows * m->g.balls);
+    scale = max2(scale, m->play < 0.0 ? nb * m->k_pair * pow(-m->play, 1.5) : 0.0); /* the preload's, Q = K delta^1.5 */
+    sl_raceway_load_t centre = {gc[0], gc[1], gc[2] * rr, gc[3], gc[4] * rr};
+    sl_raceway_result_t r1;
+    sl_diag_t d;
+    if (sl_raceway_solve(m, &centre, start, &r1, &d) != SL_OK) return 0;
+    *centre_disp = r1.disp;
+    *solved = 1;
+    sl_raceway_metric_t *k = sl_raceway_metric_new(m, &r1.disp);
+    if (!k) return 0;
+    double z[32 * NDOF];
+    size_t n = 0;
+    for (unsigned corner = 0; corner < 32; corner++) { /* each corner once: a zero-width side has one */
+        double g[NDOF];
+        int twice = 0;
+        for (int c = 0; c < NDOF; c++) {
+            int up = (corner >> c) & 1u;
+            twice |= up && gh[c] == gl[c];
+            g[c] = up ? gh[c] : gl[c];
+        }
+        if (twice) continue;
+        sl_raceway_load_t f = {g[0], g[1], g[2] * rr, g[3], g[4] * rr};
+        sl_raceway_metric_image(k, &f, &centre, z + NDOF * n++);
+    }
+    sl_raceway_spread_t sp;
+    sl_raceway_spread(z, n, &sp);
+    double fscale_c = 0.0;
+    for (int c = 0; c < NDOF; c++) fscale_c = max2(fscale_c, fabs(gc[c]));
+    fscale_c = max2(fscale_c, m->play < 0.0 ? nb * m->k_pair * pow(-m->play, 1.5) : 0.0);
+    /* |r1| <= sqrt(5) x its largest component; a load of the box solved: 1e-9 of its scale (converged), the
+     * rounding of its generalized forces and of the corners' 1e-15 of the scale */
+    double error = sqrt(5.0) * (r1.residual * fscale_c + (1e-9 + 1e-15) * scale) * (1.0 + 1e-9);
+    int found = sl_raceway_metric_bound_spread(k, &sp, error, b);
+    sl_raceway_metric_free(k);
+    return found;
+}

@@ -367,6 +367,21 @@ int sl_raceway_metric_bound_spread(const sl_raceway_metric_t *k, const sl_racewa
 int sl_raceway_metric_bound(const sl_raceway_metric_t *k, double dk, double error, sl_raceway_near_t *b);
 void sl_raceway_metric_free(sl_raceway_metric_t *k);
 
+/* The bound over a whole box of loads lo <= F <= hi (each component; a zero-width side is a fixed
+ * value): the box's centre solved from the solver's own start, the metric there, and the spread of
+ * the box's corners' images (sl_raceway_spread): z = L^-1 (F - F_centre) is linear in F, so every
+ * load of the box has its image in the corners' convex hull, where |z| (convex), z . v (linear) and
+ * |z - (z . v) v| (convex) reach their largest at a corner: the spread holds every load of the box.
+ * The error term takes the centre's residual force and, for any load of the box solved, the
+ * solver's convergence (1e-9 of its load scale, raceway.c converged) and the rounding (1e-15):
+ * q_max, p_max and reach bound sl_raceway_solve's at every load of the box.  start: the centre's
+ * solve's start (NULL: the solver's own; any start gives a bound, its residual being in the error);
+ * *centre and *solved (1): the centre's displacement, when solved.  1 with the bound, 0 when none is
+ * found (a bad box, the centre's solve fails, no metric or no radius there). */
+int sl_raceway_box_bound(const sl_raceway_model_t *m, const sl_raceway_load_t *lo, const sl_raceway_load_t *hi,
+                         const sl_raceway_displacement_t *start, sl_raceway_displacement_t *centre, int *solved,
+                         sl_raceway_near_t *b);
+
 /* Static limiting load diagram: for an axial force fa (Fr = 0), the largest M >= 0 at which
  * p_max reaches the limit (criterion PRESSURE) or an ellipse reaches a raceway edge
  * (TRUNCATION; needs the edge angles).  0 when fa alone reaches it. */
