@@ -16,6 +16,8 @@
  *   along random curves through F1 (each solved cold; the spread from their images and from the loads,
  *   sl_raceway_load_spread): never below any solve of the range; printed,
  *   its rise of p_max over the true rise against Cauchy-Schwarz's.
+ *   sl_raceway_box_bound (the cells' bound): random boxes, their corners and random points inside
+ *   each solved cold: never below any; the noisy history's samples dismissed by their cells.
  * With arguments CASE [N]: the same comparison printed for that case (N > 0: its computed cycles
  * resampled to N samples), the measurement behind the bound. */
 #include "raceway_pass.h"
@@ -423,6 +425,75 @@ static void test_bound_per_sample_random(void)
     expect(below == 0, "the per-sample bound never below the solve");
 }
 
+/* sl_raceway_box_bound (the cells of raceway_pass.h): bad boxes first (lo above hi, a non-finite
+ * side: no bound); then random geometries and random boxes of loads (sides from 1e-4 to 0.3 of the
+ * load, Fr across a zero-width side half the time), and in each its corners and random points
+ * inside, every one solved cold (sl_raceway_solve, the independent reference): the box's bound is
+ * never below any of them. */
+static void test_box_bound_random(void)
+{
+    unsigned long long st = 7919;
+    sl_raceway_geometry_t g0;
+    random_ball_ring(&st, &g0);
+    sl_raceway_model_t m0;
+    sl_diag_t d;
+    sl_raceway_near_t b;
+    sl_raceway_displacement_t c0;
+    int solved = 0;
+    expect(sl_raceway_model_init(&m0, &g0, &d) == SL_OK, "the bad boxes' model");
+    sl_raceway_load_t a = {2e5, 1e4, 1e5, 0.0, 0.0}, z = {1e5, 2e4, 2e5, 0.0, 0.0}, inf = {INFINITY, 2e4, 2e5, 0.0, 0.0};
+    expect(!sl_raceway_box_bound(&m0, &a, &z, NULL, &c0, &solved, &b) && !solved, "a box with Fa's lo above its hi: no bound");
+    expect(!sl_raceway_box_bound(&m0, &a, &inf, NULL, &c0, &solved, &b), "a box with an infinite side: no bound");
+    long boxes = 0, found = 0, points = 0, below = 0;
+    double worst = 1.0;
+    for (int it = 0; boxes < 3000 && it < 20000; it++) {
+        sl_raceway_geometry_t g;
+        random_ball_ring(&st, &g);
+        sl_raceway_model_t m;
+        if (sl_raceway_model_init(&m, &g, &d) != SL_OK)
+            continue;
+        double rr = 0.5 * g.pitch_diameter, p_coef = fmax(m.inner.p_coef, m.outer.p_coef);
+        double scale = pow(4200e6 / p_coef, 3.0) * (double)g.balls * 0.45 * pow(10.0, -1.5 * lcg(&st));
+        double c[4] = {(2.0 * lcg(&st) - 1.0) * scale, (2.0 * lcg(&st) - 1.0) * 0.3 * scale,
+                       (2.0 * lcg(&st) - 1.0) * scale * rr / 1.5, (2.0 * lcg(&st) - 1.0) * 0.3 * scale};
+        double w[4] = {scale, 0.3 * scale, scale * rr / 1.5, lcg(&st) < 0.5 ? 0.0 : 0.3 * scale}, lo[4], hi[4];
+        double size = pow(10.0, -4.0 + 2.5 * lcg(&st));
+        for (int k = 0; k < 4; k++) {
+            lo[k] = w[k] > 0.0 ? c[k] - lcg(&st) * size * w[k] : 0.0;
+            hi[k] = w[k] > 0.0 ? c[k] + lcg(&st) * size * w[k] : 0.0;
+        }
+        sl_raceway_load_t flo = {lo[0], lo[1], lo[2], lo[3], 0.0}, fhi = {hi[0], hi[1], hi[2], hi[3], 0.0};
+        boxes++;
+        if (!sl_raceway_box_bound(&m, &flo, &fhi, NULL, &c0, &solved, &b))
+            continue;
+        found++;
+        for (int j = 0; j < 24; j++) { /* the 16 corners, then random points inside */
+            double f[4];
+            for (int k = 0; k < 4; k++) {
+                double u = j < 16 ? (double)((j >> k) & 1) : lcg(&st);
+                f[k] = lo[k] + u * (hi[k] - lo[k]);
+            }
+            sl_raceway_load_t f2 = {f[0], f[1], f[2], f[3], 0.0};
+            sl_raceway_result_t r2;
+            if (sl_raceway_solve(&m, &f2, NULL, &r2, &d) != SL_OK)
+                continue;
+            points++;
+            if (r2.p_max > 0.0)
+                worst = fmax(worst, b.p_max / r2.p_max);
+            if (!(b.q_max >= r2.q_max && b.p_max >= r2.p_max && b.reach >= r2.reach)) {
+                below++;
+                printf("box bound below the solve: q %.9g < %.9g or p %.9g < %.9g or reach %.9g < %.9g\n", b.q_max,
+                       r2.q_max, b.p_max, r2.p_max, b.reach, r2.reach);
+            }
+        }
+    }
+    printf("box bound: %ld boxes, %ld bounded, %ld points solved, %ld below the solve; largest bound / p_max %.4f\n",
+           boxes, found, points, below, worst);
+    expect(boxes >= 3000 && points >= 20000, "3000 random boxes, 20000 points solved in them");
+    expect(found * 4 >= boxes, "a box bound found for a quarter of the boxes or more");
+    expect(below == 0, "the box bound never below a solve in its box");
+}
+
 /* The pass on a noisy history (the per-sample screen's case): cases/excavator-measured.csv, a
  * measured record with a load-measuring ring's noise, written 6 times over (32401 samples, 8 a
  * time bucket: bucketed), each copy's loads scaled by 1 - 0.003 k so that no load repeats; the
@@ -488,6 +559,10 @@ static void test_noisy_history(void)
         const sl_raceway_cycle_t *cy = run.sizing[0].raceway ? &run.sizing[0].raceway->cycle[0] : NULL;
         expect(cy && cy->bucket_samples > 0 && cy->samples == rows && rows > 30000, "the noisy history bucketed, every row a sample");
         expect(cy && 2 * cy->solved < cy->samples, "the per-sample screen solves fewer than half the samples");
+        if (cy)
+            printf("noisy history, %s: %zu samples, %zu dismissed by their cell (%zu cells bounded), %zu solved\n",
+                   run.sizing[0].bearing->name, cy->samples, cy->cell_dismissed, cy->cells, cy->solved);
+        expect(cy && 2 * cy->cell_dismissed > cy->samples, "the cells dismiss more than half the samples");
         sl_run_clear(&run);
     }
     remove(csv);
@@ -518,6 +593,7 @@ int main(int argc, char **argv)
     test_metric_edges();
     test_bound_near_random();
     test_bound_per_sample_random();
+    test_box_bound_random();
     test_noisy_history();
     double e = compare("cases/excavator-working-cycle.xml", 1e5, 1);
     expect(e <= LIFE_BOUND, "the bucketed life within LIFE_BOUND of the per-sample life (working cycle, 1e5)");
