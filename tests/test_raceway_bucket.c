@@ -494,6 +494,59 @@ static void test_box_bound_random(void)
     expect(below == 0, "the box bound never below a solve in its box");
 }
 
+/* cases/excavator-measured.xml with its record replaced by the CSV file csv (its columns), lasting t_end
+ * (an hour's cycles from it), the catalogue from the source folder: into xml; 1 on success */
+static int write_case_on(const char *csv, const char *xml, double t_end)
+{
+    char line[1024], cwd[2048];
+    int ok = getcwd(cwd, sizeof cwd) != NULL;
+    FILE *in = fopen("cases/excavator-measured.xml", "r"), *out = fopen(xml, "w");
+    while (ok && in && out && fgets(line, sizeof line, in)) {
+        char *at = strstr(line, "\"excavator-measured.csv\""), *cat = strstr(line, "\"../standards/");
+        if (strstr(line, "<use cycle=")) { /* the record as long as it now lasts: 3600 / its duration an hour */
+            fprintf(out, "    <use cycle=\"site-record\" share=\"1\" cycles-per-hour=\"%.17g\"/>\n", 3600.0 / t_end);
+        } else if (at) {
+            *at = '\0';
+            fprintf(out, "%s\"%s\"%s", line, csv, at + strlen("\"excavator-measured.csv\""));
+        } else if (cat) {
+            *cat = '\0';
+            fprintf(out, "%s\"%s/%s", line, cwd, cat + 4);
+        } else {
+            fputs(line, out);
+        }
+    }
+    if (in)
+        fclose(in);
+    if (!out || fclose(out) != 0)
+        ok = 0;
+    return ok && in;
+}
+
+/* A slow ramp (the cells' case): M rising by equal steps over 20000 samples (5 a time bucket: bucketed),
+ * Fa and Fr steady, so each sample's p_max and reach are above every one before it and the governing
+ * sample is the last; the bucketed pass against every sample solved (compare).  A cell that bounds less
+ * than its whole box (its upper side) dismisses a rising sample that the maxima just below it pass. */
+static void test_ramp_history(void)
+{
+    const char *csv = "/tmp/slewlife_test_raceway_bucket_ramp.csv", *xml = "/tmp/slewlife_test_raceway_bucket_ramp.xml";
+    FILE *out = fopen(csv, "w");
+    size_t n = 20000;
+    int ok = out != NULL;
+    if (out) {
+        fprintf(out, "time_s,Fa_kN,Fr_kN,M_kNm,psi_deg,slew_deg\n");
+        for (size_t k = 0; k < n; k++)
+            fprintf(out, "%.2f,%.4f,%.4f,%.4f,%.3f,%.6f\n", 0.01 * (double)k, 100.0, 10.0,
+                    50.0 + 250.0 * (double)k / (double)(n - 1), 90.0, 0.0);
+        ok = fclose(out) == 0;
+    }
+    ok = ok && write_case_on(csv, xml, 0.01 * (double)(n - 1));
+    expect(ok, "the ramp written");
+    if (ok)
+        compare(xml, 0.0, 0);
+    remove(csv);
+    remove(xml);
+}
+
 /* The pass on a noisy history (the per-sample screen's case): cases/excavator-measured.csv, a
  * measured record with a load-measuring ring's noise, written 6 times over (32401 samples, 8 a
  * time bucket: bucketed), each copy's loads scaled by 1 - 0.003 k so that no load repeats; the
@@ -503,7 +556,7 @@ static void test_noisy_history(void)
 {
     const char *csv = "/tmp/slewlife_test_raceway_bucket_noisy.csv", *xml = "/tmp/slewlife_test_raceway_bucket_noisy.xml";
     FILE *in = fopen("cases/excavator-measured.csv", "r"), *out = fopen(csv, "w");
-    char line[1024], cwd[2048];
+    char line[1024];
     double t_end = 0.0, q_end = 0.0;
     size_t rows = 0;
     for (int k = 0; in && out && k < 6; k++) {
@@ -524,31 +577,12 @@ static void test_noisy_history(void)
             rows++;
         }
     }
-    int ok = in && out && getcwd(cwd, sizeof cwd);
+    int ok = in && out;
     if (in)
         fclose(in);
     if (out && fclose(out) != 0)
         ok = 0;
-    in = fopen("cases/excavator-measured.xml", "r");
-    out = fopen(xml, "w");
-    while (ok && in && out && fgets(line, sizeof line, in)) {
-        char *at = strstr(line, "\"excavator-measured.csv\""), *cat = strstr(line, "\"../standards/");
-        if (strstr(line, "<use cycle=")) { /* the record as long as it now lasts: 3600 / its duration an hour */
-            fprintf(out, "    <use cycle=\"site-record\" share=\"1\" cycles-per-hour=\"%.17g\"/>\n", 3600.0 / t_end);
-        } else if (at) {
-            *at = '\0';
-            fprintf(out, "%s\"%s\"%s", line, csv, at + strlen("\"excavator-measured.csv\""));
-        } else if (cat) {
-            *cat = '\0';
-            fprintf(out, "%s\"%s/%s", line, cwd, cat + 4);
-        } else {
-            fputs(line, out);
-        }
-    }
-    if (in)
-        fclose(in);
-    if (!out || fclose(out) != 0)
-        ok = 0;
+    ok = ok && write_case_on(csv, xml, t_end);
     expect(ok, "the noisy history written");
     if (ok)
         expect(compare(xml, 0.0, 1) <= LIFE_BOUND, /* and the static figures bucketed as every sample solved */
@@ -594,6 +628,7 @@ int main(int argc, char **argv)
     test_bound_near_random();
     test_bound_per_sample_random();
     test_box_bound_random();
+    test_ramp_history();
     test_noisy_history();
     double e = compare("cases/excavator-working-cycle.xml", 1e5, 1);
     expect(e <= LIFE_BOUND, "the bucketed life within LIFE_BOUND of the per-sample life (working cycle, 1e5)");
