@@ -230,10 +230,17 @@ typedef struct sl_raceway_stream {
  * bearing's load scale, the contact load at the pressure limit on every ball (F0 = Z Qlim sin a0, Qlim
  * = (p_lim / p_coef)^3, Hertz): dFa = F0 / L, dFr = dFa tan(a0) / 2, dM = dFa Dpw / 4 (equal steps of
  * DG03's Qmax, sl_raceway_dg03_qmax), L = SL_RACEWAY_PASS_CELL_DIVISIONS; where a cell's bound reaches
- * the maxima, the cell of half its side, down to SL_RACEWAY_PASS_CELL_LEVELS levels.  A cell's bound is
- * a function of its place alone (no sample's), the maxima only rise: a dismissed sample is below the
- * cycle's maxima.  Each stream keeps at most SL_RACEWAY_PASS_CELLS cells (then no new one: its samples
- * go to the buckets' screens), some 3 MB. */
+ * the maxima, the cell of half its side, down to SL_RACEWAY_PASS_CELL_LEVELS levels (the level that
+ * dismissed the last sample tried first).  A cell's bound is valid for its whole box whatever solve
+ * its centre starts from (the centre of the cell above it: fewer iterations), the maxima only rise: a
+ * dismissed sample is below the cycle's maxima, and every figure is still a solved sample's own.
+ * Each stream keeps at most 3/4 of SL_RACEWAY_PASS_CELLS cells (then no new one: its samples go to
+ * the buckets' screens), 7 MB.  Measured on measured_h5gen --synthetic-nonrep, 10^6 samples, the
+ * shipped catalogue's 8 candidates (test_raceway_bucket CASE 0 x prints it): L = 64 and 4 levels
+ * dismissed 0 to 99.6 % of the samples by candidate (none for the largest), L = 256 and 5 levels
+ * 97.7 to 99.6 %, 9 levels or more 99.6 % for every candidate (the rest: the buckets' solved
+ * representatives); 12 levels made 96,000 cells over the 8 candidates, their bounds some 30 % of the
+ * run's CPU time, 7.1 us a sample in all against 84 us before. */
 #define SL_RACEWAY_PASS_CELL_DIVISIONS 256
 #define SL_RACEWAY_PASS_CELL_LEVELS 12
 #define SL_RACEWAY_PASS_CELL_DIRECT 16 /* at most this many of a bucket's samples left by the cells: each solved (a
