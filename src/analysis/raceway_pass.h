@@ -104,6 +104,7 @@ typedef struct sl_raceway_stream {
     struct sl_raceway_held *spare[SL_RACEWAY_PASS_DEFERRED]; /* empty ones */
     int n_spare;
     struct sl_raceway_known *known;  /* bucketed: the loads solved or bounded so far in this stream (NULL: none yet) */
+    struct sl_raceway_cells *cells;  /* bucketed: the cells of load space bounded so far (NULL: none yet) */
     size_t k;
     int want;                        /* sl_sizing_acc_t.raceway_want (SL_SIZING_RACEWAY_ALL when it cannot apply) */
     struct sl_raceway_hold *hold;    /* a study's cycle: its samples held, solved at its end unless cached */
@@ -128,6 +129,33 @@ typedef struct sl_raceway_stream {
  * each stream's own, a piece starts with none); a history that repeats itself bit for bit (a
  * synthetic one, a measured cycle looped) is solved about once a period. */
 #define SL_RACEWAY_PASS_KNOWN 16384 /* a power of two (the index is the hash's low bits) */
+
+/* Cells of load space (issue 25): a bucketed cycle's held sample whose working load lies in a cell
+ * whose bound (sl_raceway_box_bound at fs x the cell, one solve at its centre and one metric for
+ * the whole cell) is below the maxima so far of p_max and the reach is dismissed by a lookup and
+ * two compares, before the time buckets' screens; a sample in a cell that could govern goes to them.
+ * The cells are a grid of Fa, Fr (along), M and Fr across (a zero Fr across its own value) at the
+ * bearing's load scale, the contact load at the pressure limit on every ball (F0 = Z Qlim sin a0, Qlim
+ * = (p_lim / p_coef)^3, Hertz): dFa = F0 / L, dFr = dFa tan(a0) / 2, dM = dFa Dpw / 4 (equal steps of
+ * DG03's Qmax, sl_raceway_dg03_qmax), L = SL_RACEWAY_PASS_CELL_DIVISIONS; where a cell's bound reaches
+ * the maxima, the cell of half its side, down to SL_RACEWAY_PASS_CELL_LEVELS levels (the level that
+ * dismissed the last sample tried first).  A cell's bound is valid for its whole box whatever solve
+ * its centre starts from (the centre of the cell above it: fewer iterations), the maxima only rise: a
+ * dismissed sample is below the cycle's maxima, and every figure is still a solved sample's own.
+ * Each stream keeps at most 3/4 of SL_RACEWAY_PASS_CELLS cells (then no new one: its samples go to
+ * the buckets' screens), 7 MB.  Measured on measured_h5gen --synthetic-nonrep, 10^6 samples, the
+ * shipped catalogue's 8 candidates (test_raceway_bucket CASE 0 x prints it): L = 64 and 4 levels
+ * dismissed 0 to 99.6 % of the samples by candidate (none for the largest), L = 256 and 5 levels
+ * 97.7 to 99.6 %, 9 levels or more 99.6 % for every candidate (the rest: the buckets' solved
+ * representatives); 12 levels made 96,000 cells over the 8 candidates, their bounds some 30 % of the
+ * run's CPU time, 7.1 us a sample in all against 84 us before. */
+#define SL_RACEWAY_PASS_CELL_DIVISIONS 256
+#define SL_RACEWAY_PASS_CELL_LEVELS 12
+#define SL_RACEWAY_PASS_CELL_DIRECT 16 /* at most this many of a bucket's samples left by the cells: each solved (a
+                                         bound of each costs about a solve and mostly reaches the maxima there) */
+#define SL_RACEWAY_PASS_CELLS 65536 /* slots, a power of two; 3/4 of them kept at most */
+/* The cells of a bucketed stream (raceway_pass.c). */
+struct sl_raceway_cells;
 
 /* The bucketed life's largest relative difference from every sample's, as measured
  * (test_raceway_bucket: the working cycle at 1e5 and 1e6 samples 5.1e-7, the measured case

@@ -50,6 +50,8 @@ typedef struct {
     int has_case;                   /* the case-core check at the governing sample (core strength given) */
     sl_raceway_case_t case_check;
     size_t solved;                  /* the samples solved at fs x load (all of them unless bucketed) */
+    size_t cell_dismissed;          /* bucketed: samples dismissed by their cell's bound (SL_RACEWAY_PASS_CELLS) */
+    size_t cells;                   /* bucketed: the cells' bounds made (one solve and one metric each) */
     size_t bucket_samples;          /* > 0: bucketed: the p_max trace holds one solved sample of each time
                                        bucket of this many samples (the checks' maxima are every sample's) */
     int partial;                    /* less than every figure, as sl_sizing_acc_t.raceway_want allows (the verdict
