@@ -220,6 +220,9 @@ endforeach()
 add_test(NAME hydraulics_cli COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_hydraulics_cli.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(hydraulics_cli PROPERTIES LABELS cli)
+add_test(NAME not_verified COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_not_verified.sh $<TARGET_FILE:slewlife>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(not_verified PROPERTIES LABELS cli)
 # the HDF5 files of the measured-history tests, the reference case and the bench
 add_executable(measured_h5gen tests/measured_h5gen.c)
 target_link_libraries(measured_h5gen PRIVATE slewlife_core z) # zlib: the compressed chunk of --bomb

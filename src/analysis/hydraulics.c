@@ -98,6 +98,34 @@ int sl_hydraulics_sample(sl_hydraulics_t *h, const sl_dutycycle_t *dc, size_t c,
     return SL_OK;
 }
 
+/* the names of the cycles the cylinders do not take (measured: no joint motion), quoted, into buf */
+static size_t measured_cycles(const sl_dutycycle_t *dc, char *buf, size_t size)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    for (size_t c = 0; c < dc->n_cycles; c++) {
+        if (sl_hydraulics_takes(dc, c))
+            continue;
+        size_t l = strlen(buf);
+        snprintf(buf + l, size - l, "%s'%s'", n ? ", " : "", dc->cycle[c].name);
+        n++;
+    }
+    return n;
+}
+
+/* cylinder j's check when no cycle has joint motion: not verified, never a pass (sizing.h) */
+static void make_not_verified(const sl_dutycycle_t *dc, sl_hydraulics_t *h, sl_check_t *c)
+{
+    char names[128];
+    size_t n = measured_cycles(dc, names, sizeof names);
+    c->value = c->limit = c->utilisation = NAN;
+    c->not_verified = 1;
+    c->pass = 0;
+    snprintf(c->basis, sizeof c->basis, "not verified: no cycle with joint motion: the cylinder forces are not "
+             "known (measured cycle%s %s: needs a computed cycle)", n == 1 ? "" : "s", names);
+    h->n_not_verified++;
+}
+
 /* the check of cylinder j: the larger side's peak pressure against the relief pressure */
 static void make_check(const sl_dutycycle_t *dc, sl_hydraulics_t *h, size_t j)
 {
@@ -109,34 +137,54 @@ static void make_check(const sl_dutycycle_t *dc, sl_hydraulics_t *h, size_t j)
     snprintf(c->id, sizeof c->id, "%s", SL_CHECK_CYLINDER_PRESSURE);
     snprintf(c->name, sizeof c->name, "cylinder_pressure_%s", cy->name);
     snprintf(c->unit, sizeof c->unit, "Pa");
+    c->factor = 1.0;
+    if (!h->seen) {
+        make_not_verified(dc, h, c);
+        return;
+    }
     c->value = pk->value;
     c->limit = cy->relief_pressure;
     c->utilisation = pk->value / cy->relief_pressure;
     c->pass = c->utilisation <= 1.0;
-    c->factor = 1.0;
     snprintf(c->basis, sizeof c->basis, "%s side: p = %s / (%u A%s), F = Q%zu / (dL/dq%zu) (virtual work)",
              rod ? "rod" : "piston", rod ? "-F" : "F", cy->count, rod ? "_annulus" : "_piston", cy->body + 1,
              cy->body + 1);
-    if (dc->n_cycles > 0 && h->seen) {
-        const sl_cycle_t *cyc = &dc->cycle[pk->cycle];
-        snprintf(c->where, sizeof c->where, "%s / %s, t = %.2f s", cyc->name, cyc->phase[pk->phase].name, pk->time);
-        snprintf(c->source, sizeof c->source, "cycle '%s' / %s, t = %.2f s", cyc->name, cyc->phase[pk->phase].name,
-                 pk->time);
-        c->at_sample = 1;
-        c->cycle = pk->cycle;
-        c->phase = pk->phase;
-        c->sample = pk->sample;
-        c->time = pk->time;
-    }
+    char names[128];
+    size_t n = measured_cycles(dc, names, sizeof names), l = strlen(c->basis);
+    if (n > 0) /* a mixed case: the peaks are the computed cycles' alone */
+        snprintf(c->basis + l, sizeof c->basis - l, "; not in it: measured cycle%s %s (no joint motion)",
+                 n == 1 ? "" : "s", names);
+    const sl_cycle_t *cyc = &dc->cycle[pk->cycle];
+    snprintf(c->where, sizeof c->where, "%s / %s, t = %.2f s", cyc->name, cyc->phase[pk->phase].name, pk->time);
+    snprintf(c->source, sizeof c->source, "cycle '%s' / %s, t = %.2f s", cyc->name, cyc->phase[pk->phase].name,
+             pk->time);
+    c->at_sample = 1;
+    c->cycle = pk->cycle;
+    c->phase = pk->phase;
+    c->sample = pk->sample;
+    c->time = pk->time;
     if (!c->pass)
         h->pass = 0;
+}
+
+/* no sample: no peak is known (NAN, never 0) */
+static void peaks_unknown(sl_hydraulics_t *h, size_t j)
+{
+    sl_hyd_peak_t *p[] = {&h->force_max[j], &h->force_min[j], &h->p_piston[j], &h->p_rod[j], &h->length_min[j],
+                          &h->length_max[j]};
+    for (size_t k = 0; k < sizeof p / sizeof p[0]; k++)
+        p[k]->value = NAN;
 }
 
 void sl_hydraulics_end(const sl_dutycycle_t *dc, sl_hydraulics_t *h)
 {
     h->n_checks = 0;
-    for (size_t j = 0; j < dc->n_cylinders && dc->n_cycles > 0; j++)
+    h->n_not_verified = 0;
+    for (size_t j = 0; j < dc->n_cylinders && dc->n_cycles > 0; j++) {
         make_check(dc, h, j);
+        if (!h->seen)
+            peaks_unknown(h, j);
+    }
 }
 
 typedef struct {

@@ -61,8 +61,10 @@ typedef struct {
                                measured one empty): column cylinder * SL_HYD_COLUMNS + SL_HYD_* (N, Pa, Pa, m) */
     size_t n_checks;
     sl_check_t check[SL_DUTYCYCLE_MAX_CYLINDERS]; /* cylinder_pressure_NAME, one per cylinder */
-    int pass;
-    int seen;               /* a sample was taken (the peaks hold values) */
+    int pass;               /* no check that was made fails */
+    size_t n_not_verified;  /* checks that could not be made: no cycle with joint motion (every cycle
+                               measured), so no cylinder force is known; never a pass (sl_check_t.not_verified) */
+    int seen;               /* a sample was taken (the peaks hold values; else they are NAN) */
 } sl_hydraulics_t;
 
 /* The cylinders over the cycles in three steps, so that they ride the analysis pass
@@ -82,7 +84,9 @@ int sl_hydraulics_takes(const sl_dutycycle_t *dc, size_t c);
 int sl_hydraulics_sample(sl_hydraulics_t *h, const sl_dutycycle_t *dc, size_t c, const sl_ringload_sample_t *x,
                          sl_diag_t *diag);
 
-/* After the last sample: the checks. */
+/* After the last sample: the checks.  Without a sample (every cycle measured: no joint motion)
+ * each cylinder's check is not verified and its peaks are NAN (not known, never 0); with one,
+ * the basis names the measured cycles that are not in the peaks. */
 void sl_hydraulics_end(const sl_dutycycle_t *dc, sl_hydraulics_t *h);
 
 /* All three with a kernel pass of their own over every cycle (for a merge of analysis

@@ -350,8 +350,8 @@ int sl_run_verdict(const sl_run_t *run)
     for (size_t d = 0; run->has_structure && d < run->structure.n_checks; d++)
         if (!run->structure.check[d].pass)
             return SL_ECHECK;
-    for (size_t k = 0; k < run->hydraulics.n_checks; k++) /* a cylinder beyond its relief pressure */
-        if (!run->hydraulics.check[k].pass)
+    for (size_t k = 0; k < run->hydraulics.n_checks; k++) /* a cylinder beyond its relief pressure, or not */
+        if (!run->hydraulics.check[k].pass)                  /* verified (never a pass) */
             return SL_ECHECK;
     return SL_OK;
 }

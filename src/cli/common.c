@@ -143,7 +143,10 @@ int cli_print_verdict(FILE *out, const char *input, const sl_run_t *run, const c
             fprintf(out, "%s: %s: %.3g over the target life exceeds 1\n", input, run->structure.check[d].name,
                     run->structure.check[d].value);
     for (size_t k = 0; k < run->hydraulics.n_checks; k++) /* a cylinder beyond its relief pressure */
-        if (!run->hydraulics.check[k].pass)
+        if (run->hydraulics.check[k].not_verified)
+            fprintf(out, "%s: %s: %s\n", input, run->hydraulics.check[k].name,
+                    run->hydraulics.check[k].basis);
+        else if (!run->hydraulics.check[k].pass)
             fprintf(out, "%s: %s: %.4g MPa exceeds the relief pressure %.4g MPa\n", input,
                     run->hydraulics.check[k].name, run->hydraulics.check[k].value * 1e-6,
                     run->hydraulics.check[k].limit * 1e-6);

@@ -30,6 +30,14 @@ int rpt_hydraulics_pages(const sl_report_t *in)
 
 void rpt_hydraulics_verdict(const sl_report_t *in, char *buf, size_t size)
 {
+    if (rpt_hydraulics_pages(in) && in->hydraulics->pass && in->hydraulics->n_not_verified) {
+        size_t n = strlen(buf);
+        if (n + 1 < size)
+            snprintf(buf + n, size - n, " The cylinders' pressures are <span foreground='#c0392b'><b>not "
+                     "verified</b></span>: no cycle with joint motion, the cylinder forces are not known (page "
+                     "\"Hydraulic cylinders\").");
+        return;
+    }
     if (!rpt_hydraulics_pages(in) || in->hydraulics->pass)
         return;
     size_t failed = 0;
@@ -120,6 +128,15 @@ static double cylinder_table(doc_t *d, double y)
         else
             snprintf(r[2], 160, "%.0f / %.0f", cy->bore * 1e3, cy->rod * 1e3);
         rpt_fmt_sig(r[3], 160, cy->relief_pressure * 1e-6, 3);
+        if (k->not_verified) { /* no cycle with joint motion: no peak is known */
+            snprintf(r[4], 160, "not known");
+            snprintf(r[5], 160, "—");
+            snprintf(r[6], 160, "—");
+            snprintf(r[7], 160, "<span foreground='#c0392b'><b>n/v</b></span>");
+            snprintf(r[8], 160, "not verified: no cycle with joint motion");
+            for (int c = 0; c < NC; c++) cells[(j + 1) * NC + c] = r[c];
+            continue;
+        }
         rpt_fmt_sig(a, sizeof a, h->force_max[j].value * 1e-3, 3);
         rpt_fmt_sig(b, sizeof b, h->force_min[j].value * 1e-3, 3);
         snprintf(r[4], 160, "%s / %s", a, b);
@@ -196,7 +213,17 @@ void rpt_draw_hydraulics(doc_t *d)
     size_t c = sl_dutycycle_main_cycle(dc);
     rpt_new_page(d, "Hydraulic cylinders", CAIRO_PDF_OUTLINE_ROOT);
     double y = rpt_heading(d, MARGIN, "Hydraulic cylinders: force and pressures from the drive torques");
-    y = cycle_plots(d, c, y);
+    if (c < d->in->hydraulics->n_cycles && d->in->hydraulics->trace[c].b)
+        y = cycle_plots(d, c, y);
+    else if (!d->in->hydraulics->seen) /* every cycle measured: no drive torque, so no force to plot */
+        y += sl_text(d->cr, MARGIN, y, "<span foreground='#c0392b'><b>NOT VERIFIED</b></span>: no cycle with joint "
+                     "motion: the cylinder forces are not known (a measured history holds the bearing loads, not the "
+                     "joints' motion that drives the pins). The checks below need a computed cycle.",
+                     9.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 8.0;
+    else /* the main cycle measured: the peaks are the computed cycles' (their pages follow) */
+        y += sl_text(d->cr, MARGIN, y, "The main cycle is measured (no joint motion): its cylinder forces are not "
+                     "known and not in the peaks below, which are the computed cycles' (their pages follow).",
+                     9.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 8.0;
     y = rpt_heading(d, y, "Peaks over every cycle and checks cylinder_pressure_NAME (MPa)");
     y = cylinder_table(d, y) + 6.0;
     sl_text(d->cr, MARGIN, y, "By virtual work on joint i, F · dL/dq<sub>i</sub> = Q<sub>i</sub>: the cylinder "
@@ -269,9 +296,9 @@ static int write_summary(const sl_report_t *in, const char *base, sl_diag_t *dia
         for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
             csv_num(out.fp, v[i]);
         fprintf(out.fp, ",%zu", h->beyond_stroke[j]);
-        csv_num(out.fp, k->utilisation);
-        fprintf(out.fp, ",%d,%s", k->pass, dc->cycle[k->cycle].name);
-        csv_num(out.fp, k->time);
+        csv_num(out.fp, k->utilisation); /* not verified: the peaks and this are NAN, empty cells (not known) */
+        fprintf(out.fp, ",%d,%s", k->pass, k->at_sample ? dc->cycle[k->cycle].name : "");
+        csv_num(out.fp, k->at_sample ? k->time : NAN);
         fputc('\n', out.fp);
     }
     return sl_output_commit(&out, diag);

@@ -754,6 +754,16 @@ static void write_document(json_t *j, const sl_dutycycle_t *dc, time_t report_da
     fprintf(f, "},\n");
 }
 
+/* a cylinder's peak: null when no cycle had joint motion (not known, hydraulics.h), else finite */
+static void json_peak(json_t *j, const sl_hydraulics_t *h, const char *key, double v, const char *unit,
+                      const char *after)
+{
+    if (h->seen)
+        json_field(j, key, v, unit, after);
+    else
+        fprintf(j->f, "\"%s\": {\"value\": null, \"unit\": \"%s\"}%s", key, unit, after);
+}
+
 /* the cylinders' peaks and checks (hydraulics.h), only when the case has cylinders */
 static void write_cylinders(json_t *j, const sl_report_t *run)
 {
@@ -772,12 +782,12 @@ static void write_cylinders(json_t *j, const sl_report_t *run)
         json_field(j, "bore", cy->bore, "m", ", ");
         json_field(j, "rod", cy->rod, "m", ", ");
         json_field(j, "relief_pressure", cy->relief_pressure, "Pa", ",\n     ");
-        json_field(j, "force_max", h->force_max[k].value, "N", ", ");
-        json_field(j, "force_min", h->force_min[k].value, "N", ", ");
-        json_field(j, "piston_pressure_max", h->p_piston[k].value, "Pa", ", ");
-        json_field(j, "rod_pressure_max", h->p_rod[k].value, "Pa", ",\n     ");
-        json_field(j, "length_min", h->length_min[k].value, "m", ", ");
-        json_field(j, "length_max", h->length_max[k].value, "m", ", ");
+        json_peak(j, h, "force_max", h->force_max[k].value, "N", ", ");
+        json_peak(j, h, "force_min", h->force_min[k].value, "N", ", ");
+        json_peak(j, h, "piston_pressure_max", h->p_piston[k].value, "Pa", ", ");
+        json_peak(j, h, "rod_pressure_max", h->p_rod[k].value, "Pa", ",\n     ");
+        json_peak(j, h, "length_min", h->length_min[k].value, "m", ", ");
+        json_peak(j, h, "length_max", h->length_max[k].value, "m", ", ");
         fprintf(j->f, "\"samples_beyond_stroke\": %zu}%s\n", h->beyond_stroke[k], k + 1 == h->n_cylinders ? "" : ",");
     }
     fprintf(j->f, "  ],\n  \"cylinder_checks\": [\n");
@@ -792,14 +802,17 @@ static void write_sizing(json_t *j, const sl_report_t *run)
     write_structure(j, run);
     write_cylinders(j, run);
     int cylinders_ok = !run->hydraulics || run->hydraulics->pass; /* a cylinder beyond relief fails the verdict */
+    int cylinders_nv = run->hydraulics && run->hydraulics->n_not_verified; /* never a pass */
     if (run->n_sizing == 0) {
-        fprintf(f, "  \"verdict\": \"%s\",\n", !cylinders_ok ? "fail" : run->structure ? (run->structure->pass ? "pass" : "fail") : "not sized");
+        fprintf(f, "  \"verdict\": \"%s\",\n", !cylinders_ok ? "fail"
+                : run->structure ? (!run->structure->pass ? "fail" : cylinders_nv ? "not verified" : "pass")
+                : "not sized");
         return;
     }
     const sl_dutycycle_t *dc = run->dutycycle;
     int structure_ok = (!run->structure || run->structure->pass) && cylinders_ok;
     const char *verdict = run->chosen < 0 || !structure_ok ? "fail"
-                          : run->sizing[run->chosen].n_not_verified ? "not verified" : "pass";
+                          : run->sizing[run->chosen].n_not_verified || cylinders_nv ? "not verified" : "pass";
     fprintf(f, "  \"verdict\": \"%s\",\n  \"chosen_bearing\": ", verdict);
     if (run->chosen >= 0)
         json_string(j, run->sizing[run->chosen].bearing->name);

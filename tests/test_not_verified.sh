@@ -1,0 +1,93 @@
+#!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
+# test_not_verified.sh — the project's rule on missing data, check by check: a check that
+# cannot be made for lack of data is "not verified" (sl_check_t.not_verified, counted), never a
+# pass with a 0 or default figure.  Each attempt is a small case that lacks one check's data;
+# the reference is the rule itself (sizing.h sl_check_t.not_verified: value, limit and
+# utilisation null, pass false, the basis naming what is missing) and, for a mixed case, the
+# same check of the computed cycle alone (a run without the measured cycle).
+#  - cylinder_pressure (hydraulics.h): every cycle measured, so no joint motion and no cylinder
+#    force: not verified, peaks null in the JSON, empty cells in BASE-cylinders.csv (the
+#    results' convention for a value that does not exist), "n/v" in the PDF, exit 1 and the
+#    verdict "not verified"; a mixed case (one computed, one measured cycle) keeps the
+#    computed cycle's check and names the measured one as not in it; a computed case unchanged.
+# usage: test_not_verified.sh path/to/slewlife   (from the source folder)
+set -u
+SL=$1
+. "$(dirname "$0")/check.sh"
+PY=/usr/bin/python3
+[ -x "$PY" ] || PY=python3
+export SOURCE_DATE_EPOCH=1700000000
+mkdir -p "$T/cases" "$T/standards"
+cp standards/catalogue-sample.xml "$T/standards/"
+# a JSON field by a Python expression on the parsed file j: jq j.json 'expr'
+jq() { "$PY" -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"; }
+schema() { # file: it validates against the results schema
+  "$PY" tests/validate_results.py standards/results.schema.json "$1" >"$T/v" 2>&1 && ok || { bad "$1 against the schema"; cat "$T/v" >&2; }
+}
+CYL='<cylinder name="boom" bore="120" rod="85" count="2" unit="mm" relief-pressure="34.3" pressure-unit="MPa"><parent-pin>0 0.4 -0.8</parent-pin><child-pin>0 2.5 0.4</child-pin></cylinder>'
+with_cylinder() { # case: the boom cylinder of tests/test_hydraulics_cli.sh on the boom's joint
+  awk -v cyl="      $CYL" '/<body name="boom"/ { b = 1 } { print } /<inertia / && b { print cyl; b = 0 }' "$1"
+}
+
+# ---- the cases ----------------------------------------------------------------------------
+# measured only: the shipped measured history (every fifth sample) with a cylinder
+awk '/^#/ || /^[a-z]/ { print; next } { if (k++ % 5 == 0) print }' cases/excavator-measured.csv >"$T/cases/excavator-measured.csv"
+with_cylinder cases/excavator-measured.xml | sed 's/step="0.01"/step="0.05"/' >"$T/cases/measured.xml"
+# mixed: the same and the computed truck-loading cycle of the same machine, half the duty each
+sed -n '/<cycle name="truck-loading"/,/<\/cycle>/p' cases/excavator-working-cycle.xml \
+  | sed 's/step="0.01"/step="0.05"/' >"$T/tl.xml"
+awk -v frag="$T/tl.xml" '{ print } /<\/cycle>/ && !done { while ((getline l < frag) > 0) print l; done = 1 }' "$T/cases/measured.xml" \
+  | sed 's|<use cycle="site-record" share="1" cycles-per-hour="50"/>|<use cycle="site-record" share="0.5" cycles-per-hour="50"/><use cycle="truck-loading" share="0.5" cycles-per-hour="150"/>|' \
+  >"$T/cases/mixed.xml"
+# computed only: the shipped working cycle with the cylinder, at the same step
+with_cylinder cases/excavator-working-cycle.xml | sed 's/step="0.01"/step="0.05"/' >"$T/cases/computed.xml"
+for c in measured mixed computed; do
+  grep -q '<cylinder name="boom"' "$T/cases/$c.xml" && ok || bad "the $c case has no cylinder"
+done
+grep -q '<use cycle="truck-loading" share="0.5"' "$T/cases/mixed.xml" && grep -c '<cycle name=' "$T/cases/mixed.xml" | grep -q '^2$' \
+  && ok || bad "the mixed case has not two cycles"
+
+# ---- bad input first: every cycle measured ------------------------------------------------
+"$SL" run "$T/cases/measured.xml" -o "$T/m/m.pdf" >"$T/out" 2>"$T/err"; st=$?
+[ "$st" = 1 ] && ok || { bad "measured only: exit $st, expected 1 (not verified)"; cat "$T/err" >&2; }
+grep -q "cylinder_pressure_boom: not verified: no cycle with joint motion: the cylinder forces are not known" "$T/out" \
+  && ok || { bad "measured only: the run does not say the cylinder is not verified"; cat "$T/out" >&2; }
+J=$T/m/m.json
+schema "$J"
+[ "$(jq "$J" "j['verdict']")" = "not verified" ] && ok || bad "measured only: the verdict is not 'not verified'"
+[ "$(jq "$J" "[(c['not_verified'], c['pass'], c['value']['value'], c['limit']['value'], c['utilisation']['value'], c['cycle']) for c in j['cylinder_checks']]")" \
+  = "[(True, False, None, None, None, None)]" ] && ok || bad "measured only: the check is not 'not verified' with null figures: $(jq "$J" "j['cylinder_checks']")"
+jq "$J" "j['cylinder_checks'][0]['basis']" | grep -q "^not verified: no cycle with joint motion: the cylinder forces are not known (measured cycle 'site-record'" \
+  && ok || bad "measured only: the basis does not say why: $(jq "$J" "j['cylinder_checks'][0]['basis']")"
+[ "$(jq "$J" "[j['cylinders'][0][k]['value'] for k in ('force_max','force_min','piston_pressure_max','rod_pressure_max','length_min','length_max')]")" \
+  = "[None, None, None, None, None, None]" ] && ok || bad "measured only: the cylinder's peaks are not null: $(jq "$J" "j['cylinders']")"
+# the CSV: the peaks, the utilisation, the cycle and time empty (not known), pass 0
+[ "$(sed -n 2p "$T/m/m-cylinders.csv")" = "boom,boom,2,0.12,0.085,34300000,,,,,,,0,,0,," ] && ok \
+  || bad "measured only: the cylinders' CSV: $(sed -n 2p "$T/m/m-cylinders.csv")"
+pdftotext -layout "$T/m/m.pdf" - 2>/dev/null >"$T/m.txt"
+grep -q "cylinder_pressure_boom .*n/v" "$T/m.txt" && ok || bad "measured only: the report's checks table has no n/v for the cylinder"
+grep -q "not verified: no cycle with joint motion" "$T/m.txt" && ok || bad "measured only: the report's cylinder table does not say not verified"
+grep -q "The cylinders' pressures are not verified" "$T/m.txt" && ok || bad "measured only: the report's verdict line does not name the cylinders"
+
+# ---- mixed: the computed cycle's check, the measured cycle named as not in it -------------
+"$SL" run -q "$T/cases/mixed.xml" -o "$T/x/x.pdf" >"$T/out" 2>"$T/err"; st=$?
+[ "$st" -le 1 ] && [ -s "$T/x/x.json" ] && ok || { bad "mixed: exit $st"; cat "$T/err" >&2; }
+"$SL" run -q "$T/cases/computed.xml" -o "$T/c/c.pdf" >"$T/out" 2>"$T/err"; st=$?
+[ "$st" -le 1 ] && [ -s "$T/c/c.json" ] && ok || { bad "computed: exit $st"; cat "$T/err" >&2; }
+schema "$T/x/x.json"
+schema "$T/c/c.json"
+X=$T/x/x.json C=$T/c/c.json
+[ "$(jq "$X" "('not_verified' in j['cylinder_checks'][0], j['cylinder_checks'][0]['pass'], j['cylinder_checks'][0]['cycle'])")" \
+  = "(False, True, 'truck-loading')" ] && ok || bad "mixed: the check is not the computed cycle's: $(jq "$X" "j['cylinder_checks']")"
+# the reference: the same cylinder on the computed cycle alone
+[ "$(jq "$X" "j['cylinder_checks'][0]['value']['value']")" = "$(jq "$C" "j['cylinder_checks'][0]['value']['value']")" ] && ok \
+  || bad "mixed: the peak pressure differs from the computed cycle's alone"
+jq "$X" "j['cylinder_checks'][0]['basis']" | grep -q "; not in it: measured cycle 'site-record' (no joint motion)$" \
+  && ok || bad "mixed: the basis does not name the measured cycle: $(jq "$X" "j['cylinder_checks'][0]['basis']")"
+# the computed case: a value well above 0 (the boom holds the arm up: 11.9 MPa, test_hydraulics_cli.sh), no not_verified
+[ "$(jq "$C" "('not_verified' in j['cylinder_checks'][0], j['cylinder_checks'][0]['value']['value'] > 5e6, 'not in it' in j['cylinder_checks'][0]['basis'])")" \
+  = "(False, True, False)" ] && ok || bad "computed: the check changed: $(jq "$C" "j['cylinder_checks']")"
+[ "$(jq "$C" "j['verdict']")" != "not verified" ] && ok || bad "computed: the verdict is not verified"
+
+check_report test_not_verified
