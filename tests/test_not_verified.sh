@@ -90,4 +90,24 @@ jq "$X" "j['cylinder_checks'][0]['basis']" | grep -q "; not in it: measured cycl
   = "(False, True, False)" ] && ok || bad "computed: the check changed: $(jq "$C" "j['cylinder_checks']")"
 [ "$(jq "$C" "j['verdict']")" != "not verified" ] && ok || bad "computed: the verdict is not verified"
 
+# ---- gear_tangential_force, gear_normal_force: a bearing with <gear>, the slew torque not known --
+# the maker's case (cases/excavator-22t-maker.xml, both candidates with <gear>) with its computed
+# cycle replaced by the measured history, which has no Q1: the gear's force is not known
+sed -n '/<cycle name="site-record">/,/<\/cycle>/p' cases/excavator-measured.xml | sed 's/step="0.01"/step="0.05"/' >"$T/mcyc.xml"
+awk -v frag="$T/mcyc.xml" '/<cycle name="truck-loading"/ { skip = 1; while ((getline l < frag) > 0) print l } !skip { print } /<\/cycle>/ { skip = 0 }' \
+  cases/excavator-22t-maker.xml | sed 's|<use cycle="truck-loading" share="0.85" cycles-per-hour="140"/>|<use cycle="site-record" share="0.85" cycles-per-hour="47"/>|' \
+  >"$T/cases/gear-measured.xml"
+[ "$(grep -c '<gear ' "$T/cases/gear-measured.xml")" -ge 2 ] && grep -q '<use cycle="site-record"' "$T/cases/gear-measured.xml" \
+  && ok || bad "the measured case with a gear was not made"
+"$SL" run -q "$T/cases/gear-measured.xml" -o "$T/g/g.pdf" >"$T/out" 2>"$T/err"; st=$?
+[ "$st" = 1 ] && ok || { bad "gear, measured: exit $st, expected 1 (not verified)"; cat "$T/err" >&2; }
+G=$T/g/g.json
+schema "$G"
+[ "$(jq "$G" "sorted(set((k['id'], k.get('not_verified', False), k['pass'], k['value']['value']) for c in j['candidates'] for k in c['checks'] if k['id'].startswith('gear_')))")" \
+  = "[('gear_normal_force', True, False, None), ('gear_tangential_force', True, False, None)]" ] && ok \
+  || bad "gear, measured: the gear checks are not 'not verified' on every candidate: $(jq "$G" "[(k['id'], k['value'], k['pass']) for c in j['candidates'] for k in c['checks'] if 'gear' in k['id']]")"
+jq "$G" "[k['basis'] for k in j['candidates'][0]['checks'] if k['id'] == 'gear_tangential_force'][0]" \
+  | grep -q "needs the slew torque Q1 of every working cycle (cycle 'site-record' is measured without it)" && ok || bad "gear, measured: the basis does not say what is missing"
+grep -q '^MS4P-1120,gear_tangential_force,gear tangential force (peak),,,N,,0,' "$T/g/g-checks.csv" && ok || bad "gear, measured: the checks CSV row"
+
 check_report test_not_verified

@@ -83,6 +83,25 @@ static sl_check_t *gear_normal_check(sl_sizing_t *s)
                             s->gear_force_working / fn, basis);
 }
 
+/* the gear checks of a bearing with <gear> when cycle c is measured without the slew torque Q1:
+ * not verified (sizing.h), each in its own unit */
+static void gear_not_verified(const sl_dutycycle_t *dc, sl_sizing_t *s, size_t c)
+{
+    char needs[200];
+    snprintf(needs, sizeof needs, "the slew torque Q1 of every working cycle (cycle '%.120s' is measured without it)",
+             dc->cycle[c].name);
+    size_t k = s->n_checks;
+    sl_sizing_add_not_verified(s, SL_CHECK_GEAR_FORCE, "gear tangential force (peak)", needs);
+    if (s->n_checks > k)
+        snprintf(s->check[k].unit, sizeof s->check[k].unit, "N");
+    k = s->n_checks;
+    sl_sizing_add_not_verified(s, SL_CHECK_GEAR_NORMAL, s->bearing->has_gear_cycles ? "gear load cycles above normal"
+                                                                                   : "gear tangential force (normal)",
+                               needs);
+    if (s->n_checks > k && !s->bearing->has_gear_cycles)
+        snprintf(s->check[k].unit, sizeof s->check[k].unit, "N");
+}
+
 /* the ring gear: the peak drive torque's tangential force per pinion against the maker's
  * maximum permissible force (bearing.h sl_bearing_gear_check) */
 void sizing_gear_check(const sl_dutycycle_t *dc, sl_sizing_t *s)
@@ -100,6 +119,8 @@ void sizing_gear_check(const sl_dutycycle_t *dc, sl_sizing_t *s)
             if (b->has_gear || b->friction > 0.0)
                 sizing_note(s, "turning torque and gear check not computed: cycle '%s' is measured without the slew "
                             "torque Q1", dc->cycle[c].name);
+            if (b->has_gear) /* the gear's data is given, the torque is not known: not verified, never a pass */
+                gear_not_verified(dc, s, c);
             return;
         }
     s->has_turning_torque = b->friction > 0.0; /* every sample has Q1: the friction torque is added */
