@@ -109,5 +109,17 @@ schema "$G"
 jq "$G" "[k['basis'] for k in j['candidates'][0]['checks'] if k['id'] == 'gear_tangential_force'][0]" \
   | grep -q "needs the slew torque Q1 of every working cycle (cycle 'site-record' is measured without it)" && ok || bad "gear, measured: the basis does not say what is missing"
 grep -q '^MS4P-1120,gear_tangential_force,gear tangential force (peak),,,N,,0,' "$T/g/g-checks.csv" && ok || bad "gear, measured: the checks CSV row"
+# the same bearings on a duty of spectra only (the maker's case without its cycle's use): a row
+# holds no Q1 (the friction torque only), so the drive's peak is not known; it was 0 N, a pass
+sed -e 's|<use cycle="truck-loading" share="0.85" cycles-per-hour="140"/>||' \
+    -e 's|<use spectrum="repositioning" share="0.15"/>|<use spectrum="repositioning" share="1"/>|' cases/excavator-22t-maker.xml >"$T/cases/gear-spectra.xml"
+grep -q '<use cycle=' "$T/cases/gear-spectra.xml" && bad "the spectra-only case still uses its cycle" || ok
+"$SL" run -q "$T/cases/gear-spectra.xml" -o "$T/s/s.pdf" >"$T/out" 2>"$T/err"; st=$?
+[ "$st" -le 1 ] && [ -s "$T/s/s.json" ] && ok || { bad "gear, spectra only: exit $st"; cat "$T/err" >&2; }
+S=$T/s/s.json
+schema "$S"
+[ "$(jq "$S" "sorted(set((k['id'], k.get('not_verified', False), k['pass'], k['value']['value']) for c in j['candidates'] for k in c['checks'] if k['id'].startswith('gear_')))")" \
+  = "[('gear_normal_force', True, False, None), ('gear_tangential_force', True, False, None)]" ] && ok \
+  || bad "gear, spectra only: the gear checks are not 'not verified': $(jq "$S" "[(k['id'], k['value'], k['pass']) for c in j['candidates'] for k in c['checks'] if 'gear' in k['id']]")"
 
 check_report test_not_verified

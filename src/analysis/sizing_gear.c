@@ -83,13 +83,10 @@ static sl_check_t *gear_normal_check(sl_sizing_t *s)
                             s->gear_force_working / fn, basis);
 }
 
-/* the gear checks of a bearing with <gear> when cycle c is measured without the slew torque Q1:
- * not verified (sizing.h), each in its own unit */
-static void gear_not_verified(const sl_dutycycle_t *dc, sl_sizing_t *s, size_t c)
+/* the gear checks of a bearing with <gear> when the slew torque Q1 is not known (a cycle measured
+ * without it, or no working cycle in the duty): not verified (sizing.h), each in its own unit */
+static void gear_not_verified(sl_sizing_t *s, const char *needs)
 {
-    char needs[200];
-    snprintf(needs, sizeof needs, "the slew torque Q1 of every working cycle (cycle '%.120s' is measured without it)",
-             dc->cycle[c].name);
     size_t k = s->n_checks;
     sl_sizing_add_not_verified(s, SL_CHECK_GEAR_FORCE, "gear tangential force (peak)", needs);
     if (s->n_checks > k)
@@ -119,10 +116,20 @@ void sizing_gear_check(const sl_dutycycle_t *dc, sl_sizing_t *s)
             if (b->has_gear || b->friction > 0.0)
                 sizing_note(s, "turning torque and gear check not computed: cycle '%s' is measured without the slew "
                             "torque Q1", dc->cycle[c].name);
+            char needs[200];
+            snprintf(needs, sizeof needs, "the slew torque Q1 of every working cycle (cycle '%.120s' is measured "
+                     "without it)", dc->cycle[c].name);
             if (b->has_gear) /* the gear's data is given, the torque is not known: not verified, never a pass */
-                gear_not_verified(dc, s, c);
+                gear_not_verified(s, needs);
             return;
         }
+    size_t in_duty = 0;
+    for (size_t c = 0; c < s->n_cycles; c++)
+        in_duty += s->cycle[c].in_duty;
+    if (b->has_gear && in_duty == 0) { /* spectra only: a row holds no Q1, the drive's peak is not known */
+        gear_not_verified(s, "the slew torque Q1 of a working cycle in the duty (a spectrum row holds none)");
+        return;
+    }
     s->has_turning_torque = b->friction > 0.0; /* every sample has Q1: the friction torque is added */
     if (b->friction > 0.0 && !b->has_gear && s->torque_max > 0.0)
         sizing_note(s, "%s", "turning torque computed (Q1 and the friction torque); no <gear> data: no gear check");
