@@ -121,5 +121,12 @@ schema "$S"
 [ "$(jq "$S" "sorted(set((k['id'], k.get('not_verified', False), k['pass'], k['value']['value']) for c in j['candidates'] for k in c['checks'] if k['id'].startswith('gear_')))")" \
   = "[('gear_normal_force', True, False, None), ('gear_tangential_force', True, False, None)]" ] && ok \
   || bad "gear, spectra only: the gear checks are not 'not verified': $(jq "$S" "[(k['id'], k['value'], k['pass']) for c in j['candidates'] for k in c['checks'] if 'gear' in k['id']]")"
+# the bolts on that duty: a spectrum row is a held load with no sequence (no rainflow cycle of the
+# bolt load: the endurance damage was 0, a pass) and no slew torque (the slip's T was 0 kN m)
+[ "$(jq "$S" "sorted(set((k['id'], k.get('not_verified', False), k['pass'], k['value']['value']) for c in j['candidates'] for k in c['checks'] if k['id'] in ('bolt_endurance', 'bolt_slip')))")" \
+  = "[('bolt_endurance', True, False, None), ('bolt_slip', True, False, None)]" ] && ok \
+  || bad "bolts, spectra only: endurance and slip are not 'not verified': $(jq "$S" "[(k['id'], k['value'], k['pass']) for c in j['candidates'] for k in c['checks'] if k['id'] in ('bolt_endurance', 'bolt_slip')]")"
+jq "$S" "[k['basis'] for k in j['candidates'][0]['checks'] if k['id'] == 'bolt_endurance'][0]" \
+  | grep -q "needs a working cycle in the duty (a spectrum's rows give no load sequence" && ok || bad "bolts, spectra only: the endurance basis does not say why"
 
 check_report test_not_verified

@@ -105,6 +105,19 @@ static void vdi_pressure_engagement(sl_sizing_t *s, const circle_t *cc, const sl
                                  : "the nut's width across flats and height (<vdi2230> nut-width, nut-height)", "m");
 }
 
+/* the working cycles in the duty: none when it is of spectra only */
+static size_t duty_cycles(const sl_sizing_t *s)
+{
+    size_t n = 0;
+    for (size_t c = 0; c < s->n_cycles; c++)
+        n += s->cycle[c].in_duty ? 1 : 0;
+    return n;
+}
+
+/* what a bolt's fatigue check needs on a duty of spectra only: a spectrum row is a held load and
+ * its share of time, with no sequence, so no rainflow cycle of the bolt load is known */
+static const char spectra_only_fatigue[] = "a working cycle in the duty (a spectrum's rows give no load sequence, so no load cycle)";
+
 /* VDI 2230 R12: the transverse force per bolt from the largest Fr and the largest turning torque
  * (the slew drive's |Q1| and the raceway friction torque: all of it passes the joint of the gear's
  * ring, a bound for the other; with both rings bolted each circle carries all of it, T from the
@@ -140,6 +153,11 @@ static int vdi_slip(const sl_dutycycle_t *dc, sl_sizing_t *s, const circle_t *cc
     if (unknown) {
         sizing_bolt_not_verified(s, cc, SL_CHECK_BOLT_SLIP, "bolt slip (Fr and turning torque, VDI 2230)",
                                  "the slew torque of every working cycle (a measured cycle without Q1)", "N");
+        return SL_OK;
+    }
+    if (duty_cycles(s) == 0) { /* spectra only: no working cycle gives the turning torque */
+        sizing_bolt_not_verified(s, cc, SL_CHECK_BOLT_SLIP, "bolt slip (Fr and turning torque, VDI 2230)",
+                                 "the slew torque of a working cycle in the duty (a spectrum row holds none)", "N");
         return SL_OK;
     }
     double fq = (fr + 2.0 * t / j->circle) / j->count;     /* per bolt, the bound |Fr/n| + 2 T/(n Db) */
@@ -208,7 +226,10 @@ static int vdi_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, const circle_t *
     double damage = 0.0;
     for (size_t c = 0; c < s->n_cycles; c++)
         damage += (cc->k ? s->cycle[c].vdi2_damage : s->cycle[c].vdi_damage) * sl_sizing_cycles_per_hour(dc, c) * dc->duty.target_hours;
-    sizing_circle_check(s, cc, SL_CHECK_BOLT_ENDURANCE, "bolt endurance (VDI 2230)", damage, 1.0, "", damage, basis);
+    if (duty_cycles(s) == 0) /* spectra only: no load sequence, no rainflow cycle (VDI 2230 R9 needs one) */
+        sizing_bolt_not_verified(s, cc, SL_CHECK_BOLT_ENDURANCE, "bolt endurance (VDI 2230)", spectra_only_fatigue, "");
+    else
+        sizing_circle_check(s, cc, SL_CHECK_BOLT_ENDURANCE, "bolt endurance (VDI 2230)", damage, 1.0, "", damage, basis);
     vdi_pressure_engagement(s, cc, &r);
     st = vdi_slip(dc, s, cc, &r, diag);
     if (cc->k) {
@@ -263,7 +284,10 @@ int sizing_circle_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, int k, const 
     char basis[256];
     snprintf(basis, sizeof basis, "Palmgren-Miner over the target life, EN 1993-1-9 category 50 (bolts in tension)%s",
              s->bolt_flexible[k] ? FLEXIBLE_FATIGUE_BASIS : "");
-    sizing_circle_check(s, &cc, SL_CHECK_BOLT_FATIGUE_DAMAGE, "bolt fatigue damage", life, 1.0, "", life, basis);
+    if (duty_cycles(s) == 0) /* spectra only: no load sequence, no rainflow cycle: the damage is not known */
+        sizing_bolt_not_verified(s, &cc, SL_CHECK_BOLT_FATIGUE_DAMAGE, "bolt fatigue damage", spectra_only_fatigue, "");
+    else
+        sizing_circle_check(s, &cc, SL_CHECK_BOLT_FATIGUE_DAMAGE, "bolt fatigue damage", life, 1.0, "", life, basis);
     return SL_OK;
 }
 
