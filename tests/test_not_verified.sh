@@ -128,5 +128,15 @@ schema "$S"
   || bad "bolts, spectra only: endurance and slip are not 'not verified': $(jq "$S" "[(k['id'], k['value'], k['pass']) for c in j['candidates'] for k in c['checks'] if k['id'] in ('bolt_endurance', 'bolt_slip')]")"
 jq "$S" "[k['basis'] for k in j['candidates'][0]['checks'] if k['id'] == 'bolt_endurance'][0]" \
   | grep -q "needs a working cycle in the duty (a spectrum's rows give no load sequence" && ok || bad "bolts, spectra only: the endurance basis does not say why"
+# detail_damage on that duty with the measured case's weld detail: no load sequence, no rainflow
+# cycle of M (its damage was 0, a pass)
+awk '/<bearing name="MS4P-1120"/ { print "  <structure><detail name=\"ring-weld\" signal=\"M\" stress-factor=\"0.25\" unit=\"MPa/(kN·m)\" category=\"EN1993-1-9:71\"/></structure>" } { print }' \
+  "$T/cases/gear-spectra.xml" >"$T/cases/detail-spectra.xml"
+"$SL" run "$T/cases/detail-spectra.xml" -o "$T/d/d.pdf" >"$T/out" 2>"$T/err"; st=$?
+[ "$st" -le 1 ] && [ -s "$T/d/d.json" ] && ok || { bad "detail, spectra only: exit $st"; cat "$T/err" >&2; }
+schema "$T/d/d.json"
+[ "$(jq "$T/d/d.json" "[(k['id'], k.get('not_verified', False), k['pass'], k['value']['value']) for k in j['structure_checks']]")" \
+  = "[('detail_damage', True, False, None)]" ] && ok || bad "detail, spectra only: not 'not verified': $(jq "$T/d/d.json" "j['structure_checks']")"
+grep -q "damage of ring-weld: not verified: needs a working cycle in the duty" "$T/out" && ok || bad "detail, spectra only: the run does not name it"
 
 check_report test_not_verified

@@ -870,7 +870,9 @@ void sl_sizing_structure_from(const sl_dutycycle_t *dc, const double *damage, sl
 {
     memset(s, 0, sizeof *s);
     s->pass = 1;
-    size_t nc = dc->n_cycles ? dc->n_cycles : 1;
+    size_t nc = dc->n_cycles ? dc->n_cycles : 1, in_duty = 0;
+    for (size_t c = 0; c < dc->n_cycles; c++)
+        in_duty += dc->duty.present && sl_sizing_cycles_per_hour(dc, c) > 0.0;
     for (size_t d = 0; d < dc->n_details; d++) {
         const sl_detail_t *det = &dc->detail[d];
         double per_hour = 0.0;
@@ -889,6 +891,16 @@ void sl_sizing_structure_from(const sl_dutycycle_t *dc, const double *damage, sl
         c->limit = 1.0;
         c->utilisation = life;
         c->pass = life <= 1.0;
+        if (dc->duty.present && in_duty == 0) { /* spectra only: no load sequence, so no load cycle: not known */
+            c->value = c->limit = c->utilisation = NAN;
+            c->pass = 0;
+            c->not_verified = 1;
+            s->damage_per_hour[d] = NAN;
+            s->n_not_verified++;
+            snprintf(c->basis, sizeof c->basis, "not verified: needs a working cycle in the duty (a spectrum's rows "
+                     "give no load sequence, so no load cycle of %.60s)", det->signal);
+            continue;
+        }
         s->pass &= c->pass;
         snprintf(c->where, sizeof c->where, "%.3g per hour over %.0f h", per_hour, dc->duty.target_hours);
         snprintf(c->basis, sizeof c->basis, "Palmgren-Miner, %s, %g MPa per SI unit of %s, rainflow "

@@ -479,7 +479,9 @@ typedef struct {
     size_t n_checks;
     sl_check_t check[SL_DUTYCYCLE_MAX_DETAILS];
     double damage_per_hour[SL_DUTYCYCLE_MAX_DETAILS];
-    int pass;
+    int pass;               /* no check that was made fails */
+    size_t n_not_verified;  /* checks that could not be made: a duty of spectra only (no load sequence, so no
+                               load cycle of the detail); never a pass (sl_check_t.not_verified) */
 } sl_structure_t;
 
 int sl_sizing_structure(const sl_dutycycle_t *dc, const sl_ringload_history_t *const *history,

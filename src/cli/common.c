@@ -139,7 +139,9 @@ int cli_print_verdict(FILE *out, const char *input, const sl_run_t *run, const c
     else if (run->sizing)
         fprintf(out, "%s: no candidate bearing passes every check\n", input);
     for (size_t d = 0; run->has_structure && d < run->structure.n_checks; d++)
-        if (!run->structure.check[d].pass)
+        if (run->structure.check[d].not_verified)
+            fprintf(out, "%s: %s: %s\n", input, run->structure.check[d].name, run->structure.check[d].basis);
+        else if (!run->structure.check[d].pass)
             fprintf(out, "%s: %s: %.3g over the target life exceeds 1\n", input, run->structure.check[d].name,
                     run->structure.check[d].value);
     for (size_t k = 0; k < run->hydraulics.n_checks; k++) /* a cylinder beyond its relief pressure */

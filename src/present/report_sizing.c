@@ -604,13 +604,14 @@ static int page_verdict(doc_t *d)
     char line[600], name[96];
     /* the run's other checks: the structural details and the cylinders */
     int structure_ok = (!in->structure || in->structure->pass) && (!in->hydraulics || in->hydraulics->pass);
-    size_t cyl_nv = in->hydraulics ? in->hydraulics->n_not_verified : 0; /* the cylinders': never a pass */
+    size_t cyl_nv = (in->hydraulics ? in->hydraulics->n_not_verified : 0) + /* the run's other checks: */
+                    (in->structure ? in->structure->n_not_verified : 0);    /* never a pass */
     if (s) {
         rpt_escape(name, sizeof name, s->bearing->name);
         if (in->chosen >= 0 && s->n_not_verified == 0 && cyl_nv > 0 && structure_ok)
             snprintf(line, sizeof line, "<span foreground='#c0392b'><b>NOT VERIFIED</b></span>: bearing <b>%s</b>, %s, "
-                     "D<sub>pw</sub> %.0f mm, passes every bearing check; %zu cylinder check%s could not be made (no "
-                     "cycle with joint motion: the cylinder forces are not known; n/v below). Ratings: %s.", name,
+                     "D<sub>pw</sub> %.0f mm, passes every bearing check; %zu other check%s of the run could not be "
+                     "made for lack of data (n/v below). Ratings: %s.", name,
                      sl_bearing_type_name(s->bearing->type), s->bearing->pitch_diameter * 1e3, cyl_nv,
                      cyl_nv == 1 ? "" : "s", s->ratings.basis);
         else if (in->chosen >= 0 && s->n_not_verified > 0)
@@ -1006,13 +1007,15 @@ static void verdict_headline(const sl_report_t *in, char *buf, size_t size)
         snprintf(buf, size, "Ring loads only: no bearing to size and no structural detail in the duty cycle.");
         return;
     }
-    size_t cyl_nv = in->hydraulics ? in->hydraulics->n_not_verified : 0; /* the cylinders': never a pass */
+    size_t cyl_nv = (in->hydraulics ? in->hydraulics->n_not_verified : 0) + /* the run's other checks: */
+                    (in->structure ? in->structure->n_not_verified : 0);    /* never a pass */
     if (in->n_sizing > 0 && in->chosen >= 0 && in->sizing[in->chosen].n_not_verified == 0 && cyl_nv > 0 &&
         structure_ok) {
         char name[96];
         rpt_escape(name, sizeof name, in->sizing[in->chosen].bearing->name);
         snprintf(buf, size, "<span foreground='#c0392b'><b>NOT VERIFIED</b></span>: bearing <b>%s</b> passes every "
-                 "bearing check; %zu cylinder check%s could not be made.", name, cyl_nv, cyl_nv == 1 ? "" : "s");
+                 "bearing check; %zu other check%s of the run could not be made.", name, cyl_nv,
+                 cyl_nv == 1 ? "" : "s");
     } else if (in->n_sizing > 0 && in->chosen >= 0 && in->sizing[in->chosen].n_not_verified > 0) {
         char name[96];
         rpt_escape(name, sizeof name, in->sizing[in->chosen].bearing->name);

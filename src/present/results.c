@@ -802,7 +802,8 @@ static void write_sizing(json_t *j, const sl_report_t *run)
     write_structure(j, run);
     write_cylinders(j, run);
     int cylinders_ok = !run->hydraulics || run->hydraulics->pass; /* a cylinder beyond relief fails the verdict */
-    int cylinders_nv = run->hydraulics && run->hydraulics->n_not_verified; /* never a pass */
+    int cylinders_nv = (run->hydraulics && run->hydraulics->n_not_verified) || /* the run's other checks that */
+                       (run->structure && run->structure->n_not_verified); /* could not be made: never a pass */
     if (run->n_sizing == 0) {
         fprintf(f, "  \"verdict\": \"%s\",\n", !cylinders_ok ? "fail"
                 : run->structure ? (!run->structure->pass ? "fail" : cylinders_nv ? "not verified" : "pass")
