@@ -108,7 +108,8 @@ PY
 # and the slew torque Q1 of the 22 t case's computed cycle, in one file) gives the computed
 # cycle's figures to round-off (a second formulation of the same numbers: the loads CSV's
 # shortest round-trip text reads back to the same doubles); without Q1 the turning torque and
-# the gear check say "not computed" instead of a zero torque
+# the gear check say "not computed" instead of a zero torque, and the gear checks are not
+# verified (null figures, never a pass: test_not_verified.sh)
 mkdir -p "$T/g"
 "$SL" run cases/excavator-22t-maker.xml -o "$T/g/g.pdf" >/dev/null 2>"$T/err"; got=$?  # 1: its gear fails, all written
 [ "$got" -le 1 ] && ok || { bad "the 22 t case did not run: exit $got"; cat "$T/err" >&2; }
@@ -146,7 +147,8 @@ for a, b, n in zip(w["candidates"], c["candidates"], o["candidates"]):
     g, gc = gear(a), gear(b)
     if not gc or len(g) != 1 or abs(g[0] - gc[0]) > 1e-12 * gc[0]:
         fails.append("%s gear force: measured %r, computed %r" % (a["name"], g, gc))
-    if gear(n) or not any("not computed" in x and "Q1" in x for x in n["notes"]):
+    nv = [k.get("not_verified", False) for k in n["checks"] if k["id"] == "gear_tangential_force"]
+    if gear(n) != [None] or nv != [True] or not any("not computed" in x and "Q1" in x for x in n["notes"]):
         fails.append("%s without Q1: gear check %r, notes %r" % (n["name"], gear(n), n["notes"]))
 for f in fails:
     print("FAIL: " + f, file=sys.stderr)

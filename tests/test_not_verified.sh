@@ -11,6 +11,12 @@
 #    results' convention for a value that does not exist), "n/v" in the PDF, exit 1 and the
 #    verdict "not verified"; a mixed case (one computed, one measured cycle) keeps the
 #    computed cycle's check and names the measured one as not in it; a computed case unchanged.
+#  - gear_tangential_force, gear_normal_force: a bearing with <gear> on a cycle measured without
+#    the slew torque Q1 (the checks were left out), and on a duty of spectra only (a row holds no
+#    Q1: the peak was 0 N, a pass).
+#  - bolt_slip, bolt_endurance on a duty of spectra only (no slew torque: T was 0; no load
+#    sequence, so no rainflow cycle: the damage was 0, a pass).
+#  - detail_damage on a duty of spectra only (no load cycle of the detail: the damage was 0).
 # usage: test_not_verified.sh path/to/slewlife   (from the source folder)
 set -u
 SL=$1
