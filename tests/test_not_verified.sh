@@ -145,4 +145,26 @@ schema "$T/d/d.json"
   = "[('detail_damage', True, False, None)]" ] && ok || bad "detail, spectra only: not 'not verified': $(jq "$T/d/d.json" "j['structure_checks']")"
 grep -q "damage of ring-weld: not verified: needs a working cycle in the duty" "$T/out" && ok || bad "detail, spectra only: the run does not name it"
 
+# ---- the sweep: a row says "not verified" where the run of its variant does ---------------
+# two variants of the measured case with a gear (its chosen bearing's gear checks not verified),
+# each row against the run of that variant: the sweep's pass was 1 for such a row (sweep.c)
+"$SL" sweep "$T/cases/gear-measured.xml" --vary '//duty/use/@cycles-per-hour=40,47' -o "$T/w/w" >"$T/out" 2>"$T/err"; st=$?
+[ "$st" = 0 ] && [ -s "$T/w/w-sweep.csv" ] && ok || { bad "sweep, not verified: exit $st"; cat "$T/err" >&2; }
+for rate in 40 47; do
+  sed "s|cycles-per-hour=\"47\"|cycles-per-hour=\"$rate\"|" "$T/cases/gear-measured.xml" >"$T/cases/gear-measured-$rate.xml"
+  "$SL" run -q "$T/cases/gear-measured-$rate.xml" -o "$T/w/r$rate.pdf" >"$T/out" 2>"$T/err"; st=$?
+  [ "$st" = 1 ] && [ "$(jq "$T/w/r$rate.json" "j['verdict']")" = "not verified" ] && ok \
+    || bad "sweep, not verified: the run at $rate/h is not 'not verified' (exit $st)"
+  "$PY" - "$T/w/w-sweep.csv" "$T/w/r$rate.json" "$rate" <<'EOF2' && ok || bad "sweep, not verified: the row at $rate/h against its run"
+import csv, json, sys
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if float(r["use_cycles_per_hour_1_h"]) == float(sys.argv[3])]
+assert len(rows) == 1, rows
+row, run = rows[0], json.load(open(sys.argv[2]))
+assert row["status"] == "ok", row
+assert row["chosen"] == (run["chosen_bearing"] or "none"), (row["chosen"], run["chosen_bearing"])
+assert row["verdict"] == run["verdict"], (row["verdict"], run["verdict"])
+assert row["pass"] == ("1" if run["verdict"] == "pass" else "0"), (row["pass"], run["verdict"])
+EOF2
+done
+
 check_report test_not_verified

@@ -168,9 +168,10 @@ own = [c for c in run["candidates"] if c["name"] == row["case_bearing"]]
 assert len(own) == 1, row["case_bearing"]
 close(float(row["case_bearing_Lnm_s"]), own[0]["Lnm_life"]["value"], "the case bearing's Lnm")
 close(float(row["case_bearing_static_safety"]), verdict_safety(own[0]), "the case bearing's static safety")
-# the sweep's pass: a bearing chosen and the structure's checks passed; the run's "not verified" (the
-# chosen one has a check it could not make, a roller raceway's case depth) is that too
-assert row["pass"] == ("1" if run["verdict"] in ("pass", "not verified") else "0"), (row["pass"], run["verdict"])
+# the sweep's verdict is the run's, in its words; pass only when that is "pass": a "not verified"
+# (the chosen one has a check it could not make, a roller raceway's case depth) is never a pass
+assert row["verdict"] == run["verdict"], (row["verdict"], run["verdict"])
+assert row["pass"] == ("1" if run["verdict"] == "pass" else "0"), (row["pass"], run["verdict"])
 for sig, col in (("Fa", "Fa_peak_N"), ("Fr", "Fr_peak_N"), ("M", "M_peak_Nm")):
     peak = max(max(abs(c["extremes"][sig]["min"]["value"]), abs(c["extremes"][sig]["max"]["value"])) for c in run["cycles"])
     close(float(row[col]), peak, sig + " peak")

@@ -357,6 +357,19 @@ int sl_run_verdict(const sl_run_t *run)
     return SL_OK;
 }
 
+const char *sl_run_verdict_name(const sl_run_t *run)
+{
+    int structure_ok = !run->has_structure || run->structure.pass;
+    int others_ok = structure_ok && run->hydraulics.pass; /* a cylinder beyond relief fails */
+    int others_nv = run->hydraulics.n_not_verified || (run->has_structure && run->structure.n_not_verified);
+    if (!run->sizing)
+        return !run->hydraulics.pass ? "fail"
+               : run->has_structure ? (!structure_ok ? "fail" : others_nv ? "not verified" : "pass") : "not sized";
+    if (run->chosen < 0 || !others_ok)
+        return "fail";
+    return run->sizing[run->chosen].n_not_verified || others_nv ? "not verified" : "pass";
+}
+
 void sl_run_clear(sl_run_t *run)
 {
     held_free(run->held);

@@ -85,6 +85,12 @@ int sl_run_compute(sl_run_t *run, const sl_dutycycle_t *dc, sl_diag_t *diag);
  * given the data for), or a detail or cylinder fails. */
 int sl_run_verdict(const sl_run_t *run);
 
+/* The run's verdict in the words of its JSON ("verdict", results.c): "fail" when no candidate
+ * passes or a detail or cylinder fails, else "not verified" when the chosen one, a detail or a
+ * cylinder has a check it could not be given the data for, else "pass"; without a bearing the
+ * structure's and cylinders' verdict, or "not sized".  "pass" exactly when sl_run_verdict is SL_OK. */
+const char *sl_run_verdict_name(const sl_run_t *run);
+
 /* Release what a run owns.  A zeroed run is a no-op. */
 void sl_run_clear(sl_run_t *run);
 

@@ -556,7 +556,7 @@ def csv_roff(files):
         if name == "BASE-sweep.csv":
             checks = [c[:-6] for c in cols if c.endswith("_value") and c[:-6] + "_utilisation" in cols]
             cols = [c for c in cols if not (c.endswith("_value") or c.endswith("_utilisation")) or c[:c.rfind("_")] not in checks]
-            k = cols.index("pass") + 1
+            k = cols.index("verdict") + 1
             cols = cols[:k] + ["ID_value, ID_utilisation for ID in " + ", ".join(checks)] + cols[k:]
             rows = [c.replace("roller_row1_", "roller_rowN_") for c in files["rl-sweep.csv"] if c.startswith("roller_row1_")]
             cols = cols[:-1] + ["with a roller <raceway> candidate " + ", ".join(rows) + " for each roller row N"] + cols[-1:]

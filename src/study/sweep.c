@@ -725,8 +725,8 @@ static void fill_row(const sl_sweep_t *s, sl_sweep_row_t *row, const sl_run_t *r
     const sl_dutycycle_t *dc = run->dc;
     if (run->chosen >= 0)
         snprintf(row->chosen, sizeof row->chosen, "%s", run->sizing[run->chosen].bearing->name);
-    int structure_ok = !run->has_structure || run->structure.pass;
-    row->pass = run->chosen >= 0 && structure_ok;
+    snprintf(row->verdict, sizeof row->verdict, "%s", sl_run_verdict_name(run)); /* as the run's JSON says it */
+    row->pass = strcmp(row->verdict, "pass") == 0; /* a check not verified is never a pass */
     if (run->shown >= 0) {
         const sl_sizing_t *z = &run->sizing[run->shown];
         snprintf(row->shown, sizeof row->shown, "%s", z->bearing->name);
@@ -747,7 +747,6 @@ static void fill_row(const sl_sweep_t *s, sl_sweep_row_t *row, const sl_run_t *r
         put_check(s, row, &run->structure.check[c]);
     for (size_t c = 0; c < run->hydraulics.n_checks; c++)
         put_check(s, row, &run->hydraulics.check[c]);
-    row->pass = row->pass && run->hydraulics.pass;
     for (size_t b = 0; run->sizing && b < dc->n_bearings; b++)
         if (s->case_bearing[0] && strcmp(run->sizing[b].bearing->name, s->case_bearing) == 0) {
             row->case_lnm_hours = run->sizing[b].lnm_hours;
@@ -975,7 +974,7 @@ int sl_sweep_write_csv(const sl_sweep_t *s, FILE *f)
         param_column(&s->param[p], col, sizeof col);
         fprintf(f, ",%s", col);
     }
-    fputs(",status,chosen,shown,pass", f);
+    fputs(",status,chosen,shown,pass,verdict", f);
     for (size_t c = 0; c < s->n_columns; c++) {
         double scale;
         char suffix[72];
@@ -997,7 +996,8 @@ int sl_sweep_write_csv(const sl_sweep_t *s, FILE *f)
         csv_text(f, r->status == SL_OK ? (r->chosen[0] ? r->chosen : "none") : "");
         fputc(',', f);
         csv_text(f, r->shown);
-        fprintf(f, ",%s", r->status == SL_OK ? (r->pass ? "1" : "0") : "");
+        fprintf(f, ",%s,", r->status == SL_OK ? (r->pass ? "1" : "0") : "");
+        csv_text(f, r->status == SL_OK ? r->verdict : "");
         for (size_t c = 0; c < s->n_columns; c++) {
             double scale;
             check_si_unit(&s->column[c], &scale);

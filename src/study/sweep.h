@@ -72,7 +72,10 @@ typedef struct {
     char error[SL_SWEEP_ERROR_TEXT];
     char chosen[64];                /* "" when none passes */
     char shown[64];                 /* the candidate shown (sl_sizing_shown), "" when none */
-    int pass;                       /* every check of the chosen bearing and the structure */
+    int pass;                       /* the run's verdict is "pass": every check of the chosen bearing, the
+                                       structure and the cylinders made and passed */
+    char verdict[16];               /* the run's verdict in its JSON's words (sl_run_verdict_name): "pass",
+                                       "fail", "not verified" (a check it lacks the data for), "not sized" */
     double value[SL_SWEEP_MAX_PARAMS];     /* the parameters' values (a tornado: the first node's) */
     double check_value[SL_SWEEP_MAX_COLUMNS], check_util[SL_SWEEP_MAX_COLUMNS]; /* NaN: no such check */
     double lnm_hours, l10_hours, static_safety;  /* of the shown candidate (NaN without one) */
@@ -132,7 +135,7 @@ void sl_sweep_values(const sl_sweep_t *s, size_t i, double *values);
 int sl_sweep_run(sl_sweep_t *s, size_t k, size_t m, int jobs, sl_diag_t *diag);
 
 /* The rows of the slice as CSV (header first): variant, the parameters, status, chosen,
- * shown, pass, each column's value and utilisation, life, static safety, peaks, the case's
+ * shown, pass, verdict, each column's value and utilisation, life, static safety, peaks, the case's
  * bearing, target, with a roller <raceway> candidate for each roller row N its
  * roller_rowN_line_load_max_N_m, roller_rowN_p_max_Pa, roller_rowN_load_safety and
  * roller_rowN_life_s (the shown candidate's), error; plain NAME_UNIT columns, lives in s. */
