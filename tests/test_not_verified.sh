@@ -17,6 +17,9 @@
 #  - bolt_slip, bolt_endurance on a duty of spectra only (no slew torque: T was 0; no load
 #    sequence, so no rainflow cycle: the damage was 0, a pass).
 #  - detail_damage on a duty of spectra only (no load cycle of the detail: the damage was 0).
+#  - small_oscillation on a duty of spectra only (a row gives no oscillation range: the check was
+#    left out); with the duty's periodic full rotations it is made, a pass.
+#  - the sweep: a row of a variant whose run is not verified says "not verified" (it was a pass).
 # usage: test_not_verified.sh path/to/slewlife   (from the source folder)
 set -u
 SL=$1
@@ -134,6 +137,25 @@ schema "$S"
   || bad "bolts, spectra only: endurance and slip are not 'not verified': $(jq "$S" "[(k['id'], k['value'], k['pass']) for c in j['candidates'] for k in c['checks'] if k['id'] in ('bolt_endurance', 'bolt_slip')]")"
 jq "$S" "[k['basis'] for k in j['candidates'][0]['checks'] if k['id'] == 'bolt_endurance'][0]" \
   | grep -q "needs a working cycle in the duty (a spectrum's rows give no load sequence" && ok || bad "bolts, spectra only: the endurance basis does not say why"
+# small_oscillation on that duty: the ring turns (the rows' speeds) but a row gives no oscillation
+# range, so the oscillations below the critical angle are not known; the check was left out
+[ "$(jq "$S" "sorted(set((k['id'], k.get('not_verified', False), k['pass'], k['value']['value']) for c in j['candidates'] for k in c['checks'] if k['id'] == 'small_oscillation'))")" \
+  = "[('small_oscillation', True, False, None)]" ] && [ "$(jq "$S" "len([k for c in j['candidates'] for k in c['checks'] if k['id'] == 'small_oscillation'])")" = 2 ] && ok \
+  || bad "small oscillation, spectra only: not 'not verified' on each candidate: $(jq "$S" "[(k['id'], k['value'], k['pass']) for c in j['candidates'] for k in c['checks'] if k['id'] == 'small_oscillation']")"
+jq "$S" "[k['basis'] for k in j['candidates'][0]['checks'] if k['id'] == 'small_oscillation'][0]" \
+  | grep -q "needs the oscillation ranges of a working cycle in the duty (a spectrum's rows give speeds and shares of time, no range)" \
+  && ok || bad "small oscillation, spectra only: the basis does not say why"
+# the duty's periodic full rotations cover the oscillations (sizing.c small_oscillation_check's rule):
+# with them the check is made on that duty, 0 per hour below the critical angle, a pass
+sed 's|<duty hours-per-year=|<duty full-rotations-per-hour="2" hours-per-year=|' "$T/cases/gear-spectra.xml" >"$T/cases/full-spectra.xml"
+"$SL" run -q "$T/cases/full-spectra.xml" -o "$T/f/f.pdf" >"$T/out" 2>"$T/err"
+[ "$(jq "$T/f/f.json" "sorted(set((k.get('not_verified', False), k['pass'], k['value']['value']) for c in j['candidates'] for k in c['checks'] if k['id'] == 'small_oscillation'))")" \
+  = "[(False, True, 0)]" ] && ok || bad "small oscillation, spectra only with full rotations: not a pass: $(jq "$T/f/f.json" "[k for c in j['candidates'] for k in c['checks'] if k['id'] == 'small_oscillation']")"
+# the maker's case (its cycle slews): the check is made on the cycle as before
+"$SL" run -q cases/excavator-22t-maker.xml -o "$T/k/k.pdf" >"$T/out" 2>"$T/err"
+[ "$(jq "$T/k/k.json" "sorted(set(k.get('not_verified', False) for c in j['candidates'] for k in c['checks'] if k['id'] == 'small_oscillation'))")" \
+  = "[False]" ] && ok || bad "small oscillation, the maker's case: not made on its cycle"
+
 # detail_damage on that duty with the measured case's weld detail: no load sequence, no rainflow
 # cycle of M (its damage was 0, a pass)
 awk '/<bearing name="MS4P-1120"/ { print "  <structure><detail name=\"ring-weld\" signal=\"M\" stress-factor=\"0.25\" unit=\"MPa/(kN·m)\" category=\"EN1993-1-9:71\"/></structure>" } { print }' \

@@ -171,6 +171,21 @@ static void raceway_not_verified(sl_sizing_t *s)
  * the slewing-ring makers' manuals: turn the ring while relubricating) [U: no maker's rate found].
  * None is permitted unless the duty includes periodic full rotations: stated
  * (duty@full-rotations-per-hour) or oscillations of 2 pi or more in the cycles. */
+/* the duty's spectra turn the ring: a row with revolutions in a spectrum the duty uses */
+static int spectra_turn(const sl_dutycycle_t *dc)
+{
+    for (size_t u = 0; dc->duty.present && u < dc->duty.n_uses; u++) {
+        const sl_use_t *use = &dc->duty.use[u];
+        if (use->cycle != (size_t)-1 || use->spectrum >= dc->n_spectra || !(use->share > 0.0))
+            continue;
+        const sl_spectrum_t *sp = &dc->spectrum[use->spectrum];
+        for (size_t r = 0; r < sp->n_rows; r++)
+            if (sp->row[r].revolutions_per_hour > 0.0)
+                return 1;
+    }
+    return 0;
+}
+
 static void small_oscillation_check(const sl_dutycycle_t *dc, sl_sizing_t *s)
 {
     double small = 0.0, total = 0.0, full = dc->duty.full_rotations_per_hour;
@@ -181,9 +196,18 @@ static void small_oscillation_check(const sl_dutycycle_t *dc, sl_sizing_t *s)
     }
     s->small_oscillations_per_hour = small;
     s->full_rotations_per_hour = full;
-    if (!(total > 0.0)) /* the ring does not turn: no oscillation at all (a spectrum's rows give no ranges) */
-        return;
     const char *name = "oscillations below the critical angle";
+    if (!(total > 0.0) && full == 0.0 && spectra_turn(dc)) { /* turned by the spectra alone: the ranges are not known */
+        sl_sizing_add_not_verified(s, SL_CHECK_SMALL_OSCILLATION, name,
+                                   "the oscillation ranges of a working cycle in the duty (a spectrum's rows give "
+                                   "speeds and shares of time, no range), or the periodic full rotations of the "
+                                   "duty (duty@full-rotations-per-hour)");
+        if (s->n_checks && strcmp(s->check[s->n_checks - 1].id, SL_CHECK_SMALL_OSCILLATION) == 0) /* its unit */
+            snprintf(s->check[s->n_checks - 1].unit, sizeof s->check[s->n_checks - 1].unit, "1/h");
+        return;
+    }
+    if (!(total > 0.0) && !(full > 0.0 && spectra_turn(dc))) /* the ring does not turn: no oscillation at all */
+        return;
     double crit = s->critical_angle * 180.0 / SL_PI;
     char basis[256];
     if (full > 0.0) { /* the periodic full rotations spread the grease: the oscillations are covered */
