@@ -19,6 +19,8 @@
 #  - detail_damage on a duty of spectra only (no load cycle of the detail: the damage was 0).
 #  - small_oscillation on a duty of spectra only (a row gives no oscillation range: the check was
 #    left out); with the duty's periodic full rotations it is made, a pass.
+#  - bolt and detail fatigue on a mixed duty (cycles and a spectrum): a spectrum row gives no load
+#    cycle of their stress, so the damage is the cycles' alone and the basis says the share is not in it.
 #  - the sweep: a row of a variant whose run is not verified says "not verified" (it was a pass).
 # usage: test_not_verified.sh path/to/slewlife   (from the source folder)
 set -u
@@ -166,6 +168,37 @@ schema "$T/d/d.json"
 [ "$(jq "$T/d/d.json" "[(k['id'], k.get('not_verified', False), k['pass'], k['value']['value']) for k in j['structure_checks']]")" \
   = "[('detail_damage', True, False, None)]" ] && ok || bad "detail, spectra only: not 'not verified': $(jq "$T/d/d.json" "j['structure_checks']")"
 grep -q "damage of ring-weld: not verified: needs a working cycle in the duty" "$T/out" && ok || bad "detail, spectra only: the run does not name it"
+
+# ---- mixed duty: working cycles and a spectrum (the maker's case, 15 % repositioning) -------
+# a spectrum row is a steady level of the ring load with its share of time: it rolls (the raceway
+# life counts its revolutions) but gives no load cycle of the most loaded bolt's force or of a
+# detail's signal, so the fatigue damage is the cycles' alone and its basis says the spectrum's
+# share is not in it.  Reference: the same case with the spectrum's use replaced by the cycle's
+# rate over the whole time (share 1, 0.85 x 140 = 119 cycles per hour): the same damage, no note.
+# The bolts without <vdi2230> (EN 1993-1-9 category 50, a damage above 0) and the ring-weld detail.
+awk '/<bearing name="MS4P-1120"/ { print "  <structure><detail name=\"ring-weld\" signal=\"M\" stress-factor=\"0.25\" unit=\"MPa/(kN·m)\" category=\"EN1993-1-9:71\"/></structure>" } { print }' \
+  cases/excavator-22t-maker.xml | sed -e '/<vdi2230/,/\/>/d' -e 's|<bolts count=|<bolts permissible-force="200" count=|' >"$T/cases/mixed-spectrum.xml"
+sed -e 's|<use spectrum="repositioning" share="0.15"/>||' \
+    -e 's|<use cycle="truck-loading" share="0.85" cycles-per-hour="140"/>|<use cycle="truck-loading" share="1" cycles-per-hour="119"/>|' \
+  "$T/cases/mixed-spectrum.xml" >"$T/cases/cycle-only.xml"
+grep -q '<use spectrum=' "$T/cases/cycle-only.xml" && bad "the cycle-only case still uses the spectrum" || ok
+for c in mixed-spectrum cycle-only; do
+  "$SL" run -q "$T/cases/$c.xml" -o "$T/$c/$c.pdf" >"$T/out" 2>"$T/err"; st=$?
+  [ "$st" -le 1 ] && [ -s "$T/$c/$c.json" ] && ok || { bad "mixed duty: $c: exit $st"; cat "$T/err" >&2; }
+done
+X=$T/mixed-spectrum/mixed-spectrum.json Y=$T/cycle-only/cycle-only.json
+schema "$X"
+fat="[(c['name'], k['id'], k['value']['value']) for c in j['candidates'] for k in c['checks'] if k['id'] == 'bolt_fatigue_damage'] + [(k['name'], k['id'], k['value']['value']) for k in j['structure_checks']]"
+[ "$(jq "$X" "$fat")" = "$(jq "$Y" "$fat")" ] && [ "$(jq "$X" "len([v for _, _, v in $fat if v and v > 0])")" = 3 ] && ok \
+  || bad "mixed duty: the fatigue damage is not the cycles' alone: $(jq "$X" "$fat") against $(jq "$Y" "$fat")"
+note="not in it: spectrum 'repositioning', 15 % of the operating time (steady load levels: no load cycle of"
+[ "$(jq "$X" "[k['basis'].endswith(\"$note the bolt load)\") for c in j['candidates'] for k in c['checks'] if k['id'] == 'bolt_fatigue_damage'] + [k['basis'].endswith(\"$note M)\") for k in j['structure_checks']]")" \
+  = "[True, True, True]" ] && ok || bad "mixed duty: the fatigue bases do not say the spectrum's share is not in them: $(jq "$X" "[k['basis'] for k in j['structure_checks']]")"
+grep -q "not in it: spectrum" "$Y" && bad "mixed duty: the cycle-only case names a spectrum" || ok
+# the shipped maker's case (with <vdi2230>): the endurance's basis says it too
+"$SL" run -q cases/excavator-22t-maker.xml -o "$T/mk/mk.pdf" >"$T/out" 2>"$T/err"
+[ "$(jq "$T/mk/mk.json" "[k['basis'].endswith(\"$note the bolt load)\") for c in j['candidates'] for k in c['checks'] if k['id'] == 'bolt_endurance']")" \
+  = "[True, True]" ] && ok || bad "mixed duty: the maker's case's bolt endurance basis: $(jq "$T/mk/mk.json" "[k['basis'] for c in j['candidates'] for k in c['checks'] if k['id'] == 'bolt_endurance']")"
 
 # ---- the sweep: a row says "not verified" where the run of its variant does ---------------
 # two variants of the measured case with a gear (its chosen bearing's gear checks not verified),

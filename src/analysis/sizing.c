@@ -250,6 +250,32 @@ void sizing_where(sl_check_t *chk, const sl_dutycycle_t *dc, size_t c, size_t ph
     chk->time = t;
 }
 
+void sizing_spectra_note(const sl_dutycycle_t *dc, const char *what, char *dst, size_t size)
+{
+    double share = 0.0, cycles = 0.0;
+    size_t n = 0, last = 0;
+    for (size_t u = 0; dc->duty.present && u < dc->duty.n_uses; u++) {
+        const sl_use_t *use = &dc->duty.use[u];
+        if (use->cycle != (size_t)-1)
+            cycles += use->share * use->cycles_per_hour;
+        else if (use->spectrum < dc->n_spectra && use->share > 0.0) {
+            share += use->share;
+            n++;
+            last = use->spectrum;
+        }
+    }
+    dst[0] = '\0';
+    if (n == 0 || !(cycles > 0.0))
+        return;
+    char names[80];
+    if (n == 1)
+        snprintf(names, sizeof names, "spectrum '%.48s'", dc->spectrum[last].name);
+    else
+        snprintf(names, sizeof names, "%zu spectra", n);
+    snprintf(dst, size, "; not in it: %s, %.3g %% of the operating time (steady load levels: no load cycle of %.24s)",
+             names, 100.0 * share, what);
+}
+
 /* the governing load combination of a check: its signed ring load and the factor applied */
 void sizing_loads(sl_check_t *chk, double fa, double fr, double m, double factor)
 {
@@ -959,8 +985,10 @@ void sl_sizing_structure_from(const sl_dutycycle_t *dc, const double *damage, sl
         }
         s->pass &= c->pass;
         snprintf(c->where, sizeof c->where, "%.3g per hour over %.0f h", per_hour, dc->duty.target_hours);
+        char note[160];
+        sizing_spectra_note(dc, det->signal, note, sizeof note);
         snprintf(c->basis, sizeof c->basis, "Palmgren-Miner, %s, %g MPa per SI unit of %s, rainflow "
-                 "(residue closed as a repeated history)", det->curve.name, det->stress_factor, det->signal);
+                 "(residue closed as a repeated history)%s", det->curve.name, det->stress_factor, det->signal, note);
     }
 }
 

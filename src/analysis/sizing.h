@@ -56,7 +56,8 @@ typedef struct {
     size_t cycle, phase;    /* indices into the duty cycle's cycles and that cycle's phases */
     size_t sample;          /* 0-based index of the sample in the cycle's history */
     double time;            /* s, the sample's time */
-    char basis[256];        /* the formula or rule (a curve name of 63 and a signal of 15 characters fit) */
+    char basis[384];        /* the formula or rule (a curve name of 63 and a signal of 15 characters fit, and
+                               a fatigue check's note on the spectra not in it: sizing_spectra_note) */
     int has_loads;          /* 1: the governing load combination below is known */
     double fa, fr, m;       /* its signed ring load, N, N, N m */
     double factor;          /* the factor the check applies to it (the required safety), 1 if none */

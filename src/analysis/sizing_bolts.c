@@ -216,16 +216,18 @@ static int vdi_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, const circle_t *
     double need = j->clamp_required, util = r.fkr > 0.0 ? need / r.fkr : INFINITY;
     sizing_circle_check(s, cc, SL_CHECK_BOLT_CLAMP_LOAD, "bolt residual clamp load (VDI 2230)", r.fkr, need, "N",
                      need > 0.0 || r.fkr <= 0.0 ? util : 0.0, basis);
-    snprintf(basis, sizeof basis, "VDI 2230 R9 [S]: the rainflow spectrum of Phi FA / As against sigma_ASV = %.1f MPa "
-             "at 2e6 cycles, Palmgren-Miner over the target life%.90s", r.sigma_as * 1e-6,
-             s->bolt_flexible[cc->k] ? FLEXIBLE_FATIGUE_BASIS : "");
+    char note[160], fatigue[384];
+    sizing_spectra_note(dc, "the bolt load", note, sizeof note);
+    snprintf(fatigue, sizeof fatigue, "VDI 2230 R9 [S]: the rainflow spectrum of Phi FA / As against sigma_ASV = %.1f MPa "
+             "at 2e6 cycles, Palmgren-Miner over the target life%.90s%s", r.sigma_as * 1e-6,
+             s->bolt_flexible[cc->k] ? FLEXIBLE_FATIGUE_BASIS : "", note);
     double damage = 0.0;
     for (size_t c = 0; c < s->n_cycles; c++)
         damage += (cc->k ? s->cycle[c].vdi2_damage : s->cycle[c].vdi_damage) * sl_sizing_cycles_per_hour(dc, c) * dc->duty.target_hours;
     if (duty_cycles(s) == 0) /* spectra only: no load sequence, no rainflow cycle (VDI 2230 R9 needs one) */
         sizing_bolt_not_verified(s, cc, SL_CHECK_BOLT_ENDURANCE, "bolt endurance (VDI 2230)", spectra_only_fatigue, "");
     else
-        sizing_circle_check(s, cc, SL_CHECK_BOLT_ENDURANCE, "bolt endurance (VDI 2230)", damage, 1.0, "", damage, basis);
+        sizing_circle_check(s, cc, SL_CHECK_BOLT_ENDURANCE, "bolt endurance (VDI 2230)", damage, 1.0, "", damage, fatigue);
     vdi_pressure_engagement(s, cc, &r);
     st = vdi_slip(dc, s, cc, &r, diag);
     if (cc->k) {
@@ -277,9 +279,10 @@ int sizing_circle_checks(const sl_dutycycle_t *dc, sl_sizing_t *s, int k, const 
     sizing_bolt_not_verified(s, &cc, SL_CHECK_BOLT_CLAMP_LOAD, "bolt residual clamp load (VDI 2230)", needs, "N");
     sizing_bolt_not_verified(s, &cc, SL_CHECK_BOLT_SLIP, "bolt slip (Fr and turning torque, VDI 2230)", needs, "N");
     double life = k ? s->bolt2_damage_life : s->bolt_damage_life;
-    char basis[256];
-    snprintf(basis, sizeof basis, "Palmgren-Miner over the target life, EN 1993-1-9 category 50 (bolts in tension)%s",
-             s->bolt_flexible[k] ? FLEXIBLE_FATIGUE_BASIS : "");
+    char basis[384], note[160];
+    sizing_spectra_note(dc, "the bolt load", note, sizeof note);
+    snprintf(basis, sizeof basis, "Palmgren-Miner over the target life, EN 1993-1-9 category 50 (bolts in tension)%s%s",
+             s->bolt_flexible[k] ? FLEXIBLE_FATIGUE_BASIS : "", note);
     if (duty_cycles(s) == 0) /* spectra only: no load sequence, no rainflow cycle: the damage is not known */
         sizing_bolt_not_verified(s, &cc, SL_CHECK_BOLT_FATIGUE_DAMAGE, "bolt fatigue damage", spectra_only_fatigue, "");
     else

@@ -35,6 +35,12 @@ sl_check_t *sizing_circle_check(sl_sizing_t *s, const circle_t *cc, const char *
 void sizing_where(sl_check_t *chk, const sl_dutycycle_t *dc, size_t c, size_t ph, size_t k, double t);
 /* the governing load combination of a check: its signed ring load and the factor applied */
 void sizing_loads(sl_check_t *chk, double fa, double fr, double m, double factor);
+
+/* A fatigue check's note on a duty of working cycles and spectra: the spectra's share of the
+ * operating time is not in the damage (a row is a steady level of the ring load, so it gives no
+ * load cycle of `what`), as "; not in it: ..." into dst; "" when the duty has no spectrum in use
+ * or no working cycle (spectra only: the check is not verified, sizing.h). */
+void sizing_spectra_note(const sl_dutycycle_t *dc, const char *what, char *dst, size_t size);
 /* the film of the most loaded element: elliptical (ball) or line (roller) contact; a bearing
  * with a <raceway> has its own conformity, of the inner ring (the film's contact): the
  * lubricant's is the fallback of older files (the loader refuses the two differing) */
