@@ -222,4 +222,23 @@ assert row["pass"] == ("1" if run["verdict"] == "pass" else "0"), (row["pass"], 
 EOF2
 done
 
+# ---- one verdict: the PDF's headline says what the JSON's verdict says ---------------------
+# every run above, and the computed case with its cylinder beyond the relief pressure: that run
+# fails (analysis/run.c sl_run_verdict_name: a failing check of the run fails it whatever else is
+# not verified), and the PDF's headline must say FAIL (it said NOT VERIFIED when the chosen
+# bearing had a check not verified: the headline worked the verdict out again)
+mkdir -p "$T/cf"
+sed 's/relief-pressure="34.3"/relief-pressure="0.5"/' "$T/cases/computed.xml" >"$T/cases/cf.xml"
+"$SL" run -q "$T/cases/cf.xml" -o "$T/cf/cf.pdf" >"$T/out" 2>"$T/err" || [ -s "$T/cf/cf.json" ] || cat "$T/err" >&2
+for pdf in "$T"/*/*.pdf; do
+  json=${pdf%.pdf}.json
+  [ -f "$json" ] || continue
+  v=$(jq "$json" "j['verdict']")
+  # the first verdict word of the title page: NOT VERIFIED, FAIL or PASS before a colon
+  h=$(pdftotext -f 1 -l 1 "$pdf" - 2>/dev/null | grep -o -m1 -E '(NOT VERIFIED|FAIL|PASS):' | tr -d :)
+  case "$v" in pass) w=PASS ;; fail) w=FAIL ;; "not verified") w="NOT VERIFIED" ;; *) w="" ;; esac
+  [ -z "$w" ] || [ "$h" = "$w" ] && ok || bad "$(basename "$pdf"): the PDF's headline says '$h', the JSON's verdict '$v'"
+done
+[ "$(jq "$T/cf/cf.json" "j['verdict']")" = fail ] && ok || bad "the case with a cylinder beyond relief does not fail"
+
 check_report test_not_verified

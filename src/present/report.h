@@ -36,6 +36,9 @@ typedef struct {
     const sl_collective_t *collective;           /* the duty's load collective (may be NULL) */
     const sl_pose_t *pose;                       /* the machine at the governing instant (may be NULL) */
     const sl_hydraulics_t *hydraulics;           /* the cylinders (NULL when the case has none) */
+    const char *verdict;                         /* the run's verdict, as the analysis names it (run.h
+                                                    sl_run_verdict_name): "pass", "fail", "not verified",
+                                                    "not sized"; every presenter prints this one */
 } sl_report_t;
 
 /* Write the report to path (an output of report->outputs).  Returns SL_OK, SL_EIO or

@@ -602,19 +602,19 @@ static int page_verdict(doc_t *d)
     const sl_sizing_t *s = shown_candidate(in);
     double y = rpt_heading(d, MARGIN, "Bearing sizing: verdict");
     char line[600], name[96];
-    /* the run's other checks: the structural details and the cylinders */
-    int structure_ok = (!in->structure || in->structure->pass) && (!in->hydraulics || in->hydraulics->pass);
+    /* the run's verdict is the analysis' (in->verdict); the counts only say why */
+    int verdict_nv = strcmp(in->verdict, "not verified") == 0, structure_ok = strcmp(in->verdict, "fail") != 0;
     size_t cyl_nv = (in->hydraulics ? in->hydraulics->n_not_verified : 0) + /* the run's other checks: */
                     (in->structure ? in->structure->n_not_verified : 0);    /* never a pass */
     if (s) {
         rpt_escape(name, sizeof name, s->bearing->name);
-        if (in->chosen >= 0 && s->n_not_verified == 0 && cyl_nv > 0 && structure_ok)
+        if (in->chosen >= 0 && verdict_nv && s->n_not_verified == 0)
             snprintf(line, sizeof line, "<span foreground='#c0392b'><b>NOT VERIFIED</b></span>: bearing <b>%s</b>, %s, "
                      "D<sub>pw</sub> %.0f mm, passes every bearing check; %zu other check%s of the run could not be "
                      "made for lack of data (n/v below). Ratings: %s.", name,
                      sl_bearing_type_name(s->bearing->type), s->bearing->pitch_diameter * 1e3, cyl_nv,
                      cyl_nv == 1 ? "" : "s", s->ratings.basis);
-        else if (in->chosen >= 0 && s->n_not_verified > 0)
+        else if (in->chosen >= 0 && verdict_nv)
             snprintf(line, sizeof line, "<span foreground='#c0392b'><b>NOT VERIFIED</b></span>: bearing <b>%s</b>, %s, "
                      "D<sub>pw</sub> %.0f mm, passes every check that could be made; %zu could not be made for lack of "
                      "data (n/v below: the data the maker must supply), and no candidate with the data for every "
@@ -624,7 +624,9 @@ static int page_verdict(doc_t *d)
             snprintf(line, sizeof line, "<span foreground='%s'><b>%s</b></span>: bearing <b>%s</b>, %s, D<sub>pw</sub> %.0f mm, "
                      "passes every check%s. Ratings: %s.", structure_ok ? "#1a7f37" : "#c0392b",
                      structure_ok ? "PASS" : "FAIL", name, sl_bearing_type_name(s->bearing->type),
-                     s->bearing->pitch_diameter * 1e3, structure_ok ? "" : " of the bearing, but another check of the run fails",
+                     s->bearing->pitch_diameter * 1e3, structure_ok ? ""
+                     : s->n_not_verified ? " of the bearing that could be made (n/v below), but another check of the run fails"
+                     : " of the bearing, but another check of the run fails",
                      s->ratings.basis);
         else
             snprintf(line, sizeof line, "<span foreground='#c0392b'><b>FAIL</b></span>: no candidate passes every "
@@ -632,7 +634,7 @@ static int page_verdict(doc_t *d)
                      "checks; every page, table and file of this run shows the same candidate).", name);
     } else {
         snprintf(line, sizeof line, "<b>%s</b>: structural details only (no bearing to size).",
-                 !structure_ok ? "FAIL" : cyl_nv ? "NOT VERIFIED" : "PASS");
+                 !structure_ok ? "FAIL" : verdict_nv ? "NOT VERIFIED" : "PASS");
     }
     y += sl_text(d->cr, MARGIN, y, line, 9.0, SL_ALIGN_LEFT, PAGE_W - 2 * MARGIN) + 6.0;
     char fails[3000];
@@ -1002,21 +1004,21 @@ void rpt_verdict_line(const sl_report_t *in, char *buf, size_t size)
 
 static void verdict_headline(const sl_report_t *in, char *buf, size_t size)
 {
-    int structure_ok = (!in->structure || in->structure->pass) && (!in->hydraulics || in->hydraulics->pass);
+    /* the run's verdict is the analysis' (in->verdict); the counts only say why */
+    int verdict_nv = strcmp(in->verdict, "not verified") == 0, structure_ok = strcmp(in->verdict, "fail") != 0;
     if (in->n_sizing == 0 && !in->structure) {
         snprintf(buf, size, "Ring loads only: no bearing to size and no structural detail in the duty cycle.");
         return;
     }
     size_t cyl_nv = (in->hydraulics ? in->hydraulics->n_not_verified : 0) + /* the run's other checks: */
                     (in->structure ? in->structure->n_not_verified : 0);    /* never a pass */
-    if (in->n_sizing > 0 && in->chosen >= 0 && in->sizing[in->chosen].n_not_verified == 0 && cyl_nv > 0 &&
-        structure_ok) {
+    if (in->n_sizing > 0 && in->chosen >= 0 && verdict_nv && in->sizing[in->chosen].n_not_verified == 0) {
         char name[96];
         rpt_escape(name, sizeof name, in->sizing[in->chosen].bearing->name);
         snprintf(buf, size, "<span foreground='#c0392b'><b>NOT VERIFIED</b></span>: bearing <b>%s</b> passes every "
                  "bearing check; %zu other check%s of the run could not be made.", name, cyl_nv,
                  cyl_nv == 1 ? "" : "s");
-    } else if (in->n_sizing > 0 && in->chosen >= 0 && in->sizing[in->chosen].n_not_verified > 0) {
+    } else if (in->n_sizing > 0 && in->chosen >= 0 && verdict_nv) {
         char name[96];
         rpt_escape(name, sizeof name, in->sizing[in->chosen].bearing->name);
         snprintf(buf, size, "<span foreground='#c0392b'><b>NOT VERIFIED</b></span>: bearing <b>%s</b> passes every "
@@ -1027,13 +1029,14 @@ static void verdict_headline(const sl_report_t *in, char *buf, size_t size)
         rpt_escape(name, sizeof name, in->sizing[in->chosen].bearing->name);
         snprintf(buf, size, "<span foreground='%s'><b>%s</b></span>: bearing <b>%s</b> passes every bearing check%s%s.",
                  structure_ok ? "#1a7f37" : "#c0392b", structure_ok ? "PASS" : "FAIL", name,
-                 structure_ok ? "" : "; another check of the run fails",
+                 structure_ok ? "" : in->sizing[in->chosen].n_not_verified ? " that could be made; another check of the run fails"
+                 : "; another check of the run fails",
                  in->sizing[in->chosen].ratings.from_geometry ? " (pre-sizing: ratings from geometry)" : "");
     } else if (in->n_sizing > 0) {
         snprintf(buf, size, "<span foreground='#c0392b'><b>FAIL</b></span>: no candidate bearing passes every check.");
     } else {
         snprintf(buf, size, "<b>%s</b>: structural details of the ring.",
-                 !structure_ok ? "FAIL" : cyl_nv ? "NOT VERIFIED" : "PASS");
+                 !structure_ok ? "FAIL" : verdict_nv ? "NOT VERIFIED" : "PASS");
     }
 }
 

@@ -801,20 +801,11 @@ static void write_sizing(json_t *j, const sl_report_t *run)
     FILE *f = j->f;
     write_structure(j, run);
     write_cylinders(j, run);
-    int cylinders_ok = !run->hydraulics || run->hydraulics->pass; /* a cylinder beyond relief fails the verdict */
-    int cylinders_nv = (run->hydraulics && run->hydraulics->n_not_verified) || /* the run's other checks that */
-                       (run->structure && run->structure->n_not_verified); /* could not be made: never a pass */
-    if (run->n_sizing == 0) {
-        fprintf(f, "  \"verdict\": \"%s\",\n", !cylinders_ok ? "fail"
-                : run->structure ? (!run->structure->pass ? "fail" : cylinders_nv ? "not verified" : "pass")
-                : "not sized");
+    fprintf(f, "  \"verdict\": \"%s\",\n", run->verdict); /* the analysis' (sl_run_verdict_name) */
+    if (run->n_sizing == 0)
         return;
-    }
     const sl_dutycycle_t *dc = run->dutycycle;
-    int structure_ok = (!run->structure || run->structure->pass) && cylinders_ok;
-    const char *verdict = run->chosen < 0 || !structure_ok ? "fail"
-                          : run->sizing[run->chosen].n_not_verified || cylinders_nv ? "not verified" : "pass";
-    fprintf(f, "  \"verdict\": \"%s\",\n  \"chosen_bearing\": ", verdict);
+    fprintf(f, "  \"chosen_bearing\": ");
     if (run->chosen >= 0)
         json_string(j, run->sizing[run->chosen].bearing->name);
     else

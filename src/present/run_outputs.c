@@ -159,6 +159,7 @@ int sl_run_write(const sl_run_t *run, const sl_run_names_t *names, sl_outset_t *
                        .collective = run->collective.level ? &run->collective : NULL,
                        .pose = &run->pose};
     rep.hydraulics = run->hydraulics.n_cylinders ? &run->hydraulics : NULL;
+    rep.verdict = sl_run_verdict_name(run);
     int st = SL_OK;
     for (size_t c = 0; names->base && c < dc->n_cycles && st == SL_OK; c++) {
         if (run->cycle[c].n > SL_RUN_CSV_MAX_SAMPLES && !names->full_csv)

@@ -31,7 +31,8 @@ int main(void)
     }
     sl_outset_t *set = sl_outset_new(&d);
     sl_report_t rep = {.dutycycle = &dc, .cycle = &h, .input_name = "cases/salinic-digging.xml",
-                       .version = "bench", .date = 0, .chosen = -1, .shown = -1, .outputs = set};
+                       .version = "bench", .date = 0, .chosen = -1, .shown = -1, .outputs = set,
+                       .verdict = "not sized"};
     const char *path = "/tmp/slewlife_bench_report.pdf";
     double t0 = bench_now();
     int st = set ? sl_report_write(&rep, path, &d) : SL_ENOMEM;
