@@ -17,7 +17,8 @@
  *   sl_raceway_load_spread): never below any solve of the range; printed,
  *   its rise of p_max over the true rise against Cauchy-Schwarz's.
  *   sl_raceway_box_bound (the cells' bound): random boxes, their corners and random points inside
- *   each solved cold: never below any; the noisy history's samples dismissed by their cells.
+ *   each solved cold: never below any; the noisy history's samples dismissed by their cells, and by a
+ *   full table's (test_full_table).
  * With arguments CASE [N]: the same comparison printed for that case (N > 0: its computed cycles
  * resampled to N samples), the measurement behind the bound. */
 #include "raceway_pass.h"
@@ -547,6 +548,45 @@ static void test_ramp_history(void)
     remove(xml);
 }
 
+/* A FULL cell table (raceway_pass.h SL_RACEWAY_PASS_CELL_WINDOW): the noisy history with a table of
+ * FULL_SLOTS slots, a quarter of the cells its default table bounds, so that new cells replace old ones
+ * all along, against every sample solved (compare: the same governing samples and figures) and against
+ * the default table's run def (the same governing samples, their figures and the life bit for bit: a
+ * cell's bound only decides which samples are solved, every figure is a solved sample's own); more
+ * cells bounded than the table holds (replacements happened), more than a third of the samples
+ * dismissed by their cell (a table that makes no new cell once full dismissed 3205 of 32401, measured
+ * with 512 slots), and at most FULL_CELLS times the default table's cells bounded: the replacement
+ * policy's cost, measured (SL4P-700, 4140 cells by default): the least used 15945 (3.9 x), the window's
+ * first 19039 (4.6 x), the most used 20917 (5.1 x). */
+#define FULL_SLOTS 1024
+#define FULL_CELLS 4.3
+static void test_full_table(const char *xml, const sl_run_t *def)
+{
+    sl_raceway_pass_set_cell_slots(FULL_SLOTS);
+    expect(compare(xml, 0.0, 0) <= LIFE_BOUND, "a full cell table: the bucketed life within LIFE_BOUND (the noisy history)");
+    sl_run_t run;
+    double cpu;
+    if (compute(xml, 0.0, 0, &run, &cpu) == SL_OK) {
+        for (size_t b = 0; b < run.dc->n_bearings; b++) {
+            const sl_raceway_pass_t *p = def->sizing[b].raceway, *q = run.sizing[b].raceway;
+            if (!p || !q)
+                continue;
+            const sl_raceway_cycle_t *u = &p->cycle[0], *v = &q->cycle[0];
+            expect(u->governing.sample == v->governing.sample && u->governing.result.p_max == v->governing.result.p_max &&
+                   u->truncation.sample == v->truncation.sample && u->truncation.result.reach == v->truncation.result.reach &&
+                   p->l10r_hours == q->l10r_hours, "a full cell table: the default table's governing samples and figures");
+            printf("noisy history, %zu-slot cell table, %s: %zu dismissed by their cell (%zu cells bounded, %zu by "
+                   "default), %zu solved\n", (size_t)FULL_SLOTS, run.sizing[b].bearing->name, v->cell_dismissed,
+                   v->cells, u->cells, v->solved);
+            expect(v->cells > FULL_SLOTS, "a full cell table: more cells bounded than it holds");
+            expect(3 * v->cell_dismissed > v->samples, "a full cell table: more than a third of the samples dismissed");
+            expect((double)v->cells <= FULL_CELLS * (double)u->cells, "a full cell table: at most FULL_CELLS x the default's cells");
+        }
+        sl_run_clear(&run);
+    }
+    sl_raceway_pass_set_cell_slots(0);
+}
+
 /* The pass on a noisy history (the per-sample screen's case): cases/excavator-measured.csv, a
  * measured record with a load-measuring ring's noise, written 6 times over (32401 samples, 8 a
  * time bucket: bucketed), each copy's loads scaled by 1 - 0.003 k so that no load repeats; the
@@ -597,6 +637,8 @@ static void test_noisy_history(void)
             printf("noisy history, %s: %zu samples, %zu dismissed by their cell (%zu cells bounded), %zu solved\n",
                    run.sizing[0].bearing->name, cy->samples, cy->cell_dismissed, cy->cells, cy->solved);
         expect(cy && 2 * cy->cell_dismissed > cy->samples, "the cells dismiss more than half the samples");
+        if (cy)
+            test_full_table(xml, &run);
         sl_run_clear(&run);
     }
     remove(csv);

@@ -795,24 +795,33 @@ static void known_bounded(sl_raceway_stream_t *r, const struct sl_raceway_held *
 
 typedef struct {
     int key[5];                          /* level + 1 (0: an empty slot), the indices in Fa, Fr, M, Fr across */
-    int found;                           /* 1: b holds the cell's bound at fs x load */
-    int solved;                          /* 1: centre holds the displacement solved at its centre */
-    sl_raceway_near_t b;
+    unsigned uses;                       /* its lookups since made, on top of the table's base when made */
+    unsigned char found;                 /* 1: p_max and reach bound the cell's at fs x load */
+    unsigned char solved;                /* 1: centre holds the displacement solved at its centre */
+    double p_max, reach;                 /* the bound's (sl_raceway_near_t's; its q_max and radius not kept) */
     sl_raceway_displacement_t centre;    /* the start of its smaller cells' centre solves */
 } cell_t;
 
-#define CELL_ROOM (3 * SL_RACEWAY_PASS_CELLS / 4) /* the cells kept: the index at most 3/4 full */
 #define CELL_ZERO INT_MIN                /* the index of a zero Fr across: that side is the one value 0 */
 #define CELL_INDEX_MAX 1048576.0         /* |load / side| below 2^20: the index's rounding under 1e-9 of a side */
 #define CELL_WIDEN 1e-6                  /* of a side, each way: the box holds every load whose index is its */
 
+static size_t cell_slots_set;            /* sl_raceway_pass_set_cell_slots (0: SL_RACEWAY_PASS_CELLS) */
+
+void sl_raceway_pass_set_cell_slots(size_t slots)
+{
+    cell_slots_set = slots;
+}
+
 struct sl_raceway_cells {
-    size_t n;
+    size_t size;                                 /* slots, a power of two */
+    size_t window;                               /* a cell's slots: the window from its hash, at most size */
     double side[SL_RACEWAY_PASS_CELL_LEVELS][4]; /* each level's: dFa, dFr, dM, dFr across (raceway_pass.h) */
     double inv[SL_RACEWAY_PASS_CELL_LEVELS][4];  /* their inverses */
     cell_t *last[SL_RACEWAY_PASS_CELL_LEVELS];   /* each level's cell looked up last (NULL: none): a history
                                                     stays in a cell for some samples */
     int hint;                                    /* the level of the last sample's dismissal (-1: none) */
+    unsigned base;                               /* the uses of the last cell replaced: a new cell's start */
     cell_t *slot;
 };
 
@@ -821,6 +830,15 @@ static void cells_free(struct sl_raceway_cells *z)
     if (z)
         free(z->slot);
     free(z);
+}
+
+/* the table's slots: sl_raceway_pass_set_cell_slots's (a power of two, at least 1) or SL_RACEWAY_PASS_CELLS */
+static size_t cells_size(void)
+{
+    size_t n = 1;
+    while (n < cell_slots_set && n < SL_RACEWAY_PASS_CELLS)
+        n *= 2;
+    return cell_slots_set ? n : SL_RACEWAY_PASS_CELLS;
 }
 
 /* the grid at the bearing's load scale (raceway_pass.h): F0 = Z Qlim sin a0, Qlim = (p_lim / p_coef)^3 (p0 =
@@ -834,12 +852,15 @@ static struct sl_raceway_cells *cells_new(const sl_raceway_model_t *m)
     if (!(d_fa > 0.0) || !isfinite(d_fa))
         return NULL;
     struct sl_raceway_cells *z = calloc(1, sizeof *z);
-    if (z && !(z->slot = calloc(SL_RACEWAY_PASS_CELLS, sizeof *z->slot))) {
+    if (z) {
+        z->size = cells_size();
+        z->window = z->size < SL_RACEWAY_PASS_CELL_WINDOW ? z->size : SL_RACEWAY_PASS_CELL_WINDOW;
+        z->hint = -1;
+    }
+    if (z && !(z->slot = calloc(z->size, sizeof *z->slot))) {
         free(z);
         return NULL;
     }
-    if (z)
-        z->hint = -1;
     for (int l = 0; z && l < SL_RACEWAY_PASS_CELL_LEVELS; l++) { /* each level's sides half the last's */
         double d = ldexp(d_fa, -l), side[4] = {d, d * tan(a0) / 2.0, d * m->g.pitch_diameter / 4.0, d * tan(a0) / 2.0};
         for (int c = 0; c < 4; c++) {
@@ -860,14 +881,15 @@ static int cell_index(double v, double inv, int *i)
     return 1;
 }
 
-static size_t cell_hash(const int key[5])
+/* the first slot of a key's window (size - 1: the mask of a power of two) */
+static size_t cell_hash(const int key[5], size_t size)
 {
     unsigned long long x = 0;
     for (int c = 0; c < 5; c++) /* each index times an odd constant, then splitmix64's finalizer (known_hash's) */
         x = (x ^ (unsigned long long)(unsigned)key[c]) * 0x9E3779B97F4A7C15ULL;
     x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
     x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-    return (size_t)((x ^ (x >> 31)) & (SL_RACEWAY_PASS_CELLS - 1));
+    return (size_t)((x ^ (x >> 31)) & (size - 1));
 }
 
 /* the box of a cell's working loads, widened by CELL_WIDEN of a side each way, times fs (fs > 0: the
@@ -889,10 +911,26 @@ static void cell_box(const sl_raceway_stream_t *r, const double side[4], const i
     *hi = sl_raceway_pass_factored(&b, r->factor);
 }
 
+/* the slot a new cell takes in the window from slot `at`: an empty one, else the least used (the first of
+ * equals), whose uses become the table's base (raceway_pass.h: LFU with dynamic aging) */
+static cell_t *cell_victim(struct sl_raceway_cells *z, size_t at)
+{
+    cell_t *v = NULL;
+    for (size_t n = 0; n < z->window; n++) {
+        cell_t *e = &z->slot[(at + n) & (z->size - 1)];
+        if (e->key[0] == 0)
+            return e;
+        if (!v || e->uses < v->uses)
+            v = e;
+    }
+    z->base = v->uses;
+    return v;
+}
+
 /* the cell of working load f at a level (its sides halved `level` times), found or (make) made with its
- * bound while there is room, its centre solved from the centre of the cell of the level above it (the one
- * looked up last there: the walk of cell_dismissed goes down from level 0); without make only one made
- * before; NULL: none */
+ * bound, in an empty slot of its window or in place of the window's least used cell; its centre solved
+ * from the centre of the cell of the level above it (the one looked up last there: the walk of
+ * cell_dismissed goes down from level 0); without make only one made before; NULL: none */
 static cell_t *cell_entry(sl_raceway_stream_t *r, const sl_raceway_load_t *f, int level, int make)
 {
     struct sl_raceway_cells *z = r->cells;
@@ -904,28 +942,47 @@ static cell_t *cell_entry(sl_raceway_stream_t *r, const sl_raceway_load_t *f, in
         else if (!cell_index(v[c], z->inv[level][c], &key[c + 1]))
             return NULL;
     }
-    if (z->last[level] && memcmp(z->last[level]->key, key, sizeof key) == 0)
-        return z->last[level];
-    size_t mask = SL_RACEWAY_PASS_CELLS - 1;
-    for (size_t n = 0, at = cell_hash(key); n < SL_RACEWAY_PASS_CELLS; n++, at = (at + 1) & mask) {
-        cell_t *e = &z->slot[at]; /* linear probing */
-        if (e->key[0] == 0) {
-            if (!make || z->n >= CELL_ROOM)
-                return NULL;
-            sl_raceway_load_t lo, hi;
-            cell_box(r, z->side[level], key, &lo, &hi);
-            memcpy(e->key, key, sizeof key);
-            const cell_t *up = level > 0 ? z->last[level - 1] : NULL;
-            e->found = sl_raceway_box_bound(&r->p->model, &lo, &hi, up && up->solved ? &up->centre : NULL,
-                                            &e->centre, &e->solved, &e->b);
-            z->n++;
-            r->cy->cells++;
+    cell_t *e = z->last[level];
+    if (e && memcmp(e->key, key, sizeof key) == 0) {
+        e->uses += e->uses < UINT_MAX;
+        return e;
+    }
+    size_t at = cell_hash(key, z->size);
+    for (size_t n = 0; n < z->window; n++) { /* a slot once taken stays taken: a cell lies before the first empty */
+        e = &z->slot[(at + n) & (z->size - 1)];
+        if (e->key[0] == 0)
+            break;
+        if (memcmp(e->key, key, sizeof key) == 0) {
+            e->uses += e->uses < UINT_MAX;
             return z->last[level] = e;
         }
-        if (memcmp(e->key, key, sizeof key) == 0)
-            return z->last[level] = e;
     }
-    return NULL;
+    if (!make)
+        return NULL;
+    const cell_t *up = level > 0 ? z->last[level - 1] : NULL;
+    sl_raceway_displacement_t start = up && up->solved ? up->centre : (sl_raceway_displacement_t){0};
+    int warm = up && up->solved; /* copied: the new cell may take the slot of the one above */
+    sl_raceway_load_t lo, hi;
+    sl_raceway_near_t b;
+    int solved = 0;
+    cell_box(r, z->side[level], key, &lo, &hi);
+    e = cell_victim(z, at); /* a z->last[] on it: its key is the new cell's, compared before use */
+    memcpy(e->key, key, sizeof key);
+    e->found = (unsigned char)(sl_raceway_box_bound(&r->p->model, &lo, &hi, warm ? &start : NULL, &e->centre, &solved,
+                                                    &b) != 0);
+    e->solved = (unsigned char)(solved != 0);
+    e->p_max = b.p_max;
+    e->reach = b.reach;
+    e->uses = z->base + (z->base < UINT_MAX);
+    r->cy->cells++;
+    return z->last[level] = e;
+}
+
+/* the cell's bound below the maxima so far (below_maxima of its p_max and reach) */
+static int cell_below(const sl_raceway_stream_t *r, const cell_t *e)
+{
+    sl_raceway_near_t b = {0.0, 0.0, e->p_max, e->reach};
+    return e->found && below_maxima(r, &b);
 }
 
 /* 1 when working load f lies in a cell whose bound is below the maxima so far (below_maxima): the
@@ -936,12 +993,12 @@ static int cell_dismissed(sl_raceway_stream_t *r, const sl_raceway_load_t *f)
         return 0;
     struct sl_raceway_cells *z = r->cells;
     const cell_t *e = z->hint >= 0 ? cell_entry(r, f, z->hint, 0) : NULL; /* the last dismissal's level first */
-    if (e && e->found && below_maxima(r, &e->b))
+    if (e && cell_below(r, e))
         return 1;
     for (int level = 0; level < SL_RACEWAY_PASS_CELL_LEVELS; level++) {
         if (!(e = cell_entry(r, f, level, 1)))
             return 0;
-        if (e->found && below_maxima(r, &e->b)) {
+        if (cell_below(r, e)) {
             z->hint = level;
             return 1;
         }

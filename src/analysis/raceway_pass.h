@@ -142,8 +142,17 @@ typedef struct sl_raceway_stream {
  * dismissed the last sample tried first).  A cell's bound is valid for its whole box whatever solve
  * its centre starts from (the centre of the cell above it: fewer iterations), the maxima only rise: a
  * dismissed sample is below the cycle's maxima, and every figure is still a solved sample's own.
- * Each stream keeps at most 3/4 of SL_RACEWAY_PASS_CELLS cells (then no new one: its samples go to
- * the buckets' screens), 7 MB.  Measured on measured_h5gen --synthetic-nonrep, 10^6 samples, the
+ * Each stream keeps SL_RACEWAY_PASS_CELLS cells at most, 88 bytes each (5.8 MB), whatever the length: a
+ * cell lies in one of the SL_RACEWAY_PASS_CELL_WINDOW slots from its hash, and a new cell whose window is
+ * full takes the place of the window's least used one: LFU with dynamic aging (Arlitt, Cherkasova et al.,
+ * "Evaluating content management techniques for Web proxy caches", 2000): a cell's uses are its lookups
+ * plus, when made, the uses of the last cell replaced, so that a cell used much but long ago gives way.
+ * Measured with 4096 slots on the non-repeating 10^6 history (test_raceway_bucket CASE 0 x), cells bounded
+ * for SL4P-700 / SL4P-1600 and CPU: 65536 slots 10087 / 16556 6.9 s; LFU with aging 13288 / 23656 6.6 s;
+ * LFU alone 15505 / 24301 6.4 s; LFU halving the window's others at each replacement 14236 / 27034 7.9 s;
+ * the window's first 93024 / 71236 19 s; the most used 278960 / 246003 67 s; no new cell once full (the
+ * pass before) 2569 / 1722 cells, 525260 / 447322 samples dismissed of 995846 / 995868, 49 s.  A cell dropped is only bounded again when a sample
+ * comes back to it: the cells are a cache, the dismissal of a sample never depends on what was kept.  Measured on measured_h5gen --synthetic-nonrep, 10^6 samples, the
  * shipped catalogue's 8 candidates (test_raceway_bucket CASE 0 x prints it): L = 64 and 4 levels
  * dismissed 0 to 99.6 % of the samples by candidate (none for the largest), L = 256 and 5 levels
  * 97.7 to 99.6 %, 9 levels or more 99.6 % for every candidate (the rest: the buckets' solved
@@ -153,7 +162,11 @@ typedef struct sl_raceway_stream {
 #define SL_RACEWAY_PASS_CELL_LEVELS 12
 #define SL_RACEWAY_PASS_CELL_DIRECT 16 /* at most this many of a bucket's samples left by the cells: each solved (a
                                          bound of each costs about a solve and mostly reaches the maxima there) */
-#define SL_RACEWAY_PASS_CELLS 65536 /* slots, a power of two; 3/4 of them kept at most */
+#define SL_RACEWAY_PASS_CELLS 65536 /* slots, a power of two */
+#define SL_RACEWAY_PASS_CELL_WINDOW 8 /* a cell's slots: its hash's and the 7 after it */
+/* slots > 0: the cell tables of the streams made from now on have that many slots (to the power of two at or
+ * above it, at most SL_RACEWAY_PASS_CELLS: a full table, tests only); 0: SL_RACEWAY_PASS_CELLS.  Process-wide. */
+void sl_raceway_pass_set_cell_slots(size_t slots);
 /* The cells of a bucketed stream (raceway_pass.c). */
 struct sl_raceway_cells;
 

@@ -11,19 +11,17 @@
  * run instead and named so (measured_1e8, ...).  SLEWLIFE_BENCH_SKIP_1E9=1 in the environment
  * leaves it out.  These long lines run with SLEWLIFE_BENCH_FULL=1 only: by default (make bench
  * within 10 minutes) the pieces and the whole run go on 10^7 samples (measured_raceways_1e7 on
- * the repeating cycle; measured_nonrep_1e6 (1e7 with SLEWLIFE_BENCH_FULL=1) on
- * measured_h5gen --synthetic-nonrep, the cycle with
+ * the repeating cycle; measured_nonrep_1e7 on measured_h5gen --synthetic-nonrep, the cycle with
  * slow drifts and a measuring ring's noise so that no load repeats and the bucketed raceway
  * pass's table of known loads does not hit, as on a real record; and measured_1e9 as the
- * latter's linear extrapolation, said so in the line; the 10^9 run is non-repeating too;
- * SLEWLIFE_BENCH_NONREP_E=E runs measured_nonrep_1eE instead, E from 5 to 8).  On the non-repeating history
- * the raceway pass's bucket bounds dismiss few samples: measured side by side at load average
- * 14 on the 2 cores, 10^7 repeating samples took 17.0 s CPU, 5 10^5 non-repeating ones 98 s
- * (196 us a sample) and 10^7 of them more than 1244 s (stopped unfinished): hence 10^6 by
- * default, some 200 s of CPU, so that make bench stays within its 10 minutes.  10^7 is above
- * SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no full-rate loads CSV is written; a 10^6-sample run
- * writes it, and with the fixed costs over fewer samples took 2.7 us CPU a sample against
- * 1.2 us at 10^7, measured side by side.
+ * latter's linear extrapolation from 10^7, said so in the line; the 10^9 run is non-repeating too;
+ * SLEWLIFE_BENCH_NONREP_E=E runs measured_nonrep_1eE instead, E from 5 to 8).  On the non-repeating
+ * history the raceway pass's cells of load space (raceway_pass.h SL_RACEWAY_PASS_CELLS) dismiss 99.96 %
+ * of the samples, so the cost a sample falls with the length: measured side by side (`slewlife run`,
+ * load average 4), 10^6 samples 8.2 s CPU, 10^7 37.6 s (3.8 us a sample), 10^8 NONREP8 (the cell
+ * tables full from some 10^7 on, a new cell replacing the least used one: raceway_pass.h), so that the
+ * extrapolation from 10^7 is a bound, as long as the tables keep their hit rate.  10^7 is above
+ * SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no full-rate loads CSV is written.
  * First: hdf5_read (MB/s of the file's data through our reader, every row checked and made a
  * kernel sample, no sink) beside hdf5_library_read (the library's own hyperslab read of the
  * same 10^7-sample file into doubles) and hdf5_read_ratio (our reader's libhdf5 calls run in a
@@ -381,16 +379,16 @@ int main(int argc, char **argv)
         return 4;
     /* the same on a history that never repeats a load (--synthetic-nonrep: drifts and noise), so
      * that the bucketed raceway pass's table of known loads does not hit, as on a real record */
-    const char *ne = getenv("SLEWLIFE_BENCH_NONREP_E"); /* 10^6 samples unless told (5 to 8; 10^7 with FULL) */
-    int e_nonrep = ne ? atoi(ne) : is_full ? 7 : 6;
+    const char *ne = getenv("SLEWLIFE_BENCH_NONREP_E"); /* 10^7 samples unless told (5 to 8) */
+    int e_nonrep = ne ? atoi(ne) : 7;
     char nonrep[32];
     snprintf(nonrep, sizeof nonrep, "measured_nonrep_1e%d", e_nonrep);
     if (e_nonrep < 5 || e_nonrep > 8 || run_case(gen, "--synthetic-nonrep", pow10_of(e_nonrep), nonrep, &cpu) != 0)
         return 4;
     if (!is_full) { /* make bench: 10^9 extrapolated from the non-repeating run */
-        printf("measured_1e9: scaled to %s (non-repeating history), CPU extrapolated linearly "
-               "%.0f s (%.0f ns a sample; SLEWLIFE_BENCH_FULL=1 runs 1e9)\n", nonrep, cpu * pow10_of(9 - e_nonrep),
-               cpu / pow10_of(e_nonrep) * 1e9);
+        printf("measured_1e9: scaled to %s (non-repeating history), CPU extrapolated linearly from 1e%d "
+               "%.0f s (%.0f ns a sample; SLEWLIFE_BENCH_FULL=1 runs 1e9)\n", nonrep, e_nonrep,
+               cpu * pow10_of(9 - e_nonrep), cpu / pow10_of(e_nonrep) * 1e9);
         return 0;
     }
     const char *skip = getenv("SLEWLIFE_BENCH_SKIP_1E9");
