@@ -18,10 +18,12 @@
  * SLEWLIFE_BENCH_NONREP_E=E runs measured_nonrep_1eE instead, E from 5 to 8).  On the non-repeating
  * history the raceway pass's cells of load space (raceway_pass.h SL_RACEWAY_PASS_CELLS) dismiss 99.96 %
  * of the samples, so the cost a sample falls with the length: measured side by side (`slewlife run`,
- * load average 4), 10^6 samples 8.2 s CPU, 10^7 37.6 s (3.8 us a sample), 10^8 NONREP8 (the cell
- * tables full from some 10^7 on, a new cell replacing the least used one: raceway_pass.h), so that the
- * extrapolation from 10^7 is a bound, as long as the tables keep their hit rate.  10^7 is above
- * SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no full-rate loads CSV is written.
+ * load average 4), 10^6 samples 8.2 s CPU (134 MB peak RSS), 10^7 37.6 s (3.8 us a sample, 175 MB),
+ * and once 10^8 306 s (3.1 us a sample, 667 MB; the cell tables full from some 10^7 on, a new cell
+ * replacing the least used one: raceway_pass.h), so the extrapolation from 10^7 is on the safe side
+ * as long as the tables keep their hit rate.  The RSS grows with the length: every turning point of M
+ * is kept for the spectrum (analysis.c add_reversal), some 5 bytes a sample of this history.  10^7 is
+ * above SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no full-rate loads CSV is written.
  * First: hdf5_read (MB/s of the file's data through our reader, every row checked and made a
  * kernel sample, no sink) beside hdf5_library_read (the library's own hyperslab read of the
  * same 10^7-sample file into doubles) and hdf5_read_ratio (our reader's libhdf5 calls run in a
