@@ -592,16 +592,18 @@ static void test_full_table(const char *xml, const sl_run_t *def)
  * time bucket: bucketed), each copy's loads scaled by 1 - 0.003 k so that no load repeats; the
  * bucketed pass against every sample solved (compare: the same governing samples and figures, the
  * case-core check) and fewer than half its solves for the largest candidate. */
-static void test_noisy_history(void)
+/* cases/excavator-measured.csv written `copies` times over into csv, copy k's loads scaled by
+ * 1 - step k, each copy's time and slew after the last's; its rows into *rows, its end time into *t_end;
+ * 1 when written */
+static int write_history(const char *csv, int copies, double step, size_t *rows_out, double *t_end_out)
 {
-    const char *csv = "/tmp/slewlife_test_raceway_bucket_noisy.csv", *xml = "/tmp/slewlife_test_raceway_bucket_noisy.xml";
     FILE *in = fopen("cases/excavator-measured.csv", "r"), *out = fopen(csv, "w");
     char line[1024];
     double t_end = 0.0, q_end = 0.0;
     size_t rows = 0;
-    for (int k = 0; in && out && k < 6; k++) {
+    for (int k = 0; in && out && k < copies; k++) {
         rewind(in);
-        double t0 = t_end, q0 = q_end, f = 1.0 - 0.003 * k;
+        double t0 = t_end, q0 = q_end, f = 1.0 - step * k;
         while (fgets(line, sizeof line, in)) {
             double t, fa, fr, mm, psi, slew;
             if (sscanf(line, "%lf,%lf,%lf,%lf,%lf,%lf", &t, &fa, &fr, &mm, &psi, &slew) != 6) {
@@ -622,6 +624,17 @@ static void test_noisy_history(void)
         fclose(in);
     if (out && fclose(out) != 0)
         ok = 0;
+    *rows_out = rows;
+    *t_end_out = t_end;
+    return ok;
+}
+
+static void test_noisy_history(void)
+{
+    const char *csv = "/tmp/slewlife_test_raceway_bucket_noisy.csv", *xml = "/tmp/slewlife_test_raceway_bucket_noisy.xml";
+    size_t rows;
+    double t_end;
+    int ok = write_history(csv, 6, 0.003, &rows, &t_end);
     ok = ok && write_case_on(csv, xml, t_end);
     expect(ok, "the noisy history written");
     if (ok)

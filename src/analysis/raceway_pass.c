@@ -985,25 +985,27 @@ static int cell_below(const sl_raceway_stream_t *r, const cell_t *e)
     return e->found && below_maxima(r, &b);
 }
 
-/* 1 when working load f lies in a cell whose bound is below the maxima so far (below_maxima): the
- * coarsest cell first, then the cells of half its side, to SL_RACEWAY_PASS_CELL_LEVELS */
-static int cell_dismissed(sl_raceway_stream_t *r, const sl_raceway_load_t *f)
+/* 1 when working load f lies in a cell whose bound is below the maxima so far (below_maxima), that
+ * bound into *b: the coarsest cell first, then the cells of half its side, to SL_RACEWAY_PASS_CELL_LEVELS */
+static int cell_dismissed(sl_raceway_stream_t *r, const sl_raceway_load_t *f, sl_raceway_near_t *b)
 {
     if (!r->cy->governing.valid || (!r->cells && !(r->cells = cells_new(&r->p->model))))
         return 0;
     struct sl_raceway_cells *z = r->cells;
     const cell_t *e = z->hint >= 0 ? cell_entry(r, f, z->hint, 0) : NULL; /* the last dismissal's level first */
-    if (e && cell_below(r, e))
-        return 1;
-    for (int level = 0; level < SL_RACEWAY_PASS_CELL_LEVELS; level++) {
-        if (!(e = cell_entry(r, f, level, 1)))
-            return 0;
-        if (cell_below(r, e)) {
-            z->hint = level;
-            return 1;
+    int level = z->hint;
+    if (!e || !cell_below(r, e))
+        for (level = 0; level < SL_RACEWAY_PASS_CELL_LEVELS; level++) {
+            if (!(e = cell_entry(r, f, level, 1)))
+                return 0;
+            if (cell_below(r, e))
+                break;
         }
-    }
-    return 0;
+    if (level >= SL_RACEWAY_PASS_CELL_LEVELS)
+        return 0;
+    z->hint = level;
+    *b = (sl_raceway_near_t){0.0, 0.0, e->p_max, e->reach};
+    return 1;
 }
 
 /* the held samples of h (its representative aside) in a cell below the maxima so far left out, the others
@@ -1011,9 +1013,13 @@ static int cell_dismissed(sl_raceway_stream_t *r, const sl_raceway_load_t *f)
 static void held_cells(sl_raceway_stream_t *r, struct sl_raceway_held *h)
 {
     size_t kept = 0, rep = h->rep;
+    sl_raceway_near_t b;
     for (size_t i = 0; i < h->n; i++) {
-        if (i != rep && cell_dismissed(r, &h->load[i])) {
+        if (i != rep && known_below(r, h, i)) /* seen before (a repeating history): a hash, not a cell */
+            continue;
+        if (i != rep && cell_dismissed(r, &h->load[i], &b)) {
             r->cy->cell_dismissed++;
+            known_bounded(r, h, i, i + 1, &b); /* its load known below the cell's bound: the next time a hash */
             continue;
         }
         if (i == rep)
@@ -1199,6 +1205,10 @@ static void held_close(sl_raceway_stream_t *r)
     size_t k = h->s[h->rep].k;
     sl_trace_put(&cy->p_max, 0, k, h->s[h->rep].t, res.p_max, h->k0 % cy->p_max.per_bucket == 0);
     cycle_candidate(r, h->s[h->rep].phase, h->s[h->rep].t, &h->load[h->rep], k, &res); /* its frame: held_solve's */
+    if (h->n <= 1 || known_range(r, h, 0, h->n)) { /* every load seen before, below the maxima: a repeating history's */
+        h->n = 0;                                   /* bucket, before its cells are looked up (a hash each, not a cell) */
+        return;
+    }
     held_cells(r, h);
     if (h->n > 1 && h->n <= SL_RACEWAY_PASS_CELL_DIRECT + 1 && !known_range(r, h, 0, h->n)) { /* a few left: solved */
         for (size_t i = 0; i < h->n; i++) {
