@@ -23,33 +23,7 @@ PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
 # matrix BOLTS FILE: the ring's stiffness with a block of BOLTS bolts (0: none)
 matrix() {
-  "$PY" - "$1" "$2" <<'PY'
-import math, sys
-nb, path = int(sys.argv[1]), sys.argv[2]
-n = 96
-th = [360.0 * j / n for j in range(n)]
-k = [1e5 * (1 + 0.6 * math.cos(math.radians(12 * t))) for t in th]
-rows = []
-for i in range(n):
-    r = [0.0] * n
-    r[i] = k[i] + 2 * 2e5
-    r[(i + 1) % n] -= 2e5
-    r[(i - 1) % n] -= 2e5
-    rows.append(r)
-out = ["nodes %d" % n, " ".join("%.6f" % t for t in th)] + [" ".join("%.9g" % v for v in r) for r in rows]
-if nb:
-    step = 360.0 / nb
-    ang = [step / 2 + step * b for b in range(nb)]
-    infl = [[0.0] * n for _ in range(nb)]
-    for j, t in enumerate(th):
-        x = (t - step / 2) / step  # position between bolts
-        lo = math.floor(x)
-        u = x - lo
-        infl[lo % nb][j] += 1 - u
-        infl[(lo + 1) % nb][j] += u
-    out += ["bolts %d" % nb, " ".join("%.6f" % a for a in ang)] + [" ".join("%.9g" % v for v in r) for r in infl]
-open(path, "w").write("\n".join(out) + "\n")
-PY
+  "$PY" tests/condensed_matrix.py "$1" "$2"
 }
 matrix 24 "$T/block.txt" && matrix 0 "$T/none.txt" && matrix 12 "$T/twelve.txt" && ok || bad "the matrices were not made"
 # case NAME MATRIX: the working cycle's bearing replaced by the condensed ring's, a load case added

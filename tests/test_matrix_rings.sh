@@ -31,31 +31,7 @@ mkdir -p "$W"
 
 # ---- the cases --------------------------------------------------------------------------------
 # the condensed ring's stiffness with its bolt block: test_condensed_bolts.sh's matrix 24
-"$PY" - "$W/block.txt" <<'PY' && ok || bad "the condensed matrix was not made"
-import math, sys
-n, nb = 96, 24
-th = [360.0 * j / n for j in range(n)]
-k = [1e5 * (1 + 0.6 * math.cos(math.radians(12 * t))) for t in th]
-rows = []
-for i in range(n):
-    r = [0.0] * n
-    r[i] = k[i] + 2 * 2e5
-    r[(i + 1) % n] -= 2e5
-    r[(i - 1) % n] -= 2e5
-    rows.append(r)
-out = ["nodes %d" % n, " ".join("%.6f" % t for t in th)] + [" ".join("%.9g" % v for v in r) for r in rows]
-step = 360.0 / nb
-ang = [step / 2 + step * b for b in range(nb)]
-infl = [[0.0] * n for _ in range(nb)]
-for j, t in enumerate(th):
-    x = (t - step / 2) / step
-    lo = math.floor(x)
-    u = x - lo
-    infl[lo % nb][j] += 1 - u
-    infl[(lo + 1) % nb][j] += u
-out += ["bolts %d" % nb, " ".join("%.6f" % a for a in ang)] + [" ".join("%.9g" % v for v in r) for r in infl]
-open(sys.argv[1], "w").write("\n".join(out) + "\n")
-PY
+"$PY" tests/condensed_matrix.py 24 "$W/block.txt" && ok || bad "the condensed matrix was not made"
 awk '/^#/ || /^[a-z]/ { print; next } { if (k++ % 5 == 0) print }' cases/excavator-measured.csv > "$W/excavator-measured.csv"
 # case CYCLE STRUCTURE FILE: the cycle's case with its candidates replaced by the one bearing RACE
 case_of() {

@@ -357,11 +357,16 @@ int sl_run_verdict(const sl_run_t *run)
     return SL_OK;
 }
 
+size_t sl_run_others_not_verified(const sl_run_t *run)
+{
+    return run->hydraulics.n_not_verified + (run->has_structure ? run->structure.n_not_verified : 0);
+}
+
 const char *sl_run_verdict_name(const sl_run_t *run)
 {
     int structure_ok = !run->has_structure || run->structure.pass;
     int others_ok = structure_ok && run->hydraulics.pass; /* a cylinder beyond relief fails */
-    int others_nv = run->hydraulics.n_not_verified || (run->has_structure && run->structure.n_not_verified);
+    int others_nv = sl_run_others_not_verified(run) > 0;
     if (!run->sizing)
         return !run->hydraulics.pass ? "fail"
                : run->has_structure ? (!structure_ok ? "fail" : others_nv ? "not verified" : "pass") : "not sized";

@@ -91,6 +91,10 @@ int sl_run_verdict(const sl_run_t *run);
  * structure's and cylinders' verdict, or "not sized".  "pass" exactly when sl_run_verdict is SL_OK. */
 const char *sl_run_verdict_name(const sl_run_t *run);
 
+/* The checks beside the bearing's that could not be made for lack of data: the cylinders' and the
+ * structural details' (never a pass: they make the verdict "not verified"). */
+size_t sl_run_others_not_verified(const sl_run_t *run);
+
 /* Release what a run owns.  A zeroed run is a no-op. */
 void sl_run_clear(sl_run_t *run);
 

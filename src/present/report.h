@@ -39,6 +39,8 @@ typedef struct {
     const char *verdict;                         /* the run's verdict, as the analysis names it (run.h
                                                     sl_run_verdict_name): "pass", "fail", "not verified",
                                                     "not sized"; every presenter prints this one */
+    size_t others_not_verified;                  /* the cylinders' and details' checks that could not be made
+                                                    (sl_run_others_not_verified) */
 } sl_report_t;
 
 /* Write the report to path (an output of report->outputs).  Returns SL_OK, SL_EIO or

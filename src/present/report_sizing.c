@@ -604,8 +604,7 @@ static int page_verdict(doc_t *d)
     char line[600], name[96];
     /* the run's verdict is the analysis' (in->verdict); the counts only say why */
     int verdict_nv = strcmp(in->verdict, "not verified") == 0, structure_ok = strcmp(in->verdict, "fail") != 0;
-    size_t cyl_nv = (in->hydraulics ? in->hydraulics->n_not_verified : 0) + /* the run's other checks: */
-                    (in->structure ? in->structure->n_not_verified : 0);    /* never a pass */
+    size_t cyl_nv = in->others_not_verified; /* the run's other checks: never a pass */
     if (s) {
         rpt_escape(name, sizeof name, s->bearing->name);
         if (in->chosen >= 0 && verdict_nv && s->n_not_verified == 0)
@@ -1010,8 +1009,7 @@ static void verdict_headline(const sl_report_t *in, char *buf, size_t size)
         snprintf(buf, size, "Ring loads only: no bearing to size and no structural detail in the duty cycle.");
         return;
     }
-    size_t cyl_nv = (in->hydraulics ? in->hydraulics->n_not_verified : 0) + /* the run's other checks: */
-                    (in->structure ? in->structure->n_not_verified : 0);    /* never a pass */
+    size_t cyl_nv = in->others_not_verified; /* the run's other checks: never a pass */
     if (in->n_sizing > 0 && in->chosen >= 0 && verdict_nv && in->sizing[in->chosen].n_not_verified == 0) {
         char name[96];
         rpt_escape(name, sizeof name, in->sizing[in->chosen].bearing->name);

@@ -160,6 +160,7 @@ int sl_run_write(const sl_run_t *run, const sl_run_names_t *names, sl_outset_t *
                        .pose = &run->pose};
     rep.hydraulics = run->hydraulics.n_cylinders ? &run->hydraulics : NULL;
     rep.verdict = sl_run_verdict_name(run);
+    rep.others_not_verified = sl_run_others_not_verified(run);
     int st = SL_OK;
     for (size_t c = 0; names->base && c < dc->n_cycles && st == SL_OK; c++) {
         if (run->cycle[c].n > SL_RUN_CSV_MAX_SAMPLES && !names->full_csv)
