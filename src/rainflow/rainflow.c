@@ -20,6 +20,17 @@
 #define GUARD 8        /* slots below the stack, so the closing loop may always read 7 below the top */
 #define CYCLE_BUF 1024 /* cycles closed while streaming, binned in batches */
 
+/* The counting path (feed_block, push_reversals, flush_cycles) is compiled twice from one body:
+ * for any x86-64 (SSE2), and for AVX, taken at run time when the CPU has it (sl_rainflow_new).
+ * The same IEEE 754 operations in both (AVX without FMA), so the same bits; AVX's three-operand
+ * forms spare the register copies that SSE2's two-operand ones need in the closing loop (issue
+ * 25, CPU time interleaved: the closing loop and its binning ~10 % faster on white noise,
+ * ~15 % on a random walk).  Elsewhere only the portable path is built. */
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(SL_RAINFLOW_PORTABLE_ONLY)
+#define WIDE_PATH 1
+#define WIDE_TARGET __attribute__((target("avx")))
+#endif
+
 struct sl_rainflow {
     sl_rainflow_options_t opt;
     sl_rainflow_stats_t stats;
@@ -50,6 +61,7 @@ struct sl_rainflow {
     size_t n_cycles, cap_cycles;
     int finished;
     int failed;           /* an allocation failed while counting */
+    int wide;             /* the CPU runs the AVX build of the counting path */
 };
 
 sl_rainflow_options_t sl_rainflow_default_options(void)
@@ -86,6 +98,9 @@ sl_rainflow_t *sl_rainflow_new(const sl_rainflow_options_t *options, int *status
     if (rf) {
         rf->opt = o;
         rf->next_index = o.first_index;
+#ifdef WIDE_PATH
+        rf->wide = __builtin_cpu_supports("avx");
+#endif
         rf->scap = 64;
         rf->sv = calloc(rf->scap + GUARD, sizeof *rf->sv);
         rf->si = calloc(rf->scap + GUARD, sizeof *rf->si);
@@ -201,7 +216,7 @@ static int stack_reserve(sl_rainflow_t *rf, size_t extra)
 }
 
 /* Bin and hand on the full cycles closed while streaming (the fast path of emit). */
-static void flush_cycles(sl_rainflow_t *rf)
+static inline __attribute__((always_inline)) void flush_cycles_body(sl_rainflow_t *rf)
 {
     size_t nc = rf->nc;
     rf->nc = 0;
@@ -236,6 +251,22 @@ static void flush_cycles(sl_rainflow_t *rf)
     }
     rf->stats.max_range = max_range;
     rf->stats.full_cycles += (double)nc;
+}
+
+static void flush_cycles_portable(sl_rainflow_t *rf) { flush_cycles_body(rf); }
+#ifdef WIDE_PATH
+WIDE_TARGET static void flush_cycles_wide(sl_rainflow_t *rf) { flush_cycles_body(rf); }
+#endif
+
+static void flush_cycles(sl_rainflow_t *rf)
+{
+#ifdef WIDE_PATH
+    if (rf->wide) {
+        flush_cycles_wide(rf);
+        return;
+    }
+#endif
+    flush_cycles_portable(rf);
 }
 
 /* mask ? a : b, for a mask of all ones or all zeros: bit operations, which the compiler does
@@ -345,7 +376,8 @@ static inline __attribute__((always_inline)) void close_loop(sl_rainflow_t *rf, 
 
 /* Push reversals onto the residue stack, closing cycles by the four-point rule (close_loop),
  * in pieces of BLOCK. */
-static int push_reversals(sl_rainflow_t *rf, const double *v, const uint64_t *at, size_t n)
+static inline __attribute__((always_inline)) int push_reversals_body(sl_rainflow_t *rf, const double *v,
+                                                                     const uint64_t *at, size_t n)
 {
     if (n == 0)
         return SL_RAINFLOW_OK;
@@ -369,11 +401,31 @@ static int push_reversals(sl_rainflow_t *rf, const double *v, const uint64_t *at
     return SL_RAINFLOW_OK;
 }
 
+static int push_reversals_portable(sl_rainflow_t *rf, const double *v, const uint64_t *at, size_t n)
+{
+    return push_reversals_body(rf, v, at, n);
+}
+#ifdef WIDE_PATH
+WIDE_TARGET static int push_reversals_wide(sl_rainflow_t *rf, const double *v, const uint64_t *at, size_t n)
+{
+    return push_reversals_body(rf, v, at, n);
+}
+#endif
+
+static int push_reversals(sl_rainflow_t *rf, const double *v, const uint64_t *at, size_t n)
+{
+#ifdef WIDE_PATH
+    if (rf->wide)
+        return push_reversals_wide(rf, v, at, n);
+#endif
+    return push_reversals_portable(rf, v, at, n);
+}
+
 /* Turning points of a block without plateaus (no two equal consecutive samples, the pending
  * extreme then being the last sample): sample j is a reversal when the differences into and
  * out of it have opposite signs, a test with no dependency from one sample to the next.
  * Returns (size_t)-1, having changed nothing, when the block has a plateau. */
-static size_t turning_points_plain(sl_rainflow_t *rf, const double *restrict x, size_t n,
+static inline size_t turning_points_plain(sl_rainflow_t *rf, const double *restrict x, size_t n,
                                    uint64_t first, double *restrict out_v, uint64_t *restrict out_i)
 {
     if (n == 0)
@@ -408,7 +460,7 @@ static size_t turning_points_plain(sl_rainflow_t *rf, const double *restrict x, 
 /* Turning points of a block without a gate, branch-free: a sample that moves against the
  * current direction confirms the pending extreme; one that moves with it replaces it; an
  * equal one (plateau) changes nothing, so a plateau keeps its first index. */
-static size_t turning_points(sl_rainflow_t *rf, const double *x, size_t n, uint64_t first,
+static inline size_t turning_points(sl_rainflow_t *rf, const double *x, size_t n, uint64_t first,
                              double *out_v, uint64_t *out_i)
 {
     double dir = rf->dir, pend = rf->pending;
@@ -439,7 +491,7 @@ static size_t turning_points(sl_rainflow_t *rf, const double *x, size_t n, uint6
  * in a group that has such a sample (and in the group after one that changed the state: a
  * busy stretch is not tested twice).  The state is kept in locals meanwhile. */
 #define GATE_GROUP 16
-static size_t turning_points_gated(sl_rainflow_t *rf, const double *restrict x, size_t n, uint64_t first,
+static inline size_t turning_points_gated(sl_rainflow_t *rf, const double *restrict x, size_t n, uint64_t first,
                                    double *restrict out_v, uint64_t *restrict out_i)
 {
     const double gate = rf->opt.gate;
@@ -508,7 +560,7 @@ static void take_head(sl_rainflow_t *rf, double v, uint64_t at)
 
 /* Until the direction is known: skip samples equal to the head (without a gate) and set the
  * direction from the first one that differs.  Returns how many samples were used. */
-static size_t find_direction(sl_rainflow_t *rf, const double *x, size_t n, uint64_t first)
+static inline size_t find_direction(sl_rainflow_t *rf, const double *x, size_t n, uint64_t first)
 {
     size_t k = 0;
     for (; k < n && rf->dir == 0.0; k++) {
@@ -521,7 +573,7 @@ static size_t find_direction(sl_rainflow_t *rf, const double *x, size_t n, uint6
     return k;
 }
 
-static int feed_block(sl_rainflow_t *rf, const double *x, size_t n)
+static inline __attribute__((always_inline)) int feed_block_body(sl_rainflow_t *rf, const double *x, size_t n)
 {
     double tv[BLOCK];
     uint64_t ti[BLOCK];
@@ -558,6 +610,20 @@ static int feed_block(sl_rainflow_t *rf, const double *x, size_t n)
     rf->next_index += n;
     rf->stats.samples += n;
     return push_reversals(rf, tv, ti, m);
+}
+
+static int feed_block_portable(sl_rainflow_t *rf, const double *x, size_t n) { return feed_block_body(rf, x, n); }
+#ifdef WIDE_PATH
+WIDE_TARGET static int feed_block_wide(sl_rainflow_t *rf, const double *x, size_t n) { return feed_block_body(rf, x, n); }
+#endif
+
+static int feed_block(sl_rainflow_t *rf, const double *x, size_t n)
+{
+#ifdef WIDE_PATH
+    if (rf->wide)
+        return feed_block_wide(rf, x, n);
+#endif
+    return feed_block_portable(rf, x, n);
 }
 
 int sl_rainflow_feed(sl_rainflow_t *rf, const double *x, size_t n)
