@@ -24,8 +24,8 @@
  * for any x86-64 (SSE2), and for AVX, taken at run time when the CPU has it (sl_rainflow_new).
  * The same IEEE 754 operations in both (AVX without FMA), so the same bits; AVX's three-operand
  * forms spare the register copies that SSE2's two-operand ones need in the closing loop (issue
- * 25, CPU time interleaved: the closing loop and its binning ~10 % faster on white noise,
- * ~15 % on a random walk).  Elsewhere only the portable path is built. */
+ * 25, CPU time interleaved: counting 5-8 % faster, bench_rainflow_peer's 10^7 samples 7-12 %).
+ * Elsewhere, or built with -DSL_RAINFLOW_PORTABLE_ONLY, only the portable path is built. */
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(SL_RAINFLOW_PORTABLE_ONLY)
 #define WIDE_PATH 1
 #define WIDE_TARGET __attribute__((target("avx")))
