@@ -217,6 +217,16 @@ foreach(part examples ringdown ringdown_100k ringdown_1m textbook)
   add_test(NAME rainflow_${part} COMMAND test_rainflow ${part} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(rainflow_${part} PROPERTIES LABELS unit)
 endforeach()
+# the same test on the counter's portable build alone (SL_RAINFLOW_PORTABLE_ONLY: no AVX path taken at run
+# time), so that a machine with AVX still tests the path a machine without it takes: the examples and the
+# textbook comparison (600 random trials against the simple counter)
+add_executable(test_rainflow_portable tests/test_rainflow.c src/rainflow/rainflow.c)
+target_compile_definitions(test_rainflow_portable PRIVATE SL_RAINFLOW_PORTABLE_ONLY)
+target_link_libraries(test_rainflow_portable PRIVATE slewlife_core)
+foreach(part examples textbook)
+  add_test(NAME rainflow_portable_${part} COMMAND test_rainflow_portable ${part} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(rainflow_portable_${part} PROPERTIES LABELS unit)
+endforeach()
 add_test(NAME hydraulics_cli COMMAND sh ${CMAKE_SOURCE_DIR}/tests/test_hydraulics_cli.sh $<TARGET_FILE:slewlife>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(hydraulics_cli PROPERTIES LABELS cli)
