@@ -115,27 +115,28 @@ int sl_raceway_pass_flexible(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t
     p->flexible_moved = 0;
     snprintf(p->flexible_rigid_source, sizeof p->flexible_rigid_source, "%s", p->pressure.source);
     /* the rigid screen's candidates on the flexible rings: the governing ones among them */
+    sl_raceway_candidates_t *cand = &p->acc->pass;
     int best = -1, best_peak = -1;
-    for (int i = 0; st == SL_OK && i < p->n_candidates; i++) {
-        st = solve_at(p, &rm, &p->candidate[i], NULL, NULL, diag);
-        const sl_raceway_result_t *c = &p->candidate[i].result;
-        if (best < 0 || 1.0 / c->safety_load > 1.0 / p->candidate[best].result.safety_load) best = i;
-        if (best_peak < 0 || c->p_max > p->candidate[best_peak].result.p_max) best_peak = i;
+    for (int i = 0; st == SL_OK && i < cand->n; i++) {
+        st = solve_at(p, &rm, &cand->point[i], NULL, NULL, diag);
+        const sl_raceway_result_t *c = &cand->point[i].result;
+        if (best < 0 || 1.0 / c->safety_load > 1.0 / cand->point[best].result.safety_load) best = i;
+        if (best_peak < 0 || c->p_max > cand->point[best_peak].result.p_max) best_peak = i;
     }
     if (st == SL_OK && best >= 0) {
-        sl_raceway_point_t *g = &p->candidate[best];
+        sl_raceway_point_t *g = &cand->point[best];
         p->flexible_moved = strcmp(g->source, p->pressure.source) != 0;
         p->pressure = *g;
-        p->peak = p->candidate[best_peak];
+        p->peak = cand->point[best_peak];
     }
     if (st == SL_OK) /* the report's element loads: the flexible ones (the same solve again, for q1, q2) */
         st = solve_at(p, &rm, &p->pressure, p->q1, p->q2, diag);
     if (st == SL_OK && best_peak < 0) st = solve_at(p, &rm, &p->peak, NULL, NULL, diag);
     if (st == SL_OK) st = solve_at(p, &rm, &p->truncation, NULL, NULL, diag);
-    for (int i = 0; st == SL_OK && i < p->n_candidates; i++) /* a candidate's ellipse may reach farther */
+    for (int i = 0; st == SL_OK && i < cand->n; i++) /* a candidate's ellipse may reach farther */
         if (p->model.g.edge_angle_inner > 0.0 || p->model.g.edge_angle_outer > 0.0)
-            if (!p->truncation.valid || p->candidate[i].result.reach > p->truncation.result.reach)
-                p->truncation = p->candidate[i];
+            if (!p->truncation.valid || cand->point[i].result.reach > p->truncation.result.reach)
+                p->truncation = cand->point[i];
     if (rm.have) sl_ring_model_free(&rm.model); /* the rings were validated by their preparation */
     if (st == SL_ECHECK) st = SL_EINTERNAL; /* no equilibrium found: not a verdict on the bearing */
     if (st != SL_OK) {
@@ -149,7 +150,7 @@ int sl_raceway_pass_flexible(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t
     p->flexible = 1;
     deflection_check(dc, s, p);
     sl_sizing_notef(s, "with this structure: the raceway checks on the flexible rings (ring.h) at the rigid "
-             "screen's %d largest utilisations; q_max %.4g kN, %.3g x the rigid rings' %.4g kN", p->n_candidates,
+             "screen's %d largest utilisations; q_max %.4g kN, %.3g x the rigid rings' %.4g kN", cand->n,
              p->pressure.result.q_max * 1e-3,
              p->flexible_rigid_q_max > 0.0 ? p->pressure.result.q_max / p->flexible_rigid_q_max : 1.0,
              p->flexible_rigid_q_max * 1e-3);

@@ -28,6 +28,9 @@ void sl_raceway_pass_free(sl_raceway_pass_t *p)
     free(p->alpha1);
     free(p->alpha2);
     sl_flexible_rings_free(p->rings); /* the candidate's flexible rings (raceway_flexible.c) */
+    if (p->acc)
+        free(p->acc->cycle);
+    free(p->acc);
     free(p);
 }
 
@@ -44,7 +47,6 @@ int sl_raceway_pass_begin(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *d
         sl_raceway_model_rate(&p->model, s->ratings.ca, &d) != SL_OK) /* Qc from Ca: ISO/TS 16281 */
         return sl_diag_set(diag, SL_EINVAL, dc->path, 0, "bearing '%s': %.250s", b->name, d.message);
     p->n_elements = p->model.rows * p->model.g.balls;
-    p->collect_candidates = b->has_structure; /* the flexible rings' candidates (raceway_flexible.c) */
     p->n_cycles = dc->n_cycles;
     size_t ne = (size_t)p->n_elements;
     p->cycle = calloc(dc->n_cycles ? dc->n_cycles : 1, sizeof *p->cycle);
@@ -52,7 +54,12 @@ int sl_raceway_pass_begin(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *d
     p->q2 = calloc(ne, sizeof *p->q2);
     p->alpha1 = calloc(ne, sizeof *p->alpha1);
     p->alpha2 = calloc(ne, sizeof *p->alpha2);
-    if (!p->cycle || !p->q1 || !p->q2 || !p->alpha1 || !p->alpha2)
+    p->acc = calloc(1, sizeof *p->acc);
+    if (p->acc && b->has_structure) { /* the flexible rings' candidates (raceway_flexible.c) */
+        p->acc->collect = 1;
+        p->acc->cycle = calloc(dc->n_cycles ? dc->n_cycles : 1, sizeof *p->acc->cycle);
+    }
+    if (!p->cycle || !p->q1 || !p->q2 || !p->alpha1 || !p->alpha2 || !p->acc || (p->acc->collect && !p->acc->cycle))
         return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "sizing of bearing '%s': out of memory for the raceway",
                            b->name);
     return SL_OK;
@@ -116,18 +123,18 @@ int sl_raceway_stream_begin(sl_sizing_stream_t *a, size_t n_samples, sl_diag_t *
     for (int i = 0; i < 8; i++)
         sl_xsum_zero(&r->damage_sum[i]);
     /* the rigid reach decides the truncation only without flexible rings (which solve it again) */
-    r->want = !p->collect_candidates && !r->bucketed ? a->s->acc->raceway_want : SL_SIZING_RACEWAY_ALL;
+    r->want = !p->acc->collect && !r->bucketed ? a->s->acc->raceway_want : SL_SIZING_RACEWAY_ALL;
     a->raceway = r;
     /* a study's whole cycle, every sample solved, rigid rings, no life: held to its end (hold_end) */
-    if (a->s->acc->study && !r->with_life && !r->bucketed && !p->collect_candidates && a->k0 == 0 &&
+    if (a->s->acc->study && !r->with_life && !r->bucketed && !p->acc->collect && a->k0 == 0 &&
         !(r->hold = hold_new(n_samples)))
         return sl_diag_set(diag, SL_ENOMEM, a->dc->path, 0, "sizing of bearing '%s' in cycle '%s': out of memory "
                            "for the raceway's held samples", a->s->bearing->name, a->cy->name);
     if (r->bucketed) { /* the bucket being filled and the room for the held-back ones */
         cy->bucket_samples = r->per_bucket;
-        r->held = held_new(r->per_bucket, p->collect_candidates);
+        r->held = held_new(r->per_bucket, p->acc->collect);
         for (int i = 0; r->held && i < SL_RACEWAY_PASS_DEFERRED; i++)
-            if ((r->spare[r->n_spare] = held_new(r->per_bucket, p->collect_candidates)) != NULL)
+            if ((r->spare[r->n_spare] = held_new(r->per_bucket, p->acc->collect)) != NULL)
                 r->n_spare++;
         if (!r->held || r->n_spare < SL_RACEWAY_PASS_DEFERRED)
             return sl_diag_set(diag, SL_ENOMEM, a->dc->path, 0, "sizing of bearing '%s' in cycle '%s': out of "
@@ -260,13 +267,12 @@ static int candidate_slot(const sl_raceway_point_t *list, int n, size_t n_sample
 static void cycle_candidate(sl_raceway_stream_t *r, size_t phase, double t, const sl_raceway_load_t *load, size_t k,
                             const sl_raceway_result_t *res)
 {
-    sl_raceway_cycle_t *cy = r->cy;
-    if (!r->p->collect_candidates) return;
-    int i = candidate_slot(cy->candidate, cy->n_candidates, r->n_samples, candidate_key(phase, k, r->n_samples),
-                           res->p_max, k);
+    sl_raceway_candidates_t *list = &r->candidates;
+    if (!r->p->acc->collect) return;
+    int i = candidate_slot(list->point, list->n, r->n_samples, candidate_key(phase, k, r->n_samples), res->p_max, k);
     if (i < 0) return;
-    if (i == cy->n_candidates) cy->n_candidates++;
-    point_fill(&cy->candidate[i], r, phase, t, load, k, res);
+    if (i == list->n) list->n++;
+    point_fill(&list->point[i], r, phase, t, load, k, res);
 }
 
 /* one component of the start: the parabola (Lagrange) through the three samples before, at t */
@@ -753,7 +759,7 @@ static int known_below(sl_raceway_stream_t *r, const struct sl_raceway_held *h, 
     if (!e || !(e->have_res || e->have_bound))
         return 0;
     size_t k = h->s[i].k;
-    int ties = !r->p->collect_candidates, p_exact = e->have_res, reach_exact = e->reach_exact;
+    int ties = !r->p->acc->collect, p_exact = e->have_res, reach_exact = e->reach_exact;
     double p = e->p, reach = e->reach;
     const sl_raceway_point_t *g = &cy->governing, *t = &cy->truncation;
     int p_ok = p < g->result.p_max || (ties && p_exact && p == g->result.p_max && k > g->sample);
@@ -1858,7 +1864,7 @@ static void stream_sample(sl_raceway_stream_t *r, const sl_ringload_sample_t *x,
     sl_raceway_cycle_t *cy = r->cy;
     sl_raceway_load_t load;
     sample_ring_load(x, &load); /* Fr and M as vectors in the ring plane */
-    if (p->collect_candidates) { /* the load frame of the flexible rings' candidates */
+    if (p->acc->collect) { /* the load frame of the flexible rings' candidates */
         sl_raceway_pass_load_frame(x->lambda, x->q[0], r->frame);
         if (!r->direction_known) r->frame[0] = 0.0; /* not measured: M at the boom's side, as given loads */
     }
@@ -1955,13 +1961,14 @@ void sl_raceway_stream_join(sl_raceway_stream_t *a, const sl_raceway_stream_t *b
     if (y->max_iterations > x->max_iterations)
         x->max_iterations = y->max_iterations;
     point_join(&x->governing, &y->governing, 0);
-    for (int i = 0; i < y->n_candidates; i++) { /* b's candidates into a's, by the same rule */
-        const sl_raceway_point_t *c = &y->candidate[i];
-        int at = candidate_slot(x->candidate, x->n_candidates, a->n_samples,
-                                candidate_key(c->phase, c->sample, a->n_samples), c->result.p_max, c->sample);
+    sl_raceway_candidates_t *to = &a->candidates;
+    for (int i = 0; i < b->candidates.n; i++) { /* b's candidates into a's, by the same rule */
+        const sl_raceway_point_t *c = &b->candidates.point[i];
+        int at = candidate_slot(to->point, to->n, a->n_samples, candidate_key(c->phase, c->sample, a->n_samples),
+                                c->result.p_max, c->sample);
         if (at < 0) continue;
-        if (at == x->n_candidates) x->n_candidates++;
-        x->candidate[at] = *c;
+        if (at == to->n) to->n++;
+        to->point[at] = *c;
     }
     if (has_edge(&a->p->model))
         point_join(&x->truncation, &y->truncation, 1);
@@ -1987,8 +1994,8 @@ int sl_raceway_stream_end(sl_raceway_stream_t *r, const char *bearing, sl_diag_t
         cy->valid = cy->governing.valid;
         /* the case check is wanted only of a candidate that may pass and whose figures are given */
         cy->partial = r->want == SL_SIZING_RACEWAY_SAFETY_ONLY || (r->want != SL_SIZING_RACEWAY_ALL && truncation_fails(cy));
-        for (int i = 0; i < cy->n_candidates; i++)
-            sl_raceway_point_name(&cy->candidate[i], r->dc);
+        for (int i = 0; i < r->candidates.n; i++)
+            sl_raceway_point_name(&r->candidates.point[i], r->dc);
         if (cy->valid && r->p->model.g.core_yield > 0.0 && !cy->partial) {
             sl_diag_t d;
             /* a screened cycle's figures are within the screen's bound anyway: its case check to that accuracy */
@@ -2005,6 +2012,9 @@ int sl_raceway_stream_end(sl_raceway_stream_t *r, const char *bearing, sl_diag_t
     sl_trace_clear(&to->p_max);
     *to = *cy;
     memset(cy, 0, sizeof *cy);
+    if (r->p->acc->collect) /* and the cycle's candidates to its running state */
+        r->p->acc->cycle[r->c] = r->candidates;
+    memset(&r->candidates, 0, sizeof r->candidates);
     return SL_OK;
 }
 
@@ -2031,6 +2041,10 @@ void sl_raceway_pass_take_cycle(sl_raceway_pass_t *to, sl_raceway_pass_t *from, 
     sl_trace_clear(&to->cycle[c].p_max);
     to->cycle[c] = from->cycle[c];
     memset(&from->cycle[c], 0, sizeof from->cycle[c]);
+    if (to->acc->collect && from->acc->collect) { /* the same bearing: both or neither */
+        to->acc->cycle[c] = from->acc->cycle[c];
+        memset(&from->acc->cycle[c], 0, sizeof from->acc->cycle[c]);
+    }
 }
 
 /* ---- the load cases, spectra, diagram, life and checks ------------------------------------- */
@@ -2039,21 +2053,22 @@ void sl_raceway_pass_take_cycle(sl_raceway_pass_t *to, sl_raceway_pass_t *from, 
  * (of equal ones the first considered), each point once */
 static void pass_candidate(sl_raceway_pass_t *p, const sl_raceway_point_t *pt)
 {
-    if (!p->collect_candidates || !pt->valid)
+    sl_raceway_candidates_t *list = &p->acc->pass;
+    if (!p->acc->collect || !pt->valid)
         return;
     double u = 1.0 / pt->result.safety_load;
     int low = -1;
-    for (int i = 0; i < p->n_candidates; i++) {
-        const sl_raceway_point_t *c = &p->candidate[i];
+    for (int i = 0; i < list->n; i++) {
+        const sl_raceway_point_t *c = &list->point[i];
         if (pt->at_sample ? c->at_sample && c->cycle == pt->cycle && c->sample == pt->sample
                           : !c->at_sample && strcmp(c->source, pt->source) == 0)
             return; /* a cycle's governing point is also its candidate */
-        if (low < 0 || 1.0 / c->result.safety_load < 1.0 / p->candidate[low].result.safety_load) low = i;
+        if (low < 0 || 1.0 / c->result.safety_load < 1.0 / list->point[low].result.safety_load) low = i;
     }
-    if (p->n_candidates < SL_RACEWAY_PASS_CANDIDATES)
-        p->candidate[p->n_candidates++] = *pt;
-    else if (u > 1.0 / p->candidate[low].result.safety_load)
-        p->candidate[low] = *pt;
+    if (list->n < SL_RACEWAY_PASS_CANDIDATES)
+        list->point[list->n++] = *pt;
+    else if (u > 1.0 / list->point[low].result.safety_load)
+        list->point[low] = *pt;
 }
 
 /* the governing points: by utilisation (pressure), by p_max (the case check), by reach */
@@ -2378,8 +2393,8 @@ int sl_raceway_pass_finish(const sl_dutycycle_t *dc, sl_sizing_t *s, sl_diag_t *
             continue;
         consider(p, &cy->governing, 0);
         consider(p, &cy->truncation, 1);
-        for (int i = 0; i < cy->n_candidates; i++)
-            pass_candidate(p, &cy->candidate[i]);
+        for (int i = 0; p->acc->collect && i < p->acc->cycle[c].n; i++)
+            pass_candidate(p, &p->acc->cycle[c].point[i]);
         double w = sl_sizing_cycles_per_hour(dc, c);
         for (int i = 0; i < 8; i++)
             damage_h[i] += w * cy->damage[i];

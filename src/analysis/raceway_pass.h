@@ -62,11 +62,33 @@ struct sl_raceway_known;
  * of its solve (measured on measured_h5gen --synthetic-nonrep). */
 #define SL_RACEWAY_PASS_PER_SAMPLE 64
 
+/* The flexible rings' candidates (issue 27): load points of the rigid screen to solve again on the
+ * flexible rings, at most SL_RACEWAY_PASS_CANDIDATES (raceway_pass.c: a cycle's by phase and sixteenth
+ * of the cycle, the pass's by utilisation). */
+typedef struct {
+    int n;
+    sl_raceway_point_t point[SL_RACEWAY_PASS_CANDIDATES];
+} sl_raceway_candidates_t;
+
+/* The pass's running state of a candidate (sl_raceway_pass_t.acc, owned; raceway_result.h holds what it
+ * gives): with a <structure>, each cycle's candidates as its stream ends (sl_raceway_stream_end) and the
+ * pass's, chosen among them, the spectrum rows and the load cases by sl_raceway_pass_finish, which
+ * sl_raceway_pass_flexible solves again.  No presenter reads it (tests/test_layers.py). */
+typedef struct sl_raceway_pass_acc {
+    int collect;                     /* a <structure> is given: the candidates are kept */
+    sl_raceway_candidates_t *cycle;  /* collect: one per cycle of the duty (n_cycles), else NULL */
+    sl_raceway_candidates_t pass;    /* the SL_RACEWAY_PASS_CANDIDATES largest utilisations over the duty */
+} sl_raceway_pass_acc_t;
+
 /* The streaming state of one cycle for one candidate. */
 typedef struct sl_raceway_stream {
     sl_raceway_pass_t *p;
     sl_raceway_cycle_t *cy;          /* &own: the piece's figures, moved into p->cycle[c] at the cycle's end */
     sl_raceway_cycle_t own;
+    sl_raceway_candidates_t candidates; /* with a <structure>: the piece's largest p_max of each phase and
+                                        sixteenth of the cycle, the SL_RACEWAY_PASS_CANDIDATES largest of them
+                                        (among the solved samples of a bucketed cycle); p->acc->cycle[c] at the
+                                        cycle's end */
     double damage[8];                /* the life's damage over samples [0, the piece's end): a piece adds the
                                         steps of the samples before it as it replays them (in the order of one
                                         stream: the same bits whatever the split); cy->damage at the end */

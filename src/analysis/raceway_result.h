@@ -2,8 +2,8 @@
 /* raceway_result.h — what the ball raceway's load distribution of a candidate gives (raceway_pass.h computes
  * it): the governing load points with their distributions, each cycle's figures, the limiting load diagram
  * and the life from the element loads.  The presenters read it (sl_sizing_t.raceway); the pass's running
- * state (its streams, chains, held buckets and caches) is raceway_pass.h's, which no presenter includes
- * (tests/test_layers.py). */
+ * state (its streams, chains, held buckets, caches and the flexible rings' candidates, sl_raceway_pass_t.acc)
+ * is raceway_pass.h's, which no presenter includes (tests/test_layers.py). */
 #ifndef SL_RACEWAY_RESULT_H
 #define SL_RACEWAY_RESULT_H
 
@@ -39,10 +39,6 @@ typedef struct {
     sl_raceway_point_t governing;   /* the largest p_max; its element loads: sl_raceway_elements at
                                        governing.result.disp */
     sl_raceway_point_t truncation;  /* the largest reach (with an edge) */
-    /* with a <structure>: the largest p_max of each phase and sixteenth of the cycle, the
-     * SL_RACEWAY_PASS_CANDIDATES largest of them (among the solved samples of a bucketed cycle) */
-    sl_raceway_point_t candidate[SL_RACEWAY_PASS_CANDIDATES];
-    int n_candidates;
     sl_trace_t p_max;               /* one column: p_max at fs x load, Pa (decimated) */
     double damage[8];               /* per cycle: sum of the revolutions over the life of each raceway
                                        (10^6 revolutions; sl_raceway_life's indices) */
@@ -92,12 +88,9 @@ typedef struct sl_raceway_pass {
     double l10_closed_hours;        /* 10^6 (Ca/Pe)^p / rev per h: the closed form with DG03's Pe */
     double life_difference;         /* (l10r / l10_closed - 1) x 100, % (NAN when either is missing) */
     /* with a <structure> (raceway_flexible.c): the rigid screen's SL_RACEWAY_PASS_CANDIDATES largest
-     * utilisations (the cycles' candidates, spectrum rows, load cases) re-solved on the flexible rings,
-     * the governing points chosen among them (and the rigid truncation point): pressure, peak and
-     * truncation, their results, q1, q2 and the case check the flexible ones */
-    int collect_candidates;         /* a <structure> is given: the candidates are kept */
-    sl_raceway_point_t candidate[SL_RACEWAY_PASS_CANDIDATES];
-    int n_candidates;
+     * utilisations (the cycles' candidates, spectrum rows, load cases: the pass's running state, acc)
+     * re-solved on the flexible rings, the governing points chosen among them (and the rigid truncation
+     * point): pressure, peak and truncation, their results, q1, q2 and the case check the flexible ones */
     int flexible_moved;             /* 1: the flexible governing point is not the rigid screen's */
     char flexible_rigid_source[192]; /* the rigid screen's governing point */
     int flexible;
@@ -105,6 +98,8 @@ typedef struct sl_raceway_pass {
     double flexible_deflection;     /* the largest elastic deflection of a ring's seat at those points, m */
     struct sl_flexible_rings *rings; /* the candidate's flexible rings, made when first needed, owned (not in a
                                         state): sl_flexible_rings_get */
+    struct sl_raceway_pass_acc *acc; /* the pass's running state (raceway_pass.h: the flexible rings' candidates),
+                                        owned: an incomplete type here, so a presenter cannot read it */
 } sl_raceway_pass_t;
 
 #endif

@@ -988,9 +988,9 @@ static void put_raceway(io_t *io, const sl_raceway_stream_t *r, const sl_analysi
     put_f64(io, cy->max_iterations);
     put_raceway_point(io, &cy->governing);
     put_raceway_point(io, &cy->truncation);
-    put_u64(io, (uint64_t)cy->n_candidates); /* the flexible rings' candidates (with a <structure>) */
-    for (int i = 0; i < cy->n_candidates; i++)
-        put_raceway_point(io, &cy->candidate[i]);
+    put_u64(io, (uint64_t)r->candidates.n); /* the flexible rings' candidates (with a <structure>) */
+    for (int i = 0; i < r->candidates.n; i++)
+        put_raceway_point(io, &r->candidates.point[i]);
     put_trace(io, &cy->p_max, p->k0, p->k1);
     for (int i = 0; i < 8; i++)
         put_f64(io, r->damage[i]);
@@ -1040,13 +1040,14 @@ static void get_raceway(io_t *io, sl_raceway_stream_t *r, const sl_analysis_piec
     if (cy->governing.valid != (n > 0))
         io->bad = 1;
     /* the candidates: only with a structure, each a valid point of its own sample */
-    cy->n_candidates = (int)get_count(io, r->p->collect_candidates ? SL_RACEWAY_PASS_CANDIDATES : 0);
-    for (int i = 0; i < cy->n_candidates; i++) {
-        get_raceway_point(io, &cy->candidate[i], r, p, bd, 1);
-        if (!cy->candidate[i].valid)
+    sl_raceway_candidates_t *cand = &r->candidates;
+    cand->n = (int)get_count(io, r->p->acc->collect ? SL_RACEWAY_PASS_CANDIDATES : 0);
+    for (int i = 0; i < cand->n; i++) {
+        get_raceway_point(io, &cand->point[i], r, p, bd, 1);
+        if (!cand->point[i].valid)
             io->bad = 1;
         for (int j = 0; j < i; j++)
-            if (cy->candidate[j].sample == cy->candidate[i].sample)
+            if (cand->point[j].sample == cand->point[i].sample)
                 io->bad = 1;
     }
     get_trace(io, &cy->p_max, p->k0, p->k1, 0);
