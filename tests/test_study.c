@@ -137,8 +137,18 @@ static void test_situation(const char *what, const situation_t *sit, int expect_
     CHECK((expect_chosen != 0) == (full.chosen >= 0));
     check_same(&full, &study, full.shown);
     size_t deferred = 0; /* the study left some distributions out, where it could */
-    for (size_t b = 0; b < study.dc->n_bearings; b++)
-        deferred += study.sizing[b].acc->raceway_deferred;
+    for (size_t b = 0; b < study.dc->n_bearings; b++) {
+        const sl_sizing_t *s = &study.sizing[b];
+        deferred += s->acc->raceway_deferred;
+        /* the product says so (sizing.h: raceway_undecided, what the sweep and refcase read through
+         * sl_sizing_verdict_static_safety): undecided, no static safety from the distribution, no verdict;
+         * a decided one has a static safety (the full run's, check_same) */
+        CHECK(s->raceway_undecided == s->acc->raceway_deferred);
+        if (s->raceway_undecided)
+            CHECK(isnan(sl_sizing_verdict_static_safety(s)) && !s->pass && s->static_min_id[0] == '\0');
+        else
+            CHECK(!isnan(sl_sizing_verdict_static_safety(s)));
+    }
     if (full.chosen >= 0)
         CHECK(deferred > 0);
     else

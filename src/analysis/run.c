@@ -266,7 +266,7 @@ static int study_next(const sl_run_t *run)
     int chosen = sl_sizing_choose(run->sizing, n), next = -1;
     for (size_t b = 0; b < n; b++) {
         const sl_sizing_t *s = &run->sizing[b];
-        if (!s->acc->raceway_deferred || !s->acc->may_pass)
+        if (!s->raceway_undecided || !s->may_pass)
             continue;
         if (chosen >= 0 && !sl_sizing_precedes(s, b, &run->sizing[chosen], (size_t)chosen))
             continue;

@@ -398,7 +398,7 @@ double sl_sizing_verdict_static_safety(const sl_sizing_t *s)
     for (size_t k = 0; k < s->n_checks; k++)
         if (strcmp(s->check[k].id, SL_CHECK_RACEWAY_PRESSURE) == 0)
             return s->check[k].value;
-    return s->acc && s->acc->raceway_deferred ? NAN : s->static_safety; /* acc NULL: a sizing not begun */
+    return s->raceway_undecided ? NAN : s->static_safety;
 }
 
 int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *b, size_t index_b)
@@ -414,10 +414,11 @@ int sl_sizing_precedes(const sl_sizing_t *a, size_t index_a, const sl_sizing_t *
 /* a deferred candidate: whether it can pass once its distribution is known; undecided till then */
 static void defer_verdict(sl_sizing_t *s)
 {
-    s->acc->may_pass = 1;
+    s->raceway_undecided = 1;
+    s->may_pass = 1;
     for (size_t k = 0; k < s->n_checks; k++)
         if (!s->check[k].pass && !s->check[k].not_verified && !sl_sizing_check_replaced_by_raceway(&s->check[k]))
-            s->acc->may_pass = 0;
+            s->may_pass = 0;
     s->pass = 0;
 }
 
@@ -709,7 +710,7 @@ static void static_min(sl_sizing_t *s)
                         strcmp(c->id, SL_CHECK_RACEWAY_PRESSURE) == 0;
         if (!is_static || c->cross_check || c->not_verified || isnan(c->value))
             continue;
-        if (s->acc->raceway_deferred && sl_sizing_check_replaced_by_raceway(c))
+        if (s->raceway_undecided && sl_sizing_check_replaced_by_raceway(c))
             continue; /* the distribution decides: left out here */
         if (s->static_min_id[0] && !(c->value < s->static_min))
             continue;

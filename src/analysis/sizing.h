@@ -277,6 +277,11 @@ typedef struct {
                                     type here, so a presenter cannot read it */
     int outside_rule;            /* a load outside the series' static rule: not verified (needs the maker's
                                     calculation), pass 0 whatever the other checks say */
+    int raceway_undecided;       /* a study's variant whose <raceway> was left out (sizing_acc.h: begun with
+                                    defer_raceway): the load distribution's checks not made, pass 0 (undecided)
+                                    and no static safety the verdict takes (sl_sizing_verdict_static_safety NAN);
+                                    set by sl_sizing_finish */
+    int may_pass;                /* raceway_undecided: every check the distribution leaves in the verdict passes */
 } sl_sizing_t;
 
 /* 1 when the load distribution (raceway_pass.h) takes check c out of the verdict: the closed-form
@@ -285,7 +290,7 @@ int sl_sizing_check_replaced_by_raceway(const sl_check_t *c);
 
 /* The static safety the verdict takes: with <raceway> the load distribution's (p_lim/p_max)^3
  * (the raceway_pressure check's value), else the closed form's minimum (s->static_safety); NAN
- * for a study's candidate whose distribution was left out. */
+ * for a study's candidate whose distribution was left out (s->raceway_undecided). */
 double sl_sizing_verdict_static_safety(const sl_sizing_t *s);
 
 /* 1 when candidate a comes before b in the choice's order: the smaller pitch diameter, then the

@@ -36,8 +36,8 @@
  * (tests/test_layers.py fails on a presenter that does). */
 typedef struct sl_sizing_acc {
     int study;                   /* a design study's variant (sl_sizing_begin_study): nothing is drawn */
-    int raceway_deferred;        /* its <raceway> left out for now: pass is 0 (undecided), may_pass says more */
-    int may_pass;                /* deferred: every check the load distribution leaves in the verdict passes */
+    int raceway_deferred;        /* its <raceway> left out for now: the finish leaves its verdict undecided
+                                    (sl_sizing_t.raceway_undecided, may_pass) */
     int raceway_want;            /* what a study wants of its load distribution (SL_SIZING_RACEWAY_*, run.c) */
     int raceway_partial;         /* the distribution gave less than every figure (raceway_want) */
     size_t check_cap;            /* the checks the array holds: sl_sizing_check_cap of the case */
@@ -162,8 +162,8 @@ int sl_sizing_stream_join(sl_sizing_stream_t *a, sl_sizing_stream_t *b, sl_diag_
  * SL_STUDY_TRACE_BUCKETS, and the raceway's limiting load diagram and its life from the element loads
  * (information, in no check) are not computed; every check is the same.
  * With defer_raceway a bearing with <raceway> begins without its load distribution
- * (raceway_deferred): its result is undecided (pass 0; may_pass: 1 when every check the
- * distribution leaves in the verdict passes), for run.h to begin it again in full when the
+ * (raceway_deferred): its result is undecided (sl_sizing_t.raceway_undecided: pass 0; may_pass 1
+ * when every check the distribution leaves in the verdict passes), for run.h to begin it again in full when the
  * choice can fall on it. */
 int sl_sizing_begin_study(const sl_dutycycle_t *dc, const sl_bearing_t *b, int defer_raceway, sl_sizing_t *s,
                           sl_diag_t *diag);
