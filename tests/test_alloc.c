@@ -92,18 +92,26 @@ static int run_pipeline(const char *input, const char *dir, sl_diag_t *diag)
     if (st != SL_OK)
         return st;
     sl_run_t run;
-    st = sl_run_compute(&run, &dc, diag);
-    sl_outset_t *set = NULL;
-    if (st == SL_OK && !(set = sl_outset_new(diag)))
+    memset(&run, 0, sizeof run);
+    sl_outset_t *set = sl_outset_new(diag);
+    if (!set)
         st = diag->status ? (int)diag->status : SL_EINTERNAL;
     if (st == SL_OK)
         st = sl_outset_protect(set, input, diag);
-    if (st == SL_OK) {
-        sl_run_names_t names = {.base = base, .pdf = pdf, .json = json, .input_name = input, .version = "test"};
+    sl_run_names_t names = {.base = base, .pdf = pdf, .json = json, .input_name = input, .version = "test"};
+    sl_run_csv_t *csv = st == SL_OK ? sl_run_csv_new(&names, set, diag) : NULL; /* the CSVs ride the pass */
+    if (st == SL_OK && !csv)
+        st = SL_ENOMEM;
+    sl_run_options_t o = {.sink = sl_run_csv_sink(csv)};
+    if (st == SL_OK)
+        st = sl_run_compute_with(&run, &dc, &o, diag);
+    else
+        sl_dutycycle_clear(&dc);
+    if (st == SL_OK)
         st = sl_run_write(&run, &names, set, diag);
-        if (st == SL_OK)
-            st = sl_run_publish(set, &names, diag);
-    }
+    if (st == SL_OK)
+        st = sl_run_publish(set, &names, diag);
+    sl_run_csv_free(csv);
     sl_outset_free(set);
     sl_run_clear(&run);
     return st;

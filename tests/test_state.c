@@ -184,7 +184,11 @@ static int write_outputs(const sl_run_t *run, const char *keep)
     sl_diag_clear(&d);
     sl_outset_t *set = sl_outset_new(&d);
     sl_run_names_t names = {.base = base, .pdf = pdf, .json = json, .input_name = "case.xml", .version = "test"};
-    int st = set ? sl_run_write(run, &names, set, &d) : (int)d.status;
+    sl_run_csv_t *csv = set ? sl_run_csv_new(&names, set, &d) : NULL; /* the full-rate CSVs: one more stream */
+    int st = csv ? sl_run_stream(run, sl_run_csv_sink(csv), &d) : SL_ENOMEM;
+    sl_run_csv_free(csv);
+    if (st == SL_OK)
+        st = sl_run_write(run, &names, set, &d);
     if (st == SL_OK)
         st = sl_run_publish(set, &names, &d);
     sl_outset_free(set);

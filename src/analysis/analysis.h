@@ -68,6 +68,18 @@ typedef struct {
     sl_collective_acc_t *collective; /* the cycle's time in fine bins of M (collective.h), owned */
 } sl_cycle_result_t;
 
+/* A sink of a run's full-rate samples (the CSVs, present/run_outputs.h), a callback and its context.  Per
+ * cycle of the run: begin (*takes 0: it wants none of the cycle's samples, which then cost it nothing), then,
+ * when it takes them, every sample of the cycle once and in order (sample: the pass's tap), then end with the
+ * cycle's status (SL_OK after its last sample, else the failure: end then only closes, and says in diag why
+ * when the failure was its own).  A status other than SL_OK from any of them stops the run. */
+typedef struct {
+    int (*begin)(void *ctx, const sl_dutycycle_t *dc, size_t c, int *takes, sl_diag_t *diag);
+    sl_ringload_sink_t sample;
+    int (*end)(void *ctx, int status, sl_diag_t *diag);
+    void *ctx;
+} sl_analysis_sink_t;
+
 /* What one pass updates besides the cycle's own result. */
 typedef struct {
     sl_sizing_t *sizing;            /* the candidates (begun), n_sizing of them; may be NULL */
@@ -83,8 +95,9 @@ typedef struct {
     int candidates_only;            /* 1: the samples feed the candidates alone, the cycle's own figures (peaks,
                                        traces, static points, spectrum, oscillations, collective) left empty
                                        (a study's candidate solved again over samples seen before, run.c) */
-    sl_ringload_sink_t tap;         /* shown every streamed sample of the piece before it counts (a study holds
-                                       them, run.c); its status other than SL_OK stops the pass; or NULL */
+    sl_ringload_sink_t tap;         /* shown every streamed sample of the piece once, before it counts (a study
+                                       holds them, run.c; the full-rate CSVs: sl_analysis_sink_t.sample); its
+                                       status other than SL_OK stops the pass; or NULL */
     void *tap_ctx;
 } sl_analysis_pass_t;
 

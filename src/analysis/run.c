@@ -200,11 +200,21 @@ static int run_compute(sl_run_t *run, const sl_run_options_t *options, sl_diag_t
             pass.probes = options->probes[c];
             pass.n_probes = options->n_probes[c];
         }
-        if (run->held && run->held->cycle[c].x) { /* its samples held as they stream */
+        const sl_analysis_sink_t *sink = options ? options->sink : NULL;
+        int takes = 0;
+        if (sink)
+            st = sink->begin(sink->ctx, d, c, &takes, diag);
+        if (takes) { /* the full-rate samples to the sink as they stream */
+            pass.tap = sink->sample;
+            pass.tap_ctx = sink->ctx;
+        } else if (run->held && run->held->cycle[c].x) { /* its samples held as they stream */
             pass.tap = held_tap;
             pass.tap_ctx = &run->held->cycle[c];
         }
-        st = sl_analysis_cycle(d, c, &pass, &run->cycle[c], diag);
+        if (st == SL_OK)
+            st = sl_analysis_cycle(d, c, &pass, &run->cycle[c], diag);
+        if (takes)
+            st = sink->end(sink->ctx, st, diag);
     }
     if (st == SL_OK)
         st = sl_run_finish(run, damage, diag);
@@ -331,6 +341,19 @@ int sl_run_finish(sl_run_t *run, const double *damage, sl_diag_t *diag)
         sl_hydraulics_end(d, &run->hydraulics);
     else if (st == SL_OK) /* a merge of states, which do not carry them: a kernel pass of their own */
         st = sl_hydraulics_compute(d, &run->hydraulics, diag);
+    return st;
+}
+
+int sl_run_stream(const sl_run_t *run, const sl_analysis_sink_t *sink, sl_diag_t *diag)
+{
+    const sl_dutycycle_t *d = run->dc;
+    int st = SL_OK;
+    for (size_t c = 0; st == SL_OK && c < d->n_cycles; c++) {
+        int takes = 0;
+        st = sink->begin(sink->ctx, d, c, &takes, diag);
+        if (takes)
+            st = sink->end(sink->ctx, st == SL_OK ? sl_analysis_stream(d, c, sink->sample, sink->ctx, diag) : st, diag);
+    }
     return st;
 }
 

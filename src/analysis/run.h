@@ -54,6 +54,9 @@ typedef struct {
                                         bearing, which a tornado and a Monte Carlo follow); may be NULL */
     int study_every_candidate;       /* with study: every candidate's distribution at once (the study's
                                         base run, whose columns are every candidate's checks) */
+    const sl_analysis_sink_t *sink;  /* the full-rate samples of the cycles it takes, each once, handed over by
+                                        the cycles' passes (analysis.h; a study holds no sample of a cycle it
+                                        takes); may be NULL */
 } sl_run_options_t;
 
 /* Zero run and take over the loaded case dc: its record moves to the heap (run->owned; the arrays
@@ -75,6 +78,11 @@ int sl_run_compute_borrowed(sl_run_t *run, const sl_dutycycle_t *dc, const sl_ru
 /* After every cycle's pass (or the merge of their states): the sizing's checks and choice, the
  * load collective, the governing pose and the structural details (damage[d * n_cycles + c]). */
 int sl_run_finish(sl_run_t *run, const double *damage, sl_diag_t *diag);
+
+/* Hand sink the full-rate samples of every cycle it takes, each once and in order, from one stream of
+ * the cycle (the kernel, or its measured file): for a run whose passes did not carry the sink (a merge
+ * of states, run_state.h; a result written after its run, slewlife.h). */
+int sl_run_stream(const sl_run_t *run, const sl_analysis_sink_t *sink, sl_diag_t *diag);
 
 /* sl_run_compute_with without options. */
 int sl_run_compute(sl_run_t *run, const sl_dutycycle_t *dc, sl_diag_t *diag);

@@ -211,6 +211,23 @@ size_t sl_outset_count(const sl_outset_t *set) { return set ? set->n : 0; }
 
 const char *sl_outset_path(const sl_outset_t *set, size_t k) { return set->entry[k].given; }
 
+int sl_outset_list_last(sl_outset_t *set, const char *path, sl_diag_t *diag)
+{
+    size_t k = 0;
+    while (k < set->n && !(set->entry[k].state == OUT_COMMITTED && strcmp(set->entry[k].given, path) == 0))
+        k++;
+    if (k == set->n)
+        return sl_diag_set(diag, SL_EINVAL, path, 0, "internal error: no committed output of the set to list last");
+    for (size_t i = k + 1; i < set->n; i++) /* an open output's slot would move under it */
+        if (set->entry[i].state == OUT_OPEN)
+            return sl_diag_set(diag, SL_EINTERNAL, path, 0, "internal error: an output is still open when one "
+                               "before it is listed last");
+    entry_t e = set->entry[k];
+    memmove(&set->entry[k], &set->entry[k + 1], (set->n - k - 1) * sizeof e);
+    set->entry[set->n - 1] = e;
+    return SL_OK;
+}
+
 int sl_outset_publish(sl_outset_t *set, sl_diag_t *diag)
 {
     for (size_t k = 0; k < set->n; k++)

@@ -304,7 +304,13 @@ static int merge_run(char *const *states, size_t n, const merge_options_t *o)
          * run's), or as --case gives it */
         sl_run_names_t names = {.base = base, .pdf = pdf, .json = json, .input_name = o->case_path ? case_path : recorded,
                                 .version = SLEWLIFE_VERSION};
-        rc = sl_run_write(&run, &names, set, &diag);
+        sl_run_csv_t *csv = sl_run_csv_new(&names, set, &diag); /* the full-rate CSVs: the states hold no sample */
+        rc = csv ? SL_OK : SL_ENOMEM;
+        if (rc == SL_OK && sl_run_csv_sink(csv))
+            rc = sl_run_stream(&run, sl_run_csv_sink(csv), &diag);
+        sl_run_csv_free(csv);
+        if (rc == SL_OK)
+            rc = sl_run_write(&run, &names, set, &diag);
         if (rc == SL_OK)
             rc = sl_run_publish(set, &names, &diag);
     }

@@ -109,6 +109,15 @@ static const cli_command_t validate_command = {
 
 /* ---- loads ------------------------------------------------------------------------------ */
 
+/* the loads CSV of cycle c into f, the samples streamed from the kernel or the measured file */
+static int stream_loads(const sl_dutycycle_t *dc, size_t c, FILE *f, const char *name, sl_diag_t *diag)
+{
+    sl_run_loads_t *w = sl_run_loads_new(dc, f, NULL, name, diag);
+    if (!w)
+        return SL_ENOMEM;
+    return sl_run_loads_end(w, sl_analysis_stream(dc, c, sl_run_loads_row, w, diag), dc, name, diag);
+}
+
 static int write_loads_file(const sl_dutycycle_t *dc, const char *input, size_t c, const char *path,
                             sl_diag_t *diag)
 {
@@ -120,7 +129,7 @@ static int write_loads_file(const sl_dutycycle_t *dc, const char *input, size_t 
     if (st == SL_OK)
         st = sl_output_open(&out, set, path, diag);
     if (st == SL_OK) {
-        st = sl_run_write_loads(dc, c, out.fp, path, diag);
+        st = stream_loads(dc, c, out.fp, path, diag);
         if (st == SL_OK)
             st = sl_output_commit(&out, diag);
         else
@@ -179,7 +188,7 @@ static int cmd_loads(int argc, char **argv)
     if (common.verbose)
         fprintf(stderr, "slewlife: note: %s: cycle '%s', %zu samples\n", input, dc.cycle[k].name,
                 sl_cycle_sample_count(&dc.cycle[k]));
-    int st = output ? write_loads_file(&dc, input, k, output, &diag) : sl_run_write_loads(&dc, k, stdout, "stdout", &diag);
+    int st = output ? write_loads_file(&dc, input, k, output, &diag) : stream_loads(&dc, k, stdout, "stdout", &diag);
     if (st == SL_OK && !output && fflush(stdout) != 0)
         st = sl_diag_set(&diag, SL_EIO, "stdout", 0, "write error: %s", strerror(errno));
     if (st != SL_OK)
@@ -490,11 +499,20 @@ static int run_one(const char *input, const run_options_t *o, const case_list_t 
         st = sl_outset_protect(set, all->path[k], &diag);
     if (st == SL_OK)
         st = sl_run_protect_inputs(set, input, &dc, &diag);
+    /* the full-rate CSVs written while the samples stream (run_outputs.h) */
+    sl_run_names_t names = {.base = base, .pdf = pdf, .json = json, .input_name = input,
+                            .version = SLEWLIFE_VERSION, .full_csv = o->full_csv};
+    sl_run_csv_t *csv = st == SL_OK ? sl_run_csv_new(&names, set, &diag) : NULL;
+    if (st == SL_OK && !csv)
+        st = SL_ENOMEM;
+    sl_run_options_t with_csv = {.sink = sl_run_csv_sink(csv)};
     if (st == SL_OK)
         st = o->state.path ? cli_state_run(&run, &dc, input, &o->state, set, &diag)
-                           : sl_run_compute(&run, &dc, &diag);
+                           : sl_run_compute_with(&run, &dc, &with_csv, &diag);
     else if (loaded)
         sl_dutycycle_clear(&dc); /* not taken over by a run */
+    if (st == SL_OK && o->state.path && !cli_state_partial(&o->state) && with_csv.sink)
+        st = sl_run_stream(&run, with_csv.sink, &diag); /* the run finished from its state: its samples once more */
     sl_progress_end();
     double t_compute = seconds_since(&t0);
     if (st == SL_OK && o->state.path && cli_state_partial(&o->state)) { /* a piece: its state is the output */
@@ -503,6 +521,7 @@ static int run_one(const char *input, const run_options_t *o, const case_list_t 
             printf("%s: analysis state %s\n", input, o->state.path);
         if (st != SL_OK)
             cli_error(&diag);
+        sl_run_csv_free(csv);
         sl_outset_free(set);
         sl_run_clear(&run);
         free(base);
@@ -512,8 +531,6 @@ static int run_one(const char *input, const run_options_t *o, const case_list_t 
     }
     if (st == SL_OK) {
         cli_print_warnings(run.dc);
-        sl_run_names_t names = {.base = base, .pdf = pdf, .json = json, .input_name = input,
-                                .version = SLEWLIFE_VERSION, .full_csv = o->full_csv};
         progress(o, samples, input, "writing the report, JSON and CSVs");
         st = sl_run_write(&run, &names, set, &diag);
         if (st == SL_OK)
@@ -531,6 +548,7 @@ static int run_one(const char *input, const run_options_t *o, const case_list_t 
         st = cli_print_verdict(data_on_stdout ? stderr : stdout, input, &run, pdf, json, o->common.quiet);
     else
         cli_error(&diag);
+    sl_run_csv_free(csv);
     sl_outset_free(set); /* removes whatever was not published */
     sl_run_clear(&run);
     free(base);

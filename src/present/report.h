@@ -10,6 +10,7 @@
 #ifndef SL_REPORT_H
 #define SL_REPORT_H
 
+#include <stdio.h>
 #include <time.h>
 
 #include "analysis.h"
@@ -47,8 +48,19 @@ int sl_report_write(const sl_report_t *report, const char *path, sl_diag_t *diag
 
 /* The cylinders' CSVs beside the report (report_hydraulics.c): BASE-cylinders.csv (per
  * cylinder its peaks and check) and per cycle BASE-CYCLE-cylinders.csv (t, L, F, p_piston,
- * p_rod of every cylinder, one row a sample, streamed).  Only when report->hydraulics. */
+ * p_rod of every cylinder, one row a sample), the latter written while the samples streamed
+ * (run_outputs.h) and listed here after the former.  Only when report->hydraulics. */
 int sl_report_hydraulics_tables(const sl_report_t *report, const char *base, sl_diag_t *diag);
+
+/* 1 when cycle c has a full-rate cylinders CSV (a case with cylinders, a cycle they take, of at
+ * most 10^6 samples), its name BASE-CYCLE-cylinders.csv into path; else 0. */
+int sl_report_cylinders_csv_path(const sl_dutycycle_t *dc, size_t c, const char *base, char *path, size_t size);
+
+/* Its header (t_s, then per cylinder NAME_L_m, NAME_F_N, NAME_p_piston_Pa, NAME_p_rod_Pa) and the
+ * row of sample x, each cylinder by the analysis's own arithmetic (sl_cylinder_at): SL_EIO on a
+ * write error. */
+void sl_report_cylinders_csv_header(const sl_dutycycle_t *dc, FILE *f);
+int sl_report_cylinders_csv_row(const sl_dutycycle_t *dc, FILE *f, const sl_ringload_sample_t *x);
 
 /* The creation date for reports: SOURCE_DATE_EPOCH when set and valid, else now. */
 time_t sl_report_date(void);

@@ -304,33 +304,17 @@ static int write_summary(const sl_report_t *in, const char *base, sl_diag_t *dia
     return sl_output_commit(&out, diag);
 }
 
-/* the full-rate CSV of cycle c: the kernel's samples, each cylinder by the analysis's own
- * arithmetic (sl_cylinder_at) */
-typedef struct {
-    const sl_dutycycle_t *dc;
-    FILE *f;
-} cyl_csv_t;
-
-static int cylinders_row(void *ctx, const sl_ringload_sample_t *x)
+int sl_report_cylinders_csv_path(const sl_dutycycle_t *dc, size_t c, const char *base, char *path, size_t size)
 {
-    cyl_csv_t *c = ctx;
-    sl_numfmt_put(c->f, x->info.t);
-    for (size_t j = 0; j < c->dc->n_cylinders; j++) {
-        double v[SL_HYD_COLUMNS];
-        sl_cylinder_at(&c->dc->machine, &c->dc->cylinder[j], x, v, NULL); /* a dead centre: empty fields
-                                                                              (the run refuses it before) */
-        int finite = isfinite(v[SL_HYD_FORCE]);
-        csv_num(c->f, v[SL_HYD_LENGTH]);
-        csv_num(c->f, v[SL_HYD_FORCE]);
-        csv_num(c->f, finite ? v[SL_HYD_P_PISTON] : NAN);
-        csv_num(c->f, finite ? v[SL_HYD_P_ROD] : NAN);
-    }
-    fputc('\n', c->f);
-    return ferror(c->f) ? SL_EIO : SL_OK;
+    if (dc->n_cylinders == 0 || !sl_hydraulics_takes(dc, c)) /* a measured history: no joint motion for the pins */
+        return 0;
+    if (sl_cycle_sample_count(&dc->cycle[c]) > 1000000UL)
+        return 0; /* a long cycle: its traces are on the page, its full-rate CSV would be gigabytes */
+    snprintf(path, size, "%s-%s-cylinders.csv", base, dc->cycle[c].name);
+    return 1;
 }
 
-/* t_s, then per cylinder NAME_L_m, NAME_F_N, NAME_p_piston_Pa, NAME_p_rod_Pa, one row a sample */
-static int write_cylinders_csv(const sl_dutycycle_t *dc, size_t c, FILE *f, const char *name, sl_diag_t *diag)
+void sl_report_cylinders_csv_header(const sl_dutycycle_t *dc, FILE *f)
 {
     fprintf(f, "t_s");
     for (size_t j = 0; j < dc->n_cylinders; j++) {
@@ -338,15 +322,23 @@ static int write_cylinders_csv(const sl_dutycycle_t *dc, size_t c, FILE *f, cons
         fprintf(f, ",%s_L_m,%s_F_N,%s_p_piston_Pa,%s_p_rod_Pa", n, n, n, n);
     }
     fputc('\n', f);
-    sl_ringload_t *w = sl_ringload_new(&dc->machine, diag);
-    if (!w)
-        return diag && diag->status ? (int)diag->status : SL_EINTERNAL;
-    cyl_csv_t ctx = {.dc = dc, .f = f};
-    int st = sl_ringload_run(w, &dc->cycle[c], cylinders_row, &ctx, diag);
-    sl_ringload_free(w);
-    if (st == SL_EIO)
-        return sl_diag_set(diag, SL_EIO, name, 0, "cannot write output");
-    return st;
+}
+
+int sl_report_cylinders_csv_row(const sl_dutycycle_t *dc, FILE *f, const sl_ringload_sample_t *x)
+{
+    sl_numfmt_put(f, x->info.t);
+    for (size_t j = 0; j < dc->n_cylinders; j++) {
+        double v[SL_HYD_COLUMNS];
+        sl_cylinder_at(&dc->machine, &dc->cylinder[j], x, v, NULL); /* a dead centre: empty fields
+                                                                      (the run refuses it before) */
+        int finite = isfinite(v[SL_HYD_FORCE]);
+        csv_num(f, v[SL_HYD_LENGTH]);
+        csv_num(f, v[SL_HYD_FORCE]);
+        csv_num(f, finite ? v[SL_HYD_P_PISTON] : NAN);
+        csv_num(f, finite ? v[SL_HYD_P_ROD] : NAN);
+    }
+    fputc('\n', f);
+    return ferror(f) ? SL_EIO : SL_OK;
 }
 
 int sl_report_hydraulics_tables(const sl_report_t *in, const char *base, sl_diag_t *diag)
@@ -355,22 +347,10 @@ int sl_report_hydraulics_tables(const sl_report_t *in, const char *base, sl_diag
         return SL_OK;
     int st = write_summary(in, base, diag);
     const sl_dutycycle_t *dc = in->dutycycle;
-    for (size_t c = 0; st == SL_OK && c < dc->n_cycles; c++) {
-        if (!sl_hydraulics_takes(dc, c))
-            continue; /* a measured history: no joint motion for the pins, its cylinders not computed */
-        if (sl_cycle_sample_count(&dc->cycle[c]) > 1000000UL)
-            continue; /* a long cycle: its traces are on the page, its full-rate CSV would be gigabytes */
+    for (size_t c = 0; st == SL_OK && c < dc->n_cycles; c++) { /* written as the samples streamed, listed here */
         char path[4200];
-        snprintf(path, sizeof path, "%s-%s-cylinders.csv", base, dc->cycle[c].name);
-        sl_output_t out;
-        if ((st = sl_output_open(&out, in->outputs, path, diag)) != SL_OK)
-            return st;
-        st = write_cylinders_csv(dc, c, out.fp, path, diag);
-        if (st != SL_OK) {
-            sl_output_abort(&out);
-            return st;
-        }
-        st = sl_output_commit(&out, diag);
+        if (sl_report_cylinders_csv_path(dc, c, base, path, sizeof path))
+            st = sl_outset_list_last(in->outputs, path, diag);
     }
     return st;
 }

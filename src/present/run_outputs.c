@@ -5,11 +5,12 @@
  * CSVs, the result tables, the PDF, and last the JSON, which lists every file of the set.
  *
  * The loads and drives CSVs (and report_hydraulics.c's cylinders CSV) hold every sample at full
- * rate, so they replay the cycle through the kernel (or the measured file) here rather than read
- * the analysis: the analysis keeps per cycle only trace.h's SL_TRACE_BUCKETS buckets a column, so
- * that its memory does not grow with the cycle (a measured history of 10^7 rows of 22 columns kept
- * whole would be 1.8 GB).  The replay is the same deterministic stream the analysis consumed;
- * nothing is judged from it.
+ * rate, so they are written while the analysis streams the samples (the sink of its passes,
+ * analysis.h sl_analysis_sink_t), not read from the analysis: it keeps per cycle only trace.h's
+ * SL_TRACE_BUCKETS buckets a column, so that its memory does not grow with the cycle (a measured
+ * history of 10^7 rows of 22 columns kept whole would be 1.8 GB).  Nothing is judged from them.
+ * The cylinders CSV of a cycle is written with its loads but listed after the cylinders' table
+ * (sl_outset_list_last), where the outputs have always listed it.
  */
 #define _XOPEN_SOURCE 700 /* realpath */
 #include "run_outputs.h"
@@ -27,11 +28,11 @@
 
 /* ---- the loads CSV ---------------------------------------------------------------------- */
 
-typedef struct {
+struct sl_run_loads {
     FILE *fp, *drives;       /* drives: the joint forces' CSV, or NULL */
     size_t n_signals, first_force;
     sl_signal_t *sig;
-} csv_sink_t;
+};
 
 /* ",number": the shortest round-trip text (numfmt.h); a non-finite value is an empty field */
 static void csv_num(FILE *f, double v)
@@ -42,9 +43,9 @@ static void csv_num(FILE *f, double v)
 
 /* one row a sample: the signals of the table up to M in the loads CSV, t and the joint
  * forces in the drives CSV */
-static int csv_row(void *ctx, const sl_ringload_sample_t *s)
+int sl_run_loads_row(void *ctx, const sl_ringload_sample_t *s)
 {
-    csv_sink_t *c = ctx;
+    sl_run_loads_t *c = ctx;
     FILE *f = c->fp;
     sl_numfmt_put(f, s->info.t);
     for (size_t k = 1; k < c->first_force; k++) csv_num(f, sl_signal_value(c->sig[k], s));
@@ -69,61 +70,51 @@ static void csv_header(FILE *f, const sl_signal_t *sig, size_t from, size_t to)
     fputc('\n', f);
 }
 
-/* stream cycle c into the loads CSV f and, when drives is not NULL, the drives CSV */
-static int write_loads_drives(const sl_dutycycle_t *dc, size_t c, FILE *f, FILE *drives, const char *name,
-                              sl_diag_t *diag)
+sl_run_loads_t *sl_run_loads_new(const sl_dutycycle_t *dc, FILE *f, FILE *drives, const char *name, sl_diag_t *diag)
 {
     size_t nj = dc->machine.n_bodies, n = sl_signals_count(nj);
-    csv_sink_t sink = {.fp = f, .drives = drives, .n_signals = n, .first_force = n - nj,
-                       .sig = calloc(n, sizeof *sink.sig)};
-    if (!sink.sig)
-        return sl_diag_set(diag, SL_ENOMEM, name, 0, "out of memory");
+    sl_run_loads_t *w = calloc(1, sizeof *w);
+    if (w)
+        *w = (sl_run_loads_t){.fp = f, .drives = drives, .n_signals = n, .first_force = n - nj,
+                              .sig = calloc(n, sizeof *w->sig)};
+    if (!w || !w->sig) {
+        free(w);
+        sl_diag_set(diag, SL_ENOMEM, name, 0, "out of memory");
+        return NULL;
+    }
     for (size_t k = 0; k < n; k++)
-        sink.sig[k] = sl_signals_at(nj, k);
-    csv_header(f, sink.sig, 1, sink.first_force);
+        w->sig[k] = sl_signals_at(nj, k);
+    csv_header(f, w->sig, 1, w->first_force);
     if (drives)
-        csv_header(drives, sink.sig, sink.first_force, n);
-    int st = sl_analysis_stream(dc, c, csv_row, &sink, diag); /* the kernel, or a measured file */
-    free(sink.sig);
-    int err = errno;
-    if (st == SL_EIO && (ferror(f) || (drives && ferror(drives)))) /* the CSV sink failed to write: say why */
+        csv_header(drives, w->sig, w->first_force, n);
+    return w;
+}
+
+int sl_run_loads_end(sl_run_loads_t *w, int status, const sl_dutycycle_t *dc, const char *name, sl_diag_t *diag)
+{
+    int err = errno, bad = w && (ferror(w->fp) || (w->drives && ferror(w->drives)));
+    free(w ? w->sig : NULL);
+    free(w);
+    if (status == SL_EIO && bad) /* the CSV failed to write: say why */
         sl_diag_set(diag, SL_EIO, name, 0, "cannot write output: %s", err ? strerror(err) : "write error");
-    else if (st != SL_OK)
+    else if (status != SL_OK)
         sl_diag_default_file(diag, dc->path);
-    return st;
+    return status;
 }
 
-int sl_run_write_loads(const sl_dutycycle_t *dc, size_t c, FILE *f, const char *name, sl_diag_t *diag)
-{
-    return write_loads_drives(dc, c, f, NULL, name, diag);
-}
+/* ---- the full-rate CSVs as the sink of the run's passes ---------------------------------- */
 
-/* the full-rate loads and drives CSVs of cycle c, in one pass of the kernel */
-static int write_loads_files(const sl_dutycycle_t *dc, size_t c, const char *loads, const char *drives,
-                             sl_outset_t *set, sl_diag_t *diag)
-{
-    sl_output_t lo, dr;
-    int st = sl_output_open(&lo, set, loads, diag);
-    if (st != SL_OK)
-        return st;
-    st = sl_output_open(&dr, set, drives, diag);
-    if (st != SL_OK) {
-        sl_output_abort(&lo);
-        return st;
-    }
-    st = write_loads_drives(dc, c, lo.fp, dr.fp, loads, diag);
-    if (st != SL_OK) {
-        sl_output_abort(&lo);
-        sl_output_abort(&dr);
-        return st;
-    }
-    st = sl_output_commit(&lo, diag);
-    if (st != SL_OK) {
-        sl_output_abort(&dr);
-        return st;
-    }
-    return sl_output_commit(&dr, diag);
-}
+struct sl_run_csv {
+    const sl_run_names_t *names;
+    sl_outset_t *set;
+    const sl_dutycycle_t *dc;
+    sl_analysis_sink_t sink;
+    sl_output_t loads, drives, cylinders; /* the cycle's, open while it streams (cylinders.set NULL: none) */
+    sl_run_loads_t *rows;                  /* the loads and drives rows, NULL when the cycle has none */
+    char *loads_name;
+    char cylinders_name[4200];
+    int cylinders_failed;                  /* the cylinders CSV failed to write */
+};
 
 /* BASE-CYCLE-SUFFIX.csv, however many cycles the case has: adding a cycle renames no file
  * (malloc'ed) */
@@ -135,6 +126,97 @@ static char *cycle_csv_name(const sl_run_names_t *names, const sl_dutycycle_t *d
         return NULL;
     snprintf(p, n, "%s-%s-%s.csv", names->base, dc->cycle[c].name, suffix);
     return p;
+}
+
+static int csv_sample(void *ctx, const sl_ringload_sample_t *x)
+{
+    sl_run_csv_t *w = ctx;
+    int st = w->rows ? sl_run_loads_row(w->rows, x) : SL_OK;
+    if (st == SL_OK && w->cylinders.set && sl_report_cylinders_csv_row(w->dc, w->cylinders.fp, x) != SL_OK) {
+        w->cylinders_failed = 1;
+        st = SL_EIO;
+    }
+    return st;
+}
+
+/* close the cycle's outputs: committed after its last sample (status SL_OK), else removed */
+static int csv_end(void *ctx, int status, sl_diag_t *diag)
+{
+    sl_run_csv_t *w = ctx;
+    if (w->rows)
+        status = sl_run_loads_end(w->rows, status, w->dc, w->loads_name, diag);
+    w->rows = NULL;
+    if (status == SL_EIO && w->cylinders_failed)
+        status = sl_diag_set(diag, SL_EIO, w->cylinders_name, 0, "cannot write output");
+    sl_output_t *out[3] = {&w->loads, &w->drives, &w->cylinders};
+    for (int k = 0; k < 3; k++) {
+        if (!out[k]->set)
+            continue;
+        if (status == SL_OK)
+            status = sl_output_commit(out[k], diag);
+        else
+            sl_output_abort(out[k]);
+        out[k]->set = NULL;
+    }
+    free(w->loads_name);
+    w->loads_name = NULL;
+    w->cylinders_failed = 0;
+    return status;
+}
+
+/* open the CSVs cycle c has: the loads and drives unless the cycle is long and not asked for, the
+ * cylinders' (sl_report_cylinders_csv_path) */
+static int csv_begin(void *ctx, const sl_dutycycle_t *dc, size_t c, int *takes, sl_diag_t *diag)
+{
+    sl_run_csv_t *w = ctx;
+    const sl_run_names_t *names = w->names;
+    w->dc = dc;
+    *takes = 0;
+    int loads = sl_cycle_sample_count(&dc->cycle[c]) <= SL_RUN_CSV_MAX_SAMPLES || names->full_csv;
+    int cylinders = sl_report_cylinders_csv_path(dc, c, names->base, w->cylinders_name, sizeof w->cylinders_name);
+    if (!loads && !cylinders)
+        return SL_OK; /* a long cycle: its full-rate CSVs only when asked for */
+    *takes = 1;
+    int st = SL_OK;
+    if (loads) {
+        char *drives = cycle_csv_name(names, dc, c, "drives");
+        w->loads_name = cycle_csv_name(names, dc, c, "loads");
+        st = w->loads_name && drives ? sl_output_open(&w->loads, w->set, w->loads_name, diag)
+                                     : sl_diag_set(diag, SL_ENOMEM, names->base, 0, "out of memory");
+        if (st == SL_OK)
+            st = sl_output_open(&w->drives, w->set, drives, diag);
+        if (st == SL_OK && !(w->rows = sl_run_loads_new(dc, w->loads.fp, w->drives.fp, w->loads_name, diag)))
+            st = SL_ENOMEM;
+        free(drives);
+    }
+    if (st == SL_OK && cylinders && (st = sl_output_open(&w->cylinders, w->set, w->cylinders_name, diag)) == SL_OK)
+        sl_report_cylinders_csv_header(dc, w->cylinders.fp);
+    return st == SL_OK ? SL_OK : csv_end(w, st, diag);
+}
+
+sl_run_csv_t *sl_run_csv_new(const sl_run_names_t *names, sl_outset_t *set, sl_diag_t *diag)
+{
+    sl_run_csv_t *w = calloc(1, sizeof *w);
+    if (!w) {
+        sl_diag_set(diag, SL_ENOMEM, names->base, 0, "out of memory");
+        return NULL;
+    }
+    w->names = names;
+    w->set = set;
+    w->sink = (sl_analysis_sink_t){.begin = csv_begin, .sample = csv_sample, .end = csv_end, .ctx = w};
+    return w;
+}
+
+const sl_analysis_sink_t *sl_run_csv_sink(const sl_run_csv_t *csv)
+{
+    return csv && csv->names->base ? &csv->sink : NULL;
+}
+
+void sl_run_csv_free(sl_run_csv_t *csv)
+{
+    if (csv)
+        csv_end(csv, SL_EINTERNAL, NULL);
+    free(csv);
 }
 
 int sl_run_protect_inputs(sl_outset_t *set, const char *input, const sl_dutycycle_t *dc, sl_diag_t *diag)
@@ -160,18 +242,7 @@ int sl_run_write(const sl_run_t *run, const sl_run_names_t *names, sl_outset_t *
                        .pose = &run->pose};
     rep.hydraulics = run->hydraulics.n_cylinders ? &run->hydraulics : NULL;
     rep.verdict = sl_run_verdict_name(run);
-    int st = SL_OK;
-    for (size_t c = 0; names->base && c < dc->n_cycles && st == SL_OK; c++) {
-        if (run->cycle[c].n > SL_RUN_CSV_MAX_SAMPLES && !names->full_csv)
-            continue; /* a long cycle: its full-rate CSVs only when asked for */
-        char *loads = cycle_csv_name(names, dc, c, "loads"), *drives = cycle_csv_name(names, dc, c, "drives");
-        if (!loads || !drives)
-            st = sl_diag_set(diag, SL_ENOMEM, names->base, 0, "out of memory");
-        if (st == SL_OK)
-            st = write_loads_files(dc, c, loads, drives, set, diag);
-        free(loads);
-        free(drives);
-    }
+    int st = SL_OK; /* the full-rate CSVs were written while the samples streamed (sl_run_csv_t) */
     if (st == SL_OK && names->base)
         st = sl_results_write_tables(&rep, names->base, diag);
     if (st == SL_OK && names->base && rep.hydraulics)

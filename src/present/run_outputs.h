@@ -2,7 +2,7 @@
 /* run_outputs.h — the outputs of a computed run (run.h, the analysis stage): every output
  * (loads and drive CSVs, result tables, the PDF report and, last, the JSON that lists them)
  * written into one output set that the caller publishes or discards.  Nothing here computes:
- * the full-rate CSVs stream the samples again through the analysis's own functions.
+ * the full-rate CSVs are written from the samples the analysis streams (sl_run_csv_t).
  */
 #ifndef SL_RUN_OUTPUTS_H
 #define SL_RUN_OUTPUTS_H
@@ -43,8 +43,31 @@ int sl_run_write(const sl_run_t *run, const sl_run_names_t *names, sl_outset_t *
  * regular, beside BASE and named BASE-*.csv are removed. */
 int sl_run_publish(sl_outset_t *set, const sl_run_names_t *names, sl_diag_t *diag);
 
-/* Stream the loads CSV of cycle c (header, then one row a sample; memory does not grow with
- * the samples).  name is the output's name for messages. */
-int sl_run_write_loads(const sl_dutycycle_t *dc, size_t c, FILE *f, const char *name, sl_diag_t *diag);
+/* The full-rate CSVs of a run (per cycle BASE-CYCLE-loads.csv and -drives.csv, and the cylinders'
+ * BASE-CYCLE-cylinders.csv, report.h), written into set while the samples stream: the sink
+ * (analysis.h) that the run's passes carry (sl_run_options_t.sink) or that sl_run_stream feeds (a
+ * merge of states, a result written after its run), before sl_run_write writes the rest.  A cycle
+ * with none of them (a long one without names->full_csv and no cylinders) costs the run nothing.
+ * names and set must outlive it. */
+typedef struct sl_run_csv sl_run_csv_t;
+
+/* NULL (diag filled) when out of memory. */
+sl_run_csv_t *sl_run_csv_new(const sl_run_names_t *names, sl_outset_t *set, sl_diag_t *diag);
+
+/* Its sink; NULL when names->base is NULL (the PDF goes to a device: no CSV). */
+const sl_analysis_sink_t *sl_run_csv_sink(const sl_run_csv_t *csv);
+
+/* Release it; an output of a cycle left open (a run that stopped) is removed.  NULL is a no-op. */
+void sl_run_csv_free(sl_run_csv_t *csv);
+
+/* The loads CSV of one cycle, and its drives CSV when drives is not NULL (`slewlife loads`: the
+ * caller streams the samples, analysis.h sl_analysis_stream): new writes the headers (NULL when
+ * out of memory), row is the sink of one row a sample (SL_EIO on a write error), end releases it
+ * and returns status, saying in diag why when it is a write error of the CSVs (name is the loads
+ * output's name for messages) or naming the case.  Memory does not grow with the samples. */
+typedef struct sl_run_loads sl_run_loads_t;
+sl_run_loads_t *sl_run_loads_new(const sl_dutycycle_t *dc, FILE *f, FILE *drives, const char *name, sl_diag_t *diag);
+int sl_run_loads_row(void *ctx, const sl_ringload_sample_t *x);
+int sl_run_loads_end(sl_run_loads_t *w, int status, const sl_dutycycle_t *dc, const char *name, sl_diag_t *diag);
 
 #endif

@@ -161,6 +161,12 @@ int sl_result_write(const sl_result_t *r, const char *base, sl_diag_t *diag)
     if (st == SL_OK) /* nothing the case reads may be overwritten */
         st = sl_run_protect_inputs(set, r->kase->dc.path, r->run.dc, diag);
     sl_run_names_t names = {.base = base, .pdf = pdf, .json = json, .input_name = r->kase->dc.path, .version = SLEWLIFE_VERSION};
+    sl_run_csv_t *csv = st == SL_OK ? sl_run_csv_new(&names, set, diag) : NULL;
+    if (st == SL_OK && !csv)
+        st = SL_ENOMEM;
+    if (st == SL_OK) /* the full-rate CSVs: the names are known only now, after the run */
+        st = sl_run_stream(&r->run, sl_run_csv_sink(csv), diag);
+    sl_run_csv_free(csv);
     if (st == SL_OK)
         st = sl_run_write(&r->run, &names, set, diag);
     if (st == SL_OK)

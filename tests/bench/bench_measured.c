@@ -149,16 +149,20 @@ static int run_case(const char *gen, const char *mode, double n, const char *nam
     sl_run_t run;
     sl_outset_t *set = NULL;
     if (st == SL_OK) {
-        st = sl_run_compute(&run, &dc, &d);
-        set = st == SL_OK ? sl_outset_new(&d) : NULL;
-        if (st == SL_OK && !set)
-            st = SL_ENOMEM;
+        set = sl_outset_new(&d);
         sl_run_names_t names = {.base = "/tmp/slewlife_bench_measured", .pdf = "/tmp/slewlife_bench_measured.pdf",
                                 .json = "/tmp/slewlife_bench_measured.json", .input_name = "bench", .version = "bench"};
+        sl_run_csv_t *csv = set ? sl_run_csv_new(&names, set, &d) : NULL; /* the full-rate CSVs ride the pass */
+        sl_run_options_t o = {.sink = sl_run_csv_sink(csv)};
+        memset(&run, 0, sizeof run);
+        st = csv ? sl_run_compute_with(&run, &dc, &o, &d) : SL_ENOMEM;
+        if (!csv)
+            sl_dutycycle_clear(&dc);
         if (st == SL_OK)
             st = sl_run_write(&run, &names, set, &d);
         if (st == SL_OK)
             st = sl_outset_publish(set, &d);
+        sl_run_csv_free(csv);
         sl_outset_free(set);
         sl_run_clear(&run);
     }

@@ -55,18 +55,22 @@ static double run_case(double n, size_t *samples, double *cpu)
     *samples = sl_cycle_sample_count(&dc.cycle[0]);
     double t0 = bench_now(), c0 = cpu_seconds();
     sl_run_t run;
-    int st = sl_run_compute(&run, &dc, &d);
-    sl_outset_t *set = st == SL_OK ? sl_outset_new(&d) : NULL;
-    if (st == SL_OK && !set)
-        st = SL_ENOMEM;
+    memset(&run, 0, sizeof run);
+    sl_outset_t *set = sl_outset_new(&d);
     sl_run_names_t names = {.base = "/tmp/slewlife_bench_run", .pdf = "/tmp/slewlife_bench_run.pdf",
                             .json = "/tmp/slewlife_bench_run.json", .input_name = "bench", .version = "bench"};
+    sl_run_csv_t *csv = set ? sl_run_csv_new(&names, set, &d) : NULL; /* the full-rate CSVs ride the pass */
+    sl_run_options_t o = {.sink = sl_run_csv_sink(csv)};
+    int st = csv ? sl_run_compute_with(&run, &dc, &o, &d) : SL_ENOMEM;
+    if (!csv)
+        sl_dutycycle_clear(&dc);
     if (st == SL_OK)
         st = sl_run_write(&run, &names, set, &d);
     if (st == SL_OK)
         st = sl_outset_publish(set, &d);
     double dt = bench_now() - t0;
     *cpu = cpu_seconds() - c0;
+    sl_run_csv_free(csv);
     sl_outset_free(set);
     sl_run_clear(&run);
     if (st != SL_OK) {

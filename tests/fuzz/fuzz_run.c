@@ -9,6 +9,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "dutycycle.h"
 #include "output.h"
@@ -42,13 +43,24 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     }
     sl_run_t run;
-    int st = sl_run_compute(&run, &dc, &diag);
+    memset(&run, 0, sizeof run);
     char base[128], pdf[160], json[160];
     snprintf(base, sizeof base, "%s/r", scratch_folder());
     snprintf(pdf, sizeof pdf, "%s.pdf", base);
     snprintf(json, sizeof json, "%s.json", base);
     sl_run_names_t names = {.base = base, .pdf = pdf, .json = json, .input_name = "fuzz.xml", .version = "fuzz"};
-    sl_outset_t *set = st == SL_OK ? sl_outset_new(&diag) : NULL;
+    sl_outset_t *set = sl_outset_new(&diag);
+    sl_run_csv_t *csv = set ? sl_run_csv_new(&names, set, &diag) : NULL; /* the full-rate CSVs ride the pass */
+    sl_run_options_t o = {.sink = sl_run_csv_sink(csv)};
+    int st = csv ? sl_run_compute_with(&run, &dc, &o, &diag) : SL_ENOMEM;
+    if (!csv)
+        sl_dutycycle_clear(&dc);
+    if (st != SL_OK) {
+        sl_run_csv_free(csv);
+        sl_outset_free(set);
+        set = NULL;
+        csv = NULL;
+    }
     if (set && sl_run_write(&run, &names, set, &diag) == SL_OK)
         sl_run_publish(set, &names, &diag);
     else if (set && diag.status == SL_EINTERNAL) {
@@ -57,6 +69,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 diag.message);
         abort();
     }
+    sl_run_csv_free(csv);
     sl_outset_free(set);
     sl_run_clear(&run);
     return 0;
