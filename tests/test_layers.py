@@ -14,6 +14,9 @@
 # And one home per fact (issue 29): the check identifiers are defined in analysis/checks.h alone,
 # pi, steel's Young's modulus and the turning threshold are written as numbers in base/base.h alone
 # (SL_PI, SL_STEEL_YOUNGS_MODULUS, SL_TURNING_RATE).
+# And compute once, present many (issue 29): no presenter (src/present) calls the kernel or streams a
+# cycle again (PRESENTER_MUST_NOT_CALL: sl_ringload_*, sl_analysis_stream*); the full-rate CSVs are
+# written by the sink the analysis pass carries (run_outputs.c sl_run_csv_t).
 # Bad input first: the parser is checked on a made-up CMake text and a made-up include.
 import os
 import re
@@ -31,6 +34,9 @@ STATE_HEADERS = ("sizing_acc.h", "sizing_internal.h", "raceway_pass.h", "roller_
 PRODUCT_HEADERS = ("sizing.h", "raceway_result.h", "roller_result.h")
 # a parameter of one of the large records by value (the case is 45 kB): they are passed by pointer
 BY_VALUE = re.compile(r"(?:[(,]|^)[ \t]*(?:const[ \t]+)?(sl_dutycycle_t|sl_sizing_t|sl_run_t)[ \t]+\w+[ \t]*(?:\[[^]]*\])?[ \t]*[,)]", re.M)
+# what no presenter calls: the kernel, or a cycle's samples streamed again (comments aside)
+PRESENTER_MUST_NOT_CALL = re.compile(r"\b(sl_ringload_\w+|sl_analysis_stream\w*)\s*\(")
+COMMENT = re.compile(r"/\*.*?\*/|//[^\n]*", re.S)
 # one home per fact: (what, the pattern of a second home, the one file that may hold it)
 ONE_HOME = (
     ("a check identifier", re.compile(r"#\s*define\s+SL_CHECK_\w+\s"), os.path.join("analysis", "checks.h")),
@@ -172,6 +178,18 @@ def second_homes(src):
     return bad
 
 
+def presenter_calls(src):
+    """(file, function) of every call of the kernel or of a cycle's stream by a presenter (src/present)"""
+    folder = os.path.join(src, "present")
+    bad = []
+    for f in sorted(os.listdir(folder)) if os.path.isdir(folder) else []:
+        if f.endswith(".c") or f.endswith(".h"):
+            with open(os.path.join(folder, f), encoding="utf-8") as fp:
+                code = COMMENT.sub(" ", fp.read())
+            bad += [(os.path.join("present", f), name) for name in PRESENTER_MUST_NOT_CALL.findall(code)]
+    return bad
+
+
 def self_test(tmp):
     """the checker on made-up input: a missing DEPENDS is refused, an upward include is found"""
     try:
@@ -223,6 +241,12 @@ def self_test(tmp):
                                                         "the turning threshold")]
     if found != want:
         return "the second homes of the made-up tree: found %r" % found
+    with open(os.path.join(tmp, "present", "csv.c"), "w", encoding="utf-8") as fp:
+        fp.write("/* not sl_ringload_run(w) */ int f(const sl_ringload_sample_t *x) {\n"
+                 "  st = sl_analysis_stream (dc, c, row, w, d); w = sl_ringload_new(&mc, d); }\n")
+    found = presenter_calls(tmp)
+    if found != [(os.path.join("present", "csv.c"), "sl_analysis_stream"), (os.path.join("present", "csv.c"), "sl_ringload_new")]:
+        return "the presenters' calls of the kernel in the made-up tree: found %r" % found
     return None
 
 
@@ -265,7 +289,13 @@ def main():
         print("not ok - src/%s writes %s outside its one home (test_layers.py ONE_HOME)" % (f, what))
     if not homes:
         print("ok - check identifiers, pi, steel's Young's modulus and the turning threshold each in one home")
-    return 1 if bad or readers or copies or reach or homes else 0
+    calls = presenter_calls(os.path.join(root, "src"))
+    for f, name in calls:
+        print("not ok - src/%s calls %s: a presenter reads the analysis' result, it runs no kernel and streams "
+              "no cycle again (the full-rate CSVs: the pass's sink, run_outputs.c)" % (f, name))
+    if not calls:
+        print("ok - no presenter calls the kernel or streams a cycle again (sl_ringload_*, sl_analysis_stream*)")
+    return 1 if bad or readers or copies or reach or homes or calls else 0
 
 
 if __name__ == "__main__":
