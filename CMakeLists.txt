@@ -203,7 +203,7 @@ install(FILES ${CMAKE_BINARY_DIR}/slewlifeConfig.cmake ${CMAKE_BINARY_DIR}/slewl
 
 enable_testing()
 foreach(t motion soil ringload collective dutycycle fatigue series plot bearing bolt sizing loadcase lubrication numfmt
-          raceway numparse measured measured_child state hydraulics envelope raceway_pass raceway_bucket study study_cache roller roller_pass roller_case ring units api)
+          raceway numparse measured measured_child state hydraulics envelope raceway_pass raceway_bucket study study_cache roller roller_pass roller_case ring units api sink)
   add_executable(test_${t} tests/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE slewlife_core)
   add_test(NAME ${t} COMMAND test_${t} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -368,7 +368,7 @@ add_test(NAME mutation_anchors COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/mutatio
 # a test has none.  mutation_anchors is docs, not unit: under a mutation its FIND string is gone
 set_tests_properties(motion soil ringload collective dutycycle fatigue series plot bearing bolt sizing loadcase
                      lubrication numfmt raceway numparse measured measured_child state hydraulics envelope raceway_pass raceway_bucket study study_cache roller roller_pass roller_case
-                     ring units api
+                     ring units api sink
                      PROPERTIES LABELS unit)
 set_tests_properties(reference_cases readme_tutorial measured_case measured_nonrep PROPERTIES LABELS cases)
 set_tests_properties(bad_input outputs outputs_long PROPERTIES LABELS bad-input)
