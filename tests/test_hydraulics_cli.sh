@@ -36,6 +36,12 @@ grep -q '"id": "cylinder_pressure", "name": "cylinder_pressure_boom"' "$T/r/h.js
 head -n 1 "$T/r/h-truck-loading-cylinders.csv" | grep -q '^t_s,boom_L_m,boom_F_N,boom_p_piston_Pa,boom_p_rod_Pa,stick_L_m' \
   && ok || bad "the cylinders' CSV header"
 [ "$(wc -l <"$T/r/h-truck-loading-cylinders.csv")" = 1802 ] && ok || bad "the cylinders' CSV has not one row a sample"
+# the JSON lists its outputs in the order run_outputs.c gives: per cycle the loads and drives, the tables,
+# the cylinders' table, then per cycle their full-rate CSV (written while the samples streamed), the PDF, the JSON
+"$PY" -c 'import json, sys; print(" ".join(p.rsplit("/", 1)[1] for p in json.load(open(sys.argv[1]))["outputs"]))' \
+  "$T/r/h.json" >"$T/out" 2>&1
+grep -q '^h-truck-loading-loads.csv h-truck-loading-drives.csv .* h-candidates.csv h-cylinders.csv h-truck-loading-cylinders.csv h.pdf h.json$' \
+  "$T/out" && ok || { bad "the JSON's outputs out of order"; cat "$T/out" >&2; }
 pdftotext "$T/r/h.pdf" - 2>/dev/null | grep -q "Hydraulic cylinders: force and pressures" && ok || bad "no cylinders page"
 # the relief pressure of the boom below its peak (11.9 MPa in the CSV): the run fails, named
 sed 's/bore="120" rod="85" count="2" unit="mm" relief-pressure="34.3"/bore="120" rod="85" count="2" unit="mm" relief-pressure="10"/' \

@@ -217,7 +217,7 @@ int sl_outset_list_last(sl_outset_t *set, const char *path, sl_diag_t *diag)
     while (k < set->n && !(set->entry[k].state == OUT_COMMITTED && strcmp(set->entry[k].given, path) == 0))
         k++;
     if (k == set->n)
-        return sl_diag_set(diag, SL_EINVAL, path, 0, "internal error: no committed output of the set to list last");
+        return sl_diag_set(diag, SL_EINTERNAL, path, 0, "internal error: no committed output of the set to list last");
     for (size_t i = k + 1; i < set->n; i++) /* an open output's slot would move under it */
         if (set->entry[i].state == OUT_OPEN)
             return sl_diag_set(diag, SL_EINTERNAL, path, 0, "internal error: an output is still open when one "

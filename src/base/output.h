@@ -60,8 +60,8 @@ const char *sl_outset_path(const sl_outset_t *set, size_t k);
 
 /* List the committed output path last in the set, as if it were opened now: the order sl_outset_path
  * gives (and the results file lists), for an output written before the ones it is listed after (a
- * full-rate CSV written while the samples stream).  SL_EINVAL when path is no committed output of the
- * set, SL_EINTERNAL when an output after it is still open. */
+ * full-rate CSV written while the samples stream).  SL_EINTERNAL when path is no committed output of
+ * the set, or an output after it is still open. */
 int sl_outset_list_last(sl_outset_t *set, const char *path, sl_diag_t *diag);
 
 /* Open an output of the set for path (see the rules above). */
