@@ -69,10 +69,11 @@ typedef struct {
 } sl_cycle_result_t;
 
 /* A sink of a run's full-rate samples (the CSVs, present/run_outputs.h), a callback and its context.  Per
- * cycle of the run: begin (*takes 0: it wants none of the cycle's samples, which then cost it nothing), then,
- * when it takes them, every sample of the cycle once and in order (sample: the pass's tap), then end with the
- * cycle's status (SL_OK after its last sample, else the failure: end then only closes, and says in diag why
- * when the failure was its own).  A status other than SL_OK from any of them stops the run. */
+ * cycle of the run: begin (*takes 0: it wants none of the cycle's samples, which then cost it nothing; a
+ * begin that fails takes none), then, when it takes them, every sample of the cycle once and in order
+ * (sample: the pass's tap), then end with the cycle's status (SL_OK after its last sample, else the
+ * failure: end then only closes, and says in diag why when the failure was its own).  A status other
+ * than SL_OK from any of them stops the run. */
 typedef struct {
     int (*begin)(void *ctx, const sl_dutycycle_t *dc, size_t c, int *takes, sl_diag_t *diag);
     sl_ringload_sink_t sample;

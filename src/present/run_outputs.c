@@ -191,7 +191,10 @@ static int csv_begin(void *ctx, const sl_dutycycle_t *dc, size_t c, int *takes, 
     }
     if (st == SL_OK && cylinders && (st = sl_output_open(&w->cylinders, w->set, w->cylinders_name, diag)) == SL_OK)
         sl_report_cylinders_csv_header(dc, w->cylinders.fp);
-    return st == SL_OK ? SL_OK : csv_end(w, st, diag);
+    if (st == SL_OK)
+        return SL_OK;
+    *takes = 0; /* what was opened is removed here */
+    return csv_end(w, st, diag);
 }
 
 sl_run_csv_t *sl_run_csv_new(const sl_run_names_t *names, sl_outset_t *set, sl_diag_t *diag)
