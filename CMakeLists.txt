@@ -118,7 +118,7 @@ slewlife_stage(lubrication SOURCES src/lubrication/lubrication.c ${generated}/sl
 # bound's per-contact terms (eps_terms) only without trapping math (selects of a compare; no
 # caller reads the floating-point flags); neither changes a figure.  APPEND: keeps -ffp-contract=off
 set_property(SOURCE src/bearing/raceway.c APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno -fno-trapping-math)
-slewlife_stage(fatigue SOURCES src/fatigue/fatigue.c ${generated}/sl_standard_sn_curves.c
+slewlife_stage(fatigue SOURCES src/fatigue/fatigue.c src/fatigue/turning.c ${generated}/sl_standard_sn_curves.c
                DEPENDS slewlife_rainflow slewlife_base m)
 slewlife_stage(input SOURCES src/input/dutycycle.c src/input/dutycycle_xml.c src/input/dutycycle_sizing.c
                src/input/dutycycle_raceway.c src/input/dutycycle_structure.c
@@ -203,7 +203,7 @@ install(FILES ${CMAKE_BINARY_DIR}/slewlifeConfig.cmake ${CMAKE_BINARY_DIR}/slewl
 
 enable_testing()
 foreach(t motion soil ringload collective dutycycle fatigue series plot bearing bolt sizing loadcase lubrication numfmt
-          raceway numparse measured measured_child state hydraulics envelope raceway_pass raceway_bucket study study_cache roller roller_pass roller_case ring units api)
+          raceway numparse measured measured_child state hydraulics envelope raceway_pass raceway_bucket study study_cache roller roller_pass roller_case ring units api turning)
   add_executable(test_${t} tests/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE slewlife_core)
   add_test(NAME ${t} COMMAND test_${t} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -368,7 +368,7 @@ add_test(NAME mutation_anchors COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/mutatio
 # a test has none.  mutation_anchors is docs, not unit: under a mutation its FIND string is gone
 set_tests_properties(motion soil ringload collective dutycycle fatigue series plot bearing bolt sizing loadcase
                      lubrication numfmt raceway numparse measured measured_child state hydraulics envelope raceway_pass raceway_bucket study study_cache roller roller_pass roller_case
-                     ring units api
+                     ring units api turning
                      PROPERTIES LABELS unit)
 set_tests_properties(reference_cases readme_tutorial measured_case measured_nonrep PROPERTIES LABELS cases)
 set_tests_properties(bad_input outputs outputs_long PROPERTIES LABELS bad-input)

@@ -439,9 +439,9 @@ static int forge(sl_state_t *s, int kind)
         return 1;
     case FORGE_COLLECTIVE: r->collective->width = 3.0; return 1;
     case FORGE_TURNING_POINT:
-        if (p->n_rev == 0)
+        if (p->rev.n == 0)
             return 0;
-        p->rev[0] = NAN;
+        p->rev.v[0] = NAN;
         return 1;
     case FORGE_COUNTER: { /* the q1 counter replaced by one whose open points lie after the piece */
         sl_rainflow_options_t o = sl_rainflow_default_options();
@@ -1015,9 +1015,9 @@ static void test_empty_piece_and_nan(const char *xml)
     size_t n = 0;
     CHECK(split_states(m.dc, 1, NULL, "m", 1000.0, st, names, &n) == SL_OK);
     sl_analysis_piece_t *p = st[0].piece[0];
-    CHECK(p->n_rev > 0);
-    if (p->n_rev > 0)
-        p->rev[p->n_rev / 2] = NAN;
+    CHECK(p->rev.n > 0);
+    if (p->rev.n > 0)
+        p->rev.v[p->rev.n / 2] = NAN;
     p->r.peak[p->m_index].max = NAN;
     const char *nm[1] = {names[0]};
     int rc = sl_run_merge_states(&m, st, nm, 1, &d);

@@ -5,7 +5,9 @@
 
 #include "base.h"
 
+#include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -16,31 +18,15 @@
 #include "signals.h"
 
 
-/* the turning points of M: the first sample, every reversal (a plateau by its first sample),
- * the running extreme; the rainflow of these is the rainflow of the whole signal */
+/* the turning points of M (turning.h): the rainflow of these is the rainflow of the whole signal;
+ * a failed spill is said in the piece's message */
 static int add_reversal(sl_analysis_piece_t *p, double v)
 {
-    if (p->n_rev > 0) {
-        double tail = p->rev[p->n_rev - 1];
-        if (v == tail)
-            return SL_OK;
-        int dir = v > tail ? 1 : -1;
-        if (p->n_rev > 1 && dir == p->rev_dir) {
-            p->rev[p->n_rev - 1] = v;
-            return SL_OK;
-        }
-        p->rev_dir = dir;
-    }
-    if (p->n_rev == p->cap_rev) {
-        size_t cap = p->cap_rev ? 2 * p->cap_rev : 1024;
-        double *nr = realloc(p->rev, cap * sizeof *nr);
-        if (!nr)
-            return SL_ENOMEM;
-        p->rev = nr;
-        p->cap_rev = cap;
-    }
-    p->rev[p->n_rev++] = v;
-    return SL_OK;
+    int st = sl_turning_add(&p->rev, v);
+    if (st == SL_EIO)
+        snprintf(p->message, sizeof p->message, "cycle '%.100s': the turning points of M cannot be spilled to a "
+                 "temporary file: %s", p->dc->cycle[p->c].name, strerror(errno));
+    return st;
 }
 
 /* the oscillations of q1 listed on the spectrum page: the first ones in time (by their
@@ -129,8 +115,9 @@ static int cycle_sample(sl_analysis_piece_t *p, const sl_ringload_sample_t *x, i
         sl_collective_sample(r->collective, x->info.t, x->q[0], x->fa, x->fr, x->m);
     if (r->n_probes)
         probe_sample(r, x, p->row, p->k0);
-    if (add_reversal(p, x->m) != SL_OK)
-        return SL_ENOMEM;
+    int st = add_reversal(p, x->m);
+    if (st != SL_OK)
+        return st;
     p->q1_buf[p->q1_n++] = x->q[0];
     if (p->q1_n == sizeof p->q1_buf / sizeof p->q1_buf[0])
         feed_q1(p);
@@ -140,8 +127,9 @@ static int cycle_sample(sl_analysis_piece_t *p, const sl_ringload_sample_t *x, i
 int sl_analysis_piece_sample(sl_analysis_piece_t *p, const sl_ringload_sample_t *x)
 {
     int first = p->n_seen++ == 0;
-    if (!p->candidates_only && cycle_sample(p, x, first) != SL_OK)
-        return SL_ENOMEM;
+    int st = p->candidates_only ? SL_OK : cycle_sample(p, x, first);
+    if (st != SL_OK)
+        return st;
     for (size_t b = 0; b < p->n_sizing; b++)
         sl_sizing_stream_sample(&p->cand[b], x);
     for (size_t d = 0; p->det && d < p->n_details; d++)
@@ -213,7 +201,7 @@ void sl_analysis_piece_free(sl_analysis_piece_t *p)
     free(p->det_signal);
     free(p->sig);
     free(p->row);
-    free(p->rev);
+    sl_turning_free(&p->rev);
     sl_rainflow_free(p->q1);
     sl_cycle_result_clear(&p->r);
     memset(p, 0, sizeof *p);
@@ -391,6 +379,15 @@ int sl_analysis_piece_run(sl_analysis_piece_t *p, sl_diag_t *diag)
     return st == SL_OK ? sl_analysis_piece_pause(p, diag) : st;
 }
 
+/* the turning points of another piece after p's */
+static int add_reversals(void *ctx, const double *v, size_t n)
+{
+    int st = SL_OK;
+    for (size_t i = 0; i < n && st == SL_OK; i++)
+        st = add_reversal(ctx, v[i]);
+    return st;
+}
+
 /* the peaks, trace, static points and probes of b after p's */
 static void result_join(sl_cycle_result_t *r, const sl_cycle_result_t *b, size_t b_first)
 {
@@ -448,11 +445,12 @@ int sl_analysis_piece_join(sl_analysis_piece_t *p, sl_analysis_piece_t *b, sl_di
         return SL_OK;
     }
     result_join(&p->r, &b->r, b->k0);
-    for (size_t i = 0; i < b->n_rev && st == SL_OK; i++)
-        st = add_reversal(p, b->rev[i]);
-    if (st != SL_OK)
-        st = sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "cycle '%s': out of memory for the turning points of M",
-                         dc->cycle[p->c].name);
+    st = sl_turning_each(&b->rev, add_reversals, p);
+    if (st == SL_EIO && p->message[0])
+        st = sl_diag_set(diag, st, dc->path, 0, "%s", p->message);
+    else if (st != SL_OK)
+        st = sl_diag_set(diag, st, dc->path, 0, "cycle '%s': %s for the turning points of M", dc->cycle[p->c].name,
+                         st == SL_EIO ? "the temporary file cannot be read back" : "out of memory");
     if (st == SL_OK) {
         size_t n = sl_rainflow_open_count(b->q1);
         double *v = malloc((n + 1) * sizeof *v);
@@ -480,6 +478,12 @@ int sl_analysis_piece_join(sl_analysis_piece_t *p, sl_analysis_piece_t *b, sl_di
     return st;
 }
 
+/* a block of turning points into the spectrum's counter */
+static int feed_spectrum(void *ctx, const double *v, size_t n)
+{
+    return sl_rainflow_feed(ctx, v, n) == SL_RAINFLOW_OK ? SL_OK : SL_ENOMEM;
+}
+
 /* M's peaks and turning points are finite (a NaN fails the spectrum's rainflow count: that is
  * no lack of memory) */
 static int moment_finite(const sl_analysis_piece_t *p)
@@ -487,10 +491,7 @@ static int moment_finite(const sl_analysis_piece_t *p)
     const sl_peak_t *m = &p->r.peak[p->m_index];
     if (p->n_seen > 0 && (!isfinite(m->min) || !isfinite(m->max)))
         return 0;
-    for (size_t i = 0; i < p->n_rev; i++)
-        if (!isfinite(p->rev[i]))
-            return 0;
-    return 1;
+    return sl_turning_finite(&p->rev);
 }
 
 int sl_analysis_piece_end(sl_analysis_piece_t *p, const sl_analysis_pass_t *pass, sl_cycle_result_t *r,
@@ -533,11 +534,15 @@ int sl_analysis_piece_end(sl_analysis_piece_t *p, const sl_analysis_pass_t *pass
                          "(NaN or infinite) at some sample: no spectrum of M, no check", dc->cycle[p->c].name);
     if (st == SL_OK) {
         const sl_peak_t *m = &p->r.peak[p->m_index];
-        p->r.spectrum = sl_fatigue_spectrum_span(p->rev, p->n_rev, SL_ANALYSIS_SPECTRUM_BINS, m->min, m->max,
-                                                 &p->r.spectrum_lo, &p->r.spectrum_hi);
-        if (!p->r.spectrum) /* its values finite: only an allocation fails it */
-            st = sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "cycle '%s': out of memory for the spectrum of M",
-                             dc->cycle[p->c].name);
+        p->r.spectrum = sl_fatigue_spectrum_begin(SL_ANALYSIS_SPECTRUM_BINS, m->min, m->max, &p->r.spectrum_lo,
+                                                  &p->r.spectrum_hi);
+        st = p->r.spectrum ? sl_turning_each(&p->rev, feed_spectrum, p->r.spectrum) : SL_ENOMEM;
+        if (st == SL_OK && sl_rainflow_finish(p->r.spectrum) != SL_RAINFLOW_OK)
+            st = SL_ENOMEM;
+        if (st != SL_OK) /* its values finite: only an allocation or the spill's read fails it */
+            st = sl_diag_set(diag, st, dc->path, 0, "cycle '%s': %s for the spectrum of M", dc->cycle[p->c].name,
+                             st == SL_EIO ? "the temporary file of the turning points of M cannot be read back"
+                                          : "out of memory");
     }
     if (st == SL_OK) {
         *r = p->r;

@@ -24,6 +24,7 @@
 #include "sizing.h"
 #include "status.h"
 #include "trace.h"
+#include "turning.h"
 
 #define SL_ANALYSIS_SPECTRUM_BINS 20 /* the range-mean grid of M, bins a side */
 #define SL_ANALYSIS_OSCILLATIONS 8   /* the oscillations of q1 listed on the spectrum page */
@@ -103,9 +104,7 @@ typedef struct {
     sl_signal_t *sig;               /* the table */
     double *row;                    /* the sample's signals */
     long m_index;                   /* the table index of M */
-    double *rev;                    /* turning points of M */
-    size_t n_rev, cap_rev;
-    int rev_dir;
+    sl_turning_t rev;               /* turning points of M (in bounded memory, turning.h) */
     sl_rainflow_t *q1;              /* oscillations of q1 for the page */
     size_t q1_n;
     double q1_buf[256];

@@ -1319,6 +1319,14 @@ static void put_directory(io_t *io, const sl_state_t *s)
     }
 }
 
+/* a block of the turning points of M */
+static int put_turning_points(void *ctx, const double *v, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        put_f64(ctx, v[i]);
+    return SL_OK;
+}
+
 static int put_piece(io_t *io, const sl_analysis_piece_t *p)
 {
     const sl_cycle_result_t *r = &p->r;
@@ -1341,11 +1349,11 @@ static int put_piece(io_t *io, const sl_analysis_piece_t *p)
         put_u64(io, o->end);
     }
     put_collective(io, r->collective);
-    put_u64(io, p->n_rev);
-    put_u64(io, (uint64_t)(p->rev_dir + 1));
-    for (size_t i = 0; i < p->n_rev; i++)
-        put_f64(io, p->rev[i]);
-    int st = put_counter(io, p->q1);
+    put_u64(io, sl_turning_count(&p->rev));
+    put_u64(io, (uint64_t)(p->rev.dir + 1));
+    int st = sl_turning_each(&p->rev, put_turning_points, io);
+    if (st == SL_OK)
+        st = put_counter(io, p->q1);
     for (size_t b = 0; st == SL_OK && b < p->n_sizing; b++)
         st = put_stream(io, &p->cand[b], p);
     for (size_t d = 0; st == SL_OK && p->det && d < p->n_details; d++)
@@ -1597,16 +1605,18 @@ static int get_piece(io_t *io, sl_state_t *s, const size_t row[3], sl_diag_t *di
             io->bad = 1;
     }
     get_collective(io, r->collective);
-    p->n_rev = get_count(io, k1 - k0);
-    p->rev_dir = (int)get_count(io, 2) - 1;
-    p->cap_rev = p->n_rev + 1;
-    free(p->rev);
-    p->rev = malloc(p->cap_rev * sizeof *p->rev);
-    if (!p->rev)
+    size_t n_rev = get_count(io, k1 - k0);
+    sl_turning_free(&p->rev);
+    p->rev.dir = (int)get_count(io, 2) - 1;
+    int st = SL_OK;
+    for (size_t i = 0; i < n_rev && st == SL_OK; i++)
+        st = sl_turning_append(&p->rev, get_real(io, 0)); /* as stored: the list of the piece's pass */
+    if (st == SL_EIO)
+        return sl_diag_set(diag, st, io->path, 0, "the turning points of M cannot be spilled to a temporary file: %s",
+                           strerror(errno));
+    if (st != SL_OK)
         return sl_diag_set(diag, SL_ENOMEM, io->path, 0, "out of memory for the analysis state");
-    for (size_t i = 0; i < p->n_rev; i++)
-        p->rev[i] = get_real(io, 0);
-    int st = get_counter(io, p->q1, k0, k1);
+    st = get_counter(io, p->q1, k0, k1);
     for (size_t b = 0; st == SL_OK && b < p->n_sizing && !io->bad; b++)
         st = get_stream(io, &p->cand[b], p);
     for (size_t d = 0; st == SL_OK && p->det && d < p->n_details && !io->bad; d++)

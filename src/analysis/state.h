@@ -7,7 +7,8 @@
  * static-diagram points, the turning points of M, the open points of every rainflow counter,
  * per candidate the sizing accumulators (exact sums, extremes, film picks), per structural
  * detail its damage count.  Nothing grows with the samples beyond what those accumulators
- * already keep (the turning points of M and the counters' residues).
+ * already keep (the turning points of M, beyond 2^20 of them in a temporary file: turning.h,
+ * and the counters' residues).
  *
  * Format (version 8): fields, never records.  Every number is written on its own, little-endian
  * whatever the machine: an unsigned integer or a count as 8 bytes, a double as the 8 bytes of

@@ -226,8 +226,7 @@ int sl_fatigue_add_history(sl_fatigue_t *f, const double *load, size_t n,
     return sl_fatigue_stream_end(&s);
 }
 
-sl_rainflow_t *sl_fatigue_spectrum_span(const double *x, size_t n, size_t bins, double span_lo,
-                                        double span_hi, double *lo, double *hi)
+sl_rainflow_t *sl_fatigue_spectrum_begin(size_t bins, double span_lo, double span_hi, double *lo, double *hi)
 {
     *lo = span_lo;
     *hi = span_hi;
@@ -240,7 +239,13 @@ sl_rainflow_t *sl_fatigue_spectrum_span(const double *x, size_t n, size_t bins, 
     o.residue = SL_RAINFLOW_RESIDUE_REPEAT;
     o.range_bins = (sl_rainflow_bins_t){0.0, *hi - *lo, bins};
     o.mean_bins = (sl_rainflow_bins_t){*lo, *hi, bins};
-    sl_rainflow_t *rf = sl_rainflow_new(&o, NULL);
+    return sl_rainflow_new(&o, NULL);
+}
+
+sl_rainflow_t *sl_fatigue_spectrum_span(const double *x, size_t n, size_t bins, double span_lo,
+                                        double span_hi, double *lo, double *hi)
+{
+    sl_rainflow_t *rf = sl_fatigue_spectrum_begin(bins, span_lo, span_hi, lo, hi);
     if (rf && (sl_rainflow_feed(rf, x, n) != SL_RAINFLOW_OK || sl_rainflow_finish(rf) != SL_RAINFLOW_OK)) {
         sl_rainflow_free(rf);
         rf = NULL;

@@ -117,6 +117,11 @@ static inline void sl_fatigue_stream_add(sl_fatigue_stream_t *s, double load)
         sl_fatigue_stream_flush(s);
 }
 
+/* The counter of sl_fatigue_spectrum_span before its points: fed in order (in blocks, e.g.
+ * from a spill of turning points, turning.h) and finished by the caller, it ends in the very
+ * spectrum.  *lo, *hi as sl_fatigue_spectrum_span's.  NULL without memory. */
+sl_rainflow_t *sl_fatigue_spectrum_begin(size_t bins, double span_lo, double span_hi, double *lo, double *hi);
+
 /* The load spectrum of one working cycle over the span [span_lo, span_hi] of its signal
  * (the extremes, known before counting): x are the samples of the signal or only its
  * turning points (the same cycles); the grid as sl_fatigue_spectrum's.  NULL without memory. */
