@@ -21,8 +21,10 @@
  * load average 4), 10^6 samples 8.2 s CPU (134 MB peak RSS), 10^7 37.6 s (3.8 us a sample, 175 MB),
  * and once 10^8 306 s (3.1 us a sample, 667 MB; the cell tables full from some 10^7 on, a new cell
  * replacing the least used one: raceway_pass.h), so the extrapolation from 10^7 is on the safe side
- * as long as the tables keep their hit rate.  The RSS grows with the length: every turning point of M
- * is kept for the spectrum (analysis.c add_reversal), some 5 bytes a sample of this history.  10^7 is
+ * as long as the tables keep their hit rate.  The turning points of M that the spectrum counts at the
+ * end (some 5 bytes a sample of this history) are held in memory up to 2^20 of them, the older ones
+ * in a temporary file (src/fatigue/turning.h), so the RSS no longer grows with them: `slewlife run`
+ * on 10^7 samples of this history, 159 MB peak RSS before the spill, 122 MB with it.  10^7 is
  * above SL_RUN_CSV_MAX_SAMPLES, so, as at 10^9, no full-rate loads CSV is written.
  * First: hdf5_read (MB/s of the file's data through our reader, every row checked and made a
  * kernel sample, no sink) beside hdf5_library_read (the library's own hyperslab read of the
@@ -39,7 +41,8 @@
  * without its <raceway> elements (a state refuses them).
  * Measured on the 2-core shared machine (load average 4-8): measured_1e9 1244 s wall (load,
  * i.e. checking and hashing the 24 GB file, 310 s), 824 s CPU, 653 MB peak RSS (the turning
- * points of M grow with the history, analysis.h); writing the file took 992 s more. */
+ * points of M in memory then, before they spilled to a temporary file: turning.h); writing the file
+ * took 992 s more. */
 #include <libgen.h>
 #include <math.h>
 #include <stdio.h>
