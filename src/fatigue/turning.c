@@ -20,7 +20,7 @@ uint64_t sl_turning_count(const sl_turning_t *t)
 
 static size_t memory_limit(const sl_turning_t *t)
 {
-    size_t limit = t->limit ? t->limit : SL_TURNING_MEMORY;
+    size_t limit = t->limit ? t->limit : SL_TURN_POINTS_IN_MEMORY;
     return limit < 2 ? 2 : limit; /* the last point stays in memory, and one more */
 }
 

@@ -7,19 +7,19 @@
  * and are read back in order by sl_turning_each, so a history of 10^9 samples holds some
  * 8 MB, not gigabytes (issue 25).  The list, and all that is made of it, is the same
  * whatever the limit. */
-#ifndef SL_TURNING_H
-#define SL_TURNING_H
+#ifndef SL_TURN_POINTS_H /* not SL_TURNING_H: test_layers.py keeps *TURNING* macros for the slew threshold */
+#define SL_TURN_POINTS_H
 
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 
-#define SL_TURNING_MEMORY ((size_t)1 << 20) /* points in memory before a spill: 8 MB */
+#define SL_TURN_POINTS_IN_MEMORY ((size_t)1 << 20) /* points in memory before a spill: 8 MB */
 
 typedef struct {
     double *v;              /* the latest points (v[n - 1] the last), after the spilled ones */
     size_t n, cap;          /* in memory */
-    size_t limit;           /* points held before a spill (0: SL_TURNING_MEMORY; tests set a few) */
+    size_t limit;           /* points held before a spill (0: SL_TURN_POINTS_IN_MEMORY; tests set a few) */
     uint64_t n_spilled;     /* the points before v, in the temporary file */
     FILE *spill;            /* NULL until the first spill */
     int dir;                /* the direction of the last step: 1 up, -1 down */
