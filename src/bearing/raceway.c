@@ -544,15 +544,16 @@ static void evaluate_lanes(const sl_raceway_model_t *m, const double *x, eval_t 
                 gl[a] = ac;
                 gsig[a] = 1.0;
             }
-            double t[TERMS][2 * CHUNK], sq[2 * CHUNK + LANES], inv[2 * CHUNK + LANES];
+            double t[TERMS][2 * CHUNK], sq[2 * CHUNK + LANES], gq[2 * CHUNK + LANES], gnz[2 * CHUNK + LANES];
             for (int a = 0; a < n4; a++) { /* evaluate's terms, contact by contact */
                 double c = gc[a], s = gs[a], sigma = gsig[a], zeta = gzeta[a], ln = gl[a];
                 double delta = ln - ac, sqd = sqrt(delta); /* elastic approach, Harris */
                 double iv = 1.0 / ln;
-                sq[a] = sqd;
-                inv[a] = iv;
                 double q = k * delta * sqd;               /* Q = K delta^1.5, Hertz */
                 double nr = gr[a] * iv, nz = gz[a] * iv;
+                sq[a] = sqd; /* kept for the scan below */
+                gq[a] = q;
+                gnz[a] = nz;
                 double w0 = sigma * nz, w1 = nr, w2 = sigma * (eta * nz - zeta * nr);
                 double v0 = sigma * nr, v1 = -nz, v2 = sigma * (eta * nr + zeta * nz);
                 double kn = 1.5 * k * sqd, kt = q * iv; /* dQ/d delta; Q/|d| */
@@ -582,12 +583,12 @@ static void evaluate_lanes(const sl_raceway_model_t *m, const double *x, eval_t 
                 t[18][a] = p12 * ss;
                 t[19][a] = p22 * ss;
             }
-            for (int b = 0; b < TERMS; b++)
-                for (int a = 0; a < n4; a += LANES)
+            for (int a = 0; a < n4; a += LANES) /* each lane's sums in contact order, the terms side by side */
+                for (int b = 0; b < TERMS; b++)
                     for (int l = 0; l < LANES; l++)
                         acc[b][l] += t[b][a + l];
             for (int a = 0; a < nl; a++) { /* evaluate's scan of the loaded contacts, the same order */
-                double q = k * (gl[a] - ac) * sq[a], nz = gz[a] * inv[a], sqd = sq[a];
+                double q = gq[a], nz = gnz[a], sqd = sq[a];
                 ev->loaded++;
                 if (q > ev->q_max) {
                     ev->q_max = q;
