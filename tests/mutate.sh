@@ -32,6 +32,7 @@ JOBS=${JOBS:-2}
 LABELS=${MUTATE_LABELS:-unit|cases|report|cli}
 SLOW=${MUTATE_SLOW:-^(rainflow_ringdown_100k|rainflow_ringdown_1m|numfmt)\$}
 FIRST=${MUTATE_FIRST:-unit}
+TIMEOUT=${MUTATE_TIMEOUT:-300}
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
 [ -f "$LIST" ] || { echo "mutate.sh: no mutation list $LIST" >&2; exit 2; }
@@ -49,46 +50,61 @@ start=$(date +%s)
 (cd "$ROOT" && git ls-files -z --cached --others --exclude-standard | tar --null -T - -cf - 2>/dev/null) |
   tar -xf - -C "$SRC" || { echo "mutate.sh: copying the repository failed" >&2; exit 2; }
 
+# the list and its tool as they are now: the repository may be edited during a long run
+cp "$LIST" "$WORK/list" && cp "$ROOT/tests/mutations.py" "$WORK/mutations.py" || exit 2
+LIST=$WORK/list
+PLAN=$WORK/mutations.py
+export MUTATE_LABELS="$LABELS" MUTATE_FIRST="$FIRST" MUTATE_SLOW="$SLOW"
+# build the executables TARGETS (a space-separated list; "all": every one the chosen tests run),
+# not the benches nor the layer checks
 build() {
-  cmake --build "$BUILD" -j "$JOBS" >"$LOG/build" 2>&1
+  if [ "$1" = all ]; then
+    set -- $("$PY" "$PLAN" plan "$BUILD" - - | cut -f2 | tr ' ' '\n' | grep -v '^-$' | sort -u)
+  fi
+  [ $# -eq 0 ] || cmake --build "$BUILD" -j "$JOBS" --target "$@" >"$LOG/build" 2>&1 </dev/null
 }
-# run the tests; 0 = all passed; the failed tests' names in $LOG/failed.  Three stages, each
-# only when the one before passed: the FIRST label's fast tests (most mutations die here, in
-# seconds), the other labels' tests but the slow ones, then the slow ones
+# build and run the tests of the mutation NAME of FILE (tests/mutations.py plan: stages, each
+# only when the one before passed: the likely killers (last time's, the quick unit tests named
+# after the file), the other quick unit tests, the slower unit tests, the other labels' tests,
+# the slow ones; each stage's executables built just before it); 0 = every test built and
+# passed, 1 = a test failed (its name in $LOG/failed), 3 = a build failed
 run_tests() {
   : >"$LOG/failed"
-  rm -f "$LOG"/ctest1 "$LOG"/ctest2 "$LOG"/ctest3
-  (cd "$BUILD" && ctest -L "$FIRST" -E "$SLOW" --stop-on-failure -j "$JOBS" >"$LOG/ctest1" 2>&1)
-  r=$?
-  if [ $r -eq 0 ]; then
-    (cd "$BUILD" && ctest -L "$LABELS" -LE "$FIRST" -E "$SLOW" --stop-on-failure -j "$JOBS" >"$LOG/ctest2" 2>&1)
-    r=$?
-  fi
-  if [ $r -eq 0 ]; then
-    (cd "$BUILD" && ctest -L "$LABELS" -R "$SLOW" -j "$JOBS" >"$LOG/ctest3" 2>&1)
-    r=$?
-  fi
-  cat "$LOG"/ctest1 "$LOG"/ctest2 "$LOG"/ctest3 2>/dev/null | sed -n 's/^[[:space:]]*[0-9]* - \([^ ]*\) (.*)$/\1/p' |
-    sort -u | tr '\n' ' ' >"$LOG/failed"
-  return $r
+  rm -f "$LOG"/ctest*
+  "$PY" "$PLAN" plan "$BUILD" "$1" "$2" >"$LOG/plan" || return 3
+  i=0
+  while IFS="$tab" read -r regex targets stop; do
+    i=$((i + 1))
+    [ "$targets" = - ] && targets=""
+    build $targets || return 3
+    flag=""; [ "$stop" = 1 ] && flag=--stop-on-failure
+    (cd "$BUILD" && ctest -R "$regex" $flag --timeout "$TIMEOUT" -j "$JOBS" >"$LOG/ctest$i" 2>&1 </dev/null) || {
+      sed -n 's/^[[:space:]]*[0-9]* - \([^ ]*\) (.*)$/\1/p' "$LOG/ctest$i" | sort -u | tr '\n' ' ' >"$LOG/failed"
+      return 1
+    }
+  done <"$LOG/plan"
+  return 0
 }
+tab=$(printf '\t')
 
 echo "mutation check of $ROOT: building a scratch copy (Release, -j $JOBS)"
 cmake -S "$SRC" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >"$LOG/configure" 2>&1 || { cat "$LOG/configure"; exit 2; }
-build || { cat "$LOG/build"; echo "mutate.sh: the unmutated copy does not build" >&2; exit 2; }
-if ! run_tests; then
-  cat "$LOG"/ctest1 "$LOG"/ctest2 "$LOG"/ctest3 2>/dev/null >&2
+(cd "$BUILD" && ctest --show-only=json-v1 >mutate-tests.json 2>"$LOG/listing" &&
+  cmake --build . --target help >mutate-targets.txt 2>>"$LOG/listing") || { cat "$LOG/listing"; exit 2; }
+build all || { cat "$LOG/build"; echo "mutate.sh: the unmutated copy does not build" >&2; exit 2; }
+run_tests - -; r=$?
+if [ $r -ne 0 ]; then
+  cat "$LOG"/build "$LOG"/ctest* 2>/dev/null >&2
   echo "mutate.sh: the unmutated suite fails ($(cat "$LOG/failed")): nothing to measure" >&2
   exit 2
 fi
-echo "tests: ctest -L '$LABELS' (first '$FIRST', then the others, each without '$SLOW' and stopping at the first failure, then '$SLOW'); baseline passes ($(($(date +%s) - start)) s)"
+echo "tests: ctest -L '$LABELS' (first the likely killers, then the quick '$FIRST' tests, the slower ones, the other labels' tests, each without '$SLOW' and stopping at the first failure, then '$SLOW'); baseline passes ($(($(date +%s) - start)) s)"
 
 # tests/mutations.py apply FILE FIND REPLACE: exactly one occurrence, or exit 3 with the count
 # (the rule tests/mutations.py check, the ctest mutation_anchors, applies to the whole list)
-APPLY=$ROOT/tests/mutations.py
+APPLY=$PLAN
 
 killed=0; survived=0; refused=0; total=0; survivors=""; refusals=""
-tab=$(printf '\t')
 while IFS="$tab" read -r file find repl name rest; do
   case $file in ''|'#'*) continue ;; esac
   if [ $# -gt 0 ]; then # only the names given
@@ -108,18 +124,19 @@ while IFS="$tab" read -r file find repl name rest; do
     printf 'REFUSED   %-36s %s: the fixed string occurs %s times, not once\n' "$name" "$file" "${count:-?}"
     continue
   fi
-  if ! build; then
-    how="the build fails"; result=killed
-  elif run_tests; then
-    how="every test passes"; result=survived
-  else
-    how="failed: $(cat "$LOG/failed")"; result=killed
-  fi
+  run_tests "$file" "$name"
+  case $? in
+    0) how="every test passes"; result=survived ;;
+    3) how="the build fails"; result=killed ;;
+    *) how="failed: $(cat "$LOG/failed")"; result=killed
+       first_failed=$(cut -d' ' -f1 "$LOG/failed")
+       [ -z "$first_failed" ] || "$PY" "$PLAN" remember "$name" "$first_failed" ;;
+  esac
   cp "$WORK/orig" "$SRC/$file" && touch "$SRC/$file" # back, newer than its object: rebuilt next time
   if [ $result = killed ]; then killed=$((killed + 1)); else survived=$((survived + 1)); survivors="$survivors $name"; fi
   printf '%-9s %-36s %-24s %4ss  %s\n' "$result" "$name" "$file" "$(($(date +%s) - t0))" "$how"
 done <"$LIST"
-build || { cat "$LOG/build"; echo "mutate.sh: the restored copy does not build" >&2; exit 2; }
+build all || { cat "$LOG/build"; echo "mutate.sh: the restored copy does not build" >&2; exit 2; }
 
 elapsed=$(($(date +%s) - start))
 echo "mutations: $killed killed, $survived survived, $refused refused of $total in $elapsed s ($((elapsed / 60)) min $((elapsed % 60)) s)"
