@@ -160,18 +160,21 @@ def plan(build, file, name):
     """the stages, each run only when the one before passed, together every test of the labels
     (the verdict "survived" needs them all): (1) the likely killers: the test that killed this
     mutation last time, and the quick unit tests named after the mutated file or its stage
-    (src/bearing/ring.c: ring, ringload, bearing); (2) the other quick unit tests (under
-    MUTATE_QUICK seconds in the baseline); (3) the slower unit tests; (4) the other labels' tests;
+    (src/bearing/ring.c: ring, ringload, bearing); (2) the other quick unit tests (the seconds of
+    the baseline, ctest's record); (3) the slower unit tests; (4) the other labels' tests;
     (5) the slow ones (MUTATE_SLOW), without --stop-on-failure"""
     labels = re.compile(os.environ.get("MUTATE_LABELS") or "unit|cases|report|cli")
     first = os.environ.get("MUTATE_FIRST") or "unit"
     slow = re.compile(os.environ.get("MUTATE_SLOW") or r"^(rainflow_ringdown_100k|rainflow_ringdown_1m|numfmt)$")
-    quick = float(os.environ.get("MUTATE_QUICK") or 5.0)
     tests = ctest_tests(build)
     seconds = ctest_seconds(build)
     chosen = sorted(t for t, (lab, _) in tests.items() if any(labels.search(l) for l in lab))
-    is_quick = lambda t: seconds.get(t, 0.0) < quick
     is_first = lambda t: first in tests[t][0]
+    # quick: under MUTATE_QUICK (0.2) of the longest first-label test's time, a ratio, as the
+    # machine's load scales them all (state and raceway_bucket 43 s, ring 5 s idle; 277, 30 busy)
+    longest = max([seconds.get(t, 0.0) for t in chosen if is_first(t) and not slow.search(t)] + [0.0])
+    quick = float(os.environ.get("MUTATE_QUICK") or 0.2) * longest
+    is_quick = lambda t: seconds.get(t, 0.0) <= quick
     stem = os.path.splitext(os.path.basename(file))[0]
     stage = os.path.basename(os.path.dirname(file))
     named = lambda t: t == stage or t.startswith(stem) or stem.startswith(t + "_") or stem == t
