@@ -32,7 +32,6 @@ JOBS=${JOBS:-2}
 LABELS=${MUTATE_LABELS:-unit|cases|report|cli}
 SLOW=${MUTATE_SLOW:-^(rainflow_ringdown_100k|rainflow_ringdown_1m|numfmt)\$}
 FIRST=${MUTATE_FIRST:-unit}
-TIMEOUT=${MUTATE_TIMEOUT:-300}
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
 [ -f "$LIST" ] || { echo "mutate.sh: no mutation list $LIST" >&2; exit 2; }
@@ -73,12 +72,13 @@ run_tests() {
   rm -f "$LOG"/ctest*
   "$PY" "$PLAN" plan "$BUILD" "$1" "$2" >"$LOG/plan" || return 3
   i=0
-  while IFS="$tab" read -r regex targets stop; do
+  while IFS="$tab" read -r regex targets stop timeout; do
     i=$((i + 1))
     [ "$targets" = - ] && targets=""
     build $targets || return 3
     flag=""; [ "$stop" = 1 ] && flag=--stop-on-failure
-    (cd "$BUILD" && ctest -R "$regex" $flag --timeout "$TIMEOUT" -j "$JOBS" >"$LOG/ctest$i" 2>&1 </dev/null) || {
+    [ "$timeout" = 0 ] || flag="$flag --timeout $timeout"
+    (cd "$BUILD" && ctest -R "$regex" $flag -j "$JOBS" >"$LOG/ctest$i" 2>&1 </dev/null) || {
       sed -n 's/^[[:space:]]*[0-9]* - \([^ ]*\) (.*)$/\1/p' "$LOG/ctest$i" | sort -u | tr '\n' ' ' >"$LOG/failed"
       return 1
     }

@@ -9,10 +9,11 @@
   python3 tests/mutations.py apply FILE FIND REPL  replace the one occurrence of FIND in FILE; exit 3
                                                  (printing the count) when there is not exactly one
   python3 tests/mutations.py plan BUILD FILE NAME  the stages of tests/mutate.sh's run for the mutation
-                                                 NAME of FILE: one line each, "REGEX<TAB>TARGETS<TAB>STOP"
+                                                 NAME of FILE: one line each, "REGEX<TAB>TARGETS<TAB>STOP<TAB>TIMEOUT"
                                                  (the ctest -R of its tests, the executables they run,
-                                                 1 = --stop-on-failure); env MUTATE_LABELS, MUTATE_FIRST,
-                                                 MUTATE_SLOW, MUTATE_QUICK, MUTATE_CACHE (as mutate.sh)
+                                                 1 = --stop-on-failure, ctest --timeout or 0); env
+                                                 MUTATE_LABELS, MUTATE_FIRST, MUTATE_SLOW, MUTATE_QUICK,
+                                                 MUTATE_CACHE (as mutate.sh)
   python3 tests/mutations.py remember NAME TEST    record in MUTATE_CACHE that TEST killed NAME
 """
 import json
@@ -192,7 +193,11 @@ def plan(build, file, name):
         if not group:
             continue
         targets = sorted(set(x for t in group for x in tests[t][1]))
-        print("^(%s)$\t%s\t%d" % ("|".join(group), " ".join(targets) or "-", 0 if i == 4 else 1))
+        # a test of a mutation that runs 10 times its stage's longest baseline (at least 60 s)
+        # hangs: a failure; none (but the tests' own) where a test has no record (the baseline)
+        known = all(t in seconds for t in group)
+        timeout = max(60, int(10 * max(seconds.get(t, 0.0) for t in group))) if known else 0
+        print("^(%s)$\t%s\t%d\t%d" % ("|".join(group), " ".join(targets) or "-", 0 if i == 4 else 1, timeout))
     return 0
 
 
