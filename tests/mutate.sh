@@ -2,22 +2,29 @@
 # SPDX-License-Identifier: Apache-2.0
 # mutate.sh — the mutation check: does the test suite fail for the right reason?
 # Copies the repository (git ls-files: the tracked files and the untracked ones that are not
-# ignored, as they are in the working tree) to a scratch folder once, builds it once (Release),
-# checks that the chosen tests pass there, then for each mutation of tests/mutations.txt:
+# ignored, as they are in the working tree) and the mutation list to a scratch folder once,
+# builds there once (Release: only the executables the chosen tests run, no bench nor layer
+# check), checks that the chosen tests pass there, then for each mutation of tests/mutations.txt:
 # applies it (refused when its fixed string does not occur exactly once), rebuilds
 # incrementally, runs the tests, records "killed" (a build or a test failed) or "survived"
 # (every test passed), and puts the file back (the rebuild of the restored file happens with the
 # next mutation's build, and once more at the end).  The repository itself is never touched.
 #
-# Tests run: the labels unit|cases|report|cli (MUTATE_LABELS), in three stages, each only when
-# the one before passed: the unit tests (MUTATE_FIRST) but the slow rainflow parts and numfmt, then
-# the other labels' tests (cli, report and cases: a minute or more of CPU), both stopping at the
-# first failure; then rainflow's ring-downs of 10^5 and 10^6 and numfmt (MUTATE_SLOW).  Left out: bad-input (about 2 min of CPU a
-# run), memcheck, install, docs.
+# Tests run: the labels unit|cases|report|cli (MUTATE_LABELS), in stages (tests/mutations.py
+# plan), each only when the one before passed and each building only its own executables first:
+# the likely killers (the test that killed this mutation last time, remembered in
+# ${XDG_CACHE_HOME:-~/.cache}/slewlife-mutate/killers, or MUTATE_CACHE: for the order only; and
+# the quick unit tests named after the mutated file or its stage), the other quick unit tests
+# (MUTATE_FIRST; quick: under 0.2 of the longest one's baseline time, MUTATE_QUICK), the slower
+# unit tests (state, raceway_bucket), the other labels' tests (cli, report and cases: minutes of
+# CPU), all stopping at the first failure; then rainflow's ring-downs of 10^5 and 10^6 and numfmt
+# (MUTATE_SLOW).  A mutation "survived" only when every one of them passed; a test running 10
+# times its stage's longest baseline time fails (a hang).  Left out: bad-input (about 2 min of
+# CPU a run), memcheck, install, docs.
 #
 # usage: tests/mutate.sh [NAME...]     (no NAME: every mutation of the list)
 # env:   MUTATIONS=FILE (default tests/mutations.txt), JOBS=2, MUTATE_LABELS, MUTATE_FIRST, MUTATE_SLOW,
-#        KEEP=1 keeps the scratch folder (its path is printed)
+#        MUTATE_QUICK, MUTATE_CACHE, KEEP=1 keeps the scratch folder (its path is printed)
 # Prints one line per mutation, then "mutations: N killed, M survived, R refused of K in S s" and
 # "mutation score: N/K killed = P %"; exits 0 when every mutation was killed, 1 when one survived
 # or was refused, 2 when the unmutated copy does not build or its suite fails.
@@ -98,6 +105,7 @@ if [ $r -ne 0 ]; then
   echo "mutate.sh: the unmutated suite fails ($(cat "$LOG/failed")): nothing to measure" >&2
   exit 2
 fi
+cp "$BUILD/Testing/Temporary/CTestCostData.txt" "$BUILD/mutate-seconds.txt" || exit 2 # the baseline's seconds (mutations.py plan)
 echo "tests: ctest -L '$LABELS' (first the likely killers, then the quick '$FIRST' tests, the slower ones, the other labels' tests, each without '$SLOW' and stopping at the first failure, then '$SLOW'); baseline passes ($(($(date +%s) - start)) s)"
 
 # tests/mutations.py apply FILE FIND REPLACE: exactly one occurrence, or exit 3 with the count

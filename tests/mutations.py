@@ -111,11 +111,12 @@ def ctest_tests(build):
 
 
 def ctest_seconds(build):
-    """each test's average seconds from ctest's own record (Testing/Temporary/CTestCostData.txt),
-    written by the baseline run; {} before it"""
+    """each test's seconds in the baseline: ctest's own record (Testing/Temporary/CTestCostData.txt)
+    as mutate.sh copied it to BUILD/mutate-seconds.txt after the baseline (ctest's file changes
+    with every run: a failed test's figure goes back to its COST); {} before it"""
     seconds = {}
     try:
-        with open(os.path.join(build, "Testing", "Temporary", "CTestCostData.txt"), encoding="utf-8") as f:
+        with open(os.path.join(build, "mutate-seconds.txt"), encoding="utf-8") as f:
             for line in f:
                 fields = line.split()
                 if line.startswith("---"):
