@@ -7,7 +7,8 @@
 #   make fuzz   libFuzzer targets: the XML loader, the CSV reader, the whole run, the state reader, the HDF5 reader; a bounded run,
 #               seeded (the same inputs every time; FUZZ_SEED=0 FUZZ_SECONDS=600 explores)
 #   make mutate the mutation check (tests/mutate.sh, tests/mutations.txt): on demand, not in make test;
-#               every mutation must make the fast tests fail (about 6 minutes on 2 cores)
+#               every mutation must make the fast tests fail (at load 19 on 2 cores: the baseline
+#               17 min for the unit label alone, then 5-12 s a mutation its likely killer kills, 1.5-2 min others)
 BUILD    ?= build
 SANITIZE ?= build-sanitize
 FUZZ     ?= build-fuzz

@@ -13,7 +13,8 @@
                                                  (the ctest -R of its tests, the executables they run,
                                                  1 = --stop-on-failure, ctest --timeout or 0); env
                                                  MUTATE_LABELS, MUTATE_FIRST, MUTATE_SLOW, MUTATE_QUICK,
-                                                 MUTATE_CACHE (as mutate.sh)
+                                                 MUTATE_CACHE (as mutate.sh); FILE and NAME "-":
+                                                 the baseline's stages (no mutation)
   python3 tests/mutations.py remember NAME TEST    record in MUTATE_CACHE that TEST killed NAME
 """
 import json
