@@ -105,7 +105,8 @@ if [ $r -ne 0 ]; then
   echo "mutate.sh: the unmutated suite fails ($(cat "$LOG/failed")): nothing to measure" >&2
   exit 2
 fi
-cp "$BUILD/Testing/Temporary/CTestCostData.txt" "$BUILD/mutate-seconds.txt" || exit 2 # the baseline's seconds (mutations.py plan)
+# the baseline's seconds (mutations.py plan; none when the labels chose no test)
+cp "$BUILD/Testing/Temporary/CTestCostData.txt" "$BUILD/mutate-seconds.txt" 2>/dev/null || : >"$BUILD/mutate-seconds.txt"
 echo "tests: ctest -L '$LABELS' (first the likely killers, then the quick '$FIRST' tests, the slower ones, the other labels' tests, each without '$SLOW' and stopping at the first failure, then '$SLOW'); baseline passes ($(($(date +%s) - start)) s)"
 
 # tests/mutations.py apply FILE FIND REPLACE: exactly one occurrence, or exit 3 with the count
