@@ -658,6 +658,32 @@ static void test_noisy_history(void)
     remove(xml);
 }
 
+/* the cells' cost held to what they dismiss (raceway_pass.c cells_repaid): on the working cycle at 10^4
+ * samples (3 a bucket, a short stream like a piece of a long cycle) every candidate's cells made stay
+ * within the rule (2 x cells < dismissed + 514: the last one made while 2 x those before it were under
+ * dismissed + 512); every cell made, as before the rule, SL4P-700 made 4152
+ * cells for 6482 samples dismissed (8304 against 6994).  Reference: the cost model of cells_repaid (a cell
+ * one solve and a metric, a dismissal at most a solve's screens) */
+static void test_cells_repaid(void)
+{
+    sl_run_t run;
+    double cpu;
+    if (compute("cases/excavator-working-cycle.xml", 1e4, 0, &run, &cpu) != SL_OK) {
+        failures++;
+        return;
+    }
+    size_t n = 0;
+    for (size_t b = 0; b < run.dc->n_bearings; b++) {
+        const sl_raceway_cycle_t *cy = run.sizing[b].raceway ? &run.sizing[b].raceway->cycle[0] : NULL;
+        if (!cy || cy->bucket_samples == 0)
+            continue;
+        n++;
+        expect(2 * cy->cells < cy->cell_dismissed + 514, "the cells made within half their dismissals, 256 aside");
+    }
+    expect(n > 0, "the working cycle at 10^4 samples bucketed");
+    sl_run_clear(&run);
+}
+
 int main(int argc, char **argv)
 {
     if (argc > 3) { /* CASE N bucketed: the bucketed run alone, its solves */
@@ -685,6 +711,7 @@ int main(int argc, char **argv)
     test_box_bound_random();
     test_ramp_history();
     test_noisy_history();
+    test_cells_repaid();
     double e = compare("cases/excavator-working-cycle.xml", 1e5, 1);
     expect(e <= LIFE_BOUND, "the bucketed life within LIFE_BOUND of the per-sample life (working cycle, 1e5)");
     printf("%s\n", failures ? "FAILED" : "ok");

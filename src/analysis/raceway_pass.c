@@ -805,6 +805,8 @@ typedef struct {
 #define CELL_ZERO INT_MIN                /* the index of a zero Fr across: that side is the one value 0 */
 #define CELL_INDEX_MAX 1048576.0         /* |load / side| below 2^20: the index's rounding under 1e-9 of a side */
 #define CELL_WIDEN 1e-6                  /* of a side, each way: the box holds every load whose index is its */
+#define CELL_CREDIT 512                  /* cells_repaid: CELL_CREDIT / CELL_REPAY cells before the first dismissal */
+#define CELL_REPAY 2                     /* cells_repaid: the samples dismissed that each further cell needs */
 
 static size_t cell_slots_set;            /* sl_raceway_pass_set_cell_slots (0: SL_RACEWAY_PASS_CELLS) */
 
@@ -821,6 +823,7 @@ struct sl_raceway_cells {
     cell_t *last[SL_RACEWAY_PASS_CELL_LEVELS];   /* each level's cell looked up last (NULL: none): a history
                                                     stays in a cell for some samples */
     int hint;                                    /* the level of the last sample's dismissal (-1: none) */
+    size_t made, dismissed;                      /* the cells bounded, the samples they dismissed (cells_repaid) */
     unsigned base;                               /* the uses of the last cell replaced: a new cell's start */
     cell_t *slot;
 };
@@ -927,6 +930,18 @@ static cell_t *cell_victim(struct sl_raceway_cells *z, size_t at)
     return v;
 }
 
+/* a new cell only while the samples the cells dismissed pay for them: CELL_REPAY dismissals a cell,
+ * CELL_CREDIT aside.  A cell costs a solve and a metric (sl_raceway_box_bound) and a dismissal saves
+ * the buckets' screens of one sample (at most a solve, much less on a smooth load), so a stream whose
+ * cells are seldom used again stops making them (measured on --piece=41/64 of the working cycle at step
+ * 0.0002, 1408 samples: 3700-5800 cells by candidate against 570-750 samples dismissed, 0.95 s CPU, 0.05 s
+ * without cells; test_merge.sh bucketed), and its samples go to the screens.  A cell only dismisses a
+ * sample below the maxima so far: which cells are made changes no figure (raceway_pass.h) */
+static int cells_repaid(const struct sl_raceway_cells *z)
+{
+    return z->made * CELL_REPAY < z->dismissed + CELL_CREDIT;
+}
+
 /* the cell of working load f at a level (its sides halved `level` times), found or (make) made with its
  * bound, in an empty slot of its window or in place of the window's least used cell; its centre solved
  * from the centre of the cell of the level above it (the one looked up last there: the walk of
@@ -959,6 +974,8 @@ static cell_t *cell_entry(sl_raceway_stream_t *r, const sl_raceway_load_t *f, in
     }
     if (!make)
         return NULL;
+    if (!cells_repaid(z)) /* a new cell would not pay for itself: the buckets' screens take the sample */
+        return NULL;
     const cell_t *up = level > 0 ? z->last[level - 1] : NULL;
     sl_raceway_displacement_t start = up && up->solved ? up->centre : (sl_raceway_displacement_t){0};
     int warm = up && up->solved; /* copied: the new cell may take the slot of the one above */
@@ -974,6 +991,7 @@ static cell_t *cell_entry(sl_raceway_stream_t *r, const sl_raceway_load_t *f, in
     e->p_max = b.p_max;
     e->reach = b.reach;
     e->uses = z->base + (z->base < UINT_MAX);
+    z->made++;
     r->cy->cells++;
     return z->last[level] = e;
 }
@@ -1004,6 +1022,7 @@ static int cell_dismissed(sl_raceway_stream_t *r, const sl_raceway_load_t *f, sl
     if (level >= SL_RACEWAY_PASS_CELL_LEVELS)
         return 0;
     z->hint = level;
+    z->dismissed++;
     *b = (sl_raceway_near_t){0.0, 0.0, e->p_max, e->reach};
     return 1;
 }
