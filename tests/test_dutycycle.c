@@ -20,10 +20,21 @@ static void dcx_test_note(void *ctx, const char *text)
         snprintf(dc->defaults[dc->n_defaults++], sizeof dc->defaults[0], "%s", text);
 }
 
+/* /tmp/slewlife_test_dc_PID_NAME: this process's own, so that two runs of the test at once (a mutation
+ * check beside a ctest) do not share a file; eight in turn */
+static const char *tmp_path(const char *name)
+{
+    static char path[8][256];
+    static unsigned k;
+    char *p = path[k++ % 8];
+    snprintf(p, sizeof path[0], "/tmp/slewlife_test_dc_%ld_%s", (long)getpid(), name);
+    return p;
+}
+
 static const char *write_tmp(const char *name, const char *text)
 {
     static char path[256];
-    snprintf(path, sizeof path, "/tmp/slewlife_test_dc_%s.xml", name);
+    snprintf(path, sizeof path, "/tmp/slewlife_test_dc_%ld_%s.xml", (long)getpid(), name); /* tmp_path's */
     FILE *f = fopen(path, "wb");
     fputs(text, f);
     fclose(f);
@@ -219,7 +230,7 @@ static void test_long_tokens_and_subnormals(void)
     memset(mass, '0', 140); strcpy(mass + 140, "1000");           /* 144 characters: 1000 kg */
     memset(duration, '0', 140); strcpy(duration + 140, "3.000");  /* 145 characters: 3 s */
     char *t = small_case("", mass, "4e-320 0 2.5e-310", duration, "0.1", "");
-    int st = load_text("/tmp/slewlife_test_dc_long.xml", t, &dc, &d);
+    int st = load_text(tmp_path("long.xml"), t, &dc, &d);
     CHECK(st == SL_OK);
     if (st != SL_OK) { free(t); return; }
     CHECK_CLOSE(dc.machine.body[0].mass, 1000.0, 0, 0);
@@ -230,11 +241,11 @@ static void test_long_tokens_and_subnormals(void)
     sl_dutycycle_clear(&dc);
     free(t);
     t = small_case("", "1e-400", "0 0 0", "1", "0.1", ""); /* underflows to 0: then refused as a mass of 0 */
-    CHECK(load_text("/tmp/slewlife_test_dc_long.xml", t, &dc, &d) == SL_EINVAL);
+    CHECK(load_text(tmp_path("long.xml"), t, &dc, &d) == SL_EINVAL);
     CHECK_CONTAINS(d.message, "must be > 0 kg");
     free(t);
     t = small_case("", "1e309", "0 0 0", "1", "0.1", "");
-    CHECK(load_text("/tmp/slewlife_test_dc_long.xml", t, &dc, &d) == SL_EINVAL);
+    CHECK(load_text(tmp_path("long.xml"), t, &dc, &d) == SL_EINVAL);
     CHECK_CONTAINS(d.message, "too large for a double");
     free(t);
 }
@@ -250,7 +261,7 @@ static void test_encodings_accepted(void)
         sl_dutycycle_t dc;
         sl_diag_t d;
         char *t = small_case(ok[k], "6420", "0 0 0", "1", "0.1", "");
-        CHECK(load_text("/tmp/slewlife_test_dc_enc.xml", t, &dc, &d) == SL_OK);
+        CHECK(load_text(tmp_path("enc.xml"), t, &dc, &d) == SL_OK);
         sl_dutycycle_clear(&dc);
         free(t);
     }
@@ -261,7 +272,7 @@ static void test_encodings_accepted(void)
         sl_dutycycle_t dc;
         sl_diag_t d;
         char *t = small_case(refused[k], "6420", "0 0 0", "1", "0.1", "");
-        CHECK(load_text("/tmp/slewlife_test_dc_enc.xml", t, &dc, &d) == SL_EINVAL);
+        CHECK(load_text(tmp_path("enc.xml"), t, &dc, &d) == SL_EINVAL);
         CHECK_CONTAINS(d.message, "only UTF-8 (or ASCII) is accepted");
         CHECK(d.line == 1);
         free(t);
@@ -355,7 +366,7 @@ static void test_long_paths(void)
 /* exactly SL_DUTYCYCLE_MAX_BYTES is allowed, one byte more is not */
 static void test_size_limit(void)
 {
-    const char *path = "/tmp/slewlife_test_dc_64mib.xml";
+    const char *path = tmp_path("64mib.xml");
     char *t = small_case("", "6420", "0 0 0", "1", "0.1", "");
     for (long extra = 0; extra <= 1; extra++) {
         FILE *f = fopen(path, "wb");
@@ -393,14 +404,14 @@ static void test_sample_limit(void)
     sl_dutycycle_t dc;
     sl_diag_t d;
     char *t = small_case("", "6420", "0 0 0", "9999.99999", "1e-5", ""); /* 999999999 steps + 1 */
-    int st = load_text("/tmp/slewlife_test_dc_samples.xml", t, &dc, &d);
+    int st = load_text(tmp_path("samples.xml"), t, &dc, &d);
     CHECK(st == SL_OK);
     if (st == SL_OK)
         CHECK(sl_cycle_sample_count(&dc.cycle[0]) == SL_DUTYCYCLE_MAX_SAMPLES);
     sl_dutycycle_clear(&dc);
     free(t);
     t = small_case("", "6420", "0 0 0", "10000", "1e-5", "");
-    CHECK(load_text("/tmp/slewlife_test_dc_samples.xml", t, &dc, &d) == SL_EINVAL);
+    CHECK(load_text(tmp_path("samples.xml"), t, &dc, &d) == SL_EINVAL);
     CHECK_CONTAINS(d.message, "1000000001 samples in all cycles, more than the 1000000000");
     free(t);
 }
@@ -429,7 +440,7 @@ static void test_catalogue_defaults(void)
     sl_dutycycle_t notes;
     memset(&notes, 0, sizeof notes);
     sl_diag_t d;
-    int st = sl_catalogue_load("/tmp/slewlife_test_dc_catalogue.xml", &b, &nb, NULL, 0, dcx_test_note, &notes, &d);
+    int st = sl_catalogue_load(tmp_path("catalogue.xml"), &b, &nb, NULL, 0, dcx_test_note, &notes, &d);
     CHECK(st == SL_OK && nb == 8);
     if (st == SL_OK) {
         CHECK_CLOSE(b[0].bolt_load_factor, 1.0, 0, 0); /* the default: no credit for preload */
@@ -475,7 +486,7 @@ static void test_catalogue_held(void)
     CHECK(pd != NULL);
     if (pd)
         memcpy(pd, "pitch-diameter=\"-70\"", strlen("pitch-diameter=\"-70\"")); /* a bad SL4P-700, same length */
-    const char *path = "/tmp/slewlife_test_dc_held.xml";
+    const char *path = tmp_path("held.xml");
     sl_catalogue_t held;
     sl_diag_t d;
     write_tmp("held", bad);
@@ -495,9 +506,9 @@ static void test_catalogue_held(void)
     char *text = malloc(strlen(work) + 64), *at = strstr(work, "catalogue=\"../standards/catalogue-sample.xml\"");
     CHECK(text && at);
     if (text && at) {
-        snprintf(text, strlen(work) + 64, "%.*scatalogue=\"slewlife_test_dc_held.xml\"%s", (int)(at - work), work,
+        snprintf(text, strlen(work) + 64, "%.*scatalogue=\"%s\"%s", (int)(at - work), work, strrchr(path, '/') + 1,
                  at + strlen("catalogue=\"../standards/catalogue-sample.xml\""));
-        const char *name = "/tmp/slewlife_test_dc_case.xml";
+        const char *name = tmp_path("case.xml");
         sl_dutycycle_t *fresh = calloc(1, sizeof *fresh), *with = calloc(1, sizeof *with), *other = calloc(1, sizeof *other);
         CHECK(fresh && with && other);
         if (fresh && with && other) {
@@ -511,7 +522,7 @@ static void test_catalogue_held(void)
             for (size_t k = 0; k < with->n_defaults && k < fresh->n_defaults; k++)
                 CHECK(strcmp(with->defaults[k], fresh->defaults[k]) == 0);
             sl_catalogue_t elsewhere = held; /* held from another path: the case reads its own (the bad file) */
-            snprintf(elsewhere.path, sizeof elsewhere.path, "/tmp/slewlife_test_dc_other.xml");
+            snprintf(elsewhere.path, sizeof elsewhere.path, "%s", tmp_path("other.xml"));
             CHECK(sl_dutycycle_load_buffer_with(text, strlen(text), name, &elsewhere, other, &d) == SL_EINVAL);
             sl_dutycycle_clear(fresh);
             sl_dutycycle_clear(with);
@@ -627,5 +638,8 @@ int main(void)
     test_plausibility_table();
     test_digging_force_kn_as_n();
     test_machine_mass_kg_as_t();
+    char rm[128]; /* this process's files (tmp_path) */
+    snprintf(rm, sizeof rm, "rm -f /tmp/slewlife_test_dc_%ld_*", (long)getpid());
+    CHECK(system(rm) == 0);
     return check_report("test_dutycycle");
 }

@@ -529,7 +529,9 @@ static int write_case_on(const char *csv, const char *xml, double t_end)
  * than its whole box (its upper side) dismisses a rising sample that the maxima just below it pass. */
 static void test_ramp_history(void)
 {
-    const char *csv = "/tmp/slewlife_test_raceway_bucket_ramp.csv", *xml = "/tmp/slewlife_test_raceway_bucket_ramp.xml";
+    char csv[128], xml[128]; /* this process's own (two runs at once: a mutation check beside a ctest) */
+    snprintf(csv, sizeof csv, "/tmp/slewlife_test_raceway_bucket_%ld_ramp.csv", (long)getpid());
+    snprintf(xml, sizeof xml, "/tmp/slewlife_test_raceway_bucket_%ld_ramp.xml", (long)getpid());
     FILE *out = fopen(csv, "w");
     size_t n = 20000;
     int ok = out != NULL;
@@ -631,7 +633,9 @@ static int write_history(const char *csv, int copies, double step, size_t *rows_
 
 static void test_noisy_history(void)
 {
-    const char *csv = "/tmp/slewlife_test_raceway_bucket_noisy.csv", *xml = "/tmp/slewlife_test_raceway_bucket_noisy.xml";
+    char csv[128], xml[128]; /* this process's own (two runs at once: a mutation check beside a ctest) */
+    snprintf(csv, sizeof csv, "/tmp/slewlife_test_raceway_bucket_%ld_noisy.csv", (long)getpid());
+    snprintf(xml, sizeof xml, "/tmp/slewlife_test_raceway_bucket_%ld_noisy.xml", (long)getpid());
     size_t rows;
     double t_end;
     int ok = write_history(csv, 6, 0.003, &rows, &t_end);
