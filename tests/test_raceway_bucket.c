@@ -662,6 +662,50 @@ static void test_noisy_history(void)
     remove(xml);
 }
 
+/* A history that repeats (issue 25's repeating measured record): cases/excavator-measured.csv written 2
+ * and 6 times over unscaled (each copy's time and slew after the last's), both bucketed.  The repeats'
+ * loads are the first copy's bit for bit, so the pass's known loads take every one of them: the samples
+ * dismissed by a cell and those solved are the first copy's in both runs (5402 measured), not 3 x more in
+ * the longer one (a sample a cell dismisses is kept as a known load, and a held bucket's known loads are
+ * taken before the cells are looked up: a2e1ef9; without it a repeating record cost 2-2.7 x), and the
+ * governing p_max is the same sample's load solved. */
+static void test_repeating_history(void)
+{
+    sl_run_t run[2];
+    int ok[2] = {0, 0}, copies[2] = {2, 6};
+    size_t rows[2] = {0, 0};
+    for (int j = 0; j < 2; j++) {
+        char csv[128], xml[128];
+        snprintf(csv, sizeof csv, "/tmp/slewlife_test_raceway_bucket_%ld_repeat.csv", (long)getpid());
+        snprintf(xml, sizeof xml, "/tmp/slewlife_test_raceway_bucket_%ld_repeat.xml", (long)getpid());
+        double t_end, cpu;
+        int written = write_history(csv, copies[j], 0.0, &rows[j], &t_end) && write_case_on(csv, xml, t_end);
+        expect(written, "the repeating history written");
+        ok[j] = written && compute(xml, 0.0, 0, &run[j], &cpu) == SL_OK;
+        remove(csv);
+        remove(xml);
+    }
+    size_t n = 0;
+    for (size_t b = 0; ok[0] && ok[1] && b < run[0].dc->n_bearings; b++) {
+        const sl_raceway_pass_t *p = run[0].sizing[b].raceway, *q = run[1].sizing[b].raceway;
+        if (!p || !q)
+            continue;
+        const sl_raceway_cycle_t *u = &p->cycle[0], *v = &q->cycle[0];
+        n++;
+        printf("repeating history, %s: %zu copies %zu dismissed by a cell + %zu solved, %zu copies %zu + %zu\n",
+               run[0].sizing[b].bearing->name, (size_t)copies[0], u->cell_dismissed, u->solved, (size_t)copies[1],
+               v->cell_dismissed, v->solved);
+        expect(u->bucket_samples > 0 && v->bucket_samples > 0 && u->samples == rows[0] && v->samples == rows[1],
+               "the repeating histories bucketed, every row a sample");
+        expect(u->cell_dismissed + u->solved == v->cell_dismissed + v->solved,
+               "a repeat's samples taken by the known loads: no more cell dismissals or solves for 6 copies than 2");
+        expect(u->governing.result.p_max == v->governing.result.p_max, "the repeating history's governing p_max");
+    }
+    expect(n > 0, "the repeating histories run with raceways");
+    for (int j = 0; j < 2; j++)
+        if (ok[j])
+            sl_run_clear(&run[j]);
+}
 /* the cells' cost held to what they dismiss (raceway_pass.c cells_repaid): on the working cycle at 10^4
  * samples (3 a bucket, a short stream like a piece of a long cycle) every candidate's cells made stay
  * within the rule (2 x cells < dismissed + 514: the last one made while 2 x those before it were under
@@ -716,6 +760,7 @@ int main(int argc, char **argv)
     test_ramp_history();
     test_noisy_history();
     test_cells_repaid();
+    test_repeating_history();
     double e = compare("cases/excavator-working-cycle.xml", 1e5, 1);
     expect(e <= LIFE_BOUND, "the bucketed life within LIFE_BOUND of the per-sample life (working cycle, 1e5)");
     printf("%s\n", failures ? "FAILED" : "ok");
