@@ -413,8 +413,9 @@ endif()
 if(SLEWLIFE_SANITIZE)
   get_property(all_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${all_tests} PROPERTIES ENVIRONMENT
-    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0;SLEWLIFE_TEST_PIECES=1 7;SLEWLIFE_TEST_MC=100")
-  # (the merge, state and sweep tests' largest counts only in the release build: under ASan the
+    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0;SLEWLIFE_TEST_PIECES=1 7;SLEWLIFE_TEST_MC=100;SLEWLIFE_TEST_SHORT=1")
+  # (the merge, state and sweep tests' largest counts, and raceway_bucket's 10^5-sample comparison
+  # (SLEWLIFE_TEST_SHORT: 2 x 10^4), only in the release build: under ASan the
   # same code runs at ten times the cost, and make test must stay within 15 minutes)
 endif()
 

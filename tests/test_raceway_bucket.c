@@ -761,7 +761,11 @@ int main(int argc, char **argv)
     test_noisy_history();
     test_cells_repaid();
     test_repeating_history();
-    double e = compare("cases/excavator-working-cycle.xml", 1e5, 1);
+    /* 10^5 samples; 2 x 10^4 in the sanitizer build (SLEWLIFE_TEST_SHORT, CMakeLists.txt: the same code
+     * paths, both bucketed, at a fifth of the cost; the life bound is the release build's to hold at 10^5) */
+    const char *short_env = getenv("SLEWLIFE_TEST_SHORT");
+    double n_work = short_env && strcmp(short_env, "1") == 0 ? 2e4 : 1e5;
+    double e = compare("cases/excavator-working-cycle.xml", n_work, 1);
     expect(e <= LIFE_BOUND, "the bucketed life within LIFE_BOUND of the per-sample life (working cycle, 1e5)");
     printf("%s\n", failures ? "FAILED" : "ok");
     return failures ? 1 : 0;
