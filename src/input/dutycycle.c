@@ -956,36 +956,81 @@ int sl_dutycycle_load_buffer_with(const char *buf, size_t len, const char *name,
     return load_buffer(buf, len, name, 0, held, dc, diag);
 }
 
-static int load_buffer(const char *buf, size_t len, const char *name, int light, const sl_catalogue_t *held,
-                       sl_dutycycle_t *dc, sl_diag_t *diag)
+/* dc zeroed, its path name (SL_OK), or the refusal of a name too long */
+static int begin_load(const char *name, sl_dutycycle_t *dc, sl_diag_t *diag)
 {
     memset(dc, 0, sizeof *dc);
     if (strlen(name) >= sizeof dc->path)
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "the path '%.60s...' is %zu bytes long; at most %d are "
                            "allowed", name, strlen(name), SL_PATH_MAX - 1);
     memcpy(dc->path, name, strlen(name) + 1);
+    return SL_OK;
+}
+
+/* the validated document doc converted into ld's case, the catalogue's candidates appended, the
+ * checks of the whole case; on failure the case is left empty but for its path */
+static int convert_document(loader_t *ld, const xmlDoc *doc, const sl_catalogue_t *held)
+{
+    sl_dutycycle_t *dc = ld->dc;
+    int st = read_document(ld, xmlDocGetRootElement(doc));
+    size_t own = dc->n_bearings; /* the file's; the catalogue's follow */
+    if (st == SL_OK && dc->catalogue[0])
+        st = dcx_append_catalogue(dc, held, ld->diag);
+    if (st == SL_OK)
+        st = dcx_check_catalogue_conformity(ld, own);
+    if (st == SL_OK)
+        st = check_bearings_for_duty(dc, ld->diag);
+    if (st == SL_OK)
+        st = dcx_check_said(dc, ld->diag);
+    if (st != SL_OK) {
+        sl_dutycycle_clear(dc);
+        memcpy(dc->path, ld->path, strlen(ld->path) + 1);
+    }
+    return st;
+}
+
+static int load_buffer(const char *buf, size_t len, const char *name, int light, const sl_catalogue_t *held,
+                       sl_dutycycle_t *dc, sl_diag_t *diag)
+{
+    int st = begin_load(name, dc, diag);
+    if (st != SL_OK)
+        return st;
     loader_t ld = {.path = name, .diag = diag, .dc = dc, .light_measured = light};
     sl_sha256(buf, len, dc->sha256);
     xmlDoc *doc;
-    int st = dcx_parse(&ld, buf, len, &doc);
-    if (st != SL_OK)
+    if ((st = dcx_parse(&ld, buf, len, &doc)) != SL_OK)
         return st;
-    st = read_document(&ld, xmlDocGetRootElement(doc));
+    st = convert_document(&ld, doc, held);
     xmlFreeDoc(doc);
-    size_t own = dc->n_bearings; /* the file's; the catalogue's follow */
-    if (st == SL_OK && dc->catalogue[0])
-        st = dcx_append_catalogue(dc, held, diag);
+    return st;
+}
+
+int sl_dutycycle_parse(const char *buf, size_t len, const char *name, struct _xmlDoc **doc, sl_diag_t *diag)
+{
+    sl_dutycycle_t dc; /* only the loader's messages need it */
+    int st = begin_load(name, &dc, diag);
+    loader_t ld = {.path = name, .diag = diag, .dc = &dc};
+    *doc = NULL;
     if (st == SL_OK)
-        st = dcx_check_catalogue_conformity(&ld, own);
-    if (st == SL_OK)
-        st = check_bearings_for_duty(dc, diag);
-    if (st == SL_OK)
-        st = dcx_check_said(dc, diag);
-    if (st != SL_OK) {
-        sl_dutycycle_clear(dc);
-        memcpy(dc->path, name, strlen(name) + 1);
+        st = dcx_read_text(&ld, buf, len, doc);
+    if (st == SL_OK && ld.failed) { /* an error libxml2 recovered from: never a document to edit */
+        xmlFreeDoc(*doc);
+        *doc = NULL;
+        st = SL_EINVAL;
     }
     return st;
+}
+
+int sl_dutycycle_load_document(struct _xmlDoc *doc, const char *name, const sl_catalogue_t *held,
+                               sl_dutycycle_t *dc, sl_diag_t *diag)
+{
+    int st = begin_load(name, dc, diag);
+    if (st != SL_OK)
+        return st;
+    loader_t ld = {.path = name, .diag = diag, .dc = dc};
+    if ((st = dcx_validate_document(&ld, doc)) != SL_OK)
+        return st;
+    return convert_document(&ld, doc, held);
 }
 
 size_t sl_dutycycle_main_cycle(const sl_dutycycle_t *dc)

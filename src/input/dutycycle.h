@@ -250,6 +250,19 @@ typedef struct {
 int sl_dutycycle_load_buffer_with(const char *buf, size_t len, const char *name, const sl_catalogue_t *held,
                                   sl_dutycycle_t *dc, sl_diag_t *diag);
 
+/* A case's text parsed as sl_dutycycle_load_buffer parses it (the size limit, UTF-8 only, no DTD or
+ * entity, well-formed; also refused: an error libxml2 recovered from) but not validated: *doc
+ * (libxml2's xmlDoc) for sl_dutycycle_load_document, the caller's to free (xmlFreeDoc); NULL on
+ * failure.  A design study parses its case once so. */
+struct _xmlDoc;
+int sl_dutycycle_parse(const char *buf, size_t len, const char *name, struct _xmlDoc **doc, sl_diag_t *diag);
+
+/* A document of sl_dutycycle_parse (values may have been written into it since) validated and
+ * converted as sl_dutycycle_load_buffer_with does after its parse; doc is left as it is.  dc->sha256
+ * stays zero: no bytes were read. */
+int sl_dutycycle_load_document(struct _xmlDoc *doc, const char *name, const sl_catalogue_t *held,
+                               sl_dutycycle_t *dc, sl_diag_t *diag);
+
 /* The cycle that stands for the duty on single-cycle pages and tables: the first cycle of the
  * duty profile, else the first cycle. */
 size_t sl_dutycycle_main_cycle(const sl_dutycycle_t *dc);

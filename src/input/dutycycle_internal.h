@@ -127,11 +127,14 @@ int dcx_refuse_declarations(loader_t *ld, const char *buf, size_t len);
 /* Validate against the compiled-in standards/dutycycle.xsd. */
 int dcx_validate(loader_t *ld, xmlDoc *doc);
 
-/* The one way from bytes to a document: dcx_refuse_declarations, then libxml2 (no network, no
- * entity substitution, the declared encoding ignored), then the parsed document refused if it
- * has a DTD after all (internal or external subset), then dcx_validate.  *doc is the caller's
- * to free (xmlFreeDoc) on SL_OK, NULL otherwise. */
+/* The one way from bytes to a document: dcx_read_text (dcx_refuse_declarations, then libxml2: no
+ * network, no entity substitution, the declared encoding ignored; then the parsed document refused
+ * if it has a DTD after all, internal or external subset), then dcx_validate_document.  *doc is
+ * the caller's to free (xmlFreeDoc) on SL_OK, NULL otherwise. */
 int dcx_parse(loader_t *ld, const char *buf, size_t len, xmlDoc **doc);
+int dcx_read_text(loader_t *ld, const char *buf, size_t len, xmlDoc **doc);
+/* dcx_validate with libxml2's errors recorded into ld meanwhile */
+int dcx_validate_document(loader_t *ld, xmlDoc *doc);
 
 /* dutycycle_sizing.c: the elements that size the bearing */
 int dcx_read_structure(loader_t *ld, const xmlNode *node);

@@ -455,7 +455,7 @@ int dcx_validate(loader_t *ld, xmlDoc *doc)
     return SL_EINVAL;
 }
 
-int dcx_parse(loader_t *ld, const char *buf, size_t len, xmlDoc **out)
+int dcx_read_text(loader_t *ld, const char *buf, size_t len, xmlDoc **out)
 {
     *out = NULL;
     if (len > (size_t)SL_DUTYCYCLE_MAX_BYTES)
@@ -486,14 +486,27 @@ int dcx_parse(loader_t *ld, const char *buf, size_t len, xmlDoc **out)
         return sl_diag_set(ld->diag, SL_EINVAL, ld->path, line, "xml: DOCTYPE declarations are not allowed in "
                            "a duty cycle (no DTD, no entities: the format needs none)");
     }
-    st = dcx_validate(ld, doc);
     xmlSetStructuredErrorFunc(NULL, NULL);
-    if (st != SL_OK) {
-        xmlFreeDoc(doc);
-        return st;
-    }
     *out = doc;
     return SL_OK;
+}
+
+int dcx_validate_document(loader_t *ld, xmlDoc *doc)
+{
+    xmlSetStructuredErrorFunc(ld, dcx_xml_error);
+    int st = dcx_validate(ld, doc);
+    xmlSetStructuredErrorFunc(NULL, NULL);
+    return st;
+}
+
+int dcx_parse(loader_t *ld, const char *buf, size_t len, xmlDoc **out)
+{
+    int st = dcx_read_text(ld, buf, len, out);
+    if (st == SL_OK && (st = dcx_validate_document(ld, *out)) != SL_OK) {
+        xmlFreeDoc(*out);
+        *out = NULL;
+    }
+    return st;
 }
 
 const char *sl_dutycycle_schema(void) { return sl_dutycycle_xsd_text; }

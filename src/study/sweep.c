@@ -631,6 +631,91 @@ int sl_sweep_add(sl_sweep_t *s, sl_sweep_kind_t kind, const char *spec, sl_diag_
     return st;
 }
 
+/* ---- the held case --------------------------------------------------------------------- */
+
+/* the node of doc at the place n has in its own document: the same child (or attribute) index
+ * from the document down, of the same type and name at every step (NULL: none such) */
+static xmlNode *node_at(xmlDoc *doc, const xmlNode *n)
+{
+    if (!n->parent) /* the document itself */
+        return (xmlNode *)doc;
+    xmlNode *parent = node_at(doc, n->parent);
+    if (!parent)
+        return NULL;
+    const xmlNode *first = n->type == XML_ATTRIBUTE_NODE ? (const xmlNode *)n->parent->properties : n->parent->children;
+    xmlNode *at = n->type == XML_ATTRIBUTE_NODE ? (xmlNode *)parent->properties : parent->children;
+    for (const xmlNode *c = first; c && c != n && at; c = c->next)
+        at = at->next;
+    if (!at || at->type != n->type || (n->name != at->name && (!n->name || !at->name ||
+                                       strcmp((const char *)n->name, (const char *)at->name) != 0)))
+        return NULL;
+    return at;
+}
+
+/* a text (or CDATA) on one line */
+static int one_line_text(const xmlNode *c)
+{
+    return (c->type == XML_TEXT_NODE || c->type == XML_CDATA_SECTION_NODE) &&
+           !(c->content && strchr((const char *)c->content, '\n'));
+}
+
+/* 1 when writing a number into n keeps every line of the serialised case where it is: an attribute
+ * (its line breaks are written &#10;), a text on one line, an element of such texts only */
+static int keeps_lines(const xmlNode *n)
+{
+    if (n->type == XML_ATTRIBUTE_NODE)
+        return 1;
+    if (n->type == XML_TEXT_NODE)
+        return one_line_text(n);
+    for (const xmlNode *c = n->children; c; c = c->next)
+        if (!one_line_text(c))
+            return 0;
+    return 1;
+}
+
+/* The case's text parsed once for every variant, as the loader parses each variant's text
+ * (sl_dutycycle_parse), its parameters' nodes found in it: s->held, or NULL (each variant's text
+ * parsed) when the text does not come back the same through that parse, has lines beyond 65534
+ * (libxml2 keeps those of texts apart), could outgrow the loader's limit with the values written,
+ * or a parameter's value spans lines. */
+static void hold_case(sl_sweep_t *s)
+{
+    xmlChar *text = NULL, *again = NULL;
+    int len = 0, len_again = 0;
+    xmlDocDumpMemory(s->doc, &text, &len);
+    size_t n_nodes = 0, lines = 0;
+    for (size_t p = 0; p < s->n_params; p++)
+        n_nodes += s->param[p].n_nodes;
+    for (int k = 0; text && k < len; k++)
+        lines += text[k] == '\n';
+    xmlDoc *held = NULL;
+    sl_diag_t diag;
+    sl_diag_clear(&diag);
+    int ok = text && lines < 65535 && (size_t)len + n_nodes * SL_NUMFMT_SIZE <= (size_t)SL_DUTYCYCLE_MAX_BYTES &&
+             sl_dutycycle_parse((const char *)text, (size_t)len, s->case_path, &held, &diag) == SL_OK;
+    if (ok) /* the loader's parse ignores the declared encoding: the text's is given back for the comparison */
+        xmlDocDumpMemoryEnc(held, &again, &len_again, (const char *)((xmlDoc *)s->doc)->encoding);
+    ok = ok && again && len_again == len && memcmp(text, again, (size_t)len) == 0;
+    xmlFree(text);
+    xmlFree(again);
+    for (size_t p = 0; ok && p < s->n_params; p++) {
+        sl_sweep_param_t *q = &s->param[p];
+        ok = (q->held_nodes = calloc(q->n_nodes, sizeof *q->held_nodes)) != NULL;
+        for (size_t k = 0; ok && k < q->n_nodes; k++)
+            ok = (q->held_nodes[k] = node_at(held, q->nodes[k])) != NULL && keeps_lines(q->held_nodes[k]);
+    }
+    if (ok) {
+        s->held = held;
+        return;
+    }
+    if (held)
+        xmlFreeDoc(held);
+    for (size_t p = 0; p < s->n_params; p++) {
+        free(s->param[p].held_nodes);
+        s->param[p].held_nodes = NULL;
+    }
+}
+
 int sl_sweep_plan(sl_sweep_t *s, size_t n_mc, unsigned long long seed, sl_diag_t *diag)
 {
     if (s->n_params == 0)
@@ -659,6 +744,7 @@ int sl_sweep_plan(sl_sweep_t *s, size_t n_mc, unsigned long long seed, sl_diag_t
         return sl_diag_set(diag, SL_ENOMEM, NULL, 0, "no memory for %zu rows: %s", n, strerror(errno));
     }
     s->row = m; /* zero-filled: no row done */
+    hold_case(s);
     return SL_OK;
 }
 
@@ -695,14 +781,42 @@ static double node_value(const sl_sweep_t *s, size_t p, size_t k, double v)
     return k == 0 ? v : q->node_base[k] * (v / q->base);
 }
 
+/* the text of a value into node n; the line of its text kept (the new text of an element or an
+ * attribute has none, where a parsed one has the line it stood on) */
+static void set_value(xmlNode *n, const char *text)
+{
+    unsigned short line = n->type == XML_TEXT_NODE ? n->line : n->children ? n->children->line : 0;
+    xmlNodeSetContent(n, (const xmlChar *)text);
+    if (n->type != XML_TEXT_NODE && n->children)
+        n->children->line = line;
+}
+
+/* the variant's values into the held case, else into the study's parsed case */
 static void write_values(const sl_sweep_t *s, const double *values)
 {
     for (size_t p = 0; p < s->n_params; p++)
         for (size_t k = 0; k < s->param[p].n_nodes; k++) {
             char text[SL_NUMFMT_SIZE];
             sl_numfmt(text, node_value(s, p, k, values[p]));
-            xmlNodeSetContent((xmlNode *)s->param[p].nodes[k], (const xmlChar *)text);
+            set_value(s->held ? s->param[p].held_nodes[k] : s->param[p].nodes[k], text);
         }
+}
+
+/* the variant written into the study's case, loaded into dc: the held case as it is, else the
+ * case's text */
+static int load_variant(sl_sweep_t *s, const double *values, sl_dutycycle_t *dc, sl_diag_t *diag)
+{
+    write_values(s, values);
+    const sl_catalogue_t *held = s->catalogue.n ? &s->catalogue : NULL;
+    if (s->held)
+        return sl_dutycycle_load_document(s->held, s->case_path, held, dc, diag);
+    xmlChar *text = NULL;
+    int len = 0;
+    xmlDocDumpMemory(s->doc, &text, &len);
+    int st = text ? sl_dutycycle_load_buffer_with((const char *)text, (size_t)len, s->case_path, held, dc, diag)
+                  : sl_diag_set(diag, SL_ENOMEM, NULL, 0, "cannot serialise the variant");
+    xmlFree(text);
+    return st;
 }
 
 /* the largest magnitude of a signal over a cycle, from its peaks */
@@ -788,17 +902,10 @@ static void run_variant(sl_sweep_t *s, size_t i)
     for (int k = 0; k < SL_ROLLER_MAX_ROWS; k++)
         row->roller_line_max[k] = row->roller_p_max[k] = row->roller_safety[k] = row->roller_hours[k] = NAN;
     sl_sweep_values(s, i, row->value);
-    write_values(s, row->value);
-    xmlChar *text = NULL;
-    int len = 0;
-    xmlDocDumpMemory(s->doc, &text, &len);
     sl_diag_t diag;
     sl_diag_clear(&diag);
     sl_dutycycle_t dc;
-    const sl_catalogue_t *held = s->catalogue.n ? &s->catalogue : NULL;
-    int st = text ? sl_dutycycle_load_buffer_with((const char *)text, (size_t)len, s->case_path, held, &dc, &diag)
-                  : sl_diag_set(&diag, SL_ENOMEM, NULL, 0, "cannot serialise the variant");
-    xmlFree(text);
+    int st = load_variant(s, row->value, &dc, &diag);
     if (st == SL_OK) {
         sl_run_t run;
         /* the checks and the choice, nothing drawn; the case's own bearing in full (run.h) */
@@ -1213,12 +1320,15 @@ void sl_sweep_free(sl_sweep_t *s)
     for (size_t p = 0; p < s->n_params; p++) {
         free(s->param[p].values);
         free(s->param[p].nodes);
+        free(s->param[p].held_nodes);
         free(s->param[p].node_base);
     }
     if (s->row)
         munmap(s->row, s->row_bytes);
     if (s->doc)
         xmlFreeDoc(s->doc);
+    if (s->held)
+        xmlFreeDoc(s->held);
     sl_catalogue_free(&s->catalogue);
     sl_run_study_release(); /* those of the study's base run (run.h) */
     memset(s, 0, sizeof *s);

@@ -9,7 +9,10 @@
  * case with its parameters' values written in (shortest round-trip text, numfmt.h),
  * serialised and loaded with sl_dutycycle_load_buffer_with, so it is validated like a case (a
  * variant that fails becomes a row with its error), its candidates the study's catalogue read
- * once when it opened (a variant reads no file), then run through sl_run_compute.
+ * once when it opened (a variant reads no file), then run through sl_run_compute.  The text is
+ * parsed once: the values are written into that document (the study's held case) and it is
+ * validated and loaded as it is (sl_dutycycle_load_document), unless a value's text could move the
+ * lines the messages name or the size the loader bounds (then each variant is serialised and parsed).
  *
  * Variants are numbered 0..n_variants-1: in a grid the last parameter varies fastest; in a
  * tornado variant 0 is the case itself, then parameter p down (1 + 2p) and up (2 + 2p); in
@@ -49,6 +52,7 @@ typedef struct {
     double base;                    /* the value of its first node in the case */
     size_t n_nodes;                 /* nodes it selects */
     void **nodes;                   /* the selected nodes (xmlNode *), private */
+    void **held_nodes;              /* the same nodes of the study's held case (sl_sweep_t.held), private */
     double *node_base;              /* each node's value in the case */
     size_t n_values;                /* grid: the values */
     double *values;                 /* owned */
@@ -112,6 +116,9 @@ typedef struct {
     sl_sweep_row_t *row;            /* n_variants, shared with the workers while they run */
     size_t row_bytes;
     void *doc;                      /* the parsed case (xmlDoc), private */
+    void *held;                     /* the case as each variant's text would parse (xmlDoc; NULL: each variant
+                                       is serialised and parsed): its values written in, it is loaded as it
+                                       is (sl_sweep_plan), private */
     sl_catalogue_t catalogue;       /* the case's catalogue, read once (n 0: none), every variant's candidates */
 } sl_sweep_t;
 
@@ -124,8 +131,8 @@ int sl_sweep_open(sl_sweep_t *s, const char *case_path, sl_diag_t *diag);
  * "uniform:LO:HI", "triangular:LO:MODE:HI".  Every kind of a study must be the same. */
 int sl_sweep_add(sl_sweep_t *s, sl_sweep_kind_t kind, const char *spec, sl_diag_t *diag);
 
-/* Fix the number of variants (n_mc: Monte Carlo samples) and allocate the rows; a study of
- * more than SL_SWEEP_MAX_VARIANTS variants is refused. */
+/* Fix the number of variants (n_mc: Monte Carlo samples), allocate the rows and hold the case
+ * for the variants (held); a study of more than SL_SWEEP_MAX_VARIANTS variants is refused. */
 int sl_sweep_plan(sl_sweep_t *s, size_t n_mc, unsigned long long seed, sl_diag_t *diag);
 
 /* The values of variant i (n_params of them), as written into the case. */
