@@ -1,11 +1,13 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* plausibility.c — the ranges of standards/plausibility.csv (sources: ISO 6015 digging forces,
  * ISO 6016 machine masses, makers' data sheets of hydraulic pressures, a full turn for angles:
- * the file's comments), looked up by quantity.  The table is parsed at each look-up, as the
- * other standards' tables are: the readers ask a handful of times per case. */
+ * the file's comments), looked up by quantity.  The table is parsed once per process and read
+ * only afterwards: the readers ask a handful of times per case, and a design study loads
+ * thousands of cases. */
 #include "plausibility.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -41,28 +43,40 @@ static void row_copy(const sl_table_t *t, size_t r, sl_plausible_t verdict, int 
     snprintf(p->range, sizeof p->range, "%s", txt[P_RANGE]);
 }
 
+/* the table parsed once (kept to the end), or why it could not be */
+static sl_table_t table;
+static int table_status;
+static sl_diag_t table_diag;
+static pthread_once_t table_once = PTHREAD_ONCE_INIT;
+
+static void parse_table(void)
+{
+    sl_diag_clear(&table_diag);
+    table_status = sl_table_parse_text(sl_standard_plausibility, TABLE, P_TEXT_COLS, &table, &table_diag);
+    if (table_status == SL_OK && table.cols != P_COLS)
+        table_status = sl_diag_set(&table_diag, SL_EINTERNAL, TABLE, 0, "expected %d columns", (int)P_COLS);
+}
+
 int sl_plausibility_check(const char *quantity, double v, sl_plausibility_t *p, sl_diag_t *diag)
 {
     memset(p, 0, sizeof *p);
-    sl_table_t t;
-    int st = sl_table_parse_text(sl_standard_plausibility, TABLE, P_TEXT_COLS, &t, diag);
-    if (st != SL_OK)
-        return st;
-    if (t.cols != P_COLS) {
-        sl_table_clear(&t);
-        return sl_diag_set(diag, SL_EINTERNAL, TABLE, 0, "expected %d columns", (int)P_COLS);
+    pthread_once(&table_once, parse_table);
+    if (table_status != SL_OK) {
+        if (diag)
+            *diag = table_diag;
+        return table_status;
     }
+    const sl_table_t *t = &table;
     int rows = 0;
-    for (size_t r = 0; r < t.rows; r++) {
-        if (strcmp(t.text[r * t.text_cols + P_QUANTITY], quantity) != 0)
+    for (size_t r = 0; r < t->rows; r++) {
+        if (strcmp(t->text[r * t->text_cols + P_QUANTITY], quantity) != 0)
             continue;
         rows++;
         int below;
-        sl_plausible_t verdict = row_verdict(&t, r, v, &below);
+        sl_plausible_t verdict = row_verdict(t, r, v, &below);
         if (verdict > p->verdict)
-            row_copy(&t, r, verdict, below, p);
+            row_copy(t, r, verdict, below, p);
     }
-    sl_table_clear(&t);
     if (!rows)
         return sl_diag_set(diag, SL_EINTERNAL, TABLE, 0, "no row for the quantity '%s'", quantity);
     return SL_OK;
