@@ -153,7 +153,9 @@ static int on_sample(void *ctx, const sl_ringload_sample_t *x)
     return st == SL_OK ? sl_analysis_piece_sample(p, x) : st;
 }
 
-static int result_init(sl_cycle_result_t *r, const sl_dutycycle_t *dc, size_t c, const sl_analysis_pass_t *pass)
+/* the cycle's result begun; its collective (717 KiB of exact sums to clear) only when the pass takes one */
+static int result_init(sl_cycle_result_t *r, const sl_dutycycle_t *dc, size_t c, const sl_analysis_pass_t *pass,
+                       int takes_collective)
 {
     memset(r, 0, sizeof *r);
     r->n = sl_cycle_sample_count(&dc->cycle[c]);
@@ -167,10 +169,12 @@ static int result_init(sl_cycle_result_t *r, const sl_dutycycle_t *dc, size_t c,
     r->point = calloc(2 * r->n_buckets, sizeof *r->point);
     if (!r->point)
         return SL_ENOMEM;
-    r->collective = malloc(sizeof *r->collective);
-    if (!r->collective)
-        return SL_ENOMEM;
-    sl_collective_begin(r->collective);
+    if (takes_collective) {
+        r->collective = malloc(sizeof *r->collective);
+        if (!r->collective)
+            return SL_ENOMEM;
+        sl_collective_begin(r->collective);
+    }
     if (pass->n_probes) {
         r->probe = calloc(pass->n_probes, sizeof *r->probe);
         if (!r->probe)
@@ -263,13 +267,13 @@ int sl_analysis_piece_begin(sl_analysis_piece_t *p, const sl_dutycycle_t *dc, si
     p->k0 = k0;
     p->k1 = k1;
     sl_cycle_result_t *r = &p->r;
-    if (result_init(r, dc, c, pass) != SL_OK)
+    p->no_collective = pass->no_collective || pass->candidates_only;
+    if (result_init(r, dc, c, pass, !p->no_collective) != SL_OK)
         return sl_diag_set(diag, SL_ENOMEM, dc->path, 0, "cycle '%s': out of memory for the analysis", dc->cycle[c].name);
     if (k0 > k1 || k1 > r->n)
         return sl_diag_set(diag, SL_EINVAL, dc->path, 0, "cycle '%s': samples %zu to %zu are not a piece of its %zu "
                            "samples", dc->cycle[c].name, k0, k1, r->n);
     p->n_sizing = pass->sizing ? pass->n_sizing : 0;
-    p->no_collective = pass->no_collective || pass->candidates_only;
     p->candidates_only = pass->candidates_only;
     p->sig = calloc(r->n_signals, sizeof *p->sig);
     p->row = calloc(r->n_signals, sizeof *p->row);
@@ -426,7 +430,8 @@ static void result_join(sl_cycle_result_t *r, const sl_cycle_result_t *b, size_t
     }
     for (size_t i = 0; i < b->n_oscillations; i++)
         keep_oscillation(r, &b->oscillation[i]);
-    sl_collective_join(r->collective, b->collective);
+    if (r->collective && b->collective) /* pieces of one pass: both or neither */
+        sl_collective_join(r->collective, b->collective);
 }
 
 int sl_analysis_piece_join(sl_analysis_piece_t *p, sl_analysis_piece_t *b, sl_diag_t *diag)

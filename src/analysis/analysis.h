@@ -66,7 +66,8 @@ typedef struct {
     sl_rainflow_cycle_t oscillation[SL_ANALYSIS_OSCILLATIONS]; /* of q1, the first non-zero ones */
     size_t n_probes;
     sl_probe_t *probe;
-    sl_collective_acc_t *collective; /* the cycle's time in fine bins of M (collective.h), owned */
+    sl_collective_acc_t *collective; /* the cycle's time in fine bins of M (collective.h), owned; NULL when
+                                        the pass takes none (sl_analysis_pass_t.no_collective, candidates_only) */
 } sl_cycle_result_t;
 
 /* A sink of a run's full-rate samples (the CSVs, present/run_outputs.h), a callback and its context.  Per
@@ -92,8 +93,8 @@ typedef struct {
     size_t trace_buckets;           /* the most buckets of the traces and static points (0: SL_TRACE_BUCKETS);
                                        a design study's variant: SL_STUDY_TRACE_BUCKETS */
     sl_hydraulics_t *hydraulics;    /* the cylinders (begun), fed the samples of whole cycles they take; or NULL */
-    int no_collective;              /* 1: the cycle's collective left empty (a design study's variant: only the
-                                       report reads it, run.h) */
+    int no_collective;              /* 1: the cycle takes no collective (its result's NULL: a design study's
+                                       variant; only the report reads it, run.h) */
     int candidates_only;            /* 1: the samples feed the candidates alone, the cycle's own figures (peaks,
                                        traces, static points, spectrum, oscillations, collective) left empty
                                        (a study's candidate solved again over samples seen before, run.c) */
