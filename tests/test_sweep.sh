@@ -108,6 +108,24 @@ assert [r["status"] for r in rows] == ["error", "ok", "error"], [r["status"] for
 assert "mass" in rows[0]["error"] and "mass" in rows[2]["error"], rows[0]["error"]
 assert rows[0]["Lnm_s"] == "" and rows[1]["Lnm_s"] != ""
 EOF
+# each refusal is the loader's for that edit of the file (a variant is its values written into the
+# study's parsed case, whose document is loaded as it is, sweep.h): the line and the words a run of
+# a hand-edited copy names (its stderr FILE:LINE: error: MESSAGE against the row's "line LINE: MESSAGE")
+for vm in 0:-1 2:2e7; do # the variant and its mass
+  v=${vm%%:*}; m=${vm#*:}
+  sed -e "s/<payload name=\"soil\" body=\"bucket\" mass=\"900\">/<payload name=\"soil\" body=\"bucket\" mass=\"$m\">/" \
+    $CASE >cases/refused.xml
+  "$SL" run cases/refused.xml -o o/refused.pdf >/dev/null 2>"$T/err"
+  python3 - o/v-sweep.csv "$T/err" "$v" <<'EOF' && ok || bad "the refusal of $m kg is not the loader's of an edited copy"
+import csv, re, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+run = re.search(r"cases/refused\.xml:(\d+): error: (.*)", open(sys.argv[2]).read())
+assert run, open(sys.argv[2]).read()
+want = "line %s: %s" % (run.group(1), run.group(2).strip())
+got = rows[int(sys.argv[3])]["error"]
+assert got == want, (got, want)
+EOF
+done
 
 # ---- rows against separate runs of hand-edited copies ------------------------------------
 # the payload mass 900 -> 600 and 1250 kg, and the cycle rate 150 -> 100 / h, by sed
