@@ -82,6 +82,13 @@ static void test_spectrum_damage(void)
     double del = pow((1e4 * pow(200.0, 3) + 1e6 * pow(80.0, 3) + 1e7 * pow(40.0, 3)) / 1e7, 1.0 / 3.0);
     CHECK_CLOSE(sl_fatigue_del(&f, 1e7), del, 1e-12, 0.0);
     CHECK_CLOSE(f.cycles, 1e4 + 1e6 + 1e7, 1e-15, 0.0);
+    /* one count's damage alone (sl_fatigue_damage: what the streamed counters sum), the same terms by
+     * hand on each branch, f left as it was */
+    CHECK_CLOSE(sl_fatigue_damage(&f, 200.0, 0.0, 1e4), 1e4 / (2e6 * pow(71.0 / 100.0, 3)), 1e-12, 0.0);
+    CHECK_CLOSE(sl_fatigue_damage(&f, 80.0, 0.0, 1e6), 1e6 / (5e6 * pow(sd / 40.0, 5)), 1e-12, 0.0);
+    CHECK(sl_fatigue_damage(&f, 40.0, 0.0, 1e7) == 0.0);
+    CHECK_CLOSE(f.damage, d, 1e-12, 0.0);
+    CHECK_CLOSE(f.cycles, 1e4 + 1e6 + 1e7, 1e-15, 0.0);
     /* a constant-amplitude spectrum: the DEL for its own count is its range */
     sl_fatigue_t g;
     sl_fatigue_init(&g, &c, 1.0, 0.0, 5.0, NULL);

@@ -50,16 +50,13 @@ static void feed_q1(sl_sizing_stream_t *a)
     a->q1_n = 0;
 }
 
-/* a closed cycle of the load: its Miner damage on each curve (fatigue.h sl_fatigue_add), summed exactly */
+/* a closed cycle of the load: its Miner damage on each curve (fatigue.h sl_fatigue_damage), summed exactly */
 static void on_damage_cycle(void *ctx, const sl_rainflow_cycle_t *c)
 {
     sl_damage_count_t *d = ctx;
-    for (size_t i = 0; i < d->n_curves; i++) {
-        sl_fatigue_t f = d->fatigue[i];
-        f.damage = 0.0;
-        sl_fatigue_add(&f, fabs(c->to - c->from), 0.5 * (c->from + c->to), c->count); /* Palmgren-Miner */
-        sl_xsum_add(&d->damage[i], f.damage);
-    }
+    for (size_t i = 0; i < d->n_curves; i++) /* Palmgren-Miner (the DEL's sum not needed here) */
+        sl_xsum_add(&d->damage[i], sl_fatigue_damage(&d->fatigue[i], fabs(c->to - c->from), 0.5 * (c->from + c->to),
+                                                     c->count));
 }
 
 int sl_damage_count_begin(sl_damage_count_t *d, const sl_fatigue_t *curves, size_t n_curves, uint64_t first_index)

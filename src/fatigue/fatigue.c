@@ -94,28 +94,33 @@ int sl_sn_parse(sl_sn_curve_t *c, const char *text, sl_diag_t *diag)
     return sl_sn_category(c, family, fat, diag);
 }
 
-/* stress range at the knee and at the cut-off */
+/* stress range at the knee, and at the cut-off from the knee's sk */
 static double knee_range(const sl_sn_curve_t *c)
 {
     return isfinite(c->n_knee) ? c->s_ref * pow(c->n_ref / c->n_knee, 1.0 / c->m1) : 0.0;
 }
 
-static double cutoff_range(const sl_sn_curve_t *c)
+static double cutoff_range(const sl_sn_curve_t *c, double sk)
 {
-    double sk = knee_range(c);
     return isfinite(c->n_cutoff) ? sk * pow(c->n_knee / c->n_cutoff, 1.0 / c->m2) : 0.0;
+}
+
+/* cycles to failure at a stress range on c, whose knee and cut-off ranges are sk and sc */
+static double cycles_at(const sl_sn_curve_t *c, double sk, double sc, double range)
+{
+    if (!(range > 0.0))
+        return INFINITY;
+    if (range >= sk) /* upper branch: N = N_ref (S_ref/S)^m1 */
+        return c->n_ref * pow(c->s_ref / range, c->m1);
+    if (range < sc) /* below the cut-off: no damage */
+        return INFINITY;
+    return c->n_knee * pow(sk / range, c->m2); /* lower branch */
 }
 
 double sl_sn_cycles(const sl_sn_curve_t *c, double range)
 {
-    if (!(range > 0.0))
-        return INFINITY;
     double sk = knee_range(c);
-    if (range >= sk) /* upper branch: N = N_ref (S_ref/S)^m1 */
-        return c->n_ref * pow(c->s_ref / range, c->m1);
-    if (range < cutoff_range(c)) /* below the cut-off: no damage */
-        return INFINITY;
-    return c->n_knee * pow(sk / range, c->m2); /* lower branch */
+    return cycles_at(c, sk, cutoff_range(c, sk), range);
 }
 
 double sl_sn_range(const sl_sn_curve_t *c, double cycles)
@@ -123,7 +128,7 @@ double sl_sn_range(const sl_sn_curve_t *c, double cycles)
     if (cycles <= c->n_knee)
         return c->s_ref * pow(c->n_ref / cycles, 1.0 / c->m1);
     if (cycles > c->n_cutoff)
-        return cutoff_range(c);
+        return cutoff_range(c, knee_range(c));
     return knee_range(c) * pow(c->n_knee / cycles, 1.0 / c->m2);
 }
 
@@ -147,18 +152,25 @@ int sl_fatigue_init(sl_fatigue_t *f, const sl_sn_curve_t *curve, double stress_f
     if (!(del_slope > 0.0) || !isfinite(del_slope))
         return sl_diag_set(diag, SL_EINVAL, NULL, 0, "DEL slope: must be > 0");
     f->curve = *curve;
+    f->knee_range = knee_range(curve); /* once, not a pow or two a cycle */
+    f->cutoff_range = cutoff_range(curve, f->knee_range);
     f->stress_factor = stress_factor;
     f->ultimate = ultimate;
     f->del_slope = del_slope;
     return SL_OK;
 }
 
-void sl_fatigue_add(sl_fatigue_t *f, double load_range, double load_mean, double count)
+double sl_fatigue_damage(const sl_fatigue_t *f, double load_range, double load_mean, double count)
 {
     double s = fabs(f->stress_factor) * load_range;
     if (f->ultimate > 0.0)
         s = sl_sn_goodman(s, f->stress_factor * load_mean, f->ultimate);
-    f->damage += count / sl_sn_cycles(&f->curve, s);  /* Palmgren-Miner */
+    return count / cycles_at(&f->curve, f->knee_range, f->cutoff_range, s); /* Palmgren-Miner: n / N(S) */
+}
+
+void sl_fatigue_add(sl_fatigue_t *f, double load_range, double load_mean, double count)
+{
+    f->damage += sl_fatigue_damage(f, load_range, load_mean, count);
     f->del_sum += count * pow(load_range, f->del_slope);
     f->cycles += count;
     if (load_range > f->max_range)

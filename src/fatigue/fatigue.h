@@ -64,6 +64,8 @@ typedef struct {
     double stress_factor;  /* stress per unit load */
     double ultimate;       /* S_u for Goodman, 0 = no mean-stress correction */
     double del_slope;      /* m of the damage-equivalent load */
+    double knee_range;     /* the curve's stress range at its knee (0: none) and at its cut-off (0: none), */
+    double cutoff_range;   /* worked out by sl_fatigue_init */
     double damage;         /* Palmgren-Miner sum */
     double del_sum;        /* sum n dF^m */
     double cycles;         /* sum n */
@@ -73,6 +75,10 @@ typedef struct {
 /* Start an accumulator; del_slope > 0.  ultimate 0 switches Goodman off. */
 int sl_fatigue_init(sl_fatigue_t *f, const sl_sn_curve_t *curve, double stress_factor,
                     double ultimate, double del_slope, sl_diag_t *diag);
+
+/* The Palmgren-Miner damage of count cycles of a load range and mean (load units): what
+ * sl_fatigue_add adds to f->damage, f left as it is. */
+double sl_fatigue_damage(const sl_fatigue_t *f, double load_range, double load_mean, double count);
 
 /* Add count cycles of a load range and mean (load units). */
 void sl_fatigue_add(sl_fatigue_t *f, double load_range, double load_mean, double count);
