@@ -7,6 +7,7 @@
 
 #include <limits.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -826,14 +827,16 @@ static void known_bounded(sl_raceway_stream_t *r, const struct sl_raceway_held *
 
 /* ---- cells of load space (raceway_pass.h SL_RACEWAY_PASS_CELLS) ---------------------------- */
 
+/* what a lookup reads, one cache line a cell (aligned to it: cells_new); its centre beside it (the table's) */
 typedef struct {
-    int key[5];                          /* level + 1 (0: an empty slot), the indices in Fa, Fr, M, Fr across */
+    _Alignas(64) int key[5];             /* level + 1 (0: an empty slot), the indices in Fa, Fr, M, Fr across */
     unsigned uses;                       /* its lookups since made, on top of the table's base when made */
     unsigned char found;                 /* 1: p_max and reach bound the cell's at fs x load */
-    unsigned char solved;                /* 1: centre holds the displacement solved at its centre */
+    unsigned char solved;                /* 1: its centre holds the displacement solved at its centre */
     double p_max, reach;                 /* the bound's (sl_raceway_near_t's; its q_max and radius not kept) */
-    sl_raceway_displacement_t centre;    /* the start of its smaller cells' centre solves */
 } cell_t;
+
+_Static_assert(sizeof(cell_t) == 64, "a cell is one cache line");
 
 #define CELL_ZERO INT_MIN                /* the index of a zero Fr across: that side is the one value 0 */
 #define CELL_INDEX_MAX 1048576.0         /* |load / side| below 2^20: the index's rounding under 1e-9 of a side */
@@ -858,7 +861,11 @@ struct sl_raceway_cells {
     int hint;                                    /* the level of the last sample's dismissal (-1: none) */
     size_t made, dismissed;                      /* the cells bounded, the samples they dismissed (cells_repaid) */
     unsigned base;                               /* the uses of the last cell replaced: a new cell's start */
-    cell_t *slot;
+    cell_t *slot;                                /* size of them, aligned to a cache line */
+    void *slot_block;                            /* the allocation they lie in (calloc's: a large one's zero
+                                                    pages are only touched as cells are made) */
+    sl_raceway_displacement_t *centre;           /* beside each slot: the start of its smaller cells' centre
+                                                    solves (read only as one is made, so not in its line) */
     unsigned *tag;                               /* beside each slot: 0 empty, else its cell's key's tag
                                                     (cell_tag), so that a probe reads one cache line of
                                                     tags and only a match reads the cell */
@@ -867,7 +874,8 @@ struct sl_raceway_cells {
 static void cells_free(struct sl_raceway_cells *z)
 {
     if (z) {
-        free(z->slot);
+        free(z->slot_block);
+        free(z->centre);
         free(z->tag);
     }
     free(z);
@@ -898,10 +906,13 @@ static struct sl_raceway_cells *cells_new(const sl_raceway_model_t *m)
         z->window = z->size < SL_RACEWAY_PASS_CELL_WINDOW ? z->size : SL_RACEWAY_PASS_CELL_WINDOW;
         z->hint = -1;
     }
-    if (z && (!(z->slot = calloc(z->size, sizeof *z->slot)) || !(z->tag = calloc(z->size, sizeof *z->tag)))) {
+    if (z && (!(z->slot_block = calloc(z->size + 1, sizeof *z->slot)) ||
+              !(z->centre = calloc(z->size, sizeof *z->centre)) || !(z->tag = calloc(z->size, sizeof *z->tag)))) {
         cells_free(z);
         return NULL;
     }
+    if (z) /* the first cache line in the block */
+        z->slot = (cell_t *)((char *)z->slot_block + (64 - (uintptr_t)z->slot_block % 64) % 64);
     for (int l = 0; z && l < SL_RACEWAY_PASS_CELL_LEVELS; l++) { /* each level's sides half the last's */
         double d = ldexp(d_fa, -l), side[4] = {d, d * tan(a0) / 2.0, d * m->g.pitch_diameter / 4.0, d * tan(a0) / 2.0};
         for (int c = 0; c < 4; c++) {
@@ -1024,7 +1035,7 @@ static cell_t *cell_entry(sl_raceway_stream_t *r, const sl_raceway_load_t *f, in
     if (!cells_repaid(z)) /* a new cell would not pay for itself: the buckets' screens take the sample */
         return NULL;
     const cell_t *up = level > 0 ? z->last[level - 1] : NULL;
-    sl_raceway_displacement_t start = up && up->solved ? up->centre : (sl_raceway_displacement_t){0};
+    sl_raceway_displacement_t start = up && up->solved ? z->centre[up - z->slot] : (sl_raceway_displacement_t){0};
     int warm = up && up->solved; /* copied: the new cell may take the slot of the one above */
     sl_raceway_load_t lo, hi;
     sl_raceway_near_t b;
@@ -1033,8 +1044,8 @@ static cell_t *cell_entry(sl_raceway_stream_t *r, const sl_raceway_load_t *f, in
     e = cell_victim(z, at); /* a z->last[] on it: its key is the new cell's, compared before use */
     memcpy(e->key, key, sizeof key);
     z->tag[e - z->slot] = tag;
-    e->found = (unsigned char)(sl_raceway_box_bound(&r->p->model, &lo, &hi, warm ? &start : NULL, &e->centre, &solved,
-                                                    &b) != 0);
+    e->found = (unsigned char)(sl_raceway_box_bound(&r->p->model, &lo, &hi, warm ? &start : NULL,
+                                                    &z->centre[e - z->slot], &solved, &b) != 0);
     e->solved = (unsigned char)(solved != 0);
     e->p_max = b.p_max;
     e->reach = b.reach;

@@ -164,7 +164,8 @@ typedef struct sl_raceway_stream {
  * dismissed the last sample tried first).  A cell's bound is valid for its whole box whatever solve
  * its centre starts from (the centre of the cell above it: fewer iterations), the maxima only rise: a
  * dismissed sample is below the cycle's maxima, and every figure is still a solved sample's own.
- * Each stream keeps SL_RACEWAY_PASS_CELLS cells at most, 92 bytes each with its tag (6.0 MB), whatever
+ * Each stream keeps SL_RACEWAY_PASS_CELLS cells at most, 108 bytes each with its tag and centre (7.1 MB;
+ * what a lookup reads in one cache line, the centre, read as a cell below it is made, apart), whatever
  * the length: a cell lies in one of the SL_RACEWAY_PASS_CELL_WINDOW slots from its hash (a probe reads the
  * slots' tags, a cell only where its tag matches), and a new cell whose window is
  * full takes the place of the window's least used one: LFU with dynamic aging (Arlitt, Cherkasova et al.,
