@@ -7,6 +7,7 @@
  * is constant (no fatigue), one oscillation of range 2 theta0 per cycle. */
 #include "analysis.h"
 #include "check.h"
+#include "cube.h"
 #include "dutycycle.h"
 #include "fatigue.h"
 #include "lubrication.h"
@@ -1173,8 +1174,40 @@ static void test_notes_list(void)
     sl_sizing_clear(&s);
 }
 
+/* sl_cube_as_pow (cube.h, the rolling-weighted equivalent load's P^3) against its reference, glibc's
+ * pow(x, 3.0), bit for bit: 10^6 values from 2^-21 to 2^60 by a fixed xorshift64 (Marsaglia 2003), half
+ * of them float32's as a measured history's loads are, a seventh negative, and the edges */
+static void test_cube_as_pow(void)
+{
+    uint64_t state = 88172645463325252ULL;
+    long differ = 0;
+    for (long i = 0; i < 1000000; i++) {
+        uint64_t u[4];
+        for (int j = 0; j < 4; j++) {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            u[j] = state;
+        }
+        double x = ldexp(0.5 + (double)(u[0] >> 11) * 0x1p-53, (int)(u[1] % 80) - 20);
+        if (u[2] & 1)
+            x = (double)(float)x;
+        if (u[3] % 7 == 0)
+            x = -x;
+        double a = sl_cube_as_pow(x), b = pow(x, 3.0);
+        differ += memcmp(&a, &b, sizeof a) != 0;
+    }
+    CHECK(differ == 0);
+    const double edge[] = {0.0, -0.0, 1.0, 0x1p-300, 0x1p300, 1e-320, 1e200, INFINITY, -INFINITY, NAN, 3.0, 1e5};
+    for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++) {
+        double a = sl_cube_as_pow(edge[i]), b = pow(edge[i], 3.0);
+        CHECK(memcmp(&a, &b, sizeof a) == 0);
+    }
+}
+
 int main(void)
 {
+    test_cube_as_pow();
     test_checks_limit();
     test_notes_list();
     test_small_oscillations();

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "base.h"
+#include "cube.h"
 #include "fatigue.h"
 #include "loadcase.h"
 #include "lubrication.h"
@@ -489,7 +490,7 @@ static void rolling_step(sl_sizing_stream_t *a, const sl_ringload_sample_t *x, d
      * finite (0 <= P <= 1e30, 0 < p <= 10), so that an infinite or NaN P^p still makes its NaN */
     int at_rest = dtheta == 0.0 && mean >= 0.0 && mean <= 1e30 && p > 0.0 && p <= 10.0;
     if (!at_rest)
-        sl_xsum_add(&a->sum_p, pow(mean, p) * dtheta); /* integral P^p |dtheta| */
+        sl_xsum_add(&a->sum_p, (p == 3.0 ? sl_cube_as_pow(mean) : pow(mean, p)) * dtheta); /* integral P^p |dtheta| */
     sl_xsum_add(&a->sum_theta, dtheta);
     if (dc->duty.life_basis == SL_LIFE_SERVICE_CURVE && dtheta > 0.0)
         service_sample(a, x, dtheta);

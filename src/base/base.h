@@ -8,6 +8,7 @@
  *   sha256.h  the digest that names an input in a report;
  *   table.h   the standards' tables (CSV compiled into the program) and their lookup;
  *   isa.h     the instruction sets of the vector code and the CPU's, SLEWLIFE_ISA;
+ *   cube.h    x^3 with pow(x, 3.0)'s bits, mostly without pow;
  * and the constants below, each with its one home here. */
 #ifndef SL_BASE_H
 #define SL_BASE_H
