@@ -24,7 +24,11 @@
  * as long as the tables keep their hit rate.  With the known loads' index and the cells' table probed by
  * tag (raceway_pass.c, issue 25), `slewlife run` on 10^7 samples of this history, interleaved with the
  * run before (two sessions, load average 9-14 on the 2 cores): 26.1 to 30.4 s user CPU against 30.6 to
- * 34.7 s, 27.9 against 32.8 on average (2.8 us a sample against 3.3), the outputs identical.
+ * 34.7 s, 27.9 against 32.8 on average (2.8 us a sample against 3.3), the outputs identical.  With the S-N
+ * curves' corners kept and no DEL sum for the bolt counters (fatigue.c sl_fatigue_damage), a cell one cache
+ * line (raceway_pass.c) and P^3 without pow where its bits are sure (cube.h), three interleaved pairs in one
+ * session (load average 4-6): 19.90 to 20.09 s user against 22.68 to 23.01, 19.97 against 22.80 on average
+ * (0.876; 2.04 us a sample of user + system CPU against 2.33), the outputs identical.
  * The turning points of M that the spectrum counts at the
  * end (some 5 bytes a sample of this history) are held in memory up to 2^20 of them, the older ones
  * in a temporary file (src/fatigue/turning.h), so the RSS no longer grows with them: `slewlife run`
