@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "base.h"
+#include "cube.h"
 #include "fatigue.h"
 #include "loadcase.h"
 #include "lubrication.h"
@@ -50,16 +51,13 @@ static void feed_q1(sl_sizing_stream_t *a)
     a->q1_n = 0;
 }
 
-/* a closed cycle of the load: its Miner damage on each curve (fatigue.h sl_fatigue_add), summed exactly */
+/* a closed cycle of the load: its Miner damage on each curve (fatigue.h sl_fatigue_damage), summed exactly */
 static void on_damage_cycle(void *ctx, const sl_rainflow_cycle_t *c)
 {
     sl_damage_count_t *d = ctx;
-    for (size_t i = 0; i < d->n_curves; i++) {
-        sl_fatigue_t f = d->fatigue[i];
-        f.damage = 0.0;
-        sl_fatigue_add(&f, fabs(c->to - c->from), 0.5 * (c->from + c->to), c->count); /* Palmgren-Miner */
-        sl_xsum_add(&d->damage[i], f.damage);
-    }
+    for (size_t i = 0; i < d->n_curves; i++) /* Palmgren-Miner (the DEL's sum not needed here) */
+        sl_xsum_add(&d->damage[i], sl_fatigue_damage(&d->fatigue[i], fabs(c->to - c->from), 0.5 * (c->from + c->to),
+                                                     c->count));
 }
 
 int sl_damage_count_begin(sl_damage_count_t *d, const sl_fatigue_t *curves, size_t n_curves, uint64_t first_index)
@@ -492,7 +490,7 @@ static void rolling_step(sl_sizing_stream_t *a, const sl_ringload_sample_t *x, d
      * finite (0 <= P <= 1e30, 0 < p <= 10), so that an infinite or NaN P^p still makes its NaN */
     int at_rest = dtheta == 0.0 && mean >= 0.0 && mean <= 1e30 && p > 0.0 && p <= 10.0;
     if (!at_rest)
-        sl_xsum_add(&a->sum_p, pow(mean, p) * dtheta); /* integral P^p |dtheta| */
+        sl_xsum_add(&a->sum_p, (p == 3.0 ? sl_cube_as_pow(mean) : pow(mean, p)) * dtheta); /* integral P^p |dtheta| */
     sl_xsum_add(&a->sum_theta, dtheta);
     if (dc->duty.life_basis == SL_LIFE_SERVICE_CURVE && dtheta > 0.0)
         service_sample(a, x, dtheta);
