@@ -93,18 +93,14 @@ static double rel(double a, double b)
     return fabs(a / b - 1.0);
 }
 
-/* both runs of one case: the largest relative difference of the lives, printed per candidate */
-static double compare(const char *path, double n, int verbose)
+/* the every-sample run ref against the bucketed run buck of one case: the largest relative difference
+ * of the lives, printed per candidate */
+static double compare_runs(const char *path, const sl_run_t *ref, const sl_run_t *buck, double cpu_ref,
+                           double cpu_buck, int verbose)
 {
-    sl_run_t ref, buck;
-    double cpu_ref, cpu_buck;
-    if (compute(path, n, 1, &ref, &cpu_ref) != SL_OK || compute(path, n, 0, &buck, &cpu_buck) != SL_OK) {
-        failures++;
-        return INFINITY;
-    }
     double worst = 0.0;
-    for (size_t b = 0; b < ref.dc->n_bearings; b++) {
-        const sl_raceway_pass_t *p = ref.sizing[b].raceway, *q = buck.sizing[b].raceway;
+    for (size_t b = 0; b < ref->dc->n_bearings; b++) {
+        const sl_raceway_pass_t *p = ref->sizing[b].raceway, *q = buck->sizing[b].raceway;
         if (!p || !q)
             continue;
         double e = rel(q->l10r_hours, p->l10r_hours);
@@ -113,7 +109,7 @@ static double compare(const char *path, double n, int verbose)
                 e = fmax(e, rel(q->raceway_hours[i], p->raceway_hours[i]));
         if (verbose)
             printf("  %-24s L10r %.9g h (every sample) %.9g h (bucketed): largest relative difference %.3g; "
-                   "solved %zu of %zu samples\n", ref.sizing[b].bearing->name, p->l10r_hours, q->l10r_hours, e,
+                   "solved %zu of %zu samples\n", ref->sizing[b].bearing->name, p->l10r_hours, q->l10r_hours, e,
                    q->cycle[0].solved, q->cycle[0].samples);
         worst = fmax(worst, e);
         /* the static checks: the same governing samples, their values to the solver's convergence (each
@@ -121,12 +117,12 @@ static double compare(const char *path, double n, int verbose)
         const sl_raceway_cycle_t *u = &p->cycle[0], *v = &q->cycle[0];
         char what[400];
         snprintf(what, sizeof what, "%s: the governing sample of p_max (%zu every sample, %zu bucketed), p_max %.17g, %.17g",
-                 ref.sizing[b].bearing->name, u->governing.sample, v->governing.sample, u->governing.result.p_max,
+                 ref->sizing[b].bearing->name, u->governing.sample, v->governing.sample, u->governing.result.p_max,
                  v->governing.result.p_max);
         expect(u->governing.sample == v->governing.sample &&
                rel(v->governing.result.p_max, u->governing.result.p_max) <= 1e-9, what);
         snprintf(what, sizeof what, "%s: the governing sample of the reach (%zu, %zu), reach %.17g, %.17g",
-                 ref.sizing[b].bearing->name, u->truncation.sample, v->truncation.sample, u->truncation.result.reach,
+                 ref->sizing[b].bearing->name, u->truncation.sample, v->truncation.sample, u->truncation.result.reach,
                  v->truncation.result.reach);
         expect(u->truncation.valid == v->truncation.valid && u->truncation.sample == v->truncation.sample &&
                rel(v->truncation.result.reach, u->truncation.result.reach) <= 1e-9, what);
@@ -136,7 +132,25 @@ static double compare(const char *path, double n, int verbose)
     }
     if (verbose)
         printf("%s, %zu samples: lives within %.3g relative; CPU every sample %.2f s, bucketed %.2f s\n", path,
-               sl_cycle_sample_count(&ref.dc->cycle[0]), worst, cpu_ref, cpu_buck);
+               sl_cycle_sample_count(&ref->dc->cycle[0]), worst, cpu_ref, cpu_buck);
+    return worst;
+}
+
+/* both runs of one case (every sample solved, bucketed): compare_runs */
+static double compare(const char *path, double n, int verbose)
+{
+    sl_run_t ref, buck;
+    double cpu_ref, cpu_buck;
+    if (compute(path, n, 1, &ref, &cpu_ref) != SL_OK) {
+        failures++;
+        return INFINITY;
+    }
+    if (compute(path, n, 0, &buck, &cpu_buck) != SL_OK) {
+        sl_run_clear(&ref);
+        failures++;
+        return INFINITY;
+    }
+    double worst = compare_runs(path, &ref, &buck, cpu_ref, cpu_buck, verbose);
     sl_run_clear(&ref);
     sl_run_clear(&buck);
     return worst;
@@ -562,30 +576,34 @@ static void test_ramp_history(void)
  * first 19039 (4.6 x), the most used 20917 (5.1 x). */
 #define FULL_SLOTS 1024
 #define FULL_CELLS 4.3
-static void test_full_table(const char *xml, const sl_run_t *def)
+static void test_full_table(const char *xml, const sl_run_t *ref, const sl_run_t *def)
 {
     sl_raceway_pass_set_cell_slots(FULL_SLOTS);
-    expect(compare(xml, 0.0, 0) <= LIFE_BOUND, "a full cell table: the bucketed life within LIFE_BOUND (the noisy history)");
     sl_run_t run;
     double cpu;
-    if (compute(xml, 0.0, 0, &run, &cpu) == SL_OK) {
-        for (size_t b = 0; b < run.dc->n_bearings; b++) {
-            const sl_raceway_pass_t *p = def->sizing[b].raceway, *q = run.sizing[b].raceway;
-            if (!p || !q)
-                continue;
-            const sl_raceway_cycle_t *u = &p->cycle[0], *v = &q->cycle[0];
-            expect(u->governing.sample == v->governing.sample && u->governing.result.p_max == v->governing.result.p_max &&
-                   u->truncation.sample == v->truncation.sample && u->truncation.result.reach == v->truncation.result.reach &&
-                   p->l10r_hours == q->l10r_hours, "a full cell table: the default table's governing samples and figures");
-            printf("noisy history, %zu-slot cell table, %s: %zu dismissed by their cell (%zu cells bounded, %zu by "
-                   "default), %zu solved\n", (size_t)FULL_SLOTS, run.sizing[b].bearing->name, v->cell_dismissed,
-                   v->cells, u->cells, v->solved);
-            expect(v->cells > FULL_SLOTS, "a full cell table: more cells bounded than it holds");
-            expect(3 * v->cell_dismissed > v->samples, "a full cell table: more than a third of the samples dismissed");
-            expect((double)v->cells <= FULL_CELLS * (double)u->cells, "a full cell table: at most FULL_CELLS x the default's cells");
-        }
-        sl_run_clear(&run);
+    if (compute(xml, 0.0, 0, &run, &cpu) != SL_OK) {
+        failures++;
+        sl_raceway_pass_set_cell_slots(0);
+        return;
     }
+    expect(compare_runs(xml, ref, &run, 0.0, cpu, 0) <= LIFE_BOUND,
+           "a full cell table: the bucketed life within LIFE_BOUND (the noisy history)");
+    for (size_t b = 0; b < run.dc->n_bearings; b++) {
+        const sl_raceway_pass_t *p = def->sizing[b].raceway, *q = run.sizing[b].raceway;
+        if (!p || !q)
+            continue;
+        const sl_raceway_cycle_t *u = &p->cycle[0], *v = &q->cycle[0];
+        expect(u->governing.sample == v->governing.sample && u->governing.result.p_max == v->governing.result.p_max &&
+               u->truncation.sample == v->truncation.sample && u->truncation.result.reach == v->truncation.result.reach &&
+               p->l10r_hours == q->l10r_hours, "a full cell table: the default table's governing samples and figures");
+        printf("noisy history, %zu-slot cell table, %s: %zu dismissed by their cell (%zu cells bounded, %zu by "
+               "default), %zu solved\n", (size_t)FULL_SLOTS, run.sizing[b].bearing->name, v->cell_dismissed,
+               v->cells, u->cells, v->solved);
+        expect(v->cells > FULL_SLOTS, "a full cell table: more cells bounded than it holds");
+        expect(3 * v->cell_dismissed > v->samples, "a full cell table: more than a third of the samples dismissed");
+        expect((double)v->cells <= FULL_CELLS * (double)u->cells, "a full cell table: at most FULL_CELLS x the default's cells");
+    }
+    sl_run_clear(&run);
     sl_raceway_pass_set_cell_slots(0);
 }
 
@@ -641,12 +659,20 @@ static void test_noisy_history(void)
     int ok = write_history(csv, 6, 0.003, &rows, &t_end);
     ok = ok && write_case_on(csv, xml, t_end);
     expect(ok, "the noisy history written");
-    if (ok)
-        expect(compare(xml, 0.0, 1) <= LIFE_BOUND, /* and the static figures bucketed as every sample solved */
+    /* the every-sample run once, the reference of the default table's run and of the full table's (the
+     * table's slots decide only which samples a bucketed run solves: an every-sample run solves them
+     * all); the default table's run once, compared and then looked into */
+    sl_run_t ref, run;
+    double cpu_ref, cpu;
+    if (!ok || compute(xml, 0.0, 1, &ref, &cpu_ref) != SL_OK) {
+        failures++;
+        remove(csv);
+        remove(xml);
+        return;
+    }
+    if (compute(xml, 0.0, 0, &run, &cpu) == SL_OK) {
+        expect(compare_runs(xml, &ref, &run, cpu_ref, cpu, 1) <= LIFE_BOUND, /* and the static figures bucketed as every sample solved */
                "the bucketed life within LIFE_BOUND of the per-sample life (the noisy history)");
-    sl_run_t run;
-    double cpu;
-    if (ok && compute(xml, 0.0, 0, &run, &cpu) == SL_OK) {
         const sl_raceway_cycle_t *cy = run.sizing[0].raceway ? &run.sizing[0].raceway->cycle[0] : NULL;
         expect(cy && cy->bucket_samples > 0 && cy->samples == rows && rows > 30000, "the noisy history bucketed, every row a sample");
         expect(cy && 2 * cy->solved < cy->samples, "the per-sample screen solves fewer than half the samples");
@@ -655,9 +681,12 @@ static void test_noisy_history(void)
                    run.sizing[0].bearing->name, cy->samples, cy->cell_dismissed, cy->cells, cy->solved);
         expect(cy && 2 * cy->cell_dismissed > cy->samples, "the cells dismiss more than half the samples");
         if (cy)
-            test_full_table(xml, &run);
+            test_full_table(xml, &ref, &run);
         sl_run_clear(&run);
+    } else {
+        failures++;
     }
+    sl_run_clear(&ref);
     remove(csv);
     remove(xml);
 }
