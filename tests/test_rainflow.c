@@ -873,10 +873,15 @@ static void test_ring_down_then_impact(size_t from, size_t to)
      * them), 2,053 close 1,025 or more (it overflowed) */
     static const size_t sizes[] = {2049, 2053, 5000, 100000, 1000000};
     static const size_t chunks_small[] = {0, 1, 7, 1000, 2047, 2048, 2049, 8192};
-    static const size_t chunks_big[] = {0, 1, 7, 1000, 8192};
 #if defined(__SANITIZE_ADDRESS__)
+    /* sanitizers: slow (100,000 reversals: 33.9 s of CPU with all five chunks, 21.8 with these three);
+     * whole, a chunk under the counter's block of 2,048 and one over it: one sample a call and the
+     * other chunk under the block are ASan's at 2,049 to 5,000 (every chunk, every ring-down), the
+     * release build's here */
+    static const size_t chunks_big[] = {0, 7, 8192};
     static const size_t chunks_huge[] = {0, 7}; /* sanitizers: slow; the overrun shows at 2,053 */
 #else
+    static const size_t chunks_big[] = {0, 1, 7, 1000, 8192};
     static const size_t chunks_huge[] = {0, 1, 7, 1000};
 #endif
     double *x = malloc((2 * 2 * 1000000 + 8) * sizeof *x);
