@@ -287,7 +287,12 @@ for f in fails:
     print("%s: %s" % (name, f), file=sys.stderr)
 sys.exit(1 if fails else 0)
 PY
-  "$PY" tests/validate_results.py standards/results.schema.json "$T/r$k.json" >/dev/null \
-    && ok || bad "$b: the results JSON does not follow standards/results.schema.json"
+  mkdir -p "$T/schema" && cp "$T/r$k.json" "$T/schema/$k-$b.json" # against the schema below
 done
+# every run's results JSON against the schema, in one process (one per run was 0.6 s of CPU each,
+# jsonschema's import and the schema's own check: most of this test's time); a failure names the
+# file, K-CASE.json
+"$PY" tests/validate_results.py standards/results.schema.json "$T"/schema/*.json >/dev/null 2>"$T/err" \
+  && ok || { bad "a results JSON does not follow standards/results.schema.json"; cat "$T/err" >&2; }
+[ "$(ls "$T/schema" | wc -l)" = "$k" ] && ok || bad "$(ls "$T/schema" | wc -l) results JSONs against the schema of $k runs"
 check_report test_report_text
