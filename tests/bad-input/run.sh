@@ -39,23 +39,31 @@ PY
   { printf '<dutycycle xmlns="urn:slewlife:dutycycle:1" name="x"><machine><ring-to-slew-axis>'; yes 0 | head -n 6000000 | tr '\n' ' '; printf '</ring-to-slew-axis></machine></dutycycle>'; } > "$T/long-text-node.xml"
 }
 
-# the CPU seconds (user + sys) of this shell's finished children so far (the POSIX `times`,
-# second line): the bound below is on CPU, so that a loaded machine does not fail it
-# (`times` in this shell itself, not in a command substitution's subshell: that one has no children)
+# the CPU milliseconds (user + sys) of this shell's finished children so far into $cpu_ms (the POSIX
+# `times`, second line: XmY.Zs each): the bound below is on CPU, so that a loaded machine does not fail
+# it (`times` in this shell itself, not in a command substitution's subshell: that one has no children);
+# parsed by the shell itself (an awk and a cat for each command were a quarter of this test's CPU)
+to_ms() { # XmY.Zs: its milliseconds added to cpu_ms
+  v=${1%s}; min=${v%%m*}; v=${v#*m}; sec=${v%%.*}; frac=0
+  case $v in *.*) frac=${v#*.} ;; esac
+  frac="${frac}000"; frac=${frac%"${frac#???}"}
+  while :; do case $frac in 0?*) frac=${frac#0} ;; *) break ;; esac; done
+  cpu_ms=$((cpu_ms + (min * 60 + sec) * 1000 + frac))
+}
 children_cpu() {
   times >"$T/times"
-  awk 'NR == 2 { split($1, u, "m"); split($2, s, "m"); printf "%d\n", u[1] * 60 + u[2] + s[1] * 60 + s[2] }' "$T/times"
+  { read -r _ _; read -r user sys; } <"$T/times"
+  cpu_ms=0; to_ms "$user"; to_ms "$sys"
 }
 
 # one input through one command: compare with its expected file (or write it with --update);
 # at most 20 s of CPU (timeout: 60 s of wall time, a hang)
 try() { # name expected-file command...
   name=$1; expected=$2; shift 2
-  children_cpu >"$T/start"
+  children_cpu; start_ms=$cpu_ms
   timeout 60 "$SL" "$@" >/dev/null 2>"$T/err"
   status=$?
-  children_cpu >"$T/end"
-  took=$(( $(cat "$T/end") - $(cat "$T/start") ))
+  children_cpu; took_ms=$((cpu_ms - start_ms))
   { echo "exit $status"; sed "s|$T|TMP|g" "$T/err"; } > "$T/got"
   if [ "$UPDATE" = --update ]; then
     cp "$T/got" "$expected"
@@ -69,8 +77,8 @@ try() { # name expected-file command...
   elif [ "$status" != 2 ] && [ "$status" != 3 ] &&
        ! { [ "$1" = validate ] && [ "$status" = 0 ] && [ -f "$DIR/$name.run.expected" ]; }; then
     echo "FAIL: $name ($1): exit $status is not a refusal" >&2; fail=$((fail + 1))
-  elif [ "$took" -gt 20 ]; then
-    echo "FAIL: $name ($1): took $took s of CPU" >&2; fail=$((fail + 1))
+  elif [ "$took_ms" -gt 20000 ]; then
+    echo "FAIL: $name ($1): took $took_ms ms of CPU" >&2; fail=$((fail + 1))
   fi
 }
 
