@@ -259,9 +259,13 @@ PYS=/usr/bin/python3; [ -x "$PYS" ] || PYS=python3
 for c in no-slewing static sideways-gravity zero-load pure-axial; do
   # results, whatever the verdict (gravity sideways makes every candidate's bolts slip: exit 1)
   "$SL" run -q tests/valid-input/$c.xml -o "$T/valid/$c.pdf"; [ $? -le 1 ] && ok || bad "run of the valid $c case"
-  "$PYS" tests/validate_results.py standards/results.schema.json "$T/valid/$c.json" >/dev/null 2>"$T/err" \
-    && ok || { bad "$c: the JSON against the schema"; cat "$T/err" >&2; }
+  [ -s "$T/valid/$c.json" ] && ok || bad "$c: no results JSON"
 done
+# their JSONs against the schema in one process (jsonschema's import and the schema's check are
+# most of a validation's 0.5 s of CPU); a failure names the file
+"$PYS" tests/validate_results.py standards/results.schema.json "$T"/valid/no-slewing.json "$T"/valid/static.json \
+  "$T"/valid/sideways-gravity.json "$T"/valid/zero-load.json "$T"/valid/pure-axial.json >/dev/null 2>"$T/err" \
+  && ok || { bad "the valid cases' JSONs against the schema"; cat "$T/err" >&2; }
 # 64 load cases (the most a case may have) on a bearing bolted on both rings, each circle with a
 # permissible force: 3 checks per load case (static safety, the bolt force of each circle) and the
 # duty's own, 211 in all for each candidate.  The array once held 160: the last checks (rating

@@ -33,8 +33,15 @@ mkdir -p "$T/cases" "$T/standards"
 cp standards/catalogue-sample.xml "$T/standards/"
 # a JSON field by a Python expression on the parsed file j: jq j.json 'expr'
 jq() { "$PY" -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"; }
-schema() { # file: it validates against the results schema
-  "$PY" tests/validate_results.py standards/results.schema.json "$1" >"$T/v" 2>&1 && ok || { bad "$1 against the schema"; cat "$T/v" >&2; }
+schema() { # file: it validates against the results schema (a copy as it is now, all of them in one
+  # process at the end, schema_all: jsonschema's import and the schema's check are most of a
+  # validation's 0.5 s of CPU)
+  mkdir -p "$T/schema"; ns=$(($(ls "$T/schema" | wc -l) + 1))
+  cp "$1" "$T/schema/$ns-$(basename "$1")" && ok || bad "$1: no results JSON"
+}
+schema_all() { # every file given to schema against the results schema; a failure names the copy
+  "$PY" tests/validate_results.py standards/results.schema.json "$T"/schema/*.json >"$T/v" 2>&1 && ok ||
+    { bad "a results JSON against the schema"; cat "$T/v" >&2; }
 }
 CYL='<cylinder name="boom" bore="120" rod="85" count="2" unit="mm" relief-pressure="34.3" pressure-unit="MPa"><parent-pin>0 0.4 -0.8</parent-pin><child-pin>0 2.5 0.4</child-pin></cylinder>'
 with_cylinder() { # case: the boom cylinder of tests/test_hydraulics_cli.sh on the boom's joint
@@ -241,4 +248,5 @@ for pdf in "$T"/*/*.pdf; do
 done
 [ "$(jq "$T/cf/cf.json" "j['verdict']")" = fail ] && ok || bad "the case with a cylinder beyond relief does not fail"
 
+schema_all
 check_report test_not_verified
