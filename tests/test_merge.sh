@@ -437,11 +437,25 @@ part_raceways() {
     "$OLDPWD_ROOT/cases/excavator-measured.csv" rw/cases/
   cp "$OLDPWD_ROOT/standards/catalogue-sample.xml" rw/standards/
   [ "$(grep -c '<raceway ' rw/standards/catalogue-sample.xml)" -ge 5 ] && ok || bad "the shipped catalogue has no raceways"
+  # 64 pieces of the measured case: of its first working cycle (1801 of its 5403 rows, below), not of
+  # the whole history: each piece replays the samples before it, so 64 pieces of the whole history
+  # were 22.3 s of this test's 47 s of CPU (release, 2026-12-25) and of the working cycle's 1801
+  # samples 6.8 s; the same replay and 63 joins of a measured history
   for name in excavator-working-cycle excavator-measured; do
     RW=$(pwd -P)/rw/cases/$name.xml
     one_run "$RW" "rw/ref-$name" "$name with raceways" raceway_pressure
-    reverse_pieces "$RW" "rw/ref-$name" "rw/$name" "$name with raceways" $PIECES
+    if [ $name = excavator-measured ]; then counts=$(echo $PIECES | tr ' ' '\n' | grep -vx 64); else counts=$PIECES; fi
+    reverse_pieces "$RW" "rw/ref-$name" "rw/$name" "$name with raceways" $counts
   done
+  if echo $PIECES | tr ' ' '\n' | grep -qx 64; then
+    head -n 1804 rw/cases/excavator-measured.csv > rw/cases/measured-cycle.csv # its 3 lines of comment and header, 1801 rows
+    sed 's|file="excavator-measured.csv"|file="measured-cycle.csv"|' rw/cases/excavator-measured.xml > rw/cases/measured-cycle.xml
+    [ "$(grep -c '^[0-9]' rw/cases/measured-cycle.csv)" = 1801 ] && grep -q 'file="measured-cycle.csv"' rw/cases/measured-cycle.xml &&
+      ok || bad "the measured case's first cycle was not made"
+    RW=$(pwd -P)/rw/cases/measured-cycle.xml
+    one_run "$RW" rw/ref-measured-cycle "the measured case's first cycle with raceways" raceway_pressure
+    reverse_pieces "$RW" rw/ref-measured-cycle rw/measured-cycle "the measured case's first cycle with raceways" 64
+  fi
   # a piece's state with raceways is byte-reproducible too
   "$SL" run "$(pwd -P)/rw/cases/excavator-measured.xml" -q --state=rw/again.state --piece=5/7 &&
     cmp rw/again.state rw/excavator-measured-7/5.state >&2 && ok || bad "two runs of piece 5/7 (raceways) wrote different states"
