@@ -393,16 +393,16 @@ endif()
 # the slowest tests first: ctest -j starts the tests of the highest COST first, and a fresh build
 # has no timings of its own yet (Testing/Temporary/CTestCostData.txt), so a long test started
 # last would run alone at the end; only the order of the figures counts (rough seconds under ASan +
-# UBSan); the slowest in the order of the last fresh-clone CI under ASan (issue 25: merge_bucketed
-# 127 s, bad_input 122, raceway_bucket 119, cli 118, state 110; bad_input and cli had no COST and
-# started after every test that had one), case_runs, the fixture that report_text and schema wait
-# for, before these two; distribution_fe_full about 25 s since its bolts' element numbers
-foreach(t_cost bad_input:190 raceway_bucket:185 cli:180 state:170 sweep:165 distribution_flexible:145
-               merge_bucketed:140 merge_roller:110
-               merge_raceways:100 merge_measured:95 merge_computed:90 case_runs:85 outputs:80 report_text:72 schema:70
-               sizing:70 outputs_long:60
-               matrix:50 distribution_fe_full:30 numfmt:30 series:30
-               rainflow_ringdown_100k:130 rainflow_ringdown_1m:50 rainflow_textbook:35 rainflow_ringdown:20)
+# UBSan): the fresh-clone CI at 89224db under ASan (raceway_bucket 89 s, bad_input 81, merge_bucketed
+# 77, sweep 76, distribution_flexible 70, matrix 66, state 64, cli 57; matrix had 50 and started
+# after a dozen shorter tests), less what h-tt3 measured off raceway_bucket, report_text and
+# rainflow_ringdown_100k; case_runs, the fixture that report_text and schema wait for, before
+# them; distribution_fe_full about 25 s since its bolts' element numbers
+foreach(t_cost bad_input:190 merge_bucketed:185 sweep:180 distribution_flexible:175 raceway_bucket:170 matrix:165
+               state:160 cli:150 case_runs:140 schema:130 pieces_known:120 merge_measured:115 report_text:110
+               merge_computed:105 merge_roller:100 measured_hdf5:95 merge_raceways:90 rainflow_ringdown_100k:85
+               matrix_rings:80 outputs:75 rainflow_ringdown_1m:50 outputs_long:40 distribution_fe_full:30
+               numfmt:25 rainflow_textbook:20 rainflow_ringdown:15 series:12 sizing:10)
   string(REPLACE ":" ";" t_cost ${t_cost})
   list(GET t_cost 0 t)
   list(GET t_cost 1 cost)
