@@ -42,7 +42,8 @@ PY
 # the CPU milliseconds (user + sys) of this shell's finished children so far into $cpu_ms (the POSIX
 # `times`, second line: XmY.Zs each): the bound below is on CPU, so that a loaded machine does not fail
 # it (`times` in this shell itself, not in a command substitution's subshell: that one has no children);
-# parsed by the shell itself (an awk and a cat for each command were a quarter of this test's CPU)
+# parsed by the shell itself, not by an awk and a cat for each reading (4 processes fewer for each
+# of the 480 commands: 33.9 s of CPU on average in the release build, 31.1 after)
 to_ms() { # XmY.Zs: its milliseconds added to cpu_ms
   v=${1%s}; min=${v%%m*}; v=${v#*m}; sec=${v%%.*}; frac=0
   case $v in *.*) frac=${v#*.} ;; esac
