@@ -437,7 +437,7 @@ part_raceways() {
     "$OLDPWD_ROOT/cases/excavator-measured.csv" rw/cases/
   cp "$OLDPWD_ROOT/standards/catalogue-sample.xml" rw/standards/
   [ "$(grep -c '<raceway ' rw/standards/catalogue-sample.xml)" -ge 5 ] && ok || bad "the shipped catalogue has no raceways"
-  # 64 pieces of the measured case: of its first working cycle (1801 of its 5403 rows, below), not of
+  # 64 pieces of the measured case: of its first working cycle (1801 of its 5401 rows, below), not of
   # the whole history: each piece replays the samples before it, so 64 pieces of the whole history
   # were 22.3 s of this test's 47 s of CPU (release, 2026-12-25) and of the working cycle's 1801
   # samples 6.8 s; the same replay and 63 joins of a measured history
