@@ -1402,6 +1402,53 @@ static void test_open_face(void)
     CHECK_CLOSE(mo, mom, 1e-9, 0);
 }
 
+/* the open face's workspace (ring.h sl_ring_open_ws_t) reused over loads and angles, more angles than
+ * it keeps (SL_RING_OPEN_ANGLES): each call's forces, arc and passes equal a fresh
+ * sl_ring_bolt_forces_open's bit for bit (the reference: the call that builds everything anew), on a
+ * soft sector between stiff webs and a wavy face (the ring's angle matters) */
+static void test_open_workspace(void)
+{
+    int z = 40, nb = 12, np = 720, it, it_w;
+    double db = 1.08, phi = 0.3, f_open = 5e3;
+    sl_raceway_geometry_t g = slewing(z, 0.0);
+    sl_raceway_model_t m;
+    CHECK(sl_raceway_model_init(&m, &g, NULL) == SL_OK);
+    sl_ring_t r = beam_ring(0.0);
+    double pts[][2] = {{0, 5e9}, {45, 5e9}, {55, 5e8}, {125, 5e8}, {135, 5e9}};
+    r.foundation_table.n = 5;
+    for (int k = 0; k < 5; k++) r.foundation_table.angle[k] = pts[k][0] * PI / 180.0, r.foundation_table.value[k] = pts[k][1];
+    r.wave_amplitude = 20e-6, r.wave_order = 3, r.radius = 0.54;
+    r.bolts = nb, r.bolt_stiffness = 2e9 * 2.0 * PI * 0.54 / nb;
+    sl_ring_open_ws_t ws;
+    sl_diag_t d;
+    CHECK(sl_ring_open_ws_init(&ws, &r, &m, 0.0, np, &d) == SL_EINVAL); /* phi outside (0, 1] */
+    CHECK(sl_ring_open_ws_init(&ws, &r, &m, phi, np, NULL) == SL_OK);
+    double gv[40], f[720], fw[720], fmax, fmax_w, psi, psi_w, arc, arc_w;
+    int calls = SL_RING_OPEN_ANGLES + 8, opened = 0; /* 14 angles */
+    for (int c = 0; c < calls; c++) {
+        double angle = (c % 3 == 2 ? c - 2 : c) * 0.37; /* repeats an angle kept before, and overflows the slots */
+        sl_raceway_load_t l = {0};
+        l.m = 200e3 * (1.0 + 0.25 * c), l.fa = 50e3 * (c % 4);
+        for (int j = 0; j < z; j++) gv[j] = l.fa / z + 2.0 * l.m / (z * 0.5) * m.cos_psi[j];
+        CHECK(sl_ring_bolt_forces_open(&r, &m, angle, &l, gv, nb, db, f_open, phi, np, f, &fmax, &psi, &arc, &it, NULL) ==
+              SL_OK);
+        CHECK(sl_ring_open_ws_forces(&ws, &m, angle, &l, gv, nb, db, f_open, fw, &fmax_w, &psi_w, &arc_w, &it_w, NULL) ==
+              SL_OK);
+        CHECK(memcmp(f, fw, sizeof f) == 0 && fmax == fmax_w && psi == psi_w && arc == arc_w && it == it_w);
+        opened += arc > 0.0;
+    }
+    CHECK(opened == calls); /* every call opens the face: the iterated path, not the closed one */
+    sl_raceway_geometry_t g2 = slewing(z + 2, 0.0);
+    sl_raceway_model_t m2;
+    CHECK(sl_raceway_model_init(&m2, &g2, NULL) == SL_OK);
+    sl_raceway_load_t l = {0};
+    CHECK(sl_ring_open_ws_forces(&ws, &m2, 0.0, &l, gv, nb, db, f_open, fw, &fmax_w, &psi_w, &arc_w, &it_w, &d) ==
+          SL_EINVAL); /* another ball count than the workspace's */
+    CHECK_CONTAINS(d.message, "open face");
+    sl_ring_open_ws_free(&ws);
+    sl_ring_open_ws_free(&ws); /* freed twice: nothing */
+}
+
 /* a condensed stiffness (level 2) of a ring on a soft structure, the solve in x + w (ring.h; issue 27):
  * 96 nodes, the ring's discrete stiffness circulant with eigenvalues h (k + k_n) per harmonic n (h =
  * 2 pi R / 96 a node's length; k_n a b x 0.75 b ring's out-of-plane harmonic stiffness, ring.h's
@@ -1726,6 +1773,7 @@ int main(void)
     test_frame_condensed();
     test_prepared_rings();
     test_open_face();
+    test_open_workspace();
     test_bolt_map();
     test_soft_structure();
     test_soft_condensed();

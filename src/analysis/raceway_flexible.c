@@ -452,6 +452,8 @@ void sl_flexible_fatigue_close(const sl_sizing_t *s, sl_flexible_fatigue_t *fa)
         free(fa->node[k]);
         fa->node[k] = NULL;
         fa->on[k] = 0;
+        if (fa->opened[k]) sl_ring_open_ws_free(&fa->open[k]);
+        fa->opened[k] = 0;
     }
     sl_flexible_bolts_close(s, &fa->fb);
 }
@@ -491,8 +493,12 @@ int sl_flexible_fatigue_solve(sl_flexible_fatigue_t *fa, const sl_sizing_t *s, i
             st = sl_ring_lift_off(f, POINTS, fa->f_open[k], &arc, &span, &centre, diag);
         if (st == SL_OK && isfinite(fa->f_open[k]) && fmax_ > fa->f_open[k] && arc > 0.0) {
             /* the face opens at this level: the compression-only support's solution (ring.h) */
-            st = sl_ring_bolt_forces_open(&rs->rings[r_], mod, rs->angle[t][r_], &load, g, rs->count[k], rs->circle[k],
-                                          fa->f_open[k], fa->phi[k], POINTS, f, &fmax_, &psi, &open_arc, &it, diag);
+            if (!fa->opened[k]) /* made once for the grid: the same forces bit for bit (ring.h) */
+                st = sl_ring_open_ws_init(&fa->open[k], &rs->rings[r_], mod, fa->phi[k], POINTS, diag);
+            fa->opened[k] = st == SL_OK;
+            if (st == SL_OK)
+                st = sl_ring_open_ws_forces(&fa->open[k], mod, rs->angle[t][r_], &load, g, rs->count[k], rs->circle[k],
+                                            fa->f_open[k], f, &fmax_, &psi, &open_arc, &it, diag);
             *lifted = 1;
         }
         if (st == SL_ECHECK) st = SL_EINTERNAL; /* no equilibrium found: not a verdict on the bearing */

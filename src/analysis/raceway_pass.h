@@ -506,6 +506,8 @@ typedef struct sl_flexible_fatigue {
     int lifted[2];                   /* nodes where the face opened */
     int stalled[2];                  /* node solves taken at a stalled residual, and its largest */
     double residual[2];
+    int opened[2];                   /* circle k's open-face workspace made (on the first node that opens) */
+    sl_ring_open_ws_t open[2];       /* ... its ring's load-independent part (ring.h), for every node and turn */
 } sl_flexible_fatigue_t;
 
 /* Open the grids of s's bolt circles (fa->on[] 0 for both, SL_OK, when no circle's bolts are on

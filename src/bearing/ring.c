@@ -2259,86 +2259,181 @@ static double support_law(double radius, double kc, double ko, double c_open, do
     return -c_open + radius * ko * (d + c_open / (radius * kc));
 }
 
-int sl_ring_bolt_forces_open(const sl_ring_t *ring, const sl_raceway_model_t *m, double angle,
-                             const sl_raceway_load_t *load, const double *g, int bolts, double db, double f_open,
-                             double phi, int points, double *force, double *force_max, double *psi_max,
-                             double *open_arc, int *iterations, sl_diag_t *diag)
+static int open_args_ok(const sl_ring_t *ring, int bolts, double db, int points, double f_open, double phi)
 {
-    if (!bolt_args_ok(ring, bolts, db, points) || !(f_open >= 0.0) || !isfinite(f_open) || !(phi > 0.0 && phi <= 1.0))
-        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "open face: a level-1 ring, bolts, a bolt circle, an opening "
-                           "force >= 0 (%g N) and a load factor in (0, 1] (%g) needed", f_open, phi);
-    int z = m->g.balls, nh = harmonics_of(z), nb = 2 * nh + 1, ng = grid_of(nh), keep = (z < bolts ? z : bolts) / 2;
-    double radius = ring_radius(ring, 0.5 * m->g.pitch_diameter), dt = 2.0 * SL_PI / ng;
-    double c_open = f_open * bolts / (2.0 * SL_PI); /* the opening force per radian of the circle */
-    int st = SL_ENOMEM;
-    double *base = malloc(sizeof(double) * (size_t)ng * nb), *kc = malloc(sizeof(double) * (size_t)ng);
-    double *ko = malloc(sizeof(double) * (size_t)ng), *h = malloc(sizeof(double) * (size_t)ng);
+    return bolt_args_ok(ring, bolts, db, points) && f_open >= 0.0 && isfinite(f_open) && phi > 0.0 && phi <= 1.0;
+}
+
+static void open_points_free(sl_ring_open_points_t *at)
+{
+    free(at->base), free(at->kc), free(at->ko), free(at->h);
+    memset(at, 0, sizeof *at);
+}
+
+void sl_ring_open_ws_free(sl_ring_open_ws_t *ws)
+{
+    if (!ws) return;
+    free(ws->base), free(ws->kc), free(ws->ko), free(ws->h);
+    for (int a = 0; a < ws->n_at; a++) open_points_free(&ws->at[a]);
+    memset(ws, 0, sizeof *ws);
+}
+
+int sl_ring_open_ws_init(sl_ring_open_ws_t *ws, const sl_ring_t *ring, const sl_raceway_model_t *m, double phi,
+                         int points, sl_diag_t *diag)
+{
+    memset(ws, 0, sizeof *ws);
+    if (!bolt_args_ok(ring, 1, 1.0, points) || !(phi > 0.0 && phi <= 1.0))
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "open face: a level-1 ring, %d >= 64 points and a load factor in "
+                           "(0, 1] (%g) needed", points, phi);
+    ws->ring = ring, ws->balls = m->g.balls, ws->nh = harmonics_of(m->g.balls), ws->nb = 2 * ws->nh + 1;
+    ws->ng = grid_of(ws->nh), ws->points = points, ws->phi = phi;
+    ws->radius = ring_radius(ring, 0.5 * m->g.pitch_diameter);
+    int ng = ws->ng, nb = ws->nb;
+    ws->base = malloc(sizeof(double) * (size_t)ng * nb), ws->kc = malloc(sizeof(double) * (size_t)ng);
+    ws->ko = malloc(sizeof(double) * (size_t)ng), ws->h = malloc(sizeof(double) * (size_t)ng);
+    if (!ws->base || !ws->kc || !ws->ko || !ws->h) {
+        sl_ring_open_ws_free(ws);
+        return sl_diag_set(diag, SL_ENOMEM, NULL, 0, "out of memory for the open face's workspace");
+    }
+    double dt = 2.0 * SL_PI / ng;
+    for (int i = 0; i < ng; i++) { /* the Galerkin grid: basis, closed and open support, face height */
+        double th = i * dt;
+        basis_at(ws->nh, th, ws->base + (size_t)i * nb);
+        ws->kc[i] = foundation_at(ring, ws->radius, th);
+        ws->ko[i] = open_foundation_at(ring, ws->radius, th, phi);
+        ws->h[i] = face_height(ring, th);
+    }
+    return SL_OK;
+}
+
+/* the workspace's points at the ring's angle: a slot made for it before, else made now (in a free
+ * slot, or the last one remade); NULL when out of memory */
+static const sl_ring_open_points_t *open_points_at(sl_ring_open_ws_t *ws, double angle)
+{
+    for (int a = 0; a < ws->n_at; a++)
+        if (ws->at[a].angle == angle) return &ws->at[a];
+    if (ws->n_at == SL_RING_OPEN_ANGLES) open_points_free(&ws->at[--ws->n_at]);
+    sl_ring_open_points_t *at = &ws->at[ws->n_at];
+    int np = ws->points, nb = ws->nb;
+    at->base = malloc(sizeof(double) * (size_t)np * nb), at->kc = malloc(sizeof(double) * (size_t)np);
+    at->ko = malloc(sizeof(double) * (size_t)np), at->h = malloc(sizeof(double) * (size_t)np);
+    if (!at->base || !at->kc || !at->ko || !at->h) {
+        open_points_free(at);
+        return NULL;
+    }
+    at->angle = angle;
+    for (int i = 0; i < np; i++) { /* theta = psi + angle at psi = 2 pi i / points */
+        double psi = 2.0 * SL_PI * i / np, th = psi + angle;
+        basis_at(ws->nh, th, at->base + (size_t)i * nb);
+        at->kc[i] = foundation_at(ws->ring, ws->radius, th);
+        at->ko[i] = open_foundation_at(ws->ring, ws->radius, th, ws->phi);
+        at->h[i] = face_height(ws->ring, th);
+    }
+    ws->n_at++;
+    return at;
+}
+
+/* the balls' load on the beam, R int phi (-g) at the balls, their n = 1 at the lever Rp / R (ring.h) */
+static void open_ball_load(const sl_ring_open_ws_t *ws, const sl_raceway_model_t *m, double angle, const double *g,
+                           double *phi_b, double *gb)
+{
+    int nb = ws->nb;
+    for (int j = 0; j < m->g.balls; j++) { /* the balls push the seat by -g_j (held at the linear solution's) */
+        basis_at(ws->nh, atan2(m->sin_psi[j], m->cos_psi[j]) + angle, phi_b);
+        for (int q = 0; q < nb; q++) gb[q] += g[j] * phi_b[q];
+    }
+    /* the balls' moment at their pitch radius Rp onto the beam at R: its n = 1 load M / R (the ring's
+     * section carries the lever; statics, as sl_ring_bolt_forces' n = 1), so the support's moment is M */
+    gb[1] *= 0.5 * m->g.pitch_diameter / ws->radius;
+    gb[2] *= 0.5 * m->g.pitch_diameter / ws->radius;
+}
+
+/* the active set iterated (ring.h): coef the seat's coefficients, *n_open the open grid points,
+ * *iterations the passes; kg (ng), kk (nb x nb), open (ng, zeroed) the caller's scratch */
+static int open_active_set(const sl_ring_open_ws_t *ws, const double *gb, double c_open, double *kg, double *kk,
+                           char *open, double *coef, int *n_open, int *iterations, sl_diag_t *diag)
+{
+    int nb = ws->nb, ng = ws->ng, st, it;
+    double radius = ws->radius, dt = 2.0 * SL_PI / ng;
+    const double *kc = ws->kc, *ko = ws->ko, *h = ws->h;
+    for (it = 1; it <= 100; it++) { /* the active set: closed where the support holds the clamp, else open */
+        for (int i = 0; i < ng; i++) kg[i] = open[i] ? ko[i] : kc[i];
+        if ((st = beam_system_k(ws->ring, radius, ws->nh, kg, kk, NULL))) return st;
+        if (!cholesky(kk, nb)) return sl_diag_set(diag, SL_EINVAL, NULL, 0, "open face: the ring's system is not positive definite");
+        for (int q = 0; q < nb; q++) coef[q] = -gb[q];
+        for (int i = 0; i < ng; i++) { /* R int (k h + e) phi, e = -c_open (1 - k_o / k_c) on the open arc */
+            double e = open[i] ? -c_open * (1.0 - ko[i] / kc[i]) : 0.0, w = (radius * kg[i] * h[i] + e) * dt;
+            const double *bi = ws->base + (size_t)i * nb;
+            for (int q = 0; q < nb; q++) coef[q] += w * bi[q];
+        }
+        cholesky_solve(kk, nb, coef);
+        int changed = 0;
+        *n_open = 0;
+        for (int i = 0; i < ng; i++) {
+            double u = 0.0;
+            const double *bi = ws->base + (size_t)i * nb;
+            for (int q = 0; q < nb; q++) u += bi[q] * coef[q];
+            char now = radius * kc[i] * (h[i] - u) < -c_open;
+            changed += now != open[i];
+            open[i] = now;
+            *n_open += now;
+        }
+        if (!changed) break;
+    }
+    *iterations = it;
+    if (it > 100) return sl_diag_set(diag, SL_ECHECK, NULL, 0, "open face: the open arc did not settle in 100 iterations");
+    return SL_OK;
+}
+
+int sl_ring_open_ws_forces(sl_ring_open_ws_t *ws, const sl_raceway_model_t *m, double angle,
+                           const sl_raceway_load_t *load, const double *g, int bolts, double db, double f_open,
+                           double *force, double *force_max, double *psi_max, double *open_arc, int *iterations,
+                           sl_diag_t *diag)
+{
+    if (!open_args_ok(ws->ring, bolts, db, ws->points, f_open, ws->phi) || m->g.balls != ws->balls)
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "open face: the workspace's ring and balls, bolts, a bolt circle "
+                           "and an opening force >= 0 (%g N) needed", f_open);
+    int z = m->g.balls, nb = ws->nb, ng = ws->ng, points = ws->points, keep = (z < bolts ? z : bolts) / 2;
+    double radius = ws->radius, c_open = f_open * bolts / (2.0 * SL_PI); /* the opening force per radian of the circle */
+    int st = SL_ENOMEM, n_open = 0, it = 0;
     double *kg = malloc(sizeof(double) * (size_t)ng), *kk = malloc(sizeof(double) * (size_t)nb * nb);
     double *gb = calloc((size_t)nb, sizeof(double)), *coef = malloc(sizeof(double) * (size_t)nb);
     double *phi_b = malloc(sizeof(double) * (size_t)nb), *comp = malloc(sizeof(double) * (size_t)points);
     double *ca = calloc((size_t)keep + 1, sizeof(double)), *cb = calloc((size_t)keep + 1, sizeof(double));
     char *open = calloc((size_t)ng, 1);
-    if (!base || !kc || !ko || !h || !kg || !kk || !gb || !coef || !phi_b || !comp || !ca || !cb || !open) goto out;
-    for (int i = 0; i < ng; i++) {
-        double th = i * dt;
-        basis_at(nh, th, base + (size_t)i * nb);
-        kc[i] = foundation_at(ring, radius, th);
-        ko[i] = open_foundation_at(ring, radius, th, phi);
-        h[i] = face_height(ring, th);
-    }
-    for (int j = 0; j < z; j++) { /* the balls push the seat by -g_j (held at the linear solution's) */
-        basis_at(nh, atan2(m->sin_psi[j], m->cos_psi[j]) + angle, phi_b);
-        for (int q = 0; q < nb; q++) gb[q] += g[j] * phi_b[q];
-    }
-    /* the balls' moment at their pitch radius Rp onto the beam at R: its n = 1 load M / R (the ring's
-     * section carries the lever; statics, as sl_ring_bolt_forces' n = 1), so the support's moment is M */
-    gb[1] *= 0.5 * m->g.pitch_diameter / radius;
-    gb[2] *= 0.5 * m->g.pitch_diameter / radius;
-    int n_open = 0, it;
-    for (it = 1; it <= 100; it++) { /* the active set: closed where the support holds the clamp, else open */
-        for (int i = 0; i < ng; i++) kg[i] = open[i] ? ko[i] : kc[i];
-        if ((st = beam_system_k(ring, radius, nh, kg, kk, NULL))) goto out;
-        if (!cholesky(kk, nb)) {
-            st = sl_diag_set(diag, SL_EINVAL, NULL, 0, "open face: the ring's system is not positive definite");
-            goto out;
-        }
-        for (int q = 0; q < nb; q++) coef[q] = -gb[q];
-        for (int i = 0; i < ng; i++) { /* R int (k h + e) phi, e = -c_open (1 - k_o / k_c) on the open arc */
-            double e = open[i] ? -c_open * (1.0 - ko[i] / kc[i]) : 0.0, w = (radius * kg[i] * h[i] + e) * dt;
-            const double *bi = base + (size_t)i * nb;
-            for (int q = 0; q < nb; q++) coef[q] += w * bi[q];
-        }
-        cholesky_solve(kk, nb, coef);
-        int changed = 0;
-        n_open = 0;
-        for (int i = 0; i < ng; i++) {
-            double u = 0.0;
-            const double *bi = base + (size_t)i * nb;
-            for (int q = 0; q < nb; q++) u += bi[q] * coef[q];
-            char now = radius * kc[i] * (h[i] - u) < -c_open;
-            changed += now != open[i];
-            open[i] = now;
-            n_open += now;
-        }
-        if (!changed) break;
-    }
-    if (it > 100) {
-        st = sl_diag_set(diag, SL_ECHECK, NULL, 0, "open face: the open arc did not settle in 100 iterations");
-        goto out;
-    }
+    const sl_ring_open_points_t *at = open_points_at(ws, angle);
+    if (!kg || !kk || !gb || !coef || !phi_b || !comp || !ca || !cb || !open || !at) goto out;
+    open_ball_load(ws, m, angle, g, phi_b, gb);
+    if ((st = open_active_set(ws, gb, c_open, kg, kk, open, coef, &n_open, &it, diag))) goto out;
     for (int i = 0; i < points; i++) { /* the support's compression at the points, by its law */
-        double psi = 2.0 * SL_PI * i / points, th = psi + angle, u = 0.0;
-        basis_at(nh, th, phi_b);
-        for (int q = 0; q < nb; q++) u += phi_b[q] * coef[q];
-        comp[i] = support_law(radius, foundation_at(ring, radius, th), open_foundation_at(ring, radius, th, phi),
-                              c_open, face_height(ring, th) - u);
+        double u = 0.0;
+        const double *bi = at->base + (size_t)i * nb;
+        for (int q = 0; q < nb; q++) u += bi[q] * coef[q];
+        comp[i] = support_law(radius, at->kc[i], at->ko[i], c_open, at->h[i] - u);
     }
     st = forces_from_compression(comp, points, keep, load, bolts, db, ca, cb, force, force_max, psi_max);
     if (open_arc) *open_arc = 2.0 * SL_PI * n_open / ng;
     if (iterations) *iterations = it;
 out:
-    free(base), free(kc), free(ko), free(h), free(kg), free(kk), free(gb), free(coef), free(phi_b), free(comp);
-    free(ca), free(cb), free(open);
+    if (st == SL_ENOMEM) sl_diag_set(diag, st, NULL, 0, "out of memory for the open face");
+    free(kg), free(kk), free(gb), free(coef), free(phi_b), free(comp), free(ca), free(cb), free(open);
+    return st;
+}
+
+int sl_ring_bolt_forces_open(const sl_ring_t *ring, const sl_raceway_model_t *m, double angle,
+                             const sl_raceway_load_t *load, const double *g, int bolts, double db, double f_open,
+                             double phi, int points, double *force, double *force_max, double *psi_max,
+                             double *open_arc, int *iterations, sl_diag_t *diag)
+{
+    if (!open_args_ok(ring, bolts, db, points, f_open, phi))
+        return sl_diag_set(diag, SL_EINVAL, NULL, 0, "open face: a level-1 ring, bolts, a bolt circle, an opening "
+                           "force >= 0 (%g N) and a load factor in (0, 1] (%g) needed", f_open, phi);
+    sl_ring_open_ws_t ws;
+    int st = sl_ring_open_ws_init(&ws, ring, m, phi, points, diag);
+    if (st == SL_OK)
+        st = sl_ring_open_ws_forces(&ws, m, angle, load, g, bolts, db, f_open, force, force_max, psi_max, open_arc,
+                                    iterations, diag);
+    sl_ring_open_ws_free(&ws);
     return st;
 }
 

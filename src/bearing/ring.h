@@ -302,6 +302,40 @@ int sl_ring_bolt_forces_open(const sl_ring_t *ring, const sl_raceway_model_t *m,
                              double phi, int points, double *force, double *force_max, double *psi_max,
                              double *open_arc, int *iterations, sl_diag_t *diag);
 
+/* What sl_ring_bolt_forces_open computes that depends on neither the load nor the balls' forces,
+ * made once per ring, ball count, load factor phi and points and reused by any number of calls
+ * (sl_ring_open_ws_forces): the Galerkin grid's basis, closed and open support stiffness and face
+ * height, and, per angle of the ring to the load (up to SL_RING_OPEN_ANGLES kept, then the last
+ * slot remade), the same at the points.  The same arithmetic in the same order as a fresh call:
+ * the forces are sl_ring_bolt_forces_open's bit for bit, in any order of calls.  The ring is
+ * borrowed (not copied): it must outlive the workspace, unchanged. */
+#define SL_RING_OPEN_ANGLES 12
+typedef struct sl_ring_open_points {
+    double angle;                /* the ring's angle to the load (rad, sl_ring_frame_angle) */
+    double *base;                /* points x nb: the basis at theta_i = 2 pi i / points + angle */
+    double *kc, *ko, *h;         /* points: the closed and open support (N/m^2) and the face's height (m) */
+} sl_ring_open_points_t;
+typedef struct sl_ring_open_ws {
+    const sl_ring_t *ring;
+    int balls, nh, nb, ng, points; /* Z, harmonics, basis (2 nh + 1), grid points, output points */
+    double radius, phi;          /* the beam's R (m) and the load factor Phi */
+    double *base;                /* ng x nb: the basis at the grid's theta_i = 2 pi i / ng */
+    double *kc, *ko, *h;         /* ng: the closed and open support and the face's height there */
+    int n_at;                    /* slots of at[] made */
+    sl_ring_open_points_t at[SL_RING_OPEN_ANGLES];
+} sl_ring_open_ws_t;
+/* SL_EINVAL (not a level-1 ring, points < 64, phi not in (0, 1]), SL_ENOMEM (nothing kept). */
+int sl_ring_open_ws_init(sl_ring_open_ws_t *ws, const sl_ring_t *ring, const sl_raceway_model_t *m, double phi,
+                         int points, sl_diag_t *diag);
+/* sl_ring_bolt_forces_open of the workspace's ring, phi and points (force[points] or NULL); SL_EINVAL
+ * also when m's ball count is not the workspace's. */
+int sl_ring_open_ws_forces(sl_ring_open_ws_t *ws, const sl_raceway_model_t *m, double angle,
+                           const sl_raceway_load_t *load, const double *g, int bolts, double db, double f_open,
+                           double *force, double *force_max, double *psi_max, double *open_arc, int *iterations,
+                           sl_diag_t *diag);
+/* NULL or a zeroed (or freed) workspace: nothing. */
+void sl_ring_open_ws_free(sl_ring_open_ws_t *ws);
+
 /* Lift-off of the mounting face: the face is a support in compression only, held by the bolts'
  * preload, so it stays closed where a bolt's working force keeps a residual clamp load, F <
  * f_open = (FM,min - FZ) / (1 - Phi) (VDI 2230 R5: F_KR = FM,min - (1 - Phi) FA - FZ > 0), and
