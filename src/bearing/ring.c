@@ -18,6 +18,7 @@
 #define HARMONICS_MIN 64
 #define HARMONICS_MAX 256
 #define GRID_MIN 4096            /* trapezoidal points around the circumference */
+#define GRID_BLOCK 4             /* grid points whose harmonics' recurrences run side by side (beam_system_k) */
 #define NEWTON_MAX 200
 #define NDOF 5
 
@@ -351,19 +352,26 @@ static int beam_system_k(const sl_ring_t *r, double radius, int nh, const double
         return SL_ENOMEM;
     }
     double dt = 2.0 * SL_PI / ng;
-    for (int i = 0; i < ng; i++) { /* A_m = int k cos m theta, B_m = int k sin m theta (trapezoidal, periodic) */
-        double th = i * dt, k = (kgrid ? kgrid[i] : foundation_at(r, radius, th)) * dt, c1 = cos(th), s1 = sin(th);
-        double c = 1.0, s = 0.0;
-        for (int m = 0; m <= nm; m++) {
-            a[m] += k * c;
-            b[m] += k * s;
-            double cn = c * c1 - s * s1; /* angle addition */
-            s = s * c1 + c * s1;
-            c = cn;
+    for (int i0 = 0; i0 < ng; i0 += GRID_BLOCK) { /* A_m = int k cos m theta, B_m = int k sin m theta (trapezoidal, periodic) */
+        int nbk = ng - i0 < GRID_BLOCK ? ng - i0 : GRID_BLOCK;
+        double k[GRID_BLOCK], c1[GRID_BLOCK], s1[GRID_BLOCK], c[GRID_BLOCK], s[GRID_BLOCK];
+        for (int e = 0; e < nbk; e++) {
+            double th = (i0 + e) * dt;
+            k[e] = (kgrid ? kgrid[i0 + e] : foundation_at(r, radius, th)) * dt, c1[e] = cos(th), s1[e] = sin(th);
+            c[e] = 1.0, s[e] = 0.0;
         }
-        if (bh) {
+        for (int m = 0; m <= nm; m++)
+            for (int e = 0; e < nbk; e++) { /* the block's points in turn: A_m, B_m summed in the grid's order */
+                a[m] += k[e] * c[e];
+                b[m] += k[e] * s[e];
+                double cn = c[e] * c1[e] - s[e] * s1[e]; /* angle addition */
+                s[e] = s[e] * c1[e] + c[e] * s1[e];
+                c[e] = cn;
+            }
+        for (int e = 0; bh && e < nbk; e++) {
+            double th = (i0 + e) * dt;
             basis_at(nh, th, phi);
-            double kh = radius * k * face_height(r, th);
+            double kh = radius * k[e] * face_height(r, th);
             for (int q = 0; q < nb; q++) bh[q] += kh * phi[q];
         }
     }
@@ -2348,10 +2356,34 @@ static void open_ball_load(const sl_ring_open_ws_t *ws, const sl_raceway_model_t
     gb[2] *= 0.5 * m->g.pitch_diameter / ws->radius;
 }
 
+/* u_i = sum_q base_iq coef_q at rows points of the basis (rows x nb), four rows' sums side by side:
+ * each in its own order q = 0 .. nb - 1 (the same bits as one at a time) */
+static void basis_sums(const double *base, int rows, int nb, const double *coef, double *u)
+{
+    int i = 0;
+    for (; i + 3 < rows; i += 4) {
+        const double *b0 = base + (size_t)i * nb, *b1 = b0 + nb, *b2 = b1 + nb, *b3 = b2 + nb;
+        double u0 = 0.0, u1 = 0.0, u2 = 0.0, u3 = 0.0;
+        for (int q = 0; q < nb; q++) {
+            u0 += b0[q] * coef[q];
+            u1 += b1[q] * coef[q];
+            u2 += b2[q] * coef[q];
+            u3 += b3[q] * coef[q];
+        }
+        u[i] = u0, u[i + 1] = u1, u[i + 2] = u2, u[i + 3] = u3;
+    }
+    for (; i < rows; i++) {
+        const double *bi = base + (size_t)i * nb;
+        double ui = 0.0;
+        for (int q = 0; q < nb; q++) ui += bi[q] * coef[q];
+        u[i] = ui;
+    }
+}
+
 /* the active set iterated (ring.h): coef the seat's coefficients, *n_open the open grid points,
- * *iterations the passes; kg (ng), kk (nb x nb), open (ng, zeroed) the caller's scratch */
-static int open_active_set(const sl_ring_open_ws_t *ws, const double *gb, double c_open, double *kg, double *kk,
-                           char *open, double *coef, int *n_open, int *iterations, sl_diag_t *diag)
+ * *iterations the passes; kg, u (ng), kk (nb x nb), open (ng, zeroed) the caller's scratch */
+static int open_active_set(const sl_ring_open_ws_t *ws, const double *gb, double c_open, double *kg, double *u,
+                           double *kk, char *open, double *coef, int *n_open, int *iterations, sl_diag_t *diag)
 {
     int nb = ws->nb, ng = ws->ng, st, it;
     double radius = ws->radius, dt = 2.0 * SL_PI / ng;
@@ -2367,13 +2399,11 @@ static int open_active_set(const sl_ring_open_ws_t *ws, const double *gb, double
             for (int q = 0; q < nb; q++) coef[q] += w * bi[q];
         }
         cholesky_solve(kk, nb, coef);
+        basis_sums(ws->base, ng, nb, coef, u);
         int changed = 0;
         *n_open = 0;
         for (int i = 0; i < ng; i++) {
-            double u = 0.0;
-            const double *bi = ws->base + (size_t)i * nb;
-            for (int q = 0; q < nb; q++) u += bi[q] * coef[q];
-            char now = radius * kc[i] * (h[i] - u) < -c_open;
+            char now = radius * kc[i] * (h[i] - u[i]) < -c_open;
             changed += now != open[i];
             open[i] = now;
             *n_open += now;
@@ -2397,26 +2427,24 @@ int sl_ring_open_ws_forces(sl_ring_open_ws_t *ws, const sl_raceway_model_t *m, d
     double radius = ws->radius, c_open = f_open * bolts / (2.0 * SL_PI); /* the opening force per radian of the circle */
     int st = SL_ENOMEM, n_open = 0, it = 0;
     double *kg = malloc(sizeof(double) * (size_t)ng), *kk = malloc(sizeof(double) * (size_t)nb * nb);
+    double *u = malloc(sizeof(double) * (size_t)(ng > points ? ng : points));
     double *gb = calloc((size_t)nb, sizeof(double)), *coef = malloc(sizeof(double) * (size_t)nb);
     double *phi_b = malloc(sizeof(double) * (size_t)nb), *comp = malloc(sizeof(double) * (size_t)points);
     double *ca = calloc((size_t)keep + 1, sizeof(double)), *cb = calloc((size_t)keep + 1, sizeof(double));
     char *open = calloc((size_t)ng, 1);
     const sl_ring_open_points_t *at = open_points_at(ws, angle);
-    if (!kg || !kk || !gb || !coef || !phi_b || !comp || !ca || !cb || !open || !at) goto out;
+    if (!kg || !u || !kk || !gb || !coef || !phi_b || !comp || !ca || !cb || !open || !at) goto out;
     open_ball_load(ws, m, angle, g, phi_b, gb);
-    if ((st = open_active_set(ws, gb, c_open, kg, kk, open, coef, &n_open, &it, diag))) goto out;
-    for (int i = 0; i < points; i++) { /* the support's compression at the points, by its law */
-        double u = 0.0;
-        const double *bi = at->base + (size_t)i * nb;
-        for (int q = 0; q < nb; q++) u += bi[q] * coef[q];
-        comp[i] = support_law(radius, at->kc[i], at->ko[i], c_open, at->h[i] - u);
-    }
+    if ((st = open_active_set(ws, gb, c_open, kg, u, kk, open, coef, &n_open, &it, diag))) goto out;
+    basis_sums(at->base, points, nb, coef, u);
+    for (int i = 0; i < points; i++) /* the support's compression at the points, by its law */
+        comp[i] = support_law(radius, at->kc[i], at->ko[i], c_open, at->h[i] - u[i]);
     st = forces_from_compression(comp, points, keep, load, bolts, db, ca, cb, force, force_max, psi_max);
     if (open_arc) *open_arc = 2.0 * SL_PI * n_open / ng;
     if (iterations) *iterations = it;
 out:
     if (st == SL_ENOMEM) sl_diag_set(diag, st, NULL, 0, "out of memory for the open face");
-    free(kg), free(kk), free(gb), free(coef), free(phi_b), free(comp), free(ca), free(cb), free(open);
+    free(kg), free(u), free(kk), free(gb), free(coef), free(phi_b), free(comp), free(ca), free(cb), free(open);
     return st;
 }
 
